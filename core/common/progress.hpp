@@ -1,0 +1,45 @@
+#pragma once
+// Progress reporting and cooperative cancellation for every long job. A job calls
+// progress.update(done, total) often (at least every ~100 ms of work); update() throws
+// CancelledError once cancel() was requested, so a job stops within a second.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace wl {
+
+class Progress {
+ public:
+  // stage: short name ("registration"); fraction in [0, 1]; message: free text.
+  using Callback = std::function<void(const std::string& stage, double fraction,
+                                      const std::string& message)>;
+  Progress() = default;
+  explicit Progress(Callback cb) : cb_(std::move(cb)) {}
+
+  void setCallback(Callback cb) { cb_ = std::move(cb); }
+  void setStage(std::string stage) { stage_ = std::move(stage); }
+  const std::string& stage() const { return stage_; }
+
+  // Reports done/total of the current stage; throws CancelledError when cancelled.
+  void update(std::uint64_t done, std::uint64_t total, const std::string& message = {});
+  void message(const std::string& message);
+
+  void cancel() { cancelled_->store(true); }
+  bool cancelled() const { return cancelled_->load(); }
+  // Throws CancelledError if cancel() was called (from any thread).
+  void checkCancelled() const;
+  // Shared flag, e.g. for a SIGINT handler or a GUI Cancel button.
+  std::shared_ptr<std::atomic<bool>> cancelFlag() const { return cancelled_; }
+
+  // A Progress that reports nothing and can still be cancelled.
+  static Progress& null();
+
+ private:
+  Callback cb_;
+  std::string stage_;
+  std::shared_ptr<std::atomic<bool>> cancelled_ = std::make_shared<std::atomic<bool>>(false);
+};
+
+}  // namespace wl

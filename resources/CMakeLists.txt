@@ -1,0 +1,1 @@
+# resources/: icons, .qrc, colour maps.
