@@ -1,2 +1,2 @@
-waterline_core_module(geometry SOURCES point_cloud.cpp pose.cpp mesh.cpp
+waterline_core_module(geometry
   DEPS wl_common LIBS Eigen3::Eigen)
