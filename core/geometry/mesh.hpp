@@ -1,6 +1,7 @@
 #pragma once
 // Indexed triangle mesh, float vertices in metres.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross(), used with every mesh
 #include <cstdint>
 #include <vector>
 

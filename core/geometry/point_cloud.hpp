@@ -2,6 +2,7 @@
 // Waterline's point cloud: structure of arrays, float coordinates in metres.
 // Optional channels (intensity, normals, source) are either empty or have size().
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross() and transforms on points
 #include <cstddef>
 #include <cstdint>
 #include <vector>

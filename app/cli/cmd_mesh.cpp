@@ -1,0 +1,113 @@
+// waterline-cli mesh CLOUD.ply|.pcd --out MESH.ply [--mesher bpa|poisson] [--radius M ...]
+//   [--depth N] [--export obj,stl]: meshes any cloud with the pipeline's own meshCloud().
+#include <tbb/global_control.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "app/cli/command_registry.hpp"
+#include "core/common/error.hpp"
+#include "core/io/mesh_obj.hpp"
+#include "core/io/mesh_stl.hpp"
+#include "core/io/ply.hpp"
+#include "core/io/read_cloud.hpp"
+#include "core/surface/mesher.hpp"
+
+namespace {
+
+struct Options {
+  std::string input, out, mesher = "bpa", viewpoint;
+  std::vector<double> radii;
+  std::vector<std::string> exports;
+  int depth = 10, k = 16, threads = 0;
+  double point_weight = 4.0, trim_distance = -1, trim_quantile = 0.0;
+  std::size_t min_component_faces = 5;
+  bool reestimate = false;
+};
+
+int run(const Options& o) {
+  wl::MeshParams p;
+  p.mesher = wl::mesherFromString(o.mesher);
+  p.radii_m = o.radii;
+  p.poisson.depth = o.depth;
+  p.poisson.point_weight = o.point_weight;
+  p.poisson.trim_distance_m = o.trim_distance;
+  p.poisson.density_trim_quantile = o.trim_quantile;
+  p.normals.k_neighbours = o.k;
+  p.reestimate_normals = o.reestimate;
+  p.cleanup.min_component_faces = o.min_component_faces;
+  if (!o.viewpoint.empty()) {
+    std::istringstream in(o.viewpoint);
+    Eigen::Vector3d v;
+    if (!(in >> v.x() >> v.y() >> v.z())) throw wl::UsageError("--viewpoint expects \"x y z\" in metres");
+    p.viewpoint = v;
+  }
+  bool obj = false, stl = false;
+  for (const auto& e : o.exports) {
+    if (e == "obj") obj = true;
+    else if (e == "stl") stl = true;
+    else if (e != "ply") throw wl::UsageError("--export takes obj, stl (or ply), not '" + e + "'");
+  }
+  std::optional<tbb::global_control> threads;
+  if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
+
+  const wl::PointCloud cloud = wl::readCloud(o.input);
+  if (cloud.empty()) throw wl::InputError(o.input, "the cloud has no points");
+  auto& progress = wl::cli::progress();
+  const wl::MeshResult r = wl::meshCloud(cloud, p, progress);
+  if (r.mesh.empty()) throw wl::Error("the mesher produced no triangles (try a larger --radius)");
+
+  const std::filesystem::path out = o.out;
+  progress.checkCancelled();
+  wl::writePlyMesh(out, r.mesh);
+  std::vector<std::filesystem::path> written{out};
+  if (obj) {
+    progress.checkCancelled();
+    written.push_back(std::filesystem::path(out).replace_extension(".obj"));
+    wl::writeObjMesh(written.back(), r.mesh);
+  }
+  if (stl) {
+    progress.checkCancelled();
+    written.push_back(std::filesystem::path(out).replace_extension(".stl"));
+    wl::writeStlMesh(written.back(), r.mesh);
+  }
+  std::cout << "mesher " << wl::mesherName(p.mesher) << ": " << r.input_points << " points -> "
+            << r.mesh.vertexCount() << " vertices, " << r.mesh.faceCount() << " faces in " << r.wall_s << " s";
+  if (!r.radii_m.empty()) {
+    std::cout << " (radii";
+    for (double x : r.radii_m) std::cout << ' ' << x;
+    std::cout << " m)";
+  }
+  std::cout << (r.normals_estimated ? ", normals estimated" : "") << "\n";
+  for (const auto& f : written) std::cout << "wrote " << f.string() << "\n";
+  return wl::cli::kOk;
+}
+
+const bool registered = wl::cli::registerCommand({
+    "mesh", "Mesh any cloud (ball pivoting or screened Poisson), the pipeline's own code",
+    [](CLI::App& sub) -> wl::cli::Runner {
+      auto o = std::make_shared<Options>();
+      sub.add_option("cloud", o->input, "input cloud (.ply, .pcd or KITTI .bin)")->required();
+      sub.add_option("--out", o->out, "output mesh (binary PLY)")->required();
+      sub.add_option("--mesher", o->mesher, "bpa (ball pivoting) or poisson")
+          ->check(CLI::IsMember({"bpa", "poisson"}));
+      sub.add_option("--radius", o->radii, "ball radii in metres (several allowed; default: 1, 2, 4 x twice the point spacing)")
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--depth", o->depth, "Poisson octree depth")->check(CLI::Range(1, 16));
+      sub.add_option("--point-weight", o->point_weight, "Poisson screening weight")->check(CLI::NonNegativeNumber);
+      sub.add_option("--trim-distance", o->trim_distance,
+                     "Poisson: drop vertices farther than this from the points (m; default 2 leaf cells, 0 off)");
+      sub.add_option("--trim-quantile", o->trim_quantile, "Poisson: drop this share of lowest-density vertices")
+          ->check(CLI::Range(0.0, 1.0));
+      sub.add_option("--export", o->exports, "also write obj and/or stl next to --out")->delimiter(',');
+      sub.add_option("--viewpoint", o->viewpoint, "orient estimated normals toward \"x y z\"");
+      sub.add_option("--k", o->k, "neighbours for normal estimation")->check(CLI::Range(3, 200));
+      sub.add_flag("--reestimate-normals", o->reestimate, "ignore the cloud's normals");
+      sub.add_option("--min-component-faces", o->min_component_faces, "drop smaller connected components");
+      sub.add_option("--threads", o->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+      return [o] { return run(*o); };
+    }});
+
+}  // namespace

@@ -1,0 +1,62 @@
+// waterline-cli reconstruct INPUT --out DIR [--mode online|offline|combined] [parameters]
+// (CONTRACT.md): the staged reconstruction of core/pipeline. online = Algorithm 1
+// (trajectory.tum, map.ply); offline adds dense.ply and the later stages (occupancy,
+// mesh); combined adds sonar. Every parameter of the table is a flag; --help-params
+// prints the table as markdown.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/command_registry.hpp"
+#include "app/cli/parameter_options.hpp"
+#include "core/common/error.hpp"
+#include "core/pipeline/pipeline.hpp"
+
+namespace {
+
+struct Options {
+  std::string input, out, mode = "offline";
+  bool help_params = false, no_cache = false;
+};
+
+const bool registered = wl::cli::registerCommand({
+    "reconstruct", "Rebuild trajectory, merged map, dense cloud (and later stages) from LiDAR scans",
+    [](CLI::App& sub) -> wl::cli::Runner {
+      auto opt = std::make_shared<Options>();
+      sub.add_option("input", opt->input, "mission directory or folder of scans (PCD/PLY/KITTI .bin)");
+      sub.add_option("--out", opt->out, "output directory");
+      sub.add_option("--mode", opt->mode, "online (Algorithm 1) | offline (Algorithm 2) | combined (Algorithm 3)")
+          ->capture_default_str();
+      sub.add_flag("--no-cache", opt->no_cache, "run every stage even when its cached result is valid");
+      sub.add_flag("--help-params", opt->help_params, "print the parameter table as markdown and exit");
+      auto params = wl::cli::addParameterOptions(sub);
+      return [opt, params] {
+        if (opt->help_params) {
+          std::cout << wl::parameterTableMarkdown();
+          return 0;
+        }
+        if (opt->input.empty()) throw wl::UsageError("reconstruct: INPUT is required");
+        if (opt->out.empty()) throw wl::UsageError("reconstruct: --out DIR is required");
+        wl::ReconstructOptions ro;
+        ro.input = opt->input;
+        ro.out_dir = opt->out;
+        ro.mode = wl::modeFromName(opt->mode);
+        ro.params = params->resolve();
+        ro.use_cache = !opt->no_cache;
+        const wl::ReconstructResult r = wl::reconstruct(ro, wl::cli::progress());
+        for (const auto& s : r.stages)
+          std::printf("%-16s %s %8.2f s  %s\n", s.name.c_str(), s.cached ? "cached" : "ran   ",
+                      s.wall_s, s.hash.c_str());
+        const auto& rep = r.report;
+        if (rep.contains("scans"))
+          std::printf("scans: %d read, %d used, %d rejected; ICP goodness mean %.3f, iterations mean %.1f\n",
+                      rep["scans"]["read"].get<int>(), rep["scans"]["used"].get<int>(),
+                      rep["scans"]["rejected"].get<int>(), rep["icp"]["goodness_mean"].get<double>(),
+                      rep["icp"]["iterations_mean"].get<double>());
+        std::printf("peak RSS %.0f MiB; outputs in %s\n", rep["peak_rss_mb"].get<double>(),
+                    std::filesystem::absolute(opt->out).c_str());
+        return 0;
+      };
+    }});
+
+}  // namespace

@@ -1,0 +1,54 @@
+#pragma once
+// CLI flags generated from the one parameter table (core/pipeline/parameter_table.hpp):
+// every row becomes an option (its flag, e.g. --cell-size or --icp-max-iterations) whose
+// help shows unit, range and default. Values are validated by ParameterSet::setFromText,
+// which throws wl::UsageError naming the parameter and its range (exit code 2).
+#include <CLI/CLI.hpp>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "core/pipeline/parameter_set.hpp"
+#include "core/pipeline/parameter_table.hpp"
+
+namespace wl::cli {
+
+struct ParameterOptions {
+  std::map<std::string, std::string> raw;  // key -> text given on the command line
+  std::string config;                      // --config FILE.json
+
+  // Defaults, then the config file, then the flags.
+  ParameterSet resolve() const {
+    ParameterSet p;
+    if (!config.empty()) p.mergeConfigFile(config);
+    for (const auto& [key, text] : raw) p.setFromText(key, text);
+    return p;
+  }
+};
+
+inline std::string parameterHelp(const ParamSpec& s) {
+  std::ostringstream o;
+  o << s.help << " [" << paramRangeText(s) << ", default " << s.default_value.dump()
+    << "; invalidates " << s.stage << "]";
+  return o.str();
+}
+
+// Adds one option per table row except those in `skip`.
+inline std::shared_ptr<ParameterOptions> addParameterOptions(CLI::App& app,
+                                                             const std::set<std::string>& skip = {}) {
+  auto po = std::make_shared<ParameterOptions>();
+  app.add_option("--config", po->config, "JSON file of parameters ({\"cell_size_m\": 0.3, ...})")
+      ->group("Parameters");
+  for (const auto& s : parameterTable()) {
+    if (skip.count(s.key)) continue;
+    const std::string key = s.key;
+    app.add_option_function<std::string>(
+           s.flag(), [po, key](const std::string& v) { po->raw[key] = v; }, parameterHelp(s))
+        ->group(s.group.empty() ? "Parameters" : s.group);
+  }
+  return po;
+}
+
+}  // namespace wl::cli

@@ -1,0 +1,25 @@
+# waterline: the GUI. Everything but main.cpp is the library waterline_gui, which the GUI
+# tests (tests/app) drive directly.
+set(_gui_sources
+  change_value_command.hpp demo_source.cpp demo_source.hpp main_window.cpp main_window.hpp
+  project_document.cpp project_document.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
+  scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp view_parameters.hpp)
+add_library(waterline_gui STATIC ${_gui_sources})
+target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(waterline_gui PUBLIC waterline::widgets wl_io Qt6::Widgets)
+target_compile_definitions(waterline_gui PRIVATE WATERLINE_DATA_DIR="${WATERLINE_DATA_DIR}")
+waterline_target_defaults(waterline_gui)
+
+add_executable(waterline main.cpp)
+target_link_libraries(waterline PRIVATE waterline_gui waterline_resources)
+waterline_target_defaults(waterline)
+set_target_properties(waterline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS waterline RUNTIME DESTINATION bin)
+
+# Translations: lupdate scans the GUI and widget sources (target waterline_lupdate /
+# update_translations); the .qm files are embedded under :/i18n.
+get_target_property(_widget_sources waterline_widgets SOURCES)
+qt_add_translations(waterline
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/waterline_de.ts
+  SOURCES ${_gui_sources} main.cpp ${_widget_sources}
+  RESOURCE_PREFIX /i18n)

@@ -1,0 +1,231 @@
+#include "app/gui/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "app/gui/project_document.hpp"
+#include "app/gui/scan_panel.hpp"
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+#include "widgets/cloud_layer.hpp"
+#include "widgets/viewport.hpp"
+
+namespace wl::gui {
+namespace {
+
+QString toQString(const std::filesystem::path& p) { return QString::fromStdString(p.string()); }
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      doc_(new ProjectDocument(this)),
+      viewport_(new widgets::Viewport(this)),
+      cloud_(new widgets::CloudLayer(tr("Scan"), this)),
+      scan_panel_(new ScanPanel(this)),
+      points_label_(new QLabel(this)),
+      pick_label_(new QLabel(this)) {
+  setObjectName(QStringLiteral("MainWindow"));
+  setWindowTitle(tr("Waterline[*]"));
+  setWindowIcon(QIcon(QStringLiteral(":/icons/waterline.svg")));
+  viewport_->setObjectName(QStringLiteral("viewport"));
+  setCentralWidget(viewport_);
+  viewport_->addLayer(cloud_);
+
+  buildActions();
+  buildToolBars();
+  auto* bottom = new QToolBar(tr("Timeline"), this);
+  bottom->setObjectName(QStringLiteral("timelineToolBar"));
+  bottom->setMovable(false);
+  bottom->addWidget(scan_panel_);
+  addToolBar(Qt::BottomToolBarArea, bottom);
+
+  points_label_->setObjectName(QStringLiteral("pointCount"));
+  statusBar()->addPermanentWidget(pick_label_);
+  statusBar()->addPermanentWidget(points_label_);
+  points_label_->setText(tr("No scan loaded"));
+
+  connect(scan_panel_, &ScanPanel::scanRequested, doc_, &ProjectDocument::setCurrentScan);
+  connect(doc_, &ProjectDocument::viewChanged, this, [this] {
+    syncControls();
+    showCurrentScan();
+  });
+  connect(doc_, &ProjectDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(viewport_, &widgets::Viewport::pointPicked, this, &MainWindow::showPicked);
+
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  syncControls();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open Mission or Scan Folder..."), this, &MainWindow::openFromDialog);
+  open->setShortcut(QKeySequence::Open);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Reset View"), viewport_, &widgets::Viewport::resetCamera);
+  QAction* next = view->addAction(tr("&Next Scan"), this, [this] { doc_->setCurrentScan(doc_->view().current_scan + 1); });
+  next->setShortcut(QKeySequence(Qt::Key_PageDown));
+  QAction* prev = view->addAction(tr("&Previous Scan"), this, [this] { doc_->setCurrentScan(doc_->view().current_scan - 1); });
+  prev->setShortcut(QKeySequence(Qt::Key_PageUp));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Waterline"), this, [this] {
+    QMessageBox::about(this, tr("About Waterline"),
+                       tr("<b>Waterline %1</b><p>Inspection workbench for partially submerged "
+                          "marine structures.</p><p>Viewport: drag to rotate, middle-drag or "
+                          "Shift-drag to pan, wheel or right-drag to zoom, <b>r</b> resets the "
+                          "view, <b>p</b> picks the point under the cursor.</p>")
+                           .arg(QString::fromLatin1(wl::kVersion)));
+  });
+}
+
+void MainWindow::buildToolBars() {
+  auto* bar = addToolBar(tr("Display"));
+  bar->setObjectName(QStringLiteral("displayToolBar"));
+  bar->addWidget(new QLabel(tr("Colour by "), bar));
+  colouring_box_ = new QComboBox(bar);
+  colouring_box_->setObjectName(QStringLiteral("colouring"));
+  colouring_box_->addItem(tr("Height"), static_cast<int>(widgets::CloudColouring::Height));
+  colouring_box_->addItem(tr("Intensity"), static_cast<int>(widgets::CloudColouring::Intensity));
+  colouring_box_->addItem(tr("Single colour"), static_cast<int>(widgets::CloudColouring::Uniform));
+  bar->addWidget(colouring_box_);
+  colour_map_box_ = new QComboBox(bar);
+  colour_map_box_->setObjectName(QStringLiteral("colourMap"));
+  colour_map_box_->addItem(tr("Viridis"), static_cast<int>(widgets::ColourMap::Viridis));
+  colour_map_box_->addItem(tr("Inferno"), static_cast<int>(widgets::ColourMap::Inferno));
+  colour_map_box_->addItem(tr("Cool-warm"), static_cast<int>(widgets::ColourMap::CoolWarm));
+  colour_map_box_->addItem(tr("Grey"), static_cast<int>(widgets::ColourMap::Grey));
+  bar->addWidget(colour_map_box_);
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr("Point size "), bar));
+  point_size_box_ = new QDoubleSpinBox(bar);
+  point_size_box_->setObjectName(QStringLiteral("pointSize"));
+  point_size_box_->setRange(1.0, 20.0);
+  point_size_box_->setSingleStep(0.5);
+  point_size_box_->setDecimals(1);
+  point_size_box_->setSuffix(tr(" px"));
+  bar->addWidget(point_size_box_);
+  bar->addSeparator();
+  accumulate_box_ = new QCheckBox(tr("All scans so far"), bar);
+  accumulate_box_->setObjectName(QStringLiteral("accumulate"));
+  accumulate_box_->setToolTip(tr("Show scans 1..current merged (raw, unregistered) instead of the current scan only"));
+  bar->addWidget(accumulate_box_);
+
+  connect(colouring_box_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
+    doc_->setColouring(static_cast<widgets::CloudColouring>(colouring_box_->itemData(i).toInt()));
+  });
+  connect(colour_map_box_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
+    doc_->setColourMap(static_cast<widgets::ColourMap>(colour_map_box_->itemData(i).toInt()));
+  });
+  connect(point_size_box_, qOverload<double>(&QDoubleSpinBox::valueChanged), doc_, &ProjectDocument::setPointSize);
+  connect(accumulate_box_, &QCheckBox::toggled, doc_, &ProjectDocument::setAccumulate);
+}
+
+bool MainWindow::openInput(const std::filesystem::path& input, QString* error, int first_scan) {
+  cache_.reset();
+  camera_framed_ = false;
+  try {
+    doc_->open(input, first_scan);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    statusBar()->showMessage(tr("Cannot open %1: %2").arg(toQString(input), QString::fromStdString(e.what())));
+    return false;
+  }
+  scan_panel_->setScanCount(static_cast<int>(doc_->scanCount()));
+  QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));
+  setWindowTitle(tr("%1[*] - Waterline").arg(toQString(input.filename().empty() ? input.parent_path().filename() : input.filename())));
+  showCurrentScan();
+  return load_error_.isEmpty();
+}
+
+void MainWindow::openFromDialog() {
+  const QString start = QSettings().value(QStringLiteral("paths/lastInput")).toString();
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Mission or Scan Folder"), start);
+  if (dir.isEmpty()) return;
+  QString error;
+  if (!openInput(dir.toStdString(), &error))
+    QMessageBox::warning(this, tr("Cannot open"), tr("Cannot open %1:\n%2").arg(dir, error));
+}
+
+void MainWindow::showCurrentScan() {
+  if (!doc_->hasInput() || doc_->scanCount() == 0) return;
+  const auto& view = doc_->view();
+  const auto index = static_cast<std::size_t>(view.current_scan);
+  const ScanSequence& seq = doc_->sequence();
+  scan_panel_->setCurrent(view.current_scan, seq.timestamp(index), toQString(seq.file(index).filename()));
+  cloud_->setColouring(view.colouring);
+  cloud_->setColourMap(view.colour_map);
+  cloud_->setPointSize(view.point_size_px);
+  try {
+    const ScanCloud shown = cache_.get(seq, index, view.accumulate);
+    cloud_->setCloud(*shown.cloud);
+    load_error_.clear();
+    QString text = tr("%L1 points").arg(shown.cloud->size());
+    if (view.accumulate) text += tr(" from %n scan(s)", nullptr, static_cast<int>(shown.scans_merged));
+    if (shown.scans_skipped) text += tr(", %n scan(s) over the memory budget not shown", nullptr, static_cast<int>(shown.scans_skipped));
+    if (view.colouring == widgets::CloudColouring::Intensity && !cloud_->hasIntensity())
+      text += tr(" (no intensity in this scan)");
+    points_label_->setText(text);
+  } catch (const std::exception& e) {
+    load_error_ = QString::fromStdString(e.what());
+    cloud_->setCloud(PointCloud{});
+    points_label_->setText(tr("Scan %1 not shown").arg(view.current_scan + 1));
+    statusBar()->showMessage(load_error_);
+  }
+  if (!camera_framed_ && cloud_->pointCount() > 0) {
+    viewport_->resetCamera();
+    camera_framed_ = true;
+  }
+}
+
+void MainWindow::syncControls() {
+  const auto& view = doc_->view();
+  const QSignalBlocker b1(colouring_box_), b2(colour_map_box_), b3(point_size_box_), b4(accumulate_box_);
+  colouring_box_->setCurrentIndex(colouring_box_->findData(static_cast<int>(view.colouring)));
+  colour_map_box_->setCurrentIndex(colour_map_box_->findData(static_cast<int>(view.colour_map)));
+  point_size_box_->setValue(view.point_size_px);
+  accumulate_box_->setChecked(view.accumulate);
+}
+
+void MainWindow::showPicked(const QVector3D& p) {
+  pick_label_->setText(tr("picked (%1, %2, %3) m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  e->accept();
+}
+
+}  // namespace wl::gui

@@ -1,0 +1,5 @@
+# Our ICP against pcl::IterativeClosestPoint and pcl::GeneralizedIterativeClosestPoint on
+# identical inputs (bunny pairs, PCL's bun0/bun4, synthetic LiDAR scans): JSON results.
+waterline_bench(bench_registration SOURCES bench_registration.cpp
+  LIBS wl_registration wl_io pcl_common pcl_kdtree pcl_search pcl_registration CLI11::CLI11 TBB::tbb)
+target_include_directories(bench_registration SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})

@@ -1,0 +1,28 @@
+#pragma once
+// Algorithm 2 of the seed paper, lines 6-7: every used scan's raw points projected with
+// its registered pose, DenseMergedData = T P[i] U DenseMergedData, streamed to a PLY file
+// scan by scan (never the whole dense cloud in memory).
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "core/common/progress.hpp"
+#include "core/geometry/pose.hpp"
+#include "core/io/scan_sequence.hpp"
+
+namespace wl {
+
+struct DenseCloudResult {
+  std::uint64_t points = 0;
+  std::size_t scans = 0;
+  double wall_s = 0;
+};
+
+// trajectory[k] is the pose of scan seq[scan_indices[k]]. Vertex property `scan` = k,
+// `source` = 0 (LiDAR). Returns after the file is committed (atomic rename).
+DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& trajectory,
+                                 const std::vector<std::size_t>& scan_indices,
+                                 const std::filesystem::path& file, double max_range_m,
+                                 Progress& progress);
+
+}  // namespace wl

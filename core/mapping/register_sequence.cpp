@@ -1,0 +1,86 @@
+#include "core/mapping/register_sequence.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <future>
+
+namespace wl {
+namespace {
+
+// Median interval between consecutive time stamps (the scan period), or 0.1 s.
+double scanPeriod(const ScanSequence& seq) {
+  std::vector<double> d;
+  for (std::size_t i = 1; i < seq.size(); ++i) d.push_back(seq.timestamp(i) - seq.timestamp(i - 1));
+  if (d.empty()) return 0.1;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2] > 0 ? d[d.size() / 2] : 0.1;
+}
+
+}  // namespace
+
+std::size_t SequenceRegistration::rejected() const {
+  return static_cast<std::size_t>(std::count_if(scans.begin(), scans.end(), [](const ScanRecord& r) {
+    return r.status != ScanStatus::Used;
+  }));
+}
+
+SequenceRegistration registerSequence(const ScanSequence& seq, const RegistrationParams& p,
+                                      Progress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  SequenceRegistration out;
+  out.scans_available = seq.size();
+  OnlineRegistration reg(p);
+  const double tol = 0.3 * scanPeriod(seq);
+  auto prepare = [&seq, &p](std::size_t i) { return prepareScan(seq.load(i), i, p); };
+
+  // Prefetch: the scan after the current one at the nominal step (a guess; when the
+  // guess is wrong the scan is loaded synchronously).
+  auto nextCandidate = [&](std::size_t i, double next_t) {
+    std::size_t j = i + 1;
+    while (j < seq.size() && seq.timestamp(j) < next_t - tol) ++j;
+    return j;
+  };
+  std::future<PreparedScan> ahead;
+  std::size_t ahead_index = seq.size();
+
+  double next_t = seq.empty() ? 0.0 : seq.timestamp(0);
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const double t = seq.timestamp(i);
+    if (t < next_t - tol) continue;
+    progress.update(i, seq.size(), "scan " + std::to_string(i));
+    PreparedScan scan;
+    if (ahead.valid() && ahead_index == i) {
+      scan = ahead.get();
+    } else {
+      if (ahead.valid()) ahead.wait();  // never leave a task reading behind
+      ahead = {};
+      scan = prepare(i);
+    }
+    // Prefetch the scan the selection will take next if this one is used.
+    double guess_t = next_t + p.dt_s;
+    while (guess_t <= t + tol) guess_t += std::max(p.dt_s, tol);
+    const std::size_t j = nextCandidate(i, p.dt_s > 0 ? guess_t : t);
+    if (j < seq.size()) {
+      ahead = std::async(std::launch::async, prepare, j);
+      ahead_index = j;
+    }
+    ScanRecord rec = reg.add(scan);
+    out.scans.push_back(rec);
+    if (rec.status == ScanStatus::Used) {
+      next_t += p.dt_s;
+      while (next_t <= t + tol) next_t += std::max(p.dt_s, tol);  // catch up after gaps
+      if (p.dt_s <= 0) next_t = t;
+    } else {
+      next_t = t;  // retry with the next scan (tol keeps it from matching this one)
+    }
+  }
+  if (ahead.valid()) ahead.wait();
+  progress.update(seq.size(), seq.size(), "registered");
+  out.trajectory = reg.trajectory();
+  out.used_indices = reg.usedIndices();
+  out.map = reg.mergedMap();
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return out;
+}
+
+}  // namespace wl

@@ -1,0 +1,43 @@
+#pragma once
+// What happened to one scan the registration looked at: used, or rejected with a reason,
+// and the ICP figures of its registration (report.json `scans_detail[]`).
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace wl {
+
+enum class ScanStatus {
+  Used,             // registered and merged into the map
+  TooFewPoints,     // sky-looking scan (seed paper Sec. 6): fewer than min_points_per_scan
+  NotConverged,     // ICP did not converge (or had too few correspondences)
+  LowGoodness,      // ICP goodness below min_goodness
+  ImplausibleJump,  // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
+};
+
+// "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump".
+const char* scanStatusName(ScanStatus s);
+ScanStatus scanStatusFromName(const std::string& name);  // throws wl::Error when unknown
+
+struct ScanRecord {
+  std::size_t index = 0;  // index in the ScanSequence
+  double t = 0;           // scan time stamp, s
+  ScanStatus status = ScanStatus::Used;
+  std::size_t points_raw = 0;      // returns in the file
+  std::size_t points_used = 0;     // after range crop
+  std::size_t points_sampled = 0;  // after sub-sampling at s
+  bool registered = false;         // ICP ran (false for the first scan and too-few-points)
+  int iterations = 0;              // both ICP passes together
+  bool converged = false;
+  double goodness = 0, residual_m = 0, overlap = 0, degeneracy = 0;
+  std::size_t correspondences = 0;
+  double bound_m = 0;          // correspondence bound of the first pass
+  double correction_m = 0;     // |ICP result - prediction|, translation
+  double correction_deg = 0;   // same, rotation angle
+  double wall_ms = 0;          // sub-sampling + ICP + map update
+};
+
+nlohmann::json toJson(const ScanRecord& r);
+ScanRecord scanRecordFromJson(const nlohmann::json& j);
+
+}  // namespace wl

@@ -1,0 +1,96 @@
+#include "core/occupancy/occupancy_export.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/ply.hpp"
+
+namespace wl {
+
+namespace {
+
+void checkThreshold(double threshold) {
+  if (!std::isfinite(threshold) || threshold <= 0.0 || threshold >= 1.0)
+    throw UsageError("occupancy: threshold must be a probability in (0, 1), got " +
+                     std::to_string(threshold));
+}
+
+// Restores the tree's occupancy threshold on every exit path.
+class ThresholdOverride {
+ public:
+  ThresholdOverride(octomap::OcTree& tree, double threshold)
+      : tree_(tree), saved_(tree.getOccupancyThres()) {
+    tree_.setOccupancyThres(threshold);
+  }
+  ~ThresholdOverride() { tree_.setOccupancyThres(saved_); }
+  ThresholdOverride(const ThresholdOverride&) = delete;
+  ThresholdOverride& operator=(const ThresholdOverride&) = delete;
+
+ private:
+  octomap::OcTree& tree_;
+  double saved_;
+};
+
+Eigen::Vector3f centreOf(const octomap::OcTree& tree, const octomap::OcTreeKey& k) {
+  return {static_cast<float>(tree.keyToCoord(k[0])), static_cast<float>(tree.keyToCoord(k[1])),
+          static_cast<float>(tree.keyToCoord(k[2]))};
+}
+
+}  // namespace
+
+OccupiedVoxels occupiedCentres(const octomap::OcTree& tree, double threshold) {
+  checkThreshold(threshold);
+  const float threshold_log = octomap::logodds(threshold);
+  const unsigned max_depth = tree.getTreeDepth();
+  OccupiedVoxels out;
+  out.voxel_size_m = tree.getResolution();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const float log_odds = it->getLogOdds();
+    if (log_odds < threshold_log) continue;
+    const float p = static_cast<float>(octomap::probability(log_odds));
+    if (it.getDepth() == max_depth) {
+      out.centres.points.push_back(centreOf(tree, it.getKey()));
+      out.probability.push_back(p);
+      continue;
+    }
+    // A pruned cube of n^3 voxels: its first voxel's key, then every voxel's centre.
+    const unsigned n = 1u << (max_depth - it.getDepth());
+    const octomap::point3d c = it.getCoordinate();
+    const double half = 0.5 * it.getSize() - 0.5 * tree.getResolution();
+    const octomap::OcTreeKey k0 = tree.coordToKey(c.x() - half, c.y() - half, c.z() - half);
+    for (unsigned z = 0; z < n; ++z)
+      for (unsigned y = 0; y < n; ++y)
+        for (unsigned x = 0; x < n; ++x) {
+          const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + x),
+                                     static_cast<octomap::key_type>(k0[1] + y),
+                                     static_cast<octomap::key_type>(k0[2] + z));
+          out.centres.points.push_back(centreOf(tree, k));
+          out.probability.push_back(p);
+        }
+  }
+  return out;
+}
+
+void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& voxels) {
+  if (voxels.probability.size() != voxels.centres.size())
+    throw UsageError("occupancy: " + std::to_string(voxels.centres.size()) + " centres but " +
+                     std::to_string(voxels.probability.size()) + " probabilities");
+  PlyCloudExtras extras;
+  extras.float_props.emplace_back("probability", &voxels.probability);
+  writePlyCloud(file, voxels.centres, extras);
+}
+
+void writeOccupancyBt(const std::filesystem::path& file, octomap::OcTree& tree, double threshold) {
+  checkThreshold(threshold);
+  ThresholdOverride override_threshold(tree, threshold);
+  AtomicFile out(file);
+  if (!tree.writeBinaryConst(out.stream()))
+    throw Error("occupancy: OctoMap could not write " + file.string());
+  out.commit();
+}
+
+}  // namespace wl

@@ -1,0 +1,37 @@
+#pragma once
+// What leaves the occupancy stage: occupied voxel centres with their probability (for
+// the mesher, the GUI and occupancy.ply) and the OctoMap binary tree (occupancy.bt).
+// The occupied-probability threshold is applied here, on the fused tree, so changing it
+// never re-runs fusion (ARCHITECTURE.md, "Data flow").
+#include <filesystem>
+#include <vector>
+
+#include "core/geometry/point_cloud.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace wl {
+
+struct OccupiedVoxels {
+  PointCloud centres;              // voxel centres, metres, map frame (DFS order of the tree)
+  std::vector<float> probability;  // P(occupied) per centre, in [clamp_min, clamp_max]
+  double voxel_size_m = 0;
+};
+
+// Every voxel with P(occupied) >= threshold (OctoMap's isNodeOccupied uses >= on the
+// log-odds). Pruned leaves (uniform 2^k-voxel cubes) are expanded into their voxels.
+// threshold in (0, 1); throws UsageError otherwise.
+OccupiedVoxels occupiedCentres(const octomap::OcTree& tree, double threshold);
+
+// occupancy.ply: binary little-endian PLY, vertex x y z probability (float). Atomic.
+void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& voxels);
+
+// occupancy.bt: OctoMap's binary format (octovis, octomap tools), which stores the
+// maximum-likelihood state of every node: occupied means P >= threshold. The tree's own
+// occupancy threshold is set to `threshold` for the write and restored afterwards, so do
+// not call this while another thread reads the tree. Atomic (temporary file + rename).
+void writeOccupancyBt(const std::filesystem::path& file, octomap::OcTree& tree, double threshold);
+
+}  // namespace wl

@@ -1,0 +1,209 @@
+#include "core/pipeline/parameter_table.hpp"
+
+#include <sstream>
+
+#include "core/common/error.hpp"
+
+namespace wl {
+namespace {
+
+using nlohmann::json;
+
+ParamSpec row(std::string key, ParamType type, std::string unit, json def, double min,
+              double max, double step, const char* stage, std::string group, std::string help,
+              std::string flag = {}, std::vector<std::string> choices = {}) {
+  ParamSpec s;
+  s.key = std::move(key);
+  s.type = type;
+  s.unit = std::move(unit);
+  s.default_value = std::move(def);
+  s.min = min;
+  s.max = max;
+  s.step = step;
+  s.stage = stage;
+  s.group = std::move(group);
+  s.help = std::move(help);
+  s.cli_flag = std::move(flag);
+  s.choices = std::move(choices);
+  return s;
+}
+
+std::vector<ParamSpec> makeTable() {
+  using T = ParamType;
+  const char* reg = kStageRegistration;
+  std::vector<ParamSpec> t;
+  // --- Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2) ---
+  t.push_back(row("cell_size_m", T::Double, "m", 0.18, 0.02, 5.0, 0.01, reg, "Registration",
+                  "spatial resolution s: sub-sampling cell size of every used scan (Sec. 4.2)",
+                  "--cell-size"));
+  t.push_back(row("dt_s", T::Double, "s", 1.0, 0.0, 60.0, 0.1, reg, "Registration",
+                  "temporal resolution: use one scan every dt seconds (0 = every scan)", "--dt"));
+  t.push_back(row("icp_max_iterations", T::Int, "", 30, 1, 500, 1, reg, "Registration",
+                  "ICP iteration cap per pass (Sec. 4.2: ensures termination in the required time)"));
+  t.push_back(row("icp_metric", T::Choice, "", "point_to_point", 0, 0, 0, reg, "Registration",
+                  "ICP error metric: Eq. (1) point-to-point as in the paper, or point-to-plane",
+                  {}, {"point_to_point", "point_to_plane"}));
+  t.push_back(row("icp_kernel", T::Choice, "", "huber", 0, 0, 0, reg, "Registration",
+                  "robust kernel on the ICP residuals (none = Eq. (1) exactly)", {},
+                  {"none", "huber", "cauchy"}));
+  t.push_back(row("icp_kernel_scale_m", T::Double, "m", 0.1, 0.001, 5.0, 0.01, reg,
+                  "Registration", "scale of the robust kernel"));
+  t.push_back(row("icp_convergence_m", T::Double, "m", 5e-4, 1e-7, 0.1, 1e-4, reg,
+                  "Registration", "ICP stops when an iteration moves less than this ..."));
+  t.push_back(row("icp_convergence_deg", T::Double, "deg", 5e-3, 1e-6, 1.0, 1e-3, reg,
+                  "Registration", "... and rotates less than this"));
+  t.push_back(row("max_speed_mps", T::Double, "m/s", 3.0, 0.05, 50.0, 0.1, reg, "Registration",
+                  "max speed of the vehicle relative to the structure; correspondence bound = "
+                  "max_speed_mps * dt_s + correspondence_margin_m (Sec. 4.2)"));
+  t.push_back(row("max_accel_mps2", T::Double, "m/s^2", 1.5, 0.0, 100.0, 0.1, reg, "Registration",
+                  "max change of that speed per second: with constant_velocity the prediction "
+                  "error, hence the bound, is at most max_accel_mps2 * gap^2 (whichever is smaller)"));
+  t.push_back(row("coarse_cell_m", T::Double, "m", 1.0, 0.0, 10.0, 0.1, reg, "Registration",
+                  "first ICP pass on the scan re-sampled at this cell (wide bound, few points); "
+                  "0 = first pass on the full sub-sampled scan"));
+  t.push_back(row("correspondence_margin_m", T::Double, "m", 0.3, 0.0, 20.0, 0.05, reg,
+                  "Registration",
+                  "added to the speed bound: sensor noise plus rotation-induced displacement"));
+  t.push_back(row("fine_correspondence_m", T::Double, "m", 0.5, 0.0, 20.0, 0.05, reg,
+                  "Registration",
+                  "second ICP pass with this tighter bound from the first result (0 = off)"));
+  t.push_back(row("constant_velocity", T::Bool, "", true, 0, 0, 0, reg, "Registration",
+                  "initial guess = last pose + last motion (else the last pose, as Algorithm 1)"));
+  t.push_back(row("min_range_m", T::Double, "m", 0.5, 0.0, 100.0, 0.1, reg, "Registration",
+                  "LiDAR returns closer than this are ignored (own vehicle)"));
+  t.push_back(row("max_scan_range_m", T::Double, "m", 120.0, 1.0, 1000.0, 1.0, reg,
+                  "Registration", "LiDAR returns farther than this are ignored for registration"));
+  t.push_back(row("min_points_per_scan", T::Int, "", 1000, 0, 10000000, 100, reg, "Rejection",
+                  "scans with fewer returns are rejected as sky-looking (Sec. 6)"));
+  t.push_back(row("min_goodness", T::Double, "", 0.3, 0.0, 1.0, 0.05, reg, "Rejection",
+                  "registrations whose ICP goodness (share of matched points) is lower are rejected"));
+  t.push_back(row("max_jump_m", T::Double, "m", 2.0, 0.01, 100.0, 0.1, reg, "Rejection",
+                  "registrations moving this far from the prediction are rejected as implausible"));
+  t.push_back(row("max_rotation_deg", T::Double, "deg", 20.0, 0.1, 180.0, 1.0, reg, "Rejection",
+                  "registrations rotating this far from the prediction are rejected"));
+  t.push_back(row("map_voxel_m", T::Double, "m", 1.0, 0.02, 10.0, 0.05, reg, "Merged map",
+                  "voxel size of the merged map used as registration target"));
+  t.push_back(row("map_points_per_voxel", T::Int, "", 20, 1, 1000, 1, reg, "Merged map",
+                  "points kept per map voxel (bounds the merged map, KISS-ICP style)"));
+  t.push_back(row("map_radius_m", T::Double, "m", 100.0, 1.0, 10000.0, 5.0, reg, "Merged map",
+                  "map voxels farther than this from the vehicle are dropped"));
+  // --- Dense cloud (Algorithm 2, line 6-7) ---
+  t.push_back(row("dense_max_range_m", T::Double, "m", 100.0, 1.0, 1000.0, 1.0, kStageDense,
+                  "Dense cloud", "raw returns farther than this are left out of dense.ply"));
+  // --- Occupancy (Algorithm 2 line 10, OctoMap) ---
+  const char* occ = kStageOccupancy;
+  t.push_back(row("voxel_m", T::Double, "m", 0.08, 0.01, 2.0, 0.01, occ, "Occupancy",
+                  "OctoMap voxel size v (the paper used 8 cm)", "--voxel"));
+  t.push_back(row("max_range_m", T::Double, "m", 60.0, 0.0, 1000.0, 1.0, occ, "Occupancy",
+                  "rays longer than this are truncated (0 = unlimited)"));
+  t.push_back(row("prob_hit", T::Double, "", 0.7, 0.5, 1.0, 0.01, occ, "Occupancy",
+                  "OctoMap hit probability"));
+  t.push_back(row("prob_miss", T::Double, "", 0.4, 0.0, 0.5, 0.01, occ, "Occupancy",
+                  "OctoMap miss probability"));
+  t.push_back(row("clamp_min", T::Double, "", 0.1192, 0.0, 0.5, 0.01, occ, "Occupancy",
+                  "OctoMap lower clamping probability"));
+  t.push_back(row("clamp_max", T::Double, "", 0.971, 0.5, 1.0, 0.01, occ, "Occupancy",
+                  "OctoMap upper clamping probability"));
+  t.push_back(row("occupancy_threshold", T::Double, "", 0.5, 0.0, 1.0, 0.01,
+                  kStageOccupancyExport, "Occupancy",
+                  "occupied-probability threshold (high: clean, low: dense; Figs. 13-14)",
+                  "--occupancy-threshold"));
+  // --- Mesh ---
+  const char* mesh = kStageMesh;
+  t.push_back(row("mesher", T::Choice, "", "poisson", 0, 0, 0, mesh, "Mesh",
+                  "surface reconstruction: ball pivoting, screened Poisson, or none", "--mesher",
+                  {"bpa", "poisson", "none"}));
+  t.push_back(row("mesh_input", T::Choice, "", "occupied_voxels", 0, 0, 0, mesh, "Mesh",
+                  "mesher input: occupied voxel centres (paper) or the occupancy-filtered dense cloud",
+                  {}, {"occupied_voxels", "filtered_dense"}));
+  t.push_back(row("normal_neighbours", T::Int, "", 16, 3, 200, 1, mesh, "Mesh",
+                  "neighbours of the local PCA normal estimate"));
+  t.push_back(row("bpa_radii_m", T::DoubleList, "m", json::array({0.1, 0.16, 0.24}), 0.001,
+                  10.0, 0.01, mesh, "Mesh", "ball pivoting radii, smallest first"));
+  t.push_back(row("poisson_depth", T::Int, "", 10, 4, 14, 1, mesh, "Mesh",
+                  "screened Poisson octree depth"));
+  t.push_back(row("poisson_point_weight", T::Double, "", 4.0, 0.0, 100.0, 0.5, mesh, "Mesh",
+                  "screened Poisson point (interpolation) weight"));
+  t.push_back(row("poisson_trim_quantile", T::Double, "", 0.05, 0.0, 0.5, 0.01, mesh, "Mesh",
+                  "drop Poisson vertices in the lowest density quantile"));
+  // --- Sonar (Sec. 4.3, Algorithm 3) ---
+  const char* sonar = kStageSonar;
+  t.push_back(row("sonar_to_lidar_translation_m", T::Vec3, "m", json::array({0.0, 0.0, 0.0}),
+                  -100.0, 100.0, 0.01, sonar, "Sonar",
+                  "sonar-to-LiDAR translation b (Eq. 5); default: the mission's value"));
+  t.push_back(row("sonar_to_lidar_rpy_deg", T::Vec3, "deg", json::array({0.0, 0.0, 0.0}),
+                  -360.0, 360.0, 0.1, sonar, "Sonar",
+                  "sonar-to-LiDAR roll, pitch, yaw R (Eq. 5); default: the mission's value"));
+  t.push_back(row("sonar_clusters", T::Int, "", 6, 1, 64, 1, sonar, "Sonar",
+                  "background-filter clusters (Sec. 4.3: 6)"));
+  // --- Execution ---
+  t.push_back(row("threads", T::Int, "", 0, 0, 256, 1, kStageNone, "Execution",
+                  "worker threads (0 = all cores); does not change results", "--threads"));
+  return t;
+}
+
+}  // namespace
+
+std::string ParamSpec::flag() const {
+  if (!cli_flag.empty()) return cli_flag;
+  std::string f = "--" + key;
+  for (char& c : f)
+    if (c == '_') c = '-';
+  return f;
+}
+
+const std::vector<ParamSpec>& parameterTable() {
+  static const std::vector<ParamSpec> table = makeTable();
+  return table;
+}
+
+const ParamSpec* findParameterSpec(const std::string& key) {
+  for (const auto& s : parameterTable())
+    if (s.key == key) return &s;
+  return nullptr;
+}
+
+const ParamSpec& parameterSpec(const std::string& key) {
+  if (const ParamSpec* s = findParameterSpec(key)) return *s;
+  throw UsageError("unknown parameter '" + key +
+                   "' (waterline-cli reconstruct --help-params lists them)");
+}
+
+std::string paramTypeName(ParamType t) {
+  switch (t) {
+    case ParamType::Bool: return "bool";
+    case ParamType::Int: return "int";
+    case ParamType::Double: return "double";
+    case ParamType::Choice: return "choice";
+    case ParamType::Vec3: return "vec3";
+    case ParamType::DoubleList: return "list";
+  }
+  return "?";
+}
+
+std::string paramRangeText(const ParamSpec& s) {
+  std::ostringstream o;
+  if (s.type == ParamType::Choice) {
+    for (std::size_t i = 0; i < s.choices.size(); ++i) o << (i ? "|" : "") << s.choices[i];
+    return o.str();
+  }
+  if (s.type == ParamType::Bool) return "true|false";
+  o << "[" << s.min << ", " << s.max << "]";
+  if (!s.unit.empty()) o << " " << s.unit;
+  return o.str();
+}
+
+std::string parameterTableMarkdown() {
+  std::ostringstream o;
+  o << "| key | flag | type | unit | default | range | step | invalidates | help |\n"
+    << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : parameterTable()) {
+    o << "| `" << s.key << "` | `" << s.flag() << "` | " << paramTypeName(s.type) << " | "
+      << s.unit << " | `" << s.default_value.dump() << "` | " << paramRangeText(s) << " | ";
+    if (s.step > 0) o << s.step;
+    o << " | " << s.stage << " | " << s.help << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace wl

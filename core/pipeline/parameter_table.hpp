@@ -1,0 +1,53 @@
+#pragma once
+// The ONE declarative parameter table of Waterline (ARCHITECTURE.md, "Parameters").
+// Every parameter of the reconstruction is a row here: key, type, unit, default, range,
+// step, the stage whose result it invalidates, and a one-line help text. The CLI flags,
+// the JSON config, validation, the docs table (`waterline-cli reconstruct --help-params`)
+// and the GUI panels are all generated from this table; nothing else lists parameters.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace wl {
+
+enum class ParamType { Bool, Int, Double, Choice, Vec3, DoubleList };
+
+// Stage names (the pipeline's stages). kStageNone: affects no result (e.g. threads).
+inline constexpr const char* kStageRegistration = "registration";
+inline constexpr const char* kStageDense = "dense";
+inline constexpr const char* kStageOccupancy = "occupancy";            // OctoMap fusion
+inline constexpr const char* kStageOccupancyExport = "occupancy_export";  // threshold, export
+inline constexpr const char* kStageMesh = "mesh";
+inline constexpr const char* kStageSonar = "sonar";
+inline constexpr const char* kStageNone = "none";
+
+struct ParamSpec {
+  std::string key;    // snake_case with unit suffix: cell_size_m
+  ParamType type = ParamType::Double;
+  std::string unit;   // "m", "s", "deg", "m/s", "" (dimensionless)
+  nlohmann::json default_value;
+  double min = 0, max = 0;   // inclusive range (Int/Double and every element of Vec3/list)
+  double step = 0;           // GUI spin-box step
+  std::string stage;         // the stage whose cached result it invalidates
+  std::string help;          // one line
+  std::string cli_flag;      // "--cell-size"; empty: "--" + key with '_' -> '-'
+  std::vector<std::string> choices;  // for Choice
+  std::string group;         // GUI grouping ("Registration", "Occupancy", ...)
+
+  std::string flag() const;  // the CLI flag actually used
+};
+
+// All parameters, in display order.
+const std::vector<ParamSpec>& parameterTable();
+// Row of key; throws wl::UsageError("unknown parameter ...") when absent.
+const ParamSpec& parameterSpec(const std::string& key);
+const ParamSpec* findParameterSpec(const std::string& key);
+
+// "double", "int", "bool", "choice", "vec3", "list"
+std::string paramTypeName(ParamType t);
+// The range as users read it: "[0.02, 5] m", "point_to_point|point_to_plane".
+std::string paramRangeText(const ParamSpec& s);
+// The whole table as a GitHub markdown table (docs/pipeline.md pastes this).
+std::string parameterTableMarkdown();
+
+}  // namespace wl

@@ -1,0 +1,279 @@
+#include "core/pipeline/pipeline.hpp"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <random>
+#include <set>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/pipeline/registration_stage.hpp"
+#include "core/pipeline/resource_usage.hpp"
+
+namespace wl {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* modeName(ReconstructMode m) {
+  switch (m) {
+    case ReconstructMode::Online: return "online";
+    case ReconstructMode::Offline: return "offline";
+    case ReconstructMode::Combined: return "combined";
+  }
+  return "?";
+}
+
+ReconstructMode modeFromName(const std::string& n) {
+  if (n == "online") return ReconstructMode::Online;
+  if (n == "offline") return ReconstructMode::Offline;
+  if (n == "combined") return ReconstructMode::Combined;
+  throw UsageError("--mode " + n + ": unknown mode; allowed: online|offline|combined");
+}
+
+const StageRecord& StageContext::upstream(const std::string& name) const {
+  auto it = done.find(name);
+  if (it == done.end()) throw Error("stage input '" + name + "' has not run");
+  return it->second;
+}
+
+namespace {
+
+std::string randomSuffix() {
+  std::random_device rd;
+  char b[16];
+  std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(rd() & 0xffffff));
+  return b;
+}
+
+// A temporary stage folder that is deleted unless it was renamed into place.
+struct TempDir {
+  fs::path path;
+  bool keep = false;
+  ~TempDir() {
+    if (keep) return;
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// OUT/<name>: hard link (no copy of a big dense.ply) to a temporary, then rename.
+void publish(const fs::path& from, const fs::path& to) {
+  const fs::path tmp = to.string() + ".tmp-" + randomSuffix();
+  std::error_code ec;
+  fs::create_hard_link(from, tmp, ec);
+  if (ec) {
+    ec.clear();
+    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+      fs::remove(tmp, ec);
+      throw Error("cannot publish " + to.string() + ": " + ec.message());
+    }
+  }
+  fs::rename(tmp, to, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::remove(tmp, ec2);
+    throw Error("cannot publish " + to.string() + ": " + ec.message());
+  }
+}
+
+json readJson(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str(), nullptr, /*allow_exceptions=*/false);
+}
+
+// Keeps the `keep` most recently used cache folders of a stage.
+void pruneCache(const fs::path& cache, const std::string& stage, int keep) {
+  std::vector<std::pair<fs::file_time_type, fs::path>> dirs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(cache, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(stage + "-", 0) != 0 || n.find(".tmp-") != std::string::npos) continue;
+    if (n.size() != stage.size() + 17) continue;  // <stage>-<16 hex>
+    dirs.emplace_back(fs::last_write_time(e.path(), ec), e.path());
+  }
+  std::sort(dirs.begin(), dirs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t i = static_cast<std::size_t>(std::max(keep, 1)); i < dirs.size(); ++i)
+    fs::remove_all(dirs[i].second, ec);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ParameterSet effectiveParameters(const ParameterSet& p, const ScanSequence& seq) {
+  ParameterSet e = p;
+  if (seq.mission() && seq.mission()->sonar) {
+    const Pose& x = seq.mission()->sonar_to_lidar;
+    const Eigen::Vector3d t = x.translation();
+    const Eigen::Vector3d rpy = rpyDegFromRotation(x.linear());
+    if (!p.isSet("sonar_to_lidar_translation_m"))
+      e.set("sonar_to_lidar_translation_m", json::array({t.x(), t.y(), t.z()}));
+    if (!p.isSet("sonar_to_lidar_rpy_deg"))
+      e.set("sonar_to_lidar_rpy_deg", json::array({rpy.x(), rpy.y(), rpy.z()}));
+  }
+  return e;
+}
+
+std::uint64_t inputFingerprint(const ScanSequence& seq) {
+  std::string s;
+  std::error_code ec;
+  auto stamp = [&](const fs::path& f) {
+    s += f.string();
+    s += ':' + std::to_string(fs::file_size(f, ec));
+    s += ':' + std::to_string(fs::last_write_time(f, ec).time_since_epoch().count());
+    s += '\n';
+  };
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    stamp(seq.file(i));
+    s += std::to_string(seq.timestamp(i)) + '\n';
+  }
+  if (seq.mission()) stamp(seq.root() / "mission.json");
+  return fnv1a64(s);
+}
+
+Pipeline::Pipeline() : stages_(defaultStages()) {}
+Pipeline::Pipeline(std::vector<std::unique_ptr<Stage>> stages) : stages_(std::move(stages)) {}
+
+ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress) const {
+  const auto t_run = std::chrono::steady_clock::now();
+  const double rss_before = peakRssMb();
+  const ScanSequence seq = ScanSequence::open(o.input);
+  if (seq.empty()) throw InputError(o.input, "no LiDAR scans found");
+  const ParameterSet params = effectiveParameters(o.params, seq);
+  std::optional<tbb::global_control> threads;
+  if (params.getInt("threads") > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism,
+                    static_cast<std::size_t>(params.getInt("threads")));
+
+  fs::create_directories(o.out_dir);
+  const fs::path cache = o.out_dir / ".cache";
+  fs::create_directories(cache);
+  const std::uint64_t input_hash = inputFingerprint(seq);
+
+  ReconstructResult result;
+  std::map<std::string, StageRecord> done;
+  std::map<std::string, std::uint64_t> hashes;
+  std::set<std::string> published;
+  double peak_mb = rss_before;
+  for (const auto& stage : stages_) {
+    const std::string name = stage->name();
+    if (!stage->runsIn(o.mode, params)) continue;
+    // Hash: stage name, input, own parameters, upstream hashes.
+    std::string key = name + "|" + hex64(input_hash) + "|" +
+                      hex64(params.hashOfStages(stage->parameterStages()));
+    for (const auto& in : stage->inputs()) {
+      if (!hashes.count(in)) throw Error("stage " + name + " needs stage " + in + ", which did not run");
+      key += "|" + in + "=" + hex64(hashes[in]);
+    }
+    const std::uint64_t h = fnv1a64(key);
+    hashes[name] = h;
+    StageRecord rec;
+    rec.name = name;
+    rec.hash = hex64(h);
+    rec.dir = cache / (name + "-" + rec.hash);
+    progress.setStage(name);
+    const bool reset = resetPeakRss();
+    const auto t0 = std::chrono::steady_clock::now();
+    const json cached = o.use_cache && fs::exists(rec.dir / "stage.json")
+                            ? readJson(rec.dir / "stage.json") : json();
+    if (cached.is_object() && cached.contains("summary")) {
+      rec.cached = true;
+      rec.summary = cached["summary"];
+      std::error_code ec;
+      fs::last_write_time(rec.dir, fs::file_time_type::clock::now(), ec);  // most recently used
+      progress.message("cached (" + rec.hash + ")");
+    } else {
+      TempDir tmp{cache / (name + "-" + rec.hash + ".tmp-" + randomSuffix())};
+      fs::create_directories(tmp.path);
+      StageContext ctx{params, seq, o.mode, tmp.path, done, progress};
+      rec.summary = stage->run(ctx);
+      const json stage_json = {{"stage", name}, {"hash", rec.hash}, {"key", key},
+                               {"wall_s", secondsSince(t0)}, {"summary", rec.summary}};
+      {
+        AtomicFile f(tmp.path / "stage.json");
+        f.stream() << stage_json.dump(1) << "\n";
+        f.commit();
+      }
+      std::error_code ec;
+      fs::remove_all(rec.dir, ec);  // a stale folder without stage.json
+      fs::rename(tmp.path, rec.dir);
+      tmp.keep = true;
+    }
+    for (const auto& file : stage->outputs()) {
+      if (!fs::exists(rec.dir / file)) continue;
+      publish(rec.dir / file, o.out_dir / file);
+      published.insert(file);
+    }
+    rec.wall_s = secondsSince(t0);
+    rec.peak_rss_mb = reset ? peakRssMb() : 0;
+    peak_mb = std::max(peak_mb, peakRssMb());
+    pruneCache(cache, name, o.keep_cache_per_stage);
+    done[name] = rec;
+    result.stages.push_back(rec);
+  }
+  // Outputs of stages that did not run now belong to another run: remove them so the
+  // folder never mixes results of different parameters.
+  for (const auto& stage : stages_)
+    for (const auto& file : stage->outputs())
+      if (!published.count(file)) {
+        std::error_code ec;
+        fs::remove(o.out_dir / file, ec);
+      }
+
+  // report.json (CONTRACT.md keys).
+  json report;
+  report["waterline_version"] = kVersion;
+  report["input"] = fs::absolute(o.input).string();
+  report["mode"] = modeName(o.mode);
+  report["parameters"] = params.toJson();
+  json stages = json::object();
+  for (const auto& r : result.stages) {
+    json s = r.summary;
+    s["wall_s"] = r.wall_s;
+    s["cached"] = r.cached;
+    s["hash"] = r.hash;
+    s["peak_rss_mb"] = r.peak_rss_mb;
+    stages[r.name] = s;
+  }
+  report["stages"] = stages;
+  if (done.count(kStageRegistration)) {
+    const RegistrationFiles reg = loadRegistrationFiles(done[kStageRegistration].dir);
+    report["scans"] = scanSummaryJson(reg.scans, reg.scans_available);
+    report["icp"] = icpSummaryJson(reg.scans);
+    json detail = json::array();
+    for (const auto& r : reg.scans) detail.push_back(toJson(r));
+    report["scans_detail"] = detail;
+    report["trajectory"] = {{"poses", reg.trajectory.size()},
+                            {"path_length_m", pathLength(reg.trajectory)},
+                            {"frame", "sensor frame of the first used scan"}};
+  }
+  report["outputs"] = json(std::vector<std::string>(published.begin(), published.end()));
+  report["peak_rss_mb"] = std::max(peak_mb, peakRssMb());
+  report["wall_s"] = secondsSince(t_run);
+  result.report_file = o.out_dir / "report.json";
+  {
+    AtomicFile f(result.report_file);
+    f.stream() << report.dump(1) << "\n";
+    f.commit();
+  }
+  result.report = std::move(report);
+  return result;
+}
+
+ReconstructResult reconstruct(const ReconstructOptions& options, Progress& progress) {
+  return Pipeline().run(options, progress);
+}
+
+}  // namespace wl

@@ -1,0 +1,57 @@
+#pragma once
+// The staged reconstruction (seed paper Algorithms 1 and 2; 3 once sonar plugs in).
+// Runs the stages of the mode in order; each stage's result is cached in
+// OUT/.cache/<stage>-<hash>/ where hash = f(input scans, the stage's parameters, the
+// upstream stages' hashes), so a stage re-runs only when one of those changed (changing
+// occupancy_threshold never re-runs ICP). Outputs are published into OUT atomically and
+// report.json (CONTRACT.md keys) is written last.
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/common/progress.hpp"
+#include "core/io/scan_sequence.hpp"
+#include "core/pipeline/parameter_set.hpp"
+#include "core/pipeline/stage.hpp"
+
+namespace wl {
+
+struct ReconstructOptions {
+  std::filesystem::path input;    // mission directory or scan folder
+  std::filesystem::path out_dir;
+  ReconstructMode mode = ReconstructMode::Offline;
+  ParameterSet params;
+  bool use_cache = true;          // false: every stage runs (cache is still written)
+  int keep_cache_per_stage = 3;   // older cache folders of a stage are deleted
+};
+
+struct ReconstructResult {
+  std::vector<StageRecord> stages;  // in execution order
+  nlohmann::json report;            // what report.json holds
+  std::filesystem::path report_file;
+};
+
+class Pipeline {
+ public:
+  Pipeline();  // defaultStages()
+  explicit Pipeline(std::vector<std::unique_ptr<Stage>> stages);
+  const std::vector<std::unique_ptr<Stage>>& stages() const { return stages_; }
+  ReconstructResult run(const ReconstructOptions& options, Progress& progress) const;
+
+ private:
+  std::vector<std::unique_ptr<Stage>> stages_;
+};
+
+// Convenience: Pipeline().run(options, progress).
+ReconstructResult reconstruct(const ReconstructOptions& options, Progress& progress);
+
+// Parameters with the input's defaults applied (the mission's sonar extrinsics unless
+// set explicitly).
+ParameterSet effectiveParameters(const ParameterSet& p, const ScanSequence& seq);
+
+// Hash of what the input holds: every scan's path, size, mtime and time stamp, and
+// mission.json. Any change makes every stage stale.
+std::uint64_t inputFingerprint(const ScanSequence& seq);
+
+}  // namespace wl

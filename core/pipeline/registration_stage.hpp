@@ -1,0 +1,50 @@
+#pragma once
+// Stage "registration": Algorithm 1 over the scan sequence (core/mapping). Files in its
+// cache folder: trajectory.tum, map.ply, registration.json (every scan's record).
+#include <filesystem>
+#include <vector>
+
+#include "core/mapping/online_registration.hpp"
+#include "core/mapping/scan_record.hpp"
+#include "core/pipeline/stage.hpp"
+
+namespace wl {
+
+// The registration parameters of the table (cell_size_m, dt_s, icp_*, bounds...).
+RegistrationParams registrationParamsFrom(const ParameterSet& p);
+
+// What later stages read from the registration stage's folder.
+struct RegistrationFiles {
+  Trajectory trajectory;                  // one pose per used scan, map frame
+  std::vector<std::size_t> used_indices;  // ScanSequence index of each pose
+  std::vector<ScanRecord> scans;          // every scan looked at
+  std::size_t scans_available = 0;
+};
+RegistrationFiles loadRegistrationFiles(const std::filesystem::path& stage_dir);
+
+class RegistrationStage : public Stage {
+ public:
+  std::string name() const override { return kStageRegistration; }
+  std::vector<std::string> inputs() const override { return {}; }
+  bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
+  std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+// Stage "dense": Algorithm 2 lines 6-7, dense.ply (offline and combined modes).
+class DenseStage : public Stage {
+ public:
+  std::string name() const override { return kStageDense; }
+  std::vector<std::string> inputs() const override { return {kStageRegistration}; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override {
+    return m != ReconstructMode::Online;
+  }
+  std::vector<std::string> outputs() const override { return {"dense.ply"}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+// Summary figures of a registration (report.json `scans` and `icp`).
+nlohmann::json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available);
+nlohmann::json icpSummaryJson(const std::vector<ScanRecord>& scans);
+
+}  // namespace wl

@@ -1,0 +1,64 @@
+#pragma once
+// ICP minimising Eq. (1) of the seed paper (Besl & McKay 1992):
+//   E(R, b) = sum_k sum_l w_kl || m_k - (R d_l + b) ||^2,
+// with w_kl = 1 when the target point m_k is the closest to the transformed source point
+// d_l within a bound (max_correspondence_m, which the pipeline derives from the vehicle's
+// maximum speed times the scan interval) and 0 otherwise. Point-to-point is solved in
+// closed form per iteration (Horn/Umeyama, SVD); point-to-plane by Gauss-Newton on
+// normals estimated by local PCA on the target; robust kernels by IRLS.
+// The result is a struct; nothing throws on bad data (empty, tiny or NaN input gives
+// converged = false). See docs/registration.md for the exact figure definitions.
+#include <Eigen/Core>
+#include <cstddef>
+
+#include "core/geometry/point_cloud.hpp"
+#include "core/geometry/pose.hpp"
+
+namespace wl {
+
+class VoxelMap;
+
+enum class IcpMetric { PointToPoint, PointToPlane };
+enum class RobustKernel { None, Huber, Cauchy };
+
+struct IcpParams {
+  int max_iterations = 50;
+  double max_correspondence_m = 1.0;        // w_kl = 0 beyond this distance (Eq. (1))
+  double convergence_translation_m = 1e-4;  // stop when an update moves less than this...
+  double convergence_rotation_deg = 1e-3;   // ...and rotates less than this
+  IcpMetric metric = IcpMetric::PointToPoint;
+  RobustKernel kernel = RobustKernel::None;
+  double kernel_scale_m = 0.1;              // Huber/Cauchy scale k
+  double overlap_distance_m = 0.1;          // overlap counts residuals <= min(this, bound)
+  int min_correspondences = 10;             // fewer: the registration fails
+  int normal_neighbours = 20;               // k of the PCA normals (PointCloud target)
+};
+
+struct IcpResult {
+  Pose transform = Pose::Identity();  // source -> target frame (p_target = T p_source)
+  bool converged = false;
+  int iterations = 0;
+  double residual_rmse_m = 0;  // RMS distance of the final correspondences
+  double goodness = 0;         // Blanco-Claraco 2009: share of source points matched
+  double overlap = 0;          // share of source points with residual <= overlap distance
+  // Degeneracy of the final correspondences, from the point-to-plane Hessian at the final
+  // pose (computed for every metric): smallest / largest eigenvalue of its translational
+  // block sum(n n^T) (0 = a direction of translation no surface constrains, 1 = isotropic).
+  double degeneracy = 0;
+  Eigen::Vector3d degenerate_axis = Eigen::Vector3d::Zero();  // its weakest direction (unit)
+  // The same ratio over all 6 DoF, rotations about the matched centroid scaled by the RMS
+  // radius (m), so rotation and translation share units.
+  double degeneracy_6dof = 0;
+  std::size_t correspondences = 0;
+  std::size_t source_points = 0;  // finite source points used
+};
+
+// Registers source (points in its own frame) to the map, starting from initial.
+IcpResult icp(const VoxelMap& target, const PointCloud& source, const Pose& initial,
+              const IcpParams& p);
+// Same, against a plain cloud: builds a nanoflann k-d tree once (and PCA normals when
+// the metric needs them and target has none).
+IcpResult icp(const PointCloud& target, const PointCloud& source, const Pose& initial,
+              const IcpParams& p);
+
+}  // namespace wl

@@ -1,0 +1,80 @@
+#include "core/registration/kd_tree.hpp"
+
+#include <nanoflann.hpp>
+
+namespace wl {
+namespace {
+
+struct CloudAdaptor {
+  const std::vector<Eigen::Vector3f>& pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts[i][static_cast<int>(dim)]; }
+  template <class Bbox>
+  bool kdtree_get_bbox(Bbox&) const { return false; }
+};
+
+// nanoflann result set that keeps only the single nearest point within a radius, so the
+// search prunes with the correspondence bound from the start.
+class BoundedNearest {
+ public:
+  using DistanceType = float;
+  using IndexType = std::uint32_t;
+  explicit BoundedNearest(float max_d2) : best_(max_d2) {}
+  std::size_t size() const { return found_ ? 1 : 0; }
+  bool full() const { return found_; }
+  bool addPoint(float d2, std::uint32_t i) {
+    if (d2 <= best_) {
+      best_ = d2;
+      index_ = i;
+      found_ = true;
+    }
+    return true;
+  }
+  float worstDist() const { return best_; }
+  std::uint32_t index() const { return index_; }
+
+ private:
+  float best_;
+  std::uint32_t index_ = 0;
+  bool found_ = false;
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
+                                                 CloudAdaptor, 3, std::uint32_t>;
+
+}  // namespace
+
+struct KdTree3f::Impl {
+  CloudAdaptor adaptor;
+  Tree tree;
+  explicit Impl(const std::vector<Eigen::Vector3f>& p)
+      : adaptor{p}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    tree.buildIndex();
+  }
+};
+
+KdTree3f::KdTree3f(const std::vector<Eigen::Vector3f>& points)
+    : impl_(std::make_unique<Impl>(points)) {}
+KdTree3f::~KdTree3f() = default;
+
+bool KdTree3f::nearest(const Eigen::Vector3f& q, float max_distance_m, std::uint32_t* index,
+                       float* distance2) const {
+  if (impl_->adaptor.pts.empty()) return false;
+  BoundedNearest rs(max_distance_m * max_distance_m);
+  impl_->tree.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0.f, false));
+  if (!rs.full()) return false;
+  *index = rs.index();
+  *distance2 = rs.worstDist();
+  return true;
+}
+
+int KdTree3f::knn(const Eigen::Vector3f& q, int k, std::uint32_t* indices,
+                  float* distances2) const {
+  if (impl_->adaptor.pts.empty() || k <= 0) return 0;
+  nanoflann::KNNResultSet<float, std::uint32_t, std::size_t> rs(static_cast<std::size_t>(k));
+  rs.init(indices, distances2);
+  impl_->tree.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0.f, true));
+  return static_cast<int>(rs.size());
+}
+
+}  // namespace wl

@@ -1,0 +1,186 @@
+#include "core/registration/voxel_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/registration/voxel_key.hpp"
+
+namespace wl {
+namespace {
+
+std::size_t nextPow2(std::size_t v) {
+  std::size_t p = 16;
+  while (p < v) p <<= 1;
+  return p;
+}
+
+}  // namespace
+
+VoxelMap::VoxelMap(double voxel_size_m, int max_points_per_voxel)
+    : voxel_size_m_(voxel_size_m),
+      inv_voxel_size_(static_cast<float>(1.0 / voxel_size_m)),
+      max_points_(max_points_per_voxel) {
+  if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
+    throw UsageError("VoxelMap: voxel size must be a positive number of metres, got " +
+                     std::to_string(voxel_size_m));
+  if (max_points_per_voxel < 1 || max_points_per_voxel > 65535)
+    throw UsageError("VoxelMap: max points per voxel must be in 1..65535, got " +
+                     std::to_string(max_points_per_voxel));
+  rehash(1024);
+}
+
+void VoxelMap::clear() {
+  keys_.clear();
+  counts_.clear();
+  points_.clear();
+  point_count_ = 0;
+  rehash(1024);
+}
+
+void VoxelMap::rehash(std::size_t min_slots) {
+  const std::size_t n = nextPow2(std::max(min_slots, keys_.size() * 2 + 2));
+  slots_.assign(n, Slot{});
+  slot_mask_ = n - 1;
+  for (std::uint32_t v = 0; v < keys_.size(); ++v) {
+    std::uint64_t h = hashVoxelKey(keys_[v]) & slot_mask_;
+    while (slots_[h].key != kEmpty) h = (h + 1) & slot_mask_;
+    slots_[h] = Slot{keys_[v], v};
+  }
+}
+
+std::uint32_t VoxelMap::findOrAdd(std::uint64_t packed) {
+  std::uint64_t h = hashVoxelKey(packed) & slot_mask_;
+  while (slots_[h].key != kEmpty) {
+    if (slots_[h].key == packed) return slots_[h].voxel;
+    h = (h + 1) & slot_mask_;
+  }
+  const auto v = static_cast<std::uint32_t>(keys_.size());
+  keys_.push_back(packed);
+  counts_.push_back(0);
+  points_.resize(points_.size() + static_cast<std::size_t>(max_points_));
+  slots_[h] = Slot{packed, v};
+  if (keys_.size() * 2 > slots_.size()) rehash(slots_.size() * 2);
+  return v;
+}
+
+std::int64_t VoxelMap::findVoxel(const Eigen::Vector3i& key) const {
+  if (!voxelKeyInRange(key)) return -1;
+  const std::uint64_t packed = packVoxelKey(key);
+  std::uint64_t h = hashVoxelKey(packed) & slot_mask_;
+  while (true) {
+    const Slot& s = slots_[h];
+    if (s.key == packed) return s.voxel;
+    if (s.key == kEmpty) return -1;
+    h = (h + 1) & slot_mask_;
+  }
+}
+
+void VoxelMap::insertPoints(const std::vector<Eigen::Vector3f>& points_in_map) {
+  for (const Eigen::Vector3f& p : points_in_map) {
+    if (!p.allFinite()) continue;
+    const VoxelKey key = voxelKeyOf(p, inv_voxel_size_);
+    if (!voxelKeyInRange(key)) continue;  // > 2^20 voxels from the origin: ignored
+    const std::uint32_t v = findOrAdd(packVoxelKey(key));
+    std::uint16_t& c = counts_[v];
+    if (c >= max_points_) continue;
+    points_[static_cast<std::size_t>(v) * max_points_ + c] = p;
+    ++c;
+    ++point_count_;
+  }
+}
+
+void VoxelMap::insert(const PointCloud& scan_in_sensor_frame, const Pose& sensor_to_map) {
+  std::vector<Eigen::Vector3f> transformed;
+  transformed.reserve(scan_in_sensor_frame.size());
+  const Eigen::Matrix3d R = sensor_to_map.linear();
+  const Eigen::Vector3d t = sensor_to_map.translation();
+  for (const Eigen::Vector3f& p : scan_in_sensor_frame.points)
+    transformed.push_back((R * p.cast<double>() + t).cast<float>());
+  insertPoints(transformed);
+}
+
+void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double max_distance_m) {
+  const double max_d2 = max_distance_m * max_distance_m;
+  std::size_t w = 0;
+  point_count_ = 0;
+  for (std::size_t v = 0; v < keys_.size(); ++v) {
+    const Eigen::Vector3d c =
+        (unpackVoxelKey(keys_[v]).cast<double>() + Eigen::Vector3d::Constant(0.5)) * voxel_size_m_;
+    if ((c - centre).squaredNorm() > max_d2) continue;
+    if (w != v) {
+      keys_[w] = keys_[v];
+      counts_[w] = counts_[v];
+      std::copy_n(points_.begin() + static_cast<std::ptrdiff_t>(v * max_points_), max_points_,
+                  points_.begin() + static_cast<std::ptrdiff_t>(w * max_points_));
+    }
+    point_count_ += counts_[w];
+    ++w;
+  }
+  if (w == keys_.size()) return;
+  keys_.resize(w);
+  counts_.resize(w);
+  points_.resize(w * static_cast<std::size_t>(max_points_));
+  rehash(1024);
+}
+
+PointCloud VoxelMap::pointCloud() const {
+  PointCloud out;
+  out.points.reserve(point_count_);
+  for (std::size_t v = 0; v < keys_.size(); ++v)
+    for (int i = 0; i < counts_[v]; ++i) out.points.push_back(points_[v * max_points_ + i]);
+  return out;
+}
+
+bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour* out) const {
+  // Every voxel the ball B(q, r) touches: floor((q - r)/s) .. floor((q + r)/s) per axis.
+  const Eigen::Vector3f lo_f = ((q.array() - max_distance_m) * inv_voxel_size_).floor();
+  const Eigen::Vector3f hi_f = ((q.array() + max_distance_m) * inv_voxel_size_).floor();
+  if (!lo_f.allFinite() || !hi_f.allFinite()) return false;
+  const float lim = static_cast<float>(kVoxelKeyLimit);
+  if (lo_f.minCoeff() < -lim || hi_f.maxCoeff() > lim) return false;
+  const Eigen::Vector3i lo = lo_f.cast<int>(), hi = hi_f.cast<int>();
+  float best = max_distance_m * max_distance_m;
+  bool found = false;
+  const float s = static_cast<float>(voxel_size_m_);
+  for (int x = lo.x(); x <= hi.x(); ++x) {
+    // Squared distance from q to the slab of this voxel column, for pruning.
+    const float dx = std::max({0.f, x * s - q.x(), q.x() - (x + 1) * s});
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const float dy = std::max({0.f, y * s - q.y(), q.y() - (y + 1) * s});
+      const float dxy = dx * dx + dy * dy;
+      if (dxy > best) continue;
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const float dz = std::max({0.f, z * s - q.z(), q.z() - (z + 1) * s});
+        if (dxy + dz * dz > best) continue;
+        const std::uint64_t packed = packVoxelKey(VoxelKey(x, y, z));
+        std::uint64_t h = hashVoxelKey(packed) & slot_mask_;
+        std::int64_t v = -1;
+        while (true) {
+          const Slot& sl = slots_[h];
+          if (sl.key == packed) { v = sl.voxel; break; }
+          if (sl.key == kEmpty) break;
+          h = (h + 1) & slot_mask_;
+        }
+        if (v < 0) continue;
+        const Eigen::Vector3f* pts = &points_[static_cast<std::size_t>(v) * max_points_];
+        const int c = counts_[static_cast<std::size_t>(v)];
+        for (int i = 0; i < c; ++i) {
+          const float d2 = (pts[i] - q).squaredNorm();
+          if (d2 <= best) {
+            best = d2;
+            found = true;
+            out->point = pts[i];
+            out->distance2 = d2;
+            out->voxel = static_cast<std::uint32_t>(v);
+          }
+        }
+      }
+    }
+  }
+  return found;
+}
+
+}  // namespace wl

@@ -1,0 +1,220 @@
+#include "core/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+#include "core/io/mission.hpp"
+#include "core/io/pcd.hpp"
+#include "core/io/ply.hpp"
+#include "core/io/tum.hpp"
+#include "core/sim/mission_truth.hpp"
+#include "core/sim/ray_caster.hpp"
+#include "core/sim/scene.hpp"
+#include "core/sim/sea_state.hpp"
+#include "core/sim/vehicle.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wl::sim {
+
+Rig Rig::standard() {
+  Rig r;
+  // LiDAR upside down on a mast 1.1 m above the waterline (seed paper Fig. 2(b)).
+  r.T_vehicle_lidar = poseFromXyzRpyDeg({0.0, 0.0, 1.1}, {180.0, 0.0, 0.0});
+  // Sonar below the hull on the starboard side (Fig. 2(c)): sonar x (fan centre) points
+  // to starboard and 20 degrees down, sonar y forward, the fan spans the vertical plane
+  // across the vehicle. Columns of R are the sonar axes in the vehicle frame.
+  const double dip = 20.0 * M_PI / 180;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -std::cos(dip), -std::sin(dip));
+  R.col(1) = Eigen::Vector3d(1, 0, 0);
+  R.col(2) = R.col(0).cross(R.col(1));
+  r.T_vehicle_sonar = Pose::Identity();
+  r.T_vehicle_sonar.linear() = R;
+  r.T_vehicle_sonar.translation() = Eigen::Vector3d(0.3, -0.25, -0.35);
+  return r;
+}
+
+namespace {
+
+std::string numbered(int i, const char* ext) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.%s", i, ext);
+  return name;
+}
+
+void prepareOutput(const fs::path& out) {
+  if (out.empty()) throw UsageError("simulate: --out DIR is required");
+  if (fs::exists(out)) {
+    if (!fs::is_directory(out)) throw UsageError("simulate: " + out.string() + " is not a folder");
+    const bool previous_mission = fs::exists(out / "mission.json");
+    if (!previous_mission && !fs::is_empty(out))
+      throw UsageError("simulate: " + out.string() +
+                       " is not empty and holds no mission; choose an empty or new folder");
+    // Replace a previous mission completely so no stale scan survives.
+    fs::remove(out / "mission.json");
+    for (const char* sub : {"lidar", "sonar", "truth"}) fs::remove_all(out / sub);
+  }
+  for (const char* sub : {"lidar", "sonar", "truth"}) fs::create_directories(out / sub);
+}
+
+WaterPlane waterInStructure(const Pose& T_ws, double water_level_m) {
+  // World height above water of x_s: (R x_s + t).z - level.
+  WaterPlane w;
+  w.normal = T_ws.linear().row(2).transpose();
+  w.offset = T_ws.translation().z() - water_level_m;
+  return w;
+}
+
+}  // namespace
+
+SimSummary simulateMission(const SimOptions& o, Progress& progress) {
+  if (!(o.duration_s > 0) || o.duration_s > 3600)
+    throw UsageError("simulate: --duration must be in (0, 3600] seconds");
+  if (!(o.lidar_rate_hz > 0) || o.lidar_rate_hz > 50)
+    throw UsageError("simulate: --rate-hz must be in (0, 50]");
+  if (o.azimuth_steps < 16 || o.azimuth_steps > 20000)
+    throw UsageError("simulate: --azimuth-steps must be in [16, 20000]");
+  if (!(o.sonar_rate_hz > 0) || o.sonar_rate_hz > 60)
+    throw UsageError("simulate: sonar rate must be in (0, 60] Hz");
+  if (std::find(sceneNames().begin(), sceneNames().end(), o.scene) == sceneNames().end())
+    throw UsageError("simulate: unknown scene '" + o.scene + "' (jetty, platform or boat)");
+  const auto t_start = std::chrono::steady_clock::now();
+  prepareOutput(o.out);
+
+  // Independent random streams per sub-system (rng.hpp).
+  Rng root(o.seed);
+  Rng sea_rng = root.fork(1), scene_rng = root.fork(2), clock_rng = root.fork(3);
+  SeaParams sea_params;
+  sea_params.current_mean_mps = sea_rng.uniform(1.0, 2.0);
+  const SeaState sea(sea_params, sea_rng.fork(7), o.duration_s);
+  Scene scene = makeScene(o.scene, scene_rng, sea.waterLevel(0.5 * o.duration_s));
+  const VehicleTrack track = VehicleTrack::simulate(scene, sea, o.duration_s);
+  const Rig rig = Rig::standard();
+  const RayCaster structure(scene.mesh);
+  const RayCaster seabed(scene.seabed);
+
+  LidarSpec lidar;
+  lidar.rate_hz = o.lidar_rate_hz;
+  lidar.azimuth_steps = o.azimuth_steps;
+  SonarModel sonar;
+  sonar.rate_hz = o.sonar_rate_hz;
+  // The sonar runs on its own clock: a phase offset and a small rate error against the
+  // LiDAR; ping times are reported on the mission (LiDAR) clock.
+  const double sonar_first_s = clock_rng.uniform(0.0, 1.0 / sonar.rate_hz);
+  const double sonar_ppm = clock_rng.uniform(-80.0, 80.0);
+
+  Mission m;
+  m.root = o.out;
+  m.name = o.scene + "-seed" + std::to_string(o.seed);
+  m.created_by = std::string("waterline-cli simulate ") + kVersion;
+  m.lidar_model = lidar.model;
+  m.lidar_rate_hz = lidar.rate_hz;
+  m.sonar_to_lidar = rig.sonarToLidar();
+
+  const auto n_scans = static_cast<std::size_t>(std::ceil(o.duration_s * lidar.rate_hz - 1e-9));
+  std::size_t n_pings = 0;
+  if (o.sonar)
+    n_pings = static_cast<std::size_t>(std::max(
+        0.0, std::ceil((o.duration_s - sonar_first_s) * sonar.rate_hz * (1 + sonar_ppm * 1e-6) - 1e-9)));
+  const std::uint64_t total_work = n_scans + n_pings / 8 + 1;
+  progress.setStage("simulate");
+
+  SimSummary sum;
+  MissionTruth truth;
+  std::vector<std::size_t> points;
+  double cast_s = 0;
+  for (std::size_t k = 0; k < n_scans; ++k) {
+    progress.update(k, total_work, "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(n_scans));
+    const double t = static_cast<double>(k) / lidar.rate_hz;
+    const double level = sea.waterLevel(t);
+    const Pose T_ws = scene.motion.at(t, level);
+    const Pose T_wv = track.at(t);
+    const Pose T_sl = T_ws.inverse() * T_wv * rig.T_vehicle_lidar;
+    const auto c0 = std::chrono::steady_clock::now();
+    LidarScanStats st;
+    PointCloud cloud = simulateLidarScan(structure, scene.reflectivity, lidar, T_sl,
+                                         waterInStructure(T_ws, level), o.seed, k, &st);
+    cast_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    cloud.timestamp_s = t;
+    const std::string rel = "lidar/" + numbered(static_cast<int>(k), "pcd");
+    writePcd(o.out / rel, cloud, PcdEncoding::Binary);
+    m.scans.push_back({rel, t});
+    truth.lidar.push_back({t, T_sl});
+    truth.structure_world.push_back({t, T_ws});
+    truth.vehicle_world.push_back({t, T_wv});
+    points.push_back(st.returns);
+    sum.lidar_rays += st.rays;
+    sum.spurious_points += st.spurious;
+  }
+
+  if (o.sonar) {
+    SonarSpec spec;
+    spec.model = sonar.model;
+    spec.beams = sonar.beams;
+    spec.fan_deg = sonar.fan_deg;
+    spec.beam_width_deg = sonar.beam_width_deg;
+    spec.range_min_m = sonar.range_min_m;
+    spec.range_max_m = sonar.range_max_m;
+    spec.range_bins = sonar.range_bins;
+    spec.background = "sonar/background.pgm";
+    writeSonarPgm(o.out / spec.background, sonarBackground(sonar, o.seed));
+    for (std::size_t k = 0; k < n_pings; ++k) {
+      if (k % 8 == 0) progress.update(n_scans + k / 8, total_work, "sonar ping " + std::to_string(k + 1));
+      const double t = sonar_first_s + static_cast<double>(k) / (sonar.rate_hz * (1 + sonar_ppm * 1e-6));
+      const double level = sea.waterLevel(t);
+      SonarTargets tg;
+      tg.structure = &structure;
+      tg.seabed = &seabed;
+      tg.T_world_sonar = track.at(t) * rig.T_vehicle_sonar;
+      tg.T_structure_sonar = scene.motion.at(t, level).inverse() * tg.T_world_sonar;
+      tg.water_level_m = level;
+      SonarPingStats st;
+      SonarPing ping = simulateSonarPing(sonar, tg, o.seed, k, &st);
+      ping.t = t;
+      const std::string rel = "sonar/" + numbered(static_cast<int>(k), "pgm");
+      writeSonarPgm(o.out / rel, ping);
+      spec.pings.push_back({rel, t});
+      truth.sonar.push_back({t, tg.T_structure_sonar});
+      sum.sonar_rays += st.rays;
+      truth.sonar_structure_hits += st.structure_hits;
+      truth.sonar_seabed_hits += st.seabed_hits;
+    }
+    m.sonar = spec;
+    sum.pings = n_pings;
+  }
+
+  progress.update(total_work - 1, total_work, "ground truth");
+  sum.scans = n_scans;
+  if (!points.empty()) {
+    std::vector<std::size_t> sorted = points;
+    std::sort(sorted.begin(), sorted.end());
+    sum.points_min = sorted.front();
+    sum.points_max = sorted.back();
+    sum.points_median = sorted[sorted.size() / 2];
+    const std::size_t rays_per_scan = static_cast<std::size_t>(lidar.azimuth_steps) * lidar.lasers;
+    const std::size_t empty_below = SimSummary::emptyThreshold(rays_per_scan);
+    sum.empty_scans = static_cast<std::size_t>(
+        std::count_if(points.begin(), points.end(), [&](std::size_t p) { return p < empty_below; }));
+  }
+  sum.lidar_seconds = cast_s;
+  sum.rays_per_second = cast_s > 0 ? static_cast<double>(sum.lidar_rays) / cast_s : 0;
+  sum.path_length_m = track.pathLengthM();
+  sum.max_cross_track_m = track.maxCrossTrackM();
+  sum.max_roll_deg = track.maxRollDeg();
+
+  truth.points_per_scan = points;
+  writeTruth(o.out, o, scene, sea, rig, lidar, sonar, sonar_first_s, sonar_ppm, sum, truth);
+  // mission.json last: a mission is complete only once it exists.
+  writeMissionJson(m);
+  sum.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  progress.update(total_work, total_work, "done");
+  return sum;
+}
+
+}  // namespace wl::sim

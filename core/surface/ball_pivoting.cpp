@@ -1,0 +1,181 @@
+#include "core/surface/ball_pivoting.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+#include <unordered_set>
+
+#include <tbb/task_arena.h>
+
+#include "core/common/error.hpp"
+#include "core/surface/bpa_front.hpp"
+#include "core/surface/kd_tree.hpp"
+#include "core/surface/point_grid.hpp"
+
+namespace wl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Block side in cells: as large as possible (small seams) while leaving at least
+// 8 blocks per worker thread to balance the load, never below 8 cells (seams of a 2-cell
+// ring around 8-cell blocks are still under half of the points).
+int chooseBlockCells(const std::vector<Eigen::Vector3f>& pts, float cell_m) {
+  const std::size_t want = 8 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  for (const auto& p : pts) lo = lo.cwiseMin(p);
+  const std::size_t step = std::max<std::size_t>(1, pts.size() / 100000);
+  for (int b : {64, 48, 32, 24, 16, 12}) {
+    std::unordered_set<std::uint64_t> blocks;
+    const float side = cell_m * float(b);
+    for (std::size_t i = 0; i < pts.size(); i += step) {
+      const Eigen::Vector3f q = (pts[i] - lo) / side;
+      blocks.insert((std::uint64_t(q.x()) << 42) ^ (std::uint64_t(q.y()) << 21) ^ std::uint64_t(q.z()));
+    }
+    if (blocks.size() >= want) return b;
+  }
+  return 8;
+}
+
+struct Ticker {
+  Progress& progress;
+  std::uint64_t total;
+  std::atomic<std::uint64_t> done{0};
+  std::mutex mutex;
+  std::string message;
+  void operator()(std::size_t faces) {
+    const std::uint64_t now = done += faces;
+    if (mutex.try_lock()) {
+      std::lock_guard lock(mutex, std::adopt_lock);
+      progress.update(std::min(now, total), total, message);
+    }
+  }
+};
+
+}  // namespace
+
+BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParams& params,
+                                Progress& progress) {
+  const auto t0 = Clock::now();
+  if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
+    throw UsageError("ball pivoting needs oriented normals (estimate them first)");
+  std::vector<double> radii = params.radii_m;
+  if (radii.empty()) throw UsageError("ball pivoting needs at least one radius");
+  for (double r : radii)
+    if (!(r > 0) || !std::isfinite(r)) throw UsageError("ball pivoting radii must be positive");
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
+
+  BallPivotingResult result;
+  const std::size_t n = cloud.size();
+  surface::bpa::MeshState state(cloud.points, cloud.normals);
+  std::vector<Eigen::Vector3i>& faces = result.mesh.faces;
+  Ticker ticker{progress, std::uint64_t(2 * n), {}, {}, {}};
+
+  for (std::size_t ri = 0; ri < radii.size(); ++ri) {
+    const double r = radii[ri];
+    const float cell_m = float(2.0 * r * (1.0 + 1e-6));
+    const int block_cells = params.block_cells > 0 ? params.block_cells : chooseBlockCells(cloud.points, cell_m);
+    const surface::PointGrid grid(cloud.points, cell_m, block_cells);
+    const std::size_t nblocks = grid.blockCount();
+    if (ri == 0) result.blocks = nblocks;
+    ticker.message = "ball pivoting, r = " + std::to_string(r) + " m";
+    const std::size_t faces_before = faces.size();
+
+    // Vertices of triangles spanning blocks belong to the seam pass only.
+    std::fill(state.locked.begin(), state.locked.end(), 0);
+    std::fill(state.seed_tried.begin(), state.seed_tried.end(), 0);
+    for (const auto& f : faces)
+      if (grid.blockOf(f[0]) != grid.blockOf(f[1]) || grid.blockOf(f[0]) != grid.blockOf(f[2]))
+        state.locked[f[0]] = state.locked[f[1]] = state.locked[f[2]] = 1;
+    // Bernardini Sec. 4.5: with a larger ball, every boundary edge pivots again.
+    std::vector<std::vector<surface::bpa::EdgeKey>> block_front(nblocks);
+    std::vector<surface::bpa::EdgeKey> seam_front;
+    for (std::size_t v = 0; v < n; ++v)
+      for (const auto& e : state.edges[v]) {
+        if (e.faces != 1) continue;
+        const surface::bpa::EdgeKey key{int(v), e.other};
+        const int bv = grid.blockOf(int(v));
+        if (bv == grid.blockOf(e.other) && !state.locked[v] && !state.locked[e.other])
+          block_front[std::size_t(bv)].push_back(key);
+        else
+          seam_front.push_back(key);
+      }
+
+    // Parallel pass: one advancing front per block.
+    const auto tp = Clock::now();
+    std::vector<std::vector<Eigen::Vector3i>> block_faces(nblocks);
+    std::vector<std::vector<surface::bpa::EdgeKey>> block_deferred(nblocks);
+    std::vector<std::size_t> block_seeds(nblocks, 0);
+    auto run_block = [&](std::size_t b) {
+      surface::bpa::FrontEngine engine(state, grid, r, int(b), block_faces[b], std::ref(ticker));
+      for (const auto& key : block_front[b]) engine.activate(key);
+      engine.grow();
+      engine.seedAndGrow(grid.blockPoints(b));
+      block_deferred[b] = engine.deferred();
+      block_seeds[b] = engine.seeds();
+    };
+    if (params.parallel)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nblocks, 1),
+                        [&](const tbb::blocked_range<std::size_t>& br) {
+                          for (std::size_t b = br.begin(); b != br.end(); ++b) run_block(b);
+                        });
+    else
+      for (std::size_t b = 0; b < nblocks; ++b) run_block(b);
+    for (std::size_t b = 0; b < nblocks; ++b) {
+      faces.insert(faces.end(), block_faces[b].begin(), block_faces[b].end());
+      result.seeds += block_seeds[b];
+    }
+    result.parallel_s += since(tp);
+
+    // Serial seam pass: the deferred edges and the seeds near block faces, unrestricted.
+    const auto ts = Clock::now();
+    std::fill(state.locked.begin(), state.locked.end(), 0);
+    const std::size_t before_seam = faces.size();
+    surface::bpa::FrontEngine seam(state, grid, r, -1, faces, std::ref(ticker));
+    for (const auto& key : seam_front) seam.activate(key);
+    for (const auto& list : block_deferred)
+      for (const auto& key : list) seam.activate(key);
+    seam.grow();
+    seam.seedAndGrow(grid.order());
+    result.seeds += seam.seeds();
+    result.seam_faces += faces.size() - before_seam;
+    result.seam_s += since(ts);
+    result.faces_per_radius.push_back(faces.size() - faces_before);
+  }
+
+  for (std::size_t v = 0; v < n; ++v) {
+    for (const auto& e : state.edges[v]) result.boundary_edges += e.faces == 1;
+    result.used_points += state.used[v];
+  }
+  result.mesh.vertices = cloud.points;
+  result.mesh.vertex_normals = cloud.normals;
+  result.wall_s = since(t0);
+  return result;
+}
+
+double estimateBallRadius(const PointCloud& cloud, double spacing_factor) {
+  if (cloud.size() < 2) throw UsageError("estimateBallRadius: need at least two points");
+  const surface::PointKdTree kd(cloud.points);
+  const std::size_t step = std::max<std::size_t>(1, cloud.size() / 20000);
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); i += step) {
+    std::size_t idx[2];
+    float d2[2];
+    if (kd.tree().knnSearch(cloud.points[i].data(), 2, idx, d2) == 2 && d2[1] > 0) {
+      sum += std::sqrt(double(d2[1]));
+      ++count;
+    }
+  }
+  if (count == 0) throw UsageError("estimateBallRadius: all points coincide");
+  return spacing_factor * sum / double(count);
+}
+
+}  // namespace wl

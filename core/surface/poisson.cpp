@@ -1,0 +1,154 @@
+#include "core/surface/poisson.hpp"
+
+#include <pcl/point_types.h>
+#include <pcl/surface/poisson.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <memory>
+#include <thread>
+
+#include "core/common/error.hpp"
+#include "core/surface/kd_tree.hpp"
+#include "core/surface/mesh_cleanup.hpp"
+
+namespace wl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Solved {
+  pcl::PointCloud<pcl::PointNormal> vertices;
+  std::vector<pcl::Vertices> polygons;
+};
+
+}  // namespace
+
+std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double max_distance_m,
+                          double density_radius_m, double density_quantile) {
+  if (mesh.vertices.empty() || samples.empty()) return 0;
+  const surface::PointKdTree kd(samples.points);
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<char> remove(nv, 0);
+  std::vector<std::uint32_t> count(nv, 0);
+  const bool by_density = density_quantile > 0 && density_radius_m > 0;
+  const float r2 = float(density_radius_m * density_radius_m);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::pair<std::size_t, float>> found;
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      if (max_distance_m > 0) {
+        std::size_t idx;
+        float d2;
+        if (kd.nearest(mesh.vertices[v], idx, d2) && double(d2) > max_distance_m * max_distance_m) remove[v] = 1;
+      }
+      if (by_density) {
+        found.clear();
+        count[v] = std::uint32_t(kd.tree().radiusSearch(mesh.vertices[v].data(), r2, found, nanoflann::SearchParams(32, 0, false)));
+      }
+    }
+  });
+  if (by_density) {
+    std::vector<std::uint32_t> sorted = count;
+    const std::size_t q = std::min(nv - 1, std::size_t(std::clamp(density_quantile, 0.0, 1.0) * double(nv)));
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(q), sorted.end());
+    const std::uint32_t threshold = sorted[q];
+    for (std::size_t v = 0; v < nv; ++v)
+      if (count[v] < threshold) remove[v] = 1;
+  }
+  const std::size_t removed = std::size_t(std::count(remove.begin(), remove.end(), 1));
+  if (removed == 0) return 0;
+  std::size_t out = 0;
+  const bool sub = !mesh.face_submerged.empty();
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto& t = mesh.faces[f];
+    if (remove[std::size_t(t[0])] || remove[std::size_t(t[1])] || remove[std::size_t(t[2])]) continue;
+    mesh.faces[out] = t;
+    if (sub) mesh.face_submerged[out] = mesh.face_submerged[f];
+    ++out;
+  }
+  mesh.faces.resize(out);
+  if (sub) mesh.face_submerged.resize(out);
+  CleanupParams only_unreferenced;
+  only_unreferenced.merge_distance_m = -1;
+  only_unreferenced.fix_non_manifold_edges = false;
+  only_unreferenced.orient = false;
+  only_unreferenced.split_non_manifold_vertices = false;
+  cleanMesh(mesh, only_unreferenced);
+  return removed;
+}
+
+PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params, Progress& progress) {
+  const auto t0 = Clock::now();
+  if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
+    throw UsageError("Poisson reconstruction needs oriented normals (estimate them first)");
+  if (params.depth < 1 || params.depth > 16) throw UsageError("Poisson depth must be within 1..16");
+  if (cloud.size() < 4) throw UsageError("Poisson reconstruction needs at least 4 points");
+  PoissonResult result;
+  const Bounds3f b = cloud.bounds();
+  const double extent = double((b.max - b.min).maxCoeff());
+  result.leaf_size_m = extent * params.scale / double(1 << params.depth);
+
+  auto input = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+  input->resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    auto& p = (*input)[i];
+    p.x = cloud.points[i].x();
+    p.y = cloud.points[i].y();
+    p.z = cloud.points[i].z();
+    p.normal_x = cloud.normals[i].x();
+    p.normal_y = cloud.normals[i].y();
+    p.normal_z = cloud.normals[i].z();
+  }
+  // Solve on a worker so that cancellation is honoured within ~100 ms.
+  auto task = std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params] {
+    pcl::Poisson<pcl::PointNormal> poisson;
+    poisson.setDepth(params.depth);
+    poisson.setPointWeight(float(params.point_weight));
+    poisson.setSamplesPerNode(float(params.samples_per_node));
+    poisson.setScale(float(params.scale));
+    poisson.setManifold(true);
+    if (params.threads > 0) poisson.setThreads(params.threads);
+    poisson.setInputCloud(input);
+    auto out = std::make_shared<Solved>();
+    poisson.reconstruct(out->vertices, out->polygons);
+    return out;
+  });
+  auto future = task->get_future();
+  std::thread([task] { (*task)(); }).detach();
+  const auto ts = Clock::now();
+  // No progress from inside PCL: report elapsed time against a rough 40 s/million estimate.
+  const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
+  while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+    progress.update(std::uint64_t(std::min(0.95, since(ts) / expect_s) * 1000), 1000, "Poisson solve");
+  const std::shared_ptr<Solved> solved = future.get();  // rethrows a solver exception
+  result.solve_s = since(ts);
+
+  TriangleMesh& m = result.mesh;
+  m.vertices.resize(solved->vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    m.vertices[i] = solved->vertices[i].getVector3fMap();
+  m.faces.reserve(solved->polygons.size());
+  for (const auto& poly : solved->polygons) {
+    const auto& v = poly.vertices;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k)  // fan (PCL's output is triangles)
+      m.faces.emplace_back(int(v[0]), int(v[k]), int(v[k + 1]));
+  }
+  result.raw_vertices = m.vertices.size();
+  result.raw_faces = m.faces.size();
+  progress.update(960, 1000, "Poisson trimming");
+
+  const auto tt = Clock::now();
+  const double trim_m = params.trim_distance_m < 0 ? 2.0 * result.leaf_size_m : params.trim_distance_m;
+  result.trimmed_vertices = trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);
+  computeVertexNormals(m);
+  result.trim_s = since(tt);
+  progress.update(1000, 1000, "Poisson done");
+  result.wall_s = since(t0);
+  return result;
+}
+
+}  // namespace wl

@@ -1,0 +1,234 @@
+// The real MainWindow driven with QTest input under Xvfb: opening a scan folder, the scan
+// slider, colouring, undo of point-size edits, accumulation, a bad file, and the
+// `waterline --screenshot` process.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QProcess>
+#include <QSlider>
+#include <QSpinBox>
+#include <fstream>
+
+#include "app/gui/main_window.hpp"
+#include "app/gui/project_document.hpp"
+#include "app/gui/scan_panel.hpp"
+#include "core/io/pcd.hpp"
+#include "tests/common/test_support.hpp"
+#include "tests/widgets/viewport_test_support.hpp"
+#include "widgets/cloud_layer.hpp"
+#include "widgets/surface_format.hpp"
+#include "widgets/viewport.hpp"
+
+using wl::gui::MainWindow;
+
+namespace {
+
+// Scan i: a 20 x 20 grid (400 points) plus i*100 extra points on a line, heights rising
+// along x, intensity falling along x (so height and intensity colourings differ).
+wl::PointCloud syntheticScan(int i) {
+  wl::PointCloud c;
+  for (int a = 0; a < 20; ++a)
+    for (int b = 0; b < 20; ++b) {
+      c.points.emplace_back(a * 0.1f, b * 0.1f, a * 0.05f);
+      c.intensity.push_back(static_cast<float>(19 - a));
+    }
+  for (int k = 0; k < i * 100; ++k) {
+    c.points.emplace_back(k * 0.01f, -0.5f, 0.5f);
+    c.intensity.push_back(5.f);
+  }
+  return c;
+}
+
+std::size_t syntheticSize(int i) { return 400 + static_cast<std::size_t>(i) * 100; }
+
+std::filesystem::path writeScanFolder(const std::string& name, int scans) {
+  const auto dir = wl::test::scratchDir(name);
+  std::ofstream times(dir / "timestamps.txt");
+  for (int i = 0; i < scans; ++i) {
+    char file[32];
+    std::snprintf(file, sizeof file, "scan_%03d.pcd", i);
+    wl::writePcd(dir / file, syntheticScan(i));
+    times << 100.0 + 0.1 * i << "\n";
+  }
+  return dir;
+}
+
+QImage grabViewport(MainWindow& w) {
+  w.viewport()->update();
+  return w.viewport()->grabFramebuffer();
+}
+
+}  // namespace
+
+class TestMainWindow : public QObject {
+  Q_OBJECT
+ public:
+  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void opensAScanFolder() {
+    const auto dir = writeScanFolder("gui_open", 3);
+    MainWindow w;
+    w.resize(900, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.openInput(dir, &error), qPrintable(error));
+    QCOMPARE(w.document()->scanCount(), std::size_t{3});
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0));
+    QCOMPARE(w.scanPanel()->slider()->maximum(), 2);
+    auto* count = w.findChild<QLabel*>("pointCount");
+    QVERIFY(count);
+    QVERIFY2(count->text().contains("400"), qPrintable(count->text()));
+    QVERIFY2(w.scanPanel()->timestampLabel()->text().contains("100.000"), qPrintable(w.scanPanel()->timestampLabel()->text()));
+  }
+
+  void sliderAndSpinBoxMoveTheScan() {
+    const auto dir = writeScanFolder("gui_slider", 3);
+    MainWindow w;
+    w.resize(900, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openInput(dir));
+    QSlider* slider = w.scanPanel()->slider();
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_Right);
+    QCOMPARE(w.document()->view().current_scan, 1);
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(1));
+    QVERIFY(w.scanPanel()->timestampLabel()->text().contains("100.100"));
+    QCOMPARE(w.scanPanel()->spinBox()->value(), 2);
+    QTest::keyClick(w.scanPanel()->spinBox(), Qt::Key_Up);  // spin box counts from 1
+    QCOMPARE(w.document()->view().current_scan, 2);
+    QCOMPARE(slider->value(), 2);
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(2));
+    QVERIFY(!w.document()->isModified());  // navigation is not an edit
+  }
+
+  void colouringChangesTheRenderedImage() {
+    const auto dir = writeScanFolder("gui_colour", 1);
+    MainWindow w;
+    w.resize(900, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openInput(dir));
+    w.document()->setPointSize(6);
+    const QImage by_height = grabViewport(w);
+    QComboBox* box = w.colouringBox();
+    box->setFocus();
+    QTest::keyClick(box, Qt::Key_Down);  // Height -> Intensity (activated)
+    QCOMPARE(w.cloudLayer()->colouring(), wl::widgets::CloudColouring::Intensity);
+    const QImage by_intensity = grabViewport(w);
+    const auto d = wl::test::compareImages(by_height, by_intensity);
+    // The 400 grid points cover a few % of the view at 6 px; their colours flip end to end.
+    QVERIFY2(d.share_different > 0.005, qPrintable(QString::number(d.share_different)));
+    w.document()->undoStack()->undo();
+    QCOMPARE(box->currentIndex(), 0);
+    QCOMPARE(w.cloudLayer()->colouring(), wl::widgets::CloudColouring::Height);
+  }
+
+  void pointSizeEditsMergeAndUndo() {
+    const auto dir = writeScanFolder("gui_undo", 1);
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openInput(dir));
+    QDoubleSpinBox* spin = w.pointSizeBox();
+    const double start = spin->value();
+    QCOMPARE(w.cloudLayer()->pointSize(), start);
+    spin->setFocus();
+    for (int i = 0; i < 3; ++i) QTest::keyClick(spin, Qt::Key_Up);  // 3 x 0.5 px
+    QCOMPARE(w.cloudLayer()->pointSize(), start + 1.5);
+    QCOMPARE(w.document()->undoStack()->count(), 1);  // merged into one step
+    QVERIFY(w.document()->isModified());
+    QVERIFY(w.isWindowModified());
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.cloudLayer()->pointSize(), start);
+    QCOMPARE(spin->value(), start);
+    QVERIFY(!w.document()->isModified());
+    w.document()->undoStack()->redo();
+    QCOMPARE(w.cloudLayer()->pointSize(), start + 1.5);
+  }
+
+  void accumulateMergesScansSoFar() {
+    const auto dir = writeScanFolder("gui_accumulate", 3);
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openInput(dir, nullptr, 2));
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(2));
+    QTest::mouseClick(w.accumulateBox(), Qt::LeftButton);
+    QVERIFY(w.document()->view().accumulate);
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0) + syntheticSize(1) + syntheticSize(2));
+    w.document()->setCurrentScan(1);
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0) + syntheticSize(1));
+  }
+
+  void badScanFileIsReportedNotFatal() {
+    const auto dir = writeScanFolder("gui_bad", 2);
+    {
+      std::ofstream bad(dir / "scan_001.pcd", std::ios::trunc);  // header cut short
+      bad << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\n";
+    }
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    const bool opened = w.openInput(dir, &error);
+    if (!opened && w.document()->scanCount() == 0) {
+      // The reader refused the folder at open: the error must name the bad file.
+      QVERIFY2(error.contains("scan_001.pcd"), qPrintable(error));
+      return;
+    }
+    w.document()->setCurrentScan(1);
+    QVERIFY2(w.lastLoadError().contains("scan_001.pcd"), qPrintable(w.lastLoadError()));
+    QCOMPARE(w.cloudLayer()->pointCount(), std::size_t{0});
+    w.document()->setCurrentScan(0);  // the good scan shows again
+    QVERIFY(w.lastLoadError().isEmpty());
+    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0));
+  }
+
+  void screenshotProcessWritesAPng_data() {
+    QTest::addColumn<QString>("input");
+    QTest::addColumn<QStringList>("extra");
+    QTest::newRow("synthetic") << QString::fromStdString(writeScanFolder("gui_shot", 2).string()) << QStringList{};
+    const auto real = wl::test::dataDir() / "pcl_testdata";
+    if (std::filesystem::exists(real / "car6.pcd"))
+      QTest::newRow("real pcl_testdata") << QString::fromStdString(real.string()) << QStringList{};
+  }
+
+  void screenshotProcessWritesAPng() {
+    QFETCH(QString, input);
+    QFETCH(QStringList, extra);
+    const auto out = wl::test::scratchDir(std::string("gui_shot_out_") + QTest::currentDataTag()) / "shot.png";
+    QProcess proc;
+    proc.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"),
+               QStringList{input, "--screenshot", QString::fromStdString(out.string()), "--window-size", "800x600"} + extra);
+    QVERIFY(proc.waitForFinished(60000));
+    QCOMPARE(proc.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(proc.exitCode(), 0);
+    QVERIFY(std::filesystem::file_size(out) > 1000);
+    const QImage img(QString::fromStdString(out.string()));
+    QCOMPARE(img.size(), QSize(800, 600));
+    // The viewport is not blank: its middle has more than the two background colours.
+    QSet<QRgb> colours;
+    for (int y = 100; y < 500; y += 3)
+      for (int x = 100; x < 700; x += 3) colours.insert(img.pixel(x, y));
+    QVERIFY2(colours.size() > 20, qPrintable(QString::number(colours.size())));
+  }
+
+  void screenshotOfMissingInputFails() {
+    QProcess proc;
+    proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"),
+               QStringList{"/nonexistent/folder", "--screenshot", "/tmp/never.png"});
+    QVERIFY(proc.waitForFinished(60000));
+    QVERIFY(proc.exitCode() != 0);
+    QVERIFY(!QFile::exists("/tmp/never.png"));
+  }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"

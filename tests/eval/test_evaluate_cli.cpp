@@ -1,0 +1,189 @@
+// `waterline-cli evaluate` end to end on a hand-made mission and result folder, written
+// with core/io's writers (CONTRACT.md, docs/metrics.md).
+#include <QtTest/QtTest>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/pose.hpp"
+#include "core/io/ply.hpp"
+#include "core/io/tum.hpp"
+#include "eval_fixtures.hpp"
+#include "tests/common/test_support.hpp"
+
+using namespace wl;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  QString out, err;
+};
+
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
+  Run r;
+  if (!p.waitForFinished(60000)) return r;
+  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+QStringList evalArgs(const fs::path& result, const fs::path& mission) {
+  return {"evaluate", QString::fromStdString(result.string()), "--truth", QString::fromStdString(mission.string())};
+}
+
+nlohmann::json readJson(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+// Truth: a 10 x 10 m wall x = 0 from z = -5 to 5 (lower half submerged) with a 3 m deck
+// at z = 2 behind it, over a sea bed at z = -6 marked in truth.json; the vehicle drives
+// 30 m along the wall at 1 m/s.
+struct Mission {
+  fs::path dir;
+  Trajectory truth;
+  TriangleMesh mesh;
+};
+
+Mission makeMission(const fs::path& dir) {
+  Mission m{dir, {}, {}};
+  fs::create_directories(dir / "truth");
+  for (int k = 0; k <= 300; ++k)
+    m.truth.push_back({0.1 * k, poseFromXyzRpyDeg({4.0, -10 + 0.1 * k, 0.5}, {180, 2 * std::sin(0.3 * k), 90})});
+  test::addQuad(m.mesh, {0, 0, 0}, {0, 10, 0}, {0, 10, 5}, {0, 0, 5}, 0);
+  test::addQuad(m.mesh, {0, 0, -5}, {0, 10, -5}, {0, 10, 0}, {0, 0, 0}, 1);
+  test::addQuad(m.mesh, {-3, 0, 2}, {0, 0, 2}, {0, 10, 2}, {-3, 10, 2}, 0);
+  const std::size_t wall_faces = m.mesh.faces.size();
+  test::addQuad(m.mesh, {-10, -15, -6}, {10, -15, -6}, {10, 25, -6}, {-10, 25, -6}, 1);
+  writeTum(dir / "truth" / "trajectory.tum", m.truth);
+  writePlyMesh(dir / "truth" / "structure.ply", m.mesh);
+  const nlohmann::json tj = {{"scene", "wall"},
+                             {"seabed_faces", {wall_faces, m.mesh.faces.size() - wall_faces}},
+                             {"characteristic_lengths", {{"L_m", 10.0}, {"W_m", 3.0}, {"D_m", 10.0}}}};
+  std::ofstream(dir / "truth" / "truth.json") << tj.dump(2);
+  return m;
+}
+
+}  // namespace
+
+class TestEvaluateCli : public QObject {
+  Q_OBJECT
+ private slots:
+  // The result is the truth every 1 s, in the map frame of its first pose (what
+  // reconstruct writes), and its mesh is the truth wall 0.04 m off along its normal and
+  // the deck 0.04 m above (kept 0.04 m clear of the wall): every sample is 0.04 m from
+  // the truth, so ATE 0, accuracy 0.04 above and below, completeness 100 %.
+  void endToEnd() {
+    const fs::path root = test::scratchDir("eval_cli_end_to_end");
+    const Mission m = makeMission(root / "mission");
+    const fs::path result = root / "result";
+    fs::create_directories(result);
+    const Pose to_map = m.truth.front().pose.inverse();
+    Trajectory res;
+    for (std::size_t k = 0; k < m.truth.size(); k += 10) res.push_back({m.truth[k].t, to_map * m.truth[k].pose});
+    writeTum(result / "trajectory.tum", res);
+    TriangleMesh rec;
+    test::addQuad(rec, {0.04f, 0, -5}, {0.04f, 10, -5}, {0.04f, 10, 5}, {0.04f, 0, 5}, 0);
+    test::addQuad(rec, {-3, 0, 2.04f}, {-0.04f, 0, 2.04f}, {-0.04f, 10, 2.04f}, {-3, 10, 2.04f}, 0);
+    writePlyMesh(result / "mesh.ply", test::transformed(rec, to_map.cast<float>()));
+
+    const Run r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains("ATE RMSE"));
+    const nlohmann::json j = readJson(result / "metrics.json");
+    for (const char* k : {"ate_rmse_m", "ate_rmse_pct", "rpe_trans_pct", "rpe_rot_deg_per_m", "mesh_accuracy_mean_m",
+                          "mesh_accuracy_p95_m", "mesh_completeness_pct", "above", "below", "ratio_error_pct", "mesh_source"})
+      QVERIFY2(j.contains(k), k);
+    // Poses travel through float text (%.9g): 1e-6 m.
+    QVERIFY(j["ate_rmse_m"].get<double>() < 1e-5);
+    QVERIFY(j["rpe_trans_pct"].get<double>() < 1e-3);
+    QCOMPARE(j["mesh_source"].get<std::string>(), std::string("mesh.ply"));
+    for (const char* part : {"above", "below"}) {
+      const auto& s = j[part];
+      for (const char* k : {"mesh_accuracy_mean_m", "mesh_accuracy_p95_m", "mesh_completeness_pct"}) QVERIFY(s.contains(k));
+      // Float vertices in a frame a few metres away: 1e-5 m.
+      QVERIFY(std::abs(s["mesh_accuracy_mean_m"].get<double>() - 0.04) < 1e-5);
+      QVERIFY(std::abs(s["mesh_accuracy_p95_m"].get<double>() - 0.04) < 1e-5);
+      QCOMPARE(s["mesh_completeness_pct"].get<double>(), 100.0);
+    }
+    QCOMPARE(j["mesh_completeness_pct"].get<double>(), 100.0);
+    QVERIFY(std::abs(j["details"]["truth_path_length_m"].get<double>() - 30.0) < 1e-6);
+    QVERIFY(j["details"]["excluded_truth_faces"].get<std::size_t>() > 0);
+    // W (across the wall, 1st to 99th percentile) is 0.04 m longer than the truth's
+    // 2.87 m, L and D the same: about 0.7 %.
+    QVERIFY(j["ratio_error_pct"].is_number());
+    QVERIFY(j["ratio_error_pct"].get<double>() < 2.0);
+    for (const auto& e : fs::directory_iterator(result))  // no temporary left behind
+      QVERIFY2(e.path().filename().string().find(".tmp") == std::string::npos, qPrintable(QString::fromStdString(e.path().string())));
+  }
+
+  // Without a mesh, dense.ply is used, else map.ply, and metrics.json says which.
+  void cloudFallback() {
+    const fs::path root = test::scratchDir("eval_cli_fallback");
+    const Mission m = makeMission(root / "mission");
+    const fs::path result = root / "result";
+    fs::create_directories(result);
+    writeTum(result / "trajectory.tum", m.truth);  // identity map frame works as well
+    PointCloud c;
+    for (int i = 0; i <= 100; ++i)
+      for (int k = 0; k <= 100; ++k) c.points.emplace_back(0.03f, 0.1f * float(i), -5 + 0.1f * float(k));
+    for (int i = 0; i <= 100; ++i)  // the deck, 0.03 m above, ending 0.1 m short of the wall
+      for (int k = 0; k < 30; ++k) c.points.emplace_back(-3 + 0.1f * float(k), 0.1f * float(i), 2.03f);
+    writePlyCloud(result / "map.ply", c);
+    Run r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    nlohmann::json j = readJson(result / "metrics.json");
+    QCOMPARE(j["mesh_source"].get<std::string>(), std::string("map.ply"));
+    QVERIFY(std::abs(j["mesh_accuracy_mean_m"].get<double>() - 0.03) < 1e-5);
+    // 0.1 m grids 0.03 m off: every truth sample is within sqrt(0.03^2 + 2 * 0.05^2) = 0.077 m
+    // (the deck's last 0.1 m is covered by the wall's row at z = 2, within 0.094 m).
+    QCOMPARE(j["mesh_completeness_pct"].get<double>(), 100.0);
+    writePlyCloud(result / "dense.ply", c);
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 0);
+    QCOMPARE(readJson(result / "metrics.json")["mesh_source"].get<std::string>(), std::string("dense.ply"));
+  }
+
+  // Missing inputs are bad input (exit 3) and the message names the missing file.
+  void missingFilesExit3() {
+    const fs::path root = test::scratchDir("eval_cli_missing");
+    const Mission m = makeMission(root / "mission");
+    const fs::path result = root / "result";
+    fs::create_directories(result);
+    Run r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("trajectory.tum"), qPrintable(r.err));
+    writeTum(result / "trajectory.tum", m.truth);
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("mesh.ply") && r.err.contains("map.ply"), qPrintable(r.err));
+    writePlyMesh(result / "mesh.ply", m.mesh);
+    fs::remove(m.dir / "truth" / "truth.json");
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("truth.json"), qPrintable(r.err));
+    std::ofstream(m.dir / "truth" / "truth.json") << "{\"seabed_faces\": [0, ";  // truncated
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("truth.json"), qPrintable(r.err));
+    QVERIFY(!fs::exists(result / "metrics.json"));
+    // No result pose inside the truth's time span.
+    Trajectory late = m.truth;
+    for (auto& s : late) s.t += 1000;
+    writeTum(result / "trajectory.tum", late);
+    fs::remove(m.dir / "truth" / "truth.json");
+    std::ofstream(m.dir / "truth" / "truth.json") << "{}";
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("time span"), qPrintable(r.err));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestEvaluateCli)
+#include "test_evaluate_cli.moc"

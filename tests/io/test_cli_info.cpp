@@ -1,0 +1,102 @@
+// waterline-cli info: exit codes (0 ok, 2 usage, 3 bad input), --json keys of
+// CONTRACT.md, figures against the file's own header.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+
+#include "io_test_util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  QByteArray out, err;
+};
+
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(WATERLINE_CLI, args);
+  Run r;
+  if (!p.waitForFinished(120000)) return r;
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = p.readAllStandardOutput();
+  r.err = p.readAllStandardError();
+  return r;
+}
+
+}  // namespace
+
+class TestCliInfo : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void jsonOnRealFile() {
+    WL_REQUIRE_DATA("pcl_testdata/bun0.pcd");
+    const fs::path file = wl::test::dataDir() / "pcl_testdata/bun0.pcd";
+    const Run r = cli({"info", QString::fromStdString(file.string()), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonParseError pe;
+    const QJsonObject j = QJsonDocument::fromJson(r.out, &pe).object();
+    QVERIFY2(pe.error == QJsonParseError::NoError, r.out.constData());
+    for (const char* k : {"sensor", "scans", "points_per_scan", "pings", "duration_s", "bounds_m"})
+      QVERIFY2(j.contains(k), k);
+    QVERIFY(j["sensor"].isString());
+    QCOMPARE(j["scans"].toInt(), 1);
+    QCOMPARE(j["pings"].toInt(), 0);
+    const auto points = wl::test::headerNumber(wl::test::slurp(file), "POINTS");
+    const QJsonObject pps = j["points_per_scan"].toObject();
+    for (const char* k : {"min", "median", "max"}) QCOMPARE(pps[k].toDouble(), static_cast<double>(*points));
+    const QJsonArray mn = j["bounds_m"].toObject()["min"].toArray();
+    const QJsonArray mx = j["bounds_m"].toObject()["max"].toArray();
+    QCOMPARE(mn.size(), 3);
+    QCOMPARE(mx.size(), 3);
+    // bun0's first record is (0.0054216, 0.11349, 0.040749): inside the box.
+    QVERIFY(mn[0].toDouble() <= 0.0054216 && mx[0].toDouble() >= 0.0054216);
+    QVERIFY(mn[1].toDouble() <= 0.11349 && mx[1].toDouble() >= 0.11349);
+  }
+
+  void textOnScanFolder() {
+    WL_REQUIRE_DATA("stanford_bunny/data/bun000.ply");
+    const Run r = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string())});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("scans            10"));
+    QVERIFY(r.out.contains("min 30379"));  // bun090, PROVENANCE.txt
+    QVERIFY(r.out.contains("max 40256"));  // bun000
+    const Run s = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string()),
+                       "--sample", "3", "--json"});
+    QCOMPARE(s.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(s.out).object();
+    QCOMPARE(j["scans"].toInt(), 10);
+    QCOMPARE(j["scans_read"].toInt(), 3);
+    QVERIFY(j["sampled"].toBool());
+  }
+
+  void corruptFileExit3() {
+    const auto dir = wl::test::scratchDir("cli_corrupt");
+    const fs::path bad = dir / "bad.pcd";
+    wl::test::spit(bad, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 10\nPOINTS 10\nDATA binary\n12345");
+    const Run r = cli({"info", QString::fromStdString(bad.string()), "--json"});
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains(bad.string().c_str()), r.err.constData());
+    QVERIFY2(r.err.contains("at byte"), r.err.constData());
+    const Run m = cli({"info", QString::fromStdString((dir / "missing").string())});
+    QCOMPARE(m.code, 3);
+  }
+
+  void usageAndVersion() {
+    QCOMPARE(cli({"info"}).code, 2);
+    QCOMPARE(cli({"info", "--bogus", "x"}).code, 2);
+    const Run v = cli({"info", "--version"});
+    QCOMPARE(v.code, 0);
+    QVERIFY(v.out.contains("waterline-cli"));
+    const Run h = cli({"info", "--help"});
+    QCOMPARE(h.code, 0);
+    QVERIFY(h.out.contains("--json"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliInfo)
+#include "test_cli_info.moc"

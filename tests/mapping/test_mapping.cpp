@@ -1,0 +1,165 @@
+// core/mapping: Algorithm 1 recovers a known motion, rejects sky-looking scans and failed
+// registrations with their reasons, selects one scan every dt, and Algorithm 2's dense
+// cloud streams to a PLY that re-reads with the expected count.
+#include <QtTest/QtTest>
+
+#include "core/io/ply.hpp"
+#include "core/io/scan_sequence.hpp"
+#include "core/mapping/dense_cloud.hpp"
+#include "core/mapping/online_registration.hpp"
+#include "core/mapping/register_sequence.hpp"
+#include "core/mapping/streaming_ply_writer.hpp"
+#include "tests/common/test_support.hpp"
+#include "tests/mapping/synthetic_scene.hpp"
+
+using namespace wl;
+
+namespace {
+
+// Truth relative to the first used scan: the map frame of CONTRACT.md.
+Pose truthInMap(double t0, double t) { return test::truePose(t0).inverse() * test::truePose(t); }
+
+RegistrationParams defaults() {
+  RegistrationParams p;
+  p.icp.kernel = RobustKernel::Huber;
+  p.icp.max_iterations = 30;
+  return p;
+}
+
+}  // namespace
+
+class TestMapping : public QObject {
+  Q_OBJECT
+ private slots:
+  void recoversTrueMotion() {
+    const auto scene = test::SyntheticScene::quay();
+    OnlineRegistration reg(defaults());
+    double max_err = 0, max_rot = 0;
+    for (int k = 0; k <= 20; ++k) {  // 20 s at dt = 1 s, 24 m of path
+      const double t = 1.0 * k;
+      const ScanRecord r = reg.add(test::syntheticScan(scene, t, 7 + k), k);
+      QCOMPARE(scanStatusName(r.status), "used");
+      const Pose& est = reg.trajectory().back().pose;
+      const Pose truth = truthInMap(0, t);
+      max_err = std::max(max_err, (est.translation() - truth.translation()).norm());
+      max_rot = std::max(max_rot, rotationAngleDeg(est.linear().transpose() * truth.linear()));
+      if (k > 0) QVERIFY2(r.goodness > 0.5, qPrintable(QString::number(r.goodness)));
+    }
+    qInfo("max position error %.3f m, rotation %.3f deg over 24 m", max_err, max_rot);
+    // 2 cm range noise, fresh samples per scan and centroids at s = 0.18 m give a few
+    // cm per registration at most, without drift beyond that over 20 registrations:
+    // 0.12 m is 0.5 % of the 24 m path (the moving-scene target of issue 4).
+    QVERIFY2(max_err < 0.12, qPrintable(QString::number(max_err)));
+    QVERIFY2(max_rot < 0.5, qPrintable(QString::number(max_rot)));
+    QCOMPARE(reg.trajectory().size(), std::size_t{21});
+    QVERIFY(reg.mergedMap().size() > 1000);
+  }
+
+  void rejectsSkyAndFailedRegistrations() {
+    const auto scene = test::SyntheticScene::quay();
+    OnlineRegistration reg(defaults());
+    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 0, 1), 0).status), "used");
+    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 1, 2), 1).status), "used");
+    // Sky-looking: 30 spurious returns (< min_points_per_scan = 1000).
+    const ScanRecord sky = reg.add(test::skyScan(2.0, 3), 2);
+    QCOMPARE(scanStatusName(sky.status), "too_few_points");
+    QVERIFY(!sky.registered);
+    // A scan of something else entirely (a random cloud): ICP cannot match it.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-30, 30);
+    PointCloud junk;
+    junk.timestamp_s = 2.1;
+    for (int i = 0; i < 20000; ++i) junk.points.push_back({u(rng), u(rng), u(rng)});
+    const ScanRecord bad = reg.add(junk, 3);
+    QVERIFY2(bad.status == ScanStatus::LowGoodness || bad.status == ScanStatus::NotConverged,
+             scanStatusName(bad.status));
+    QCOMPARE(reg.trajectory().size(), std::size_t{2});  // rejected scans change nothing
+    // The next good scan registers from the last good pose.
+    const ScanRecord next = reg.add(test::syntheticScan(scene, 2.2, 4), 4);
+    QCOMPARE(scanStatusName(next.status), "used");
+    const Pose truth = truthInMap(0, 2.2);
+    QVERIFY((reg.trajectory().back().pose.translation() - truth.translation()).norm() < 0.1);
+  }
+
+  void implausibleJumpRejected() {
+    const auto scene = test::SyntheticScene::quay();
+    RegistrationParams p = defaults();
+    p.max_jump_m = 0.05;  // any real correction of the prediction exceeds this
+    p.constant_velocity = false;
+    OnlineRegistration reg(p);
+    reg.add(test::syntheticScan(scene, 0, 1), 0);
+    const ScanRecord r = reg.add(test::syntheticScan(scene, 1.0, 2), 1);  // 1.2 m away
+    QCOMPARE(scanStatusName(r.status), "implausible_jump");
+    QVERIFY(r.correction_m > 0.5);
+  }
+
+  void sequenceSelectsEveryDtAndRetriesAfterRejection() {
+    const auto dir = test::scratchDir("mapping_sequence");
+    const Trajectory truth = test::writeSyntheticFolder(dir, 61, {30}, 30.0f);
+    const ScanSequence seq = ScanSequence::open(dir);
+    QCOMPARE(seq.size(), std::size_t{61});
+    RegistrationParams p = defaults();
+    p.dt_s = 1.0;
+    const SequenceRegistration r = registerSequence(seq, p, Progress::null());
+    // Scans 0, 10, 20 used; 30 is sky -> rejected; 31 tried next; then 41? No: the grid
+    // of multiples of dt is kept, so 40, 50, 60.
+    const std::vector<std::size_t> expected{0, 10, 20, 31, 40, 50, 60};
+    QCOMPARE(r.used_indices, expected);
+    QCOMPARE(r.scans.size(), std::size_t{8});
+    QCOMPARE(scanStatusName(r.scans[3].status), "too_few_points");
+    QCOMPARE(r.scans[3].index, std::size_t{30});
+    QCOMPARE(r.rejected(), std::size_t{1});
+    for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+      const double t = r.trajectory[k].t;
+      QVERIFY(std::abs(t - 0.1 * r.used_indices[k]) < 1e-6);
+      QVERIFY((r.trajectory[k].pose.translation() - truthInMap(0, t).translation()).norm() < 0.1);
+    }
+  }
+
+  void denseCloudStreamsAndReReads() {
+    const auto dir = test::scratchDir("mapping_dense");
+    test::writeSyntheticFolder(dir / "scans", 21, {}, 20.0f);
+    const ScanSequence seq = ScanSequence::open(dir / "scans");
+    RegistrationParams p = defaults();
+    p.dt_s = 0.5;
+    const SequenceRegistration r = registerSequence(seq, p, Progress::null());
+    QCOMPARE(r.trajectory.size(), std::size_t{5});
+    std::size_t expected = 0;
+    for (std::size_t i : r.used_indices) expected += seq.load(i).size();  // all within 100 m
+    const auto file = dir / "dense.ply";
+    const DenseCloudResult d = writeDenseCloud(seq, r.trajectory, r.used_indices, file, 100.0, Progress::null());
+    QCOMPARE(d.points, std::uint64_t{expected});
+    const PointCloud back = readPlyCloud(file);
+    QCOMPARE(back.size(), expected);
+    QVERIFY(back.hasSource());
+    // First points are scan 0 in the map frame = its own sensor frame.
+    const PointCloud s0 = seq.load(r.used_indices[0]);
+    QVERIFY((back.points[0] - s0.points[0]).norm() < 1e-5);
+    QCOMPARE(int(back.source[0]), 0);
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      QVERIFY2(e.path().filename().string().find(".tmp-") == std::string::npos, "temp file left");
+  }
+
+  void streamingWriterLeavesNothingWithoutCommit() {
+    const auto dir = test::scratchDir("mapping_writer");
+    PointCloud c;
+    for (int i = 0; i < 100; ++i) c.points.push_back({float(i), 0, 1});
+    {
+      StreamingPlyWriter w(dir / "a.ply");
+      w.append(c, Pose::Identity(), 0);
+    }  // destroyed without commit (an exception, a cancel)
+    QVERIFY(std::filesystem::is_empty(dir));
+    StreamingPlyWriter w(dir / "b.ply");
+    Pose shift = Pose::Identity();
+    shift.translation() = Eigen::Vector3d(0, 2, 0);
+    QCOMPARE(w.append(c, Pose::Identity(), 0), std::size_t{100});
+    QCOMPARE(w.append(c, shift, 1, PointSource::Lidar, 50.0), std::size_t{50});  // range cut
+    w.commit();
+    const PointCloud back = readPlyCloud(dir / "b.ply");
+    QCOMPARE(back.size(), std::size_t{150});
+    QVERIFY((back.points[120] - Eigen::Vector3f(20, 2, 1)).norm() < 1e-6);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestMapping)
+#include "test_mapping.moc"

@@ -1,0 +1,8 @@
+# Occupancy tests: fusion against OctoMap's own insertPointCloud (synthetic and real
+# scans), exports re-read independently, grid union against a voxel-wise reference.
+waterline_test(test_occupancy_fusion SOURCES test_occupancy_fusion.cpp
+  LIBS wl_occupancy wl_io LABELS occupancy real-data)
+waterline_test(test_occupancy_export SOURCES test_occupancy_export.cpp
+  LIBS wl_occupancy wl_io LABELS occupancy)
+waterline_test(test_grid_union SOURCES test_grid_union.cpp
+  LIBS wl_occupancy LABELS occupancy)

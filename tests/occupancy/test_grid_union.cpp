@@ -1,0 +1,123 @@
+// Grid union (Algorithm 3 line 13) against a voxel-by-voxel reference: every voxel known
+// to either grid gets max / clamped sum of the two log-odds, or the one known value.
+#include <octomap/OcTree.h>
+
+#include <QtTest/QtTest>
+
+#include <map>
+#include <tuple>
+
+#include "core/common/error.hpp"
+#include "core/occupancy/grid_union.hpp"
+#include "core/occupancy/occupancy_fusion.hpp"
+#include "tests/occupancy/synthetic_scans.hpp"
+
+using namespace wl;
+
+namespace {
+
+using VoxelMap = std::map<std::tuple<int, int, int>, float>;
+
+// All voxels of a tree with their log-odds (pruned leaves expanded).
+VoxelMap voxels(const octomap::OcTree& t) {
+  VoxelMap out;
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
+    const unsigned n = 1u << (t.getTreeDepth() - it.getDepth());
+    const double half = 0.5 * it.getSize() - 0.5 * t.getResolution();
+    const octomap::point3d c = it.getCoordinate();
+    const octomap::OcTreeKey k0 = t.coordToKey(c.x() - half, c.y() - half, c.z() - half);
+    for (unsigned z = 0; z < n; ++z)
+      for (unsigned y = 0; y < n; ++y)
+        for (unsigned x = 0; x < n; ++x) out[{k0[0] + x, k0[1] + y, k0[2] + z}] = it->getLogOdds();
+  }
+  return out;
+}
+
+// Two small grids that overlap in part: "LiDAR" from above, "sonar" from below.
+std::pair<std::unique_ptr<octomap::OcTree>, std::unique_ptr<octomap::OcTree>> twoGrids() {
+  OccupancyParams p;
+  p.voxel_size_m = 0.25;
+  p.max_range_m = 8;
+  test::SyntheticScanOptions a;
+  a.scans = 3;
+  a.channels = 8;
+  a.azimuth_steps = 200;
+  a.path_end_x_m = 6;
+  test::SyntheticScanOptions b = a;
+  b.seed = 9;
+  b.path_start_x_m = 3;
+  b.path_end_x_m = 10;
+  auto sa = test::makeSyntheticScans(a);
+  auto sb = test::makeSyntheticScans(b);
+  for (auto& s : sb.scans) s.origin_m.z() -= 2.0;  // a sensor below the waterline
+  return {fuseOccupancy(sa.dense, sa.scans, p).tree, fuseOccupancy(sb.dense, sb.scans, p).tree};
+}
+
+void checkPrunedAndCounted(const octomap::OcTree& t) {
+  QCOMPARE(t.size(), t.calcNumNodes());
+  for (auto it = t.begin_tree(), end = t.end_tree(); it != end; ++it)
+    if (t.nodeHasChildren(&*it)) QVERIFY(!t.isNodeCollapsible(&*it));
+}
+
+}  // namespace
+
+class TestGridUnion : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void unionMatchesVoxelwiseReference_data() {
+    QTest::addColumn<int>("rule");
+    QTest::newRow("sum") << int(UnionRule::SumLogOdds);
+    QTest::newRow("max") << int(UnionRule::MaxLogOdds);
+  }
+  void unionMatchesVoxelwiseReference() {
+    QFETCH(int, rule);
+    auto [a, b] = twoGrids();
+    const VoxelMap va = voxels(*a), vb = voxels(*b);
+    const auto u = occupancyUnion(*a, *b, UnionRule(rule));
+    const VoxelMap vu = voxels(*u);
+    const float lo = a->getClampingThresMinLog(), hi = a->getClampingThresMaxLog();
+    std::size_t both = 0;
+    VoxelMap expected = va;
+    for (const auto& [k, l] : vb) {
+      auto it = expected.find(k);
+      if (it == expected.end()) {
+        expected[k] = l;
+        continue;
+      }
+      ++both;
+      const float v = UnionRule(rule) == UnionRule::SumLogOdds ? it->second + l : std::max(it->second, l);
+      it->second = std::clamp(v, lo, hi);
+    }
+    qInfo("voxels: a %zu, b %zu, both %zu, union %zu", va.size(), vb.size(), both, vu.size());
+    QVERIFY(both > 1000);  // the grids really overlap
+    QCOMPARE(vu.size(), expected.size());
+    for (const auto& [k, l] : expected) {
+      auto it = vu.find(k);
+      QVERIFY(it != vu.end());
+      // Same float operations on both sides: exact.
+      QCOMPARE(it->second, l);
+    }
+    checkPrunedAndCounted(*u);
+    // The inputs are unchanged.
+    QVERIFY(voxels(*a) == va);
+  }
+
+  void unionWithEmptyIsIdentity() {
+    auto [a, b] = twoGrids();
+    octomap::OcTree empty(a->getResolution());
+    auto u = occupancyUnion(empty, *a);
+    QVERIFY(voxels(*u) == voxels(*a));
+    checkPrunedAndCounted(*u);
+    auto u2 = occupancyUnion(*a, empty);
+    QVERIFY(*u2 == *a);
+  }
+
+  void differentResolutionsAreRefused() {
+    octomap::OcTree a(0.1), b(0.2);
+    QVERIFY_THROWS_EXCEPTION(UsageError, mergeOccupancyInto(a, b));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestGridUnion)
+#include "test_grid_union.moc"

@@ -1,0 +1,162 @@
+// Exports: occupiedCentres against OctoMap's own isNodeOccupied on every voxel;
+// occupancy.bt re-read with octomap::OcTree::readBinary (same occupied voxels);
+// occupancy.ply re-read with an independent minimal PLY parser written here (header
+// and binary little-endian floats), probabilities compared with the tree.
+#include <octomap/OcTree.h>
+
+#include <QtTest/QtTest>
+
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/occupancy/occupancy_export.hpp"
+#include "core/occupancy/occupancy_fusion.hpp"
+#include "tests/common/test_support.hpp"
+#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/occupancy/tree_compare.hpp"
+
+using namespace wl;
+
+namespace {
+
+std::unique_ptr<octomap::OcTree> smallTree() {
+  test::SyntheticScanOptions opt;
+  opt.scans = 4;
+  opt.channels = 16;
+  opt.azimuth_steps = 500;
+  const auto set = test::makeSyntheticScans(opt);
+  OccupancyParams p;
+  p.voxel_size_m = 0.1;
+  p.max_range_m = 30;
+  return fuseOccupancy(set.dense, set.scans, p).tree;
+}
+
+struct PlyVertices {
+  std::vector<std::string> props;
+  std::vector<std::vector<float>> rows;
+};
+
+// Independent reader: "element vertex N", float properties only, binary_little_endian.
+PlyVertices readFloatPly(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (line != "ply") throw std::runtime_error("not a PLY");
+  PlyVertices v;
+  std::size_t n = 0;
+  bool in_vertex = false, binary = false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string w;
+    ls >> w;
+    if (w == "format") {
+      std::string f;
+      ls >> f;
+      binary = f == "binary_little_endian";
+    } else if (w == "element") {
+      std::string name;
+      ls >> name;
+      in_vertex = name == "vertex";
+      if (in_vertex) ls >> n;
+    } else if (w == "property" && in_vertex) {
+      std::string type, name;
+      ls >> type >> name;
+      if (type != "float" && type != "float32") throw std::runtime_error("non-float property");
+      v.props.push_back(name);
+    } else if (w == "end_header") {
+      break;
+    }
+  }
+  if (!binary) throw std::runtime_error("not binary little endian");
+  v.rows.assign(n, std::vector<float>(v.props.size()));
+  for (auto& r : v.rows) in.read(reinterpret_cast<char*>(r.data()), std::streamsize(r.size() * 4));
+  if (!in) throw std::runtime_error("truncated");
+  return v;
+}
+
+}  // namespace
+
+class TestOccupancyExport : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void occupiedCentresMatchIsNodeOccupied() {
+    auto tree = smallTree();
+    for (double threshold : {0.5, 0.7, 0.9}) {
+      tree->setOccupancyThres(threshold);
+      const auto expected = test::occupiedVoxelKeys(*tree);  // via OctoMap's isNodeOccupied
+      const OccupiedVoxels v = occupiedCentres(*tree, threshold);
+      QCOMPARE(v.centres.size(), expected.size());
+      QCOMPARE(v.probability.size(), v.centres.size());
+      for (std::size_t i = 0; i < v.centres.size(); ++i) {
+        const Eigen::Vector3f& c = v.centres.points[i];
+        const octomap::OcTreeKey k = tree->coordToKey(c.x(), c.y(), c.z());
+        QVERIFY(expected.count({k[0], k[1], k[2]}) == 1);
+        const octomap::OcTreeNode* n = tree->search(k);
+        QVERIFY(n != nullptr);
+        // float probability of a float log-odds: 1e-6 relative is float rounding.
+        QVERIFY(std::abs(v.probability[i] - float(n->getOccupancy())) < 1e-6f);
+        QVERIFY(v.probability[i] >= float(threshold) - 1e-6f);
+      }
+      qInfo("threshold %.2f: %zu occupied voxels", threshold, v.centres.size());
+    }
+    // A higher threshold gives a subset, and the tree was not re-fused (same size).
+    const std::size_t nodes = tree->size();
+    const auto low = occupiedCentres(*tree, 0.55), high = occupiedCentres(*tree, 0.9);
+    QVERIFY(high.centres.size() < low.centres.size());
+    QVERIFY(high.centres.size() > 0);
+    QCOMPARE(tree->size(), nodes);
+    QVERIFY_THROWS_EXCEPTION(UsageError, occupiedCentres(*tree, 1.0));
+  }
+
+  void btRoundTripKeepsOccupiedSet() {
+    auto tree = smallTree();
+    const auto dir = test::scratchDir("occupancy_bt");
+    for (double threshold : {0.5, 0.8}) {
+      const auto file = dir / "occupancy.bt";
+      const double saved = tree->getOccupancyThres();
+      writeOccupancyBt(file, *tree, threshold);
+      QCOMPARE(tree->getOccupancyThres(), saved);  // restored after writing
+      octomap::OcTree back(0.1);
+      QVERIFY(back.readBinary(file.string()));
+      QCOMPARE(back.getResolution(), tree->getResolution());
+      tree->setOccupancyThres(threshold);
+      const auto expected = test::occupiedVoxelKeys(*tree);
+      tree->setOccupancyThres(saved);
+      const auto got = test::occupiedVoxelKeys(back);
+      QVERIFY(!expected.empty());
+      QCOMPARE(got.size(), expected.size());
+      QVERIFY(got == expected);
+    }
+    // No temporary left behind.
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      (void)e;
+      ++files;
+    }
+    QCOMPARE(files, 1);
+  }
+
+  void plyHasCentresAndProbability() {
+    auto tree = smallTree();
+    const auto v = occupiedCentres(*tree, 0.6);
+    const auto file = test::scratchDir("occupancy_ply") / "occupancy.ply";
+    writeOccupancyPly(file, v);
+    const PlyVertices back = readFloatPly(file);
+    QCOMPARE(back.props, (std::vector<std::string>{"x", "y", "z", "probability"}));
+    QCOMPARE(back.rows.size(), v.centres.size());
+    for (std::size_t i = 0; i < back.rows.size(); ++i) {
+      QCOMPARE(back.rows[i][0], v.centres.points[i].x());
+      QCOMPARE(back.rows[i][3], v.probability[i]);
+      const octomap::OcTreeNode* n = tree->search(double(back.rows[i][0]), double(back.rows[i][1]),
+                                                  double(back.rows[i][2]));
+      QVERIFY(n != nullptr && tree->isNodeOccupied(n));
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestOccupancyExport)
+#include "test_occupancy_export.moc"

@@ -1,0 +1,117 @@
+// The one parameter table and ParameterSet: defaults, validation errors that name the
+// parameter and its range, JSON round trip, stage hashes.
+#include <QtTest/QtTest>
+
+#include <fstream>
+
+#include "core/common/error.hpp"
+#include "core/pipeline/parameter_set.hpp"
+#include "core/pipeline/parameter_table.hpp"
+#include "tests/common/test_support.hpp"
+
+using namespace wl;
+
+namespace {
+template <typename F>
+QString usageMessage(F&& f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return QString::fromStdString(e.what());
+  }
+  return {};
+}
+}  // namespace
+
+class TestParameters : public QObject {
+  Q_OBJECT
+ private slots:
+  void tableIsComplete() {
+    // CONTRACT.md flags exist with their names.
+    QCOMPARE(QString::fromStdString(parameterSpec("cell_size_m").flag()), QString("--cell-size"));
+    QCOMPARE(QString::fromStdString(parameterSpec("dt_s").flag()), QString("--dt"));
+    QCOMPARE(QString::fromStdString(parameterSpec("voxel_m").flag()), QString("--voxel"));
+    QCOMPARE(QString::fromStdString(parameterSpec("occupancy_threshold").flag()), QString("--occupancy-threshold"));
+    QCOMPARE(QString::fromStdString(parameterSpec("mesher").flag()), QString("--mesher"));
+    QCOMPARE(QString::fromStdString(parameterSpec("threads").flag()), QString("--threads"));
+    std::set<std::string> keys, flags;
+    for (const auto& s : parameterTable()) {
+      QVERIFY2(keys.insert(s.key).second, s.key.c_str());
+      QVERIFY2(flags.insert(s.flag()).second, s.flag().c_str());
+      QVERIFY2(!s.help.empty(), s.key.c_str());
+      // Every default passes its own validation.
+      QVERIFY2(validateParameter(s, s.default_value) == s.default_value || s.type == ParamType::Double,
+               s.key.c_str());
+    }
+    QCOMPARE(ParameterSet().getDouble("cell_size_m"), 0.18);
+    QCOMPARE(ParameterSet().getDouble("dt_s"), 1.0);
+    QCOMPARE(ParameterSet().getDouble("voxel_m"), 0.08);
+    const std::string md = parameterTableMarkdown();
+    QVERIFY(md.find("| `cell_size_m` | `--cell-size` | double | m | `0.18` |") != std::string::npos);
+  }
+
+  void validationNamesParameterAndRange() {
+    ParameterSet p;
+    QString m = usageMessage([&] { p.setFromText("cell_size_m", "-1"); });
+    QVERIFY2(m.contains("cell_size_m") && m.contains("--cell-size") && m.contains("[0.02, 5] m"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("dt_s", "abc"); });
+    QVERIFY2(m.contains("dt_s") && m.contains("not a number"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("icp_max_iterations", "2.5"); });
+    QVERIFY2(m.contains("not an integer"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("mesher", "marching"); });
+    QVERIFY2(m.contains("bpa|poisson|none"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("sonar_to_lidar_rpy_deg", "1,2"); });
+    QVERIFY2(m.contains("3 numbers"), qPrintable(m));
+    m = usageMessage([&] { p.set("no_such_thing", 1); });
+    QVERIFY2(m.contains("unknown parameter"), qPrintable(m));
+    // Failed sets leave the value alone.
+    QCOMPARE(p.getDouble("cell_size_m"), 0.18);
+    p.setFromText("sonar_to_lidar_translation_m", "0.1,-0.3,-1.2");
+    QCOMPARE(p.getVec3("sonar_to_lidar_translation_m").y(), -0.3);
+    p.setFromText("bpa_radii_m", "0.1,0.2");
+    QCOMPARE(p.getList("bpa_radii_m").size(), std::size_t{2});
+    QVERIFY(p.isSet("bpa_radii_m") && !p.isSet("voxel_m"));
+  }
+
+  void jsonRoundTripAndConfigFile() {
+    ParameterSet p;
+    p.set("cell_size_m", 0.3);
+    p.set("icp_metric", "point_to_plane");
+    const ParameterSet q = ParameterSet::fromJson(p.toJson());
+    QCOMPARE(q.toJson(), p.toJson());
+    const auto dir = test::scratchDir("parameters_config");
+    {
+      std::ofstream(dir / "ok.json") << R"({"parameters": {"dt_s": 0.5, "mesher": "bpa"}})";
+      std::ofstream(dir / "bad.json") << R"({"dt_s": 0.5,,})";
+      std::ofstream(dir / "range.json") << R"({"voxel_m": 7})";
+    }
+    ParameterSet c;
+    c.mergeConfigFile(dir / "ok.json");
+    QCOMPARE(c.getDouble("dt_s"), 0.5);
+    QCOMPARE(QString::fromStdString(c.getString("mesher")), QString("bpa"));
+    bool input_error = false;
+    try {
+      c.mergeConfigFile(dir / "bad.json");
+    } catch (const InputError& e) {
+      input_error = e.byteOffset().has_value() && e.file() == dir / "bad.json";
+    }
+    QVERIFY(input_error);
+    const QString m = usageMessage([&] { c.mergeConfigFile(dir / "range.json"); });
+    QVERIFY2(m.contains("range.json") && m.contains("voxel_m"), qPrintable(m));
+  }
+
+  void stageHashesChangeOnlyWithTheirParameters() {
+    ParameterSet a, b;
+    b.set("occupancy_threshold", 0.7);
+    QCOMPARE(a.hashOfStages({kStageRegistration}), b.hashOfStages({kStageRegistration}));
+    QCOMPARE(a.hashOfStages({kStageOccupancy}), b.hashOfStages({kStageOccupancy}));
+    QVERIFY(a.hashOfStages({kStageOccupancyExport}) != b.hashOfStages({kStageOccupancyExport}));
+    b.set("threads", 1);  // affects no result
+    QCOMPARE(a.hashOfStages({kStageRegistration, kStageDense}), b.hashOfStages({kStageRegistration, kStageDense}));
+    b.set("cell_size_m", 0.3);
+    QVERIFY(a.hashOfStages({kStageRegistration}) != b.hashOfStages({kStageRegistration}));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestParameters)
+#include "test_parameters.moc"

@@ -1,0 +1,213 @@
+// core/pipeline: the staged reconstruction on a synthetic scan folder: outputs and
+// report.json keys (CONTRACT.md), trajectory accuracy, stage caching (a second run skips
+// registration; a changed occupancy threshold re-runs only what depends on it),
+// cancellation within a second without half-written outputs, and sweep.json.
+#include <QtTest/QtTest>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "core/common/error.hpp"
+#include "core/io/ply.hpp"
+#include "core/io/tum.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/pipeline/registration_stage.hpp"
+#include "core/pipeline/sweep.hpp"
+#include "tests/common/test_support.hpp"
+#include "tests/mapping/synthetic_scene.hpp"
+
+using namespace wl;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Stands in for the occupancy-export stage (threshold + export) until it exists: reads
+// dense.ply and writes the points whose scan index is odd; its hash depends on
+// occupancy_threshold, so it must re-run alone when the threshold changes.
+class ThresholdProbeStage : public Stage {
+ public:
+  std::string name() const override { return kStageOccupancyExport; }
+  std::vector<std::string> inputs() const override { return {kStageDense}; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override { return m != ReconstructMode::Online; }
+  std::vector<std::string> outputs() const override { return {"probe.txt"}; }
+  nlohmann::json run(StageContext& ctx) override {
+    const PointCloud c = readPlyCloud(ctx.upstream(kStageDense).dir / "dense.ply");
+    std::ofstream(ctx.dir / "probe.txt") << c.size() << " " << ctx.params.getDouble("occupancy_threshold");
+    return {{"points", c.size()}};
+  }
+};
+
+Pipeline pipelineWithProbe() {
+  auto stages = defaultStages();
+  stages.push_back(std::make_unique<ThresholdProbeStage>());
+  return Pipeline(std::move(stages));
+}
+
+const StageRecord& stageOf(const ReconstructResult& r, const std::string& name) {
+  for (const auto& s : r.stages)
+    if (s.name == name) return s;
+  throw Error("stage " + name + " missing");
+}
+
+bool noTempFiles(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) return false;
+  return true;
+}
+
+}  // namespace
+
+class TestPipeline : public QObject {
+  Q_OBJECT
+  fs::path scans_;
+  Trajectory truth_;
+
+ private slots:
+  void initTestCase() {
+    scans_ = test::scratchDir("pipeline_scans");
+    truth_ = test::writeSyntheticFolder(scans_, 151, {40, 41}, 25.0f);  // 15 s, two sky scans
+  }
+
+  void offlineOutputsAndReport() {
+    const fs::path out = test::scratchDir("pipeline_offline");
+    ReconstructOptions o;
+    o.input = scans_;
+    o.out_dir = out;
+    o.mode = ReconstructMode::Offline;
+    const ReconstructResult r = reconstruct(o, Progress::null());
+    for (const char* f : {"trajectory.tum", "map.ply", "dense.ply", "report.json"})
+      QVERIFY2(fs::exists(out / f), f);
+    QVERIFY(noTempFiles(out));
+    const auto& rep = r.report;
+    // CONTRACT.md keys.
+    QVERIFY(rep["stages"]["registration"]["wall_s"].is_number());
+    QVERIFY(rep["stages"]["dense"]["wall_s"].is_number());
+    QVERIFY(rep["peak_rss_mb"].get<double>() > 1);
+    QCOMPARE(rep["scans"]["read"].get<int>(), 18);  // 0,10,...,150 + sky 40, 41
+    QCOMPARE(rep["scans"]["used"].get<int>(), 16);
+    QCOMPARE(rep["scans"]["rejected"].get<int>(), 2);
+    QCOMPARE(rep["scans"]["rejected_by_reason"]["too_few_points"].get<int>(), 2);
+    QVERIFY(rep["icp"]["goodness_mean"].get<double>() > 0.5);
+    QVERIFY(rep["icp"]["iterations_mean"].get<double>() >= 1);
+    QCOMPARE(rep["scans_detail"].size(), std::size_t{18});
+    QCOMPARE(rep["scans_detail"][4]["status"].get<std::string>(), std::string("too_few_points"));
+    QCOMPARE(rep["parameters"]["cell_size_m"].get<double>(), 0.18);
+    // Trajectory in the first scan's frame, within 0.1 m of the truth (18 m path).
+    const Trajectory est = readTum(out / "trajectory.tum");
+    QCOMPARE(est.size(), std::size_t{16});
+    for (const auto& p : est) {
+      const Pose t = test::truePose(0).inverse() * test::truePose(p.t);
+      QVERIFY2((p.pose.translation() - t.translation()).norm() < 0.1, qPrintable(QString::number(p.t)));
+    }
+    // dense.ply: every raw return of the used scans (all within dense_max_range_m).
+    const PointCloud dense = readPlyCloud(out / "dense.ply");
+    QCOMPARE(static_cast<std::uint64_t>(dense.size()), rep["stages"]["dense"]["points"].get<std::uint64_t>());
+    const ScanSequence seq = ScanSequence::open(scans_);
+    std::size_t expected = 0;
+    for (const auto& d : rep["scans_detail"])
+      if (d["used"].get<bool>()) expected += seq.load(d["index"].get<std::size_t>()).size();
+    QCOMPARE(dense.size(), expected);
+  }
+
+  void cachingSkipsUnchangedStages() {
+    const fs::path out = test::scratchDir("pipeline_cache");
+    const Pipeline pl = pipelineWithProbe();
+    ReconstructOptions o;
+    o.input = scans_;
+    o.out_dir = out;
+    const ReconstructResult a = pl.run(o, Progress::null());
+    QVERIFY(!stageOf(a, "registration").cached && !stageOf(a, "occupancy_export").cached);
+    // Same parameters: nothing runs.
+    const ReconstructResult b = pl.run(o, Progress::null());
+    QVERIFY(stageOf(b, "registration").cached);
+    QVERIFY(stageOf(b, "dense").cached);
+    QVERIFY(stageOf(b, "occupancy_export").cached);
+    QVERIFY(b.report["stages"]["registration"]["cached"].get<bool>());
+    QCOMPARE(b.report["scans"]["used"], a.report["scans"]["used"]);  // report from the cache
+    // A changed occupancy threshold re-runs only the stage that reads it.
+    o.params.set("occupancy_threshold", 0.65);
+    const ReconstructResult c = pl.run(o, Progress::null());
+    QVERIFY(stageOf(c, "registration").cached);
+    QVERIFY(stageOf(c, "dense").cached);
+    QVERIFY(!stageOf(c, "occupancy_export").cached);
+    std::string probe;
+    std::getline(std::ifstream(out / "probe.txt"), probe);
+    QVERIFY2(probe.find("0.65") != std::string::npos, probe.c_str());
+    // A changed cell size re-runs registration and everything after it.
+    o.params.set("cell_size_m", 0.3);
+    const ReconstructResult d = pl.run(o, Progress::null());
+    QVERIFY(!stageOf(d, "registration").cached && !stageOf(d, "dense").cached);
+    // Online mode: dense.ply of the earlier run is removed, never mixed in.
+    o.mode = ReconstructMode::Online;
+    pl.run(o, Progress::null());
+    QVERIFY(!fs::exists(out / "dense.ply") && fs::exists(out / "trajectory.tum"));
+    QVERIFY(noTempFiles(out));
+  }
+
+  void cancellationStopsQuicklyAndLeavesNoPartialFile() {
+    for (const std::string when : {"registration", "dense"}) {
+      const fs::path out = test::scratchDir("pipeline_cancel_" + when);
+      ReconstructOptions o;
+      o.input = scans_;
+      o.out_dir = out;
+      o.params.set("dt_s", 0.0);  // every scan: long enough to cancel in the middle
+      Progress progress;
+      std::atomic<bool> asked{false};
+      std::chrono::steady_clock::time_point t_cancel;
+      progress.setCallback([&](const std::string& stage, double f, const std::string&) {
+        if (!asked && stage == when && f > 0.3) {
+          asked = true;
+          t_cancel = std::chrono::steady_clock::now();
+          std::thread([&progress] { progress.cancel(); }).detach();  // as a GUI button would
+        }
+      });
+      bool cancelled = false;
+      try {
+        reconstruct(o, progress);
+      } catch (const CancelledError&) {
+        cancelled = true;
+      }
+      QVERIFY2(cancelled, when.c_str());
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cancel).count();
+      QVERIFY2(s < 1.0, qPrintable(QString("stopped %1 s after cancel").arg(s)));
+      QVERIFY(noTempFiles(out));
+      QVERIFY(!fs::exists(out / "report.json"));
+      QVERIFY(!fs::exists(out / "dense.ply"));
+      if (when == "registration") QVERIFY(!fs::exists(out / "trajectory.tum"));
+      else QVERIFY(readTum(out / "trajectory.tum").size() > 100);  // registration finished whole
+    }
+  }
+
+  void sweepReportsConvergence() {
+    const fs::path out = test::scratchDir("pipeline_sweep");
+    SweepOptions o;
+    o.input = scans_;
+    o.out_dir = out;
+    o.dt_s = {1.0, 0.5, 0.2};
+    o.cell_size_m = {0.18};
+    const auto j = runSweep(o, Progress::null());
+    QVERIFY(fs::exists(out / "sweep.json"));
+    QCOMPARE(j["runs"].size(), std::size_t{3});
+    for (const auto& r : j["runs"]) {
+      QVERIFY(r["wall_s"].get<double>() > 0);
+      const double diff = r["diff_to_finest_dt"]["rms_m"].get<double>();
+      if (r["dt_s"].get<double>() == 0.2) QCOMPARE(diff, 0.0);
+      else QVERIFY2(diff < 0.1 && r["diff_to_finest_dt"]["common_poses"].get<int>() > 10, qPrintable(QString::number(diff)));
+      QVERIFY(fs::exists(out / r["trajectory"].get<std::string>()));
+    }
+    // Impossible values are usage errors naming the parameter.
+    o.dt_s = {-1};
+    bool usage = false;
+    try {
+      runSweep(o, Progress::null());
+    } catch (const UsageError& e) {
+      usage = std::string(e.what()).find("dt_s") != std::string::npos;
+    }
+    QVERIFY(usage);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPipeline)
+#include "test_pipeline.moc"

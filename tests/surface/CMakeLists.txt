@@ -1,0 +1,9 @@
+# core/surface: normals, ball pivoting, Poisson, clean-up, mesh exports.
+set(_surface_libs waterline::core)
+waterline_test(test_surface_normals SOURCES test_normals.cpp
+  LIBS ${_surface_libs} pcl_common pcl_kdtree LABELS surface)
+target_include_directories(test_surface_normals SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
+waterline_test(test_surface_ball_pivoting SOURCES test_ball_pivoting.cpp LIBS ${_surface_libs} LABELS surface TIMEOUT 600)
+waterline_test(test_surface_poisson SOURCES test_poisson.cpp LIBS ${_surface_libs} LABELS surface TIMEOUT 600)
+waterline_test(test_surface_cleanup SOURCES test_mesh_cleanup.cpp LIBS ${_surface_libs} LABELS surface)
+waterline_test(test_surface_export SOURCES test_mesh_export.cpp LIBS ${_surface_libs} LABELS surface)

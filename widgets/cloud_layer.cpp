@@ -1,0 +1,192 @@
+#include "widgets/cloud_layer.hpp"
+
+#include <algorithm>
+#include <utility>
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+
+namespace wl::widgets {
+namespace {
+
+constexpr const char* kHeightArray = "height_m";
+constexpr const char* kIntensityArray = "intensity";
+
+// Value at quantile q (0..1) of v, by partial sort of a copy.
+double quantile(std::vector<float> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+CloudLayer::CloudLayer(QString name, QObject* parent)
+    : Layer(std::move(name), parent),
+      poly_(vtkSmartPointer<vtkPolyData>::New()),
+      mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
+      actor_(vtkSmartPointer<vtkActor>::New()),
+      scalar_bar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+  poly_->SetPoints(vtkSmartPointer<vtkPoints>::New());
+  poly_->SetVerts(vtkSmartPointer<vtkCellArray>::New());
+  mapper_->SetInputData(poly_);
+  mapper_->SetScalarModeToUsePointFieldData();
+  mapper_->SetColorModeToMapScalars();
+  actor_->SetMapper(mapper_);
+  actor_->GetProperty()->SetPointSize(static_cast<float>(point_size_px_));
+  actor_->GetProperty()->SetLighting(false);
+  actor_->PickableOn();
+
+  scalar_bar_->SetNumberOfLabels(5);
+  scalar_bar_->SetMaximumWidthInPixels(90);
+  scalar_bar_->SetMaximumHeightInPixels(400);
+  scalar_bar_->SetPosition(0.90, 0.1);
+  scalar_bar_->SetWidth(0.08);
+  scalar_bar_->SetHeight(0.8);
+  scalar_bar_->GetTitleTextProperty()->SetFontSize(14);
+  scalar_bar_->GetLabelTextProperty()->SetFontSize(12);
+  scalar_bar_->UnconstrainedFontSizeOn();
+  addSceneProp(actor_);
+  addOverlayProp(scalar_bar_);
+  updateColouring();
+}
+
+CloudLayer::~CloudLayer() = default;
+
+void CloudLayer::setCloud(const PointCloud& cloud) {
+  cloud.checkConsistent();
+  const auto n = static_cast<vtkIdType>(cloud.size());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(n);
+  auto height = vtkSmartPointer<vtkFloatArray>::New();
+  height->SetName(kHeightArray);
+  height->SetNumberOfValues(n);
+  std::vector<float> zs(cloud.size());
+  bounds_ = Bounds3f{};
+  for (vtkIdType i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = cloud.points[static_cast<std::size_t>(i)];
+    points->SetPoint(i, p.x(), p.y(), p.z());
+    height->SetValue(i, p.z());
+    zs[static_cast<std::size_t>(i)] = p.z();
+    if (p.allFinite()) bounds_.extend(p);
+  }
+  // One vertex cell per point: offsets 0..n, connectivity 0..n-1.
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, connectivity);
+
+  auto fresh = vtkSmartPointer<vtkPolyData>::New();
+  fresh->SetPoints(points);
+  fresh->SetVerts(verts);
+  fresh->GetPointData()->AddArray(height);
+  has_intensity_ = cloud.hasIntensity();
+  if (has_intensity_) {
+    auto intensity = vtkSmartPointer<vtkFloatArray>::New();
+    intensity->SetName(kIntensityArray);
+    intensity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      intensity->SetValue(i, cloud.intensity[static_cast<std::size_t>(i)]);
+    fresh->GetPointData()->AddArray(intensity);
+    intensity_range_ = {quantile(cloud.intensity, 0.01), quantile(cloud.intensity, 0.99)};
+  }
+  if (bounds_.valid()) height_range_ = {bounds_.min.z(), bounds_.max.z()};
+  poly_->ShallowCopy(fresh);
+  poly_->Modified();
+  point_count_ = cloud.size();
+  updateColouring();
+  emit changed();
+}
+
+
+CloudColouring CloudLayer::effectiveColouring() const {
+  if (colouring_ == CloudColouring::Intensity && !has_intensity_) return CloudColouring::Uniform;
+  return colouring_;
+}
+
+std::pair<double, double> CloudLayer::scalarRange() const {
+  return effectiveColouring() == CloudColouring::Intensity ? intensity_range_ : height_range_;
+}
+
+void CloudLayer::setColouring(CloudColouring c) {
+  if (c == colouring_) return;
+  colouring_ = c;
+  updateColouring();
+  emit changed();
+}
+
+void CloudLayer::setColourMap(ColourMap map) {
+  if (map == map_) return;
+  map_ = map;
+  updateColouring();
+  emit changed();
+}
+
+void CloudLayer::setUniformColour(const QColor& c) {
+  uniform_colour_ = c;
+  updateColouring();
+  emit changed();
+}
+
+void CloudLayer::setPointSize(double pixels) {
+  pixels = std::clamp(pixels, 1.0, 64.0);
+  if (pixels == point_size_px_) return;
+  point_size_px_ = pixels;
+  actor_->GetProperty()->SetPointSize(static_cast<float>(pixels));
+  emit changed();
+}
+
+void CloudLayer::setScalarBarVisible(bool visible) {
+  scalar_bar_wanted_ = visible;
+  applyVisibility();
+  emit changed();
+}
+
+std::optional<Bounds3f> CloudLayer::bounds() const {
+  if (point_count_ == 0 || !bounds_.valid()) return std::nullopt;
+  return bounds_;
+}
+
+void CloudLayer::applyVisibility() {
+  actor_->SetVisibility(isVisible());
+  scalar_bar_->SetVisibility(isVisible() && scalar_bar_wanted_ &&
+                             effectiveColouring() != CloudColouring::Uniform && point_count_ > 0);
+}
+
+void CloudLayer::updateColouring() {
+  const CloudColouring c = effectiveColouring();
+  if (c == CloudColouring::Uniform) {
+    mapper_->ScalarVisibilityOff();
+    actor_->GetProperty()->SetColor(uniform_colour_.redF(), uniform_colour_.greenF(),
+                                    uniform_colour_.blueF());
+  } else {
+    const auto [lo, hi] = scalarRange();
+    auto lut = makeLookupTable(map_, lo, hi);
+    mapper_->ScalarVisibilityOn();
+    mapper_->SelectColorArray(c == CloudColouring::Height ? kHeightArray : kIntensityArray);
+    mapper_->SetLookupTable(lut);
+    mapper_->UseLookupTableScalarRangeOn();
+    scalar_bar_->SetLookupTable(lut);
+    scalar_bar_->SetTitle(c == CloudColouring::Height ? qPrintable(tr("height [m]"))
+                                                      : qPrintable(tr("intensity")));
+  }
+  mapper_->Modified();
+  applyVisibility();
+}
+
+}  // namespace wl::widgets

@@ -1,0 +1,72 @@
+#pragma once
+// A point cloud drawn as vertices, coloured by height (z), by intensity, or in one
+// colour, through a named colour map with a scalar bar. Point size in screen pixels.
+#include <QColor>
+#include <vtkActor.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+
+#include "core/geometry/point_cloud.hpp"
+#include "widgets/colour_map.hpp"
+#include "widgets/layer.hpp"
+
+class vtkPolyData;
+class vtkPolyDataMapper;
+
+namespace wl::widgets {
+
+enum class CloudColouring { Height, Intensity, Uniform };
+
+class CloudLayer : public Layer {
+  Q_OBJECT
+ public:
+  explicit CloudLayer(QString name, QObject* parent = nullptr);
+  ~CloudLayer() override;
+
+  // Copies the points (and intensity, when present) into VTK arrays.
+  void setCloud(const PointCloud& cloud);
+  std::size_t pointCount() const { return point_count_; }
+  bool hasIntensity() const { return has_intensity_; }
+
+  void setColouring(CloudColouring c);
+  CloudColouring colouring() const { return colouring_; }
+  // The colouring actually drawn: Intensity falls back to Uniform for clouds without it.
+  CloudColouring effectiveColouring() const;
+  void setColourMap(ColourMap map);
+  ColourMap colourMap() const { return map_; }
+  void setUniformColour(const QColor& c);
+  void setPointSize(double pixels);
+  double pointSize() const { return point_size_px_; }
+  void setScalarBarVisible(bool visible);
+
+  // Range of the scalar mapped to the colour map: height min..max, or the 1st..99th
+  // intensity percentile (real intensities have a few very bright returns).
+  std::pair<double, double> scalarRange() const;
+
+  std::optional<Bounds3f> bounds() const override;
+  vtkActor* actor() const { return actor_; }
+  vtkScalarBarActor* scalarBar() const { return scalar_bar_; }
+
+ protected:
+  void applyVisibility() override;
+
+ private:
+  void updateColouring();
+
+  vtkSmartPointer<vtkPolyData> poly_;
+  vtkSmartPointer<vtkPolyDataMapper> mapper_;
+  vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkScalarBarActor> scalar_bar_;
+  CloudColouring colouring_ = CloudColouring::Height;
+  ColourMap map_ = ColourMap::Viridis;
+  QColor uniform_colour_{220, 220, 220};
+  double point_size_px_ = 2.0;
+  bool scalar_bar_wanted_ = true;
+  bool has_intensity_ = false;
+  std::size_t point_count_ = 0;
+  Bounds3f bounds_;
+  std::pair<double, double> height_range_{0.0, 1.0};
+  std::pair<double, double> intensity_range_{0.0, 1.0};
+};
+
+}  // namespace wl::widgets

@@ -1,0 +1,19 @@
+#pragma once
+// Named colour maps as VTK lookup tables (256 entries). Viridis and Inferno are the
+// perceptually uniform maps of matplotlib (van der Walt and Smith), sampled at their
+// published 9/10-step hex stops; CoolWarm is Moreland's diverging map (blue low, red
+// high: the occupancy-probability map of issue 5).
+#include <QString>
+#include <QStringList>
+#include <vtkSmartPointer.h>
+
+class vtkLookupTable;
+
+namespace wl::widgets {
+
+enum class ColourMap { Viridis, Inferno, CoolWarm, Grey };
+
+vtkSmartPointer<vtkLookupTable> makeLookupTable(ColourMap map, double min, double max);
+QString colourMapName(ColourMap map);  // not translated: an identifier for settings
+
+}  // namespace wl::widgets

@@ -1,0 +1,53 @@
+#pragma once
+// A layer is one thing drawn in a Viewport (a cloud, a trajectory, later an occupancy
+// grid or a mesh). It owns its VTK props, which are fixed at construction: the viewport
+// adds them to its renderer once and removes them when the layer goes away. What a layer
+// shows changes through its own setters, which emit changed() so every viewport showing
+// it repaints. Subclasses: CloudLayer, TrajectoryLayer (occupancy and mesh layers later).
+#include <QObject>
+#include <QString>
+#include <optional>
+#include <vector>
+#include <vtkSmartPointer.h>
+
+#include "core/geometry/bounds.hpp"
+
+class vtkProp;
+
+namespace wl::widgets {
+
+class Layer : public QObject {
+  Q_OBJECT
+ public:
+  explicit Layer(QString name, QObject* parent = nullptr);
+  ~Layer() override;
+
+  const QString& name() const { return name_; }
+  bool isVisible() const { return visible_; }
+  void setVisible(bool visible);
+
+  // 3-D props (actors) drawn in the scene, and 2-D overlays (scalar bars, legends).
+  const std::vector<vtkSmartPointer<vtkProp>>& sceneProps() const { return scene_props_; }
+  const std::vector<vtkSmartPointer<vtkProp>>& overlayProps() const { return overlay_props_; }
+
+  // World bounds of what the layer shows, for "reset view"; nullopt when empty.
+  virtual std::optional<Bounds3f> bounds() const = 0;
+
+ signals:
+  // Something visible changed: viewports showing the layer repaint.
+  void changed();
+
+ protected:
+  void addSceneProp(vtkProp* prop);
+  void addOverlayProp(vtkProp* prop);
+  // Called by setVisible(); overlays may stay hidden when the subclass wants.
+  virtual void applyVisibility();
+
+ private:
+  QString name_;
+  bool visible_ = true;
+  std::vector<vtkSmartPointer<vtkProp>> scene_props_;
+  std::vector<vtkSmartPointer<vtkProp>> overlay_props_;
+};
+
+}  // namespace wl::widgets

@@ -1,0 +1,75 @@
+#pragma once
+// The 3-D view: a QOpenGLWidget hosting a vtkGenericOpenGLRenderWindow (our own Qt6
+// host; Debian's VTK Qt module is Qt5-only, ARCHITECTURE.md "Verified build facts").
+// Mouse, wheel and keys reach a vtkGenericRenderWindowInteractor with ViewportStyle
+// (rotate, pan, zoom; r reset view; p pick). Sizes are in device pixels, so high-DPI
+// screens render at full resolution. Several viewports can live in one window: each has
+// its own context, render window and renderer. Layers are shared objects; a viewport
+// only adds their props to its renderer.
+// Call wl::widgets::setDefaultSurfaceFormat() before the QApplication is constructed.
+#include <QColor>
+#include <QList>
+#include <QOpenGLWidget>
+#include <QVector3D>
+#include <memory>
+#include <optional>
+
+#include "widgets/layer.hpp"
+
+class vtkRenderer;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderWindowInteractor;
+class QSurface;
+
+namespace wl::widgets {
+
+class Viewport : public QOpenGLWidget {
+  Q_OBJECT
+ public:
+  explicit Viewport(QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  vtkRenderer* renderer() const;
+  vtkGenericOpenGLRenderWindow* renderWindow() const;
+  vtkRenderWindowInteractor* interactor() const;
+
+  // Shows a layer. A layer without a QObject parent becomes a child of the viewport.
+  void addLayer(Layer* layer);
+  void removeLayer(Layer* layer);
+  QList<Layer*> layers() const;
+
+  // Frames the visible layers (falls back to VTK's prop bounds when none has bounds).
+  void resetCamera();
+  // Vertical gradient background.
+  void setBackground(const QColor& bottom, const QColor& top);
+
+  // The world point drawn nearest to pos (logical widget pixels); nullopt if none there.
+  std::optional<QVector3D> pickPoint(const QPoint& pos);
+
+  // Number of frames painted so far (tests wait on it).
+  int frameCount() const { return frames_; }
+
+ signals:
+  void pointPicked(const QVector3D& world);
+  void frameRendered();
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void resizeGL(int w, int h) override;
+  bool event(QEvent* e) override;
+
+ private:
+  void releaseGraphics();
+  void syncSize();
+  void pickAtDisplay(int x, int y);
+
+  struct Vtk;
+  std::unique_ptr<Vtk> vtk_;
+  QSurface* surface_ = nullptr;
+  bool gl_ready_ = false;
+  bool camera_set_ = false;
+  int frames_ = 0;
+};
+
+}  // namespace wl::widgets
