@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates file
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqt6opengl6-dev qt6-qpa-plugins libgl-dev libglx-mesa0 libgl1-mesa-dri
+  libqt6opengl6-dev qt6-qpa-plugins libqt6svg6 libgl-dev libglx-mesa0 libgl1-mesa-dri
   libvtk9-dev libpcl-dev liboctomap-dev libcgal-dev libgmp-dev libmpfr-dev
   libeigen3-dev libtbb-dev libembree-dev libnanoflann-dev libpcap-dev
   nlohmann-json3-dev libcli11-dev

@@ -147,8 +147,12 @@ void CloudLayer::setPointSize(double pixels) {
   pixels = std::clamp(pixels, 1.0, 64.0);
   if (pixels == point_size_px_) return;
   point_size_px_ = pixels;
-  actor_->GetProperty()->SetPointSize(static_cast<float>(pixels));
+  applyPixelSizes();
   emit changed();
+}
+
+void CloudLayer::applyPixelSizes() {
+  actor_->GetProperty()->SetPointSize(static_cast<float>(point_size_px_ * devicePixelRatio()));
 }
 
 void CloudLayer::setScalarBarVisible(bool visible) {

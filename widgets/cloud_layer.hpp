@@ -35,7 +35,7 @@ class CloudLayer : public Layer {
   void setColourMap(ColourMap map);
   ColourMap colourMap() const { return map_; }
   void setUniformColour(const QColor& c);
-  void setPointSize(double pixels);
+  void setPointSize(double pixels);  // logical pixels (scaled by the device pixel ratio)
   double pointSize() const { return point_size_px_; }
   void setScalarBarVisible(bool visible);
 
@@ -49,6 +49,7 @@ class CloudLayer : public Layer {
 
  protected:
   void applyVisibility() override;
+  void applyPixelSizes() override;
 
  private:
   void updateColouring();

@@ -16,6 +16,13 @@ void Layer::setVisible(bool visible) {
   emit changed();
 }
 
+void Layer::setDevicePixelRatio(double ratio) {
+  if (!(ratio > 0) || ratio == device_pixel_ratio_) return;
+  device_pixel_ratio_ = ratio;
+  applyPixelSizes();
+  emit changed();
+}
+
 void Layer::addSceneProp(vtkProp* prop) { scene_props_.emplace_back(prop); }
 
 void Layer::addOverlayProp(vtkProp* prop) { overlay_props_.emplace_back(prop); }

@@ -30,6 +30,11 @@ class Layer : public QObject {
   const std::vector<vtkSmartPointer<vtkProp>>& sceneProps() const { return scene_props_; }
   const std::vector<vtkSmartPointer<vtkProp>>& overlayProps() const { return overlay_props_; }
 
+  // Device pixels per logical pixel of the viewport showing the layer (high-DPI):
+  // sizes given in pixels (point size, line width) are scaled by it.
+  void setDevicePixelRatio(double ratio);
+  double devicePixelRatio() const { return device_pixel_ratio_; }
+
   // World bounds of what the layer shows, for "reset view"; nullopt when empty.
   virtual std::optional<Bounds3f> bounds() const = 0;
 
@@ -42,10 +47,13 @@ class Layer : public QObject {
   void addOverlayProp(vtkProp* prop);
   // Called by setVisible(); overlays may stay hidden when the subclass wants.
   virtual void applyVisibility();
+  // Called when the device pixel ratio changes: re-apply pixel sizes.
+  virtual void applyPixelSizes() {}
 
  private:
   QString name_;
   bool visible_ = true;
+  double device_pixel_ratio_ = 1.0;
   std::vector<vtkSmartPointer<vtkProp>> scene_props_;
   std::vector<vtkSmartPointer<vtkProp>> overlay_props_;
 };

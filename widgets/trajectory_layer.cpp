@@ -103,8 +103,13 @@ void TrajectoryLayer::setMarkerRadius(double radius_m) {
 }
 
 void TrajectoryLayer::setLineWidth(double pixels) {
-  line_actor_->GetProperty()->SetLineWidth(static_cast<float>(pixels));
+  line_width_px_ = pixels;
+  applyPixelSizes();
   emit changed();
+}
+
+void TrajectoryLayer::applyPixelSizes() {
+  line_actor_->GetProperty()->SetLineWidth(static_cast<float>(line_width_px_ * devicePixelRatio()));
 }
 
 std::optional<Bounds3f> TrajectoryLayer::bounds() const {

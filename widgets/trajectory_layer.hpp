@@ -33,6 +33,7 @@ class TrajectoryLayer : public Layer {
 
  protected:
   void applyVisibility() override;
+  void applyPixelSizes() override;
 
  private:
   void updateMarkers();
@@ -48,6 +49,7 @@ class TrajectoryLayer : public Layer {
   std::size_t pose_count_ = 0, rejected_count_ = 0;
   int current_ = -1;
   double marker_radius_m_ = 0.0;
+  double line_width_px_ = 2.0;
   Bounds3f bounds_;
 };
 

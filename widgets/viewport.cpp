@@ -188,6 +188,7 @@ void Viewport::syncSize() {
     v.interactor->SetSize(w, h);
   }
   v.window->SetDPI(static_cast<int>(std::lround(72 * dpr)));  // text scales with the screen
+  for (auto& e : v.entries) e.layer->setDevicePixelRatio(dpr);  // point sizes, line widths
 }
 
 void Viewport::initializeGL() {

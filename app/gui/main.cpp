@@ -6,6 +6,7 @@
 #include <QScreen>
 #include <QTranslator>
 #include <cstdio>
+#include <string>
 
 #include "app/gui/demo_source.hpp"
 #include "app/gui/main_window.hpp"
@@ -32,32 +33,62 @@ int fail(const QString& message, int code) {
   return code;
 }
 
+struct Options {
+  QCommandLineOption demo{QStringLiteral("demo"), QCoreApplication::translate("main", "Open the demo input.")};
+  QCommandLineOption shot{QStringLiteral("screenshot"), QCoreApplication::translate("main", "Render the window once the input is shown, save it as PNG and exit."), QStringLiteral("FILE.png")};
+  QCommandLineOption scan{QStringLiteral("scan"), QCoreApplication::translate("main", "Show scan N (1-based) first."), QStringLiteral("N")};
+  QCommandLineOption colour{QStringLiteral("colour-by"), QCoreApplication::translate("main", "Colour points by height, intensity or uniform."), QStringLiteral("MODE")};
+  QCommandLineOption size{QStringLiteral("window-size"), QCoreApplication::translate("main", "Window size for the screenshot, e.g. 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800")};
+  QCommandLineOption accumulate{QStringLiteral("accumulate"), QCoreApplication::translate("main", "Show all scans up to the current one merged.")};
+  QCommandLineOption point_size{QStringLiteral("point-size"), QCoreApplication::translate("main", "Point size in pixels."), QStringLiteral("PX")};
+
+  void addTo(QCommandLineParser& parser) const {
+    parser.setApplicationDescription(QCoreApplication::translate("main", "Inspection workbench for partially submerged marine structures."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("input"), QCoreApplication::translate("main", "Mission directory or folder of scans (PCD, PLY, KITTI .bin)."), QStringLiteral("[INPUT]"));
+    for (const auto* o : {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size}) parser.addOption(*o);
+  }
+};
+
+void setApplicationInfo() {
+  QCoreApplication::setApplicationName(QStringLiteral("waterline"));
+  QCoreApplication::setOrganizationName(QStringLiteral("Waterline"));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(wl::kVersion));
+}
+
+// --help and --version need no display: answer them before a QApplication exists.
+bool wantsHelpOrVersion(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (wantsHelpOrVersion(argc, argv)) {
+    QCoreApplication core(argc, argv);
+    setApplicationInfo();
+    QCommandLineParser parser;
+    Options().addTo(parser);
+    parser.process(core);  // prints and exits
+    return 0;
+  }
   wl::widgets::setDefaultSurfaceFormat();  // before QApplication (ARCHITECTURE.md)
   QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("waterline"));
-  QApplication::setOrganizationName(QStringLiteral("Waterline"));
-  QApplication::setApplicationVersion(QString::fromLatin1(wl::kVersion));
+  setApplicationInfo();
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/waterline.svg")));
   QApplication::setDesktopFileName(QStringLiteral("org.waterline.Waterline"));
   installTranslators(app);
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QApplication::translate("main", "Inspection workbench for partially submerged marine structures."));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("input"), QApplication::translate("main", "Mission directory or folder of scans (PCD, PLY, KITTI .bin)."), QStringLiteral("[INPUT]"));
-  const QCommandLineOption demo(QStringLiteral("demo"), QApplication::translate("main", "Open the demo input."));
-  const QCommandLineOption shot(QStringLiteral("screenshot"), QApplication::translate("main", "Render the window once the input is shown, save it as PNG and exit."), QStringLiteral("FILE.png"));
-  const QCommandLineOption scan(QStringLiteral("scan"), QApplication::translate("main", "Show scan N (1-based) first."), QStringLiteral("N"));
-  const QCommandLineOption colour(QStringLiteral("colour-by"), QApplication::translate("main", "Colour points by height, intensity or uniform."), QStringLiteral("MODE"));
-  const QCommandLineOption size(QStringLiteral("window-size"), QApplication::translate("main", "Window size for the screenshot, e.g. 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800"));
-  const QCommandLineOption accumulate(QStringLiteral("accumulate"), QApplication::translate("main", "Show all scans up to the current one merged."));
-  const QCommandLineOption point_size(QStringLiteral("point-size"), QApplication::translate("main", "Point size in pixels."), QStringLiteral("PX"));
-  for (const auto* o : {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size}) parser.addOption(*o);
+  const Options opt;
+  opt.addTo(parser);
   parser.process(app);
+  const auto& [demo, shot, scan, colour, size, accumulate, point_size] = opt;
 
   std::filesystem::path input;
   if (parser.isSet(demo)) {

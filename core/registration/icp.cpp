@@ -24,13 +24,10 @@ constexpr int kMaxNormalNeighbours = 32;
 
 // --- Targets: nearest(q) within a bound, and a plane normal at a matched point. --------
 
-// VoxelMap: normals by PCA of the matched voxel's points, computed at most once per voxel
-// and per registration (lazy, lock-free: a thread that finds a voxel being computed by
-// another computes its own copy).
+// VoxelMap: the map's own cached neighbourhood normals (VoxelMap::voxelNormal).
 class MapTarget {
  public:
-  explicit MapTarget(const VoxelMap& m)
-      : map_(m), state_(m.voxelCount()), normal_(m.voxelCount()) {}
+  explicit MapTarget(const VoxelMap& m) : map_(m) {}
   bool empty() const { return map_.empty(); }
   bool nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt, std::uint32_t* id) const {
     VoxelMap::Neighbour nb;
@@ -39,27 +36,10 @@ class MapTarget {
     *id = nb.voxel;
     return true;
   }
-  bool normal(std::uint32_t voxel, Eigen::Vector3f* n) const {
-    std::uint8_t s = state_[voxel].load(std::memory_order_acquire);
-    if (s >= 2) {
-      *n = normal_[voxel];
-      return s == 2;
-    }
-    int count = 0;
-    const Eigen::Vector3f* pts = map_.voxelPoints(voxel, &count);
-    const bool ok = planeNormalPca(pts, count, n);
-    std::uint8_t expected = 0;
-    if (state_[voxel].compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
-      normal_[voxel] = ok ? *n : Eigen::Vector3f::Zero();
-      state_[voxel].store(ok ? 2 : 3, std::memory_order_release);
-    }
-    return ok;
-  }
+  bool normal(std::uint32_t voxel, Eigen::Vector3f* n) const { return map_.voxelNormal(voxel, n); }
 
  private:
   const VoxelMap& map_;
-  mutable std::vector<std::atomic<std::uint8_t>> state_;  // 0 new, 1 busy, 2 ok, 3 no plane
-  mutable std::vector<Eigen::Vector3f> normal_;
 };
 
 // PointCloud: a k-d tree; normals given, precomputed (point-to-plane) or estimated on the
@@ -185,25 +165,18 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
             s.H.noalias() += J * J.transpose();
             continue;
           }
-          if (plane) {  // r = n.(p - q), J = [p x n; n] for the increment exp(xi) T
-            const Eigen::Vector3d n = nf.cast<double>();
-            const double res = n.dot(pd - qd);
-            const double w = kernelWeight(p.kernel, std::abs(res), p.kernel_scale_m);
-            Vec6 J;
-            J << pd.cross(n), n;
-            s.H.noalias() += w * J * J.transpose();
-            s.g.noalias() += w * res * J;
-            ++s.planes;
-          } else {  // no plane at the target: the three point-to-point rows
-            const double w = kernelWeight(p.kernel, std::sqrt(d2), p.kernel_scale_m);
-            const Eigen::Vector3d e = pd - qd;
-            const Eigen::Matrix3d P = (Eigen::Matrix3d() << 0, -pd.z(), pd.y(), pd.z(), 0,
-                                       -pd.x(), -pd.y(), pd.x(), 0).finished();
-            Eigen::Matrix<double, 3, 6> J;  // d(exp(xi) p)/d xi = [-[p]x, I]
-            J << -P, Eigen::Matrix3d::Identity();
-            s.H.noalias() += w * J.transpose() * J;
-            s.g.noalias() += w * J.transpose() * e;
-          }
+          // r = n.(p - q), J = [p x n; n] for the increment exp(xi) T. A target point
+          // with no reliable plane (a ring line, an edge) is left out: falling back to
+          // point-to-point rows would bring back that metric's sampling bias.
+          if (!plane) continue;
+          const Eigen::Vector3d n = nf.cast<double>();
+          const double res = n.dot(pd - qd);
+          const double w = kernelWeight(p.kernel, std::abs(res), p.kernel_scale_m);
+          Vec6 J;
+          J << pd.cross(n), n;
+          s.H.noalias() += w * J * J.transpose();
+          s.g.noalias() += w * res * J;
+          ++s.planes;
         }
         return s;
       },
@@ -234,7 +207,7 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
   for (int it = 1; it <= p.max_iterations; ++it) {
     const Pass pass = p.metric == IcpMetric::PointToPlane ? Pass::PointToPlane : Pass::PointToPoint;
     const Sums s = correspond(target, src, T, p, pass);
-    if (s.matched < min_corr) {
+    if (s.matched < min_corr || (pass == Pass::PointToPlane && s.planes < min_corr)) {
       failed = true;
       break;
     }

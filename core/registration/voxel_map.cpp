@@ -1,11 +1,14 @@
 #include "core/registration/voxel_map.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/registration/rigid_solvers.hpp"
 #include "core/registration/voxel_key.hpp"
 
 namespace wl {
@@ -36,6 +39,8 @@ void VoxelMap::clear() {
   keys_.clear();
   counts_.clear();
   points_.clear();
+  normal_state_.clear();
+  normals_.clear();
   point_count_ = 0;
   rehash(1024);
 }
@@ -60,6 +65,8 @@ std::uint32_t VoxelMap::findOrAdd(std::uint64_t packed) {
   const auto v = static_cast<std::uint32_t>(keys_.size());
   keys_.push_back(packed);
   counts_.push_back(0);
+  normal_state_.push_back(0);
+  normals_.emplace_back(Eigen::Vector3f::Zero());
   points_.resize(points_.size() + static_cast<std::size_t>(max_points_));
   slots_[h] = Slot{packed, v};
   if (keys_.size() * 2 > slots_.size()) rehash(slots_.size() * 2);
@@ -88,6 +95,7 @@ void VoxelMap::insertPoints(const std::vector<Eigen::Vector3f>& points_in_map) {
     if (c >= max_points_) continue;
     points_[static_cast<std::size_t>(v) * max_points_ + c] = p;
     ++c;
+    normal_state_[v] = 0;  // the cached normal is stale
     ++point_count_;
   }
 }
@@ -113,6 +121,8 @@ void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double max_distance_
     if (w != v) {
       keys_[w] = keys_[v];
       counts_[w] = counts_[v];
+      normal_state_[w] = normal_state_[v];
+      normals_[w] = normals_[v];
       std::copy_n(points_.begin() + static_cast<std::ptrdiff_t>(v * max_points_), max_points_,
                   points_.begin() + static_cast<std::ptrdiff_t>(w * max_points_));
     }
@@ -122,6 +132,8 @@ void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double max_distance_
   if (w == keys_.size()) return;
   keys_.resize(w);
   counts_.resize(w);
+  normal_state_.resize(w);
+  normals_.resize(w);
   points_.resize(w * static_cast<std::size_t>(max_points_));
   rehash(1024);
 }
@@ -181,6 +193,49 @@ bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour
     }
   }
   return found;
+}
+
+}  // namespace wl
+
+namespace wl {
+
+bool VoxelMap::voxelNormal(std::uint32_t i, Eigen::Vector3f* normal) const {
+  std::atomic_ref<std::uint8_t> state(normal_state_[i]);
+  const std::uint8_t s = state.load(std::memory_order_acquire);
+  if (s >= 2) {
+    *normal = normals_[i];
+    return s == 2;
+  }
+  // Neighbourhood: points within one voxel size of this voxel's centroid.
+  const Eigen::Vector3f* own = &points_[static_cast<std::size_t>(i) * max_points_];
+  const int own_count = counts_[i];
+  if (own_count == 0) return false;
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (int k = 0; k < own_count; ++k) centre += own[k];
+  centre /= static_cast<float>(own_count);
+  const float r2 = static_cast<float>(voxel_size_m_ * voxel_size_m_);
+  const VoxelKey key = unpackVoxelKey(keys_[i]);
+  constexpr int kMaxNeighbourhood = 256;
+  Eigen::Vector3f pts[kMaxNeighbourhood];
+  int n = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const std::int64_t v = findVoxel(key + VoxelKey(dx, dy, dz));
+        if (v < 0) continue;
+        const Eigen::Vector3f* p = &points_[static_cast<std::size_t>(v) * max_points_];
+        for (int k = 0; k < counts_[static_cast<std::size_t>(v)] && n < kMaxNeighbourhood; ++k)
+          if ((p[k] - centre).squaredNorm() <= r2) pts[n++] = p[k];
+      }
+  Eigen::Vector3f nrm;
+  const bool ok = planeNormalPca(pts, n, &nrm);
+  std::uint8_t expected = 0;
+  if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+    normals_[i] = ok ? nrm : Eigen::Vector3f::Zero();
+    state.store(ok ? 2 : 3, std::memory_order_release);
+  }
+  if (ok) *normal = nrm;
+  return ok;
 }
 
 }  // namespace wl

@@ -50,6 +50,13 @@ class VoxelMap {
   }
   // Voxel index of a key, or -1.
   std::int64_t findVoxel(const Eigen::Vector3i& key) const;
+  // Local plane normal at voxel i for point-to-plane ICP: PCA of the stored points within
+  // one voxel size of the voxel's centroid (searching the 27 voxels around it), so a plane
+  // sampled by sparse LiDAR rings still spans several rings. False when that set is not a
+  // reliable plane (planeNormalPca). Computed on first use and cached until the voxel
+  // itself receives points (a neighbour's new points do not invalidate it). Safe to call
+  // from many threads at once; not concurrently with insert/remove/clear.
+  bool voxelNormal(std::uint32_t i, Eigen::Vector3f* normal) const;
 
  private:
   std::uint32_t findOrAdd(std::uint64_t packed);
@@ -63,6 +70,10 @@ class VoxelMap {
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint16_t> counts_;
   std::vector<Eigen::Vector3f> points_;
+  // Cached normals: state 0 = not computed, 1 = being computed, 2 = plane, 3 = no plane
+  // (accessed through std::atomic_ref by concurrent readers).
+  mutable std::vector<std::uint8_t> normal_state_;
+  mutable std::vector<Eigen::Vector3f> normals_;
   // Open-addressing hash table (linear probing, 2^n slots, load <= 1/2).
   struct Slot {
     std::uint64_t key = kEmpty;

@@ -64,7 +64,10 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
           const float hd = n_w.dot(d_s[k]);
           t_water[k] = hd < 0 ? -h0 / hd : std::numeric_limits<float>::infinity();
         }
-        structure.castPacket16(o, d_s, n, t_max, hits);
+        if (spec.packets)
+          structure.castPacket16(o, d_s, n, t_max, hits);
+        else
+          for (int k = 0; k < n; ++k) hits[k] = structure.castOne(o[k], d_s[k], t_max);
         for (int k = 0; k < n; ++k) {
           const std::size_t ray = static_cast<std::size_t>(a) * L + l0 + k;
           Slot& s = slots[ray];

@@ -24,6 +24,7 @@ struct LidarSpec {
   double range_noise_m = 0.02;    // 1 sigma
   double spurious_water_prob = 0.002;  // per ray that meets the water within ...
   double spurious_max_range_m = 30;
+  bool packets = true;            // rtcIntersect16 per 16 lasers; false: rtcIntersect1 per ray
   // Laser elevations in the sensor frame, degrees, top to bottom.
   std::vector<double> elevationsDeg() const;
 };

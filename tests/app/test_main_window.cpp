@@ -5,6 +5,8 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenuBar>
+#include <QTranslator>
 #include <QProcess>
 #include <QSlider>
 #include <QSpinBox>
@@ -218,6 +220,41 @@ class TestMainWindow : public QObject {
     for (int y = 100; y < 500; y += 3)
       for (int x = 100; x < 700; x += 3) colours.insert(img.pixel(x, y));
     QVERIFY2(colours.size() > 20, qPrintable(QString::number(colours.size())));
+  }
+
+  void germanTranslationApplies() {
+    // The .qm compiled from translations/waterline_de.ts by qt_add_translations.
+    QTranslator de;
+    QVERIFY(de.load(QStringLiteral(WATERLINE_BINARY_DIR "/app/gui/waterline_de.qm")));
+    QCoreApplication::installTranslator(&de);
+    {
+      MainWindow w;
+      QStringList menus;
+      for (QAction* a : w.menuBar()->actions()) menus << a->text();
+      QVERIFY2(menus.contains("&Datei") && menus.contains("&Bearbeiten"), qPrintable(menus.join(",")));
+      QCOMPARE(w.colouringBox()->itemText(0), QStringLiteral("Höhe"));
+    }
+    QCoreApplication::removeTranslator(&de);
+  }
+
+  void applicationIconLoads() {
+    // resources/waterline.qrc, rendered by Qt's SVG plugin (libqt6svg6).
+    const QIcon icon(QStringLiteral(":/icons/waterline.svg"));
+    QVERIFY(QFile::exists(":/icons/waterline.svg"));
+    const QImage img = icon.pixmap(64, 64).toImage();
+    QVERIFY2(!img.isNull() && img.width() == 64, "the SVG icon did not render (is libqt6svg6 installed?)");
+    QVERIFY(img.pixelColor(32, 20).alpha() > 0);
+  }
+
+  void helpNeedsNoDisplay() {
+    QProcess proc;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    proc.setProcessEnvironment(env);
+    proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"), QStringList{"--help"});
+    QVERIFY(proc.waitForFinished(30000));
+    QCOMPARE(proc.exitCode(), 0);
+    QVERIFY(proc.readAllStandardOutput().contains("--screenshot"));
   }
 
   void screenshotOfMissingInputFails() {

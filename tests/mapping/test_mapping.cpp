@@ -38,7 +38,7 @@ class TestMapping : public QObject {
     for (int k = 0; k <= 20; ++k) {  // 20 s at dt = 1 s, 24 m of path
       const double t = 1.0 * k;
       const ScanRecord r = reg.add(test::syntheticScan(scene, t, 7 + k), k);
-      QCOMPARE(scanStatusName(r.status), "used");
+      QVERIFY2(r.status == ScanStatus::Used, toJson(r).dump().c_str());
       const Pose& est = reg.trajectory().back().pose;
       const Pose truth = truthInMap(0, t);
       max_err = std::max(max_err, (est.translation() - truth.translation()).norm());

@@ -1,5 +1,5 @@
 # core/surface: normals, ball pivoting, Poisson, clean-up, mesh exports.
-set(_surface_libs waterline::core)
+set(_surface_libs wl_surface wl_io)
 waterline_test(test_surface_normals SOURCES test_normals.cpp
   LIBS ${_surface_libs} pcl_common pcl_kdtree LABELS surface)
 target_include_directories(test_surface_normals SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})

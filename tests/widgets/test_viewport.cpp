@@ -6,6 +6,8 @@
 #include <QSignalSpy>
 #include <QWheelEvent>
 #include <cmath>
+#include <memory>
+#include <vector>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 
@@ -83,6 +85,7 @@ class TestViewport : public QObject {
     wl::test::setTopDownCamera(v, kHalfHeight);
     const QImage img = render(v);
     const double dpr = v.devicePixelRatioF();
+    qInfo("device pixel ratio %.2f, image %dx%d", dpr, img.width(), img.height());
     QCOMPARE(img.width(), static_cast<int>(std::lround(400 * dpr)));
     const auto cloud = knownCloud();
     for (const auto& p : cloud.points) {
@@ -91,6 +94,14 @@ class TestViewport : public QObject {
       const QColor c = wl::test::brightestNear(img, px, 1);
       QVERIFY2(c.red() > 200 && c.green() > 200 && c.blue() > 200,
                qPrintable(QString("no point at %1,%2 for (%3,%4)").arg(px.x()).arg(px.y()).arg(p.x()).arg(p.y())));
+    }
+    // Point size is in logical pixels: the square at the origin is 6 * dpr device pixels
+    // wide (+-1 for rasterisation at pixel centres).
+    {
+      const QPoint c = wl::test::projectTopDown(img, kHalfHeight, 0.0, 0.0);
+      int lit = 0;
+      for (int x = c.x() - 20; x <= c.x() + 20; ++x) lit += img.pixelColor(x, c.y()).red() > 200 ? 1 : 0;
+      QVERIFY2(std::abs(lit - 6 * dpr) <= 1, qPrintable(QString("point %1 px wide at dpr %2").arg(lit).arg(dpr)));
     }
     // Background elsewhere: every pixel farther than 8 px (device) from all points is black.
     long long lit_far = 0;
@@ -329,18 +340,35 @@ class TestViewport : public QObject {
     QCOMPARE(win->GetReferenceCount(), 1);
     ren = nullptr;
     win = nullptr;
-    // Memory: warm up (driver and font caches), then 40 more cycles. Each viewport holds
-    // about 3 MB (VTK's render framebuffers plus Qt's FBO at 320x240 and the cloud), so a
-    // leak of the render window or its GL objects shows as > 100 MB; allow 25 MB for heap
-    // fragmentation and allocator caching.
+    // Memory: warm up (driver, shader and font caches), then measure what one live
+    // viewport costs (10 alive at once), then check 40 create/destroy cycles grow the
+    // process by less than a quarter of that: leaking every 4th viewport would fail.
     for (int i = 0; i < 5; ++i) cycle(nullptr, nullptr);
     QCoreApplication::processEvents();
     const double start_mib = wl::test::residentMiB();
+    {
+      std::vector<std::unique_ptr<Viewport>> alive;
+      for (int i = 0; i < 10; ++i) {
+        alive.push_back(std::make_unique<Viewport>(&window));
+        alive.back()->resize(320, 240);
+        auto* layer = new CloudLayer("c");
+        layer->setCloud(helix());
+        alive.back()->addLayer(layer);
+        alive.back()->show();
+        render(*alive.back());
+      }
+    }
+    QCoreApplication::processEvents();
+    const double per_viewport_mib = std::max(0.0, (wl::test::residentMiB() - start_mib) / 10.0);
+    const double before_cycles_mib = wl::test::residentMiB();
     for (int i = 0; i < 40; ++i) cycle(nullptr, nullptr);
     QCoreApplication::processEvents();
-    const double growth = wl::test::residentMiB() - start_mib;
-    qInfo("resident growth over 40 create/destroy cycles: %.1f MiB", growth);
-    QVERIFY2(growth < 25.0, qPrintable(QString("grew %1 MiB").arg(growth)));
+    const double growth = wl::test::residentMiB() - before_cycles_mib;
+    qInfo("one live viewport: %.2f MiB (upper bound from 10 alive); growth over 40 cycles: %.2f MiB",
+          per_viewport_mib, growth);
+    // At least 2 MiB slack for allocator caching and heap fragmentation.
+    const double limit = std::max(2.0, 40 * per_viewport_mib / 4);
+    QVERIFY2(growth < limit, qPrintable(QString("grew %1 MiB, limit %2 MiB").arg(growth).arg(limit)));
   }
 };
 
