@@ -14,6 +14,8 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <sstream>
+#include <thread>
 
 #include "core/io/ply.hpp"
 #include "core/surface/ball_pivoting.hpp"

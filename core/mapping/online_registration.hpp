@@ -34,7 +34,16 @@ namespace wl {
 struct RegistrationParams {
   double cell_size_m = 0.18;           // s
   double dt_s = 1.0;                   // Δt (used by registerSequence for scan selection)
-  IcpParams icp;                       // max_correspondence_m is set per scan
+  IcpParams icp = defaultIcp();        // max_correspondence_m is set per scan
+  static IcpParams defaultIcp() {
+    IcpParams p;
+    p.max_iterations = 30;
+    p.metric = IcpMetric::PointToPlane;  // planar decks and walls: point-to-point slides
+    p.kernel = RobustKernel::Huber;
+    p.convergence_translation_m = 5e-4;
+    p.convergence_rotation_deg = 5e-3;
+    return p;
+  }
   double max_speed_mps = 3.0;          // bound = max_speed_mps * (t - t_last) + margin
   double max_accel_mps2 = 1.5;         // with constant velocity: bound <= max_accel * gap^2 + margin
   double coarse_cell_m = 1.0;          // first pass on the scan re-sampled at this cell (0: off)

@@ -40,8 +40,8 @@ std::vector<ParamSpec> makeTable() {
                   "temporal resolution: use one scan every dt seconds (0 = every scan)", "--dt"));
   t.push_back(row("icp_max_iterations", T::Int, "", 30, 1, 500, 1, reg, "Registration",
                   "ICP iteration cap per pass (Sec. 4.2: ensures termination in the required time)"));
-  t.push_back(row("icp_metric", T::Choice, "", "point_to_point", 0, 0, 0, reg, "Registration",
-                  "ICP error metric: Eq. (1) point-to-point as in the paper, or point-to-plane",
+  t.push_back(row("icp_metric", T::Choice, "", "point_to_plane", 0, 0, 0, reg, "Registration",
+                  "ICP error metric: point-to-plane (default: decks and walls let point-to-point slide) or Eq. (1) point-to-point as in the paper",
                   {}, {"point_to_point", "point_to_plane"}));
   t.push_back(row("icp_kernel", T::Choice, "", "huber", 0, 0, 0, reg, "Registration",
                   "robust kernel on the ICP residuals (none = Eq. (1) exactly)", {},

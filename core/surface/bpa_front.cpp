@@ -129,14 +129,18 @@ void FrontEngine::pivot(Edge& e, int a, int b) {
   const Eigen::Vector3d na = d(s_.normals[a]), nb = d(s_.normals[b]);
   gatherNear(m);  // every point the ball can touch is within 2r of m
   cand_.clear();
+  const double four_r2 = 4 * r2_;
   for (int k : near_) {
     if (k == a || k == b || k == o) continue;
     const Eigen::Vector3d pk = d(s_.points[k]);
-    Eigen::Vector3d ck;
-    if (!ballCenter(b, a, k, ck)) continue;  // the new triangle is (b, a, k)
-    // Bernardini Sec. 4.1: the triangle normal must agree with the vertex normals.
-    const Eigen::Vector3d nt = (pa - pb).cross(pk - pb).normalized();
+    // Cheap rejections first: a ball of radius r touches only points within 2r of both
+    // edge ends, and (Bernardini Sec. 4.1) the new triangle's normal must agree with the
+    // vertex normals (signs only, no normalisation needed).
+    if ((pk - pa).squaredNorm() > four_r2 || (pk - pb).squaredNorm() > four_r2) continue;
+    const Eigen::Vector3d nt = (pa - pb).cross(pk - pb);  // the new triangle is (b, a, k)
     if (nt.dot(d(s_.normals[k])) <= 0 || nt.dot(na) <= 0 || nt.dot(nb) <= 0) continue;
+    Eigen::Vector3d ck;
+    if (!ballCenter(b, a, k, ck)) continue;
     const Eigen::Vector3d uk = ck - m;
     double angle = std::atan2(axis.dot(u0.cross(uk)), u0.dot(uk));
     if (angle < 0) angle += 2 * std::numbers::pi;

@@ -20,10 +20,7 @@ namespace {
 Pose truthInMap(double t0, double t) { return test::truePose(t0).inverse() * test::truePose(t); }
 
 RegistrationParams defaults() {
-  RegistrationParams p;
-  p.icp.kernel = RobustKernel::Huber;
-  p.icp.max_iterations = 30;
-  return p;
+  return RegistrationParams{};  // point-to-plane, Huber, 30 iterations per pass
 }
 
 }  // namespace
@@ -37,7 +34,7 @@ class TestMapping : public QObject {
     double max_err = 0, max_rot = 0;
     for (int k = 0; k <= 20; ++k) {  // 20 s at dt = 1 s, 24 m of path
       const double t = 1.0 * k;
-      const ScanRecord r = reg.add(test::syntheticScan(scene, t, 7 + k), k);
+      const ScanRecord r = reg.add(test::syntheticScan(scene, t, 7 + k, 20.0f), k);
       QVERIFY2(r.status == ScanStatus::Used, toJson(r).dump().c_str());
       const Pose& est = reg.trajectory().back().pose;
       const Pose truth = truthInMap(0, t);
@@ -46,7 +43,7 @@ class TestMapping : public QObject {
       if (k > 0) QVERIFY2(r.goodness > 0.5, qPrintable(QString::number(r.goodness)));
     }
     qInfo("max position error %.3f m, rotation %.3f deg over 24 m", max_err, max_rot);
-    // 2 cm range noise, fresh samples per scan and centroids at s = 0.18 m give a few
+    // 2 cm range noise, fresh samples per scan (20 per m^2) and centroids at s = 0.18 m give a few
     // cm per registration at most, without drift beyond that over 20 registrations:
     // 0.12 m is 0.5 % of the 24 m path (the moving-scene target of issue 4).
     QVERIFY2(max_err < 0.12, qPrintable(QString::number(max_err)));
@@ -58,8 +55,8 @@ class TestMapping : public QObject {
   void rejectsSkyAndFailedRegistrations() {
     const auto scene = test::SyntheticScene::quay();
     OnlineRegistration reg(defaults());
-    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 0, 1), 0).status), "used");
-    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 1, 2), 1).status), "used");
+    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 0, 1, 20.0f), 0).status), "used");
+    QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 1, 2, 20.0f), 1).status), "used");
     // Sky-looking: 30 spurious returns (< min_points_per_scan = 1000).
     const ScanRecord sky = reg.add(test::skyScan(2.0, 3), 2);
     QCOMPARE(scanStatusName(sky.status), "too_few_points");
@@ -75,7 +72,7 @@ class TestMapping : public QObject {
              scanStatusName(bad.status));
     QCOMPARE(reg.trajectory().size(), std::size_t{2});  // rejected scans change nothing
     // The next good scan registers from the last good pose.
-    const ScanRecord next = reg.add(test::syntheticScan(scene, 2.2, 4), 4);
+    const ScanRecord next = reg.add(test::syntheticScan(scene, 2.2, 4, 20.0f), 4);
     QCOMPARE(scanStatusName(next.status), "used");
     const Pose truth = truthInMap(0, 2.2);
     QVERIFY((reg.trajectory().back().pose.translation() - truth.translation()).norm() < 0.1);
@@ -87,8 +84,8 @@ class TestMapping : public QObject {
     p.max_jump_m = 0.05;  // any real correction of the prediction exceeds this
     p.constant_velocity = false;
     OnlineRegistration reg(p);
-    reg.add(test::syntheticScan(scene, 0, 1), 0);
-    const ScanRecord r = reg.add(test::syntheticScan(scene, 1.0, 2), 1);  // 1.2 m away
+    reg.add(test::syntheticScan(scene, 0, 1, 20.0f), 0);
+    const ScanRecord r = reg.add(test::syntheticScan(scene, 1.0, 2, 20.0f), 1);  // 1.2 m away
     QCOMPARE(scanStatusName(r.status), "implausible_jump");
     QVERIFY(r.correction_m > 0.5);
   }

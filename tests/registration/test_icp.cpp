@@ -91,8 +91,9 @@ class TestIcp : public QObject {
 
   // Independently sampled scans (different rays, 1 cm range noise, sub-sampled at s) of
   // a 0.3 m / 5 degree motion. Bounds: point-to-plane within 3 cm and 0.2 degree (measured
-  // 0.5-2.8 cm, 0.03-0.19 degree), point-to-point within 5 cm and 0.25 degree (measured
-  // 1.5-3.3 cm, 0.15-0.17 degree: the sampling bias explained above). A wrong Jacobian,
+  // 0.1-0.6 cm; 0.005-0.01 degree with the k-d tree's per-point normals, 0.02-0.09 degree
+  // with the voxel map's per-voxel normals), point-to-point within 5 cm and 0.25 degree
+  // (measured 1.5-3.1 cm, 0.15-0.17 degree: the sampling bias explained above). A wrong Jacobian,
   // frame or solver misses these by far (identity is off by 30 cm and 5 degrees).
   void recoversKnownMotion_data() {
     QTest::addColumn<double>("cell");
@@ -123,7 +124,9 @@ class TestIcp : public QObject {
     p.kernel_scale_m = metric == 0 ? cell : cell / 2;
     IcpResult r;
     if (map_target) {
-      VoxelMap map(std::getenv("MV") ? std::atof(std::getenv("MV")) : 1.0, std::getenv("MN") ? std::atoi(std::getenv("MN")) : 20);
+      // Map voxels of 0.6 m (2-3 cells): the voxel normals span several LiDAR rings yet
+      // stay local (measured best of 0.5/0.6/1.0/1.5 m).
+      VoxelMap map(0.6, 20);
       map.insert(pr.target, Pose::Identity());
       r = icp(map, pr.source, Pose::Identity(), p);
     } else {
@@ -139,7 +142,8 @@ class TestIcp : public QObject {
   }
 
   // 1/7 of the points duplicated 0.3-0.9 m above the structure (within the bound): robust
-  // kernels keep the error near the outlier-free one (< 3 cm, 0.2 degree) and below L2's.
+  // kernels at least halve L2's error (measured: L2 8.3 cm, Huber 2.9 cm, Cauchy 1.2 cm;
+  // without outliers 0.5 cm). Cauchy, which redescends, must stay within 2 cm.
   void robustKernelsRejectOutliers() {
     Pair pr = jettyPair(0.30);  // a copy: outliers are added
     std::mt19937 rng(5);
@@ -160,9 +164,9 @@ class TestIcp : public QObject {
         continue;
       }
       QVERIFY(r.converged);
-      QVERIFY(te < 0.03);
-      QVERIFY(re < 0.2);
-      QVERIFY(te < err_l2);
+      QVERIFY(te < err_l2 / 2);
+      QVERIFY(re < 0.1);
+      if (k == RobustKernel::Cauchy) QVERIFY(te < 0.02);
     }
   }
 
