@@ -28,6 +28,18 @@ set(WATERLINE_VTK_TARGETS
   VTK::RenderingAnnotation VTK::RenderingLOD VTK::IOImage VTK::IOPLY)
 
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search filters registration features surface)
+# PCL's imported targets list the whole VTK umbrella, GUISupportQt (Qt5) included, in
+# their interface: anything linking pcl_io or pcl_surface would load Qt5 next to our Qt6
+# and crash. The PCL libraries themselves need no Qt, so strip those entries once here.
+foreach(_t ${PCL_LIBRARIES})
+  if(TARGET ${_t})
+    get_target_property(_libs ${_t} INTERFACE_LINK_LIBRARIES)
+    if(_libs)
+      list(FILTER _libs EXCLUDE REGEX "GUISupportQt|Qt5|Qt::")
+      set_target_properties(${_t} PROPERTIES INTERFACE_LINK_LIBRARIES "${_libs}")
+    endif()
+  endif()
+endforeach()
 # Explicit PCL targets (include dirs come with PCL_INCLUDE_DIRS).
 set(WATERLINE_PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIRS})
 foreach(_c common io kdtree search filters registration features surface octree sample_consensus)

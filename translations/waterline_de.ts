@@ -4,7 +4,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+48"/>
+        <location filename="../app/gui/main.cpp" line="+46"/>
         <source>Inspection workbench for partially submerged marine structures.</source>
         <translation>Inspektionswerkzeug für teilweise getauchte maritime Bauwerke.</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>Missionsverzeichnis oder Ordner mit Scans (PCD, PLY, KITTI .bin).</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-12"/>
         <source>Open the demo input.</source>
         <translation>Die Demo-Eingabe öffnen.</translation>
     </message>
@@ -324,7 +324,7 @@
 <context>
     <name>wl::widgets::CloudLayer</name>
     <message>
-        <location filename="../widgets/cloud_layer.cpp" line="+185"/>
+        <location filename="../widgets/cloud_layer.cpp" line="+189"/>
         <source>height [m]</source>
         <translation>Höhe [m]</translation>
     </message>
@@ -332,6 +332,27 @@
         <location line="+1"/>
         <source>intensity</source>
         <translation>Intensität</translation>
+    </message>
+</context>
+<context>
+    <name>wl::widgets::OccupancyLayer</name>
+    <message>
+        <location filename="../widgets/occupancy_layer.cpp" line="+52"/>
+        <source>P(occupied)</source>
+        <translation>P(belegt)</translation>
+    </message>
+</context>
+<context>
+    <name>wl::widgets::ParameterPanel</name>
+    <message>
+        <location filename="../widgets/parameter_panel.cpp" line="+33"/>
+        <source>Change %1</source>
+        <translation>%1 ändern</translation>
+    </message>
+    <message>
+        <location line="+157"/>
+        <source>comma-separated values</source>
+        <translation>durch Kommas getrennte Werte</translation>
     </message>
 </context>
 </TS>

@@ -11,6 +11,10 @@ target_include_directories(waterline_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 # into the GUI process. Later layers add their modules here (wl_occupancy, wl_pipeline...).
 target_link_libraries(waterline_widgets
   PUBLIC wl_io wl_geometry wl_common Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets ${WATERLINE_VTK_TARGETS})
+# The parameter panel is generated from core/pipeline's parameter table.
+if(TARGET wl_pipeline)
+  target_link_libraries(waterline_widgets PUBLIC wl_pipeline)
+endif()
 waterline_target_defaults(waterline_widgets)
 # VTK object factories (vtkRenderer -> vtkOpenGLRenderer, mappers, interactor styles,
 # FreeType text): without this VTK hands out abstract base objects that draw nothing.

@@ -60,6 +60,7 @@ int run(const Options& o) {
   if (r.mesh.empty()) throw wl::Error("the mesher produced no triangles (try a larger --radius)");
 
   const std::filesystem::path out = o.out;
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   progress.checkCancelled();
   wl::writePlyMesh(out, r.mesh);
   std::vector<std::filesystem::path> written{out};

@@ -59,8 +59,9 @@ const bool registered = wl::cli::registerCommand({
         std::printf("  empty scans      %zu (fewer than 0.5 %% of rays returned)\n", s.empty_scans);
         std::printf("  spurious water   %zu points\n", s.spurious_points);
         std::printf("  sonar pings      %zu (%.0f rays)\n", s.pings, static_cast<double>(s.sonar_rays));
-        std::printf("  vehicle          %.1f m driven, max cross-track %.2f m, max roll %.1f deg\n",
-                    s.path_length_m, s.max_cross_track_m, s.max_roll_deg);
+        std::printf("  vehicle          %.1f m driven, max cross-track %.2f m, max roll %.1f deg, "
+                    "max tilt (roll and pitch) %.1f deg\n",
+                    s.path_length_m, s.max_cross_track_m, s.max_roll_deg, s.max_tilt_deg);
         std::printf("  wall time        %.1f s\n", s.wall_seconds);
         return 0;
       };

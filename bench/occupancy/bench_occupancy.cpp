@@ -63,6 +63,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app("OctoMap fusion benchmark: Waterline's parallel fusion vs OcTree::insertPointCloud");
   std::size_t points = 10'000'000;
   int scans = 50, runs = 3, threads = 0;

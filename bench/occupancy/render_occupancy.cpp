@@ -4,6 +4,7 @@
 // fused here.
 //   xvfb-run -a render_occupancy [--ply occupancy.ply] [--threshold 0.5] --out docs/images/x.png
 #include <vtkActor.h>
+#include <vtkAutoInit.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
@@ -29,6 +30,10 @@
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "tests/occupancy/synthetic_scans.hpp"
+
+// The OpenGL back-end and fonts are registered here (no vtk_module_autoinit in CMake).
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
 
 namespace {
 
@@ -68,6 +73,7 @@ wl::OccupiedVoxels readOccupancyPly(const std::string& file, double voxel_m) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app("Occupancy grid figure: voxels coloured by probability (blue low, red high)");
   std::string ply, out = "occupancy.png", title = "P(occupied)";
   double threshold = 0.5, voxel = 0.08;
@@ -99,14 +105,14 @@ int main(int argc, char** argv) {
     voxels = std::move(kept);
   } else {
     wl::test::SyntheticScanOptions opt;
-    opt.scans = 40;
+    opt.scans = 24;
     opt.channels = 32;
-    opt.azimuth_steps = 1800;
+    opt.azimuth_steps = 1500;
     opt.noise_m = 0.02;
     const auto set = wl::test::makeSyntheticScans(opt);
     wl::OccupancyParams p;
     p.voxel_size_m = voxel;
-    p.max_range_m = 30;
+    p.max_range_m = 25;
     auto res = wl::fuseOccupancy(set.dense, set.scans, p);
     voxels = wl::occupiedCentres(*res.tree, threshold);
     std::printf("synthetic jetty: %zu points, %d scans\n", set.dense.size(), opt.scans);

@@ -205,6 +205,59 @@ std::vector<Case> lidarCases() {
   return out;
 }
 
+// Algorithm 1's loop on a synthetic jetty pass: n scans 1 s apart (0.5 m/s, turning
+// 1 degree/s, wave roll/pitch), each sub-sampled at cell_m, registered to the bounded
+// voxel map (point-to-plane, Cauchy), inserted, far voxels dropped. Times the ICP only.
+nlohmann::json sequenceRun(int n, double cell_m) {
+  const synth::Scene scene = synth::jettyScene();
+  const synth::LidarModel lidar;
+  std::vector<Pose> truth;
+  std::vector<PointCloud> scans;
+  for (int i = 0; i < n; ++i) {
+    const double t = i;
+    truth.push_back(poseFromXyzRpyDeg({-20 + 0.5 * t, 8 - 0.05 * t, 3.5 + 0.05 * std::sin(t)},
+                                      {1.5 * std::sin(0.7 * t), 1.0 * std::cos(0.5 * t), 10 + t}));
+    scans.push_back(voxelDownsample(synth::scan(scene, truth.back(), lidar, 100u + i), cell_m));
+  }
+  VoxelMap map(0.6, 20);
+  IcpParams p;
+  p.metric = IcpMetric::PointToPlane;
+  p.kernel = RobustKernel::Cauchy;
+  p.kernel_scale_m = cell_m / 2;
+  p.max_correspondence_m = 1.0;
+  p.max_iterations = 30;
+  p.convergence_translation_m = 1e-3;
+  p.convergence_rotation_deg = 1e-2;
+  Pose pose = truth[0];  // the map frame is the first scan's true frame
+  Pose prev = pose, prev2 = pose;
+  map.insert(scans[0], pose);
+  std::vector<double> times;
+  double total_s = 0, max_err_m = 0;
+  std::size_t pts = 0;
+  for (int i = 1; i < n; ++i) {
+    const Pose guess = prev * (prev2.inverse() * prev);  // constant velocity
+    const auto t0 = Clock::now();
+    const IcpResult r = icp(map, scans[i], guess, p);
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    times.push_back(dt);
+    total_s += dt;
+    pts += scans[i].size();
+    pose = r.transform;
+    map.insert(scans[i], pose);
+    map.removeFarFrom(pose.translation(), 60.0);
+    prev2 = prev;
+    prev = pose;
+    max_err_m = std::max(max_err_m, (pose.translation() - truth[i].translation()).norm());
+  }
+  std::sort(times.begin(), times.end());
+  std::printf("\n== sequence: %d scans at s=%.2f m, %.0f points/scan: ICP median %.2f ms, total %.3f s, "
+              "max position error %.3f m, map %zu points\n",
+              n, cell_m, double(pts) / (n - 1), times[times.size() / 2] * 1e3, total_s, max_err_m, map.size());
+  return {{"scans", n}, {"cell_m", cell_m}, {"points_per_scan", double(pts) / (n - 1)},
+          {"icp_median_s", times[times.size() / 2]}, {"icp_total_s", total_s},
+          {"max_position_error_m", max_err_m}, {"map_points", map.size()}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -216,6 +269,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_path, "JSON result file");
   app.add_option("--only", only, "run only cases whose name contains this");
   app.add_option("--data", data, "the shared data folder");
+  int sequence = 40;
+  app.add_option("--sequence", sequence, "scans in the Algorithm-1 loop timing (0: skip)");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Case> cases = bunnyCases(data);
@@ -265,6 +320,8 @@ int main(int argc, char** argv) {
     }
     j["cases"].push_back(jc);
   }
+  if (sequence > 2)
+    for (double cell : {0.30, 0.18}) j["sequence"].push_back(sequenceRun(sequence, cell));
   const fs::path out(out_path);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   const fs::path tmp = out.string() + ".tmp";

@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
   left->AddActor(ca);
   right->AddActor(ma);
   char text[256];
-  std::snprintf(text, sizeof text, "%s: %zu LiDAR points (every %zu-th scan, truth poses), %zu sonar echoes (red)",
+  std::snprintf(text, sizeof text, "%s: %zu LiDAR points (every %zu-th scan), %zu sonar (red)",
                 m.name.c_str(), n_lidar, every, n_sonar);
   auto l1 = label(text);
   auto l2 = label("truth mesh (grey above, blue below the waterline)");
@@ -157,6 +157,8 @@ int main(int argc, char** argv) {
   cam->SetPosition(c.x() - 0.55 * span, c.y() - 0.95 * span, c.z() + 0.45 * span);
   cam->SetViewUp(0, 0, 1);
   right->SetActiveCamera(cam);
+  right->ResetCamera();  // fit the mesh, keeping the view direction
+  cam->Zoom(1.15);
   left->ResetCameraClippingRange();
   win->Render();
   vtkNew<vtkWindowToImageFilter> grab;

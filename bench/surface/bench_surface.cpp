@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -30,6 +31,8 @@ namespace fs = std::filesystem;
 namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// Process CPU seconds (all threads): on a shared, loaded machine the fairer figure.
+double cpuNow() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -113,19 +116,21 @@ int main(int argc, char** argv) {
 
   // ---- Ball pivoting: ours.
   {
-    std::vector<double> times;
+    std::vector<double> times, cpu;
     BallPivotingResult last;
     for (int i = 0; i < runs; ++i) {
       const auto t0 = Clock::now();
+      const double c0 = cpuNow();
       last = ballPivoting(cloud, BallPivotingParams{radii, 0, true}, Progress::null());
       times.push_back(since(t0));
+      cpu.push_back(cpuNow() - c0);
       std::cerr << "ours BPA run " << i << ": " << times.back() << " s\n";
     }
     TriangleMesh m = last.mesh;
     const double completeness = shareWithin(cloud.points, m, radii.front());
     const MeshTopology topo = meshTopology(m);
     j["bpa"]["radii_m"] = radii;
-    j["bpa"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"faces", m.faceCount()},
+    j["bpa"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)}, {"faces", m.faceCount()},
                         {"completeness", completeness}, {"parallel_s", last.parallel_s},
                         {"seam_s", last.seam_s}, {"seam_faces", last.seam_faces}, {"blocks", last.blocks},
                         {"non_manifold_edges", topo.non_manifold_edges},
@@ -139,12 +144,12 @@ int main(int argc, char** argv) {
     std::ofstream(script) << "import sys, time, json, open3d as o3d\n"
                              "pcd = o3d.io.read_point_cloud(sys.argv[1])\n"
                              "radii = [float(x) for x in sys.argv[4].split(',')]\n"
-                             "t0 = time.perf_counter()\n"
+                             "t0 = time.perf_counter(); c0 = time.process_time()\n"
                              "m = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(pcd, o3d.utility.DoubleVector(radii))\n"
-                             "t = time.perf_counter() - t0\n"
+                             "t = time.perf_counter() - t0; c = time.process_time() - c0\n"
                              "o3d.io.write_triangle_mesh(sys.argv[2], m)\n"
-                             "json.dump({'wall_s': t, 'faces': len(m.triangles), 'version': o3d.__version__}, open(sys.argv[3], 'w'))\n";
-    std::vector<double> times;
+                             "json.dump({'wall_s': t, 'cpu_s': c, 'faces': len(m.triangles), 'version': o3d.__version__}, open(sys.argv[3], 'w'))\n";
+    std::vector<double> times, cpu;
     nlohmann::json info;
     for (int i = 0; i < peer_runs; ++i) {
       std::ostringstream r;
@@ -154,17 +159,19 @@ int main(int argc, char** argv) {
         break;
       info = nlohmann::json::parse(std::ifstream(res));
       times.push_back(info["wall_s"].get<double>());
+      cpu.push_back(info["cpu_s"].get<double>());
       std::cerr << "Open3D BPA run " << i << ": " << times.back() << " s\n";
     }
     if (!times.empty()) {
       const TriangleMesh m = readPlyMesh(mesh);
       const double completeness = shareWithin(cloud.points, m, radii.front());
       const MeshTopology topo = meshTopology(m);
-      j["bpa"]["open3d"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"faces", m.faceCount()},
+      j["bpa"]["open3d"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)}, {"faces", m.faceCount()},
                             {"completeness", completeness}, {"version", info["version"]},
                             {"non_manifold_edges", topo.non_manifold_edges},
                             {"boundary_edges", topo.boundary_edges}};
       j["bpa"]["speedup_vs_open3d"] = median(times) / j["bpa"]["ours"]["wall_s_median"].get<double>();
+      j["bpa"]["cpu_ratio_open3d_over_ours"] = median(cpu) / j["bpa"]["ours"]["cpu_s_median"].get<double>();
     }
   }
 
@@ -175,19 +182,22 @@ int main(int argc, char** argv) {
     PoissonParams p;
     p.depth = depth;
     p.point_weight = point_weight;
-    std::vector<double> times;
+    std::vector<double> times, cpu;
     PoissonResult last;
     for (int i = 0; i < std::max(1, runs - 1); ++i) {
       const auto t0 = Clock::now();
+      const double c0 = cpuNow();
       last = poissonReconstruct(cloud, p, Progress::null());
       times.push_back(since(t0));
+      cpu.push_back(cpuNow() - c0);
       std::cerr << "ours Poisson run " << i << ": " << times.back() << " s\n";
     }
     const Accuracy a = accuracy(last.mesh, truth, cloud, last.leaf_size_m);
     j["poisson"]["depth"] = depth;
     j["poisson"]["point_weight"] = point_weight;
     j["poisson"]["leaf_size_m"] = last.leaf_size_m;
-    j["poisson"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"solve_s", last.solve_s},
+    j["poisson"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)},
+                            {"solve_s", last.solve_s},
                             {"trim_s", last.trim_s}, {"faces", last.mesh.faceCount()},
                             {"trimmed_vertices", last.trimmed_vertices}, {"accuracy_mean_m", a.mean_m},
                             {"accuracy_p95_m", a.p95_m}, {"completeness", a.completeness},
@@ -196,27 +206,35 @@ int main(int argc, char** argv) {
   }
   if (!skip_peers) {
     const fs::path mesh = fs::path(work) / "colmap_poisson.ply";
-    std::vector<double> times;
+    std::vector<double> times, cpu;
+    const fs::path tfile = fs::path(work) / "colmap.time";
     for (int i = 0; i < peer_runs; ++i) {
       const auto t0 = Clock::now();
-      if (run("colmap poisson_mesher --input_path " + cloud_ply.string() + " --output_path " + mesh.string() +
+      if (run("/usr/bin/time -f '%U %S' -o " + tfile.string() + " colmap poisson_mesher --input_path " + cloud_ply.string() + " --output_path " + mesh.string() +
               " --PoissonMeshing.depth " + std::to_string(depth) + " --PoissonMeshing.point_weight " +
               std::to_string(point_weight) + " > " + (fs::path(work) / "colmap.log").string() + " 2>&1") != 0)
         break;
       times.push_back(since(t0));
+      double user = 0, sys = 0;
+      std::ifstream(tfile) >> user >> sys;
+      cpu.push_back(user + sys);
       std::cerr << "colmap poisson_mesher run " << i << ": " << times.back() << " s\n";
     }
     if (!times.empty()) {
       const TriangleMesh m = readPlyMesh(mesh);
       const Accuracy a = accuracy(m, truth, cloud, j["poisson"]["leaf_size_m"].get<double>());
-      j["poisson"]["poissonrecon_colmap"] = {{"wall_s_median", median(times)}, {"wall_s", times},
+      j["poisson"]["poissonrecon_colmap"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)},
                                              {"faces", m.faceCount()}, {"accuracy_mean_m", a.mean_m},
                                              {"accuracy_p95_m", a.p95_m}, {"completeness", a.completeness},
                                              {"note", "wall time of the process, PLY reading and writing included; trim 10 (default)"}};
       j["poisson"]["time_ratio_ours_over_poissonrecon"] =
           j["poisson"]["ours"]["wall_s_median"].get<double>() / median(times);
+      j["poisson"]["cpu_ratio_ours_over_poissonrecon"] = j["poisson"]["ours"]["cpu_s_median"].get<double>() / median(cpu);
     }
   }
+  double load = 0;
+  std::ifstream("/proc/loadavg") >> load;
+  j["machine"]["load_average_1min_at_end"] = load;
   std::ofstream(out) << j.dump(2) << "\n";
   std::cout << j.dump(2) << "\n";
   return 0;

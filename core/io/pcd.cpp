@@ -70,7 +70,6 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
                        "header says POINTS " + std::to_string(h.points) + " but the data ends after " +
                            std::to_string(rec) + " records",
                        map.size(), rec);
-    const std::size_t rec_at = cur.pos;
     float v[4] = {0, 0, 0, 0};
     for (std::size_t col = 0; col < role.size(); ++col) {
       const bool ok = role[col] >= 0 ? cur.number(v[role[col]]) : cur.skipToken();
@@ -87,7 +86,6 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
     if (!cur.atLineEnd())
       throw InputError(file, "record has more values than FIELDS/COUNT declare (" + std::to_string(role.size()) + ")",
                        cur.pos, rec);
-    (void)rec_at;
     if (std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])) {
       cloud.points.emplace_back(v[0], v[1], v[2]);
       if (with_i) cloud.intensity.push_back(v[3]);

@@ -46,7 +46,7 @@ struct RegistrationParams {
   }
   double max_speed_mps = 3.0;          // bound = max_speed_mps * (t - t_last) + margin
   double max_accel_mps2 = 1.5;         // with constant velocity: bound <= max_accel * gap^2 + margin
-  double coarse_cell_m = 1.0;          // first pass on the scan re-sampled at this cell (0: off)
+  double coarse_cell_m = 0.0;          // first pass on the scan re-sampled at this cell (0: off)
   double correspondence_margin_m = 0.3;
   double fine_correspondence_m = 0.5;  // 0: single pass
   bool constant_velocity = true;

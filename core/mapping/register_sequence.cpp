@@ -43,10 +43,20 @@ SequenceRegistration registerSequence(const ScanSequence& seq, const Registratio
   std::future<PreparedScan> ahead;
   std::size_t ahead_index = seq.size();
 
-  double next_t = seq.empty() ? 0.0 : seq.timestamp(0);
+  // grid_t: the next multiple of dt after the last used scan. retry: the last scan looked
+  // at was rejected, so the very next one is taken.
+  double grid_t = seq.empty() ? 0.0 : seq.timestamp(0);
+  bool retry = false;
+  auto advanceGrid = [&](double t_used) {
+    if (p.dt_s <= 0) {
+      grid_t = t_used;  // every scan
+      return;
+    }
+    while (grid_t <= t_used + tol) grid_t += p.dt_s;
+  };
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const double t = seq.timestamp(i);
-    if (t < next_t - tol) continue;
+    if (!retry && t < grid_t - tol) continue;
     progress.update(i, seq.size(), "scan " + std::to_string(i));
     PreparedScan scan;
     if (ahead.valid() && ahead_index == i) {
@@ -56,9 +66,10 @@ SequenceRegistration registerSequence(const ScanSequence& seq, const Registratio
       ahead = {};
       scan = prepare(i);
     }
-    // Prefetch the scan the selection will take next if this one is used.
-    double guess_t = next_t + p.dt_s;
-    while (guess_t <= t + tol) guess_t += std::max(p.dt_s, tol);
+    // Prefetch the scan the selection takes next if this one is used.
+    double guess_t = grid_t;
+    if (p.dt_s > 0)
+      while (guess_t <= t + tol) guess_t += p.dt_s;
     const std::size_t j = nextCandidate(i, p.dt_s > 0 ? guess_t : t);
     if (j < seq.size()) {
       ahead = std::async(std::launch::async, prepare, j);
@@ -66,13 +77,8 @@ SequenceRegistration registerSequence(const ScanSequence& seq, const Registratio
     }
     ScanRecord rec = reg.add(scan);
     out.scans.push_back(rec);
-    if (rec.status == ScanStatus::Used) {
-      next_t += p.dt_s;
-      while (next_t <= t + tol) next_t += std::max(p.dt_s, tol);  // catch up after gaps
-      if (p.dt_s <= 0) next_t = t;
-    } else {
-      next_t = t;  // retry with the next scan (tol keeps it from matching this one)
-    }
+    retry = rec.status != ScanStatus::Used;
+    if (!retry) advanceGrid(t);
   }
   if (ahead.valid()) ahead.wait();
   progress.update(seq.size(), seq.size(), "registered");

@@ -58,7 +58,7 @@ std::vector<ParamSpec> makeTable() {
   t.push_back(row("max_accel_mps2", T::Double, "m/s^2", 1.5, 0.0, 100.0, 0.1, reg, "Registration",
                   "max change of that speed per second: with constant_velocity the prediction "
                   "error, hence the bound, is at most max_accel_mps2 * gap^2 (whichever is smaller)"));
-  t.push_back(row("coarse_cell_m", T::Double, "m", 1.0, 0.0, 10.0, 0.1, reg, "Registration",
+  t.push_back(row("coarse_cell_m", T::Double, "m", 0.0, 0.0, 10.0, 0.1, reg, "Registration",
                   "first ICP pass on the scan re-sampled at this cell (wide bound, few points); "
                   "0 = first pass on the full sub-sampled scan"));
   t.push_back(row("correspondence_margin_m", T::Double, "m", 0.3, 0.0, 20.0, 0.05, reg,

@@ -65,6 +65,8 @@ struct TempDir {
 
 // OUT/<name>: hard link (no copy of a big dense.ply) to a temporary, then rename.
 void publish(const fs::path& from, const fs::path& to) {
+  std::error_code eq;
+  if (fs::exists(to, eq) && fs::equivalent(from, to, eq)) return;  // already this file
   const fs::path tmp = to.string() + ".tmp-" + randomSuffix();
   std::error_code ec;
   fs::create_hard_link(from, tmp, ec);

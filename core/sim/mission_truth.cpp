@@ -73,7 +73,8 @@ void writeTruth(const std::filesystem::path& out, const SimOptions& o, const Sce
   j["vehicle"] = {{"speed_mps", scene.speed_mps},
                   {"path_length_m", sum.path_length_m},
                   {"max_cross_track_m", sum.max_cross_track_m},
-                  {"max_roll_deg", sum.max_roll_deg}};
+                  {"max_roll_deg", sum.max_roll_deg},
+                  {"max_tilt_deg", sum.max_tilt_deg}};
   j["trajectories"] = {{"lidar", "truth/trajectory.tum"},
                        {"structure_in_world", "truth/structure_in_world.tum"},
                        {"vehicle_in_world", "truth/vehicle_in_world.tum"}};

@@ -206,6 +206,7 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   sum.path_length_m = track.pathLengthM();
   sum.max_cross_track_m = track.maxCrossTrackM();
   sum.max_roll_deg = track.maxRollDeg();
+  sum.max_tilt_deg = track.maxTiltDeg();
 
   truth.points_per_scan = points;
   writeTruth(o.out, o, scene, sea, rig, lidar, sonar, sonar_first_s, sonar_ppm, sum, truth);

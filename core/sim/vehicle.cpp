@@ -121,6 +121,17 @@ Pose VehicleTrack::at(double t_s) const {
   return poseFromXyzRpyDeg({x, y, sea_->waterLevel(t_s) + rph.z()}, {rph.x(), rph.y(), yaw_deg});
 }
 
+double VehicleTrack::maxTiltDeg() const {
+  double m = 0;
+  for (std::size_t i = 0; i < samples_.size(); i += 5) {
+    const Eigen::Vector3d rph = sea_->vehicleRollPitchHeave(i * dt_s_, samples_[i].heading);
+    // z axis of Ry(pitch) Rx(roll) against the vertical: cos(tilt) = cos(roll) cos(pitch).
+    const double c = std::cos(rph.x() * M_PI / 180) * std::cos(rph.y() * M_PI / 180);
+    m = std::max(m, std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI);
+  }
+  return m;
+}
+
 double VehicleTrack::maxRollDeg() const {
   double m = 0;
   for (std::size_t i = 0; i < samples_.size(); i += 5) {

@@ -31,6 +31,7 @@ class VehicleTrack {
   double meanCrossTrackM() const { return mean_cross_track_m_; }
   double pathLengthM() const { return path_length_m_; }
   double maxRollDeg() const;  // over the samples
+  double maxTiltDeg() const;  // worst angle between the vehicle z axis and the vertical
 
  private:
   struct Sample {

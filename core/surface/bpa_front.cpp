@@ -55,16 +55,25 @@ bool FrontEngine::ballCenter(int a, int b, int c, Eigen::Vector3d& centre) const
 
 bool FrontEngine::emptyBall(const Eigen::Vector3d& centre, int a, int b, int c) const {
   const double limit = r2_ * (1.0 - kInsideTolerance);
-  for (int q : near_) {
-    if (q == a || q == b || q == c) continue;
-    if ((d(s_.points[q]) - centre).squaredNorm() < limit) return false;
+  for (std::size_t i = 0; i < near_.size(); ++i) {
+    if ((near_p_[i] - centre).squaredNorm() >= limit) continue;
+    const int q = near_[i];
+    if (q != a && q != b && q != c) return false;
   }
   return true;
 }
 
 void FrontEngine::gatherNear(const Eigen::Vector3d& p) {
   near_.clear();
-  grid_.forEachWithin(p.cast<float>(), float(2.0 * r_), [&](int i, float) { near_.push_back(i); });
+  near_p_.clear();
+  const Eigen::Vector3f q = p.cast<float>();
+  const float r2 = float(4.0 * r2_);
+  grid_.forEachNear(q, [&](int i, const Eigen::Vector3f& x) {
+    if ((x - q).squaredNorm() < r2) {
+      near_.push_back(i);
+      near_p_.push_back(d(x));
+    }
+  });
 }
 
 void FrontEngine::activate(const EdgeKey& key) {
@@ -130,9 +139,10 @@ void FrontEngine::pivot(Edge& e, int a, int b) {
   gatherNear(m);  // every point the ball can touch is within 2r of m
   cand_.clear();
   const double four_r2 = 4 * r2_;
-  for (int k : near_) {
+  for (std::size_t i = 0; i < near_.size(); ++i) {
+    const int k = near_[i];
     if (k == a || k == b || k == o) continue;
-    const Eigen::Vector3d pk = d(s_.points[k]);
+    const Eigen::Vector3d& pk = near_p_[i];
     // Cheap rejections first: a ball of radius r touches only points within 2r of both
     // edge ends, and (Bernardini Sec. 4.1) the new triangle's normal must agree with the
     // vertex normals (signs only, no normalisation needed).

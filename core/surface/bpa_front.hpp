@@ -83,6 +83,7 @@ class FrontEngine {
   std::deque<EdgeKey> queue_;
   std::vector<EdgeKey> deferred_;
   std::vector<int> near_;  // scratch: points within 2r of the query
+  std::vector<Eigen::Vector3d> near_p_;  // and their positions
   struct Candidate {
     double angle;
     int k;

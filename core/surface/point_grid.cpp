@@ -81,15 +81,39 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   block_begin_.push_back(std::uint32_t(n));
 
   const std::size_t cap = std::bit_ceil(std::max<std::size_t>(16, cells * 2));
-  table_.assign(cap, Slot{kEmpty, 0, 0});
+  table_.assign(cap, Slot{kEmpty, 0, 0, kNoCell});
   mask_ = cap - 1;
+  std::vector<Eigen::Vector3i> cell_coord;
+  cell_coord.reserve(cells);
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i + 1;
     while (j < n && items[j].cell == items[i].cell) ++j;
     std::uint64_t h = hashKey(items[i].cell) & mask_;
     while (table_[h].key != kEmpty) h = (h + 1) & mask_;
-    table_[h] = Slot{items[i].cell, std::uint32_t(i), std::uint32_t(j)};
+    table_[h] = Slot{items[i].cell, std::uint32_t(i), std::uint32_t(j), std::uint32_t(cell_coord.size())};
+    cell_coord.push_back(cellOf(points[std::size_t(items[i].index)]));
     i = j;
+  }
+  sorted_.resize(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { sorted_[i] = points[std::size_t(order_[i])]; });
+  around_.resize(cell_coord.size() * 27);
+  tbb::parallel_for(std::size_t(0), cell_coord.size(), [&](std::size_t id) {
+    int j = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) around_[id * 27 + std::size_t(j++)] = cellRange(cell_coord[id] + Eigen::Vector3i(dx, dy, dz));
+  });
+}
+
+std::uint32_t PointGrid::cellId(const Eigen::Vector3i& c) const {
+  if ((c.array() < 0).any()) return kNoCell;
+  const std::uint64_t k = key(c);
+  std::uint64_t h = hashKey(k) & mask_;
+  while (true) {
+    const Slot& s = table_[h];
+    if (s.key == k) return s.id;
+    if (s.key == kEmpty) return kNoCell;
+    h = (h + 1) & mask_;
   }
 }
 

@@ -7,3 +7,6 @@ waterline_test(test_surface_ball_pivoting SOURCES test_ball_pivoting.cpp LIBS ${
 waterline_test(test_surface_poisson SOURCES test_poisson.cpp LIBS ${_surface_libs} LABELS surface TIMEOUT 600)
 waterline_test(test_surface_cleanup SOURCES test_mesh_cleanup.cpp LIBS ${_surface_libs} LABELS surface)
 waterline_test(test_surface_export SOURCES test_mesh_export.cpp LIBS ${_surface_libs} LABELS surface)
+# The command line end to end (needs the waterline-cli target).
+waterline_test(test_surface_cli SOURCES test_cli_mesh.cpp LIBS ${_surface_libs} Qt6::Core LABELS surface TIMEOUT 600)
+add_dependencies(test_surface_cli waterline-cli)

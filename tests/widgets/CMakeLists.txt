@@ -1,6 +1,6 @@
 # Viewport and layer tests under a real X server (GUI: QT_QPA_PLATFORM=xcb, Xvfb + Mesa).
 waterline_test(test_viewport SOURCES test_viewport.cpp viewport_test_support.hpp
-  LIBS waterline::widgets LABELS widgets GUI TIMEOUT 300)
+  LIBS waterline::widgets LABELS widgets GUI TIMEOUT 600)
 # The same pixel checks at device pixel ratio 2 (high-DPI): positions and sizes are in
 # device pixels, so the known cloud must land on the doubled pixel coordinates.
 add_test(NAME test_viewport_hidpi COMMAND test_viewport

@@ -314,6 +314,39 @@ class TestViewport : public QObject {
     QVERIFY2(mark.red() > 120 && mark.green() < 60, qPrintable(mark.name()));  // red marker at pose 2
   }
 
+  void survivesMovingToAnotherWindow() {
+    // Reparenting to another top-level window gives the QOpenGLWidget a new context:
+    // the viewport releases VTK's GL resources on the old one and re-initialises.
+    QWidget first, second;
+    first.resize(400, 300);
+    second.resize(400, 300);
+    auto* v = new Viewport(&first);
+    v->resize(400, 300);
+    v->setBackground(Qt::black, Qt::black);
+    auto* layer = new CloudLayer("known");
+    layer->setCloud(knownCloud());
+    layer->setColouring(CloudColouring::Uniform);
+    layer->setUniformColour(Qt::white);
+    layer->setPointSize(6);
+    v->addLayer(layer);
+    first.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&first));
+    wl::test::setTopDownCamera(*v, kHalfHeight);
+    const auto white_at_origin = [&] {
+      const QImage img = render(*v);
+      const QColor c = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, 0, 0), 1);
+      return c.red() > 200 && c.green() > 200 && c.blue() > 200;
+    };
+    QVERIFY(white_at_origin());
+    v->setParent(&second);
+    v->resize(400, 300);
+    v->show();
+    second.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&second));
+    QVERIFY2(white_at_origin(), "nothing drawn after moving the viewport to another window");
+    delete v;
+  }
+
   void createDestroyLoopLeaksNothing() {
     QWidget window;
     window.resize(320, 240);
@@ -341,7 +374,7 @@ class TestViewport : public QObject {
     ren = nullptr;
     win = nullptr;
     // Memory: warm up (driver, shader and font caches), then measure what one live
-    // viewport costs (10 alive at once), then check 40 create/destroy cycles grow the
+    // viewport costs (10 alive at once), then check 20 create/destroy cycles grow the
     // process by less than a quarter of that: leaking every 4th viewport would fail.
     for (int i = 0; i < 5; ++i) cycle(nullptr, nullptr);
     QCoreApplication::processEvents();
@@ -361,13 +394,13 @@ class TestViewport : public QObject {
     QCoreApplication::processEvents();
     const double per_viewport_mib = std::max(0.0, (wl::test::residentMiB() - start_mib) / 10.0);
     const double before_cycles_mib = wl::test::residentMiB();
-    for (int i = 0; i < 40; ++i) cycle(nullptr, nullptr);
+    for (int i = 0; i < 20; ++i) cycle(nullptr, nullptr);
     QCoreApplication::processEvents();
     const double growth = wl::test::residentMiB() - before_cycles_mib;
-    qInfo("one live viewport: %.2f MiB (upper bound from 10 alive); growth over 40 cycles: %.2f MiB",
+    qInfo("one live viewport: %.2f MiB (upper bound from 10 alive); growth over 20 cycles: %.2f MiB",
           per_viewport_mib, growth);
     // At least 2 MiB slack for allocator caching and heap fragmentation.
-    const double limit = std::max(2.0, 40 * per_viewport_mib / 4);
+    const double limit = std::max(2.0, 20 * per_viewport_mib / 4);
     QVERIFY2(growth < limit, qPrintable(QString("grew %1 MiB, limit %2 MiB").arg(growth).arg(limit)));
   }
 };

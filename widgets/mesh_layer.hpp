@@ -1,0 +1,46 @@
+#pragma once
+// A triangle mesh (seed paper Figs. 13-16) drawn shaded: Gouraud shading with the mesh's
+// vertex normals, or normals computed here (vtkPolyDataNormals) when it has none. Faces
+// flagged submerged (Algorithm 3's sonar part) are tinted blue, the others one colour.
+#include <QColor>
+#include <vtkSmartPointer.h>
+
+#include "core/geometry/mesh.hpp"
+#include "widgets/layer.hpp"
+
+class vtkActor;
+class vtkPolyData;
+class vtkPolyDataMapper;
+
+namespace wl::widgets {
+
+class MeshLayer : public Layer {
+  Q_OBJECT
+ public:
+  explicit MeshLayer(QString name, QObject* parent = nullptr);
+  ~MeshLayer() override;
+
+  // Copies the mesh into VTK (throws wl::Error when its indices are out of range).
+  void setMesh(const TriangleMesh& mesh);
+  std::size_t faceCount() const { return faces_; }
+  std::size_t vertexCount() const { return vertices_; }
+  // True when the drawn normals came from the mesh, false when computed here.
+  bool usesMeshNormals() const { return mesh_normals_; }
+
+  void setColour(const QColor& above_water);
+  void setOpacity(double opacity);
+
+  std::optional<Bounds3f> bounds() const override;
+  vtkActor* actor() const { return actor_; }
+
+ private:
+  vtkSmartPointer<vtkPolyData> poly_;
+  vtkSmartPointer<vtkPolyDataMapper> mapper_;
+  vtkSmartPointer<vtkActor> actor_;
+  QColor colour_{205, 200, 185};
+  std::size_t faces_ = 0, vertices_ = 0;
+  bool mesh_normals_ = false;
+  Bounds3f bounds_;
+};
+
+}  // namespace wl::widgets
