@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--runs", runs, "runs of our BPA (median)");
   app.add_option("--peer-runs", peer_runs, "runs of each peer (median)");
   app.add_flag("--skip-peers", skip_peers);
+  bool reuse_open3d = false;
+  app.add_flag("--reuse-open3d", reuse_open3d, "evaluate the Open3D mesh and timing left in --work by an earlier run");
   app.add_option("--out", out);
   app.add_option("--work", work, "scratch folder for the PLY files exchanged with the peers");
   CLI11_PARSE(app, argc, argv);
@@ -106,7 +108,21 @@ int main(int argc, char** argv) {
   TriangleMesh truth = readPlyMesh(bunny);
   const PointCloud cloud = sampleMesh(truth, points, 42);
   const fs::path cloud_ply = fs::path(work) / "cloud.ply";
-  writePlyCloud(cloud_ply, cloud);  // x y z nx ny nz, binary: what Open3D and colmap read
+  writePlyCloud(cloud_ply, cloud);  // x y z nx ny nz, binary: what Open3D reads
+  // colmap poisson_mesher validates x y z nx ny nz red green blue (its fused.ply layout).
+  const fs::path colmap_ply = fs::path(work) / "cloud_colmap.ply";
+  {
+    std::ofstream f(colmap_ply, std::ios::binary);
+    f << "ply\nformat binary_little_endian 1.0\nelement vertex " << cloud.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+         "property float nz\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      f.write(reinterpret_cast<const char*>(cloud.points[i].data()), 12);
+      f.write(reinterpret_cast<const char*>(cloud.normals[i].data()), 12);
+      const unsigned char rgb[3] = {200, 200, 200};
+      f.write(reinterpret_cast<const char*>(rgb), 3);
+    }
+  }
   const double spacing = estimateBallRadius(cloud, 1.0);
   const std::vector<double> radii{2 * spacing, 4 * spacing};
   nlohmann::json j;
@@ -151,7 +167,12 @@ int main(int argc, char** argv) {
                              "json.dump({'wall_s': t, 'cpu_s': c, 'faces': len(m.triangles), 'version': o3d.__version__}, open(sys.argv[3], 'w'))\n";
     std::vector<double> times, cpu;
     nlohmann::json info;
-    for (int i = 0; i < peer_runs; ++i) {
+    if (reuse_open3d && fs::exists(res) && fs::exists(mesh)) {
+      info = nlohmann::json::parse(std::ifstream(res));
+      times.push_back(info["wall_s"].get<double>());
+      cpu.push_back(info["cpu_s"].get<double>());
+    }
+    for (int i = 0; i < (reuse_open3d ? 0 : peer_runs); ++i) {
       std::ostringstream r;
       r << radii[0] << "," << radii[1];
       if (run("/usr/bin/python3 " + script.string() + " " + cloud_ply.string() + " " + mesh.string() + " " +
@@ -210,9 +231,9 @@ int main(int argc, char** argv) {
     const fs::path tfile = fs::path(work) / "colmap.time";
     for (int i = 0; i < peer_runs; ++i) {
       const auto t0 = Clock::now();
-      if (run("/usr/bin/time -f '%U %S' -o " + tfile.string() + " colmap poisson_mesher --input_path " + cloud_ply.string() + " --output_path " + mesh.string() +
+      if (run("/usr/bin/time -f '%U %S' -o " + tfile.string() + " colmap poisson_mesher --input_path " + colmap_ply.string() + " --output_path " + mesh.string() +
               " --PoissonMeshing.depth " + std::to_string(depth) + " --PoissonMeshing.point_weight " +
-              std::to_string(point_weight) + " > " + (fs::path(work) / "colmap.log").string() + " 2>&1") != 0)
+              std::to_string(point_weight) + " --PoissonMeshing.trim 7 > " + (fs::path(work) / "colmap.log").string() + " 2>&1") != 0)
         break;
       times.push_back(since(t0));
       double user = 0, sys = 0;
@@ -220,13 +241,13 @@ int main(int argc, char** argv) {
       cpu.push_back(user + sys);
       std::cerr << "colmap poisson_mesher run " << i << ": " << times.back() << " s\n";
     }
-    if (!times.empty()) {
+    if (!times.empty() && fs::exists(mesh)) {
       const TriangleMesh m = readPlyMesh(mesh);
       const Accuracy a = accuracy(m, truth, cloud, j["poisson"]["leaf_size_m"].get<double>());
       j["poisson"]["poissonrecon_colmap"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)},
                                              {"faces", m.faceCount()}, {"accuracy_mean_m", a.mean_m},
                                              {"accuracy_p95_m", a.p95_m}, {"completeness", a.completeness},
-                                             {"note", "wall time of the process, PLY reading and writing included; trim 10 (default)"}};
+                                             {"note", "wall time of the process, PLY reading and writing included; --PoissonMeshing.trim 7 (Kazhdan: 7 suits depth 10; the default 10 trims most of a depth-10 mesh)"}};
       j["poisson"]["time_ratio_ours_over_poissonrecon"] =
           j["poisson"]["ours"]["wall_s_median"].get<double>() / median(times);
       j["poisson"]["cpu_ratio_ours_over_poissonrecon"] = j["poisson"]["ours"]["cpu_s_median"].get<double>() / median(cpu);

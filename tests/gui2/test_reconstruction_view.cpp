@@ -46,7 +46,10 @@ ResultPtr runJob(ReconstructJob& job, const ReconstructRequest& r, int timeout_m
 }
 
 std::size_t countAtLeast(const std::vector<float>& p, double t) {
-  return static_cast<std::size_t>(std::count_if(p.begin(), p.end(), [&](float v) { return v >= t; }));
+  // In float, like the layer: a voxel hit once has P = prob_hit = 0.7f exactly, and OctoMap
+  // calls it occupied at threshold 0.7 (log-odds compared with >=).
+  const auto tf = static_cast<float>(t);
+  return static_cast<std::size_t>(std::count_if(p.begin(), p.end(), [&](float v) { return v >= tf; }));
 }
 
 }  // namespace
