@@ -6,7 +6,7 @@ set(_gui_sources
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp view_parameters.hpp)
 add_library(waterline_gui STATIC ${_gui_sources})
 target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(waterline_gui PUBLIC waterline::widgets wl_io Qt6::Widgets)
+target_link_libraries(waterline_gui PUBLIC waterline::widgets wl_io wl_pipeline Qt6::Widgets)
 target_compile_definitions(waterline_gui PRIVATE WATERLINE_DATA_DIR="${WATERLINE_DATA_DIR}")
 waterline_target_defaults(waterline_gui)
 

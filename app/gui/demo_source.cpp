@@ -1,8 +1,11 @@
 #include "app/gui/demo_source.hpp"
 
+#include <QCoreApplication>
+#include <QProgressDialog>
 #include <cstdlib>
 
 #include "core/common/error.hpp"
+#include "core/pipeline/demo.hpp"
 
 #ifndef WATERLINE_DATA_DIR
 #define WATERLINE_DATA_DIR "../shared/data"
@@ -16,11 +19,20 @@ std::filesystem::path dataDir() {
 }
 
 std::filesystem::path demoInput() {
-  const std::filesystem::path scans = dataDir() / "pcl_testdata";
-  if (!std::filesystem::is_directory(scans))
-    throw UsageError("demo input not found: " + scans.string() +
-                     " (set WATERLINE_DATA_DIR to the shared data folder)");
-  return scans;
+  // The simulated demo mission (wl::demo, shared with `waterline-cli demo`). The first
+  // use simulates it (about a minute); a progress dialog shows it and can cancel it.
+  QProgressDialog dialog(QCoreApplication::translate("demo", "Simulating the demo mission..."),
+                         QCoreApplication::translate("demo", "Cancel"), 0, 1000);
+  dialog.setWindowTitle(QCoreApplication::translate("demo", "Waterline demo"));
+  dialog.setMinimumDuration(300);
+  Progress progress;
+  const auto cancel = progress.cancelFlag();
+  QObject::connect(&dialog, &QProgressDialog::canceled, [cancel] { cancel->store(true); });
+  progress.setCallback([&dialog](const std::string&, double fraction, const std::string&) {
+    if (fraction >= 0) dialog.setValue(static_cast<int>(fraction * 1000));
+    QCoreApplication::processEvents();
+  });
+  return demo::ensureMission(progress);
 }
 
 }  // namespace wl::gui

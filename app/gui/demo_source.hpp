@@ -1,7 +1,6 @@
 #pragma once
 // What `waterline --demo` opens. One function, so the demo input changes in one place:
-// until the simulator's demo mission lands it is the real PCL test scans in
-// ../shared/data/pcl_testdata (WATERLINE_DATA_DIR).
+// the simulated demo mission of wl::demo (core/pipeline/demo.hpp).
 #include <filesystem>
 
 namespace wl::gui {
