@@ -5,28 +5,10 @@
 #include <string_view>
 
 #include "core/common/error.hpp"
+#include "core/io/text_scan.hpp"
 
 namespace wl {
 namespace {
-
-std::vector<std::string_view> splitTokens(std::string_view line) {
-  std::vector<std::string_view> t;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const std::size_t b = i;
-    while (i < line.size() && !(line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    if (i > b) t.push_back(line.substr(b, i - b));
-  }
-  return t;
-}
-
-std::string printable(std::string_view s) {
-  std::string out;
-  for (char ch : s.substr(0, 24)) out += (ch >= 32 && ch < 127) ? ch : '?';
-  if (s.size() > 24) out += "...";
-  return out;
-}
 
 std::optional<ScalarType> plyType(std::string_view t) {
   if (t == "char" || t == "int8") return ScalarType::I8;

@@ -2,9 +2,34 @@
 // Fast tokenizing of ASCII point data in a memory-mapped file (PCD ascii, PLY ascii).
 #include <charconv>
 #include <cstddef>
+#include <string>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 namespace wl {
+
+// Header lines (PCD, PLY): tokens separated by spaces, tabs or carriage returns.
+inline std::vector<std::string_view> splitTokens(std::string_view line) {
+  std::vector<std::string_view> t;
+  std::size_t i = 0;
+  auto blank = [&](std::size_t k) { return line[k] == ' ' || line[k] == '\t' || line[k] == '\r'; };
+  while (i < line.size()) {
+    while (i < line.size() && blank(i)) ++i;
+    const std::size_t b = i;
+    while (i < line.size() && !blank(i)) ++i;
+    if (i > b) t.push_back(line.substr(b, i - b));
+  }
+  return t;
+}
+
+// A token as it may be quoted in an error message: at most 24 printable characters.
+inline std::string printable(std::string_view s) {
+  std::string out;
+  for (char ch : s.substr(0, 24)) out += (ch >= 32 && ch < 127) ? ch : '?';
+  if (s.size() > 24) out += "...";
+  return out;
+}
 
 struct TextCursor {
   const char* data;
