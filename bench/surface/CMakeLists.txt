@@ -4,3 +4,5 @@
 # in bench/results/surface.json. Peers: packaging/install-deps.sh --bench.
 waterline_bench(bench_surface SOURCES bench_surface.cpp LIBS wl_surface wl_io CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_surface PRIVATE WATERLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Ball pivoting alone on a PLY cloud (perf profiling).
+waterline_bench(bpa_profile SOURCES bpa_profile.cpp LIBS wl_surface wl_io CLI11::CLI11)

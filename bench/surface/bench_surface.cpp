@@ -13,6 +13,7 @@
 #include <ctime>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   app.add_option("--runs", runs, "runs of our BPA (median)");
   app.add_option("--peer-runs", peer_runs, "runs of each peer (median)");
   app.add_flag("--skip-peers", skip_peers);
+  bool skip_poisson = false;
+  app.add_flag("--skip-poisson", skip_poisson, "BPA only; the Poisson section of an existing --out file is kept");
   bool reuse_open3d = false;
   app.add_flag("--reuse-open3d", reuse_open3d, "evaluate the Open3D mesh and timing left in --work by an earlier run");
   app.add_option("--out", out);
@@ -130,32 +133,12 @@ int main(int argc, char** argv) {
   j["input"] = {{"points", cloud.size()}, {"source", "uniform samples of bun_zipper.ply"},
                 {"mean_spacing_m", spacing}};
 
-  // ---- Ball pivoting: ours.
+  // ---- Ball pivoting: ours and Open3D, runs interleaved (ours, Open3D, ours, ...) so
+  // both see the same machine load; Open3D's call is timed inside Python (reading and
+  // writing excluded). Open3D's BPA is single-threaded, ours uses all cores: the
+  // headline ratio is wall / wall, the CPU ratio is reported beside it.
   {
-    std::vector<double> times, cpu;
-    BallPivotingResult last;
-    for (int i = 0; i < runs; ++i) {
-      const auto t0 = Clock::now();
-      const double c0 = cpuNow();
-      last = ballPivoting(cloud, BallPivotingParams{radii, 0, true}, Progress::null());
-      times.push_back(since(t0));
-      cpu.push_back(cpuNow() - c0);
-      std::cerr << "ours BPA run " << i << ": " << times.back() << " s\n";
-    }
-    TriangleMesh m = last.mesh;
-    const double completeness = shareWithin(cloud.points, m, radii.front());
-    const MeshTopology topo = meshTopology(m);
-    j["bpa"]["radii_m"] = radii;
-    j["bpa"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)}, {"faces", m.faceCount()},
-                        {"completeness", completeness}, {"parallel_s", last.parallel_s},
-                        {"seam_s", last.seam_s}, {"seam_faces", last.seam_faces}, {"blocks", last.blocks},
-                        {"non_manifold_edges", topo.non_manifold_edges},
-                        {"boundary_edges", topo.boundary_edges}};
-    std::cerr << "ours BPA: median " << median(times) << " s, completeness " << completeness << "\n";
-  }
-  // ---- Ball pivoting: Open3D (the algorithm call timed inside Python, reading excluded).
-  if (!skip_peers) {
-    const fs::path script = fs::path(work) / "o3d_bpa.py", mesh = fs::path(work) / "o3d_bpa.ply",
+    const fs::path script = fs::path(work) / "o3d_bpa.py", o3d_mesh = fs::path(work) / "o3d_bpa.ply",
                    res = fs::path(work) / "o3d_bpa.json";
     std::ofstream(script) << "import sys, time, json, open3d as o3d\n"
                              "pcd = o3d.io.read_point_cloud(sys.argv[1])\n"
@@ -165,41 +148,76 @@ int main(int argc, char** argv) {
                              "t = time.perf_counter() - t0; c = time.process_time() - c0\n"
                              "o3d.io.write_triangle_mesh(sys.argv[2], m)\n"
                              "json.dump({'wall_s': t, 'cpu_s': c, 'faces': len(m.triangles), 'version': o3d.__version__}, open(sys.argv[3], 'w'))\n";
-    std::vector<double> times, cpu;
+    std::vector<double> times, cpu, o3d_times, o3d_cpu, loads;
+    BallPivotingResult last;
     nlohmann::json info;
-    if (reuse_open3d && fs::exists(res) && fs::exists(mesh)) {
+    bool o3d_ok = !skip_peers;
+    if (o3d_ok && reuse_open3d && fs::exists(res) && fs::exists(o3d_mesh)) {
       info = nlohmann::json::parse(std::ifstream(res));
-      times.push_back(info["wall_s"].get<double>());
-      cpu.push_back(info["cpu_s"].get<double>());
+      o3d_times.push_back(info["wall_s"].get<double>());
+      o3d_cpu.push_back(info["cpu_s"].get<double>());
     }
-    for (int i = 0; i < (reuse_open3d ? 0 : peer_runs); ++i) {
-      std::ostringstream r;
-      r << radii[0] << "," << radii[1];
-      if (run("/usr/bin/python3 " + script.string() + " " + cloud_ply.string() + " " + mesh.string() + " " +
-              res.string() + " " + r.str()) != 0)
-        break;
-      info = nlohmann::json::parse(std::ifstream(res));
-      times.push_back(info["wall_s"].get<double>());
-      cpu.push_back(info["cpu_s"].get<double>());
-      std::cerr << "Open3D BPA run " << i << ": " << times.back() << " s\n";
+    const int o3d_runs = skip_peers || reuse_open3d ? 0 : peer_runs;
+    for (int i = 0; i < std::max(runs, o3d_runs); ++i) {
+      double load = 0;
+      std::ifstream("/proc/loadavg") >> load;
+      loads.push_back(load);
+      if (i < runs) {
+        const auto t0 = Clock::now();
+        const double c0 = cpuNow();
+        last = ballPivoting(cloud, BallPivotingParams{radii, 0, true}, Progress::null());
+        times.push_back(since(t0));
+        cpu.push_back(cpuNow() - c0);
+        std::cerr << "ours BPA run " << i << ": " << times.back() << " s wall, " << cpu.back() << " s CPU\n";
+      }
+      if (i < o3d_runs && o3d_ok) {
+        std::ostringstream r;
+        r << std::setprecision(17) << radii[0] << "," << radii[1];
+        if (run("/usr/bin/python3 " + script.string() + " " + cloud_ply.string() + " " + o3d_mesh.string() + " " +
+                res.string() + " " + r.str()) != 0) {
+          o3d_ok = false;
+          continue;
+        }
+        info = nlohmann::json::parse(std::ifstream(res));
+        o3d_times.push_back(info["wall_s"].get<double>());
+        o3d_cpu.push_back(info["cpu_s"].get<double>());
+        std::cerr << "Open3D BPA run " << i << ": " << o3d_times.back() << " s wall, " << o3d_cpu.back() << " s CPU\n";
+      }
     }
-    if (!times.empty()) {
-      const TriangleMesh m = readPlyMesh(mesh);
-      const double completeness = shareWithin(cloud.points, m, radii.front());
-      const MeshTopology topo = meshTopology(m);
-      j["bpa"]["open3d"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)}, {"faces", m.faceCount()},
-                            {"completeness", completeness}, {"version", info["version"]},
-                            {"non_manifold_edges", topo.non_manifold_edges},
-                            {"boundary_edges", topo.boundary_edges}};
-      j["bpa"]["speedup_vs_open3d"] = median(times) / j["bpa"]["ours"]["wall_s_median"].get<double>();
-      j["bpa"]["cpu_ratio_open3d_over_ours"] = median(cpu) / j["bpa"]["ours"]["cpu_s_median"].get<double>();
+    TriangleMesh m = last.mesh;
+    const double completeness = shareWithin(cloud.points, m, radii.front());
+    const MeshTopology topo = meshTopology(m);
+    j["bpa"]["radii_m"] = radii;
+    j["bpa"]["load_average_1min_per_round"] = loads;
+    j["bpa"]["ours"] = {{"wall_s_median", median(times)}, {"wall_s", times}, {"cpu_s_median", median(cpu)}, {"cpu_s", cpu},
+                        {"faces", m.faceCount()}, {"completeness", completeness}, {"parallel_s", last.parallel_s},
+                        {"seam_s", last.seam_s}, {"seam_faces", last.seam_faces}, {"blocks", last.blocks},
+                        {"non_manifold_edges", topo.non_manifold_edges},
+                        {"boundary_edges", topo.boundary_edges}};
+    std::cerr << "ours BPA: median " << median(times) << " s, completeness " << completeness << "\n";
+    if (!o3d_times.empty()) {
+      const TriangleMesh om = readPlyMesh(o3d_mesh);
+      const double o3d_completeness = shareWithin(cloud.points, om, radii.front());
+      const MeshTopology otopo = meshTopology(om);
+      j["bpa"]["open3d"] = {{"wall_s_median", median(o3d_times)}, {"wall_s", o3d_times}, {"cpu_s_median", median(o3d_cpu)},
+                            {"cpu_s", o3d_cpu}, {"faces", om.faceCount()}, {"completeness", o3d_completeness},
+                            {"version", info["version"]}, {"non_manifold_edges", otopo.non_manifold_edges},
+                            {"boundary_edges", otopo.boundary_edges}};
+      j["bpa"]["speedup_vs_open3d"] = median(o3d_times) / median(times);
+      j["bpa"]["speedup_basis"] = "median wall time of Open3D / median wall time of ours, runs interleaved in one process";
+      j["bpa"]["cpu_ratio_open3d_over_ours"] = median(o3d_cpu) / median(cpu);
     }
   }
 
   // ---- Poisson depth 10: ours (PCL poisson4) and PoissonRecon (colmap).
   const int depth = 10;
   const double point_weight = 4.0;
-  {
+  if (skip_poisson) {
+    if (fs::exists(out)) {
+      const nlohmann::json old = nlohmann::json::parse(std::ifstream(out), nullptr, false);
+      if (old.is_object() && old.contains("poisson")) j["poisson"] = old["poisson"];
+    }
+  } else {
     PoissonParams p;
     p.depth = depth;
     p.point_weight = point_weight;
@@ -225,7 +243,7 @@ int main(int argc, char** argv) {
                             {"implementation", "pcl::Poisson (PCL 1.13 poisson4)"}};
     writePlyMesh(fs::path(work) / "ours_poisson.ply", last.mesh);
   }
-  if (!skip_peers) {
+  if (!skip_peers && !skip_poisson) {
     const fs::path mesh = fs::path(work) / "colmap_poisson.ply";
     std::vector<double> times, cpu;
     const fs::path tfile = fs::path(work) / "colmap.time";

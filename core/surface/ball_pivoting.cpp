@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <mutex>
 #include <numeric>
@@ -74,16 +75,30 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
 
   BallPivotingResult result;
   const std::size_t n = cloud.size();
-  surface::bpa::MeshState state(cloud.points, cloud.normals);
-  std::vector<Eigen::Vector3i>& faces = result.mesh.faces;
+  auto cellFor = [](double r) { return float(2.0 * r * (1.0 + 1e-6)); };
+  auto blockCellsFor = [&](float cell_m) {
+    return params.block_cells > 0 ? params.block_cells : chooseBlockCells(cloud.points, cell_m);
+  };
+  // The points are renumbered in the first grid's (block, cell) order, so that the
+  // per-vertex state (edges, flags) of neighbouring points is adjacent in memory; the
+  // faces are mapped back to the input indices at the end.
+  auto grid = std::make_unique<surface::PointGrid>(cloud.points, cellFor(radii[0]),
+                                                   blockCellsFor(cellFor(radii[0])), cloud.normals);
+  const std::vector<Eigen::Vector3f> points = grid->sortedPoints(), normals = grid->sortedNormals();
+  const std::vector<int> input_index = grid->renumber(points);
+  surface::bpa::MeshState state(points, normals);
+  std::vector<Eigen::Vector3i> faces;
   Ticker ticker{progress, std::uint64_t(2 * n), {}, {}, {}};
 
   for (std::size_t ri = 0; ri < radii.size(); ++ri) {
     const double r = radii[ri];
-    const float cell_m = float(2.0 * r * (1.0 + 1e-6));
-    const int block_cells = params.block_cells > 0 ? params.block_cells : chooseBlockCells(cloud.points, cell_m);
-    const surface::PointGrid grid(cloud.points, cell_m, block_cells);
-    const std::size_t nblocks = grid.blockCount();
+    if (ri > 0) {
+      grid.reset();
+      const float cell_m = cellFor(r);
+      grid = std::make_unique<surface::PointGrid>(points, cell_m, blockCellsFor(cell_m), normals);
+    }
+    const surface::PointGrid& grid_ref = *grid;
+    const std::size_t nblocks = grid_ref.blockCount();
     if (ri == 0) result.blocks = nblocks;
     ticker.message = "ball pivoting, r = " + std::to_string(r) + " m";
     const std::size_t faces_before = faces.size();
@@ -92,21 +107,21 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     std::fill(state.locked.begin(), state.locked.end(), 0);
     std::fill(state.seed_tried.begin(), state.seed_tried.end(), 0);
     for (const auto& f : faces)
-      if (grid.blockOf(f[0]) != grid.blockOf(f[1]) || grid.blockOf(f[0]) != grid.blockOf(f[2]))
+      if (grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[1]) || grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[2]))
         state.locked[f[0]] = state.locked[f[1]] = state.locked[f[2]] = 1;
     // Bernardini Sec. 4.5: with a larger ball, every boundary edge pivots again.
     std::vector<std::vector<surface::bpa::EdgeKey>> block_front(nblocks);
     std::vector<surface::bpa::EdgeKey> seam_front;
     for (std::size_t v = 0; v < n; ++v)
-      for (const auto& e : state.edges[v]) {
-        if (e.faces != 1) continue;
+      state.edges.forEach(int(v), [&](const surface::bpa::Edge& e) {
+        if (e.faces != 1) return;
         const surface::bpa::EdgeKey key{int(v), e.other};
-        const int bv = grid.blockOf(int(v));
-        if (bv == grid.blockOf(e.other) && !state.locked[v] && !state.locked[e.other])
+        const int bv = grid_ref.blockOf(int(v));
+        if (bv == grid_ref.blockOf(e.other) && !state.locked[v] && !state.locked[e.other])
           block_front[std::size_t(bv)].push_back(key);
         else
           seam_front.push_back(key);
-      }
+      });
 
     // Parallel pass: one advancing front per block.
     const auto tp = Clock::now();
@@ -114,10 +129,10 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     std::vector<std::vector<surface::bpa::EdgeKey>> block_deferred(nblocks);
     std::vector<std::size_t> block_seeds(nblocks, 0);
     auto run_block = [&](std::size_t b) {
-      surface::bpa::FrontEngine engine(state, grid, r, int(b), block_faces[b], std::ref(ticker));
+      surface::bpa::FrontEngine engine(state, grid_ref, r, int(b), block_faces[b], std::ref(ticker));
       for (const auto& key : block_front[b]) engine.activate(key);
       engine.grow();
-      engine.seedAndGrow(grid.blockPoints(b));
+      engine.seedAndGrow(grid_ref.blockPoints(b));
       block_deferred[b] = engine.deferred();
       block_seeds[b] = engine.seeds();
     };
@@ -138,12 +153,12 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     const auto ts = Clock::now();
     std::fill(state.locked.begin(), state.locked.end(), 0);
     const std::size_t before_seam = faces.size();
-    surface::bpa::FrontEngine seam(state, grid, r, -1, faces, std::ref(ticker));
+    surface::bpa::FrontEngine seam(state, grid_ref, r, -1, faces, std::ref(ticker));
     for (const auto& key : seam_front) seam.activate(key);
     for (const auto& list : block_deferred)
       for (const auto& key : list) seam.activate(key);
     seam.grow();
-    seam.seedAndGrow(grid.order());
+    seam.seedAndGrow(grid_ref.order());
     result.seeds += seam.seeds();
     result.seam_faces += faces.size() - before_seam;
     result.seam_s += since(ts);
@@ -151,9 +166,14 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   }
 
   for (std::size_t v = 0; v < n; ++v) {
-    for (const auto& e : state.edges[v]) result.boundary_edges += e.faces == 1;
+    state.edges.forEach(int(v), [&](const surface::bpa::Edge& e) { result.boundary_edges += e.faces == 1; });
     result.used_points += state.used[v];
   }
+  result.mesh.faces.resize(faces.size());
+  tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+    const Eigen::Vector3i& f = faces[i];
+    result.mesh.faces[i] = {input_index[std::size_t(f[0])], input_index[std::size_t(f[1])], input_index[std::size_t(f[2])]};
+  });
   result.mesh.vertices = cloud.points;
   result.mesh.vertex_normals = cloud.normals;
   result.wall_s = since(t0);

@@ -10,3 +10,5 @@ waterline_test(test_surface_export SOURCES test_mesh_export.cpp LIBS ${_surface_
 # The command line end to end (needs the waterline-cli target).
 waterline_test(test_surface_cli SOURCES test_cli_mesh.cpp LIBS ${_surface_libs} Qt6::Core LABELS surface TIMEOUT 600)
 add_dependencies(test_surface_cli waterline-cli)
+# The ball-pivoting neighbour grid against brute force.
+waterline_test(test_surface_point_grid SOURCES test_point_grid.cpp LIBS ${_surface_libs} LABELS surface)

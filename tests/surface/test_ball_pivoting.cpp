@@ -2,6 +2,8 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
+#include <numeric>
+#include <random>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -136,6 +138,32 @@ class TestBallPivoting : public QObject {
     const TriangleMesh m = bpaClean(c, {spacing}, &small, 8, true);
     QCOMPARE(meshTopology(m).boundary_edges, std::size_t(0));
     QCOMPARE(m.vertexCount(), c.size());
+  }
+
+  // ballPivoting renumbers the points in grid order internally and maps the faces back:
+  // the input order must not matter. A shuffled lattice (no co-circular ties) gives the
+  // same triangles on the same input points, and the vertices stay in input order.
+  void inputOrderDoesNotMatter() {
+    const std::size_t n = 20000;
+    const PointCloud c = test::fibonacciSphere(n, 1.0);
+    const double spacing = std::sqrt(4 * std::numbers::pi / double(n));
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), std::mt19937(11));
+    PointCloud shuffled;
+    for (int i : perm) {
+      shuffled.points.push_back(c.points[std::size_t(i)]);
+      shuffled.normals.push_back(c.normals[std::size_t(i)]);
+    }
+    BallPivotingParams p;
+    p.radii_m = {spacing, 2 * spacing};
+    const BallPivotingResult ra = ballPivoting(c, p, Progress::null());
+    const BallPivotingResult rb = ballPivoting(shuffled, p, Progress::null());
+    QCOMPARE(rb.mesh.vertices, shuffled.points);
+    TriangleMesh mapped;
+    for (const auto& f : rb.mesh.faces) mapped.faces.emplace_back(perm[std::size_t(f[0])], perm[std::size_t(f[1])], perm[std::size_t(f[2])]);
+    QCOMPARE(ra.mesh.faceCount(), 2 * n - 4);  // closed genus-0 surface on all points
+    QCOMPARE(canonicalFaces(mapped), canonicalFaces(ra.mesh));
   }
 
   void rejectsBadInput() {
