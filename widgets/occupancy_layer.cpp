@@ -55,6 +55,7 @@ OccupancyLayer::OccupancyLayer(QString name, QObject* parent)
   scalar_bar_->SetWidth(0.08);
   scalar_bar_->SetHeight(0.8);
   scalar_bar_->SetMaximumWidthInPixels(90);
+  scalar_bar_->SetMaximumHeightInPixels(400);  // like the cloud layer's bar
   scalar_bar_->GetTitleTextProperty()->SetFontSize(14);
   scalar_bar_->GetLabelTextProperty()->SetFontSize(12);
   scalar_bar_->UnconstrainedFontSizeOn();

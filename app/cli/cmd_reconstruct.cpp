@@ -1,8 +1,9 @@
 // waterline-cli reconstruct INPUT --out DIR [--mode online|offline|combined] [parameters]
-// (CONTRACT.md): the staged reconstruction of core/pipeline. online = Algorithm 1
-// (trajectory.tum, map.ply); offline adds dense.ply and the later stages (occupancy,
-// mesh); combined adds sonar. Every parameter of the table is a flag; --help-params
-// prints the table as markdown.
+//   [--export obj,stl] (CONTRACT.md): the staged reconstruction of core/pipeline.
+// online = Algorithm 1 (trajectory.tum, map.ply); offline adds dense.ply, occupancy.bt,
+// occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
+// mesh.obj / mesh.stl from mesh.ply. Every parameter of the table is a flag;
+// --help-params prints the table as markdown.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,23 +11,43 @@
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
 #include "core/common/error.hpp"
+#include "core/pipeline/mesh_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
 
 namespace {
 
 struct Options {
   std::string input, out, mode = "offline";
+  std::vector<std::string> exports;
   bool help_params = false, no_cache = false;
 };
 
+// One line of the stage's own figures (report.json stages.<name> holds all of them).
+std::string stageFigures(const std::string& name, const nlohmann::json& s) {
+  char b[200] = "";
+  auto u = [&](const char* k) { return s.contains(k) ? s[k].get<double>() : 0.0; };
+  if (name == "dense") std::snprintf(b, sizeof b, "%.0f points", u("points"));
+  else if (name == "occupancy")
+    std::snprintf(b, sizeof b, "%.0f rays, %.0f tree nodes, %.0f known voxels", u("rays"),
+                  u("tree_nodes"), u("known_voxels"));
+  else if (name == "occupancy_export")
+    std::snprintf(b, sizeof b, "%.0f occupied voxels at P >= %.2f", u("occupied_voxels"), u("threshold"));
+  else if (name == "mesh")
+    std::snprintf(b, sizeof b, "%s: %.0f vertices, %.0f faces", s.value("mesher", "").c_str(),
+                  u("vertices"), u("faces"));
+  return b;
+}
+
 const bool registered = wl::cli::registerCommand({
-    "reconstruct", "Rebuild trajectory, merged map, dense cloud (and later stages) from LiDAR scans",
+    "reconstruct", "Rebuild trajectory, merged map, dense cloud, occupancy grid and mesh from LiDAR scans",
     [](CLI::App& sub) -> wl::cli::Runner {
       auto opt = std::make_shared<Options>();
       sub.add_option("input", opt->input, "mission directory or folder of scans (PCD/PLY/KITTI .bin)");
       sub.add_option("--out", opt->out, "output directory");
       sub.add_option("--mode", opt->mode, "online (Algorithm 1) | offline (Algorithm 2) | combined (Algorithm 3)")
           ->capture_default_str();
+      sub.add_option("--export", opt->exports, "also write mesh.obj and/or mesh.stl (obj,stl) next to mesh.ply")
+          ->delimiter(',');
       sub.add_flag("--no-cache", opt->no_cache, "run every stage even when its cached result is valid");
       sub.add_flag("--help-params", opt->help_params, "print the parameter table as markdown and exit");
       auto params = wl::cli::addParameterOptions(sub);
@@ -43,10 +64,15 @@ const bool registered = wl::cli::registerCommand({
         ro.mode = wl::modeFromName(opt->mode);
         ro.params = params->resolve();
         ro.use_cache = !opt->no_cache;
+        const wl::MeshExportFormats formats = wl::meshExportFormatsFrom(opt->exports);
+        if (formats.any() && (ro.mode == wl::ReconstructMode::Online || ro.params.getString("mesher") == "none"))
+          throw wl::UsageError("--export needs a mesh: use --mode offline|combined and --mesher bpa|poisson");
         const wl::ReconstructResult r = wl::reconstruct(ro, wl::cli::progress());
+        const auto exported = wl::writeMeshExports(ro.out_dir, formats, wl::cli::progress());
         for (const auto& s : r.stages)
-          std::printf("%-16s %s %8.2f s  %s\n", s.name.c_str(), s.cached ? "cached" : "ran   ",
-                      s.wall_s, s.hash.c_str());
+          std::printf("%-16s %s %8.2f s %7.0f MiB  %s  %s\n", s.name.c_str(), s.cached ? "cached" : "ran   ",
+                      s.wall_s, s.peak_rss_mb, s.hash.c_str(), stageFigures(s.name, s.summary).c_str());
+        for (const auto& f : exported) std::printf("wrote %s\n", f.c_str());
         const auto& rep = r.report;
         if (rep.contains("scans"))
           std::printf("scans: %d read, %d used, %d rejected; ICP goodness mean %.3f, iterations mean %.1f\n",

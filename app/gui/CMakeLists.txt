@@ -1,8 +1,11 @@
 # waterline: the GUI. Everything but main.cpp is the library waterline_gui, which the GUI
 # tests (tests/app) drive directly.
 set(_gui_sources
-  change_value_command.hpp demo_source.cpp demo_source.hpp main_window.cpp main_window.hpp
-  project_document.cpp project_document.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
+  change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
+  main_window.cpp main_window.hpp occupancy_ply.cpp occupancy_ply.hpp
+  project_document.cpp project_document.hpp reconstruct_job.cpp reconstruct_job.hpp
+  reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
+  reconstruction_result.cpp reconstruction_result.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp view_parameters.hpp)
 add_library(waterline_gui STATIC ${_gui_sources})
 target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})

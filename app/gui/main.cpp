@@ -1,5 +1,9 @@
 // waterline: the GUI. waterline [MISSION_DIR | SCAN_DIR] [--demo] [--screenshot FILE.png]
+// --demo opens the demo mission and reconstructs it in the background (the README's main
+// command shows a reconstruction, not raw scans); with --screenshot the window is saved
+// once that reconstruction is shown.
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QCommandLineParser>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -41,13 +45,14 @@ struct Options {
   QCommandLineOption size{QStringLiteral("window-size"), QCoreApplication::translate("main", "Window size for the screenshot, e.g. 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800")};
   QCommandLineOption accumulate{QStringLiteral("accumulate"), QCoreApplication::translate("main", "Show all scans up to the current one merged.")};
   QCommandLineOption point_size{QStringLiteral("point-size"), QCoreApplication::translate("main", "Point size in pixels."), QStringLiteral("PX")};
+  QCommandLineOption reconstruct{QStringLiteral("reconstruct"), QCoreApplication::translate("main", "Reconstruct the input in the background once it is open (always on with --demo).")};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QCoreApplication::translate("main", "Inspection workbench for partially submerged marine structures."));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("input"), QCoreApplication::translate("main", "Mission directory or folder of scans (PCD, PLY, KITTI .bin)."), QStringLiteral("[INPUT]"));
-    for (const auto* o : {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size}) parser.addOption(*o);
+    for (const auto* o : {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size, &reconstruct}) parser.addOption(*o);
   }
 };
 
@@ -88,7 +93,7 @@ int main(int argc, char** argv) {
   const Options opt;
   opt.addTo(parser);
   parser.process(app);
-  const auto& [demo, shot, scan, colour, size, accumulate, point_size] = opt;
+  const auto& [demo, shot, scan, colour, size, accumulate, point_size, reconstruct] = opt;
 
   std::filesystem::path input;
   if (parser.isSet(demo)) {
@@ -120,17 +125,34 @@ int main(int argc, char** argv) {
   if (parser.isSet(accumulate)) doc->setAccumulate(true);
   doc->undoStack()->setClean();  // command-line choices are the starting point, not edits
 
+  bool reconstructing = false;
   if (!input.empty()) {
     QString error;
     const int first_scan = parser.isSet(scan) ? parser.value(scan).toInt() - 1 : 0;
     if (!window.openInput(input, &error, first_scan)) {
       if (parser.isSet(shot)) return fail(error, 3);
       std::fprintf(stderr, "waterline: %s\n", qPrintable(error));
+    } else if (parser.isSet(demo) || parser.isSet(reconstruct)) {
+      window.setDemoInput(parser.isSet(demo));
+      reconstructing = window.startReconstruction();
     }
   }
   window.show();
 
   if (parser.isSet(shot)) {
+    if (reconstructing) {
+      // The screenshot shows the reconstruction: wait for it (the stage cache makes a
+      // second run take seconds).
+      constexpr qint64 kReconstructTimeoutMs = 30 * 60 * 1000;
+      QElapsedTimer timer;
+      timer.start();
+      while (window.isReconstructing() && timer.elapsed() < kReconstructTimeoutMs)
+        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 100);
+      QApplication::processEvents();
+      if (window.isReconstructing()) return fail(QStringLiteral("the reconstruction did not finish within 30 minutes"), 4);
+      if (!window.lastReconstructError().isEmpty())
+        return fail(QStringLiteral("reconstruction failed: %1").arg(window.lastReconstructError()), 4);
+    }
     const QString err = wl::gui::saveWindowScreenshot(&window, window.viewport(), parser.value(shot));
     if (!err.isEmpty()) return fail(err, 4);
     if (!window.lastLoadError().isEmpty()) return fail(window.lastLoadError(), 3);

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -17,9 +18,13 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "app/gui/layers_panel.hpp"
 #include "app/gui/project_document.hpp"
+#include "app/gui/reconstruct_panel.hpp"
+#include "app/gui/reconstruction_layers.hpp"
 #include "app/gui/scan_panel.hpp"
 #include "core/common/error.hpp"
+#include "core/common/progress.hpp"
 #include "core/common/version.hpp"
 #include "widgets/cloud_layer.hpp"
 #include "widgets/viewport.hpp"
@@ -45,8 +50,12 @@ MainWindow::MainWindow(QWidget* parent)
   viewport_->setObjectName(QStringLiteral("viewport"));
   setCentralWidget(viewport_);
   viewport_->addLayer(cloud_);
+  recon_layers_ = new ReconstructionLayers(viewport_, this);
+  recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
+  layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
 
   buildActions();
+  buildDocks();
   buildToolBars();
   auto* bottom = new QToolBar(tr("Timeline"), this);
   bottom->setObjectName(QStringLiteral("timelineToolBar"));
@@ -79,6 +88,7 @@ void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open Mission or Scan Folder..."), this, &MainWindow::openFromDialog);
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Open Reconstruction &Result Folder..."), this, &MainWindow::openResultFromDialog);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -98,6 +108,13 @@ void MainWindow::buildActions() {
   QAction* prev = view->addAction(tr("&Previous Scan"), this, [this] { doc_->setCurrentScan(doc_->view().current_scan - 1); });
   prev->setShortcut(QKeySequence(Qt::Key_PageUp));
 
+  QMenu* recon = menuBar()->addMenu(tr("&Reconstruction"));
+  recon->addAction(recon_panel_->reconstructAction());
+  QAction* cancel = recon->addAction(tr("&Cancel Reconstruction"), recon_panel_, &ReconstructPanel::cancel);
+  cancel->setShortcut(QKeySequence(Qt::Key_Escape));
+  cancel->setEnabled(false);
+  connect(recon_panel_, &ReconstructPanel::runningChanged, cancel, &QAction::setEnabled);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Waterline"), this, [this] {
     QMessageBox::about(this, tr("About Waterline"),
@@ -107,6 +124,83 @@ void MainWindow::buildActions() {
                           "view, <b>p</b> picks the point under the cursor.</p>")
                            .arg(QString::fromLatin1(wl::kVersion)));
   });
+}
+
+void MainWindow::buildDocks() {
+  recon_dock_ = new QDockWidget(tr("Reconstruct"), this);
+  recon_dock_->setObjectName(QStringLiteral("reconstructDock"));
+  recon_dock_->setWidget(recon_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, recon_dock_);
+  layers_dock_ = new QDockWidget(tr("Layers"), this);
+  layers_dock_->setObjectName(QStringLiteral("layersDock"));
+  layers_dock_->setWidget(layers_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, layers_dock_);
+  // Narrow docks by default: the view gets most of the window (restoreState may override).
+  resizeDocks({layers_dock_, recon_dock_}, {260, 320}, Qt::Horizontal);
+  QMenu* view = nullptr;
+  for (QAction* a : menuBar()->actions())
+    if (a->menu() && a->text() == tr("&View")) view = a->menu();
+  if (view) {
+    view->addSeparator();
+    view->addAction(recon_dock_->toggleViewAction());
+    view->addAction(layers_dock_->toggleViewAction());
+  }
+  connect(recon_panel_, &ReconstructPanel::statusMessage, this, [this](const QString& m) {
+    statusBar()->showMessage(m, 10000);
+  });
+  connect(recon_panel_, &ReconstructPanel::resultReady, this, [this](std::shared_ptr<const ReconstructionResult> r) {
+    recon_error_.clear();
+    showReconstruction(std::move(r));
+    emit reconstructionEnded(true);
+  });
+  connect(recon_panel_->job(), &ReconstructJob::failed, this, [this](const QString& m) {
+    recon_error_ = m;
+    emit reconstructionEnded(false);
+  });
+  connect(recon_panel_->job(), &ReconstructJob::cancelled, this, [this] {
+    recon_error_ = tr("cancelled");
+    emit reconstructionEnded(false);
+  });
+}
+
+void MainWindow::setDemoInput(bool demo) { recon_panel_->setInput(doc_->inputPath(), demo); }
+
+bool MainWindow::startReconstruction() { return recon_panel_->startReconstruction(); }
+
+bool MainWindow::isReconstructing() const { return recon_panel_->isRunning(); }
+
+bool MainWindow::openResult(const std::filesystem::path& dir, QString* error) {
+  try {
+    auto r = std::make_shared<ReconstructionResult>(loadReconstructionResult(dir, kDenseDisplayBudget, Progress::null()));
+    if (r->files.empty()) throw InputError(dir, "no reconstruction output (trajectory.tum, map.ply, dense.ply, ...) in this folder");
+    showReconstruction(std::move(r));
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    statusBar()->showMessage(tr("Cannot open result %1: %2").arg(toQString(dir), QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+void MainWindow::openResultFromDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Reconstruction Result Folder"));
+  if (dir.isEmpty()) return;
+  QString error;
+  if (!openResult(dir.toStdString(), &error))
+    QMessageBox::warning(this, tr("Cannot open"), tr("Cannot open %1:\n%2").arg(dir, error));
+}
+
+void MainWindow::showReconstruction(std::shared_ptr<const ReconstructionResult> r) {
+  if (!r) return;
+  recon_layers_->show(r);
+  // The raw scan is in its sensor frame, not the map frame: hidden once a result shows
+  // (one click in the layer list brings it back).
+  cloud_->setVisible(false);
+  if (!result_framed_) {
+    viewport_->resetCamera();
+    result_framed_ = true;
+  }
+  points_label_->setText(summaryText(*r));
 }
 
 void MainWindow::buildToolBars() {
@@ -152,8 +246,10 @@ void MainWindow::buildToolBars() {
 }
 
 bool MainWindow::openInput(const std::filesystem::path& input, QString* error, int first_scan) {
+  if (recon_panel_->isRunning()) recon_panel_->cancel();  // its result belongs to the old input
   cache_.reset();
   camera_framed_ = false;
+  result_framed_ = false;
   try {
     doc_->open(input, first_scan);
   } catch (const std::exception& e) {
@@ -162,6 +258,9 @@ bool MainWindow::openInput(const std::filesystem::path& input, QString* error, i
     return false;
   }
   scan_panel_->setScanCount(static_cast<int>(doc_->scanCount()));
+  recon_layers_->clear();
+  cloud_->setVisible(true);
+  recon_panel_->setInput(doc_->inputPath());
   QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));
   setWindowTitle(tr("%1[*] - Waterline").arg(toQString(input.filename().empty() ? input.parent_path().filename() : input.filename())));
   showCurrentScan();

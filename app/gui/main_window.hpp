@@ -2,15 +2,20 @@
 // Waterline's main window: the 3-D viewport with the current scan (or all scans so far),
 // the scan timeline, display controls (colour by height / intensity, colour map, point
 // size, accumulate), File > Open, Edit > Undo / Redo of the document's view edits, and a
-// status bar with the point count and the last picked point.
+// status bar with the point count and the last picked point. The Reconstruct dock
+// (parameters, Reconstruct, progress, Cancel) runs the pipeline in the background and the
+// Layers dock shows its result as layers: merged map, dense cloud, trajectory with the
+// rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5).
 #include <QMainWindow>
 #include <filesystem>
+#include <memory>
 
 #include "app/gui/scan_cloud_cache.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QDockWidget;
 class QLabel;
 
 namespace wl::widgets {
@@ -20,7 +25,11 @@ class Viewport;
 
 namespace wl::gui {
 
+class LayersPanel;
 class ProjectDocument;
+class ReconstructPanel;
+class ReconstructionLayers;
+struct ReconstructionResult;
 class ScanPanel;
 
 class MainWindow : public QMainWindow {
@@ -34,7 +43,26 @@ class MainWindow : public QMainWindow {
   // first (the camera frames it).
   bool openInput(const std::filesystem::path& input, QString* error = nullptr, int first_scan = 0);
 
+  // Marks the open input as the demo mission: its results go to demo::resultDir(), the
+  // folder `waterline-cli demo` writes, so both share the stage cache.
+  void setDemoInput(bool demo);
+  // Runs the reconstruction of the open input in the background (Reconstruct action);
+  // false when none is open or one is running.
+  bool startReconstruction();
+  bool isReconstructing() const;
+  // Shows the outputs found in a result folder (CONTRACT.md file names) without running
+  // anything. False with *error on a bad file.
+  bool openResult(const std::filesystem::path& dir, QString* error = nullptr);
+  void showReconstruction(std::shared_ptr<const ReconstructionResult> result);
+
   ProjectDocument* document() const { return doc_; }
+  ReconstructPanel* reconstructPanel() const { return recon_panel_; }
+  LayersPanel* layersPanel() const { return layers_panel_; }
+  ReconstructionLayers* reconstructionLayers() const { return recon_layers_; }
+  QDockWidget* reconstructDock() const { return recon_dock_; }
+  QDockWidget* layersDock() const { return layers_dock_; }
+  // Why the last reconstruction failed (empty after a success or before any run).
+  const QString& lastReconstructError() const { return recon_error_; }
   widgets::Viewport* viewport() const { return viewport_; }
   widgets::CloudLayer* cloudLayer() const { return cloud_; }
   ScanPanel* scanPanel() const { return scan_panel_; }
@@ -54,6 +82,14 @@ class MainWindow : public QMainWindow {
   void showCurrentScan();
   void syncControls();
   void showPicked(const QVector3D& p);
+  void buildDocks();
+  void openResultFromDialog();
+
+ signals:
+  // A reconstruction ended: finished (ok), failed or was cancelled (!ok).
+  void reconstructionEnded(bool ok);
+
+ private:
 
   ProjectDocument* doc_;
   widgets::Viewport* viewport_;
@@ -67,7 +103,14 @@ class MainWindow : public QMainWindow {
   QLabel* pick_label_;
   ScanCloudCache cache_;
   QString load_error_;
+  QString recon_error_;
   bool camera_framed_ = false;
+  bool result_framed_ = false;
+  ReconstructionLayers* recon_layers_ = nullptr;
+  ReconstructPanel* recon_panel_ = nullptr;
+  LayersPanel* layers_panel_ = nullptr;
+  QDockWidget* recon_dock_ = nullptr;
+  QDockWidget* layers_dock_ = nullptr;
 };
 
 }  // namespace wl::gui

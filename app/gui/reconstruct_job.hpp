@@ -1,30 +1,25 @@
 #pragma once
-// The Reconstruct action's background job: runs wl's staged pipeline (core/pipeline) on a
-// worker QThread, reports progress to the GUI thread, stops within a second on cancel()
-// (wl::Progress::cancel; every stage calls update() often), and hands the results back to
-// the GUI thread as one immutable ReconstructionResult.
+// The Reconstruct action's background job: runs wl's staged pipeline (core/pipeline,
+// Pipeline::run with ReconstructOptions) on a worker QThread, forwards its wl::Progress
+// to the GUI thread, stops within a second on cancel() (wl::Progress::cancel; every stage
+// calls update() often), then reads the run's output files back
+// (loadReconstructionResult) and hands them to the GUI thread as one immutable
+// ReconstructionResult.
 //
-// Re-running with changed parameters re-uses the pipeline's stage cache in the output
-// folder (OUT/.cache/<stage>-<hash>), so only the stages a changed parameter made stale
-// run again. Until the pipeline has occupancy and mesh stages of its own, the job fuses
-// the registered scans into an OctoMap grid (core/occupancy) and meshes the occupied
-// voxels (core/surface) itself, cached in memory under the same kind of key (upstream
-// stage hash + the stage's parameters), so changing the mesher does not re-fuse and
-// changing the occupied threshold only re-filters (and re-meshes).
+// The job does no reconstruction work of its own. Re-running with changed parameters in
+// the same output folder re-uses the pipeline's stage cache (OUT/.cache/<stage>-<hash>),
+// so only the stages a changed parameter made stale run again (changing the occupancy
+// threshold re-runs only the export, never ICP).
 #include <QObject>
 #include <QString>
-#include <QThread>
 #include <filesystem>
 #include <memory>
-#include <optional>
-#include <vector>
 
-#include "core/geometry/mesh.hpp"
-#include "core/geometry/point_cloud.hpp"
-#include "core/geometry/pose.hpp"
-#include "core/mapping/scan_record.hpp"
+#include "app/gui/reconstruction_result.hpp"
 #include "core/pipeline/parameter_set.hpp"
 #include "core/pipeline/stage.hpp"
+
+class QThread;
 
 namespace wl {
 class Progress;
@@ -33,32 +28,12 @@ class Progress;
 namespace wl::gui {
 
 struct ReconstructRequest {
-  std::filesystem::path input;    // mission or scan folder; empty with demo = true
-  std::filesystem::path out_dir;  // empty: defaultOutputDir(input)
+  std::filesystem::path input;    // mission or scan folder; may be empty with demo = true
+  std::filesystem::path out_dir;  // empty: demo::resultDir() for the demo, else defaultOutputDir(input)
   ParameterSet params;
   ReconstructMode mode = ReconstructMode::Offline;
-  bool demo = false;              // simulate the demo mission first (wl::demo) when needed
-};
-
-// What the viewport shows of one reconstruction.
-struct ReconstructionResult {
-  std::filesystem::path input, out_dir;
-  Trajectory trajectory;               // one pose per used scan (map frame)
-  std::vector<ScanRecord> rejected;    // scans the registration rejected, with reasons
-  Trajectory rejected_poses;           // where they were (interpolated at their time)
-  PointCloud map, dense;               // merged map; dense cloud (offline modes)
-  PointCloud occupancy_centres;        // voxels with P >= occupancy_floor
-  std::vector<float> occupancy_probability;
-  double voxel_size_m = 0;
-  double occupancy_floor = 0;          // lowest P delivered (the threshold slider's floor)
-  double occupancy_threshold = 0.5;    // the parameter's value
-  std::optional<TriangleMesh> mesh;
-  std::vector<StageRecord> stages;     // pipeline stages, then occupancy / mesh (cached = re-used)
-  nlohmann::json report;
-
-  // trajectory and rejected_poses merged in time order; *marked = indices of the rejected.
-  Trajectory trajectoryWithRejected(std::vector<std::size_t>* marked) const;
-  bool ran(const std::string& stage) const;  // the stage ran (not served from cache)
+  bool demo = false;              // the demo mission (simulated first when input is empty)
+  std::size_t dense_budget = kDenseDisplayBudget;  // dense points kept for display
 };
 
 class ReconstructJob : public QObject {
@@ -71,14 +46,15 @@ class ReconstructJob : public QObject {
   bool start(ReconstructRequest request);
   void cancel();
   bool isRunning() const { return thread_ != nullptr; }
-  // Blocks until the worker has finished (tests); false on timeout.
+  // Blocks until the worker has finished (tests); false on timeout. The finished /
+  // failed / cancelled signal still arrives through the event loop.
   bool wait(int timeout_ms);
 
   // <cache>/gui-results/<input folder name>-<hash of its absolute path>.
   static std::filesystem::path defaultOutputDir(const std::filesystem::path& input);
 
  signals:
-  // fraction: whole job 0..1; stage: "registration", "dense", "occupancy", ...
+  // fraction: whole job 0..1; stage: "registration", "dense", "occupancy", ..., "load".
   void progressChanged(double fraction, const QString& stage, const QString& message);
   void finished(std::shared_ptr<const wl::gui::ReconstructionResult> result);
   void failed(const QString& message);
@@ -86,13 +62,11 @@ class ReconstructJob : public QObject {
   void runningChanged(bool running);
 
  private:
-  struct Caches;
   struct Outcome;
   void onWorkerDone();
 
   QThread* thread_ = nullptr;
   std::shared_ptr<Progress> progress_;
-  std::shared_ptr<Caches> caches_;  // GUI-side occupancy / mesh results (worker-only while running)
   std::shared_ptr<Outcome> outcome_;
 };
 

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "core/occupancy/occupancy_export.hpp"
@@ -54,6 +55,22 @@ class PeakRss {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+// CPU seconds (user + system, all threads) used by this process so far: with the machine
+// shared, wall times depend on the load, CPU times much less.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+std::vector<double> loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> l(3, 0.0);
+  in >> l[0] >> l[1] >> l[2];
+  return l;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -104,17 +121,20 @@ int main(int argc, char** argv) {
                 {"max_range_m", max_range}, {"generator", "synthetic jetty, 64-channel scanner"}};
   j["threads"] = cores;
   j["runs"] = runs;
+  j["load_average_start"] = loadAverage();
 
-  std::vector<double> ours_s, ref_s, ours_keys_s, ours_update_s, ours_rss, ref_rss;
+  std::vector<double> ours_s, ref_s, ours_keys_s, ours_update_s, ours_rss, ref_rss, ours_cpu, ref_cpu;
   std::unique_ptr<octomap::OcTree> ours_tree, ref_tree;
   wl::OccupancyFusionStats stats;
   for (int r = 0; r < runs; ++r) {
     {  // peers alternate so that machine load affects both alike
       ours_tree.reset();
       PeakRss rss;
+      const double c0 = cpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       auto res = wl::fuseOccupancy(set.dense, set.scans, params);
       ours_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      ours_cpu.push_back(cpuSeconds() - c0);
       ours_rss.push_back(rss.stop());
       stats = res.stats;
       ours_keys_s.push_back(stats.keys_s);
@@ -124,13 +144,16 @@ int main(int argc, char** argv) {
     {
       ref_tree.reset();
       PeakRss rss;
+      const double c0 = cpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       ref_tree = wl::fuseOccupancyWithOctomap(set.dense, set.scans, params);
       ref_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      ref_cpu.push_back(cpuSeconds() - c0);
       ref_rss.push_back(rss.stop());
     }
-    std::printf("run %d: waterline %.2f s (keys %.2f, update %.2f), octomap %.2f s\n", r + 1,
-                ours_s.back(), ours_keys_s.back(), ours_update_s.back(), ref_s.back());
+    std::printf("run %d: waterline %.2f s (keys %.2f, update %.2f; CPU %.1f s), octomap %.2f s (CPU %.1f s)\n",
+                r + 1, ours_s.back(), ours_keys_s.back(), ours_update_s.back(), ours_cpu.back(),
+                ref_s.back(), ref_cpu.back());
     std::fflush(stdout);
   }
   const bool identical = *ours_tree == *ref_tree;
@@ -152,7 +175,14 @@ int main(int argc, char** argv) {
   j["variants"]["waterline_fusion"]["keys_median_s"] = median(ours_keys_s);
   j["variants"]["waterline_fusion"]["update_median_s"] = median(ours_update_s);
   j["variants"]["octomap_insertPointCloud"] = variant(ref_s, ref_rss, *ref_tree);
+  j["variants"]["waterline_fusion"]["cpu_median_s"] = median(ours_cpu);
+  j["variants"]["octomap_insertPointCloud"]["cpu_median_s"] = median(ref_cpu);
   j["speedup"] = median(ref_s) / median(ours_s);
+  // OctoMap runs on one core: its CPU time is its wall time on an idle machine. Ours on an
+  // idle machine takes at least its CPU time / threads.
+  j["speedup_cpu_bound"] = median(ref_cpu) / (median(ours_cpu) / cores);
+  j["cpu_ratio"] = median(ref_cpu) / median(ours_cpu);  // total CPU: OctoMap / ours
+  j["load_average_end"] = loadAverage();
   j["identical_tree"] = identical;
   j["identical_occupied_set"] = same_occupied;
   j["occupied_voxels"] = occ_ours.centres.size();

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include "core/registration/voxel_grid.hpp"
 
@@ -17,6 +21,79 @@ Pose scaleMotion(const Pose& delta, double ratio) {
   out.linear() = Eigen::AngleAxisd(aa.angle() * ratio, aa.axis()).toRotationMatrix();
   out.translation() = delta.translation() * ratio;
   return out;
+}
+
+// Waves roll and pitch the kayak by up to ~20 degrees between scans 1 s apart and it
+// turns at up to 35 deg/s at the structure's ends: beyond the basin of a local ICP.
+// A coarse-to-fine grid search over rotation offsets about the sensor's own axes (x, y:
+// roll and pitch of the inverted LiDAR; z: yaw), at the predicted position, from each
+// base hypothesis (the last rotation and the constant-velocity one), scored by the
+// truncated squared distance of the coarse scan to the coarse map. Levels: steps of
+// `step`, then step/2 and step/4 around the best; a few hundred candidates of ~100
+// points each.
+Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
+                    const std::vector<Pose>& bases, double range_deg, double step_deg,
+                    double radius_m) {
+  const float r = static_cast<float>(radius_m);
+  std::vector<Eigen::Vector3f> pts;
+  const std::size_t stride = std::max<std::size_t>(1, coarse.size() / 150);
+  for (std::size_t i = 0; i < coarse.size(); i += stride) pts.push_back(coarse.points[i]);
+  // Serial with early exit: most candidates exceed the best score after a few points.
+  auto score = [&](const Pose& T, double bound) {
+    const Eigen::Matrix3f R = T.linear().cast<float>();
+    const Eigen::Vector3f t = T.translation().cast<float>();
+    double acc = 0;
+    for (const Eigen::Vector3f& pt : pts) {
+      const Eigen::Vector3f q = R * pt + t;
+      Eigen::Vector3f m;
+      std::uint32_t id = 0;
+      acc += target.nearest(q, r, &m, &id) ? static_cast<double>((m - q).squaredNorm())
+                                           : static_cast<double>(r) * r;
+      if (acc >= bound) break;
+    }
+    return acc;
+  };
+  auto rotated = [](const Pose& base, const Eigen::Vector3d& abc_rad) {
+    Pose c = base;
+    c.linear() = base.linear() * (Eigen::AngleAxisd(abc_rad.x(), Eigen::Vector3d::UnitX()) *
+                                  Eigen::AngleAxisd(abc_rad.y(), Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(abc_rad.z(), Eigen::Vector3d::UnitZ()))
+                                     .toRotationMatrix();
+    return c;
+  };
+  const double deg = M_PI / 180.0;
+  Pose best = bases.front();
+  double best_score = std::numeric_limits<double>::infinity();
+  // Level 1: the whole range (yaw over half of it) from every base.
+  const int n = std::max(1, static_cast<int>(std::round(range_deg / std::max(step_deg, 0.5))));
+  const int ny = std::max(1, n / 2);
+  for (const Pose& base : bases)
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j)
+        for (int k = -ny; k <= ny; ++k) {
+          const Pose c = rotated(base, Eigen::Vector3d(i, j, k) * step_deg * deg);
+          const double sc = score(c, best_score);
+          if (sc < best_score) {
+            best_score = sc;
+            best = c;
+          }
+        }
+  // Levels 2 and 3: the 26 neighbours at half and a quarter of the step.
+  for (double h : {0.5 * step_deg, 0.25 * step_deg}) {
+    const Pose centre = best;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k) {
+          if (i == 0 && j == 0 && k == 0) continue;
+          const Pose c = rotated(centre, Eigen::Vector3d(i, j, k) * h * deg);
+          const double sc = score(c, best_score);
+          if (sc < best_score) {
+            best_score = sc;
+            best = c;
+          }
+        }
+  }
+  return best;
 }
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -48,13 +125,42 @@ PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const Registr
   s.points_used = cropped.size();
   if (s.points_used >= std::max<std::size_t>(p.min_points_per_scan, 1))
     s.sampled = voxelDownsample(cropped, p.cell_size_m);
-  if (p.coarse_cell_m > p.cell_size_m && !s.sampled.empty())
-    s.coarse = voxelDownsample(s.sampled, p.coarse_cell_m);
+  // The coarse cell halves until the coarse scan has enough points to constrain a pose
+  // (a 12 m platform at 1 m cells gives a few dozen).
+  constexpr std::size_t kMinCoarsePoints = 120;
+  for (double c = p.coarse_cell_m; c > p.cell_size_m && !s.sampled.empty(); c *= 0.5) {
+    s.coarse = voxelDownsample(s.sampled, c);
+    if (s.coarse.size() >= kMinCoarsePoints) break;
+  }
+  if (p.coarse_cell_m > 0 && s.coarse.size() < kMinCoarsePoints) s.coarse = s.sampled;
   return s;
 }
 
 OnlineRegistration::OnlineRegistration(RegistrationParams p)
-    : p_(std::move(p)), target_(p_.map_voxel_m, p_.map_points_per_voxel), merged_(p_.cell_size_m) {}
+    : p_(std::move(p)),
+      target_(p_.map_voxel_m, p_.map_points_per_voxel),
+      coarse_map_(std::max(p_.coarse_map_cell_m, 0.01), 1),
+      merged_(p_.cell_size_m) {}
+
+OnlineRegistration::~OnlineRegistration() = default;
+
+std::vector<Pose> OnlineRegistration::predictions(double t) const {
+  std::vector<Pose> out{predict(t)};
+  if (p_.constant_velocity && trajectory_.size() >= 2) {
+    // The other rotation hypothesis (kept vs extrapolated), same position.
+    Pose other = out.front();
+    const StampedPose& a = trajectory_[trajectory_.size() - 2];
+    const StampedPose& b = trajectory_.back();
+    const double span = b.t - a.t;
+    if (span > 1e-9) {
+      const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
+      const Pose cv = b.pose * scaleMotion(a.pose.inverse() * b.pose, ratio);
+      other.linear() = p_.predict_rotation ? b.pose.linear() : cv.linear();
+      out.push_back(other);
+    }
+  }
+  return out;
+}
 
 Pose OnlineRegistration::predict(double t) const {
   const Pose& last = trajectory_.back().pose;
@@ -65,7 +171,11 @@ Pose OnlineRegistration::predict(double t) const {
   if (!(span > 1e-9)) return last;
   // Extrapolating over long gaps (after rejections) amplifies a wrong velocity: cap it.
   const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
-  return last * scaleMotion(a.pose.inverse() * b.pose, ratio);
+  const Pose cv = last * scaleMotion(a.pose.inverse() * b.pose, ratio);
+  if (p_.predict_rotation) return cv;
+  Pose out = last;  // the translation of the motion, not its rotation (rolling seas)
+  out.translation() = cv.translation();
+  return out;
 }
 
 ScanRecord OnlineRegistration::add(const PointCloud& raw, std::size_t index) {
@@ -98,17 +208,48 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
     IcpParams ip = p_.icp;
     ip.max_correspondence_m = bound + p_.correspondence_margin_m;
     r.bound_m = ip.max_correspondence_m;
-    // Pass 1: wide bound, coarse source. Pass 2: tight bound, the whole sub-sampled scan.
-    const PointCloud& first = scan.coarse.size() >= 50 ? scan.coarse : scan.sampled;
-    IcpResult res = icp(target_, first, predicted, ip);
-    int iterations = res.iterations;
-    bool failed = !res.converged && res.iterations < ip.max_iterations;
-    const bool two_pass = p_.fine_correspondence_m > 0 && &first != &scan.sampled;
-    if (!failed && (two_pass || (p_.fine_correspondence_m > 0 &&
-                                 p_.fine_correspondence_m < ip.max_correspondence_m))) {
+    IcpResult res;
+    int iterations = 0;
+    bool failed = false;
+    Pose guess = predicted;
+    // Coarse stage: the scan re-sampled at coarse_cell_m against the coarse map, with a
+    // correspondence bound halved from the wide one down to the fine one (annealing: the
+    // wide bound captures the large rotations of a rolling kayak, the halving stops
+    // wrong far matches from biasing the end result).
+    if (coarse_target_ && scan.coarse.size() >= 50 && p_.attitude_search_deg > 0)
+      guess = attitudeSearch(*coarse_target_, scan.coarse, predictions(scan.t),
+                             p_.attitude_search_deg, p_.attitude_search_step_deg,
+                             p_.attitude_search_radius_m);
+    if (coarse_target_ && scan.coarse.size() >= 50) {
+      double r0 = ip.max_correspondence_m;
+      if (p_.coarse_correspondence_m > 0) r0 = std::max(r0, p_.coarse_correspondence_m);
+      const double r_end = std::max(p_.fine_correspondence_m, 2.0 * p_.coarse_map_cell_m);
+      for (double rb = r0;; rb *= 0.5) {
+        IcpParams cp = ip;
+        cp.max_correspondence_m = std::max(rb, r_end);
+        cp.max_iterations = p_.coarse_iterations;
+        cp.metric = p_.coarse_metric;
+        // Huber keeps the far matches' pull (a redescending Cauchy would drop them and
+        // shrink the basin); the scale follows the bound.
+        cp.kernel = RobustKernel::Huber;
+        cp.point_fallback = true;
+        if (have_velocity && p_.coarse_prior_sigma_m > 0) {
+          cp.prior_sigma_m = p_.coarse_prior_sigma_m;
+          cp.prior_translation = predicted.translation();
+        }
+        cp.kernel_scale_m = std::max(ip.kernel_scale_m, 0.25 * cp.max_correspondence_m);
+        res = icp(*coarse_target_, scan.coarse, guess, cp);
+        iterations += res.iterations;
+        if (!res.converged && res.iterations < cp.max_iterations) break;  // lost: keep guess
+        guess = res.transform;
+        if (rb <= r_end) break;
+      }
+    }
+    {
       IcpParams fine = ip;
-      fine.max_correspondence_m = std::min(p_.fine_correspondence_m, ip.max_correspondence_m);
-      res = icp(target_, scan.sampled, res.transform, fine);
+      if (p_.fine_correspondence_m > 0)
+        fine.max_correspondence_m = std::min(p_.fine_correspondence_m, ip.max_correspondence_m);
+      res = icp(target_, scan.sampled, guess, fine);
       iterations += res.iterations;
       failed = !res.converged && res.iterations < fine.max_iterations;
     }
@@ -142,6 +283,12 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
   // Algorithm 1 lines 6-7: MergedData = MergedData U T P'.
   target_.insert(scan.sampled, pose);
   target_.removeFarFrom(pose.translation(), p_.map_radius_m);
+  if (p_.coarse_cell_m > 0) {
+    coarse_map_.insert(scan.sampled, pose);
+    coarse_map_.removeFarFrom(pose.translation(), p_.map_radius_m);
+    coarse_target_ = std::make_unique<IcpCloudTarget>(coarse_map_.pointCloud(), p_.icp.normal_neighbours,
+                                                      p_.coarse_metric == IcpMetric::PointToPlane);
+  }
   merged_.add(scan.sampled, pose);
   trajectory_.push_back({scan.t, pose});
   used_.push_back(scan.index);

@@ -5,14 +5,20 @@
 //  - the merged map is kept in the first used scan's frame (the map frame of CONTRACT.md)
 //    and the scan is registered into it; the paper transforms the map into each new
 //    scan's frame instead, which is the same registration with the inverse bookkeeping;
-//  - T0 is the last good pose advanced by the last motion (constant velocity) instead
-//    of the identity: the residual motion ICP must find is the vehicle's acceleration
-//    over dt, not its speed, so the same bound converges more often and faster;
-//  - correspondences are bounded by max_speed * dt + margin (Sec. 4.2); with the
-//    constant-velocity guess the guess's error is bounded by the change of speed,
-//    max_accel * dt^2, which is used when smaller. This wide first pass runs on the scan
-//    re-sampled at coarse_cell_m (few points: the wide search is affordable), then a
-//    second pass on the whole sub-sampled scan with the tight fine_correspondence_m;
+//  - T0 is the last good pose with its position advanced by the last motion (constant
+//    velocity) and its rotation kept (waves reverse the roll within seconds, so
+//    extrapolating it is worse; predict_rotation switches that on);
+//  - waves roll/pitch the kayak by up to ~20 deg between scans 1 s apart, beyond a local
+//    ICP's basin. So each scan goes through three steps (docs/registration.md):
+//    1. attitude search: a coarse-to-fine grid over rotation offsets about the sensor
+//       axes from both rotation hypotheses, scored by the truncated distance of the
+//       scan re-sampled at coarse_cell_m to the coarse map (one point per
+//       coarse_map_cell_m cell, k-d tree);
+//    2. coarse stage: point-to-plane ICP (damped, point rows where no plane, a prior on
+//       the predicted position so the 4 m pillar period cannot alias) against the coarse
+//       map with the bound halved from max(coarse_correspondence_m, speed bound);
+//    3. fine stage: the configured ICP (Eq. (1) or point-to-plane) of the whole
+//       sub-sampled scan against the voxel map with fine_correspondence_m;
 //  - a pass that reaches the iteration cap is kept (the cap is the paper's time bound);
 //    a registration fails ("not_converged") when ICP stopped for lack of
 //    correspondences or a degenerate step;
@@ -20,7 +26,9 @@
 //    cost of a scan does not grow with the mission;
 //  - sky-looking scans and failed registrations are rejected with a reason; the next
 //    scan is registered from the last good pose.
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/geometry/point_cloud.hpp"
 #include "core/geometry/pose.hpp"
@@ -37,7 +45,7 @@ struct RegistrationParams {
   IcpParams icp = defaultIcp();        // max_correspondence_m is set per scan
   static IcpParams defaultIcp() {
     IcpParams p;
-    p.max_iterations = 30;
+    p.max_iterations = 60;
     p.metric = IcpMetric::PointToPlane;  // planar decks and walls: point-to-point slides
     p.kernel = RobustKernel::Huber;
     p.convergence_translation_m = 5e-4;
@@ -46,14 +54,23 @@ struct RegistrationParams {
   }
   double max_speed_mps = 3.0;          // bound = max_speed_mps * (t - t_last) + margin
   double max_accel_mps2 = 1.5;         // with constant velocity: bound <= max_accel * gap^2 + margin
-  double coarse_cell_m = 0.0;          // first pass on the scan re-sampled at this cell (0: off)
+  double coarse_cell_m = 1.0;          // coarse stage: scan re-sampled at this cell (0: off)
+  double coarse_map_cell_m = 0.5;      // coarse stage target: the map at this cell
+  double coarse_correspondence_m = 4.0;  // coarse stage starts at max(this, speed bound)
+  int coarse_iterations = 10;          // per annealing step
+  IcpMetric coarse_metric = IcpMetric::PointToPlane;  // wide basin, fast on large rotations
+  double coarse_prior_sigma_m = 0.5;   // coarse stage: prior on the predicted position (0: off)
+  double attitude_search_deg = 15.0;   // coarse stage first scores roll/pitch offsets up to this
+  double attitude_search_step_deg = 5.0;
+  double attitude_search_radius_m = 1.0;  // truncation of the score's distances
+  bool predict_rotation = false;       // constant velocity also extrapolates the rotation
   double correspondence_margin_m = 0.3;
   double fine_correspondence_m = 0.5;  // 0: single pass
   bool constant_velocity = true;
   double min_range_m = 0.5, max_range_m = 120.0;
   std::size_t min_points_per_scan = 1000;
   double min_goodness = 0.3;
-  double max_jump_m = 2.0, max_rotation_deg = 20.0;
+  double max_jump_m = 4.0, max_rotation_deg = 60.0;  // a turning kayak in a wake: 35 deg/s + 20 deg roll
   double map_voxel_m = 1.0;
   int map_points_per_voxel = 20;
   double map_radius_m = 100.0;
@@ -74,6 +91,7 @@ PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const Registr
 class OnlineRegistration {
  public:
   explicit OnlineRegistration(RegistrationParams p);
+  ~OnlineRegistration();
 
   // Registers one prepared scan; returns its record. Used scans extend trajectory() and
   // the maps; rejected ones change nothing.
@@ -89,9 +107,14 @@ class OnlineRegistration {
 
  private:
   Pose predict(double t) const;
+  // predict(t) and, with constant velocity, the same position with the other rotation
+  // hypothesis (last rotation kept / extrapolated).
+  std::vector<Pose> predictions(double t) const;
 
   RegistrationParams p_;
   VoxelMap target_;
+  VoxelMap coarse_map_;                            // one point per coarse cell
+  std::unique_ptr<IcpCloudTarget> coarse_target_;  // k-d tree over coarse_map_
   MapAccumulator merged_;
   Trajectory trajectory_;
   std::vector<std::size_t> used_;

@@ -1,5 +1,7 @@
 // The stages of a standard reconstruction, in execution order. Later stages plug in
-// here (occupancy, occupancy_export, mesh, sonar): see core/pipeline/stage.hpp.
+// here (sonar): see core/pipeline/stage.hpp.
+#include "core/pipeline/mesh_stage.hpp"
+#include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/stage.hpp"
 
@@ -9,6 +11,9 @@ std::vector<std::unique_ptr<Stage>> defaultStages() {
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(std::make_unique<RegistrationStage>());
   s.push_back(std::make_unique<DenseStage>());
+  s.push_back(std::make_unique<OccupancyStage>());        // Algorithm 2 line 10
+  s.push_back(std::make_unique<OccupancyExportStage>());  // threshold: occupancy.ply / .bt
+  s.push_back(std::make_unique<MeshStage>());             // mesh.ply
   return s;
 }
 

@@ -38,7 +38,7 @@ std::vector<ParamSpec> makeTable() {
                   "--cell-size"));
   t.push_back(row("dt_s", T::Double, "s", 1.0, 0.0, 60.0, 0.1, reg, "Registration",
                   "temporal resolution: use one scan every dt seconds (0 = every scan)", "--dt"));
-  t.push_back(row("icp_max_iterations", T::Int, "", 30, 1, 500, 1, reg, "Registration",
+  t.push_back(row("icp_max_iterations", T::Int, "", 60, 1, 500, 1, reg, "Registration",
                   "ICP iteration cap per pass (Sec. 4.2: ensures termination in the required time)"));
   t.push_back(row("icp_metric", T::Choice, "", "point_to_plane", 0, 0, 0, reg, "Registration",
                   "ICP error metric: point-to-plane (default: decks and walls let point-to-point slide) or Eq. (1) point-to-point as in the paper",
@@ -58,9 +58,42 @@ std::vector<ParamSpec> makeTable() {
   t.push_back(row("max_accel_mps2", T::Double, "m/s^2", 1.5, 0.0, 100.0, 0.1, reg, "Registration",
                   "max change of that speed per second: with constant_velocity the prediction "
                   "error, hence the bound, is at most max_accel_mps2 * gap^2 (whichever is smaller)"));
-  t.push_back(row("coarse_cell_m", T::Double, "m", 0.0, 0.0, 10.0, 0.1, reg, "Registration",
-                  "first ICP pass on the scan re-sampled at this cell (wide bound, few points); "
-                  "0 = first pass on the full sub-sampled scan"));
+  t.push_back(row("coarse_cell_m", T::Double, "m", 1.0, 0.0, 10.0, 0.1, reg, "Registration",
+                  "coarse ICP stage on the scan re-sampled at this cell, against the map at "
+                  "coarse_map_cell_m, with the bound halved from the wide one (0 = no coarse stage)"));
+  t.push_back(row("coarse_map_cell_m", T::Double, "m", 0.5, 0.05, 10.0, 0.05, reg, "Registration",
+                  "cell of the coarse stage's target: the merged map, one point per cell"));
+  t.push_back(row("coarse_correspondence_m", T::Double, "m", 4.0, 0.0, 50.0, 0.5, reg,
+                  "Registration",
+                  "the coarse stage starts at the larger of this bound and the speed bound: it "
+                  "must cover the rotation of the vehicle between used scans times their range"));
+  t.push_back(row("coarse_iterations", T::Int, "", 10, 1, 200, 1, reg, "Registration",
+                  "ICP iteration cap of each step of the coarse stage"));
+  t.push_back(row("coarse_icp_metric", T::Choice, "", "point_to_plane", 0, 0, 0, reg,
+                  "Registration",
+                  "error metric of the coarse stage (point-to-plane converges in fewer "
+                  "iterations from large rotations)",
+                  {}, {"point_to_point", "point_to_plane"}));
+  t.push_back(row("coarse_prior_sigma_m", T::Double, "m", 0.5, 0.0, 100.0, 0.1, reg,
+                  "Registration",
+                  "coarse stage: Gaussian prior of this sigma on the position the constant-"
+                  "velocity model predicts; it decides the directions the structure leaves "
+                  "free or periodic (pillar rows), 0 = off"));
+  t.push_back(row("attitude_search_deg", T::Double, "deg", 15.0, 0.0, 45.0, 1.0, reg,
+                  "Registration",
+                  "before the coarse stage, score roll/pitch offsets up to this angle from the "
+                  "prediction (waves roll the kayak by up to ~20 deg between scans 1 s apart); 0 = off"));
+  t.push_back(row("attitude_search_step_deg", T::Double, "deg", 5.0, 0.5, 45.0, 0.5, reg,
+                  "Registration", "grid step of that search"));
+  t.push_back(row("attitude_search_radius_m", T::Double, "m", 1.0, 0.05, 20.0, 0.1, reg,
+                  "Registration", "distances in the search's score are truncated at this"));
+  t.push_back(row("icp_point_fallback", T::Bool, "", true, 0, 0, 0, reg, "Registration",
+                  "point-to-plane: matches on targets with no reliable plane (pillars, posts, "
+                  "edges) add point-to-point rows instead of being left out, so a long deck and "
+                  "wall do not leave the along-structure direction free"));
+  t.push_back(row("predict_rotation", T::Bool, "", false, 0, 0, 0, reg, "Registration",
+                  "constant_velocity also extrapolates the last rotation (off: rolling seas "
+                  "reverse the roll within seconds, so extrapolating it is worse than keeping it)"));
   t.push_back(row("correspondence_margin_m", T::Double, "m", 0.3, 0.0, 20.0, 0.05, reg,
                   "Registration",
                   "added to the speed bound: sensor noise plus rotation-induced displacement"));
@@ -77,9 +110,9 @@ std::vector<ParamSpec> makeTable() {
                   "scans with fewer returns are rejected as sky-looking (Sec. 6)"));
   t.push_back(row("min_goodness", T::Double, "", 0.3, 0.0, 1.0, 0.05, reg, "Rejection",
                   "registrations whose ICP goodness (share of matched points) is lower are rejected"));
-  t.push_back(row("max_jump_m", T::Double, "m", 2.0, 0.01, 100.0, 0.1, reg, "Rejection",
+  t.push_back(row("max_jump_m", T::Double, "m", 4.0, 0.01, 100.0, 0.1, reg, "Rejection",
                   "registrations moving this far from the prediction are rejected as implausible"));
-  t.push_back(row("max_rotation_deg", T::Double, "deg", 20.0, 0.1, 180.0, 1.0, reg, "Rejection",
+  t.push_back(row("max_rotation_deg", T::Double, "deg", 60.0, 0.1, 180.0, 1.0, reg, "Rejection",
                   "registrations rotating this far from the prediction are rejected"));
   t.push_back(row("map_voxel_m", T::Double, "m", 1.0, 0.02, 10.0, 0.05, reg, "Merged map",
                   "voxel size of the merged map used as registration target"));

@@ -174,7 +174,8 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     if (!stage->runsIn(o.mode, params)) continue;
     // Hash: stage name, input, own parameters, upstream hashes.
     std::string key = name + "|" + hex64(input_hash) + "|" +
-                      hex64(params.hashOfStages(stage->parameterStages()));
+                      hex64(params.hashOfStages(stage->parameterStages())) + "|rev=" +
+                      stage->revision();
     for (const auto& in : stage->inputs()) {
       if (!hashes.count(in)) throw Error("stage " + name + " needs stage " + in + ", which did not run");
       key += "|" + in + "=" + hex64(hashes[in]);

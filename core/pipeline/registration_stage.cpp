@@ -6,6 +6,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_file.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 #include "core/mapping/dense_cloud.hpp"
@@ -25,24 +26,6 @@ RobustKernel kernelFrom(const std::string& s) {
   return RobustKernel::None;
 }
 
-json readJsonFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what(), e.byte);
-  }
-}
-
-void writeJsonFile(const std::filesystem::path& file, const json& j) {
-  AtomicFile f(file);
-  f.stream() << j.dump(1) << "\n";
-  f.commit();
-}
-
 }  // namespace
 
 RegistrationParams registrationParamsFrom(const ParameterSet& p) {
@@ -58,6 +41,16 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.max_speed_mps = p.getDouble("max_speed_mps");
   r.max_accel_mps2 = p.getDouble("max_accel_mps2");
   r.coarse_cell_m = p.getDouble("coarse_cell_m");
+  r.coarse_map_cell_m = p.getDouble("coarse_map_cell_m");
+  r.coarse_correspondence_m = p.getDouble("coarse_correspondence_m");
+  r.coarse_iterations = p.getInt("coarse_iterations");
+  r.coarse_metric = metricFrom(p.getString("coarse_icp_metric"));
+  r.predict_rotation = p.getBool("predict_rotation");
+  r.coarse_prior_sigma_m = p.getDouble("coarse_prior_sigma_m");
+  r.icp.point_fallback = p.getBool("icp_point_fallback");
+  r.attitude_search_deg = p.getDouble("attitude_search_deg");
+  r.attitude_search_step_deg = p.getDouble("attitude_search_step_deg");
+  r.attitude_search_radius_m = p.getDouble("attitude_search_radius_m");
   r.correspondence_margin_m = p.getDouble("correspondence_margin_m");
   r.fine_correspondence_m = p.getDouble("fine_correspondence_m");
   r.constant_velocity = p.getBool("constant_velocity");

@@ -26,6 +26,8 @@ class RegistrationStage : public Stage {
  public:
   std::string name() const override { return kStageRegistration; }
   std::vector<std::string> inputs() const override { return {}; }
+  // 2: attitude search + coarse stage + damped, centred point-to-plane (session 2).
+  std::string revision() const override { return "2"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
   std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
   nlohmann::json run(StageContext& ctx) override;

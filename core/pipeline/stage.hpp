@@ -55,6 +55,10 @@ class Stage {
   virtual std::string name() const = 0;
   // Upstream stages whose results this one reads (their hashes enter this one's hash).
   virtual std::vector<std::string> inputs() const = 0;
+  // Revision of the stage's algorithm; it enters the cache hash, so bump it whenever a
+  // code change alters the stage's output for the same parameters (otherwise existing
+  // result folders would keep serving the old output).
+  virtual std::string revision() const { return "1"; }
   // Parameter-table stages whose values enter the hash (default: {name()}).
   virtual std::set<std::string> parameterStages() const { return {name()}; }
   // Whether the stage runs in this mode with these parameters (e.g. mesher = none).

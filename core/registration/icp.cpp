@@ -42,58 +42,6 @@ class MapTarget {
   const VoxelMap& map_;
 };
 
-// PointCloud: a k-d tree; normals given, precomputed (point-to-plane) or estimated on the
-// fly from the k nearest target points (only for the final degeneracy pass).
-class CloudTarget {
- public:
-  CloudTarget(const PointCloud& c, const IcpParams& p)
-      : cloud_(c), tree_(c.points), k_(std::clamp(p.normal_neighbours, 4, kMaxNormalNeighbours)) {
-    if (c.hasNormals()) {
-      normals_ = c.normals;
-      valid_.assign(c.size(), 1);
-      for (std::size_t i = 0; i < c.size(); ++i)
-        valid_[i] = normals_[i].allFinite() && normals_[i].squaredNorm() > 0.5f;
-    } else if (p.metric == IcpMetric::PointToPlane) {
-      normals_.resize(c.size());
-      valid_.assign(c.size(), 0);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), kGrain),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i)
-                            valid_[i] = estimate(static_cast<std::uint32_t>(i), &normals_[i]);
-                        });
-    }
-  }
-  bool empty() const { return cloud_.empty(); }
-  bool nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt, std::uint32_t* id) const {
-    float d2 = 0;
-    if (!tree_.nearest(q, r, id, &d2)) return false;
-    *pt = cloud_.points[*id];
-    return true;
-  }
-  bool normal(std::uint32_t i, Eigen::Vector3f* n) const {
-    if (!normals_.empty()) {
-      *n = normals_[i];
-      return valid_[i] != 0;
-    }
-    return estimate(i, n);
-  }
-
- private:
-  bool estimate(std::uint32_t i, Eigen::Vector3f* n) const {
-    std::uint32_t idx[kMaxNormalNeighbours];
-    float d2[kMaxNormalNeighbours];
-    Eigen::Vector3f pts[kMaxNormalNeighbours];
-    const int found = tree_.knn(cloud_.points[i], k_, idx, d2);
-    for (int j = 0; j < found; ++j) pts[j] = cloud_.points[idx[j]];
-    return planeNormalPca(pts, found, n);
-  }
-  const PointCloud& cloud_;
-  KdTree3f tree_;
-  int k_;
-  std::vector<Eigen::Vector3f> normals_;
-  std::vector<std::uint8_t> valid_;
-};
-
 // --- One pass over the correspondences, reduced in parallel. ----------------------------
 
 double kernelWeight(RobustKernel k, double r, double scale) {
@@ -133,6 +81,10 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
                 const IcpParams& p, Pass pass) {
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
+  // Increments rotate about the sensor's position in the map (T's translation), not the
+  // map origin: rotation and translation then decouple, so damping and step clamps act
+  // on what they name.
+  const Eigen::Vector3d centre = T.translation();
   const float bound = static_cast<float>(p.max_correspondence_m);
   const double overlap_d2 = std::pow(std::min(p.overlap_distance_m, p.max_correspondence_m), 2);
   return tbb::parallel_deterministic_reduce(
@@ -168,12 +120,27 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
           // r = n.(p - q), J = [p x n; n] for the increment exp(xi) T. A target point
           // with no reliable plane (a ring line, an edge) is left out: falling back to
           // point-to-point rows would bring back that metric's sampling bias.
-          if (!plane) continue;
+          if (!plane) {
+            if (!p.point_fallback) continue;
+            // Point-to-point rows e = p - q, J = [-[p]x, I]: poles, posts and edges keep
+            // constraining the directions the planes leave free (coarse stage only, where
+            // the sampling bias of this metric is removed by the fine stage).
+            const Eigen::Vector3d e = pd - qd;
+            const double w = kernelWeight(p.kernel, e.norm(), p.kernel_scale_m);
+            Eigen::Matrix<double, 3, 6> Jp;
+            const Eigen::Vector3d pc = pd - centre;
+            Jp.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;
+            Jp.rightCols<3>().setIdentity();
+            s.H.noalias() += w * Jp.transpose() * Jp;
+            s.g.noalias() += w * Jp.transpose() * e;
+            ++s.planes;
+            continue;
+          }
           const Eigen::Vector3d n = nf.cast<double>();
           const double res = n.dot(pd - qd);
           const double w = kernelWeight(p.kernel, std::abs(res), p.kernel_scale_m);
           Vec6 J;
-          J << pd.cross(n), n;
+          J << (pd - centre).cross(n), n;
           s.H.noalias() += w * J * J.transpose();
           s.g.noalias() += w * res * J;
           ++s.planes;
@@ -211,13 +178,62 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
       failed = true;
       break;
     }
-    const std::optional<Pose> step =
-        pass == Pass::PointToPoint ? umeyamaRigid(s.moments) : gaussNewtonStep(s.H, s.g);
+    std::optional<Pose> step;
+    Sums sp = s;
+    if (pass == Pass::PointToPlane && p.prior_sigma_m > 0) {
+      // Gaussian prior on the sensor position (the motion model's prediction): with the
+      // centred increment the position moves by v, so the prior adds w |d + v|^2, d the
+      // current offset from the prediction. Its weight is that of every row's kernel scale
+      // against the prior's sigma: it decides only the directions the structure leaves
+      // free or periodic (a jetty's pillar rows every 4 m).
+      const double w = static_cast<double>(s.planes) *
+                       std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
+      const Eigen::Vector3d d = T.translation() - p.prior_translation;
+      sp.H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
+      sp.g.tail<3>() += w * d;
+    }
+    if (pass == Pass::PointToPoint) {
+      step = umeyamaRigid(s.moments);
+    } else {
+      // Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping): a structure of a
+      // few plane orientations leaves directions the normals barely constrain, and an
+      // undamped step along them is noise amplified without bound. The step is then
+      // clamped to max_step_deg / half the bound, so a wrong early match set cannot
+      // throw the scan out of the basin.
+      Mat6 Hd = sp.H;
+      const double scale = std::max(Hd.diagonal().maxCoeff(), 1e-12);
+      for (int k = 0; k < 6; ++k) Hd(k, k) += p.damping * Hd(k, k) + 1e-6 * scale;
+      step = gaussNewtonStep(Hd, sp.g);
+      if (step) {
+        const Eigen::AngleAxisd aa(step->linear());
+        const double max_rot = p.max_step_deg * M_PI / 180.0;
+        const double max_tr = 0.5 * p.max_correspondence_m;
+        const double f = std::min({1.0, aa.angle() > max_rot ? max_rot / aa.angle() : 1.0,
+                                   step->translation().norm() > max_tr
+                                       ? max_tr / step->translation().norm()
+                                       : 1.0});
+        if (f < 1.0) {
+          Pose scaled = Pose::Identity();
+          scaled.linear() = Eigen::AngleAxisd(aa.angle() * f, aa.axis()).toRotationMatrix();
+          scaled.translation() = step->translation() * f;
+          step = scaled;
+        }
+      }
+    }
     if (!step) {
       failed = true;
       break;
     }
-    T = *step * T;
+    if (pass == Pass::PointToPoint) {
+      T = *step * T;
+    } else {
+      // p' = R (p - c) + c + v with c the sensor position at this iteration.
+      const Eigen::Vector3d c = T.translation();
+      Pose about = Pose::Identity();
+      about.linear() = step->linear();
+      about.translation() = c - step->linear() * c + step->translation();
+      T = about * T;
+    }
     res.iterations = it;
     const double dt = step->translation().norm();
     const double dr = Eigen::AngleAxisd(step->linear()).angle();
@@ -248,31 +264,98 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
 
 }  // namespace
 
+// --- IcpCloudTarget: a k-d tree over a cloud, with plane normals. -----------------------
+
+IcpCloudTarget::IcpCloudTarget(PointCloud cloud, int normal_neighbours, bool need_normals)
+    : cloud_(std::move(cloud)) {
+  // The k-d tree must not see NaNs: keep the finite points (and their normals).
+  bool all_finite = true;
+  for (const auto& q : cloud_.points) all_finite = all_finite && q.allFinite();
+  const bool normals_given = cloud_.hasNormals() && cloud_.normals.size() == cloud_.size();
+  if (!all_finite || (cloud_.hasNormals() && !normals_given)) {
+    PointCloud finite;
+    for (std::size_t i = 0; i < cloud_.size(); ++i) {
+      if (!cloud_.points[i].allFinite()) continue;
+      finite.points.push_back(cloud_.points[i]);
+      if (normals_given) finite.normals.push_back(cloud_.normals[i]);
+    }
+    cloud_ = std::move(finite);
+  }
+  tree_ = std::make_unique<KdTree3f>(cloud_.points);
+  const int k = std::clamp(normal_neighbours, 4, kMaxNormalNeighbours);
+  if (cloud_.hasNormals()) {
+    normals_ = cloud_.normals;
+    valid_.assign(cloud_.size(), 1);
+    for (std::size_t i = 0; i < cloud_.size(); ++i)
+      valid_[i] = normals_[i].allFinite() && normals_[i].squaredNorm() > 0.5f;
+  } else if (need_normals) {
+    // Estimated on first use and cached (state 0 = not yet, 2 = plane, 3 = none): an ICP
+    // against a large target touches a small part of it.
+    normals_.resize(cloud_.size());
+    valid_.assign(cloud_.size(), 0);
+    lazy_ = true;
+  }
+  k_ = k;
+}
+
+IcpCloudTarget::~IcpCloudTarget() = default;
+
+bool IcpCloudTarget::nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt,
+                             std::uint32_t* id) const {
+  float d2 = 0;
+  if (!tree_->nearest(q, r, id, &d2)) return false;
+  *pt = cloud_.points[*id];
+  return true;
+}
+
+bool IcpCloudTarget::normal(std::uint32_t i, Eigen::Vector3f* n) const {
+  if (lazy_) {
+    std::atomic_ref<std::uint8_t> state(valid_[i]);
+    const std::uint8_t st = state.load(std::memory_order_acquire);
+    if (st >= 2) {
+      *n = normals_[i];
+      return st == 2;
+    }
+    Eigen::Vector3f nrm;
+    const bool ok = estimateNormal(i, k_, &nrm);
+    std::uint8_t expected = 0;
+    if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+      normals_[i] = ok ? nrm : Eigen::Vector3f::Zero();
+      state.store(ok ? 2 : 3, std::memory_order_release);
+    }
+    if (ok) *n = nrm;
+    return ok;
+  }
+  if (!normals_.empty()) {
+    *n = normals_[i];
+    return valid_[i] != 0;
+  }
+  return estimateNormal(i, k_, n);  // only for the final degeneracy pass
+}
+
+bool IcpCloudTarget::estimateNormal(std::uint32_t i, int k, Eigen::Vector3f* n) const {
+  std::uint32_t idx[kMaxNormalNeighbours];
+  float d2[kMaxNormalNeighbours];
+  Eigen::Vector3f pts[kMaxNormalNeighbours];
+  const int found = tree_->knn(cloud_.points[i], k, idx, d2);
+  for (int j = 0; j < found; ++j) pts[j] = cloud_.points[idx[j]];
+  return planeNormalPca(pts, found, n);
+}
+
 IcpResult icp(const VoxelMap& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p) {
   return runIcp(MapTarget(target), source, initial, p);
 }
 
+IcpResult icp(const IcpCloudTarget& target, const PointCloud& source, const Pose& initial,
+              const IcpParams& p) {
+  return runIcp(target, source, initial, p);
+}
+
 IcpResult icp(const PointCloud& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p) {
-  PointCloud finite;  // the k-d tree must not see NaNs
-  const PointCloud* t = &target;
-  bool all_finite = true;
-  for (const auto& q : target.points) all_finite = all_finite && q.allFinite();
-  if (!all_finite) {
-    for (std::size_t i = 0; i < target.size(); ++i) {
-      if (!target.points[i].allFinite()) continue;
-      finite.points.push_back(target.points[i]);
-      if (target.hasNormals()) finite.normals.push_back(target.normals[i]);
-    }
-    t = &finite;
-  }
-  if (target.hasNormals() && target.normals.size() != target.size()) {
-    finite = *t;
-    finite.normals.clear();
-    t = &finite;
-  }
-  return runIcp(CloudTarget(*t, p), source, initial, p);
+  const IcpCloudTarget t(target, p.normal_neighbours, p.metric == IcpMetric::PointToPlane);
+  return runIcp(t, source, initial, p);
 }
 
 }  // namespace wl

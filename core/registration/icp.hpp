@@ -10,6 +10,9 @@
 // converged = false). See docs/registration.md for the exact figure definitions.
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "core/geometry/point_cloud.hpp"
 #include "core/geometry/pose.hpp"
@@ -17,6 +20,7 @@
 namespace wl {
 
 class VoxelMap;
+class KdTree3f;
 
 enum class IcpMetric { PointToPoint, PointToPlane };
 enum class RobustKernel { None, Huber, Cauchy };
@@ -32,6 +36,18 @@ struct IcpParams {
   double overlap_distance_m = 0.1;          // overlap counts residuals <= min(this, bound)
   int min_correspondences = 10;             // fewer: the registration fails
   int normal_neighbours = 20;               // k of the PCA normals (PointCloud target)
+  // Point-to-plane: Levenberg-Marquardt damping (H + damping diag(H)) and the largest
+  // rotation one iteration may apply (larger steps are scaled down, as is a translation
+  // over half the bound).
+  double damping = 0.01;
+  // Point-to-plane: matches whose target has no reliable plane add point-to-point rows
+  // instead of being left out.
+  bool point_fallback = false;
+  // Point-to-plane: a Gaussian prior of this sigma on the sensor position (the pose's
+  // translation) around prior_translation (0: none).
+  double prior_sigma_m = 0;
+  Eigen::Vector3d prior_translation = Eigen::Vector3d::Zero();
+  double max_step_deg = 3.0;
 };
 
 struct IcpResult {
@@ -53,12 +69,41 @@ struct IcpResult {
   std::size_t source_points = 0;  // finite source points used
 };
 
+// A plain cloud prepared as an ICP target once (k-d tree; PCA normals from the
+// normal_neighbours nearest points when need_normals and the cloud has none), so several
+// ICP calls (a coarse-to-fine schedule) share the build. Non-finite points are dropped.
+class IcpCloudTarget {
+ public:
+  IcpCloudTarget(PointCloud cloud, int normal_neighbours = 20, bool need_normals = true);
+  ~IcpCloudTarget();
+  IcpCloudTarget(const IcpCloudTarget&) = delete;
+  IcpCloudTarget& operator=(const IcpCloudTarget&) = delete;
+  bool empty() const { return cloud_.empty(); }
+  std::size_t size() const { return cloud_.size(); }
+  const PointCloud& cloud() const { return cloud_; }
+  // Nearest target point within r (thread-safe).
+  bool nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt, std::uint32_t* id) const;
+  // Plane normal at target point i; false where the neighbourhood is no reliable plane.
+  bool normal(std::uint32_t i, Eigen::Vector3f* n) const;
+
+ private:
+  bool estimateNormal(std::uint32_t i, int k, Eigen::Vector3f* n) const;
+  PointCloud cloud_;
+  std::unique_ptr<KdTree3f> tree_;
+  int k_ = 20;
+  mutable std::vector<Eigen::Vector3f> normals_;
+  mutable std::vector<std::uint8_t> valid_;  // eager: 0/1; lazy: 0 unknown, 1 busy, 2 plane, 3 none
+  bool lazy_ = false;
+};
+
 // Registers source (points in its own frame) to the map, starting from initial.
 IcpResult icp(const VoxelMap& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p);
 // Same, against a plain cloud: builds a nanoflann k-d tree once (and PCA normals when
 // the metric needs them and target has none).
 IcpResult icp(const PointCloud& target, const PointCloud& source, const Pose& initial,
+              const IcpParams& p);
+IcpResult icp(const IcpCloudTarget& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p);
 
 }  // namespace wl

@@ -79,21 +79,24 @@ class TestParameterPanel : public QObject {
     QSignalSpy changed(&panel, &ParameterPanel::parameterChanged);
     auto* cell = qobject_cast<QDoubleSpinBox*>(panel.editor("cell_size_m"));
     QVERIFY(cell);
+    const wl::ParamSpec& cs = wl::parameterSpec("cell_size_m");
+    const double d = cs.default_value.get<double>(), moved = d + 5 * cs.step;
     for (int i = 0; i < 5; ++i) cell->stepBy(1);  // five arrow presses: 0.18 -> 0.23 m
     QCOMPARE(stack.count(), 1);
     QCOMPARE(changed.count(), 5);
-    QVERIFY(std::abs(panel.parameters().getDouble("cell_size_m") - 0.23) < 1e-9);
+    QVERIFY(std::abs(panel.parameters().getDouble("cell_size_m") - moved) < 1e-9);
     auto* iters = qobject_cast<QSpinBox*>(panel.editor("icp_max_iterations"));
-    iters->setValue(40);
+    const int iters_default = wl::parameterSpec("icp_max_iterations").default_value.get<int>();
+    iters->setValue(iters_default + 10);
     QCOMPARE(stack.count(), 2);  // another key: its own step
     stack.undo();
-    QCOMPARE(panel.parameters().getInt("icp_max_iterations"), 30);
-    QCOMPARE(iters->value(), 30);
+    QCOMPARE(panel.parameters().getInt("icp_max_iterations"), iters_default);
+    QCOMPARE(iters->value(), iters_default);
     stack.undo();
-    QCOMPARE(panel.parameters().getDouble("cell_size_m"), 0.18);
-    QCOMPARE(cell->value(), 0.18);
+    QCOMPARE(panel.parameters().getDouble("cell_size_m"), d);
+    QCOMPARE(cell->value(), d);
     stack.redo();
-    QVERIFY(std::abs(cell->value() - 0.23) < 1e-9);
+    QVERIFY(std::abs(cell->value() - moved) < 1e-9);
   }
 
   void choicesBoolsAndListsGoThroughTheStackToo() {

@@ -1,20 +1,27 @@
-// ReconstructJob on a tiny simulated jetty mission (3 s, core/sim): results come back to
-// the GUI thread, a changed parameter re-runs only the stages it made stale, Cancel stops
-// within a second; the map, dense, trajectory, occupancy and mesh layers draw it; the
-// occupancy threshold re-filters the shown voxels without running anything.
+// ReconstructJob on a tiny simulated jetty mission (3 s, core/sim): it runs core/pipeline
+// in a worker, results come back to the GUI thread read from the contract's output files,
+// a changed parameter re-runs only the stages it made stale, Cancel stops within a second.
+// occupancy.ply is read back exactly as core/occupancy wrote it (binary and ASCII), bad
+// files are refused with the file and record named, and rejected scans are drawn red on
+// the trajectory at their interpolated position.
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <fstream>
 #include <memory>
 
+#include "app/gui/occupancy_ply.hpp"
 #include "app/gui/reconstruct_job.hpp"
+#include "app/gui/reconstruction_layers.hpp"
+#include "core/common/error.hpp"
 #include "core/common/progress.hpp"
+#include "core/io/ply.hpp"
+#include "core/io/tum.hpp"
+#include "core/occupancy/occupancy_export.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
-#include "widgets/cloud_layer.hpp"
-#include "widgets/mesh_layer.hpp"
-#include "widgets/occupancy_layer.hpp"
 #include "widgets/surface_format.hpp"
 #include "widgets/trajectory_layer.hpp"
 #include "widgets/viewport.hpp"
@@ -27,13 +34,8 @@ Q_DECLARE_METATYPE(ResultPtr)
 
 namespace {
 
-QImage render(wl::widgets::Viewport& v) {
-  v.update();
-  return v.grabFramebuffer();
-}
-
 // Runs the job to its end; returns the result (null on failure or cancel).
-ResultPtr runJob(ReconstructJob& job, const ReconstructRequest& r, int timeout_ms = 240000) {
+ResultPtr runJob(ReconstructJob& job, const ReconstructRequest& r, int timeout_ms = 120000) {
   QSignalSpy done(&job, &ReconstructJob::finished);
   QSignalSpy failed(&job, &ReconstructJob::failed);
   if (!job.start(r)) return nullptr;
@@ -45,11 +47,26 @@ ResultPtr runJob(ReconstructJob& job, const ReconstructRequest& r, int timeout_m
   return done.first().first().value<ResultPtr>();
 }
 
+bool pipelineHas(const std::string& stage) {
+  const wl::Pipeline p;
+  for (const auto& s : p.stages())
+    if (s->name() == stage) return true;
+  return false;
+}
+
 std::size_t countAtLeast(const std::vector<float>& p, double t) {
-  // In float, like the layer: a voxel hit once has P = prob_hit = 0.7f exactly, and OctoMap
-  // calls it occupied at threshold 0.7 (log-odds compared with >=).
   const auto tf = static_cast<float>(t);
   return static_cast<std::size_t>(std::count_if(p.begin(), p.end(), [&](float v) { return v >= tf; }));
+}
+
+wl::OccupiedVoxels someVoxels(std::size_t n) {
+  wl::OccupiedVoxels v;
+  v.voxel_size_m = 0.1;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.centres.points.emplace_back(0.1f * static_cast<float>(i % 10), 0.1f * static_cast<float>(i / 10), 0.05f);
+    v.probability.push_back(0.5f + 0.47f * static_cast<float>(i) / static_cast<float>(n));
+  }
+  return v;
 }
 
 }  // namespace
@@ -74,50 +91,69 @@ class TestReconstructionView : public QObject {
     out_ = wl::test::scratchDir("gui2_out");
   }
 
-  void jobDeliversEveryResultAndReusesFreshStages() {
+  void jobLoadsTheOutputFilesAndReusesFreshStages() {
     ReconstructJob job;
     ReconstructRequest r;
     r.input = mission_;
     r.out_dir = out_;
-    r.params.set("poisson_depth", 8);
-    r.params.set("dt_s", 0.1);  // every scan (the registration of a 3 s mission at dt = 1 s rejects most)
+    r.params.set("dt_s", 0.1);  // every scan of the 3 s mission
+    r.params.set("poisson_depth", 7);
     QSignalSpy progress(&job, &ReconstructJob::progressChanged);
+    QElapsedTimer t;
+    t.start();
     const ResultPtr first = runJob(job, r);
     QVERIFY(first);
+    qInfo() << "first run" << t.elapsed() << "ms:" << wl::gui::summaryText(*first);
     QVERIFY(!progress.isEmpty());
-    qInfo() << "poses" << first->trajectory.size() << "rejected" << first->rejected.size() << "map"
-            << first->map.size() << "dense" << first->dense.size() << "voxels"
-            << first->occupancy_probability.size() << "mesh faces"
-            << (first->mesh ? first->mesh->faceCount() : 0);
-    for (const auto& rec : first->rejected) qInfo() << "rejected scan" << rec.index << wl::scanStatusName(rec.status);
-    QVERIFY(first->trajectory.size() + first->rejected.size() >= 3);  // 3 s at dt = 1 s
-    QVERIFY(first->trajectory.size() >= 2);
-    QVERIFY(first->map.size() > 1000);
-    QVERIFY(first->dense.size() > first->map.size());
-    QVERIFY(!first->occupancy_probability.empty());
-    QCOMPARE(first->occupancy_centres.size(), first->occupancy_probability.size());
-    QCOMPARE(first->voxel_size_m, 0.08);
-    QVERIFY(first->mesh && first->mesh->faceCount() > 100);
-    for (const char* s : {"registration", "dense", "occupancy", "mesh"}) QVERIFY2(first->ran(s), s);
-    // Every delivered voxel is at or above the floor, which is below the threshold.
-    QVERIFY(first->occupancy_floor <= first->occupancy_threshold);
-    for (float p : first->occupancy_probability) QVERIFY(p >= first->occupancy_floor - 1e-6);
+    for (const auto& s : first->stages) QVERIFY2(!s.cached, s.name.c_str());  // a fresh folder
+    // What the GUI holds is what the files hold (reference: core/io's readers).
+    QCOMPARE(first->trajectory.size(), wl::readTum(out_ / "trajectory.tum").size());
+    QVERIFY(first->trajectory.size() >= 20);  // 30 scans at 10 Hz, a few may be rejected
+    QCOMPARE(first->map.size(), wl::readPlyCloud(out_ / "map.ply").size());
+    QCOMPARE(first->dense_points_in_file, wl::readPlyCloud(out_ / "dense.ply").size());
+    QVERIFY(first->dense_points_in_file > first->map.size());
+    QCOMPARE(first->trajectory.size() + first->rejected.size(),
+             first->report["scans"]["read"].get<std::size_t>());
+    // Every output the report lists was loaded, and nothing else.
+    std::vector<std::string> outputs = first->report["outputs"].get<std::vector<std::string>>();
+    outputs.push_back("report.json");
+    for (const auto& f : outputs) {
+      if (f == "occupancy.bt") continue;  // OctoMap's tree: not drawn (occupancy.ply is)
+      QVERIFY2(std::find(first->files.begin(), first->files.end(), f) != first->files.end(), f.c_str());
+    }
+    if (pipelineHas("occupancy_export")) {
+      QVERIFY(first->hasOccupancy());
+      QCOMPARE(first->occupancy_probability.size(), wl::readPlyCloud(out_ / "occupancy.ply").size());
+      QCOMPARE(first->voxel_size_m, 0.08);
+      for (float p : first->occupancy_probability) QVERIFY(p >= 0.5f && p <= 1.0f);
+    }
+    if (pipelineHas("mesh")) {
+      QVERIFY(first->mesh);
+      QCOMPARE(first->mesh->faceCount(), wl::readPlyMesh(out_ / "mesh.ply").faceCount());
+    }
 
-    // Mesher changed: only the mesh is stale.
-    r.params.set("mesher", "bpa");
+    // dense_max_range_m changed: the registration comes from the cache, dense runs.
+    r.params.set("dense_max_range_m", 40.0);
     const ResultPtr second = runJob(job, r);
     QVERIFY(second);
-    for (const char* s : {"registration", "dense", "occupancy"}) QVERIFY2(!second->ran(s), s);
-    QVERIFY(second->ran("mesh"));
+    QVERIFY(second->cached("registration"));
+    QVERIFY(second->ran("dense"));
     QCOMPARE(second->trajectory.size(), first->trajectory.size());
-    QCOMPARE(second->occupancy_probability, first->occupancy_probability);
 
-    // Cell size changed: registration and everything downstream run again.
-    r.params.set("cell_size_m", 0.25);
-    const ResultPtr third = runJob(job, r);
-    QVERIFY(third);
-    for (const char* s : {"registration", "dense", "occupancy", "mesh"}) QVERIFY2(third->ran(s), s);
-    result_ = third;
+    if (pipelineHas("occupancy_export")) {
+      // Threshold changed: only the export (and the mesh) run; fusion and ICP are cached.
+      r.params.set("occupancy_threshold", 0.7);
+      t.restart();
+      const ResultPtr third = runJob(job, r);
+      QVERIFY(third);
+      qInfo() << "threshold-only run" << t.elapsed() << "ms:" << wl::gui::summaryText(*third);
+      for (const char* s : {"registration", "dense", "occupancy"}) QVERIFY2(third->cached(s), s);
+      QVERIFY(third->ran("occupancy_export"));
+      QCOMPARE(third->occupancy_threshold, 0.7);
+      // The exported set at 0.7 is the 0.5 set filtered at 0.7 (the same fused tree).
+      QCOMPARE(third->occupancy_probability.size(), countAtLeast(second->occupancy_probability, 0.7));
+      QVERIFY(third->occupancy_probability.size() < second->occupancy_probability.size());
+    }
   }
 
   void cancelStopsWithinASecond() {
@@ -125,7 +161,7 @@ class TestReconstructionView : public QObject {
     ReconstructRequest r;
     r.input = mission_;
     r.out_dir = wl::test::scratchDir("gui2_cancel");
-    r.params.set("dt_s", 0.0);     // every scan: a longer job
+    r.params.set("dt_s", 0.0);  // every scan: a longer job
     r.params.set("voxel_m", 0.03);
     QSignalSpy progress(&job, &ReconstructJob::progressChanged);
     QSignalSpy cancelled(&job, &ReconstructJob::cancelled);
@@ -145,64 +181,113 @@ class TestReconstructionView : public QObject {
     QVERIFY(!job.isRunning());
   }
 
-  void layersDrawTheResult() {
-    QVERIFY(result_);
+  void occupancyPlyReadsBackWhatCoreWrote() {
+    const auto dir = wl::test::scratchDir("gui2_occ_ply");
+    const wl::OccupiedVoxels v = someVoxels(250);
+    wl::writeOccupancyPly(dir / "bin.ply", v);  // core/occupancy's writer (binary LE)
+    wl::PlyCloudExtras extras;
+    extras.float_props.emplace_back("probability", &v.probability);
+    wl::writePlyCloud(dir / "ascii.ply", v.centres, extras, wl::PlyEncoding::Ascii);
+    for (const char* f : {"bin.ply", "ascii.ply"}) {
+      const wl::gui::OccupancyVoxels r = wl::gui::readOccupancyPly(dir / f);
+      QCOMPARE(r.probability.size(), v.probability.size());
+      for (std::size_t i = 0; i < v.probability.size(); ++i) {
+        // ASCII holds 9 significant digits (%.9g): float round-trips exactly.
+        QCOMPARE(r.probability[i], v.probability[i]);
+        QCOMPARE(r.centres.points[i], v.centres.points[i]);
+      }
+    }
+  }
+
+  void badOccupancyPlyNamesFileAndRecord() {
+    const auto dir = wl::test::scratchDir("gui2_occ_bad");
+    const wl::OccupiedVoxels v = someVoxels(100);
+    wl::writeOccupancyPly(dir / "good.ply", v);
+    // Truncated: cut the last record in half.
+    std::filesystem::copy_file(dir / "good.ply", dir / "cut.ply");
+    std::filesystem::resize_file(dir / "cut.ply", std::filesystem::file_size(dir / "good.ply") - 8);
+    try {
+      wl::gui::readOccupancyPly(dir / "cut.ply");
+      QFAIL("a truncated occupancy.ply was accepted");
+    } catch (const wl::InputError& e) {
+      QVERIFY(e.file() == dir / "cut.ply");
+      QVERIFY(e.record().has_value());
+      QCOMPARE(*e.record(), std::uint64_t{99});  // 99 complete records
+    }
+    // A cloud without probability (map.ply is not an occupancy grid).
+    wl::writePlyCloud(dir / "map.ply", v.centres);
+    try {
+      wl::gui::readOccupancyPly(dir / "map.ply");
+      QFAIL("a PLY without probability was accepted");
+    } catch (const wl::InputError& e) {
+      QVERIFY(QString::fromStdString(e.reason()).contains("probability"));
+    }
+    // A probability outside [0, 1], record 3.
+    {
+      std::ofstream f(dir / "range.ply");
+      f << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+           "property float z\nproperty float probability\nend_header\n"
+           "0 0 0 0.6\n1 0 0 0.7\n2 0 0 0.8\n3 0 0 1.5\n";
+    }
+    try {
+      wl::gui::readOccupancyPly(dir / "range.ply");
+      QFAIL("probability 1.5 was accepted");
+    } catch (const wl::InputError& e) {
+      QCOMPARE(*e.record(), std::uint64_t{3});
+      QVERIFY(e.byteOffset().has_value());
+    }
+  }
+
+  void rejectedScansAreRedAtTheirInterpolatedPose() {
+    // A result folder by hand: 4 poses along x at t = 0..3 s, scan at t = 2.5 s rejected.
+    const auto dir = wl::test::scratchDir("gui2_rejected");
+    wl::Trajectory traj;
+    for (int i = 0; i < 4; ++i) {
+      wl::Pose p = wl::Pose::Identity();
+      p.translation() = Eigen::Vector3d(-1.5 + i, 0, 0);
+      traj.push_back({static_cast<double>(i), p});
+    }
+    wl::writeTum(dir / "trajectory.tum", traj);
+    {
+      nlohmann::json report;
+      report["parameters"] = {{"voxel_m", 0.1}, {"occupancy_threshold", 0.5}};
+      report["scans_detail"] = nlohmann::json::array();
+      for (int i = 0; i < 5; ++i) {
+        const double t = i < 3 ? i : (i == 3 ? 2.5 : 3.0);
+        report["scans_detail"].push_back({{"index", i}, {"t", t}, {"status", i == 3 ? "low_goodness" : "used"}});
+      }
+      std::ofstream(dir / "report.json") << report.dump(1);
+    }
+    const ReconstructionResult r = wl::gui::loadReconstructionResult(dir, 1000, wl::Progress::null());
+    QCOMPARE(r.rejected.size(), std::size_t{1});
+    QCOMPARE(r.rejected[0].reason, std::string("low_goodness"));
+    QCOMPARE(r.rejected_poses.size(), std::size_t{1});
+    QVERIFY((r.rejected_poses[0].pose.translation() - Eigen::Vector3d(1.0, 0, 0)).norm() < 1e-9);
+
     wl::widgets::Viewport v;
     v.resize(480, 360);
     v.show();
     QVERIFY(QTest::qWaitForWindowExposed(&v));
-    auto* map = new wl::widgets::CloudLayer("map");
-    auto* dense = new wl::widgets::CloudLayer("dense");
-    auto* traj = new wl::widgets::TrajectoryLayer("trajectory");
-    auto* occ = new wl::widgets::OccupancyLayer("occupancy");
-    auto* mesh = new wl::widgets::MeshLayer("mesh");
-    map->setCloud(result_->map);
-    dense->setCloud(result_->dense);
-    std::vector<std::size_t> marked;
-    traj->setTrajectory(result_->trajectoryWithRejected(&marked), marked);
-    QCOMPARE(traj->rejectedCount(), result_->rejected.size());
-    occ->setVoxels(result_->occupancy_centres, result_->occupancy_probability, result_->voxel_size_m);
-    QVERIFY(result_->mesh);
-    mesh->setMesh(*result_->mesh);
-    QCOMPARE(mesh->faceCount(), result_->mesh->faceCount());
-    const QList<wl::widgets::Layer*> all{map, dense, traj, occ, mesh};
-    for (auto* l : all) {
-      l->setVisible(false);
-      v.addLayer(l);
-    }
-    v.resetCamera();  // no visible layer: VTK's own bounds
-    const QImage empty = render(v);
-    for (auto* l : all) {
-      l->setVisible(true);
-      v.resetCamera();
-      const QImage img = render(v);
-      const auto d = wl::test::compareImages(empty, img);
-      qInfo() << l->name() << "differs from the empty view on" << d.share_different * 100 << "% of pixels";
-      // The trajectory is a thin line: a few hundred pixels; the others cover much more.
-      QVERIFY2(d.share_different > (l == traj ? 0.0005 : 0.01), qPrintable(l->name()));
-      l->setVisible(false);
-    }
-  }
-
-  void thresholdRefiltersWithoutFusion() {
-    QVERIFY(result_);
-    wl::widgets::OccupancyLayer occ("occupancy");
-    occ.setVoxels(result_->occupancy_centres, result_->occupancy_probability, result_->voxel_size_m);
-    QSignalSpy changed(&occ, &wl::widgets::Layer::changed);
-    const auto& p = result_->occupancy_probability;
-    for (double t : {0.7, 0.9, 0.6, 0.5}) {
-      occ.setThreshold(t);
-      // Reference: the voxels OctoMap's isNodeOccupied would call occupied (P >= t).
-      QCOMPARE(occ.shownVoxelCount(), countAtLeast(p, t));
-    }
-    QVERIFY(countAtLeast(p, 0.9) < countAtLeast(p, 0.5));  // the threshold matters here
-    QCOMPARE(changed.count(), 4);
-    QCOMPARE(occ.voxelCount(), p.size());  // nothing was re-fused: the same voxels
+    wl::gui::ReconstructionLayers layers(&v);
+    layers.show(std::make_shared<ReconstructionResult>(r));
+    QCOMPARE(layers.trajectoryLayer()->rejectedCount(), std::size_t{1});
+    QCOMPARE(layers.trajectoryLayer()->poseCount(), std::size_t{5});
+    layers.trajectoryLayer()->setMarkerRadius(0.12);
+    constexpr double kHalf = 2.0;
+    wl::test::setTopDownCamera(v, kHalf);
+    QTest::qWait(50);
+    v.update();
+    const QImage img = v.grabFramebuffer();
+    const QColor at_rejected = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, 1.0, 0.0), 3);
+    const QColor at_used = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, -0.5, 0.0), 3);
+    qInfo() << "at the rejected scan" << at_rejected << "at a used pose" << at_used;
+    // Red marker (0.9, 0.1, 0.1) shaded: red dominates; the line there is orange (1, 0.55, 0.1).
+    QVERIFY(at_rejected.red() > 100 && at_rejected.red() > 2 * at_rejected.green());
+    QVERIFY(at_used.green() > at_used.red() / 3);  // no red marker at a used pose
   }
 
  private:
   std::filesystem::path mission_, out_;
-  ResultPtr result_;
 };
 
 QTEST_MAIN(TestReconstructionView)

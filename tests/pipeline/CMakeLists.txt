@@ -1,2 +1,6 @@
 waterline_test(test_parameters SOURCES test_parameters.cpp LIBS wl_pipeline LABELS core pipeline)
 waterline_test(test_pipeline SOURCES test_pipeline.cpp LIBS wl_pipeline LABELS core pipeline TIMEOUT 600)
+# Stages occupancy, occupancy_export, mesh end to end (needs waterline-cli for --export).
+waterline_test(test_pipeline_occupancy_mesh SOURCES test_occupancy_mesh.cpp
+  LIBS wl_pipeline Qt6::Core LABELS core pipeline occupancy surface TIMEOUT 300)
+add_dependencies(test_pipeline_occupancy_mesh waterline-cli)

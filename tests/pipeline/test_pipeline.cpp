@@ -51,6 +51,14 @@ const StageRecord& stageOf(const ReconstructResult& r, const std::string& name) 
   throw Error("stage " + name + " missing");
 }
 
+// The occupancy and mesh stages run in offline mode too; they are tested in
+// test_occupancy_mesh.cpp, so keep them cheap here (coarse voxels, short rays, no mesh).
+void cheapLaterStages(ParameterSet& p) {
+  p.set("voxel_m", 0.5);
+  p.set("max_range_m", 5.0);
+  p.set("mesher", "none");
+}
+
 bool noTempFiles(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.path().filename().string().find(".tmp-") != std::string::npos) return false;
@@ -76,6 +84,7 @@ class TestPipeline : public QObject {
     o.input = scans_;
     o.out_dir = out;
     o.mode = ReconstructMode::Offline;
+    cheapLaterStages(o.params);
     const ReconstructResult r = reconstruct(o, Progress::null());
     for (const char* f : {"trajectory.tum", "map.ply", "dense.ply", "report.json"})
       QVERIFY2(fs::exists(out / f), f);
@@ -117,6 +126,7 @@ class TestPipeline : public QObject {
     ReconstructOptions o;
     o.input = scans_;
     o.out_dir = out;
+    cheapLaterStages(o.params);
     const ReconstructResult a = pl.run(o, Progress::null());
     QVERIFY(!stageOf(a, "registration").cached && !stageOf(a, "occupancy_export").cached);
     // Same parameters: nothing runs.

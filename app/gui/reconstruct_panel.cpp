@@ -1,0 +1,130 @@
+#include "app/gui/reconstruct_panel.hpp"
+
+#include <QAction>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include "widgets/parameter_panel.hpp"
+
+namespace wl::gui {
+
+ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
+    : QWidget(parent),
+      job_(new ReconstructJob(this)),
+      params_(new widgets::ParameterPanel(stack)),
+      reconstruct_action_(new QAction(tr("&Reconstruct"), this)),
+      run_button_(new QPushButton(tr("Reconstruct"), this)),
+      cancel_button_(new QPushButton(tr("Cancel"), this)),
+      progress_(new QProgressBar(this)),
+      status_(new QLabel(this)) {
+  setObjectName(QStringLiteral("reconstructPanel"));
+  params_->setObjectName(QStringLiteral("parameterPanel"));
+  reconstruct_action_->setObjectName(QStringLiteral("reconstructAction"));
+  reconstruct_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  reconstruct_action_->setToolTip(tr("Run the reconstruction with these parameters in the background "
+                                     "(only the stages a changed parameter made stale run again)"));
+  run_button_->setObjectName(QStringLiteral("reconstructButton"));
+  run_button_->setToolTip(reconstruct_action_->toolTip());
+  cancel_button_->setObjectName(QStringLiteral("cancelButton"));
+  cancel_button_->setToolTip(tr("Stop the running reconstruction (within a second)"));
+  progress_->setObjectName(QStringLiteral("reconstructProgress"));
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setTextVisible(true);
+  progress_->setFormat(QStringLiteral("%p%"));
+  status_->setObjectName(QStringLiteral("reconstructStatus"));
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  status_->setText(tr("Open a mission, set the parameters and press Reconstruct."));
+
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setWidget(params_);
+  scroll->setFrameShape(QFrame::NoFrame);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_button_, 1);
+  buttons->addWidget(cancel_button_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(status_);
+  layout->addWidget(scroll, 1);
+
+  connect(reconstruct_action_, &QAction::triggered, this, [this] { startReconstruction(); });
+  connect(run_button_, &QPushButton::clicked, reconstruct_action_, &QAction::trigger);
+  connect(cancel_button_, &QPushButton::clicked, this, &ReconstructPanel::cancel);
+  connect(job_, &ReconstructJob::progressChanged, this, &ReconstructPanel::onProgress);
+  connect(job_, &ReconstructJob::runningChanged, this, [this](bool running) {
+    syncEnabled();
+    emit runningChanged(running);
+  });
+  connect(job_, &ReconstructJob::finished, this, [this](std::shared_ptr<const ReconstructionResult> r) {
+    progress_->setValue(progress_->maximum());
+    status_->setText(summaryText(*r));
+    emit statusMessage(tr("Reconstruction done: %1").arg(summaryText(*r)));
+    emit resultReady(std::move(r));
+  });
+  connect(job_, &ReconstructJob::failed, this, [this](const QString& message) {
+    progress_->setValue(0);
+    status_->setText(tr("Failed: %1").arg(message));
+    emit statusMessage(tr("Reconstruction failed: %1").arg(message));
+  });
+  connect(job_, &ReconstructJob::cancelled, this, [this] {
+    progress_->setValue(0);
+    status_->setText(tr("Cancelled."));
+    emit statusMessage(tr("Reconstruction cancelled"));
+  });
+  syncEnabled();
+}
+
+ReconstructPanel::~ReconstructPanel() = default;
+
+void ReconstructPanel::setInput(const std::filesystem::path& input, bool demo) {
+  input_ = input;
+  demo_ = demo;
+  out_dir_.clear();
+  syncEnabled();
+}
+
+bool ReconstructPanel::startReconstruction() {
+  if (job_->isRunning() || (input_.empty() && !demo_)) return false;
+  ReconstructRequest r;
+  r.input = input_;
+  r.out_dir = out_dir_;
+  r.demo = demo_;
+  r.params = params_->parameters();
+  r.mode = ReconstructMode::Offline;
+  progress_->setValue(0);
+  status_->setText(tr("Starting..."));
+  return job_->start(std::move(r));
+}
+
+void ReconstructPanel::cancel() {
+  if (!job_->isRunning()) return;
+  job_->cancel();
+  status_->setText(tr("Cancelling..."));
+}
+
+void ReconstructPanel::syncEnabled() {
+  const bool running = job_->isRunning();
+  const bool can_run = !running && (!input_.empty() || demo_);
+  reconstruct_action_->setEnabled(can_run);
+  run_button_->setEnabled(can_run);
+  cancel_button_->setEnabled(running);
+}
+
+void ReconstructPanel::onProgress(double fraction, const QString& stage, const QString& message) {
+  if (!job_->isRunning()) return;  // a late update after the end
+  progress_->setValue(static_cast<int>(fraction * progress_->maximum()));
+  const QString text = message.isEmpty() ? stage : tr("%1: %2").arg(stage, message);
+  status_->setText(text);
+  emit statusMessage(tr("Reconstructing: %1").arg(text));
+}
+
+}  // namespace wl::gui

@@ -1,0 +1,73 @@
+#pragma once
+// The Reconstruct dock's content (issue 4): the parameter panel generated from the
+// pipeline's parameter table, the Reconstruct action, a progress bar with the running
+// stage, Cancel, and the last run's summary (which stages ran, which came from the
+// cache). It owns the ReconstructJob; results leave through resultReady().
+#include <QString>
+#include <QWidget>
+#include <filesystem>
+#include <memory>
+
+#include "app/gui/reconstruct_job.hpp"
+
+class QAction;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QUndoStack;
+
+namespace wl::widgets {
+class ParameterPanel;
+}
+
+namespace wl::gui {
+
+class ReconstructPanel : public QWidget {
+  Q_OBJECT
+ public:
+  // stack: the document's undo stack (parameter edits are undoable).
+  explicit ReconstructPanel(QUndoStack* stack, QWidget* parent = nullptr);
+  ~ReconstructPanel() override;
+
+  // What Reconstruct runs on. demo: the demo mission (results in demo::resultDir()).
+  // An empty input disables the action.
+  void setInput(const std::filesystem::path& input, bool demo = false);
+  const std::filesystem::path& input() const { return input_; }
+  // Where results go; empty: the job's default for the input.
+  void setOutputDir(const std::filesystem::path& dir) { out_dir_ = dir; }
+
+  // Starts a run with the panel's parameters; false when one is running or no input.
+  bool startReconstruction();
+  void cancel();
+  bool isRunning() const { return job_->isRunning(); }
+
+  QAction* reconstructAction() const { return reconstruct_action_; }
+  widgets::ParameterPanel* parameterPanel() const { return params_; }
+  ReconstructJob* job() const { return job_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QPushButton* reconstructButton() const { return run_button_; }
+  QPushButton* cancelButton() const { return cancel_button_; }
+  QLabel* statusLabel() const { return status_; }
+
+ signals:
+  void resultReady(std::shared_ptr<const wl::gui::ReconstructionResult> result);
+  void runningChanged(bool running);
+  // For the status bar: "Reconstructing: registration...", "Cancelled", errors.
+  void statusMessage(const QString& text);
+
+ private:
+  void syncEnabled();
+  void onProgress(double fraction, const QString& stage, const QString& message);
+
+  ReconstructJob* job_;
+  widgets::ParameterPanel* params_;
+  QAction* reconstruct_action_;
+  QPushButton* run_button_;
+  QPushButton* cancel_button_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  std::filesystem::path input_, out_dir_;
+  bool demo_ = false;
+};
+
+}  // namespace wl::gui

@@ -1,0 +1,30 @@
+#include "core/io/json_file.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/io/atomic_file.hpp"
+
+namespace wl {
+
+nlohmann::json readJsonFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file, std::string("not valid JSON: ") + e.what(), e.byte);
+  }
+}
+
+void writeJsonFile(const std::filesystem::path& file, const nlohmann::json& j) {
+  AtomicFile f(file);
+  f.stream() << j.dump(1) << "\n";
+  f.commit();
+}
+
+}  // namespace wl

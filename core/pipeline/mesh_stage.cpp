@@ -1,0 +1,279 @@
+#include "core/pipeline/mesh_stage.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "core/common/error.hpp"
+#include "core/io/mesh_obj.hpp"
+#include "core/io/mesh_stl.hpp"
+#include "core/io/ply.hpp"
+#include "core/pipeline/dense_scans.hpp"
+#include "core/pipeline/occupancy_stage.hpp"
+#include "core/pipeline/registration_stage.hpp"
+
+namespace wl {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// One progress bar for the whole stage: each phase (normals, mesher, ...) reports its own
+// 0..1 into its band of the stage's bar. Cancellation: every report goes through the
+// stage's Progress, whose update() throws once cancel() was called.
+class PhasedProgress {
+ public:
+  explicit PhasedProgress(Progress& outer)
+      : outer_(outer), inner_([this](const std::string& stage, double f, const std::string& msg) {
+          const std::string text = msg.empty() ? stage : stage + ": " + msg;
+          if (f < 0) {
+            outer_.message(text);
+            return;
+          }
+          outer_.update(static_cast<std::uint64_t>((lo_ + (hi_ - lo_) * std::min(f, 1.0)) * 1000),
+                        1000, text);
+        }) {}
+  PhasedProgress(const PhasedProgress&) = delete;
+  PhasedProgress& operator=(const PhasedProgress&) = delete;
+
+  Progress& phase(double lo, double hi, const std::string& name) {
+    lo_ = lo;
+    hi_ = hi;
+    inner_.setStage(name);
+    outer_.update(static_cast<std::uint64_t>(lo * 1000), 1000, name);
+    return inner_;
+  }
+
+ private:
+  Progress& outer_;
+  Progress inner_;
+  double lo_ = 0, hi_ = 1;
+};
+
+// Key of the OctoMap voxel containing p (an empty tree of the fusion's resolution
+// computes exactly the fused tree's keys).
+class VoxelKeys {
+ public:
+  explicit VoxelKeys(double voxel_m) : tree_(voxel_m) {}
+  bool key(const Eigen::Vector3f& p, std::uint64_t& out) const {
+    octomap::OcTreeKey k;
+    if (!tree_.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), k)) return false;
+    out = packVoxelKey(k[0], k[1], k[2]);
+    return true;
+  }
+
+ private:
+  octomap::OcTree tree_;
+};
+
+Eigen::Vector3d nearestOrigin(const Trajectory& trajectory, const Eigen::Vector3f& p) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  for (const auto& s : trajectory) {
+    const double d = (s.pose.translation() - p.cast<double>()).squaredNorm();
+    if (d < best) {
+      best = d;
+      o = s.pose.translation();
+    }
+  }
+  return o;
+}
+
+struct MesherInput {
+  PointCloud cloud;             // with oriented normals
+  std::size_t orientation_fallbacks = 0;  // voxels oriented toward the nearest pose instead
+  std::size_t degenerate_normals = 0;
+  double read_s = 0, normals_s = 0;
+};
+
+// mesh_input = occupied_voxels: occupancy.ply's centres, each normal facing the mean
+// direction toward the sensors whose rays ended in that voxel.
+MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
+                               const MeshParams& mp, PhasedProgress& phases) {
+  MesherInput in;
+  auto t0 = Clock::now();
+  phases.phase(0.0, 0.05, "reading occupied voxels");
+  in.cloud.points = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply").points;
+  const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
+  in.read_s = since(t0);
+  if (in.cloud.empty()) return in;
+
+  t0 = Clock::now();
+  in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.05, 0.2, "normals")).degenerate;
+  const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
+  std::vector<Eigen::Vector3f> origin(in.cloud.size());
+  for (std::size_t i = 0; i < in.cloud.size(); ++i) {
+    const Eigen::Vector3f& c = in.cloud.points[i];
+    std::uint64_t k = 0;
+    auto it = keys.key(c, k) ? dirs.find(k) : dirs.end();
+    if (it != dirs.end() && it->second.squaredNorm() > 0) {
+      origin[i] = c + it->second.normalized();
+    } else {  // occupied without a hit of its own (threshold below 0.5)
+      origin[i] = nearestOrigin(reg.trajectory, c).cast<float>();
+      ++in.orientation_fallbacks;
+    }
+  }
+  orientNormalsToward(in.cloud, origin);
+  in.normals_s = since(t0);
+  return in;
+}
+
+// mesh_input = filtered_dense: the dense points whose voxel is occupied at the threshold,
+// each normal facing its own scan's sensor origin.
+MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
+                               const MeshParams& mp, PhasedProgress& phases) {
+  MesherInput in;
+  auto t0 = Clock::now();
+  Progress& read = phases.phase(0.0, 0.1, "occupancy-filtered dense cloud");
+  const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
+  std::unordered_set<std::uint64_t> occupied;
+  {
+    const PointCloud centres = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply");
+    occupied.reserve(centres.size());
+    std::uint64_t k = 0;
+    for (const auto& c : centres.points)
+      if (keys.key(c, k)) occupied.insert(k);
+  }
+  std::vector<std::uint32_t> origin_index;
+  DenseScanStream stream(ctx.scans, reg.trajectory, reg.used_indices,
+                         ctx.params.getDouble("dense_max_range_m"));
+  DenseScan scan;
+  while (stream.next(scan)) {
+    read.update(scan.row, stream.size());
+    std::uint64_t k = 0;
+    for (const auto& p : scan.points)
+      if (keys.key(p, k) && occupied.count(k)) {
+        in.cloud.points.push_back(p);
+        origin_index.push_back(static_cast<std::uint32_t>(scan.row));
+      }
+  }
+  in.read_s = since(t0);
+  if (in.cloud.empty()) return in;
+  t0 = Clock::now();
+  in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.1, 0.25, "normals")).degenerate;
+  std::vector<Eigen::Vector3d> origins;
+  origins.reserve(reg.trajectory.size());
+  for (const auto& s : reg.trajectory) origins.push_back(s.pose.translation());
+  orientNormalsToward(in.cloud, origins, origin_index);
+  in.normals_s = since(t0);
+  return in;
+}
+
+}  // namespace
+
+MeshParams meshParamsFrom(const ParameterSet& p) {
+  MeshParams m;
+  m.mesher = mesherFromString(p.getString("mesher"));  // "none" is a UsageError here
+  m.radii_m = p.getList("bpa_radii_m");
+  for (std::size_t i = 1; i < m.radii_m.size(); ++i)
+    if (m.radii_m[i] < m.radii_m[i - 1])
+      throw UsageError("parameter bpa_radii_m (" + parameterSpec("bpa_radii_m").flag() +
+                       ") must list the radii smallest first");
+  m.poisson.depth = p.getInt("poisson_depth");
+  m.poisson.point_weight = p.getDouble("poisson_point_weight");
+  m.poisson.density_trim_quantile = p.getDouble("poisson_trim_quantile");
+  m.poisson.threads = p.getInt("threads");
+  m.normals.k_neighbours = p.getInt("normal_neighbours");
+  return m;
+}
+
+json MeshStage::run(StageContext& ctx) {
+  const auto t0 = Clock::now();
+  const MeshParams mp = meshParamsFrom(ctx.params);
+  const std::string input = ctx.params.getString("mesh_input");
+  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRegistration).dir);
+  PhasedProgress phases(ctx.progress);
+  MesherInput in = input == "filtered_dense" ? filteredDenseInput(ctx, reg, mp, phases)
+                                             : occupiedVoxelInput(ctx, reg, mp, phases);
+  if (in.cloud.size() < 3)
+    throw Error("mesh: nothing to mesh: " + std::to_string(in.cloud.size()) +
+                " points at occupancy_threshold " +
+                std::to_string(ctx.params.getDouble("occupancy_threshold")) +
+                " (lower --occupancy-threshold, or --mesher none)");
+  const double lo = input == "filtered_dense" ? 0.25 : 0.2;
+  MeshResult r = meshCloud(in.cloud, mp, phases.phase(lo, 0.95, mesherName(mp.mesher)));
+  if (r.mesh.empty())
+    throw Error(std::string("mesh: ") + mesherName(mp.mesher) + " produced no triangles from " +
+                std::to_string(in.cloud.size()) + " points" +
+                (mp.mesher == Mesher::BallPivoting ? " (try larger --bpa-radii-m)" : ""));
+  phases.phase(0.95, 1.0, "writing mesh.ply");
+  const auto tw = Clock::now();
+  writePlyMesh(ctx.dir / "mesh.ply", r.mesh);
+  const double write_s = since(tw);
+  ctx.progress.update(1000, 1000);
+  const MeshTopology topo = meshTopology(r.mesh);
+  const CleanupResult& c = r.cleanup;
+  return {{"mesher", mesherName(mp.mesher)},
+          {"mesh_input", input},
+          {"input_points", r.input_points},
+          {"used_points", r.used_points},
+          {"vertices", r.mesh.vertexCount()},
+          {"faces", r.mesh.faceCount()},
+          {"area_m2", r.mesh.area()},
+          {"components", topo.components},
+          {"boundary_edges", topo.boundary_edges},
+          {"non_manifold_edges", topo.non_manifold_edges},
+          {"radii_m", r.radii_m},
+          {"degenerate_normals", in.degenerate_normals},
+          {"orientation_fallbacks", in.orientation_fallbacks},
+          {"cleanup",
+           {{"merged_vertices", c.merged_vertices},
+            {"degenerate_faces", c.degenerate_faces},
+            {"duplicate_faces", c.duplicate_faces},
+            {"non_manifold_faces", c.non_manifold_faces},
+            {"removed_components", c.removed_components},
+            {"removed_component_faces", c.removed_component_faces},
+            {"split_vertices", c.split_vertices}}},
+          {"read_s", in.read_s},
+          {"normals_s", in.normals_s},
+          {"mesh_s", r.mesh_s},
+          {"cleanup_s", r.cleanup_s},
+          {"write_s", write_s},
+          {"compute_wall_s", since(t0)}};
+}
+
+MeshExportFormats meshExportFormatsFrom(const std::vector<std::string>& names) {
+  MeshExportFormats f;
+  for (const auto& n : names) {
+    if (n == "obj") f.obj = true;
+    else if (n == "stl") f.stl = true;
+    else if (n != "ply")
+      throw UsageError("--export takes obj, stl (or ply, always written), not '" + n + "'");
+  }
+  return f;
+}
+
+std::vector<fs::path> writeMeshExports(const fs::path& out_dir, const MeshExportFormats& formats,
+                                       Progress& progress) {
+  const fs::path ply = out_dir / "mesh.ply", obj = out_dir / "mesh.obj", stl = out_dir / "mesh.stl";
+  std::error_code ec;
+  if (!formats.obj) fs::remove(obj, ec);
+  if (!formats.stl) fs::remove(stl, ec);
+  std::vector<fs::path> written;
+  if (!formats.any()) return written;
+  if (!fs::exists(ply))
+    throw Error("--export: " + ply.string() + " was not produced (is --mesher none?)");
+  progress.setStage("export");
+  progress.update(0, 3, "reading mesh.ply");
+  const TriangleMesh mesh = readPlyMesh(ply);
+  if (formats.obj) {
+    progress.update(1, 3, "writing mesh.obj");
+    writeObjMesh(obj, mesh);
+    written.push_back(obj);
+  }
+  if (formats.stl) {
+    progress.update(2, 3, "writing mesh.stl");
+    writeStlMesh(stl, mesh);
+    written.push_back(stl);
+  }
+  progress.update(3, 3);
+  return written;
+}
+
+}  // namespace wl

@@ -1,0 +1,55 @@
+#pragma once
+// Stage "mesh" (seed paper Sec. 4.2, Figs. 13-16): the mesher input is either the
+// occupied voxel centres of occupancy_export (the paper's input, mesh_input =
+// occupied_voxels) or the occupancy-filtered dense cloud (filtered_dense: the dense
+// points whose voxel is occupied at the threshold, streamed from the scans). Normals by
+// local PCA (core/surface), each oriented toward the sensor that saw the point (a voxel
+// centre: the mean direction toward the sensors whose rays ended in it, recorded by the
+// occupancy stage; a dense point: its scan's sensor origin), then ball pivoting or
+// screened Poisson and clean-up (core/surface meshCloud). Writes mesh.ply (binary PLY).
+//
+// --export obj,stl (waterline-cli reconstruct) is applied after the run by
+// writeMeshExports(): mesh.obj / mesh.stl are written from the published mesh.ply.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/common/progress.hpp"
+#include "core/pipeline/stage.hpp"
+#include "core/surface/mesher.hpp"
+
+namespace wl {
+
+// mesher (bpa|poisson; UsageError for none), bpa_radii_m, poisson_*, normal_neighbours.
+MeshParams meshParamsFrom(const ParameterSet& p);
+
+class MeshStage : public Stage {
+ public:
+  std::string name() const override { return kStageMesh; }
+  std::vector<std::string> inputs() const override {
+    return {kStageRegistration, kStageDense, kStageOccupancy, kStageOccupancyExport};
+  }
+  bool runsIn(ReconstructMode m, const ParameterSet& p) const override {
+    return m != ReconstructMode::Online && p.getString("mesher") != "none";
+  }
+  std::vector<std::string> outputs() const override { return {"mesh.ply"}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+// Extra mesh formats next to mesh.ply in an output folder.
+struct MeshExportFormats {
+  bool obj = false;
+  bool stl = false;
+  bool any() const { return obj || stl; }
+};
+// From "obj", "stl" (and "ply", always written): UsageError naming anything else.
+MeshExportFormats meshExportFormatsFrom(const std::vector<std::string>& names);
+
+// Writes out_dir/mesh.obj and/or mesh.stl (atomically) from out_dir/mesh.ply and removes
+// the ones not asked for, so the folder never holds a mesh of an earlier run. Returns the
+// files written. Error when a format is asked for and out_dir has no mesh.ply.
+std::vector<std::filesystem::path> writeMeshExports(const std::filesystem::path& out_dir,
+                                                    const MeshExportFormats& formats,
+                                                    Progress& progress = Progress::null());
+
+}  // namespace wl

@@ -1,0 +1,71 @@
+#pragma once
+// Stages "occupancy" (Algorithm 2 line 10 of the seed paper: OccupancyGrid =
+// Octomap(DenseMergedData)) and "occupancy_export" (the occupied-probability threshold,
+// Figs. 13/14/18).
+//
+// occupancy: streams the dense cloud scan by scan (DenseScanStream: the points of
+// dense.ply, regenerated from the scan files with the registered poses, never all in
+// memory) into core/occupancy's OccupancyFusion, each scan's rays cast from that scan's
+// sensor origin. Cache folder: tree.ot (OctoMap's full format: every node's log-odds,
+// so any threshold can be applied later) and view_dirs.bin (per voxel hit, the sum of
+// unit vectors from the hit toward the sensors that saw it: the mesh stage orients
+// normals with it). Nothing is published: both outputs depend on the threshold.
+//
+// occupancy_export: reads tree.ot, applies occupancy_threshold, writes occupancy.ply
+// (occupied voxel centres with `probability`) and occupancy.bt (OctoMap binary, opens
+// in octovis). Its hash holds only the threshold and the fusion's hash, so changing the
+// threshold re-runs this stage and the mesh, never the fusion.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <unordered_map>
+
+#include "core/occupancy/occupancy_params.hpp"
+#include "core/pipeline/stage.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace wl {
+
+// voxel_m, max_range_m (0 = unlimited), prob_hit, prob_miss, clamp_min, clamp_max.
+OccupancyParams occupancyParamsFrom(const ParameterSet& p);
+// occupancy_threshold, checked to be a probability in (0, 1) (UsageError naming the flag).
+double occupancyThresholdFrom(const ParameterSet& p);
+
+// The fused tree of an occupancy stage folder (tree.ot). InputError when unreadable.
+std::unique_ptr<octomap::OcTree> loadOccupancyTree(const std::filesystem::path& stage_dir);
+
+// Per voxel hit (OctoMap key packed as x | y << 16 | z << 32): the sum of the unit
+// vectors from each hit point toward the origin of the scan that saw it.
+using ViewDirections = std::unordered_map<std::uint64_t, Eigen::Vector3f>;
+std::uint64_t packVoxelKey(std::uint16_t x, std::uint16_t y, std::uint16_t z);
+void writeViewDirections(const std::filesystem::path& file, const ViewDirections& dirs);
+ViewDirections readViewDirections(const std::filesystem::path& file);  // InputError when bad
+
+class OccupancyStage : public Stage {
+ public:
+  std::string name() const override { return kStageOccupancy; }
+  // dense: its dense_max_range_m decides which points are fused (as in dense.ply).
+  std::vector<std::string> inputs() const override { return {kStageRegistration, kStageDense}; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override {
+    return m != ReconstructMode::Online;
+  }
+  std::vector<std::string> outputs() const override { return {}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+class OccupancyExportStage : public Stage {
+ public:
+  std::string name() const override { return kStageOccupancyExport; }
+  std::vector<std::string> inputs() const override { return {kStageOccupancy}; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override {
+    return m != ReconstructMode::Online;
+  }
+  std::vector<std::string> outputs() const override { return {"occupancy.bt", "occupancy.ply"}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+}  // namespace wl
