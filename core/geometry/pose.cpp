@@ -46,6 +46,14 @@ double pathLength(const Trajectory& trajectory) {
   return len;
 }
 
+Pose scaleMotion(const Pose& delta, double ratio) {
+  const Eigen::AngleAxisd aa(delta.linear());
+  Pose out = Pose::Identity();
+  out.linear() = Eigen::AngleAxisd(aa.angle() * ratio, aa.axis()).toRotationMatrix();
+  out.translation() = delta.translation() * ratio;
+  return out;
+}
+
 Pose interpolate(const Trajectory& tr, double t) {
   if (tr.empty()) throw UsageError("interpolate: empty trajectory");
   if (t <= tr.front().t) return tr.front().pose;

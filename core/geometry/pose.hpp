@@ -23,6 +23,9 @@ Eigen::Vector3d rpyDegFromRotation(const Eigen::Matrix3d& R);
 double rotationAngleDeg(const Eigen::Matrix3d& R);
 // Total length of the translation path, metres.
 double pathLength(const Trajectory& trajectory);
+// A relative motion scaled by `ratio`: translation linearly, rotation angle linearly about
+// the same axis (constant-velocity extrapolation over another interval, step limiting).
+Pose scaleMotion(const Pose& delta, double ratio);
 // Pose at time t by linear interpolation of translation and slerp of rotation;
 // clamps to the ends. trajectory must be sorted by t and non-empty.
 Pose interpolate(const Trajectory& trajectory, double t);

@@ -13,16 +13,6 @@
 namespace wl {
 namespace {
 
-// Scales a relative motion by `ratio` (translation linearly, rotation angle linearly
-// about the same axis): the constant-velocity extrapolation over a different interval.
-Pose scaleMotion(const Pose& delta, double ratio) {
-  Eigen::AngleAxisd aa(delta.linear());
-  Pose out = Pose::Identity();
-  out.linear() = Eigen::AngleAxisd(aa.angle() * ratio, aa.axis()).toRotationMatrix();
-  out.translation() = delta.translation() * ratio;
-  return out;
-}
-
 // Waves roll and pitch the kayak by up to ~20 degrees between scans 1 s apart and it
 // turns at up to 35 deg/s at the structure's ends: beyond the basin of a local ICP.
 // A coarse-to-fine grid search over rotation offsets about the sensor's own axes (x, y:
@@ -64,34 +54,29 @@ Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
   const double deg = M_PI / 180.0;
   Pose best = bases.front();
   double best_score = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Pose& c) {
+    const double sc = score(c, best_score);
+    if (sc < best_score) {
+      best_score = sc;
+      best = c;
+    }
+  };
   // Level 1: the whole range (yaw over half of it) from every base.
   const int n = std::max(1, static_cast<int>(std::round(range_deg / std::max(step_deg, 0.5))));
   const int ny = std::max(1, n / 2);
   for (const Pose& base : bases)
     for (int i = -n; i <= n; ++i)
       for (int j = -n; j <= n; ++j)
-        for (int k = -ny; k <= ny; ++k) {
-          const Pose c = rotated(base, Eigen::Vector3d(i, j, k) * step_deg * deg);
-          const double sc = score(c, best_score);
-          if (sc < best_score) {
-            best_score = sc;
-            best = c;
-          }
-        }
+        for (int k = -ny; k <= ny; ++k)
+          consider(rotated(base, Eigen::Vector3d(i, j, k) * step_deg * deg));
   // Levels 2 and 3: the 26 neighbours at half and a quarter of the step.
   for (double h : {0.5 * step_deg, 0.25 * step_deg}) {
     const Pose centre = best;
     for (int i = -1; i <= 1; ++i)
       for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k) {
-          if (i == 0 && j == 0 && k == 0) continue;
-          const Pose c = rotated(centre, Eigen::Vector3d(i, j, k) * h * deg);
-          const double sc = score(c, best_score);
-          if (sc < best_score) {
-            best_score = sc;
-            best = c;
-          }
-        }
+        for (int k = -1; k <= 1; ++k)
+          if (i != 0 || j != 0 || k != 0)
+            consider(rotated(centre, Eigen::Vector3d(i, j, k) * h * deg));
   }
   return best;
 }
@@ -144,37 +129,34 @@ OnlineRegistration::OnlineRegistration(RegistrationParams p)
 
 OnlineRegistration::~OnlineRegistration() = default;
 
-std::vector<Pose> OnlineRegistration::predictions(double t) const {
-  std::vector<Pose> out{predict(t)};
-  if (p_.constant_velocity && trajectory_.size() >= 2) {
-    // The other rotation hypothesis (kept vs extrapolated), same position.
-    Pose other = out.front();
-    const StampedPose& a = trajectory_[trajectory_.size() - 2];
-    const StampedPose& b = trajectory_.back();
-    const double span = b.t - a.t;
-    if (span > 1e-9) {
-      const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
-      const Pose cv = b.pose * scaleMotion(a.pose.inverse() * b.pose, ratio);
-      other.linear() = p_.predict_rotation ? b.pose.linear() : cv.linear();
-      out.push_back(other);
-    }
-  }
-  return out;
+std::optional<Pose> OnlineRegistration::constantVelocity(double t) const {
+  if (!p_.constant_velocity || trajectory_.size() < 2) return std::nullopt;
+  const StampedPose& a = trajectory_[trajectory_.size() - 2];
+  const StampedPose& b = trajectory_.back();
+  const double span = b.t - a.t;
+  if (!(span > 1e-9)) return std::nullopt;
+  // Extrapolating over long gaps (after rejections) amplifies a wrong velocity: cap it.
+  const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
+  return b.pose * scaleMotion(a.pose.inverse() * b.pose, ratio);
 }
 
 Pose OnlineRegistration::predict(double t) const {
   const Pose& last = trajectory_.back().pose;
-  if (!p_.constant_velocity || trajectory_.size() < 2) return last;
-  const StampedPose& a = trajectory_[trajectory_.size() - 2];
-  const StampedPose& b = trajectory_.back();
-  const double span = b.t - a.t;
-  if (!(span > 1e-9)) return last;
-  // Extrapolating over long gaps (after rejections) amplifies a wrong velocity: cap it.
-  const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
-  const Pose cv = last * scaleMotion(a.pose.inverse() * b.pose, ratio);
-  if (p_.predict_rotation) return cv;
+  const std::optional<Pose> cv = constantVelocity(t);
+  if (!cv || p_.predict_rotation) return cv ? *cv : last;
   Pose out = last;  // the translation of the motion, not its rotation (rolling seas)
-  out.translation() = cv.translation();
+  out.translation() = cv->translation();
+  return out;
+}
+
+std::vector<Pose> OnlineRegistration::predictions(double t) const {
+  std::vector<Pose> out{predict(t)};
+  if (const std::optional<Pose> cv = constantVelocity(t)) {
+    // The other rotation hypothesis (kept vs extrapolated), same position.
+    Pose other = out.front();
+    other.linear() = p_.predict_rotation ? trajectory_.back().pose.linear() : cv->linear();
+    out.push_back(other);
+  }
   return out;
 }
 
@@ -216,11 +198,12 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
     // correspondence bound halved from the wide one down to the fine one (annealing: the
     // wide bound captures the large rotations of a rolling kayak, the halving stops
     // wrong far matches from biasing the end result).
-    if (coarse_target_ && scan.coarse.size() >= 50 && p_.attitude_search_deg > 0)
+    const bool coarse = coarse_target_ && scan.coarse.size() >= 50;
+    if (coarse && p_.attitude_search_deg > 0)
       guess = attitudeSearch(*coarse_target_, scan.coarse, predictions(scan.t),
                              p_.attitude_search_deg, p_.attitude_search_step_deg,
                              p_.attitude_search_radius_m);
-    if (coarse_target_ && scan.coarse.size() >= 50) {
+    if (coarse) {
       double r0 = ip.max_correspondence_m;
       if (p_.coarse_correspondence_m > 0) r0 = std::max(r0, p_.coarse_correspondence_m);
       const double r_end = std::max(p_.fine_correspondence_m, 2.0 * p_.coarse_map_cell_m);

@@ -110,6 +110,9 @@ class OnlineRegistration {
   // predict(t) and, with constant velocity, the same position with the other rotation
   // hypothesis (last rotation kept / extrapolated).
   std::vector<Pose> predictions(double t) const;
+  // The last pose advanced by the last motion over t (capped at 3 intervals); none
+  // without constant_velocity or two poses.
+  std::optional<Pose> constantVelocity(double t) const;
 
   RegistrationParams p_;
   VoxelMap target_;

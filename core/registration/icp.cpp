@@ -5,11 +5,11 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "core/registration/cached_normal.hpp"
 #include "core/registration/kd_tree.hpp"
 #include "core/registration/rigid_solvers.hpp"
 #include "core/registration/voxel_map.hpp"
@@ -179,45 +179,39 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
       break;
     }
     std::optional<Pose> step;
-    Sums sp = s;
-    if (pass == Pass::PointToPlane && p.prior_sigma_m > 0) {
-      // Gaussian prior on the sensor position (the motion model's prediction): with the
-      // centred increment the position moves by v, so the prior adds w |d + v|^2, d the
-      // current offset from the prediction. Its weight is that of every row's kernel scale
-      // against the prior's sigma: it decides only the directions the structure leaves
-      // free or periodic (a jetty's pillar rows every 4 m).
-      const double w = static_cast<double>(s.planes) *
-                       std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
-      const Eigen::Vector3d d = T.translation() - p.prior_translation;
-      sp.H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
-      sp.g.tail<3>() += w * d;
-    }
     if (pass == Pass::PointToPoint) {
       step = umeyamaRigid(s.moments);
     } else {
+      Mat6 H = s.H;
+      Vec6 g = s.g;
+      if (p.prior_sigma_m > 0) {
+        // Gaussian prior on the sensor position (the motion model's prediction): with the
+        // centred increment the position moves by v, so the prior adds w |d + v|^2, d the
+        // current offset from the prediction. Its weight is that of every row's kernel
+        // scale against the prior's sigma: it decides only the directions the structure
+        // leaves free or periodic (a jetty's pillar rows every 4 m).
+        const double w = static_cast<double>(s.planes) *
+                         std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
+        H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
+        g.tail<3>() += w * (T.translation() - p.prior_translation);
+      }
       // Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping): a structure of a
       // few plane orientations leaves directions the normals barely constrain, and an
       // undamped step along them is noise amplified without bound. The step is then
       // clamped to max_step_deg / half the bound, so a wrong early match set cannot
       // throw the scan out of the basin.
-      Mat6 Hd = sp.H;
-      const double scale = std::max(Hd.diagonal().maxCoeff(), 1e-12);
-      for (int k = 0; k < 6; ++k) Hd(k, k) += p.damping * Hd(k, k) + 1e-6 * scale;
-      step = gaussNewtonStep(Hd, sp.g);
+      const double scale = std::max(H.diagonal().maxCoeff(), 1e-12);
+      for (int k = 0; k < 6; ++k) H(k, k) += p.damping * H(k, k) + 1e-6 * scale;
+      step = gaussNewtonStep(H, g);
       if (step) {
-        const Eigen::AngleAxisd aa(step->linear());
+        const double angle = Eigen::AngleAxisd(step->linear()).angle();
         const double max_rot = p.max_step_deg * M_PI / 180.0;
         const double max_tr = 0.5 * p.max_correspondence_m;
-        const double f = std::min({1.0, aa.angle() > max_rot ? max_rot / aa.angle() : 1.0,
+        const double f = std::min({1.0, angle > max_rot ? max_rot / angle : 1.0,
                                    step->translation().norm() > max_tr
                                        ? max_tr / step->translation().norm()
                                        : 1.0});
-        if (f < 1.0) {
-          Pose scaled = Pose::Identity();
-          scaled.linear() = Eigen::AngleAxisd(aa.angle() * f, aa.axis()).toRotationMatrix();
-          scaled.translation() = step->translation() * f;
-          step = scaled;
-        }
+        if (f < 1.0) step = scaleMotion(*step, f);
       }
     }
     if (!step) {
@@ -309,23 +303,9 @@ bool IcpCloudTarget::nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f*
 }
 
 bool IcpCloudTarget::normal(std::uint32_t i, Eigen::Vector3f* n) const {
-  if (lazy_) {
-    std::atomic_ref<std::uint8_t> state(valid_[i]);
-    const std::uint8_t st = state.load(std::memory_order_acquire);
-    if (st >= 2) {
-      *n = normals_[i];
-      return st == 2;
-    }
-    Eigen::Vector3f nrm;
-    const bool ok = estimateNormal(i, k_, &nrm);
-    std::uint8_t expected = 0;
-    if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
-      normals_[i] = ok ? nrm : Eigen::Vector3f::Zero();
-      state.store(ok ? 2 : 3, std::memory_order_release);
-    }
-    if (ok) *n = nrm;
-    return ok;
-  }
+  if (lazy_)
+    return cachedNormal(valid_[i], normals_[i], n,
+                        [&](Eigen::Vector3f* nrm) { return estimateNormal(i, k_, nrm); });
   if (!normals_.empty()) {
     *n = normals_[i];
     return valid_[i] != 0;

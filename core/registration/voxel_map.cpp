@@ -2,12 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/registration/cached_normal.hpp"
 #include "core/registration/rigid_solvers.hpp"
 #include "core/registration/voxel_key.hpp"
 
@@ -200,42 +200,30 @@ bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour
 namespace wl {
 
 bool VoxelMap::voxelNormal(std::uint32_t i, Eigen::Vector3f* normal) const {
-  std::atomic_ref<std::uint8_t> state(normal_state_[i]);
-  const std::uint8_t s = state.load(std::memory_order_acquire);
-  if (s >= 2) {
-    *normal = normals_[i];
-    return s == 2;
-  }
-  // Neighbourhood: points within one voxel size of this voxel's centroid.
-  const Eigen::Vector3f* own = &points_[static_cast<std::size_t>(i) * max_points_];
   const int own_count = counts_[i];
   if (own_count == 0) return false;
-  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-  for (int k = 0; k < own_count; ++k) centre += own[k];
-  centre /= static_cast<float>(own_count);
-  const float r2 = static_cast<float>(voxel_size_m_ * voxel_size_m_);
-  const VoxelKey key = unpackVoxelKey(keys_[i]);
-  constexpr int kMaxNeighbourhood = 256;
-  Eigen::Vector3f pts[kMaxNeighbourhood];
-  int n = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const std::int64_t v = findVoxel(key + VoxelKey(dx, dy, dz));
-        if (v < 0) continue;
-        const Eigen::Vector3f* p = &points_[static_cast<std::size_t>(v) * max_points_];
-        for (int k = 0; k < counts_[static_cast<std::size_t>(v)] && n < kMaxNeighbourhood; ++k)
-          if ((p[k] - centre).squaredNorm() <= r2) pts[n++] = p[k];
-      }
-  Eigen::Vector3f nrm;
-  const bool ok = planeNormalPca(pts, n, &nrm);
-  std::uint8_t expected = 0;
-  if (state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
-    normals_[i] = ok ? nrm : Eigen::Vector3f::Zero();
-    state.store(ok ? 2 : 3, std::memory_order_release);
-  }
-  if (ok) *normal = nrm;
-  return ok;
+  return cachedNormal(normal_state_[i], normals_[i], normal, [&](Eigen::Vector3f* nrm) {
+    // Neighbourhood: points within one voxel size of this voxel's centroid.
+    const Eigen::Vector3f* own = &points_[static_cast<std::size_t>(i) * max_points_];
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (int k = 0; k < own_count; ++k) centre += own[k];
+    centre /= static_cast<float>(own_count);
+    const float r2 = static_cast<float>(voxel_size_m_ * voxel_size_m_);
+    const VoxelKey key = unpackVoxelKey(keys_[i]);
+    constexpr int kMaxNeighbourhood = 256;
+    Eigen::Vector3f pts[kMaxNeighbourhood];
+    int n = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const std::int64_t v = findVoxel(key + VoxelKey(dx, dy, dz));
+          if (v < 0) continue;
+          const Eigen::Vector3f* p = &points_[static_cast<std::size_t>(v) * max_points_];
+          for (int k = 0; k < counts_[static_cast<std::size_t>(v)] && n < kMaxNeighbourhood; ++k)
+            if ((p[k] - centre).squaredNorm() <= r2) pts[n++] = p[k];
+        }
+    return planeNormalPca(pts, n, nrm);
+  });
 }
 
 }  // namespace wl
