@@ -11,6 +11,8 @@
 
 #include "core/registration/cached_normal.hpp"
 #include "core/registration/kd_tree.hpp"
+#include "core/registration/nearest_cache.hpp"
+#include "core/registration/nearest_tree.hpp"
 #include "core/registration/rigid_solvers.hpp"
 #include "core/registration/voxel_map.hpp"
 
@@ -35,6 +37,16 @@ class MapTarget {
     *pt = nb.point;
     *id = nb.voxel;
     return true;
+  }
+  int within(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pts, std::uint32_t* ids,
+             int capacity) const {
+    VoxelMap::Neighbour nb[NearestCache::kCapacity];
+    const int n = map_.within(q, r, nb, std::min(capacity, NearestCache::kCapacity));
+    for (int k = 0; k < std::min(n, capacity); ++k) {
+      pts[k] = nb[k].point;
+      ids[k] = nb[k].voxel;
+    }
+    return n;
   }
   bool normal(std::uint32_t voxel, Eigen::Vector3f* n) const { return map_.voxelNormal(voxel, n); }
 
@@ -78,7 +90,7 @@ enum class Pass { PointToPoint, PointToPlane, Final };
 
 template <class Target>
 Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, const Pose& T,
-                const IcpParams& p, Pass pass) {
+                const IcpParams& p, Pass pass, NearestCache& cache) {
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   // Increments rotate about the sensor's position in the map (T's translation), not the
@@ -94,7 +106,7 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
           const Eigen::Vector3f pf = R * src[i] + t;
           Eigen::Vector3f qf;
           std::uint32_t id = 0;
-          if (!target.nearest(pf, bound, &qf, &id)) continue;
+          if (!cache.nearest(target, i, pf, bound, &qf, &id)) continue;
           const Eigen::Vector3d pd = pf.cast<double>(), qd = qf.cast<double>();
           const double d2 = (pd - qd).squaredNorm();
           ++s.matched;
@@ -169,11 +181,12 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
     return res;
 
   Pose T = initial;
+  NearestCache cache(src.size());
   bool failed = false;
   const double conv_rot_rad = p.convergence_rotation_deg * M_PI / 180.0;
   for (int it = 1; it <= p.max_iterations; ++it) {
     const Pass pass = p.metric == IcpMetric::PointToPlane ? Pass::PointToPlane : Pass::PointToPoint;
-    const Sums s = correspond(target, src, T, p, pass);
+    const Sums s = correspond(target, src, T, p, pass, cache);
     if (s.matched < min_corr || (pass == Pass::PointToPlane && s.planes < min_corr)) {
       failed = true;
       break;
@@ -239,7 +252,7 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
   res.transform = T;
 
   // Final figures at the returned pose.
-  const Sums f = correspond(target, src, T, p, Pass::Final);
+  const Sums f = correspond(target, src, T, p, Pass::Final, cache);
   res.correspondences = f.matched;
   res.goodness = static_cast<double>(f.matched) / static_cast<double>(src.size());
   res.overlap = static_cast<double>(f.overlapping) / static_cast<double>(src.size());
@@ -275,7 +288,8 @@ IcpCloudTarget::IcpCloudTarget(PointCloud cloud, int normal_neighbours, bool nee
     }
     cloud_ = std::move(finite);
   }
-  tree_ = std::make_unique<KdTree3f>(cloud_.points);
+  nearest_ = std::make_unique<NearestTree3f>(cloud_.points);
+  if (!cloud_.hasNormals()) tree_ = std::make_unique<KdTree3f>(cloud_.points);
   const int k = std::clamp(normal_neighbours, 4, kMaxNormalNeighbours);
   if (cloud_.hasNormals()) {
     normals_ = cloud_.normals;
@@ -297,9 +311,16 @@ IcpCloudTarget::~IcpCloudTarget() = default;
 bool IcpCloudTarget::nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt,
                              std::uint32_t* id) const {
   float d2 = 0;
-  if (!tree_->nearest(q, r, id, &d2)) return false;
+  if (!nearest_->nearest(q, r, id, &d2)) return false;
   *pt = cloud_.points[*id];
   return true;
+}
+
+int IcpCloudTarget::within(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pts,
+                           std::uint32_t* ids, int capacity) const {
+  const int n = nearest_->within(q, r, ids, capacity);
+  for (int k = 0; k < std::min(n, capacity); ++k) pts[k] = cloud_.points[ids[k]];
+  return n;
 }
 
 bool IcpCloudTarget::normal(std::uint32_t i, Eigen::Vector3f* n) const {

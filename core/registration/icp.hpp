@@ -21,6 +21,7 @@ namespace wl {
 
 class VoxelMap;
 class KdTree3f;
+class NearestTree3f;
 
 enum class IcpMetric { PointToPoint, PointToPlane };
 enum class RobustKernel { None, Huber, Cauchy };
@@ -83,13 +84,18 @@ class IcpCloudTarget {
   const PointCloud& cloud() const { return cloud_; }
   // Nearest target point within r (thread-safe).
   bool nearest(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pt, std::uint32_t* id) const;
+  // Every target point within r (inclusive): up to capacity points and ids, returns how
+  // many there are or capacity + 1 when there are more (thread-safe).
+  int within(const Eigen::Vector3f& q, float r, Eigen::Vector3f* pts, std::uint32_t* ids,
+             int capacity) const;
   // Plane normal at target point i; false where the neighbourhood is no reliable plane.
   bool normal(std::uint32_t i, Eigen::Vector3f* n) const;
 
  private:
   bool estimateNormal(std::uint32_t i, int k, Eigen::Vector3f* n) const;
   PointCloud cloud_;
-  std::unique_ptr<KdTree3f> tree_;
+  std::unique_ptr<NearestTree3f> nearest_;  // correspondences
+  std::unique_ptr<KdTree3f> tree_;          // k nearest of the PCA normals (none if given)
   int k_ = 20;
   mutable std::vector<Eigen::Vector3f> normals_;
   mutable std::vector<std::uint8_t> valid_;  // eager: 0/1; lazy: 0 unknown, 1 busy, 2 plane, 3 none

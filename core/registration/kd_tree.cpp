@@ -39,6 +39,34 @@ class BoundedNearest {
   bool found_ = false;
 };
 
+// nanoflann result set that collects the points within a radius into a fixed buffer and
+// stops the search once it overflows.
+class BoundedWithin {
+ public:
+  using DistanceType = float;
+  using IndexType = std::uint32_t;
+  BoundedWithin(float r2, std::uint32_t* out, int capacity) : r2_(r2), out_(out), cap_(capacity) {}
+  std::size_t size() const { return static_cast<std::size_t>(n_); }
+  bool full() const { return true; }
+  bool addPoint(float d2, std::uint32_t i) {
+    if (d2 >= r2_) return true;
+    if (n_ == cap_) {
+      ++n_;
+      return false;  // overflow: stop the search
+    }
+    out_[n_++] = i;
+    return true;
+  }
+  float worstDist() const { return n_ > cap_ ? 0.f : r2_; }
+  int count() const { return n_; }
+
+ private:
+  float r2_;
+  std::uint32_t* out_;
+  int cap_;
+  int n_ = 0;
+};
+
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
                                                  CloudAdaptor, 3, std::uint32_t>;
 
@@ -67,6 +95,16 @@ bool KdTree3f::nearest(const Eigen::Vector3f& q, float max_distance_m, std::uint
   *distance2 = rs.worstDist();
   return true;
 }
+
+int KdTree3f::within(const Eigen::Vector3f& q, float radius_m, std::uint32_t* indices,
+                     int capacity) const {
+  if (impl_->adaptor.pts.empty()) return 0;
+  BoundedWithin rs(radius_m * radius_m, indices, capacity);
+  impl_->tree.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0.f, false));
+  return rs.count();
+}
+
+std::size_t KdTree3f::size() const { return impl_->adaptor.pts.size(); }
 
 int KdTree3f::knn(const Eigen::Vector3f& q, int k, std::uint32_t* indices,
                   float* distances2) const {

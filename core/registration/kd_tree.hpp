@@ -21,6 +21,10 @@ class KdTree3f {
                float* distance2) const;
   // Up to k nearest points (sorted by distance); returns how many were found.
   int knn(const Eigen::Vector3f& q, int k, std::uint32_t* indices, float* distances2) const;
+  // Every point closer than radius_m, in no particular order: stores up to capacity
+  // indices and returns how many there are, or capacity + 1 as soon as there are more.
+  int within(const Eigen::Vector3f& q, float radius_m, std::uint32_t* indices, int capacity) const;
+  std::size_t size() const;
 
  private:
   struct Impl;

@@ -1,7 +1,6 @@
 #include "core/registration/voxel_grid.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <cmath>
 #include <cstdint>
@@ -24,8 +23,75 @@ struct KeyedIndex {
   }
 };
 
-constexpr std::uint64_t kSkip = std::numeric_limits<std::uint64_t>::max();
 constexpr std::size_t kGrain = 4096;
+
+[[noreturn]] void throwOutOfRange(double cell_size_m) {
+  throw UsageError("voxelDownsample: a point lies more than 2^20 cells (" +
+                   std::to_string(kVoxelKeyLimit * cell_size_m) +
+                   " m) from the origin; use a larger cell size or recentre the cloud");
+}
+
+// Stable LSD radix sort of (key, index) pairs by key, 11 bits per pass: from index order
+// it yields the (key, index) order of a comparison sort in O(n) per pass.
+void radixSortByKey(std::vector<KeyedIndex>& v, std::uint64_t max_key) {
+  constexpr int kBits = 11;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  int bits = 0;
+  while (bits < 64 && (max_key >> bits) != 0) ++bits;
+  std::vector<KeyedIndex> tmp(v.size());
+  std::vector<std::size_t> count(kBuckets);
+  for (int shift = 0; shift < bits; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const KeyedIndex& k : v) ++count[(k.key >> shift) & (kBuckets - 1)];
+    std::size_t sum = 0;
+    for (std::size_t& c : count) {
+      const std::size_t n = c;
+      c = sum;
+      sum += n;
+    }
+    for (const KeyedIndex& k : v) tmp[count[(k.key >> shift) & (kBuckets - 1)]++] = k;
+    v.swap(tmp);
+  }
+}
+
+// The finite points as (cell key, index) sorted by (key, index); keys are packVoxelKey
+// order. Within the bounding box of the occupied cells a key is re-packed densely
+// (x, then y, then z, so the order is the same) into few bits for the radix sort.
+std::vector<KeyedIndex> sortedByCell(const PointCloud& cloud, float inv, double cell_size_m) {
+  const std::size_t n = cloud.size();
+  const float lim = static_cast<float>(kVoxelKeyLimit);
+  // Pass 1: the bounding box of the occupied cells (cells are recomputed in pass 2 rather
+  // than stored: cheaper than a fresh per-point buffer).
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector3f hi = -lo;
+  std::size_t valid = 0;
+  for (const Eigen::Vector3f& p : cloud.points) {
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3f c = (p * inv).array().floor();
+    if (c.cwiseAbs().maxCoeff() > lim) throwOutOfRange(cell_size_m);
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+    ++valid;
+  }
+  std::vector<KeyedIndex> keyed;
+  keyed.reserve(valid);
+  if (valid == 0) return keyed;
+  const Eigen::Vector3i lo_i = lo.cast<int>();
+  // extent <= 2^21 per axis, so the dense key fits in 63 bits.
+  const Eigen::Matrix<std::uint64_t, 3, 1> extent =
+      (hi.cast<int>() - lo_i).cast<std::uint64_t>() + Eigen::Matrix<std::uint64_t, 3, 1>::Ones();
+  const std::uint64_t ny = extent.y(), nz = extent.z();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3i d = Eigen::Vector3f((p * inv).array().floor()).cast<int>() - lo_i;
+    const std::uint64_t key = (static_cast<std::uint64_t>(d.x()) * ny + static_cast<std::uint64_t>(d.y())) * nz +
+                              static_cast<std::uint64_t>(d.z());
+    keyed.push_back({key, static_cast<std::uint32_t>(i)});
+  }
+  radixSortByKey(keyed, extent.x() * ny * nz - 1);
+  return keyed;
+}
 
 }  // namespace
 
@@ -44,38 +110,10 @@ PointCloud voxelDownsample(const PointCloud& cloud, double cell_size_m,
   if (!std::isfinite(inv) || !(inv > 0.f))
     throw UsageError("voxelDownsample: cell size out of float range: " + std::to_string(cell_size_m));
 
-  // 1. Packed cell key per point (parallel); non-finite points are marked kSkip.
-  std::vector<KeyedIndex> keyed(n);
-  bool out_of_range = false;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      bool bad = false;
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        const Eigen::Vector3f& p = cloud.points[i];
-                        keyed[i].index = static_cast<std::uint32_t>(i);
-                        if (!p.allFinite()) {
-                          keyed[i].key = kSkip;
-                          continue;
-                        }
-                        const Eigen::Vector3f c = (p * inv).array().floor();
-                        if (c.cwiseAbs().maxCoeff() > static_cast<float>(kVoxelKeyLimit)) {
-                          bad = true;
-                          keyed[i].key = kSkip;
-                          continue;
-                        }
-                        keyed[i].key = packVoxelKey(c.cast<int>());
-                      }
-                      if (bad) out_of_range = true;  // benign: only ever set to true
-                    });
-  if (out_of_range)
-    throw UsageError("voxelDownsample: a point lies more than 2^20 cells (" +
-                     std::to_string(kVoxelKeyLimit * cell_size_m) +
-                     " m) from the origin; use a larger cell size or recentre the cloud");
-
-  // 2. Sort by (key, index): equal cells become runs; kSkip sorts last.
-  tbb::parallel_sort(keyed.begin(), keyed.end());
-  std::size_t valid = n;
-  while (valid > 0 && keyed[valid - 1].key == kSkip) --valid;
+  // 1-2. Points ordered by (cell key, index): equal cells become runs in input order, so
+  // every centroid sums its points in the same order whatever the sort.
+  std::vector<KeyedIndex> keyed = sortedByCell(cloud, inv, cell_size_m);
+  const std::size_t valid = keyed.size();
 
   // 3. Run starts.
   std::vector<std::size_t> starts;

@@ -22,6 +22,16 @@ std::size_t nextPow2(std::size_t v) {
 
 }  // namespace
 
+inline std::int64_t VoxelMap::findPacked(std::uint64_t packed) const {
+  std::uint64_t h = hashVoxelKey(packed) & slot_mask_;
+  while (true) {
+    const Slot& s = slots_[h];
+    if (s.key == packed) return s.voxel;
+    if (s.key == kEmpty) return -1;
+    h = (h + 1) & slot_mask_;
+  }
+}
+
 VoxelMap::VoxelMap(double voxel_size_m, int max_points_per_voxel)
     : voxel_size_m_(voxel_size_m),
       inv_voxel_size_(static_cast<float>(1.0 / voxel_size_m)),
@@ -75,14 +85,7 @@ std::uint32_t VoxelMap::findOrAdd(std::uint64_t packed) {
 
 std::int64_t VoxelMap::findVoxel(const Eigen::Vector3i& key) const {
   if (!voxelKeyInRange(key)) return -1;
-  const std::uint64_t packed = packVoxelKey(key);
-  std::uint64_t h = hashVoxelKey(packed) & slot_mask_;
-  while (true) {
-    const Slot& s = slots_[h];
-    if (s.key == packed) return s.voxel;
-    if (s.key == kEmpty) return -1;
-    h = (h + 1) & slot_mask_;
-  }
+  return findPacked(packVoxelKey(key));
 }
 
 void VoxelMap::insertPoints(const std::vector<Eigen::Vector3f>& points_in_map) {
@@ -193,6 +196,45 @@ bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour
     }
   }
   return found;
+}
+
+int VoxelMap::within(const Eigen::Vector3f& q, float radius_m, Neighbour* out,
+                     int capacity) const {
+  const Eigen::Vector3f lo_f = ((q.array() - radius_m) * inv_voxel_size_).floor();
+  const Eigen::Vector3f hi_f = ((q.array() + radius_m) * inv_voxel_size_).floor();
+  if (!lo_f.allFinite() || !hi_f.allFinite()) return 0;
+  const float lim = static_cast<float>(kVoxelKeyLimit);
+  if (lo_f.minCoeff() < -lim || hi_f.maxCoeff() > lim) return 0;
+  const Eigen::Vector3i lo = lo_f.cast<int>(), hi = hi_f.cast<int>();
+  const float r2 = radius_m * radius_m;
+  const float s = static_cast<float>(voxel_size_m_);
+  int n = 0;
+  for (int x = lo.x(); x <= hi.x(); ++x) {
+    const float dx = std::max({0.f, x * s - q.x(), q.x() - (x + 1) * s});
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const float dy = std::max({0.f, y * s - q.y(), q.y() - (y + 1) * s});
+      const float dxy = dx * dx + dy * dy;
+      if (dxy > r2) continue;
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const float dz = std::max({0.f, z * s - q.z(), q.z() - (z + 1) * s});
+        if (dxy + dz * dz > r2) continue;
+        const std::int64_t v = findPacked(packVoxelKey(VoxelKey(x, y, z)));
+        if (v < 0) continue;
+        const Eigen::Vector3f* pts = &points_[static_cast<std::size_t>(v) * max_points_];
+        const int c = counts_[static_cast<std::size_t>(v)];
+        for (int i = 0; i < c; ++i) {
+          const float d2 = (pts[i] - q).squaredNorm();
+          if (d2 > r2) continue;
+          if (n == capacity) return capacity + 1;
+          out[n].point = pts[i];
+          out[n].distance2 = d2;
+          out[n].voxel = static_cast<std::uint32_t>(v);
+          ++n;
+        }
+      }
+    }
+  }
+  return n;
 }
 
 }  // namespace wl

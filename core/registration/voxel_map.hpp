@@ -43,6 +43,10 @@ class VoxelMap {
   };
   // Nearest stored point within max_distance_m of query (exact). False if none.
   bool nearest(const Eigen::Vector3f& query, float max_distance_m, Neighbour* out) const;
+  // Every stored point within radius_m of query (inclusive), voxel by voxel in the order
+  // nearest() visits them; stores up to capacity in out and returns how many there are,
+  // or capacity + 1 as soon as there are more (the caller then uses nearest()).
+  int within(const Eigen::Vector3f& query, float radius_m, Neighbour* out, int capacity) const;
   // The points of voxel index i (0 <= i < voxelCount()), for local PCA.
   const Eigen::Vector3f* voxelPoints(std::uint32_t i, int* count) const {
     *count = counts_[i];
@@ -60,6 +64,7 @@ class VoxelMap {
 
  private:
   std::uint32_t findOrAdd(std::uint64_t packed);
+  std::int64_t findPacked(std::uint64_t packed) const;  // voxel index or -1
   void rehash(std::size_t min_slots);
 
   double voxel_size_m_;
