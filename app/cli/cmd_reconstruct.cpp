@@ -2,7 +2,8 @@
 //   [--export obj,stl] (CONTRACT.md): the staged reconstruction of core/pipeline.
 // online = Algorithm 1 (trajectory.tum, map.ply); offline adds dense.ply, occupancy.bt,
 // occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
-// mesh.obj / mesh.stl from mesh.ply. Every parameter of the table is a flag;
+// mesh.obj / mesh.stl from mesh.ply. --trajectory FILE.tum skips ICP and uses the
+// given poses (given_trajectory.hpp). Every parameter of the table is a flag;
 // --help-params prints the table as markdown.
 #include <cstdio>
 #include <iostream>
@@ -63,6 +64,10 @@ const bool registered = wl::cli::registerCommand({
         ro.out_dir = opt->out;
         ro.mode = wl::modeFromName(opt->mode);
         ro.params = params->resolve();
+        // --trajectory FILE.tum: kept absolute, so report.json and the cache key do not
+        // depend on the working directory.
+        if (const std::string tf = ro.params.getString("trajectory_file"); !tf.empty())
+          ro.params.set("trajectory_file", std::filesystem::absolute(tf).lexically_normal().string());
         ro.use_cache = !opt->no_cache;
         const wl::MeshExportFormats formats = wl::meshExportFormatsFrom(opt->exports);
         if (formats.any() && (ro.mode == wl::ReconstructMode::Online || ro.params.getString("mesher") == "none"))

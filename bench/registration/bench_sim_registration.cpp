@@ -19,6 +19,7 @@
 #include "core/io/scan_sequence.hpp"
 #include "core/io/tum.hpp"
 #include "core/registration/icp.hpp"
+#include "core/registration/voxel_map.hpp"
 #include "core/mapping/register_sequence.hpp"
 #include "core/pipeline/parameter_set.hpp"
 #include "core/pipeline/registration_stage.hpp"
@@ -53,6 +54,13 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> pair;
   app.add_option("--pair", pair, "register scan j to scan i (cloud target) from identity and truth")
       ->expected(2);
+  bool oracle = false;
+  app.add_flag("--oracle", oracle,
+               "fine stage only, against a map built from the true poses: its error floor");
+  std::vector<double> oracle_perturb;
+  app.add_option("--oracle-perturb", oracle_perturb, "with --oracle: start each scan this many "
+                 "degrees (roll; pitch -0.7x, yaw 0.5x) and metres (x; y -0.5x, z 0.3x) off its true pose")
+      ->expected(2);
   CLI11_PARSE(app, argc, argv);
   try {
     ParameterSet ps;
@@ -85,6 +93,41 @@ int main(int argc, char** argv) {
                       r.converged, r.goodness, r.residual_rmse_m, r.degeneracy);
         }
       }
+      return 0;
+    }
+    if (oracle) {
+      // The fine stage alone (the configured ICP against the voxel map), each scan from its
+      // true pose, the map built from the true poses of the scans before it: what the
+      // fine stage itself adds to the error, with no earlier error fed back through the map.
+      VoxelMap map(rp.map_voxel_m, rp.map_points_per_voxel);
+      IcpParams ip = rp.icp;
+      ip.max_correspondence_m = rp.fine_correspondence_m > 0 ? rp.fine_correspondence_m : 1.0;
+      const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(rp.dt_s * 10)));
+      std::vector<double> et, er;
+      for (std::size_t i = 0; i < seq.size(); i += stride) {
+        const PreparedScan s = prepareScan(seq.load(i), i, rp);
+        if (s.sampled.empty()) continue;
+        const Pose T = interpolate(truth, s.t);
+        if (!map.empty()) {
+          // Optionally from a perturbed start: does the fine stage come back (its basin)?
+          const double a = oracle_perturb.size() == 2 ? oracle_perturb[0] : 0.0;
+          const double m = oracle_perturb.size() == 2 ? oracle_perturb[1] : 0.0;
+          const Pose T0 = T * poseFromXyzRpyDeg(Eigen::Vector3d(m, -0.5 * m, 0.3 * m),
+                                                Eigen::Vector3d(a, -0.7 * a, 0.5 * a));
+          const IcpResult r = icp(map, s.sampled, T0, ip);
+          const Pose e = T.inverse() * r.transform;
+          et.push_back(e.translation().norm());
+          er.push_back(rotationAngleDeg(e.linear()));
+          if (per_scan)
+            std::printf("t=%7.2f err %.3f m %.3f deg it %d res %.3f corr %zu/%zu\n", s.t, et.back(),
+                        er.back(), r.iterations, r.residual_rmse_m, r.correspondences, s.sampled.size());
+        }
+        map.insert(s.sampled, T);
+        map.removeFarFrom(T.translation(), rp.map_radius_m);
+      }
+      std::printf("oracle: %zu scans, error median %.4f m %.4f deg, max %.3f m %.3f deg\n", et.size(),
+                  median(et), median(er), et.empty() ? 0 : *std::max_element(et.begin(), et.end()),
+                  er.empty() ? 0 : *std::max_element(er.begin(), er.end()));
       return 0;
     }
     std::vector<double> walls;

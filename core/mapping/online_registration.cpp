@@ -1,11 +1,13 @@
 #include "core/mapping/online_registration.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include "core/registration/voxel_grid.hpp"
@@ -22,13 +24,16 @@ namespace {
 // `step`, then step/2 and step/4 around the best; a few hundred candidates of ~100
 // points each.
 Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
-                    const std::vector<Pose>& bases, double range_deg, double step_deg,
-                    double radius_m) {
+                    const std::vector<Pose>& bases, double range_deg, double yaw_range_deg,
+                    double step_deg, double radius_m) {
   const float r = static_cast<float>(radius_m);
   std::vector<Eigen::Vector3f> pts;
   const std::size_t stride = std::max<std::size_t>(1, coarse.size() / 150);
   for (std::size_t i = 0; i < coarse.size(); i += stride) pts.push_back(coarse.points[i]);
-  // Serial with early exit: most candidates exceed the best score after a few points.
+  // Early exit: most candidates exceed the best score so far after a few points. A
+  // candidate is dropped only once its partial sum is strictly above a score another
+  // candidate reached, so the minimum (ties: the first candidate) is the same whatever
+  // order the two cores take the candidates in.
   auto score = [&](const Pose& T, double bound) {
     const Eigen::Matrix3f R = T.linear().cast<float>();
     const Eigen::Vector3f t = T.translation().cast<float>();
@@ -39,7 +44,7 @@ Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
       std::uint32_t id = 0;
       acc += target.nearest(q, r, &m, &id) ? static_cast<double>((m - q).squaredNorm())
                                            : static_cast<double>(r) * r;
-      if (acc >= bound) break;
+      if (acc > bound) break;
     }
     return acc;
   };
@@ -52,31 +57,39 @@ Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
     return c;
   };
   const double deg = M_PI / 180.0;
-  Pose best = bases.front();
-  double best_score = std::numeric_limits<double>::infinity();
-  auto consider = [&](const Pose& c) {
-    const double sc = score(c, best_score);
-    if (sc < best_score) {
-      best_score = sc;
-      best = c;
-    }
+  std::atomic<double> bound{std::numeric_limits<double>::infinity()};
+  // The best of a candidate list, scored in parallel with the shared early-exit bound.
+  auto bestOf = [&](const std::vector<Pose>& cand) {
+    std::vector<double> sc(cand.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cand.size(), 8),
+                      [&](const tbb::blocked_range<std::size_t>& rg) {
+                        for (std::size_t c = rg.begin(); c != rg.end(); ++c) {
+                          sc[c] = score(cand[c], bound.load(std::memory_order_relaxed));
+                          double cur = bound.load(std::memory_order_relaxed);
+                          while (sc[c] < cur && !bound.compare_exchange_weak(cur, sc[c])) {
+                          }
+                        }
+                      });
+    return static_cast<std::size_t>(std::min_element(sc.begin(), sc.end()) - sc.begin());
   };
-  // Level 1: the whole range (yaw over half of it) from every base.
-  const int n = std::max(1, static_cast<int>(std::round(range_deg / std::max(step_deg, 0.5))));
-  const int ny = std::max(1, n / 2);
+  // Level 1: the whole range from every base.
+  const double step = std::max(step_deg, 0.5);
+  const int n = std::max(1, static_cast<int>(std::round(range_deg / step)));
+  const int ny = std::max(0, static_cast<int>(std::round(yaw_range_deg / step)));
+  std::vector<Pose> cand;
   for (const Pose& base : bases)
     for (int i = -n; i <= n; ++i)
       for (int j = -n; j <= n; ++j)
         for (int k = -ny; k <= ny; ++k)
-          consider(rotated(base, Eigen::Vector3d(i, j, k) * step_deg * deg));
-  // Levels 2 and 3: the 26 neighbours at half and a quarter of the step.
-  for (double h : {0.5 * step_deg, 0.25 * step_deg}) {
-    const Pose centre = best;
+          cand.push_back(rotated(base, Eigen::Vector3d(i, j, k) * step * deg));
+  Pose best = cand[bestOf(cand)];
+  // Levels 2 and 3: the centre and its 26 neighbours at half and a quarter of the step.
+  for (double h : {0.5 * step, 0.25 * step}) {
+    cand.clear();
     for (int i = -1; i <= 1; ++i)
       for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k)
-          if (i != 0 || j != 0 || k != 0)
-            consider(rotated(centre, Eigen::Vector3d(i, j, k) * h * deg));
+        for (int k = -1; k <= 1; ++k) cand.push_back(rotated(best, Eigen::Vector3d(i, j, k) * h * deg));
+    best = cand[bestOf(cand)];
   }
   return best;
 }
@@ -131,8 +144,13 @@ OnlineRegistration::~OnlineRegistration() = default;
 
 std::optional<Pose> OnlineRegistration::constantVelocity(double t) const {
   if (!p_.constant_velocity || trajectory_.size() < 2) return std::nullopt;
-  const StampedPose& a = trajectory_[trajectory_.size() - 2];
+  // The motion over a span comparable to the extrapolation (the bootstrap's scans are
+  // 0.1 s apart, the next one comes a whole dt later): the latest pose at least half the
+  // extrapolation before the last one, else the first.
   const StampedPose& b = trajectory_.back();
+  std::size_t ia = trajectory_.size() - 2;
+  while (ia > 0 && b.t - trajectory_[ia].t < 0.5 * (t - b.t)) --ia;
+  const StampedPose& a = trajectory_[ia];
   const double span = b.t - a.t;
   if (!(span > 1e-9)) return std::nullopt;
   // Extrapolating over long gaps (after rejections) amplifies a wrong velocity: cap it.
@@ -201,7 +219,8 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
     const bool coarse = coarse_target_ && scan.coarse.size() >= 50;
     if (coarse && p_.attitude_search_deg > 0)
       guess = attitudeSearch(*coarse_target_, scan.coarse, predictions(scan.t),
-                             p_.attitude_search_deg, p_.attitude_search_step_deg,
+                             p_.attitude_search_deg, p_.attitude_search_yaw_deg,
+                             p_.attitude_search_step_deg,
                              p_.attitude_search_radius_m);
     if (coarse) {
       double r0 = ip.max_correspondence_m;

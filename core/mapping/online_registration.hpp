@@ -6,7 +6,9 @@
 //    and the scan is registered into it; the paper transforms the map into each new
 //    scan's frame instead, which is the same registration with the inverse bookkeeping;
 //  - T0 is the last good pose with its position advanced by the last motion (constant
-//    velocity) and its rotation kept (waves reverse the roll within seconds, so
+//    velocity, over a span comparable to the gap: registerSequence registers every scan
+//    for bootstrap_s after the first, so the first dt step already has a velocity) and
+//    its rotation kept (waves reverse the roll within seconds, so
 //    extrapolating it is worse; predict_rotation switches that on);
 //  - waves roll/pitch the kayak by up to ~20 deg between scans 1 s apart, beyond a local
 //    ICP's basin. So each scan goes through three steps (docs/registration.md):
@@ -61,8 +63,10 @@ struct RegistrationParams {
   IcpMetric coarse_metric = IcpMetric::PointToPlane;  // wide basin, fast on large rotations
   double coarse_prior_sigma_m = 0.5;   // coarse stage: prior on the predicted position (0: off)
   double attitude_search_deg = 15.0;   // coarse stage first scores roll/pitch offsets up to this
+  double attitude_search_yaw_deg = 15.0;  // and yaw offsets up to this (turns at the ends)
   double attitude_search_step_deg = 5.0;
   double attitude_search_radius_m = 1.0;  // truncation of the score's distances
+  double bootstrap_s = 1.0;            // registerSequence: every scan for this long after the first
   bool predict_rotation = false;       // constant velocity also extrapolates the rotation
   double correspondence_margin_m = 0.3;
   double fine_correspondence_m = 0.5;  // 0: single pass
@@ -71,8 +75,8 @@ struct RegistrationParams {
   std::size_t min_points_per_scan = 1000;
   double min_goodness = 0.3;
   double max_jump_m = 4.0, max_rotation_deg = 60.0;  // a turning kayak in a wake: 35 deg/s + 20 deg roll
-  double map_voxel_m = 1.0;
-  int map_points_per_voxel = 20;
+  double map_voxel_m = 0.5;
+  int map_points_per_voxel = 30;
   double map_radius_m = 100.0;
 };
 

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <future>
 
 namespace wl {
-namespace {
 
-// Median interval between consecutive time stamps (the scan period), or 0.1 s.
 double scanPeriod(const ScanSequence& seq) {
   std::vector<double> d;
   for (std::size_t i = 1; i < seq.size(); ++i) d.push_back(seq.timestamp(i) - seq.timestamp(i - 1));
@@ -15,8 +14,6 @@ double scanPeriod(const ScanSequence& seq) {
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2] > 0 ? d[d.size() / 2] : 0.1;
 }
-
-}  // namespace
 
 std::size_t SequenceRegistration::rejected() const {
   return static_cast<std::size_t>(std::count_if(scans.begin(), scans.end(), [](const ScanRecord& r) {
@@ -48,9 +45,18 @@ SequenceRegistration registerSequence(const ScanSequence& seq, const Registratio
   double grid_t = seq.empty() ? 0.0 : seq.timestamp(0);
   bool retry = false;
   auto advanceGrid = [&](double t_used) {
-    if (p.dt_s <= 0) {
+    // Every scan while bootstrapping (no velocity yet: the first step's bound of
+    // max_speed * dt reaches a jetty's pillar period and can alias), then every dt.
+    // The dt grid stays that of the first used scan (multiples of dt after it).
+    const bool bootstrap = !reg.trajectory().empty() && p.bootstrap_s > 0 &&
+                           t_used - reg.trajectory().front().t < p.bootstrap_s - tol;
+    if (p.dt_s <= 0 || bootstrap) {
       grid_t = t_used;  // every scan
       return;
+    }
+    if (!reg.trajectory().empty()) {
+      const double t0 = reg.trajectory().front().t;
+      grid_t = t0 + p.dt_s * std::floor((grid_t - t0) / p.dt_s + 0.5);
     }
     while (grid_t <= t_used + tol) grid_t += p.dt_s;
   };

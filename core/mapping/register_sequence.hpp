@@ -27,6 +27,10 @@ struct SequenceRegistration {
 // reaches the next multiple of dt_s after the last taken scan (within 30 % of the scan
 // period, so 10 Hz scans with dt = 1 s take every 10th). After a rejection the very next
 // scan is tried, so a sky-looking scan costs 0.1 s of data instead of dt.
+// Median interval between consecutive time stamps (the scan period), or 0.1 s; scan
+// selection on the dt grid tolerates 0.3 of it.
+double scanPeriod(const ScanSequence& seq);
+
 SequenceRegistration registerSequence(const ScanSequence& seq, const RegistrationParams& p,
                                       Progress& progress);
 

@@ -7,7 +7,7 @@ namespace wl {
 namespace {
 constexpr ScanStatus kAll[] = {ScanStatus::Used, ScanStatus::TooFewPoints,
                                ScanStatus::NotConverged, ScanStatus::LowGoodness,
-                               ScanStatus::ImplausibleJump};
+                               ScanStatus::ImplausibleJump, ScanStatus::NoPose};
 }
 
 const char* scanStatusName(ScanStatus s) {
@@ -17,6 +17,7 @@ const char* scanStatusName(ScanStatus s) {
     case ScanStatus::NotConverged: return "not_converged";
     case ScanStatus::LowGoodness: return "low_goodness";
     case ScanStatus::ImplausibleJump: return "implausible_jump";
+    case ScanStatus::NoPose: return "no_pose";
   }
   return "?";
 }

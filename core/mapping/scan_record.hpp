@@ -13,9 +13,11 @@ enum class ScanStatus {
   NotConverged,     // ICP did not converge (or had too few correspondences)
   LowGoodness,      // ICP goodness below min_goodness
   ImplausibleJump,  // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
+  NoPose,           // given trajectory (trajectory_file) has no pose at the scan's time stamp
 };
 
-// "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump".
+// "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump",
+// "no_pose".
 const char* scanStatusName(ScanStatus s);
 ScanStatus scanStatusFromName(const std::string& name);  // throws wl::Error when unknown
 

@@ -11,6 +11,7 @@
 #include "core/io/mesh_obj.hpp"
 #include "core/io/mesh_stl.hpp"
 #include "core/io/ply.hpp"
+#include "core/occupancy/voxel_components.hpp"
 #include "core/pipeline/dense_scans.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
@@ -89,18 +90,63 @@ struct MesherInput {
   PointCloud cloud;             // with oriented normals
   std::size_t orientation_fallbacks = 0;  // voxels oriented toward the nearest pose instead
   std::size_t degenerate_normals = 0;
+  std::size_t occupied_voxels = 0;        // at the threshold (occupancy.ply)
+  std::size_t unhit_voxels = 0;           // left out: no ray ended in them
+  std::size_t small_cluster_voxels = 0;   // left out: mesh_min_cluster_voxels
   double read_s = 0, normals_s = 0;
 };
 
-// mesh_input = occupied_voxels: occupancy.ply's centres, each normal facing the mean
+// The occupied voxels that can be surface: occupancy.ply's centres (at the threshold)
+// without
+//  - voxels no ray ended in: below prob_miss a threshold also takes voxels that only
+//    rays passed through (observed free a few times); they are free space, not surface;
+//  - voxels in clusters of fewer than mesh_min_cluster_voxels (two voxels joined when
+//    at most mesh_cluster_reach_voxels apart on every axis): sparse
+//    spurious returns (foam and glints on the water) far from the structure, which
+//    Poisson would otherwise inflate into blobs metres from any truth surface.
+struct SurfaceVoxels {
+  std::vector<Eigen::Vector3f> centres;
+  std::vector<std::uint64_t> keys;
+};
+SurfaceVoxels surfaceVoxels(StageContext& ctx, const ViewDirections& dirs, MesherInput& in) {
+  const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
+  const PointCloud occ = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply");
+  in.occupied_voxels = occ.size();
+  SurfaceVoxels hit;
+  hit.centres.reserve(occ.size());
+  hit.keys.reserve(occ.size());
+  for (const auto& c : occ.points) {
+    std::uint64_t k = 0;
+    if (!keys.key(c, k) || !dirs.count(k)) {
+      ++in.unhit_voxels;
+      continue;
+    }
+    hit.centres.push_back(c);
+    hit.keys.push_back(k);
+  }
+  std::vector<char> keep;
+  const auto min_cluster = static_cast<std::size_t>(ctx.params.getInt("mesh_min_cluster_voxels"));
+  in.small_cluster_voxels =
+      keepLargeComponents(hit.keys, min_cluster, ctx.params.getInt("mesh_cluster_reach_voxels"), keep);
+  if (in.small_cluster_voxels == 0) return hit;
+  SurfaceVoxels out;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (keep[i]) {
+      out.centres.push_back(hit.centres[i]);
+      out.keys.push_back(hit.keys[i]);
+    }
+  return out;
+}
+
+// mesh_input = occupied_voxels: the surface voxels' centres, each normal facing the mean
 // direction toward the sensors whose rays ended in that voxel.
 MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
                                const MeshParams& mp, PhasedProgress& phases) {
   MesherInput in;
   auto t0 = Clock::now();
   phases.phase(0.0, 0.05, "reading occupied voxels");
-  in.cloud.points = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply").points;
   const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
+  in.cloud.points = surfaceVoxels(ctx, dirs, in).centres;
   in.read_s = since(t0);
   if (in.cloud.empty()) return in;
 
@@ -114,7 +160,7 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
     auto it = keys.key(c, k) ? dirs.find(k) : dirs.end();
     if (it != dirs.end() && it->second.squaredNorm() > 0) {
       origin[i] = c + it->second.normalized();
-    } else {  // occupied without a hit of its own (threshold below 0.5)
+    } else {  // directions summing to zero (hits from opposite sides)
       origin[i] = nearestOrigin(reg.trajectory, c).cast<float>();
       ++in.orientation_fallbacks;
     }
@@ -134,11 +180,9 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
   const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
   std::unordered_set<std::uint64_t> occupied;
   {
-    const PointCloud centres = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply");
-    occupied.reserve(centres.size());
-    std::uint64_t k = 0;
-    for (const auto& c : centres.points)
-      if (keys.key(c, k)) occupied.insert(k);
+    const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
+    const SurfaceVoxels sv = surfaceVoxels(ctx, dirs, in);
+    occupied.insert(sv.keys.begin(), sv.keys.end());
   }
   std::vector<std::uint32_t> origin_index;
   DenseScanStream stream(ctx.scans, reg.trajectory, reg.used_indices,
@@ -179,6 +223,9 @@ MeshParams meshParamsFrom(const ParameterSet& p) {
   m.poisson.point_weight = p.getDouble("poisson_point_weight");
   m.poisson.density_trim_quantile = p.getDouble("poisson_trim_quantile");
   m.poisson.threads = p.getInt("threads");
+  // Both mesher inputs are no denser than one sample per occupied voxel on a surface.
+  m.poisson.min_trim_distance_m = p.getDouble("voxel_m");
+  if (p.getDouble("poisson_trim_distance_m") > 0) m.poisson.trim_distance_m = p.getDouble("poisson_trim_distance_m");
   m.normals.k_neighbours = p.getInt("normal_neighbours");
   return m;
 }
@@ -222,6 +269,9 @@ json MeshStage::run(StageContext& ctx) {
           {"radii_m", r.radii_m},
           {"degenerate_normals", in.degenerate_normals},
           {"orientation_fallbacks", in.orientation_fallbacks},
+          {"occupied_voxels", in.occupied_voxels},
+          {"unhit_voxels_dropped", in.unhit_voxels},
+          {"small_cluster_voxels_dropped", in.small_cluster_voxels},
           {"cleanup",
            {{"merged_vertices", c.merged_vertices},
             {"degenerate_faces", c.degenerate_faces},

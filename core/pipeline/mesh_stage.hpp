@@ -32,6 +32,9 @@ class MeshStage : public Stage {
   bool runsIn(ReconstructMode m, const ParameterSet& p) const override {
     return m != ReconstructMode::Online && p.getString("mesher") != "none";
   }
+  // 2: mesher input without never-hit voxels and small clusters (mesh_min_cluster_voxels);
+  //    Poisson trimmed no closer than one voxel.
+  std::string revision() const override { return "2"; }
   std::vector<std::string> outputs() const override { return {"mesh.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

@@ -84,6 +84,9 @@ json validateParameter(const ParamSpec& s, const json& v) {
       for (const auto& e : v) out.push_back(checkNumber(s, v, e));
       return out;
     }
+    case ParamType::String:
+      if (!v.is_string()) bad(s, v, "not a text");
+      return v;
   }
   bad(s, v, "unknown type");
 }
@@ -109,6 +112,7 @@ void ParameterSet::setFromText(const std::string& key, const std::string& text) 
     case ParamType::Double:
       return set(key, parseNumberText(s, text));
     case ParamType::Choice:
+    case ParamType::String:
       return set(key, json(text));
     case ParamType::Vec3:
     case ParamType::DoubleList: {

@@ -33,6 +33,12 @@ std::vector<ParamSpec> makeTable() {
   const char* reg = kStageRegistration;
   std::vector<ParamSpec> t;
   // --- Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2) ---
+  t.push_back(row("trajectory_file", T::String, "", "", 0, 0, 0, reg, "Registration",
+                  "TUM file of the scans' poses in the map frame (t tx ty tz qx qy qz qw): "
+                  "skips ICP and uses these poses for map, dense cloud, occupancy and mesh "
+                  "(scans selected every dt_s as Algorithm 1; a scan without a pose within "
+                  "1 ms is rejected as no_pose); empty = register with ICP",
+                  "--trajectory"));
   t.push_back(row("cell_size_m", T::Double, "m", 0.18, 0.02, 5.0, 0.01, reg, "Registration",
                   "spatial resolution s: sub-sampling cell size of every used scan (Sec. 4.2)",
                   "--cell-size"));
@@ -83,6 +89,10 @@ std::vector<ParamSpec> makeTable() {
                   "Registration",
                   "before the coarse stage, score roll/pitch offsets up to this angle from the "
                   "prediction (waves roll the kayak by up to ~20 deg between scans 1 s apart); 0 = off"));
+  t.push_back(row("attitude_search_yaw_deg", T::Double, "deg", 15.0, 0.0, 45.0, 1.0, reg,
+                  "Registration",
+                  "the attitude search's yaw offsets reach this angle (a kayak turning at a "
+                  "structure's end at up to 35 deg/s changes its turn rate within a second)"));
   t.push_back(row("attitude_search_step_deg", T::Double, "deg", 5.0, 0.5, 45.0, 0.5, reg,
                   "Registration", "grid step of that search"));
   t.push_back(row("attitude_search_radius_m", T::Double, "m", 1.0, 0.05, 20.0, 0.1, reg,
@@ -91,6 +101,10 @@ std::vector<ParamSpec> makeTable() {
                   "point-to-plane: matches on targets with no reliable plane (pillars, posts, "
                   "edges) add point-to-point rows instead of being left out, so a long deck and "
                   "wall do not leave the along-structure direction free"));
+  t.push_back(row("bootstrap_s", T::Double, "s", 1.0, 0.0, 60.0, 0.1, reg, "Registration",
+                  "every scan is registered for this long after the first used one, so the "
+                  "constant-velocity prediction exists before the first dt step (without it the "
+                  "first step's bound, max_speed * dt, reaches a jetty's pillar period); 0: off"));
   t.push_back(row("predict_rotation", T::Bool, "", false, 0, 0, 0, reg, "Registration",
                   "constant_velocity also extrapolates the last rotation (off: rolling seas "
                   "reverse the roll within seconds, so extrapolating it is worse than keeping it)"));
@@ -114,10 +128,14 @@ std::vector<ParamSpec> makeTable() {
                   "registrations moving this far from the prediction are rejected as implausible"));
   t.push_back(row("max_rotation_deg", T::Double, "deg", 60.0, 0.1, 180.0, 1.0, reg, "Rejection",
                   "registrations rotating this far from the prediction are rejected"));
-  t.push_back(row("map_voxel_m", T::Double, "m", 1.0, 0.02, 10.0, 0.05, reg, "Merged map",
-                  "voxel size of the merged map used as registration target"));
-  t.push_back(row("map_points_per_voxel", T::Int, "", 20, 1, 1000, 1, reg, "Merged map",
-                  "points kept per map voxel (bounds the merged map, KISS-ICP style)"));
+  t.push_back(row("map_voxel_m", T::Double, "m", 0.5, 0.02, 10.0, 0.05, reg, "Merged map",
+                  "voxel size of the merged map used as registration target; also the "
+                  "neighbourhood of its point-to-plane normals (1 m voxels spanning a pillar or "
+                  "a deck edge bias the fine stage by ~0.15 deg against a map built from the "
+                  "truth, 0.5 m by ~0.05 deg)"));
+  t.push_back(row("map_points_per_voxel", T::Int, "", 30, 1, 1000, 1, reg, "Merged map",
+                  "points kept per map voxel (bounds the merged map, KISS-ICP style; a 0.5 m "
+                  "voxel of a plane holds ~8 points per scan at s = 0.18 m)"));
   t.push_back(row("map_radius_m", T::Double, "m", 100.0, 1.0, 10000.0, 5.0, reg, "Merged map",
                   "map voxels farther than this from the vehicle are dropped"));
   // --- Dense cloud (Algorithm 2, line 6-7) ---
@@ -131,8 +149,10 @@ std::vector<ParamSpec> makeTable() {
                   "rays longer than this are truncated (0 = unlimited)"));
   t.push_back(row("prob_hit", T::Double, "", 0.7, 0.5, 1.0, 0.01, occ, "Occupancy",
                   "OctoMap hit probability"));
-  t.push_back(row("prob_miss", T::Double, "", 0.4, 0.0, 0.5, 0.01, occ, "Occupancy",
-                  "OctoMap miss probability"));
+  t.push_back(row("prob_miss", T::Double, "", 0.47, 0.0, 0.5, 0.01, occ, "Occupancy",
+                  "OctoMap miss probability (OctoMap's default 0.4 erodes surfaces seen at "
+                  "grazing angles, e.g. a deck's underside: 0.47 keeps a voxel occupied until "
+                  "7 rays passed through it per ray that ended in it; docs/occupancy.md)"));
   t.push_back(row("clamp_min", T::Double, "", 0.1192, 0.0, 0.5, 0.01, occ, "Occupancy",
                   "OctoMap lower clamping probability"));
   t.push_back(row("clamp_max", T::Double, "", 0.971, 0.5, 1.0, 0.01, occ, "Occupancy",
@@ -149,6 +169,12 @@ std::vector<ParamSpec> makeTable() {
   t.push_back(row("mesh_input", T::Choice, "", "occupied_voxels", 0, 0, 0, mesh, "Mesh",
                   "mesher input: occupied voxel centres (paper) or the occupancy-filtered dense cloud",
                   {}, {"occupied_voxels", "filtered_dense"}));
+  t.push_back(row("mesh_min_cluster_voxels", T::Int, "", 10, 0, 1000000, 1, mesh, "Mesh",
+                  "occupied voxels in clusters of fewer voxels are left out of the mesher input "
+                  "(sparse spurious returns, e.g. glints on the water); 0 = keep all"));
+  t.push_back(row("mesh_cluster_reach_voxels", T::Int, "", 2, 1, 5, 1, mesh, "Mesh",
+                  "two occupied voxels belong to one cluster when at most this many voxels apart "
+                  "on every axis (1 = touching; 2-3 bridge the gaps of surfaces seen at grazing angles)"));
   t.push_back(row("normal_neighbours", T::Int, "", 16, 3, 200, 1, mesh, "Mesh",
                   "neighbours of the local PCA normal estimate"));
   t.push_back(row("bpa_radii_m", T::DoubleList, "m", json::array({0.1, 0.16, 0.24}), 0.001,
@@ -157,6 +183,9 @@ std::vector<ParamSpec> makeTable() {
                   "screened Poisson octree depth"));
   t.push_back(row("poisson_point_weight", T::Double, "", 4.0, 0.0, 100.0, 0.5, mesh, "Mesh",
                   "screened Poisson point (interpolation) weight"));
+  t.push_back(row("poisson_trim_distance_m", T::Double, "m", 0.0, 0.0, 10.0, 0.01, mesh, "Mesh",
+                  "drop Poisson vertices farther than this from every mesher input point "
+                  "(0 = automatic: the larger of 2 octree leaves and voxel_m)"));
   t.push_back(row("poisson_trim_quantile", T::Double, "", 0.05, 0.0, 0.5, 0.01, mesh, "Mesh",
                   "drop Poisson vertices in the lowest density quantile"));
   // --- Sonar (Sec. 4.3, Algorithm 3) ---
@@ -210,6 +239,7 @@ std::string paramTypeName(ParamType t) {
     case ParamType::Choice: return "choice";
     case ParamType::Vec3: return "vec3";
     case ParamType::DoubleList: return "list";
+    case ParamType::String: return "string";
   }
   return "?";
 }
@@ -221,6 +251,7 @@ std::string paramRangeText(const ParamSpec& s) {
     return o.str();
   }
   if (s.type == ParamType::Bool) return "true|false";
+  if (s.type == ParamType::String) return "text";
   o << "[" << s.min << ", " << s.max << "]";
   if (!s.unit.empty()) o << " " << s.unit;
   return o.str();

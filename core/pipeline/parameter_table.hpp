@@ -10,7 +10,7 @@
 
 namespace wl {
 
-enum class ParamType { Bool, Int, Double, Choice, Vec3, DoubleList };
+enum class ParamType { Bool, Int, Double, Choice, Vec3, DoubleList, String };
 
 // Stage names (the pipeline's stages). kStageNone: affects no result (e.g. threads).
 inline constexpr const char* kStageRegistration = "registration";
@@ -43,7 +43,7 @@ const std::vector<ParamSpec>& parameterTable();
 const ParamSpec& parameterSpec(const std::string& key);
 const ParamSpec* findParameterSpec(const std::string& key);
 
-// "double", "int", "bool", "choice", "vec3", "list"
+// "double", "int", "bool", "choice", "vec3", "list", "string"
 std::string paramTypeName(ParamType t);
 // The range as users read it: "[0.02, 5] m", "point_to_point|point_to_plane".
 std::string paramRangeText(const ParamSpec& s);

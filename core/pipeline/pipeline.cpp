@@ -176,6 +176,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     std::string key = name + "|" + hex64(input_hash) + "|" +
                       hex64(params.hashOfStages(stage->parameterStages())) + "|rev=" +
                       stage->revision();
+    if (const std::string ext = stage->externalInputKey(params); !ext.empty()) key += "|ext=" + ext;
     for (const auto& in : stage->inputs()) {
       if (!hashes.count(in)) throw Error("stage " + name + " needs stage " + in + ", which did not run");
       key += "|" + in + "=" + hex64(hashes[in]);

@@ -11,6 +11,7 @@
 #include "core/io/tum.hpp"
 #include "core/mapping/dense_cloud.hpp"
 #include "core/mapping/register_sequence.hpp"
+#include "core/pipeline/given_trajectory.hpp"
 
 namespace wl {
 namespace {
@@ -46,10 +47,12 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.coarse_iterations = p.getInt("coarse_iterations");
   r.coarse_metric = metricFrom(p.getString("coarse_icp_metric"));
   r.predict_rotation = p.getBool("predict_rotation");
+  r.bootstrap_s = p.getDouble("bootstrap_s");
   r.coarse_prior_sigma_m = p.getDouble("coarse_prior_sigma_m");
   r.icp.point_fallback = p.getBool("icp_point_fallback");
   r.attitude_search_deg = p.getDouble("attitude_search_deg");
   r.attitude_search_step_deg = p.getDouble("attitude_search_step_deg");
+  r.attitude_search_yaw_deg = p.getDouble("attitude_search_yaw_deg");
   r.attitude_search_radius_m = p.getDouble("attitude_search_radius_m");
   r.correspondence_margin_m = p.getDouble("correspondence_margin_m");
   r.fine_correspondence_m = p.getDouble("fine_correspondence_m");
@@ -77,7 +80,7 @@ json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available
     else ++reasons[scanStatusName(r.status)];
   }
   json by_reason = json::object();
-  for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump"})
+  for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose"})
     by_reason[n] = reasons[n];
   return {{"available", available},
           {"read", scans.size()},
@@ -121,9 +124,16 @@ RegistrationFiles loadRegistrationFiles(const std::filesystem::path& dir) {
   return f;
 }
 
+std::string RegistrationStage::externalInputKey(const ParameterSet& params) const {
+  const std::string file = params.getString("trajectory_file");
+  return file.empty() ? std::string() : trajectoryFileFingerprint(file);
+}
+
 json RegistrationStage::run(StageContext& ctx) {
   const RegistrationParams rp = registrationParamsFrom(ctx.params);
-  SequenceRegistration reg = registerSequence(ctx.scans, rp, ctx.progress);
+  const std::string given = ctx.params.getString("trajectory_file");
+  SequenceRegistration reg = given.empty() ? registerSequence(ctx.scans, rp, ctx.progress)
+                                           : registerFromTrajectory(ctx.scans, given, rp, ctx.progress);
   if (reg.trajectory.empty())
     throw Error("registration failed: no scan of " + ctx.scans.root().string() +
                 " has at least min_points_per_scan = " + std::to_string(rp.min_points_per_scan) +
@@ -135,7 +145,8 @@ json RegistrationStage::run(StageContext& ctx) {
   writeJsonFile(ctx.dir / "registration.json", {{"scans_available", reg.scans_available},
                                                 {"used_indices", reg.used_indices},
                                                 {"scans_detail", detail}});
-  return {{"trajectory_poses", reg.trajectory.size()},
+  return {{"trajectory_source", given.empty() ? std::string("icp") : given},
+          {"trajectory_poses", reg.trajectory.size()},
           {"map_points", reg.map.size()},
           {"path_length_m", pathLength(reg.trajectory)},
           {"compute_wall_s", reg.wall_s},

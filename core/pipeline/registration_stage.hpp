@@ -27,9 +27,13 @@ class RegistrationStage : public Stage {
   std::string name() const override { return kStageRegistration; }
   std::vector<std::string> inputs() const override { return {}; }
   // 2: attitude search + coarse stage + damped, centred point-to-plane (session 2).
-  std::string revision() const override { return "2"; }
+  // 3: 0.5 m / 30-point map, full-range yaw search, bootstrap at the sensor rate.
+  std::string revision() const override { return "3"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
+  // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).
+  std::string externalInputKey(const ParameterSet& params) const override;
   std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
+  // ICP (registerSequence), or the poses of trajectory_file (registerFromTrajectory).
   nlohmann::json run(StageContext& ctx) override;
 };
 

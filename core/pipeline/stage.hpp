@@ -61,6 +61,9 @@ class Stage {
   virtual std::string revision() const { return "1"; }
   // Parameter-table stages whose values enter the hash (default: {name()}).
   virtual std::set<std::string> parameterStages() const { return {name()}; }
+  // Fingerprint of inputs outside the scan sequence that a parameter names (e.g. the
+  // content of trajectory_file); enters the hash. Empty: none.
+  virtual std::string externalInputKey(const ParameterSet&) const { return {}; }
   // Whether the stage runs in this mode with these parameters (e.g. mesher = none).
   virtual bool runsIn(ReconstructMode mode, const ParameterSet& params) const = 0;
   // File names in ctx.dir that the pipeline publishes into the output folder.

@@ -142,7 +142,9 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   progress.update(960, 1000, "Poisson trimming");
 
   const auto tt = Clock::now();
-  const double trim_m = params.trim_distance_m < 0 ? 2.0 * result.leaf_size_m : params.trim_distance_m;
+  const double trim_m = params.trim_distance_m < 0
+                            ? std::max(2.0 * result.leaf_size_m, params.min_trim_distance_m)
+                            : params.trim_distance_m;
   result.trimmed_vertices = trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);
   computeVertexNormals(m);
   result.trim_s = since(tt);

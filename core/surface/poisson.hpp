@@ -20,6 +20,11 @@ struct PoissonParams {
   double samples_per_node = 1.5;      // minimum samples per octree leaf
   double scale = 1.1;                 // reconstruction cube / bounding cube
   double trim_distance_m = -1;        // < 0: 2 leaf cells; 0: no distance trimming
+  // With trim_distance_m < 0, the distance is at least this: the input's own sample
+  // spacing (the pipeline: the voxel size). Between samples spaced s apart the surface
+  // is up to ~0.7-0.9 s from every sample, so a trim of 2 leaves finer than s would cut
+  // the surface to shreds (a small structure at fixed depth has leaves of ~2 cm).
+  double min_trim_distance_m = 0;
   double density_trim_quantile = 0.0; // 0..1 share of lowest-density vertices removed
   int threads = 0;                    // 0: all cores
 };

@@ -97,6 +97,7 @@ class TestMapping : public QObject {
     QCOMPARE(seq.size(), std::size_t{61});
     RegistrationParams p = defaults();
     p.dt_s = 1.0;
+    p.bootstrap_s = 0;  // the dt grid alone (bootstrapSelectsEveryScanFirst covers it)
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     // Scans 0, 10, 20 used; 30 is sky -> rejected; 31 tried next; then 41? No: the grid
     // of multiples of dt is kept, so 40, 50, 60.
@@ -113,12 +114,28 @@ class TestMapping : public QObject {
     }
   }
 
+  void bootstrapSelectsEveryScanFirst() {
+    const auto dir = test::scratchDir("mapping_bootstrap");
+    test::writeSyntheticFolder(dir, 41, {}, 30.0f);
+    const ScanSequence seq = ScanSequence::open(dir);
+    RegistrationParams p = defaults();
+    p.dt_s = 1.0;
+    p.bootstrap_s = 0.5;
+    const SequenceRegistration r = registerSequence(seq, p, Progress::null());
+    // Every scan during the first 0.5 s (0..5), then the dt grid of the first scan (10,
+    // 20, ...), not one shifted to the last bootstrap scan (15, 25, ...).
+    const std::vector<std::size_t> expected{0, 1, 2, 3, 4, 5, 10, 20, 30, 40};
+    QCOMPARE(r.used_indices, expected);
+    QCOMPARE(r.rejected(), std::size_t{0});
+  }
+
   void denseCloudStreamsAndReReads() {
     const auto dir = test::scratchDir("mapping_dense");
     test::writeSyntheticFolder(dir / "scans", 21, {}, 20.0f);
     const ScanSequence seq = ScanSequence::open(dir / "scans");
     RegistrationParams p = defaults();
     p.dt_s = 0.5;
+    p.bootstrap_s = 0;
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     QCOMPARE(r.trajectory.size(), std::size_t{5});
     std::size_t expected = 0;

@@ -6,3 +6,6 @@ waterline_test(test_occupancy_export SOURCES test_occupancy_export.cpp
   LIBS wl_occupancy wl_io LABELS occupancy)
 waterline_test(test_grid_union SOURCES test_grid_union.cpp
   LIBS wl_occupancy LABELS occupancy)
+# Connected components of voxel sets (mesher input filter) against a brute-force reference.
+waterline_test(test_occupancy_voxel_components SOURCES test_voxel_components.cpp
+  LIBS wl_occupancy LABELS occupancy)

@@ -4,3 +4,7 @@ waterline_test(test_pipeline SOURCES test_pipeline.cpp LIBS wl_pipeline LABELS c
 waterline_test(test_pipeline_occupancy_mesh SOURCES test_occupancy_mesh.cpp
   LIBS wl_pipeline Qt6::Core LABELS core pipeline occupancy surface TIMEOUT 300)
 add_dependencies(test_pipeline_occupancy_mesh waterline-cli)
+# Registration stage with a given trajectory (--trajectory FILE.tum) on a simulated jetty.
+waterline_test(test_pipeline_given_trajectory SOURCES test_given_trajectory.cpp
+  LIBS wl_pipeline wl_eval wl_sim Qt6::Core LABELS core pipeline TIMEOUT 600)
+add_dependencies(test_pipeline_given_trajectory waterline-cli)

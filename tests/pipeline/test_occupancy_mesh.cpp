@@ -213,7 +213,14 @@ class TestOccupancyMesh : public QObject {
     const std::vector<double>& z = dense.at("z");
     const std::vector<double>& scan = dense.at("scan");
     QVERIFY(x.size() > 10000);
-    octomap::OcTree ref(0.1);  // OctoMap defaults = the table's prob_hit/miss/clamping
+    octomap::OcTree ref(0.1);  // the table's prob_hit/miss/clamping (prob_miss is not OctoMap's default)
+    {
+      const ParameterSet defaults;
+      ref.setProbHit(defaults.getDouble("prob_hit"));
+      ref.setProbMiss(defaults.getDouble("prob_miss"));
+      ref.setClampingThresMin(defaults.getDouble("clamp_min"));
+      ref.setClampingThresMax(defaults.getDouble("clamp_max"));
+    }
     for (std::size_t i = 0; i < x.size();) {
       const std::size_t row = std::size_t(scan[i]);
       QVERIFY(row < traj.size());

@@ -94,18 +94,20 @@ class TestPipeline : public QObject {
     QVERIFY(rep["stages"]["registration"]["wall_s"].is_number());
     QVERIFY(rep["stages"]["dense"]["wall_s"].is_number());
     QVERIFY(rep["peak_rss_mb"].get<double>() > 1);
-    QCOMPARE(rep["scans"]["read"].get<int>(), 18);  // 0,10,...,150 + sky 40, 41
-    QCOMPARE(rep["scans"]["used"].get<int>(), 16);
+    // Bootstrap (bootstrap_s = 1 s): 0..9 every scan, then the dt grid 10, 20, ..., 150,
+    // with the sky scans 40, 41 rejected and 42 taken next: 10 + 3 + 3 + 11 = 27 read.
+    QCOMPARE(rep["scans"]["read"].get<int>(), 27);
+    QCOMPARE(rep["scans"]["used"].get<int>(), 25);
     QCOMPARE(rep["scans"]["rejected"].get<int>(), 2);
     QCOMPARE(rep["scans"]["rejected_by_reason"]["too_few_points"].get<int>(), 2);
     QVERIFY(rep["icp"]["goodness_mean"].get<double>() > 0.5);
     QVERIFY(rep["icp"]["iterations_mean"].get<double>() >= 1);
-    QCOMPARE(rep["scans_detail"].size(), std::size_t{18});
-    QCOMPARE(rep["scans_detail"][4]["status"].get<std::string>(), std::string("too_few_points"));
+    QCOMPARE(rep["scans_detail"].size(), std::size_t{27});
+    QCOMPARE(rep["scans_detail"][13]["status"].get<std::string>(), std::string("too_few_points"));
     QCOMPARE(rep["parameters"]["cell_size_m"].get<double>(), 0.18);
     // Trajectory in the first scan's frame, within 0.1 m of the truth (18 m path).
     const Trajectory est = readTum(out / "trajectory.tum");
-    QCOMPARE(est.size(), std::size_t{16});
+    QCOMPARE(est.size(), std::size_t{25});
     for (const auto& p : est) {
       const Pose t = test::truePose(0).inverse() * test::truePose(p.t);
       QVERIFY2((p.pose.translation() - t.translation()).norm() < 0.1, qPrintable(QString::number(p.t)));

@@ -1,0 +1,36 @@
+#pragma once
+// Connected components of a set of voxels, two voxels being neighbours when their keys
+// differ by at most `reach` on every axis (reach 1: 26-connectivity, face, edge or corner
+// neighbours), for removing small isolated clusters of occupied voxels before meshing:
+// sparse spurious returns (foam and glints on the water, a bird) each occupy a voxel or
+// two metres from any other, while the structure's voxels form large sets, even where a
+// surface seen at grazing angles is occupied only every second or third voxel (reach 2
+// or 3 bridges those gaps). Union-find over a hash of the keys; each voxel looks up the
+// ((2 reach + 1)^3 - 1) / 2 neighbours "after" it, so each pair is looked at once.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wl {
+
+// Voxel key packed as x | y << 16 | z << 32 (OctoMap's 16-bit key per axis; the layout
+// of packVoxelKey in core/pipeline/occupancy_stage.hpp).
+inline std::uint64_t packVoxel(std::uint16_t x, std::uint16_t y, std::uint16_t z) {
+  return std::uint64_t{x} | (std::uint64_t{y} << 16) | (std::uint64_t{z} << 32);
+}
+
+struct VoxelComponents {
+  std::vector<std::uint32_t> label;           // per input voxel, 0 .. size.size()-1
+  std::vector<std::uint32_t> component_size;  // voxels per component
+};
+
+// Duplicate keys are allowed (they join the same component and count once each).
+// reach >= 1 (UsageError otherwise).
+VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach = 1);
+
+// keep[i] = voxel i lies in a component of at least min_voxels voxels (min_voxels <= 1:
+// every voxel is kept). Returns the number of voxels dropped.
+std::size_t keepLargeComponents(const std::vector<std::uint64_t>& keys, std::size_t min_voxels,
+                                int reach, std::vector<char>& keep);
+
+}  // namespace wl
