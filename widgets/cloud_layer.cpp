@@ -15,6 +15,8 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
+#include "widgets/robust_bounds.hpp"
+
 namespace wl::widgets {
 namespace {
 
@@ -106,6 +108,7 @@ void CloudLayer::setCloud(const PointCloud& cloud) {
     intensity_range_ = {quantile(cloud.intensity, 0.01), quantile(cloud.intensity, 0.99)};
   }
   if (bounds_.valid()) height_range_ = {bounds_.min.z(), bounds_.max.z()};
+  framing_ = robustBounds(cloud.points);
   poly_->ShallowCopy(fresh);
   poly_->Modified();
   point_count_ = cloud.size();
@@ -164,6 +167,11 @@ void CloudLayer::setScalarBarVisible(bool visible) {
 std::optional<Bounds3f> CloudLayer::bounds() const {
   if (point_count_ == 0 || !bounds_.valid()) return std::nullopt;
   return bounds_;
+}
+
+std::optional<Bounds3f> CloudLayer::framingBounds() const {
+  if (point_count_ == 0 || !framing_.valid()) return std::nullopt;
+  return framing_;
 }
 
 void CloudLayer::applyVisibility() {

@@ -44,6 +44,8 @@ class CloudLayer : public Layer {
   std::pair<double, double> scalarRange() const;
 
   std::optional<Bounds3f> bounds() const override;
+  // The box of nearly all points (robustBounds): isolated water returns do not count.
+  std::optional<Bounds3f> framingBounds() const override;
   vtkActor* actor() const { return actor_; }
   vtkScalarBarActor* scalarBar() const { return scalar_bar_; }
 
@@ -66,6 +68,7 @@ class CloudLayer : public Layer {
   bool has_intensity_ = false;
   std::size_t point_count_ = 0;
   Bounds3f bounds_;
+  Bounds3f framing_;
   std::pair<double, double> height_range_{0.0, 1.0};
   std::pair<double, double> intensity_range_{0.0, 1.0};
 };

@@ -37,6 +37,9 @@ class Layer : public QObject {
 
   // World bounds of what the layer shows, for "reset view"; nullopt when empty.
   virtual std::optional<Bounds3f> bounds() const = 0;
+  // What "reset view" frames: bounds() unless a layer with scattered outliers (clouds,
+  // voxels: water returns) narrows it to where nearly all of its content is.
+  virtual std::optional<Bounds3f> framingBounds() const { return bounds(); }
 
  signals:
   // Something visible changed: viewports showing the layer repaint.

@@ -13,6 +13,8 @@
 #include <vtkProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "widgets/robust_bounds.hpp"
+
 namespace wl::widgets {
 namespace {
 // Submerged faces: a sea blue, so the sonar part reads at a glance.
@@ -52,6 +54,7 @@ void MeshLayer::setMesh(const TriangleMesh& mesh) {
     points->SetPoint(static_cast<vtkIdType>(i), v.x(), v.y(), v.z());
     bounds_.extend(v);
   }
+  framing_ = robustBounds(mesh.vertices);
   auto tris = vtkSmartPointer<vtkCellArray>::New();
   tris->AllocateExact(static_cast<vtkIdType>(mesh.faces.size()), 3 * static_cast<vtkIdType>(mesh.faces.size()));
   for (const auto& f : mesh.faces) {
@@ -119,6 +122,11 @@ void MeshLayer::setOpacity(double opacity) {
 std::optional<Bounds3f> MeshLayer::bounds() const {
   if (vertices_ == 0 || !bounds_.valid()) return std::nullopt;
   return bounds_;
+}
+
+std::optional<Bounds3f> MeshLayer::framingBounds() const {
+  if (vertices_ == 0 || !framing_.valid()) return std::nullopt;
+  return framing_;
 }
 
 }  // namespace wl::widgets

@@ -31,6 +31,8 @@ class MeshLayer : public Layer {
   void setOpacity(double opacity);
 
   std::optional<Bounds3f> bounds() const override;
+  // The box of nearly all vertices (robustBounds): small stray pieces do not count.
+  std::optional<Bounds3f> framingBounds() const override;
   vtkActor* actor() const { return actor_; }
 
  private:
@@ -41,6 +43,7 @@ class MeshLayer : public Layer {
   std::size_t faces_ = 0, vertices_ = 0;
   bool mesh_normals_ = false;
   Bounds3f bounds_;
+  Bounds3f framing_;
 };
 
 }  // namespace wl::widgets

@@ -16,6 +16,7 @@
 
 #include "core/common/error.hpp"
 #include "widgets/colour_map.hpp"
+#include "widgets/robust_bounds.hpp"
 
 namespace wl::widgets {
 namespace {
@@ -39,16 +40,15 @@ OccupancyLayer::OccupancyLayer(QString name, QObject* parent)
   mapper_->SelectColorArray(kProbabilityArray);
   mapper_->SetColorModeToMapScalars();
   mapper_->ScalarVisibilityOn();
-  // Blue low, red high (issue 5), over the full probability range so colours keep
-  // their meaning while the threshold moves.
-  auto lut = makeLookupTable(ColourMap::CoolWarm, 0.0, 1.0);
-  mapper_->SetLookupTable(lut);
+  // Blue low, red high (issue 5); setVoxels() sets the range to the voxels' own.
+  lut_ = makeLookupTable(ColourMap::CoolWarm, colour_range_.first, colour_range_.second);
+  mapper_->SetLookupTable(lut_);
   mapper_->UseLookupTableScalarRangeOn();
   actor_->SetMapper(mapper_);
   actor_->GetProperty()->SetAmbient(0.35);
   actor_->GetProperty()->SetDiffuse(0.75);
 
-  scalar_bar_->SetLookupTable(lut);
+  scalar_bar_->SetLookupTable(lut_);
   scalar_bar_->SetTitle(qPrintable(tr("P(occupied)")));
   scalar_bar_->SetNumberOfLabels(5);
   scalar_bar_->SetPosition(0.02, 0.1);
@@ -79,6 +79,19 @@ void OccupancyLayer::setVoxels(const PointCloud& centres, const std::vector<floa
   for (const auto& c : centres_) {
     bounds_.extend(c - Eigen::Vector3f::Constant(half));
     bounds_.extend(c + Eigen::Vector3f::Constant(half));
+  }
+  if (probability_.empty()) {
+    colour_range_ = {0.0, 1.0};
+  } else {
+    const auto [lo, hi] = std::minmax_element(probability_.begin(), probability_.end());
+    // A one-value set still needs a non-empty range (it maps to blue).
+    colour_range_ = {*lo, std::max<double>(*hi, *lo + 0.01)};
+  }
+  lut_->SetTableRange(colour_range_.first, colour_range_.second);
+  framing_ = robustBounds(centres_);
+  if (framing_.valid()) {
+    framing_.min -= Eigen::Vector3f::Constant(half);
+    framing_.max += Eigen::Vector3f::Constant(half);
   }
   cube_->SetXLength(voxel_size_m);
   cube_->SetYLength(voxel_size_m);
@@ -124,6 +137,11 @@ void OccupancyLayer::setScalarBarVisible(bool visible) {
 std::optional<Bounds3f> OccupancyLayer::bounds() const {
   if (centres_.empty() || !bounds_.valid()) return std::nullopt;
   return bounds_;
+}
+
+std::optional<Bounds3f> OccupancyLayer::framingBounds() const {
+  if (centres_.empty() || !framing_.valid()) return std::nullopt;
+  return framing_;
 }
 
 void OccupancyLayer::applyVisibility() {

@@ -1,9 +1,14 @@
 #pragma once
 // An occupancy grid (seed paper Fig. 18) drawn as voxel cubes coloured by P(occupied),
-// blue low to red high (the CoolWarm map), with a scalar bar. The layer holds every voxel
-// it was given with its probability; the occupied threshold only re-filters which of them
-// are drawn (vtkThreshold on the probability array), so moving the threshold never re-runs
-// the fusion (issue 5, ARCHITECTURE.md "Data flow").
+// blue low to red high (the CoolWarm map), with a scalar bar. The colour range is the
+// range of the probabilities the layer was given (an export at threshold 0.5 holds
+// 0.5 .. clamp_max): the least likely voxel is blue, the most likely red. Over [0, 1]
+// every occupied voxel (P >= 0.5) would be grey to red and none blue. The range is fixed
+// by setVoxels(), so a voxel keeps its colour while the threshold moves. The layer holds
+// every voxel it was given with its probability; the occupied threshold only re-filters
+// which of them are drawn, so moving the threshold never re-runs the fusion (issue 5,
+// ARCHITECTURE.md "Data flow").
+#include <utility>
 #include <vector>
 #include <vtkSmartPointer.h>
 
@@ -13,6 +18,7 @@
 class vtkActor;
 class vtkCubeSource;
 class vtkGlyph3DMapper;
+class vtkLookupTable;
 class vtkPolyData;
 class vtkScalarBarActor;
 
@@ -35,8 +41,13 @@ class OccupancyLayer : public Layer {
   void setThreshold(double p);
   double threshold() const { return threshold_; }
   void setScalarBarVisible(bool visible);
+  // Probabilities mapped to the ends of the colour map (blue, red): min and max of the
+  // voxels given ([0, 1] when empty; a one-value set spans [p, p + 0.01]).
+  std::pair<double, double> colourRange() const { return colour_range_; }
 
   std::optional<Bounds3f> bounds() const override;
+  // The box of nearly all voxels (robustBounds): isolated water returns do not count.
+  std::optional<Bounds3f> framingBounds() const override;
 
  protected:
   void applyVisibility() override;
@@ -51,10 +62,13 @@ class OccupancyLayer : public Layer {
   vtkSmartPointer<vtkGlyph3DMapper> mapper_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkScalarBarActor> scalar_bar_;
+  vtkSmartPointer<vtkLookupTable> lut_;
+  std::pair<double, double> colour_range_{0.0, 1.0};
   double threshold_ = 0.5;
   std::size_t shown_ = 0;
   bool scalar_bar_wanted_ = true;
   Bounds3f bounds_;
+  Bounds3f framing_;
 };
 
 }  // namespace wl::widgets

@@ -202,6 +202,13 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
       });
       return line;
     }
+    case ParamType::String: {
+      auto* line = new QLineEdit(this);
+      connect(line, &QLineEdit::editingFinished, this, [this, key, line] {
+        if (!edit(key, line->text().trimmed().toStdString())) syncEditor(key);
+      });
+      return line;
+    }
   }
   return new QWidget(this);
 }
@@ -252,7 +259,7 @@ void ParameterPanel::syncEditor(const std::string& key) {
     const QSignalBlocker block(b);
     b->setCurrentIndex(b->findData(qs(v.get<std::string>())));
   } else if (auto* l = qobject_cast<QLineEdit*>(w)) {
-    l->setText(qs(listText(v)));
+    l->setText(qs(v.is_string() ? v.get<std::string>() : listText(v)));
   } else {
     const auto boxes = w->findChildren<QDoubleSpinBox*>();
     for (int k = 0; k < boxes.size() && k < 3; ++k) {

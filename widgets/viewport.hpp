@@ -23,6 +23,12 @@ class QSurface;
 
 namespace wl::widgets {
 
+// Camera directions that frame the visible layers: Iso from the south-west and above (the
+// default), Top straight down, Side level and square to the longer horizontal side of
+// the layers' bounds (a jetty seen along its length). Top and Side put that longer side
+// across the picture.
+enum class ViewPreset { Iso, Top, Side };
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
  public:
@@ -38,8 +44,20 @@ class Viewport : public QOpenGLWidget {
   void removeLayer(Layer* layer);
   QList<Layer*> layers() const;
 
-  // Frames the visible layers (falls back to VTK's prop bounds when none has bounds).
+  // Frames the visible layers from the current preset's direction (falls back to VTK's
+  // prop bounds when none has bounds).
   void resetCamera();
+  // Makes preset the current direction and frames the visible layers from it (r too).
+  void setViewPreset(ViewPreset preset);
+  // Frames these layers (visible or not) from the current preset's direction: pictures
+  // of different layers with the same camera (`waterline --frame`).
+  void frameLayers(const QList<Layer*>& layers);
+  ViewPreset viewPreset() const { return preset_; }
+  // The scene's z axis points down (a LiDAR mounted upside down, like the simulated
+  // kayak's, makes its first scan's frame, the map frame, z-down): the presets turn the
+  // scene 180 degrees about x, so "above" is -z. Takes effect at the next framing.
+  void setZDown(bool z_down) { z_down_ = z_down; }
+  bool zDown() const { return z_down_; }
   // Vertical gradient background.
   void setBackground(const QColor& bottom, const QColor& top);
 
@@ -69,6 +87,8 @@ class Viewport : public QOpenGLWidget {
   QSurface* surface_ = nullptr;
   bool gl_ready_ = false;
   bool camera_set_ = false;
+  ViewPreset preset_ = ViewPreset::Iso;
+  bool z_down_ = false;
   int frames_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "app/gui/layers_panel.hpp"
 
 #include <QGridLayout>
+#include <QListWidgetItem>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -76,6 +77,33 @@ void LayersPanel::onSlider(int value) {
   value_label_->setText(QString::number(p, 'f', 2));
   layers_->setThreshold(p);
   refreshDetails();
+}
+
+QStringList LayersPanel::layerKeys() const {
+  QStringList keys;
+  for (widgets::Layer* l : list_->layers())
+    if (l) keys << l->objectName().remove(QStringLiteral("Layer"));
+  return keys;
+}
+
+widgets::Layer* LayersPanel::layerForKey(const QString& key) const {
+  for (widgets::Layer* l : list_->layers())
+    if (l && !key.isEmpty() && l->objectName() == key + QStringLiteral("Layer")) return l;
+  return nullptr;
+}
+
+bool LayersPanel::showOnly(const QStringList& keys, QString* unknown) {
+  for (const QString& k : keys)
+    if (!layerForKey(k)) {
+      if (unknown) *unknown = k;
+      return false;
+    }
+  for (widgets::Layer* l : list_->layers()) {
+    if (!l) continue;
+    const bool wanted = keys.contains(l->objectName().remove(QStringLiteral("Layer")));
+    if (QListWidgetItem* item = list_->item(l)) item->setCheckState(wanted ? Qt::Checked : Qt::Unchecked);
+  }
+  return true;
 }
 
 void LayersPanel::refreshDetails() {

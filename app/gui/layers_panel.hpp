@@ -5,6 +5,7 @@
 // nothing re-runs). Voxels below the threshold the file was exported at are not in it;
 // the panel says so, and Reconstruct with a lower occupancy_threshold brings them in
 // (re-running only the cheap export stage).
+#include <QStringList>
 #include <QWidget>
 
 class QLabel;
@@ -27,6 +28,14 @@ class LayersPanel : public QWidget {
   ~LayersPanel() override;
 
   widgets::LayerList* layerList() const { return list_; }
+  // The command-line names of the listed layers, in list order: a layer's object name
+  // without "Layer" (scan, map, dense, trajectory, occupancy, mesh).
+  QStringList layerKeys() const;
+  widgets::Layer* layerForKey(const QString& key) const;
+  // Checks the named layers' boxes in the list and unchecks the others, as clicks would
+  // (`waterline RESULT --layers`). False (nothing changed) with *unknown = the first
+  // name that is not listed.
+  bool showOnly(const QStringList& keys, QString* unknown = nullptr);
   QSlider* thresholdSlider() const { return slider_; }
   // Threshold in [0, 1] (slider steps of 0.01).
   void setThreshold(double p);

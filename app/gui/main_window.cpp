@@ -48,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent)
   setWindowTitle(tr("Waterline[*]"));
   setWindowIcon(QIcon(QStringLiteral(":/icons/waterline.svg")));
   viewport_->setObjectName(QStringLiteral("viewport"));
+  cloud_->setObjectName(QStringLiteral("scanLayer"));  // `--layers scan`
   setCentralWidget(viewport_);
   viewport_->addLayer(cloud_);
   recon_layers_ = new ReconstructionLayers(viewport_, this);

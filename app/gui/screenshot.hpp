@@ -1,6 +1,9 @@
 #pragma once
 // `waterline --screenshot FILE.png`: waits until the window is shown and its viewport has
 // painted, grabs the whole window (the viewport included) and writes the PNG atomically.
+// With `--screenshot-viewport` only the 3-D view is saved, cropped to what is drawn.
+#include <QImage>
+#include <QRect>
 #include <QString>
 
 class QWidget;
@@ -16,5 +19,15 @@ namespace wl::gui {
 // else why it failed.
 QString saveWindowScreenshot(QWidget* window, widgets::Viewport* viewport, const QString& file,
                              int min_frames = 2, int timeout_ms = 20000);
+
+// The same wait, then saves the viewport's own frame buffer (no docks, tool bars or
+// window frame), cropped to contentRect() grown by margin_px.
+QString saveViewportScreenshot(QWidget* window, widgets::Viewport* viewport, const QString& file,
+                               int margin_px = 16, int min_frames = 2, int timeout_ms = 20000);
+
+// The smallest rectangle holding every pixel of image that differs from the viewport's
+// vertical background gradient (bottom colour at the last row, top colour at the first)
+// by more than tolerance in a channel; empty when nothing is drawn.
+QRect contentRect(const QImage& image, const QColor& bottom, const QColor& top, int tolerance = 10);
 
 }  // namespace wl::gui

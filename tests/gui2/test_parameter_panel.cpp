@@ -69,6 +69,10 @@ class TestParameterPanel : public QObject {
         case ParamType::DoubleList:
           QVERIFY2(qobject_cast<QLineEdit*>(w), qPrintable(key));
           break;
+        case ParamType::String:
+          QVERIFY2(qobject_cast<QLineEdit*>(w), qPrintable(key));
+          QCOMPARE(qobject_cast<QLineEdit*>(w)->text().toStdString(), s.default_value.get<std::string>());
+          break;
       }
     }
   }

@@ -1,0 +1,288 @@
+// `waterline RESULT_DIR --layers ... --occupancy-threshold P --view iso|top|side
+// --screenshot FILE.png [--screenshot-viewport]` (the figures of issue 5), under Xvfb:
+// - a synthetic occupancy grid whose probability rises along x is drawn blue at low x and
+//   red at high x (seed paper Fig. 18: low probability blue, high red), from the top and
+//   from the side, and raising the threshold removes the blue voxels, not the red ones;
+// - a result folder written by the real pipeline on a tiny simulated jetty opens as a
+//   result, applyResultView() (the command line's code path) checks exactly the named
+//   boxes of the Layers dock, its voxels give blue and red pixels, hidden layers leave
+//   the image and the mesh replaces them;
+// - the waterline binary: exit codes of bad --layers / --view, a cropped viewport PNG.
+#include <QElapsedTimer>
+#include <QListWidgetItem>
+#include <QProcess>
+#include <QSlider>
+#include <QStandardPaths>
+#include <fstream>
+
+#include "app/gui/layers_panel.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/reconstruction_layers.hpp"
+#include "app/gui/result_view.hpp"
+#include "app/gui/screenshot.hpp"
+#include "core/common/progress.hpp"
+#include "core/occupancy/occupancy_export.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/sim/simulator.hpp"
+#include "tests/common/test_support.hpp"
+#include "tests/widgets/viewport_test_support.hpp"
+#include "widgets/layer_list.hpp"
+#include "widgets/mesh_layer.hpp"
+#include "widgets/occupancy_layer.hpp"
+#include "widgets/surface_format.hpp"
+
+using wl::gui::MainWindow;
+using wl::gui::ResultViewOptions;
+using wl::widgets::ViewPreset;
+
+namespace {
+
+QImage grab(MainWindow& w) {
+  w.viewport()->update();
+  QTest::qWait(30);
+  return w.viewport()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+// Pixels of the CoolWarm map's two ends. Its low end is 0x3b4cc0 and its high end
+// 0xb40426; shading scales the channels but keeps their order, and the map's middle
+// (0xdddddd, grey) and the dark blue-grey background are neither (margins of 40 levels).
+struct Hues {
+  long blue = 0, red = 0;
+  double blue_x = 0, red_x = 0;  // mean column of each
+};
+
+Hues hues(const QImage& img) {
+  Hues h;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      const int r = qRed(p), g = qGreen(p), b = qBlue(p);
+      if (b > r + 40 && b > g + 40) ++h.blue, h.blue_x += x;
+      else if (r > b + 40 && r > g + 40) ++h.red, h.red_x += x;
+    }
+  if (h.blue) h.blue_x /= static_cast<double>(h.blue);
+  if (h.red) h.red_x /= static_cast<double>(h.red);
+  return h;
+}
+
+void show(MainWindow& w) {
+  w.resize(1000, 700);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+}
+
+QStringList checkedKeys(MainWindow& w) {
+  QStringList out;
+  auto* panel = w.layersPanel();
+  for (const QString& k : panel->layerKeys()) {
+    QListWidgetItem* item = panel->layerList()->item(panel->layerForKey(k));
+    if (!item) qWarning() << "no row for layer" << k << panel->layerKeys();
+    else if (item->checkState() == Qt::Checked) out << k;
+  }
+  return out;
+}
+
+}  // namespace
+
+class TestResultView : public QObject {
+  Q_OBJECT
+ public:
+  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    // A 40 x 8 x 3 block of 0.1 m voxels, P rising from 0.5 to 0.97 along x (the range of
+    // an export at threshold 0.5 with OctoMap's clamp_max 0.971).
+    block_ = wl::test::scratchDir("result_view_block");
+    wl::OccupiedVoxels v;
+    v.voxel_size_m = 0.1;
+    for (int x = 0; x < 40; ++x)
+      for (int y = 0; y < 8; ++y)
+        for (int z = 0; z < 3; ++z) {
+          v.centres.points.emplace_back(0.1f * x, 0.1f * y, 0.1f * z);
+          v.probability.push_back(0.5f + 0.47f * static_cast<float>(x) / 39.0f);
+        }
+    wl::writeOccupancyPly(block_ / "occupancy.ply", v);
+    std::ofstream(block_ / "report.json")
+        << nlohmann::json{{"parameters", {{"voxel_m", 0.1}, {"occupancy_threshold", 0.5}}}}.dump();
+
+    // The real pipeline on a 3 s simulated jetty (every other scan, small Poisson depth).
+    mission_ = wl::test::scratchDir("result_view_mission") / "jetty3";
+    wl::sim::SimOptions o;
+    o.scene = "jetty";
+    o.duration_s = 3;
+    o.seed = 11;
+    o.sonar = false;
+    o.azimuth_steps = 2000;  // half the LiDAR's firings: still ~50k returns per scan
+    o.out = mission_;
+    wl::sim::simulateMission(o, wl::Progress::null());
+    out_ = wl::test::scratchDir("result_view_out");
+    wl::ReconstructOptions r;
+    r.input = mission_;
+    r.out_dir = out_;
+    r.params.set("dt_s", 0.2);
+    r.params.set("poisson_depth", 7);
+    QElapsedTimer t;
+    t.start();
+    wl::reconstruct(r, wl::Progress::null());
+    qInfo() << "pipeline" << t.elapsed() << "ms";
+    QVERIFY(std::filesystem::exists(out_ / "occupancy.ply"));
+    QVERIFY(std::filesystem::exists(out_ / "mesh.ply"));
+  }
+
+  void resultFoldersAreToldFromMissions() {
+    QVERIFY(wl::gui::isResultFolder(out_));
+    QVERIFY(wl::gui::isResultFolder(block_));
+    QVERIFY(!wl::gui::isResultFolder(mission_));  // mission.json
+    QVERIFY(!wl::gui::isResultFolder(mission_ / "lidar"));
+    QVERIFY(!wl::gui::isResultFolder(out_ / "report.json"));  // a file, not a folder
+  }
+
+  void occupancyIsBlueLowRedHigh() {
+    MainWindow w;
+    show(w);
+    QString error;
+    QVERIFY2(w.openResult(block_, &error), qPrintable(error));
+    auto* occ = w.reconstructionLayers()->occupancyLayer();
+    QCOMPARE(occ->voxelCount(), std::size_t{960});
+    occ->setScalarBarVisible(false);  // its legend holds both ends of the map: count the voxels only
+    // The colour map spans the voxels' own range, so the least likely is blue.
+    QCOMPARE(occ->colourRange().first, 0.5);
+    QVERIFY(std::abs(occ->colourRange().second - 0.97) < 1e-6);
+    for (ViewPreset view : {ViewPreset::Top, ViewPreset::Side}) {
+      ResultViewOptions o;
+      o.layers = QStringList{"occupancy"};
+      o.view = view;
+      const auto st = wl::gui::applyResultView(w, o);
+      QVERIFY2(st.exit_code == 0, qPrintable(st.error));
+      QCOMPARE(checkedKeys(w), QStringList{"occupancy"});
+      const Hues h = hues(grab(w));
+      qInfo() << (view == ViewPreset::Top ? "top" : "side") << "blue" << h.blue << "at x" << h.blue_x << "red" << h.red
+              << "at x" << h.red_x;
+      // The 4 x 0.8 m block fills most of the view's width in both views (x across):
+      // thousands of pixels of each end of the map, blue on the low-x (left) side.
+      QVERIFY(h.blue > 2000);
+      QVERIFY(h.red > 2000);
+      QVERIFY(h.blue_x + 100 < h.red_x);
+    }
+    // Raising the threshold removes the low (blue) voxels and keeps the high (red) ones;
+    // their colours stay (the range is the voxels', not the threshold's).
+    const Hues all = hues(grab(w));
+    ResultViewOptions o;
+    o.occupancy_threshold = 0.85;
+    QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+    QCOMPARE(w.layersPanel()->thresholdSlider()->value(), 85);
+    QCOMPARE(occ->threshold(), 0.85);
+    const Hues high = hues(grab(w));
+    qInfo() << "threshold 0.85: blue" << high.blue << "red" << high.red;
+    QVERIFY(high.blue < all.blue / 50);
+    QVERIFY(high.red > all.red / 2);
+  }
+
+  void pipelineResultShowsTheNamedLayers() {
+    MainWindow w;
+    show(w);
+    QString error;
+    QVERIFY2(w.openResult(out_, &error), qPrintable(error));
+    auto* panel = w.layersPanel();
+    QCOMPARE(panel->layerKeys(), (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh"}));
+    ResultViewOptions o;
+    o.view = ViewPreset::Iso;
+    o.layers = QStringList{"occupancy"};
+    QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+    QCOMPARE(checkedKeys(w), QStringList{"occupancy"});
+    for (auto* l : w.reconstructionLayers()->layers())
+      QCOMPARE(l->isVisible(), l == w.reconstructionLayers()->occupancyLayer());
+    w.reconstructionLayers()->occupancyLayer()->setScalarBarVisible(false);  // voxels only
+    const QImage occupancy = grab(w);
+    const Hues h = hues(occupancy);
+    qInfo() << "fused voxels: blue" << h.blue << "red" << h.red << "pixels";
+    // Fused from 15 scans, the grid holds voxels from P = 0.5 (one hit) to clamp_max:
+    // both ends of the map show (> 100 pixels each of ~600k).
+    QVERIFY(h.blue > 100);
+    QVERIFY(h.red > 100);
+
+    o.layers = QStringList{"mesh"};
+    QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+    QCOMPARE(checkedKeys(w), QStringList{"mesh"});
+    const QImage mesh = grab(w);
+    const Hues m = hues(mesh);
+    qInfo() << "mesh: blue" << m.blue << "red" << m.red << "; differs from the voxels on"
+            << wl::test::compareImages(occupancy, mesh).share_different * 100 << "% of the pixels";
+    QVERIFY(m.blue < h.blue / 10 && m.red < h.red / 10);  // the voxels are gone, ...
+    QVERIFY(wl::test::compareImages(occupancy, mesh).share_different > 0.01);  // ... the mesh drawn
+
+    o.layers = QStringList{"trajectory", "occupancy"};
+    QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+    QCOMPARE(checkedKeys(w), (QStringList{"trajectory", "occupancy"}));
+    QVERIFY(wl::test::compareImages(occupancy, grab(w)).share_different > 1e-5);  // the path added
+
+    o.layers = QStringList{"occupancy", "nonsense"};
+    const auto bad = wl::gui::applyResultView(w, o);
+    QCOMPARE(bad.exit_code, 2);
+    QVERIFY(bad.error.contains("nonsense") && bad.error.contains("occupancy, mesh"));
+    QCOMPARE(checkedKeys(w), (QStringList{"trajectory", "occupancy"}));  // nothing changed
+  }
+
+  void layersTheResultLacksAreErrors() {
+    MainWindow w;
+    show(w);
+    QVERIFY(w.openResult(block_));
+    ResultViewOptions o;
+    o.layers = QStringList{"mesh"};
+    const auto st = wl::gui::applyResultView(w, o);
+    QCOMPARE(st.exit_code, 3);
+    QVERIFY(st.error.contains("mesh.ply"));
+  }
+
+  void contentRectFindsWhatIsDrawn() {
+    const QColor bottom(18, 22, 30), top(58, 68, 88);
+    QImage img(200, 100, QImage::Format_RGB32);
+    for (int y = 0; y < 100; ++y) {
+      const double t = (99 - y) / 99.0;
+      for (int x = 0; x < 200; ++x)
+        img.setPixel(x, y, qRgb(18 + static_cast<int>(t * 40 + 0.5), 22 + static_cast<int>(t * 46 + 0.5), 30 + static_cast<int>(t * 58 + 0.5)));
+    }
+    QCOMPARE(wl::gui::contentRect(img, bottom, top), QRect());
+    for (int y = 30; y < 41; ++y) img.setPixel(120, y, qRgb(200, 20, 20));
+    img.setPixel(50, 35, qRgb(200, 200, 200));
+    QCOMPARE(wl::gui::contentRect(img, bottom, top), QRect(QPoint(50, 30), QPoint(120, 40)));
+  }
+
+  void commandLine() {
+    const auto dir = wl::test::scratchDir("result_view_cli");
+    auto run = [&](const QStringList& args) {
+      QProcess proc;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert("XDG_CONFIG_HOME", QString::fromStdString((dir / "config").string()));  // no saved layout
+      proc.setProcessEnvironment(env);
+      proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"), args);
+      if (!proc.waitForFinished(60000)) return -1;
+      if (proc.exitCode() != 0) qInfo() << proc.readAllStandardError().right(1000);
+      return proc.exitCode();
+    };
+    const QString out = QString::fromStdString(out_.string());
+    const QString png = QString::fromStdString((dir / "occ.png").string());
+    QCOMPARE(run({out, "--layers", "occupancy,nonsense", "--screenshot", png}), 2);
+    QCOMPARE(run({out, "--view", "diagonal", "--screenshot", png}), 2);
+    QCOMPARE(run({out, "--occupancy-threshold", "1.5", "--screenshot", png}), 2);
+    QCOMPARE(run({QString::fromStdString(block_.string()), "--layers", "mesh", "--screenshot", png}), 3);
+    QVERIFY(!std::filesystem::exists(dir / "occ.png"));
+    QCOMPARE(run({out, "--layers", "occupancy", "--occupancy-threshold", "0.5", "--view", "top", "--screenshot-viewport",
+                  "--window-size", "900x700", "--screenshot", png}),
+             0);
+    const QImage img(png);
+    QVERIFY(!img.isNull());
+    qInfo() << "viewport screenshot" << img.size();
+    QVERIFY(img.width() <= 900 && img.height() <= 700);
+    const Hues h = hues(img.convertToFormat(QImage::Format_RGB32));
+    QVERIFY(h.blue > 100 && h.red > 100);
+  }
+
+ private:
+  std::filesystem::path block_, mission_, out_;
+};
+
+QTEST_MAIN(TestResultView)
+#include "test_result_view.moc"
