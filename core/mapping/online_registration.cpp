@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "core/common/stopwatch.hpp"
 #include "core/registration/voxel_grid.hpp"
 
 namespace wl {
@@ -92,10 +93,6 @@ Pose attitudeSearch(const IcpCloudTarget& target, const PointCloud& coarse,
     best = cand[bestOf(cand)];
   }
   return best;
-}
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

@@ -54,11 +54,9 @@ SequenceRegistration registerSequence(const ScanSequence& seq, const Registratio
       grid_t = t_used;  // every scan
       return;
     }
-    if (!reg.trajectory().empty()) {
-      const double t0 = reg.trajectory().front().t;
-      grid_t = t0 + p.dt_s * std::floor((grid_t - t0) / p.dt_s + 0.5);
-    }
-    while (grid_t <= t_used + tol) grid_t += p.dt_s;
+    // The first multiple of dt after t_used (+ tol) on the first used scan's grid.
+    const double t0 = reg.trajectory().empty() ? grid_t : reg.trajectory().front().t;
+    grid_t = t0 + p.dt_s * (std::floor((t_used + tol - t0) / p.dt_s) + 1.0);
   };
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const double t = seq.timestamp(i);

@@ -6,16 +6,13 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/occupancy/batch_update.hpp"
 #include "core/occupancy/scan_keys.hpp"
 
 namespace wl {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void checkSpans(const PointCloud& dense, const std::vector<ScanSpan>& scans) {
   for (std::size_t i = 0; i < scans.size(); ++i) {

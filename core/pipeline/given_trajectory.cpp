@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/io/tum.hpp"
 #include "core/mapping/map_accumulator.hpp"
 #include "core/mapping/register_sequence.hpp"
@@ -118,7 +119,7 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::
         merged.add(scan.sampled, sp.pose);
       }
     }
-    rec.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    rec.wall_ms = msSince(t0);
     out.scans.push_back(rec);
     retry = rec.status != ScanStatus::Used;
     if (!retry) {
@@ -141,7 +142,7 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::
                                  " s");
   }
   out.map = merged.cloud();
-  out.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  out.wall_s = secondsSince(t_start);
   return out;
 }
 

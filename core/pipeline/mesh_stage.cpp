@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/io/mesh_obj.hpp"
 #include "core/io/mesh_stl.hpp"
 #include "core/io/ply.hpp"
@@ -23,7 +24,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // One progress bar for the whole stage: each phase (normals, mesher, ...) reports its own
 // 0..1 into its band of the stage's bar. Cancellation: every report goes through the
@@ -147,7 +147,7 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
   phases.phase(0.0, 0.05, "reading occupied voxels");
   const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
   in.cloud.points = surfaceVoxels(ctx, dirs, in).centres;
-  in.read_s = since(t0);
+  in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
 
   t0 = Clock::now();
@@ -166,7 +166,7 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
     }
   }
   orientNormalsToward(in.cloud, origin);
-  in.normals_s = since(t0);
+  in.normals_s = secondsSince(t0);
   return in;
 }
 
@@ -197,7 +197,7 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
         origin_index.push_back(static_cast<std::uint32_t>(scan.row));
       }
   }
-  in.read_s = since(t0);
+  in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
   t0 = Clock::now();
   in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.1, 0.25, "normals")).degenerate;
@@ -205,7 +205,7 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
   origins.reserve(reg.trajectory.size());
   for (const auto& s : reg.trajectory) origins.push_back(s.pose.translation());
   orientNormalsToward(in.cloud, origins, origin_index);
-  in.normals_s = since(t0);
+  in.normals_s = secondsSince(t0);
   return in;
 }
 
@@ -252,7 +252,7 @@ json MeshStage::run(StageContext& ctx) {
   phases.phase(0.95, 1.0, "writing mesh.ply");
   const auto tw = Clock::now();
   writePlyMesh(ctx.dir / "mesh.ply", r.mesh);
-  const double write_s = since(tw);
+  const double write_s = secondsSince(tw);
   ctx.progress.update(1000, 1000);
   const MeshTopology topo = meshTopology(r.mesh);
   const CleanupResult& c = r.cleanup;
@@ -285,7 +285,7 @@ json MeshStage::run(StageContext& ctx) {
           {"mesh_s", r.mesh_s},
           {"cleanup_s", r.cleanup_s},
           {"write_s", write_s},
-          {"compute_wall_s", since(t0)}};
+          {"compute_wall_s", secondsSince(t0)}};
 }
 
 MeshExportFormats meshExportFormatsFrom(const std::vector<std::string>& names) {

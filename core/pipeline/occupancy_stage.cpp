@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
@@ -23,7 +24,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 constexpr char kViewMagic[8] = {'W', 'L', 'V', 'D', 'I', 'R', '1', '\n'};
 constexpr std::size_t kViewRecordBytes = 8 + 3 * 4;
@@ -184,7 +184,7 @@ json OccupancyStage::run(StageContext& ctx) {
     fusion.insertScan(std::span<const Eigen::Vector3f>(scan.points), scan.origin_m, scan_progress);
     const auto tv = Clock::now();
     addViewDirections(fusion.tree(), scan.points, scan.origin_m, op.max_range_m, dirs);
-    view_s += since(tv);
+    view_s += secondsSince(tv);
     points += scan.points.size();
     ctx.progress.update((k + 1) * 1000, n * 1000);
   }
@@ -198,7 +198,7 @@ json OccupancyStage::run(StageContext& ctx) {
     f.commit();
   }
   writeViewDirections(ctx.dir / "view_dirs.bin", dirs);
-  const double write_s = since(tw);
+  const double write_s = secondsSince(tw);
   const TreeCounts c = countTree(*tree, ctx.progress);
   const double voxel_m3 = op.voxel_size_m * op.voxel_size_m * op.voxel_size_m;
   return {{"voxel_m", op.voxel_size_m},
@@ -222,7 +222,7 @@ json OccupancyStage::run(StageContext& ctx) {
           {"update_s", st.update_s},
           {"view_directions_s", view_s},
           {"write_s", write_s},
-          {"compute_wall_s", since(t0)}};
+          {"compute_wall_s", secondsSince(t0)}};
 }
 
 json OccupancyExportStage::run(StageContext& ctx) {
@@ -230,7 +230,7 @@ json OccupancyExportStage::run(StageContext& ctx) {
   const double threshold = occupancyThresholdFrom(ctx.params);
   ctx.progress.update(0, 3, "reading the fused tree");
   std::unique_ptr<octomap::OcTree> tree = loadOccupancyTree(ctx.upstream(kStageOccupancy).dir);
-  const double load_s = since(t0);
+  const double load_s = secondsSince(t0);
   ctx.progress.update(1, 3, "occupied voxels");
   const OccupiedVoxels occ = occupiedCentres(*tree, threshold);
   ctx.progress.update(2, 3, "writing occupancy.ply and occupancy.bt");
@@ -253,7 +253,7 @@ json OccupancyExportStage::run(StageContext& ctx) {
           {"probability_max", pmax},
           {"bt_bytes", fs::file_size(ctx.dir / "occupancy.bt", ec)},
           {"load_s", load_s},
-          {"compute_wall_s", since(t0)}};
+          {"compute_wall_s", secondsSince(t0)}};
 }
 
 }  // namespace wl

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/common/version.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/pipeline/registration_stage.hpp"
@@ -106,10 +107,6 @@ void pruneCache(const fs::path& cache, const std::string& stage, int keep) {
   std::sort(dirs.begin(), dirs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t i = static_cast<std::size_t>(std::max(keep, 1)); i < dirs.size(); ++i)
     fs::remove_all(dirs[i].second, ec);
-}
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

@@ -97,6 +97,20 @@ inline float dist2(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
+// The child of split node `id` on q's side of the gap (the left child is stored at id + 1)
+// first, then the other with the squared distance from q across the gap to it.
+struct ChildOrder {
+  std::uint32_t near_id, far_id;
+  float cut;
+};
+template <class Node>
+inline ChildOrder childOrder(std::uint32_t id, const Node& nd, const Eigen::Vector3f& q) {
+  const float v = q[static_cast<int>(nd.dim)];
+  const float d_low = v - nd.low, d_high = v - nd.high;
+  if (d_low + d_high < 0) return {id + 1, nd.right, d_high * d_high};
+  return {nd.right, id + 1, d_low * d_low};
+}
+
 }  // namespace
 
 // Depth-first, near side first; the far side only when its lower bound is within the
@@ -123,19 +137,7 @@ struct NearestTree3f::NearestSearch {
       return;
     }
     const int k = static_cast<int>(nd.dim);
-    const float v = q[k];
-    const float d_low = v - nd.low, d_high = v - nd.high;
-    std::uint32_t near_id, far_id;
-    float cut;
-    if (d_low + d_high < 0) {
-      near_id = id + 1;
-      far_id = nd.right;
-      cut = d_high * d_high;
-    } else {
-      near_id = nd.right;
-      far_id = id + 1;
-      cut = d_low * d_low;
-    }
+    const auto [near_id, far_id, cut] = childOrder(id, nd, q);
     run(near_id, mind);
     const float saved = axis[k];
     const float far_mind = mind + cut - saved;
@@ -187,19 +189,7 @@ struct NearestTree3f::WithinSearch {
       return true;
     }
     const int a = static_cast<int>(nd.dim);
-    const float v = q[a];
-    const float d_low = v - nd.low, d_high = v - nd.high;
-    std::uint32_t near_id, far_id;
-    float cut;
-    if (d_low + d_high < 0) {
-      near_id = id + 1;
-      far_id = nd.right;
-      cut = d_high * d_high;
-    } else {
-      near_id = nd.right;
-      far_id = id + 1;
-      cut = d_low * d_low;
-    }
+    const auto [near_id, far_id, cut] = childOrder(id, nd, q);
     if (!run(near_id, mind)) return false;
     const float saved = axis[a];
     const float far_mind = mind + cut - saved;

@@ -14,6 +14,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/surface/bpa_front.hpp"
 #include "core/surface/kd_tree.hpp"
 #include "core/surface/point_grid.hpp"
@@ -22,7 +23,6 @@ namespace wl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Block side in cells: as large as possible (small seams) while leaving at least
 // 8 blocks per worker thread to balance the load, never below 8 cells (seams of a 2-cell
@@ -147,7 +147,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
       faces.insert(faces.end(), block_faces[b].begin(), block_faces[b].end());
       result.seeds += block_seeds[b];
     }
-    result.parallel_s += since(tp);
+    result.parallel_s += secondsSince(tp);
 
     // Serial seam pass: the deferred edges and the seeds near block faces, unrestricted.
     const auto ts = Clock::now();
@@ -161,7 +161,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     seam.seedAndGrow(grid_ref.order());
     result.seeds += seam.seeds();
     result.seam_faces += faces.size() - before_seam;
-    result.seam_s += since(ts);
+    result.seam_s += secondsSince(ts);
     result.faces_per_radius.push_back(faces.size() - faces_before);
   }
 
@@ -176,7 +176,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   });
   result.mesh.vertices = cloud.points;
   result.mesh.vertex_normals = cloud.normals;
-  result.wall_s = since(t0);
+  result.wall_s = secondsSince(t0);
   return result;
 }
 

@@ -3,11 +3,11 @@
 #include <chrono>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 
 namespace wl {
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
 Mesher mesherFromString(const std::string& name) {
@@ -46,7 +46,7 @@ MeshResult meshCloud(const PointCloud& input, const MeshParams& params, Progress
     }
     cloud = &with_normals;
     result.normals_estimated = true;
-    result.normals_s = since(tn);
+    result.normals_s = secondsSince(tn);
   }
 
   const auto tm = Clock::now();
@@ -67,14 +67,14 @@ MeshResult meshCloud(const PointCloud& input, const MeshParams& params, Progress
     PoissonResult pr = poissonReconstruct(*cloud, params.poisson, progress);
     result.mesh = std::move(pr.mesh);
   }
-  result.mesh_s = since(tm);
+  result.mesh_s = secondsSince(tm);
 
   const auto tc = Clock::now();
   progress.setStage("mesh clean-up");
   progress.checkCancelled();
   result.cleanup = cleanMesh(result.mesh, params.cleanup);
-  result.cleanup_s = since(tc);
-  result.wall_s = since(t0);
+  result.cleanup_s = secondsSince(tc);
+  result.wall_s = secondsSince(t0);
   return result;
 }
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/surface/kd_tree.hpp"
 #include "core/surface/mesh_cleanup.hpp"
 
@@ -19,7 +20,6 @@ namespace wl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct Solved {
   pcl::PointCloud<pcl::PointNormal> vertices;
@@ -123,9 +123,9 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   // No progress from inside PCL: report elapsed time against a rough 40 s/million estimate.
   const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
   while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
-    progress.update(std::uint64_t(std::min(0.95, since(ts) / expect_s) * 1000), 1000, "Poisson solve");
+    progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000, "Poisson solve");
   const std::shared_ptr<Solved> solved = future.get();  // rethrows a solver exception
-  result.solve_s = since(ts);
+  result.solve_s = secondsSince(ts);
 
   TriangleMesh& m = result.mesh;
   m.vertices.resize(solved->vertices.size());
@@ -147,9 +147,9 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
                             : params.trim_distance_m;
   result.trimmed_vertices = trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);
   computeVertexNormals(m);
-  result.trim_s = since(tt);
+  result.trim_s = secondsSince(tt);
   progress.update(1000, 1000, "Poisson done");
-  result.wall_s = since(t0);
+  result.wall_s = secondsSince(t0);
   return result;
 }
 
