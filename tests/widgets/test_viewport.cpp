@@ -2,7 +2,9 @@
 // on the pixels the camera puts it on, colours follow the colour map, the image matches a
 // baseline, input reaches VTK's interactor, two viewports share a window, and closing a
 // viewport leaks nothing. Also: no Qt5 library in the process.
+#include <QCoreApplication>
 #include <QHBoxLayout>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QWheelEvent>
 #include <cmath>
@@ -268,7 +270,12 @@ class TestViewport : public QObject {
     QVERIFY(!v.pickPoint(QPoint(20, 280)).has_value());  // nothing there
     // Through the interactor: move the mouse there and press p.
     QSignalSpy spy(&v, &Viewport::pointPicked);
-    QTest::mouseMove(&v, QPoint(80, 240));  // world (-0.8, -0.6)
+    // The move is sent straight to the widget: QTest::mouseMove goes through the window
+    // system, and once on a fresh Xvfb the p key arrived before the move (no pick).
+    const QPointF at(80, 240);  // world (-0.8, -0.6)
+    QMouseEvent move(QEvent::MouseMove, at, v.mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
+    QCoreApplication::sendEvent(&v, &move);
     QTest::keyClick(&v, Qt::Key_P);
     QCOMPARE(spy.count(), 1);
     const auto p = spy.first().first().value<QVector3D>();
