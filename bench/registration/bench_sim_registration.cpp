@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
   app.add_flag("--oracle", oracle,
                "fine stage only, against a map built from the true poses: its error floor");
   std::vector<double> oracle_perturb;
+  double oracle_profile_t = -1;
+  app.add_option("--oracle-profile", oracle_profile_t, "with --oracle: at the scan of this time, run the fine stage from the true pose shifted along the structure x axis by -0.8..0.8 m and print where it ends");
   app.add_option("--oracle-perturb", oracle_perturb, "with --oracle: start each scan this many "
                  "degrees (roll; pitch -0.7x, yaw 0.5x) and metres (x; y -0.5x, z 0.3x) off its true pose")
       ->expected(2);
@@ -108,6 +110,20 @@ int main(int argc, char** argv) {
         const PreparedScan s = prepareScan(seq.load(i), i, rp);
         if (s.sampled.empty()) continue;
         const Pose T = interpolate(truth, s.t);
+        if (!map.empty() && oracle_profile_t >= 0 && std::abs(s.t - oracle_profile_t) < 0.05) {
+          for (double dx = -0.8; dx <= 0.801; dx += 0.05) {
+            Pose T0 = T;
+            T0.translation().x() += dx;
+            IcpParams one = ip;
+            const IcpResult r0 = [&] { one.max_iterations = 1; return icp(map, s.sampled, T0, one); }();
+            const IcpResult r = icp(map, s.sampled, T0, ip);
+            const Eigen::Vector3d d = r.transform.translation() - T.translation();
+            std::printf("dx %+.2f -> end err [%+.3f %+.3f %+.3f] %.3f deg it %d res %.4f corr %zu  start res %.4f\n", dx,
+                        d.x(), d.y(), d.z(), rotationAngleDeg((T.inverse() * r.transform).linear()),
+                        r.iterations, r.residual_rmse_m, r.correspondences, r0.residual_rmse_m);
+          }
+          return 0;
+        }
         if (!map.empty()) {
           // Optionally from a perturbed start: does the fine stage come back (its basin)?
           const double a = oracle_perturb.size() == 2 ? oracle_perturb[0] : 0.0;

@@ -251,6 +251,35 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
       res = icp(target_, scan.sampled, guess, fine);
       iterations += res.iterations;
       failed = !res.converged && res.iterations < fine.max_iterations;
+      // Along-track hypotheses: the direction of travel is the one a structure of
+      // transverse beams and pillar rows constrains least and the motion model predicts
+      // worst (surge in waves), and the fine stage's basin there is only ~0.2 m wide.
+      Eigen::Vector3d along = predicted.translation() - trajectory_.back().pose.translation();
+      if (!failed && have_velocity && p_.fine_hypothesis_m > 0 && along.norm() > 1e-3) {
+        along.normalize();
+        // Screened on every 8th scan point with at most 15 iterations (measured on the
+        // jetty: as accurate as whole-scan hypotheses at a fifth of their cost); only a
+        // hypothesis that ends clearly better there (2 % more inliers) is refined with the
+        // whole scan, and must then beat the first result by 1 % of the scan (ties keep it).
+        constexpr std::size_t kStride = 8;
+        IcpParams screen_p = fine;
+        screen_p.max_iterations = std::min(fine.max_iterations, 15);
+        PointCloud thin;
+        for (std::size_t k = 0; k < scan.sampled.size(); k += kStride)
+          thin.points.push_back(scan.sampled.points[k]);
+        const IcpResult here = icp(target_, thin, res.transform, fine);
+        for (const double sign : {-1.0, 1.0}) {
+          Pose start = res.transform;
+          start.translation() += sign * p_.fine_hypothesis_m * along;
+          const IcpResult screen = icp(target_, thin, start, screen_p);
+          iterations += screen.iterations;
+          if (!(screen.overlap > here.overlap + 0.02)) continue;
+          const IcpResult alt = icp(target_, scan.sampled, screen.transform, fine);
+          iterations += alt.iterations;
+          const bool alt_failed = !alt.converged && alt.iterations < fine.max_iterations;
+          if (!alt_failed && alt.overlap > res.overlap + 0.01) res = alt;
+        }
+      }
     }
     r.registered = true;
     r.iterations = iterations;

@@ -20,7 +20,11 @@
 //       the predicted position so the 4 m pillar period cannot alias) against the coarse
 //       map with the bound halved from max(coarse_correspondence_m, speed bound);
 //    3. fine stage: the configured ICP (Eq. (1) or point-to-plane) of the whole
-//       sub-sampled scan against the voxel map with fine_correspondence_m;
+//       sub-sampled scan against the voxel map with fine_correspondence_m, then again
+//       from its result shifted by +-fine_hypothesis_m along the direction of travel,
+//       keeping the result with the most scan points within the overlap distance (a
+//       jetty's beams and pillars give the fine stage false minima ~0.36 m along the
+//       track, with twice the residual, and the coarse stage's start is often 0.3 m off);
 //  - a pass that reaches the iteration cap is kept (the cap is the paper's time bound);
 //    a registration fails ("not_converged") when ICP stopped for lack of
 //    correspondences or a degenerate step;
@@ -70,6 +74,7 @@ struct RegistrationParams {
   bool predict_rotation = false;       // constant velocity also extrapolates the rotation
   double correspondence_margin_m = 0.3;
   double fine_correspondence_m = 0.5;  // 0: single pass
+  double fine_hypothesis_m = 0.4;      // fine stage also from +-this along the travel (0: off)
   bool constant_velocity = true;
   double min_range_m = 0.5, max_range_m = 120.0;
   std::size_t min_points_per_scan = 1000;

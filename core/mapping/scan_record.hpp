@@ -29,7 +29,7 @@ struct ScanRecord {
   std::size_t points_used = 0;     // after range crop
   std::size_t points_sampled = 0;  // after sub-sampling at s
   bool registered = false;         // ICP ran (false for the first scan and too-few-points)
-  int iterations = 0;              // both ICP passes together
+  int iterations = 0;              // every ICP pass together (coarse, fine, hypotheses)
   bool converged = false;
   double goodness = 0, residual_m = 0, overlap = 0, degeneracy = 0;
   std::size_t correspondences = 0;

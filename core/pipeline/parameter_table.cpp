@@ -114,6 +114,10 @@ std::vector<ParamSpec> makeTable() {
   t.push_back(row("fine_correspondence_m", T::Double, "m", 0.5, 0.0, 20.0, 0.05, reg,
                   "Registration",
                   "second ICP pass with this tighter bound from the first result (0 = off)"));
+  t.push_back(row("fine_hypothesis_m", T::Double, "m", 0.4, 0.0, 5.0, 0.05, reg, "Registration",
+                  "the fine pass runs again from its result shifted by +- this along the "
+                  "direction of travel and keeps the result with the most inliers (a jetty's "
+                  "beams and pillars leave false minima ~0.36 m along the track); 0 = off"));
   t.push_back(row("constant_velocity", T::Bool, "", true, 0, 0, 0, reg, "Registration",
                   "initial guess = last pose + last motion (else the last pose, as Algorithm 1)"));
   t.push_back(row("min_range_m", T::Double, "m", 0.5, 0.0, 100.0, 0.1, reg, "Registration",

@@ -56,6 +56,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.attitude_search_radius_m = p.getDouble("attitude_search_radius_m");
   r.correspondence_margin_m = p.getDouble("correspondence_margin_m");
   r.fine_correspondence_m = p.getDouble("fine_correspondence_m");
+  r.fine_hypothesis_m = p.getDouble("fine_hypothesis_m");
   r.constant_velocity = p.getBool("constant_velocity");
   r.min_range_m = p.getDouble("min_range_m");
   r.max_range_m = p.getDouble("max_scan_range_m");

@@ -1,1 +1,3 @@
 waterline_test(test_mapping SOURCES test_mapping.cpp LIBS wl_mapping LABELS core mapping TIMEOUT 300)
+waterline_test(test_along_track SOURCES test_along_track.cpp LIBS wl_pipeline wl_sim
+               LABELS core mapping TIMEOUT 300)

@@ -1,0 +1,90 @@
+// The fine stage's along-track hypotheses (fine_hypothesis_m, core/mapping/
+// online_registration.cpp) on the simulated jetty, where they matter: its transverse
+// beams and pillar rows leave the fine point-to-plane ICP false minima ~0.36-0.43 m along
+// the jetty, with twice the residual of the true one, and the coarse stage often hands
+// it a start 0.2-0.6 m off along the track (surge in waves). Without the hypotheses whole
+// stretches of the trajectory lock 0.4 m off; with them the along-track error stays
+// within a few centimetres. Both halves are checked, so the test cannot pass by accident
+// if the simulated scene stops producing the false minima.
+#include <QtTest/QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/progress.hpp"
+#include "core/io/scan_sequence.hpp"
+#include "core/io/tum.hpp"
+#include "core/mapping/online_registration.hpp"
+#include "core/mapping/register_sequence.hpp"
+#include "core/pipeline/parameter_set.hpp"
+#include "core/pipeline/registration_stage.hpp"
+#include "core/sim/simulator.hpp"
+#include "tests/common/test_support.hpp"
+
+using namespace wl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path g_mission;
+
+// Largest along-jetty (structure x) position error over the registered poses, after the
+// first-pose alignment of docs/metrics.md (T_align = T_truth(t0) T_result(t0)^-1).
+double maxAlongTrackError(const Trajectory& result, const Trajectory& truth) {
+  const Pose align = interpolate(truth, result.front().t) * result.front().pose.inverse();
+  double worst = 0;
+  for (const StampedPose& p : result) {
+    const Eigen::Vector3d e = (align * p.pose).translation() - interpolate(truth, p.t).translation();
+    worst = std::max(worst, std::abs(e.x()));
+  }
+  return worst;
+}
+
+double registerAndMeasure(double hypothesis_m) {
+  // The product's defaults (parameter table): s = 0.18 m, dt = 1 s.
+  RegistrationParams p = registrationParamsFrom(ParameterSet());
+  p.fine_hypothesis_m = hypothesis_m;
+  const SequenceRegistration r = registerSequence(ScanSequence::open(g_mission), p, Progress::null());
+  if (r.trajectory.size() < 60) return 1e9;  // lost scans: fail loudly below
+  return maxAlongTrackError(r.trajectory, readTum(g_mission / "truth" / "trajectory.tum"));
+}
+
+}  // namespace
+
+class TestAlongTrack : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    // 70 s of the jetty mission (seed 1): the close loop's first long leg, the seaward
+    // end and part of the way back, where the false minima were found (bench_sim_
+    // registration --oracle-profile). Full azimuth resolution: the minima depend on the
+    // scan's sampling of the beams.
+    sim::SimOptions o;
+    o.scene = "jetty";
+    o.duration_s = 70;
+    o.seed = 1;
+    o.sonar = false;
+    o.out = test::scratchDir("along_track_mission");
+    sim::simulateMission(o, Progress::null());
+    g_mission = o.out;
+  }
+
+  void withoutHypothesesStretchesLockOffAlongTrack() {
+    // Measured 0.43 m: a false minimum, not noise (the fine stage's error floor on this
+    // scene is ~1 cm, docs/registration.md).
+    const double e = registerAndMeasure(0.0);
+    qInfo("max along-track error without hypotheses: %.3f m", e);
+    QVERIFY2(e > 0.3, "the premise of this test: the jetty's false minima ~0.4 m along the track");
+  }
+
+  void hypothesesKeepTheAlongTrackErrorSmall() {
+    // Measured 0.08 m; 0.2 m is half the distance to the nearest false minimum, so any
+    // scan left in one fails.
+    const double e = registerAndMeasure(0.4);
+    qInfo("max along-track error with hypotheses: %.3f m", e);
+    QVERIFY2(e < 0.2, "a scan stayed in a false minimum along the track");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestAlongTrack)
+#include "test_along_track.moc"
