@@ -254,8 +254,11 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
       // Along-track hypotheses: the direction of travel is the one a structure of
       // transverse beams and pillar rows constrains least and the motion model predicts
       // worst (surge in waves), and the fine stage's basin there is only ~0.2 m wide.
+      // Only when the motion model's own bound (`bound`: max_accel * gap^2 with a
+      // velocity) lets the start be half that distance off: at 10 Hz it is 1.5 cm.
       Eigen::Vector3d along = predicted.translation() - trajectory_.back().pose.translation();
-      if (!failed && have_velocity && p_.fine_hypothesis_m > 0 && along.norm() > 1e-3) {
+      if (!failed && have_velocity && p_.fine_hypothesis_m > 0 &&
+          bound >= 0.5 * p_.fine_hypothesis_m && along.norm() > 1e-3) {
         along.normalize();
         // Screened on every 8th scan point with at most 15 iterations (measured on the
         // jetty: as accurate as whole-scan hypotheses at a fifth of their cost); only a
