@@ -16,6 +16,12 @@
 namespace wl {
 namespace {
 
+// high_residual: the median over this many used scans, and at most this many rejections
+// in a row (measured on 4 seeds each of the 60 s platform and boat: 3 in a row let a
+// platform run drift to 0.55 %, 5 and 10 give the same results).
+constexpr std::size_t kResidualWindow = 5;
+constexpr int kMaxResidualRejections = 5;
+
 // Waves roll and pitch the kayak by up to ~20 degrees between scans 1 s apart and it
 // turns at up to 35 deg/s at the structure's ends: beyond the basin of a local ICP.
 // A coarse-to-fine grid search over rotation offsets about the sensor's own axes (x, y:
@@ -301,12 +307,23 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan) {
       r.status = ScanStatus::LowGoodness;
     } else if (r.correction_m > p_.max_jump_m || r.correction_deg > p_.max_rotation_deg) {
       r.status = ScanStatus::ImplausibleJump;
+    } else if (p_.max_residual_ratio > 0 && used_residuals_m_.size() >= kResidualWindow &&
+               residual_rejections_ < kMaxResidualRejections) {
+      // Median residual of the last used scans: the scene's and the sampling's own level.
+      std::vector<double> last(used_residuals_m_.end() - kResidualWindow, used_residuals_m_.end());
+      std::nth_element(last.begin(), last.begin() + kResidualWindow / 2, last.end());
+      if (res.residual_rmse_m > p_.max_residual_ratio * last[kResidualWindow / 2]) {
+        r.status = ScanStatus::HighResidual;
+        ++residual_rejections_;
+      }
     }
     if (r.status != ScanStatus::Used) {
       r.wall_ms = msSince(t0);
       return r;
     }
     pose = res.transform;
+    used_residuals_m_.push_back(res.residual_rmse_m);
+    residual_rejections_ = 0;
   } else {
     r.converged = true;  // the first used scan defines the map frame
     r.goodness = 1.0;

@@ -31,7 +31,10 @@
 //  - the registration target is a bounded voxel map (VoxelMap + removeFarFrom), so the
 //    cost of a scan does not grow with the mission;
 //  - sky-looking scans and failed registrations are rejected with a reason; the next
-//    scan is registered from the last good pose.
+//    scan is registered from the last good pose. A registration whose residual jumps
+//    to max_residual_ratio x the recent median is rejected as high_residual (a small
+//    view of a boat's hull locked 20 deg off with 0.23 m against the usual 0.05-0.1 m),
+//    at most 5 times in a row (0.5 s at 10 Hz): then the view itself has changed.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -79,6 +82,9 @@ struct RegistrationParams {
   double min_range_m = 0.5, max_range_m = 120.0;
   std::size_t min_points_per_scan = 1000;
   double min_goodness = 0.3;
+  // A registration whose fine residual exceeds this many times the median of the last 5
+  // used scans' is rejected (high_residual), at most 5 times in a row (0: off).
+  double max_residual_ratio = 2.5;
   double max_jump_m = 4.0, max_rotation_deg = 60.0;  // a turning kayak in a wake: 35 deg/s + 20 deg roll
   double map_voxel_m = 0.5;
   int map_points_per_voxel = 30;
@@ -130,6 +136,8 @@ class OnlineRegistration {
   MapAccumulator merged_;
   Trajectory trajectory_;
   std::vector<std::size_t> used_;
+  std::vector<double> used_residuals_m_;  // fine-stage residual of each registered used scan
+  int residual_rejections_ = 0;           // consecutive high_residual rejections
 };
 
 }  // namespace wl

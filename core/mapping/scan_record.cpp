@@ -7,7 +7,8 @@ namespace wl {
 namespace {
 constexpr ScanStatus kAll[] = {ScanStatus::Used, ScanStatus::TooFewPoints,
                                ScanStatus::NotConverged, ScanStatus::LowGoodness,
-                               ScanStatus::ImplausibleJump, ScanStatus::NoPose};
+                               ScanStatus::ImplausibleJump, ScanStatus::NoPose,
+                               ScanStatus::HighResidual};
 }
 
 const char* scanStatusName(ScanStatus s) {
@@ -18,6 +19,7 @@ const char* scanStatusName(ScanStatus s) {
     case ScanStatus::LowGoodness: return "low_goodness";
     case ScanStatus::ImplausibleJump: return "implausible_jump";
     case ScanStatus::NoPose: return "no_pose";
+    case ScanStatus::HighResidual: return "high_residual";
   }
   return "?";
 }

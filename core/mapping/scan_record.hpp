@@ -14,10 +14,11 @@ enum class ScanStatus {
   LowGoodness,      // ICP goodness below min_goodness
   ImplausibleJump,  // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
   NoPose,           // given trajectory (trajectory_file) has no pose at the scan's time stamp
+  HighResidual,     // fine-stage residual > max_residual_ratio x the recent used scans' median
 };
 
 // "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump",
-// "no_pose".
+// "no_pose", "high_residual".
 const char* scanStatusName(ScanStatus s);
 ScanStatus scanStatusFromName(const std::string& name);  // throws wl::Error when unknown
 

@@ -126,6 +126,10 @@ std::vector<ParamSpec> makeTable() {
                   "Registration", "LiDAR returns farther than this are ignored for registration"));
   t.push_back(row("min_points_per_scan", T::Int, "", 1000, 0, 10000000, 100, reg, "Rejection",
                   "scans with fewer returns are rejected as sky-looking (Sec. 6)"));
+  t.push_back(row("max_residual_ratio", T::Double, "", 2.5, 0.0, 100.0, 0.1, reg, "Rejection",
+                  "registrations whose fine-stage residual exceeds this many times the median "
+                  "of the last 5 used scans' are rejected as high_residual, at most 5 in a row "
+                  "(a wrong lock on a small view: 0.23 m against 0.05-0.1 m); 0 = off"));
   t.push_back(row("min_goodness", T::Double, "", 0.3, 0.0, 1.0, 0.05, reg, "Rejection",
                   "registrations whose ICP goodness (share of matched points) is lower are rejected"));
   t.push_back(row("max_jump_m", T::Double, "m", 4.0, 0.01, 100.0, 0.1, reg, "Rejection",

@@ -62,6 +62,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.max_range_m = p.getDouble("max_scan_range_m");
   r.min_points_per_scan = static_cast<std::size_t>(p.getInt("min_points_per_scan"));
   r.min_goodness = p.getDouble("min_goodness");
+  r.max_residual_ratio = p.getDouble("max_residual_ratio");
   r.max_jump_m = p.getDouble("max_jump_m");
   r.max_rotation_deg = p.getDouble("max_rotation_deg");
   r.map_voxel_m = p.getDouble("map_voxel_m");
@@ -81,7 +82,8 @@ json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available
     else ++reasons[scanStatusName(r.status)];
   }
   json by_reason = json::object();
-  for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose"})
+  for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
+                        "high_residual"})
     by_reason[n] = reasons[n];
   return {{"available", available},
           {"read", scans.size()},

@@ -28,7 +28,8 @@ class RegistrationStage : public Stage {
   std::vector<std::string> inputs() const override { return {}; }
   // 2: attitude search + coarse stage + damped, centred point-to-plane (session 2).
   // 3: 0.5 m / 30-point map, full-range yaw search, bootstrap at the sensor rate.
-  // 4: the fine stage also tries +-fine_hypothesis_m along the direction of travel.
+  // 4: the fine stage also tries +-fine_hypothesis_m along the direction of travel;
+  //    high_residual rejections.
   std::string revision() const override { return "4"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
   // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).

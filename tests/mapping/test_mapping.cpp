@@ -3,6 +3,9 @@
 // cloud streams to a PLY that re-reads with the expected count.
 #include <QtTest/QtTest>
 
+#include <algorithm>
+#include <random>
+
 #include "core/io/ply.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/mapping/dense_cloud.hpp"
@@ -50,6 +53,46 @@ class TestMapping : public QObject {
     QVERIFY2(max_rot < 0.5, qPrintable(QString::number(max_rot)));
     QCOMPARE(reg.trajectory().size(), std::size_t{21});
     QVERIFY(reg.mergedMap().size() > 1000);
+  }
+
+  void rejectsAResidualJumpButNotForever() {
+    // high_residual: after 6 clean scans (2 cm noise: fine residual ~0.04 m), a scan of
+    // the same scene with 0.3 m noise registers (goodness stays high: every point still
+    // has a map point within the bound) with a residual several times the recent median:
+    // rejected. 5 rejections in a row at most: the 6th such scan is used (the view has
+    // changed, the old level no longer applies). With the rule off it is used at once.
+    const auto scene = test::SyntheticScene::quay();
+    auto noisy = [&](double t, unsigned seed) {
+      PointCloud c = test::syntheticScan(scene, t, seed, 20.0f);
+      std::mt19937 rng(seed);
+      std::normal_distribution<float> n(0.f, 0.3f);
+      for (auto& p : c.points) p += Eigen::Vector3f(n(rng), n(rng), n(rng));
+      return c;
+    };
+    for (const double ratio : {2.5, 0.0}) {
+      RegistrationParams p = defaults();
+      p.max_residual_ratio = ratio;
+      OnlineRegistration reg(p);
+      std::size_t i = 0;
+      std::vector<double> clean;
+      for (; i < 6; ++i) {
+        const ScanRecord r = reg.add(test::syntheticScan(scene, 0.5 * i, 10 + i, 20.0f), i);
+        QCOMPARE(scanStatusName(r.status), "used");
+        if (i > 0) clean.push_back(r.residual_m);
+      }
+      std::nth_element(clean.begin(), clean.begin() + 2, clean.end());
+      const double clean_residual = clean[2];  // the median the rule compares with
+      for (int k = 0; k < 6; ++k, ++i) {
+        const ScanRecord r = reg.add(noisy(0.5 * i, 100 + i), i);
+        qInfo("ratio %.1f scan %zu: residual %.3f (clean median %.3f) goodness %.2f %s", ratio, i, r.residual_m, clean_residual, r.goodness, scanStatusName(r.status));
+        QVERIFY2(r.registered && r.residual_m > 2.5 * clean_residual,
+                 "premise: the noisy scan registers with a much larger residual");
+        const bool expect_rejected = ratio > 0 && k < 5;
+        QCOMPARE(scanStatusName(r.status), expect_rejected ? "high_residual" : "used");
+        if (ratio == 0) break;
+      }
+    }
+    QCOMPARE(scanStatusFromName("high_residual"), ScanStatus::HighResidual);
   }
 
   void rejectsSkyAndFailedRegistrations() {
