@@ -57,8 +57,17 @@ void printTable(const wl::Evaluation& ev) {
       fmt(s.below.accuracy_p95_m, "%.4f"));
   row("completeness (0.10 m) [%]", fmt(s.all.completeness_pct, "%.2f"), fmt(s.above.completeness_pct, "%.2f"),
       fmt(s.below.completeness_pct, "%.2f"));
+  row("observed by sensors [%]", fmt(s.all.observed_pct, "%.2f"), fmt(s.above.observed_pct, "%.2f"),
+      fmt(s.below.observed_pct, "%.2f"));
+  row("completeness of obs. [%]", fmt(s.all.completeness_observed_pct, "%.2f"),
+      fmt(s.above.completeness_observed_pct, "%.2f"), fmt(s.below.completeness_observed_pct, "%.2f"));
   row("truth area [m^2]", fmt(s.all.truth_area_m2, "%.1f"), fmt(s.above.truth_area_m2, "%.1f"),
       fmt(s.below.truth_area_m2, "%.1f"));
+  if (!ev.observed_file.empty())
+    std::printf("  observed: %s, %zu points (%zu LiDAR, %zu sonar); a truth sample is observed within 0.10 m"
+                " of one\n", ev.observed_file.c_str(), ev.observed_points, ev.observed_lidar_points,
+                ev.observed_sonar_points);
+  if (!ev.observed_note.empty()) std::printf("  observed: %s\n", ev.observed_note.c_str());
   std::printf("\nCharacteristic lengths        L [m]    W [m]    D [m]    L/W      L/D\n");
   const auto line = [](const char* name, const wl::CharacteristicLengths& l) {
     std::printf("  %-24s %8.2f %8.2f %8.2f %8.3f %8.3f\n", name, l.L_m, l.W_m, l.D_m,

@@ -62,6 +62,8 @@ const bool registered = wl::cli::registerCommand({
         std::printf("  vehicle          %.1f m driven, max cross-track %.2f m, max roll %.1f deg, "
                     "max tilt (roll and pitch) %.1f deg\n",
                     s.path_length_m, s.max_cross_track_m, s.max_roll_deg, s.max_tilt_deg);
+        std::printf("  observed surface %zu points (first hit per 5 cm cube, truth/observed.ply), "
+                    "%.2f s\n", s.observed_points, s.observed_seconds);
         std::printf("  wall time        %.1f s\n", s.wall_seconds);
         return 0;
       };

@@ -66,7 +66,24 @@ ReconstructionSamples samplesFromCloud(const PointCloud& cloud, double cell_m, s
 Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
                     const ReconstructionSamples& rec, const TriangleMesh& truth_mesh,
                     const TruthDescription& desc, const EvaluationParams& p, Progress& progress) {
+  return evaluate(result, truth, rec, truth_mesh, desc, nullptr, p, progress);
+}
+
+Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
+                    const ReconstructionSamples& rec, const TriangleMesh& truth_mesh,
+                    const TruthDescription& desc, const ObservedPoints* observed,
+                    const EvaluationParams& p, Progress& progress) {
   Evaluation ev;
+  if (observed) {
+    ev.observed_points = observed->points.size();
+    ev.observed_lidar_points = observed->lidar;
+    ev.observed_sonar_points = observed->sonar;
+    if (observed->points.empty())
+      ev.observed_note = "the observed truth surface holds no point: observed_pct is 0 and "
+                         "mesh_completeness_observed_pct null";
+  } else {
+    ev.observed_note = "no observed truth surface given: observed_pct and mesh_completeness_observed_pct are null";
+  }
   ev.mesh_source = rec.source;
   ev.structure_rule = desc.structure_rule;
   ev.declared_lengths = desc.declared_lengths;
@@ -84,7 +101,9 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
                  [&](const Eigen::Vector3f& q) { return align * q; });
   ev.reconstruction_samples = pts.size();
 
-  ev.surface = computeSurfaceMetrics(pts, truth_mesh, desc.structure_faces, p.surface, progress);
+  // Observed points are in the truth (structure) frame already: no alignment.
+  ev.surface = computeSurfaceMetrics(pts, truth_mesh, desc.structure_faces,
+                                     observed ? &observed->points : nullptr, p.surface, progress);
 
   // Characteristic lengths (truth.json's definitions, above the waterline): the truth
   // surface and the reconstruction samples nearest to above-water structure, measured by
@@ -143,7 +162,20 @@ Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& missi
       source == "mesh.ply" ? samplesFromMesh(readPlyMesh(surface_file), p.mesh_sample_spacing_m, source)
                            : samplesFromCloud(readPlyCloud(surface_file), p.cloud_thin_cell_m, source);
 
-  Evaluation ev = evaluate(result, truth, rec, truth_mesh, desc, p, progress);
+  // The observed truth surface, when the simulator recorded it (older missions and real
+  // data have none: the observed figures are then null and `details` says why).
+  std::optional<ObservedPoints> observed;
+  const fs::path observed_file = truth_dir / "observed.ply";
+  if (fs::exists(observed_file)) {
+    progress.message("reading " + observed_file.string());
+    observed = readObservedPly(observed_file);
+  }
+  Evaluation ev = evaluate(result, truth, rec, truth_mesh, desc, observed ? &*observed : nullptr, p, progress);
+  if (observed)
+    ev.observed_file = "truth/observed.ply";
+  else
+    ev.observed_note = "truth/observed.ply absent (mission simulated before the observed surface was recorded, "
+                       "or not simulated): observed_pct and mesh_completeness_observed_pct are null";
   if (ev.trajectory.poses.size() == 0)
     throw InputError(result_traj, "no pose's time stamp lies within the truth trajectory's time span (" +
                                       truth_traj.string() + ")");

@@ -11,6 +11,7 @@
 
 #include "core/common/progress.hpp"
 #include "core/eval/characteristic_lengths.hpp"
+#include "core/eval/observed_points.hpp"
 #include "core/eval/relative_pose_error.hpp"
 #include "core/eval/surface_metrics.hpp"
 #include "core/eval/trajectory_error.hpp"
@@ -52,6 +53,12 @@ struct Evaluation {
   CharacteristicLengths truth_lengths;              // same estimator on the truth surface
   std::optional<CharacteristicLengths> declared_lengths;  // truth.json, for reference
   std::optional<double> ratio_error_pct;
+  // Observed truth surface (truth/observed.ply; docs/metrics.md): the file used, its
+  // point counts, or (observed_file empty) why observed_pct and
+  // mesh_completeness_observed_pct are null.
+  std::string observed_file;
+  std::size_t observed_points = 0, observed_lidar_points = 0, observed_sonar_points = 0;
+  std::string observed_note;
 };
 
 // In-memory evaluation. When no result pose matches the truth in time there is no
@@ -60,10 +67,15 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
                     const ReconstructionSamples& reconstruction, const TriangleMesh& truth_mesh,
                     const TruthDescription& truth_description, const EvaluationParams& p,
                     Progress& progress);
+// The same with the observed truth surface (truth frame); nullptr: observed figures null.
+Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
+                    const ReconstructionSamples& reconstruction, const TriangleMesh& truth_mesh,
+                    const TruthDescription& truth_description, const ObservedPoints* observed,
+                    const EvaluationParams& p, Progress& progress);
 
 // Reads RESULT_DIR (trajectory.tum; mesh.ply, else dense.ply, else map.ply) and
-// MISSION_DIR/truth (trajectory.tum, structure.ply, truth.json). Missing or bad files
-// throw InputError naming the file.
+// MISSION_DIR/truth (trajectory.tum, structure.ply, truth.json; observed.ply when
+// present). Missing or bad files throw InputError naming the file.
 Evaluation evaluateDirectories(const std::filesystem::path& result_dir,
                                const std::filesystem::path& mission_dir, const EvaluationParams& p,
                                Progress& progress);

@@ -14,13 +14,17 @@ json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); 
 json surfaceKeys(const SurfaceStats& s) {
   return {{"mesh_accuracy_mean_m", opt(s.accuracy_mean_m)},
           {"mesh_accuracy_p95_m", opt(s.accuracy_p95_m)},
-          {"mesh_completeness_pct", opt(s.completeness_pct)}};
+          {"mesh_completeness_pct", opt(s.completeness_pct)},
+          {"observed_pct", opt(s.observed_pct)},
+          {"mesh_completeness_observed_pct", opt(s.completeness_observed_pct)}};
 }
 
 json surfaceDetails(const SurfaceStats& s) {
   return {{"accuracy_samples", s.accuracy_samples},
           {"completeness_samples", s.completeness_samples},
-          {"truth_area_m2", s.truth_area_m2}};
+          {"truth_area_m2", s.truth_area_m2},
+          {"observed_samples", s.observed_samples},
+          {"observed_complete_samples", s.observed_complete_samples}};
 }
 
 json ate(const AteStats& a) {
@@ -65,6 +69,11 @@ json metricsJson(const Evaluation& ev) {
   d["surface"] = {{"all", surfaceDetails(ev.surface.all)},
                   {"above", surfaceDetails(ev.surface.above)},
                   {"below", surfaceDetails(ev.surface.below)}};
+  d["observed"] = {{"file", ev.observed_file.empty() ? json(nullptr) : json(ev.observed_file)},
+                   {"points", ev.observed_points},
+                   {"lidar_points", ev.observed_lidar_points},
+                   {"sonar_points", ev.observed_sonar_points},
+                   {"note", ev.observed_note.empty() ? json(nullptr) : json(ev.observed_note)}};
   d["lengths_reconstruction"] = lengths(ev.reconstruction_lengths);
   d["lengths_truth_measured"] = lengths(ev.truth_lengths);
   d["lengths_truth_declared"] = ev.declared_lengths ? lengths(*ev.declared_lengths) : json(nullptr);

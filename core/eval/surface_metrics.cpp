@@ -49,12 +49,20 @@ void accuracy(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, cons
 }
 
 void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, const TriangleMesh& truth,
-                  const std::vector<std::uint8_t>& structure, const SurfaceMetricsParams& p,
-                  Progress& progress) {
+                  const std::vector<std::uint8_t>& structure, const std::vector<Eigen::Vector3f>* observed,
+                  const SurfaceMetricsParams& p, Progress& progress) {
   const SurfaceSamples samples = sampleSurface(truth, p.truth_spacing_m, structure);
   const PointNeighbours nn(rec);
   const std::vector<float> d = nn.nearestDistance(samples.points, progress);
-  std::size_t n[3] = {0, 0, 0}, hit[3] = {0, 0, 0};
+  // A truth sample is observed when an observed hit lies within the same tolerance as
+  // completeness (docs/metrics.md, "Observed surface").
+  std::vector<float> d_obs;
+  if (observed) {
+    progress.setStage("evaluate: observed surface");
+    const PointNeighbours obs(*observed);
+    d_obs = obs.nearestDistance(samples.points, progress);
+  }
+  std::size_t n[3] = {0, 0, 0}, hit[3] = {0, 0, 0}, seen[3] = {0, 0, 0}, seen_hit[3] = {0, 0, 0};
   for (std::size_t i = 0; i < d.size(); ++i) {
     const int k = submerged(truth, samples.face[i]) ? kBelow : kAbove;
     const bool close = d[i] <= p.completeness_threshold_m;
@@ -62,6 +70,12 @@ void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, 
     ++n[k];
     hit[kAll] += close;
     hit[k] += close;
+    if (observed && d_obs[i] <= p.completeness_threshold_m) {
+      ++seen[kAll];
+      ++seen[k];
+      seen_hit[kAll] += close;
+      seen_hit[k] += close;
+    }
   }
   // Areas per part from the faces themselves (exact), not from sample counts.
   for (std::size_t f = 0; f < truth.faces.size(); ++f) {
@@ -78,6 +92,12 @@ void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, 
     SurfaceStats& s = part(out, k);
     s.completeness_samples = n[k];
     if (n[k] > 0) s.completeness_pct = 100.0 * static_cast<double>(hit[k]) / static_cast<double>(n[k]);
+    if (!observed) continue;
+    s.observed_samples = seen[k];
+    s.observed_complete_samples = seen_hit[k];
+    if (n[k] > 0) s.observed_pct = 100.0 * static_cast<double>(seen[k]) / static_cast<double>(n[k]);
+    if (seen[k] > 0)
+      s.completeness_observed_pct = 100.0 * static_cast<double>(seen_hit[k]) / static_cast<double>(seen[k]);
   }
 }
 
@@ -99,6 +119,14 @@ SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconst
                                      const TriangleMesh& truth,
                                      const std::vector<std::uint8_t>& structure_faces,
                                      const SurfaceMetricsParams& p, Progress& progress) {
+  return computeSurfaceMetrics(reconstruction, truth, structure_faces, nullptr, p, progress);
+}
+
+SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
+                                     const TriangleMesh& truth,
+                                     const std::vector<std::uint8_t>& structure_faces,
+                                     const std::vector<Eigen::Vector3f>* observed,
+                                     const SurfaceMetricsParams& p, Progress& progress) {
   truth.checkConsistent();
   if (!structure_faces.empty() && structure_faces.size() != truth.faces.size())
     throw UsageError("computeSurfaceMetrics: structure face mask size differs from the truth mesh");
@@ -109,7 +137,7 @@ SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconst
   progress.setStage("evaluate: accuracy");
   accuracy(out, reconstruction, truth, structure_faces, progress);
   progress.setStage("evaluate: completeness");
-  completeness(out, reconstruction, truth, structure_faces, p, progress);
+  completeness(out, reconstruction, truth, structure_faces, observed, p, progress);
   return out;
 }
 

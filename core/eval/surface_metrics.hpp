@@ -3,7 +3,8 @@
 //  - accuracy: distance from every reconstruction sample (points of a cloud, or uniform
 //    samples of a mesh) to the nearest truth triangle; mean and 95th percentile;
 //  - completeness: share of the truth structure's surface (uniform samples) whose
-//    nearest reconstruction sample is within threshold_m (0.10 m, CONTRACT.md).
+//    nearest reconstruction sample is within threshold_m (0.10 m, CONTRACT.md);
+//  - optionally, the share of it the sensors observed and completeness over that share.
 // Both are split above / below the waterline by the truth faces' `submerged` flag:
 // accuracy by the nearest truth face, completeness by the face the truth sample lies on.
 #include <Eigen/Core>
@@ -30,6 +31,12 @@ struct SurfaceStats {
   std::size_t completeness_samples = 0;
   std::optional<double> completeness_pct;  // empty when the truth has no such surface
   double truth_area_m2 = 0;
+  // With the observed truth surface (truth/observed.ply): truth samples within
+  // threshold_m of an observed point, and those of them also within threshold_m of the
+  // reconstruction. Both percentages are empty without observed points (or samples).
+  std::size_t observed_samples = 0, observed_complete_samples = 0;
+  std::optional<double> observed_pct;                    // 100 observed / completeness_samples
+  std::optional<double> completeness_observed_pct;       // 100 observed_complete / observed
 };
 
 struct SurfaceMetrics {
@@ -48,6 +55,13 @@ struct SurfaceMetrics {
 SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
                                      const TriangleMesh& truth,
                                      const std::vector<std::uint8_t>& structure_faces,
+                                     const SurfaceMetricsParams& p, Progress& progress);
+// The same, plus the observed-surface figures when `observed` (points in the truth
+// frame, e.g. truth/observed.ply) is given; nullptr leaves them empty.
+SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
+                                     const TriangleMesh& truth,
+                                     const std::vector<std::uint8_t>& structure_faces,
+                                     const std::vector<Eigen::Vector3f>* observed,
                                      const SurfaceMetricsParams& p, Progress& progress);
 
 // Linear-interpolation percentile (Hyndman & Fan type 7, numpy's default) of v, q in [0, 100].

@@ -30,7 +30,7 @@ struct Slot {
 PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float>& reflectivity,
                              const LidarSpec& spec, const Pose& T_sl, const WaterPlane& water,
                              std::uint64_t seed, std::uint64_t scan_index,
-                             LidarScanStats* stats) {
+                             LidarScanStats* stats, std::vector<Eigen::Vector3f>* exact_hits) {
   const std::vector<double> elev = spec.elevationsDeg();
   const int L = static_cast<int>(elev.size());
   const int A = spec.azimuth_steps;
@@ -45,6 +45,7 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
   const float h0 = static_cast<float>(water.height(T_sl.translation()));
   const std::uint64_t stream = scan_index * 4;
   std::vector<Slot> slots(static_cast<std::size_t>(A) * L);
+  std::vector<Eigen::Vector3f> exact(exact_hits ? slots.size() : 0);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, A, 16), [&](const tbb::blocked_range<int>& r) {
     Eigen::Vector3f o[16], d_s[16], d_l[16];
@@ -84,6 +85,7 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
             inten += 0.02f * static_cast<float>(counterNormal(seed, stream + 2, ray));
             const Eigen::Vector3f p = range * d_l[k];
             s = {p.x(), p.y(), p.z(), std::clamp(inten, 0.005f, 1.0f), 1};
+            if (exact_hits) exact[ray] = o[k] + hits[k].t * d_s[k];
           } else if (t_water[k] < spec.spurious_max_range_m && t_water[k] >= spec.min_range_m &&
                      counterUniform(seed, stream + 1, ray) < spec.spurious_water_prob) {
             // Sparse spurious return from the water surface (foam, specular glints).
@@ -103,11 +105,17 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
   for (const Slot& s : slots) count += s.kind != 0;
   cloud.reserve(count);
   cloud.intensity.reserve(count);
-  for (const Slot& s : slots) {
+  if (exact_hits) {
+    exact_hits->clear();
+    exact_hits->reserve(count);
+  }
+  for (std::size_t ray = 0; ray < slots.size(); ++ray) {
+    const Slot& s = slots[ray];
     if (s.kind == 0) continue;
     cloud.points.emplace_back(s.x, s.y, s.z);
     cloud.intensity.push_back(s.intensity);
     spurious += s.kind == 2;
+    if (exact_hits && s.kind == 1) exact_hits->push_back(exact[ray]);
   }
   if (stats) {
     stats->rays = slots.size();

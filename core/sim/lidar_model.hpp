@@ -42,10 +42,13 @@ struct LidarScanStats {
 
 // One revolution from the sensor pose T_structure_lidar. Points in the LiDAR frame,
 // intensity in [0, 1]; point order: azimuth-major, lasers top to bottom. Noise depends
-// only on (seed, scan_index, ray), never on thread scheduling.
+// only on (seed, scan_index, ray), never on thread scheduling. exact_hits (optional):
+// the noise-free hit point on the structure mesh (structure frame) of every structure
+// return in the cloud, in the cloud's order; spurious water returns have none.
 PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float>& reflectivity,
                              const LidarSpec& spec, const Pose& T_structure_lidar,
                              const WaterPlane& water, std::uint64_t seed,
-                             std::uint64_t scan_index, LidarScanStats* stats = nullptr);
+                             std::uint64_t scan_index, LidarScanStats* stats = nullptr,
+                             std::vector<Eigen::Vector3f>* exact_hits = nullptr);
 
 }  // namespace wl::sim

@@ -12,6 +12,7 @@
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 #include "core/sim/mission_truth.hpp"
+#include "core/sim/observed_surface.hpp"
 #include "core/sim/ray_caster.hpp"
 #include "core/sim/scene.hpp"
 #include "core/sim/sea_state.hpp"
@@ -126,8 +127,13 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
 
   SimSummary sum;
   MissionTruth truth;
+  ObservedSurface observed;  // truth/observed.ply (docs/formats.md)
   std::vector<std::size_t> points;
-  double cast_s = 0;
+  double cast_s = 0, observed_s = 0;
+  std::vector<Eigen::Vector3f> exact_hits;
+  const auto since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   for (std::size_t k = 0; k < n_scans; ++k) {
     progress.update(k, total_work, "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(n_scans));
     const double t = static_cast<double>(k) / lidar.rate_hz;
@@ -138,8 +144,13 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     const auto c0 = std::chrono::steady_clock::now();
     LidarScanStats st;
     PointCloud cloud = simulateLidarScan(structure, scene.reflectivity, lidar, T_sl,
-                                         waterInStructure(T_ws, level), o.seed, k, &st);
-    cast_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+                                         waterInStructure(T_ws, level), o.seed, k, &st, &exact_hits);
+    cast_s += since(c0);
+    // The observed truth surface: exact hits of the returns written below, structure
+    // frame (the scene is ray cast in it), first hit per cube in scan and ray order.
+    const auto c1 = std::chrono::steady_clock::now();
+    observed.add(exact_hits, PointSource::Lidar);
+    observed_s += since(c1);
     cloud.timestamp_s = t;
     const std::string rel = "lidar/" + numbered(static_cast<int>(k), "pcd");
     writePcd(o.out / rel, cloud, PcdEncoding::Binary);
@@ -174,7 +185,10 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
       tg.T_structure_sonar = scene.motion.at(t, level).inverse() * tg.T_world_sonar;
       tg.water_level_m = level;
       SonarPingStats st;
-      SonarPing ping = simulateSonarPing(sonar, tg, o.seed, k, &st);
+      SonarPing ping = simulateSonarPing(sonar, tg, o.seed, k, &st, &exact_hits);
+      const auto c1 = std::chrono::steady_clock::now();
+      observed.add(exact_hits, PointSource::Sonar);
+      observed_s += since(c1);
       ping.t = t;
       const std::string rel = "sonar/" + numbered(static_cast<int>(k), "pgm");
       writeSonarPgm(o.out / rel, ping);
@@ -209,6 +223,11 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   sum.max_tilt_deg = track.maxTiltDeg();
 
   truth.points_per_scan = points;
+  const auto c_truth = std::chrono::steady_clock::now();
+  observed.write(o.out / "truth/observed.ply");
+  observed_s += since(c_truth);
+  sum.observed_points = observed.size();
+  sum.observed_seconds = observed_s;
   writeTruth(o.out, o, scene, sea, rig, lidar, sonar, sonar_first_s, sonar_ppm, sum, truth);
   // mission.json last: a mission is complete only once it exists.
   writeMissionJson(m);

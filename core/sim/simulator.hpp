@@ -41,6 +41,10 @@ struct SimSummary {
   std::size_t points_min = 0, points_median = 0, points_max = 0;
   std::size_t empty_scans = 0;  // "nearly empty": fewer returns than emptyThreshold()
   std::size_t spurious_points = 0;
+  // truth/observed.ply: points kept (one per 5 cm cube) and the time spent thinning the
+  // exact hits and writing the file (part of wall_seconds).
+  std::size_t observed_points = 0;
+  double observed_seconds = 0;
   double path_length_m = 0, max_cross_track_m = 0, max_roll_deg = 0, max_tilt_deg = 0;
   // A scan is nearly empty when fewer than 0.5 % of its rays return (1280 points for
   // 64 x 4000 rays), e.g. when a wake tilts the sensor towards the sky.

@@ -52,7 +52,9 @@ SonarPing sonarBackground(const SonarModel& m, std::uint64_t seed) {
 }
 
 SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::uint64_t seed,
-                            std::uint64_t ping_index, SonarPingStats* stats) {
+                            std::uint64_t ping_index, SonarPingStats* stats,
+                            std::vector<Eigen::Vector3f>* structure_hits) {
+  if (structure_hits) structure_hits->clear();
   std::vector<float> energy(static_cast<std::size_t>(m.range_bins) * m.beams, 0.0f);
   const double bin_m = (m.range_max_m - m.range_min_m) / m.range_bins;
   const double spacing_deg = m.fan_deg / m.beams;
@@ -79,9 +81,11 @@ SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::ui
         if (t_max <= m.range_min_m) continue;  // the surface is not a target
         RayHit best;
         float strength = 0;
+        Eigen::Vector3f ds_f = Eigen::Vector3f::Zero();
         if (tg.structure) {
           const Eigen::Vector3d ds = Rs * d;
-          best = tg.structure->castOne(os.cast<float>(), ds.cast<float>(), static_cast<float>(t_max));
+          ds_f = ds.cast<float>();
+          best = tg.structure->castOne(os.cast<float>(), ds_f, static_cast<float>(t_max));
           if (best.hit()) {
             best.normal = (Rs.transpose() * best.normal.cast<double>()).cast<float>();
             strength = 1.0f;
@@ -97,6 +101,7 @@ SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::ui
         }
         if (!best.hit() || best.t < m.range_min_m) continue;
         (strength == 1.0f ? st.structure_hits : st.seabed_hits)++;
+        if (structure_hits && strength == 1.0f) structure_hits->push_back(os.cast<float>() + best.t * ds_f);
         const double cos_inc = std::abs(best.normal.cast<double>().dot(d));
         const float e = strength * static_cast<float>(0.2 + 0.8 * cos_inc) / rays_per_beam;
         // Pulse spread over neighbouring bins, and side-lobe leakage to nearby beams.

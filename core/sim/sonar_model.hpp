@@ -8,6 +8,7 @@
 // with a little beam side-lobe leakage). The water surface is not a target.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/geometry/pose.hpp"
 #include "core/io/sonar_ping.hpp"
@@ -45,10 +46,13 @@ struct SonarPingStats {
 };
 
 // ping_index keys the speckle; the background ping is the noise alone (nothing in
-// range), with its own key.
+// range), with its own key. structure_hits (optional): the exact point (structure
+// frame) of every ray whose echo in the ping comes from the structure (nearer than the
+// sea bed, within range), in ray order.
 SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& targets,
                             std::uint64_t seed, std::uint64_t ping_index,
-                            SonarPingStats* stats = nullptr);
+                            SonarPingStats* stats = nullptr,
+                            std::vector<Eigen::Vector3f>* structure_hits = nullptr);
 SonarPing sonarBackground(const SonarModel& m, std::uint64_t seed);
 
 }  // namespace wl::sim

@@ -6,3 +6,4 @@ waterline_test(test_eval_lengths SOURCES test_characteristic_lengths.cpp LIBS wl
 waterline_test(test_eval_cli SOURCES test_evaluate_cli.cpp LIBS wl_eval nlohmann_json::nlohmann_json LABELS eval cli)
 # The end-to-end test runs the real executable.
 add_dependencies(test_eval_cli waterline-cli)
+waterline_test(test_eval_observed SOURCES test_observed_surface.cpp LIBS wl_eval LABELS eval)

@@ -150,6 +150,74 @@ class TestEvaluateCli : public QObject {
     QCOMPARE(readJson(result / "metrics.json")["mesh_source"].get<std::string>(), std::string("dense.ply"));
   }
 
+  // truth/observed.ply (docs/metrics.md, "Observed surface"): observed points on the
+  // whole wall above the water (x = 0, z 0 .. 5). Observed truth samples: the wall's 50
+  // m^2 above, plus the strips within 0.10 m of those points on the deck (x > -0.10: 1
+  // m^2 of its 30) and on the submerged wall (z > -0.10: 1 m^2 of 50). The result is the
+  // truth itself (identity map frame), so everything observed is reproduced. Without the
+  // file the keys are null and details say why; a damaged one is exit 3 naming it.
+  void observedSurface() {
+    const fs::path root = test::scratchDir("eval_cli_observed");
+    const Mission m = makeMission(root / "mission");
+    const fs::path result = root / "result";
+    fs::create_directories(result);
+    writeTum(result / "trajectory.tum", m.truth);
+    TriangleMesh rec;
+    for (std::size_t f = 0; f < m.mesh.faces.size(); ++f) {
+      const auto& ix = m.mesh.faces[f];
+      if (m.mesh.vertices[ix[0]].z() < -5.5f) continue;  // not the sea bed
+      const int base = static_cast<int>(rec.vertices.size());
+      for (int k = 0; k < 3; ++k) rec.vertices.push_back(m.mesh.vertices[ix[k]]);
+      rec.faces.emplace_back(base, base + 1, base + 2);
+    }
+    writePlyMesh(result / "mesh.ply", rec);
+    PointCloud obs;
+    for (int i = 0; i <= 200; ++i)  // 0.05 m grid: every wall point within 0.035 m of one
+      for (int k = 0; k <= 100; ++k) {
+        obs.points.emplace_back(0.0f, 0.05f * float(i), 0.05f * float(k));
+        obs.source.push_back(0);
+      }
+    const fs::path obs_file = m.dir / "truth" / "observed.ply";
+    writePlyCloud(obs_file, obs);
+
+    Run r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("observed by sensors") && r.out.contains("completeness of obs."), qPrintable(r.out));
+    nlohmann::json j = readJson(result / "metrics.json");
+    // Areas are sampled one per (0.05 m)^2, each strip within a few samples (400 per m^2)
+    // of its area: 0.2 points asserted.
+    QVERIFY2(std::abs(j["above"]["observed_pct"].get<double>() - 100.0 * 51 / 80) < 0.2, qPrintable(QString::fromStdString(j.dump())));
+    QVERIFY(std::abs(j["below"]["observed_pct"].get<double>() - 100.0 * 1 / 50) < 0.2);
+    QVERIFY(std::abs(j["observed_pct"].get<double>() - 100.0 * 52 / 130) < 0.2);
+    for (const auto* part : {&j, &j["above"], &j["below"]}) {
+      QCOMPARE((*part)["mesh_completeness_observed_pct"].get<double>(), 100.0);
+      QCOMPARE((*part)["mesh_completeness_pct"].get<double>(), 100.0);
+    }
+    QCOMPARE(j["details"]["observed"]["file"].get<std::string>(), std::string("truth/observed.ply"));
+    QCOMPARE(j["details"]["observed"]["points"].get<std::size_t>(), obs.size());
+    QVERIFY(j["details"]["observed"]["note"].is_null());
+
+    fs::remove(obs_file);  // an older mission: keys present, null, and why
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 0);
+    j = readJson(result / "metrics.json");
+    for (const auto* part : {&j, &j["above"], &j["below"]}) {
+      QVERIFY(part->contains("observed_pct") && (*part)["observed_pct"].is_null());
+      QVERIFY(part->contains("mesh_completeness_observed_pct") && (*part)["mesh_completeness_observed_pct"].is_null());
+      QCOMPARE((*part)["mesh_completeness_pct"].get<double>(), 100.0);
+    }
+    QVERIFY(j["details"]["observed"]["file"].is_null());
+    QVERIFY(j["details"]["observed"]["note"].get<std::string>().find("absent") != std::string::npos);
+
+    writePlyCloud(obs_file, obs);  // truncated: exit 3, the file and the byte named
+    fs::resize_file(obs_file, fs::file_size(obs_file) - 7);
+    fs::remove(result / "metrics.json");
+    r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.exit_code, 3);
+    QVERIFY2(r.err.contains("observed.ply") && r.err.contains("at byte"), qPrintable(r.err));
+    QVERIFY(!fs::exists(result / "metrics.json"));
+  }
+
   // Missing inputs are bad input (exit 3) and the message names the missing file.
   void missingFilesExit3() {
     const fs::path root = test::scratchDir("eval_cli_missing");

@@ -1,17 +1,23 @@
 // Geometry of the simulator against analytic answers: primitives (volumes, outward
 // orientation), the waterline split, Embree ranges, the LiDAR's range noise and
-// inverted field of view, the water surface, and the sonar's echo / noise floor.
+// inverted field of view, the water surface, the sonar's echo / noise floor, and the
+// exact hit points behind truth/observed.ply with their 5 cm thinning.
 #include <QtTest/QtTest>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "core/sim/lidar_model.hpp"
+#include "core/io/ply.hpp"
 #include "core/sim/mesh_builder.hpp"
+#include "core/sim/observed_surface.hpp"
 #include "core/sim/ray_caster.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/sim/sonar_model.hpp"
+#include "tests/common/test_support.hpp"
 
 using namespace wl;
 using namespace wl::sim;
@@ -29,6 +35,13 @@ Eigen::Isometry3d at(double x, double y, double z) {
   p.translation() = Eigen::Vector3d(x, y, z);
   return p;
 }
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+namespace fs = std::filesystem;
 }  // namespace
 
 class TestSimGeometry : public QObject {
@@ -140,6 +153,56 @@ class TestSimGeometry : public QObject {
     QVERIFY2(std::abs(mean) < 0.006, qPrintable(QString::number(mean)));
     QVERIFY2(sd > 0.016 && sd < 0.024, qPrintable(QString::number(sd)));
     for (float i : c.intensity) QVERIFY(i > 0 && i <= 1);
+  }
+
+  // Exact hits: one per structure return, in the structure frame (not the sensor's),
+  // on the wall x = 12 to float rounding (1e-5 m at 12 m), while the returned points
+  // carry the 2 cm range noise in the sensor frame 1.5 m behind.
+  void exactHitsOnAWall() {
+    MeshBuilder b;
+    b.addBox(at(12.5, 0, 0), {1, 40, 40}, 0.6f);
+    RayCaster rc(b.mesh());
+    LidarSpec spec;
+    spec.azimuth_steps = 360;
+    WaterPlane water;
+    water.offset = 50;
+    std::vector<Eigen::Vector3f> exact;
+    const Pose T = poseFromXyzRpyDeg({1.5, 0.5, 0.2}, {0, 0, 10});
+    const PointCloud c = simulateLidarScan(rc, b.reflectivity(), spec, T, water, 7, 0, nullptr, &exact);
+    QVERIFY(c.size() > 500);
+    QCOMPARE(exact.size(), c.size());  // no water within reach: every return is structure
+    double worst_exact = 0, worst_noisy = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      worst_exact = std::max(worst_exact, std::abs(double(exact[i].x()) - 12.0));
+      worst_noisy = std::max(worst_noisy, std::abs((T * c.points[i].cast<double>()).x() - 12.0));
+    }
+    QVERIFY2(worst_exact < 1e-4, qPrintable(QString::number(worst_exact)));
+    QVERIFY(worst_noisy > 0.02);  // the written points do carry noise
+  }
+
+  // First hit per 5 cm cube, floor() cells (so -0.01 and 0.01 differ), file order kept,
+  // and the PLY reads back with x y z and source.
+  void observedThinning() {
+    ObservedSurface o;
+    QVERIFY(o.add({0.01f, 0.01f, 0.01f}, PointSource::Lidar));
+    QVERIFY(!o.add({0.04f, 0.02f, 0.049f}, PointSource::Sonar));  // same cube
+    QVERIFY(o.add({-0.01f, 0.01f, 0.01f}, PointSource::Sonar));   // x cell -1
+    QVERIFY(o.add({0.01f, 0.06f, 0.01f}, PointSource::Lidar));
+    QVERIFY(!o.add({0.02f, 0.07f, 0.03f}, PointSource::Sonar));
+    for (int i = 0; i < 200000; ++i)  // cube centres; grows the table, earlier cells stay known
+      o.add({0.05f * (float(i % 400) + 0.5f) + 10, 0.05f * (float(i / 400) + 0.5f), 3.01f}, PointSource::Lidar);
+    QVERIFY(!o.add({0.03f, 0.03f, 0.03f}, PointSource::Lidar));
+    QCOMPARE(o.size(), std::size_t(3 + 200000));
+    const fs::path file = test::scratchDir("sim_observed_thinning") / "observed.ply";
+    o.write(file);
+    const PointCloud back = readPlyCloud(file);
+    QCOMPARE(back.size(), o.size());
+    QVERIFY(back.points[1] == Eigen::Vector3f(-0.01f, 0.01f, 0.01f));
+    QCOMPARE(back.source[1], std::uint8_t(1));
+    QCOMPARE(back.source[2], std::uint8_t(0));
+    ObservedSurface empty;
+    empty.write(file);
+    QVERIFY(slurp(file).find("property uchar source") != std::string::npos);
   }
 
   void invertedMountFieldOfView() {

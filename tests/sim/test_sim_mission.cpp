@@ -1,11 +1,14 @@
 // Whole simulated missions: they validate with wl::readMission, are byte-for-byte
 // deterministic per seed, their scans put back with the truth poses lie on the truth
 // mesh, tilted-away scans come back nearly empty, and the sonar pings hold the
-// structure above the noise floor. Short missions with fewer azimuth steps keep each
+// structure above the noise floor, and truth/observed.ply holds exact hits on the
+// structure in its own frame. Short missions with fewer azimuth steps keep each
 // case to a few seconds.
 #include <QtTest/QtTest>
+#include <tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -156,6 +159,78 @@ class TestSimMission : public QObject {
       const double median = d[d.size() / 2], p99 = d[d.size() * 99 / 100];
       QVERIFY2(median < 0.02 && p99 < 0.08,
                qPrintable(QString("%1: median %2 p99 %3").arg(scene).arg(median).arg(p99)));
+    }
+  }
+
+  // truth/observed.ply: every point is an exact hit, so it lies on structure.ply (the
+  // float hit point o + t d is ~1e-5 m off at 50 m; 1 mm asserted) in the structure
+  // frame, also for the floating platform, whose structure moves in the world. None lies
+  // on the jetty deck's top face: the LiDAR 1.1 m above the water looks at most 24.8
+  // degrees up and the deck top is at 2.0 m, so no ray meets it from above. The file is
+  // the same bytes with one worker thread as with all of them.
+  void observedSurfaceOnTheStructure() {
+    for (const char* scene : {"jetty", "platform"}) {
+      const fs::path dir = test::scratchDir(std::string("sim_observed_") + scene);
+      SimOptions o = quick(scene, dir, 4);
+      o.duration_s = 3;
+      const SimSummary sum = simulateMission(o, Progress::null());
+      const PointCloud obs = readPlyCloud(dir / "truth/observed.ply");
+      const TriangleMesh mesh = readPlyMesh(dir / "truth/structure.ply");
+      QVERIFY(obs.hasSource());
+      QCOMPARE(obs.size(), sum.observed_points);
+      const auto lidar = std::count(obs.source.begin(), obs.source.end(), std::uint8_t(0));
+      QVERIFY2(lidar > 2000, qPrintable(QString("%1: %2 LiDAR points").arg(scene).arg(lidar)));
+      double worst = 0;
+      for (std::size_t i = 0; i < obs.size(); i += 3)
+        worst = std::max(worst, distanceToMesh(obs.points[i].cast<double>(), mesh));
+      QVERIFY2(worst < 1e-3, qPrintable(QString("%1: worst %2 m").arg(scene).arg(worst)));
+      // Thinned to one point per 5 cm cube.
+      std::vector<std::array<long, 3>> cells;
+      for (const auto& p : obs.points)
+        cells.push_back({std::lround(std::floor(p.x() / 0.05)), std::lround(std::floor(p.y() / 0.05)),
+                         std::lround(std::floor(p.z() / 0.05))});
+      std::sort(cells.begin(), cells.end());
+      QVERIFY(std::adjacent_find(cells.begin(), cells.end()) == cells.end());
+      if (std::string(scene) != "jetty") continue;
+      const auto tj = nlohmann::json::parse(slurp(dir / "truth/truth.json"));
+      const float deck_top = tj.at("structure").at("parameters").at("deck_top_m").get<float>();
+      TriangleMesh deck_top_faces, other_faces;
+      deck_top_faces.vertices = other_faces.vertices = mesh.vertices;
+      for (const auto& f : mesh.faces) {
+        const Eigen::Vector3f a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
+        const bool flat = std::abs(a.z() - deck_top) < 1e-4f && std::abs(b.z() - deck_top) < 1e-4f &&
+                          std::abs(c.z() - deck_top) < 1e-4f;
+        (flat && (b - a).cross(c - a).z() > 0 ? deck_top_faces : other_faces).faces.push_back(f);
+      }
+      QVERIFY(!deck_top_faces.faces.empty());  // the deck slab's top (upward normal)
+      // A point lies on the deck top when it is on it and not also on another face: hits
+      // on the deck's side faces just below the top edge and on railing posts just above
+      // the deck are within 1 mm of the top face too (seen: ~70 in this run).
+      // Sonar points are all below the water (the surface is not a sonar target): the
+      // tide keeps the level within 0.6 m of the mean.
+      const auto onDeckTop = [&](const Eigen::Vector3d& q) {
+        return std::abs(q.z() - deck_top) < 0.01 && distanceToMesh(q, deck_top_faces) < 1e-3 &&
+               distanceToMesh(q, other_faces) > 1e-3;
+      };
+      QVERIFY(onDeckTop({1.0, 1.0, deck_top}) && !onDeckTop({1.0, 4.0, deck_top - 5e-4}));
+      std::size_t on_deck = 0, sonar = 0;
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        if (onDeckTop(obs.points[i].cast<double>())) ++on_deck;
+        if (obs.source[i] == 1) {
+          ++sonar;
+          QVERIFY(obs.points[i].z() < 0.7f);
+        }
+      }
+      QCOMPARE(on_deck, std::size_t(0));
+      QVERIFY2(sonar > 0, "the 3 s jetty run passes a pillar within sonar range");
+      // Independent of the thread count.
+      const fs::path single = test::scratchDir("sim_observed_jetty_1thread");
+      {
+        tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+        o.out = single;
+        simulateMission(o, Progress::null());
+      }
+      QVERIFY(slurp(single / "truth/observed.ply") == slurp(dir / "truth/observed.ply"));
     }
   }
 
