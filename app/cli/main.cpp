@@ -1,5 +1,6 @@
 // waterline-cli: batch front end. Sub-commands live in cmd_<name>.cpp.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -36,7 +37,12 @@ int main(int argc, char** argv) {
     return kUsage;
   } catch (const wl::CancelledError&) {
     std::cerr << "waterline-cli: cancelled\n";
-    return kFailed;
+    // A cancelled PCL Poisson solve cannot be interrupted and may still run on its own
+    // thread (core/surface/poisson.hpp), using PCL's static allocators: leave without
+    // running static destructors under it (that crashed with SIGSEGV instead of exit 4).
+    std::cout.flush();
+    std::fflush(nullptr);
+    std::_Exit(kFailed);
   } catch (const std::exception& e) {
     std::cerr << "waterline-cli: failed: " << e.what() << "\n";
     return kFailed;

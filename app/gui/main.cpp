@@ -13,6 +13,7 @@
 #include <QScreen>
 #include <QTranslator>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "app/gui/demo_source.hpp"
@@ -21,6 +22,7 @@
 #include "app/gui/result_view.hpp"
 #include "app/gui/screenshot.hpp"
 #include "core/common/version.hpp"
+#include "core/surface/poisson.hpp"
 #include "widgets/surface_format.hpp"
 #include "widgets/viewport.hpp"
 
@@ -232,5 +234,13 @@ int main(int argc, char** argv) {
     if (!window.lastLoadError().isEmpty()) return fail(window.lastLoadError(), 3);
     return 0;
   }
-  return QApplication::exec();
+  const int code = QApplication::exec();
+  // A cancelled Poisson solve cannot be interrupted and may still run on its own thread
+  // (core/surface/poisson.hpp); running static destructors under it crashes, so leave
+  // without them, as waterline-cli does after a cancel.
+  if (wl::poissonSolvesRunning() > 0) {
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
 }

@@ -32,6 +32,10 @@ class Progress {
   void checkCancelled() const;
   // Shared flag, e.g. for a SIGINT handler or a GUI Cancel button.
   std::shared_ptr<std::atomic<bool>> cancelFlag() const { return cancelled_; }
+  // Makes this Progress use parent's cancel flag (a sub-progress that reports into its
+  // parent through the callback): checkCancelled() / cancelled() then see parent's
+  // cancel, also on worker threads that do not report.
+  void shareCancellation(const Progress& parent) { cancelled_ = parent.cancelled_; }
 
   // A Progress that reports nothing and can still be cancelled.
   static Progress& null();

@@ -29,7 +29,7 @@ struct UnionFind {
 
 }  // namespace
 
-VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach) {
+VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach, const Progress& progress) {
   if (reach < 1) throw UsageError("voxelComponents: reach must be at least 1, got " + std::to_string(reach));
   const std::size_t n = keys.size();
   std::unordered_map<std::uint64_t, std::uint32_t> index;
@@ -43,6 +43,7 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
   // together with their opposites they are the whole neighbourhood.
   const int r = reach;
   for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 0x1FFF) == 0) progress.checkCancelled();  // 8192 voxels: ~1-30 ms (reach 1-3)
     const int x = int(keys[i] & 0xFFFF), y = int((keys[i] >> 16) & 0xFFFF), z = int((keys[i] >> 32) & 0xFFFF);
     for (int dx = 0; dx <= r; ++dx)
       for (int dy = -r; dy <= r; ++dy)
@@ -68,10 +69,10 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
 }
 
 std::size_t keepLargeComponents(const std::vector<std::uint64_t>& keys, std::size_t min_voxels,
-                                int reach, std::vector<char>& keep) {
+                                int reach, std::vector<char>& keep, const Progress& progress) {
   keep.assign(keys.size(), 1);
   if (min_voxels <= 1) return 0;
-  const VoxelComponents c = voxelComponents(keys, reach);
+  const VoxelComponents c = voxelComponents(keys, reach, progress);
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (c.component_size[c.label[i]] < min_voxels) {

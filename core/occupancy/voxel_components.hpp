@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/common/progress.hpp"
+
 namespace wl {
 
 // Voxel key packed as x | y << 16 | z << 32 (OctoMap's 16-bit key per axis; the layout
@@ -25,12 +27,15 @@ struct VoxelComponents {
 };
 
 // Duplicate keys are allowed (they join the same component and count once each).
-// reach >= 1 (UsageError otherwise).
-VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach = 1);
+// reach >= 1 (UsageError otherwise). progress: checked for cancellation every few
+// thousand voxels (CancelledError); nothing is reported.
+VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach = 1,
+                                const Progress& progress = Progress::null());
 
 // keep[i] = voxel i lies in a component of at least min_voxels voxels (min_voxels <= 1:
 // every voxel is kept). Returns the number of voxels dropped.
 std::size_t keepLargeComponents(const std::vector<std::uint64_t>& keys, std::size_t min_voxels,
-                                int reach, std::vector<char>& keep);
+                                int reach, std::vector<char>& keep,
+                                const Progress& progress = Progress::null());
 
 }  // namespace wl

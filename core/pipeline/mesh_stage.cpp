@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "core/pipeline/dense_scans.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
+#include "core/surface/cell_thinning.hpp"
 
 namespace wl {
 namespace {
@@ -39,7 +41,9 @@ class PhasedProgress {
           }
           outer_.update(static_cast<std::uint64_t>((lo_ + (hi_ - lo_) * std::min(f, 1.0)) * 1000),
                         1000, text);
-        }) {}
+        }) {
+    inner_.shareCancellation(outer_);  // checkCancelled() in the phases sees the stage's cancel
+  }
   PhasedProgress(const PhasedProgress&) = delete;
   PhasedProgress& operator=(const PhasedProgress&) = delete;
 
@@ -93,6 +97,8 @@ struct MesherInput {
   std::size_t occupied_voxels = 0;        // at the threshold (occupancy.ply)
   std::size_t unhit_voxels = 0;           // left out: no ray ended in them
   std::size_t small_cluster_voxels = 0;   // left out: mesh_min_cluster_voxels
+  std::size_t filtered_points = 0;        // filtered_dense: dense points in surface voxels
+  double thinning_cell_m = 0;             // filtered_dense: their thinning cell
   double read_s = 0, normals_s = 0;
 };
 
@@ -109,12 +115,14 @@ struct SurfaceVoxels {
   std::vector<std::uint64_t> keys;
 };
 SurfaceVoxels surfaceVoxels(StageContext& ctx, const ViewDirections& dirs, MesherInput& in) {
+  ctx.progress.checkCancelled();
   const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
   const PointCloud occ = readPlyCloud(ctx.upstream(kStageOccupancyExport).dir / "occupancy.ply");
   in.occupied_voxels = occ.size();
   SurfaceVoxels hit;
   hit.centres.reserve(occ.size());
   hit.keys.reserve(occ.size());
+  ctx.progress.checkCancelled();
   for (const auto& c : occ.points) {
     std::uint64_t k = 0;
     if (!keys.key(c, k) || !dirs.count(k)) {
@@ -127,7 +135,7 @@ SurfaceVoxels surfaceVoxels(StageContext& ctx, const ViewDirections& dirs, Meshe
   std::vector<char> keep;
   const auto min_cluster = static_cast<std::size_t>(ctx.params.getInt("mesh_min_cluster_voxels"));
   in.small_cluster_voxels =
-      keepLargeComponents(hit.keys, min_cluster, ctx.params.getInt("mesh_cluster_reach_voxels"), keep);
+      keepLargeComponents(hit.keys, min_cluster, ctx.params.getInt("mesh_cluster_reach_voxels"), keep, ctx.progress);
   if (in.small_cluster_voxels == 0) return hit;
   SurfaceVoxels out;
   for (std::size_t i = 0; i < keep.size(); ++i)
@@ -145,7 +153,7 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
   MesherInput in;
   auto t0 = Clock::now();
   phases.phase(0.0, 0.05, "reading occupied voxels");
-  const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
+  const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
   in.cloud.points = surfaceVoxels(ctx, dirs, in).centres;
   in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
@@ -170,8 +178,21 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
   return in;
 }
 
+// Cell of the filtered_dense thinning (docs/pipeline.md "Mesh", thinning): half the
+// occupancy voxel (two samples per voxel along a surface: the finest detail the filter
+// decides on, at the sampling rate Nyquist asks for), for BPA also at most half the
+// smallest ball radius (samples well within one ball: it must not fall through).
+double denseThinningCell(const ParameterSet& p, const MeshParams& mp) {
+  double cell_m = 0.5 * p.getDouble("voxel_m");
+  if (mp.mesher == Mesher::BallPivoting && !mp.radii_m.empty())
+    cell_m = std::min(cell_m, 0.5 * *std::min_element(mp.radii_m.begin(), mp.radii_m.end()));
+  return cell_m;
+}
+
 // mesh_input = filtered_dense: the dense points whose voxel is occupied at the threshold,
-// each normal facing its own scan's sensor origin.
+// thinned to one centroid per cell of denseThinningCell() (the cloud streamed scan by
+// scan is never held in full), each normal facing the mean direction toward the sensors
+// that saw the cell's points.
 MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
                                const MeshParams& mp, PhasedProgress& phases) {
   MesherInput in;
@@ -180,31 +201,44 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
   const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
   std::unordered_set<std::uint64_t> occupied;
   {
-    const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin");
+    const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
+    read.checkCancelled();
     const SurfaceVoxels sv = surfaceVoxels(ctx, dirs, in);
     occupied.insert(sv.keys.begin(), sv.keys.end());
   }
-  std::vector<std::uint32_t> origin_index;
+  CellThinning thin(denseThinningCell(ctx.params, mp));
   DenseScanStream stream(ctx.scans, reg.trajectory, reg.used_indices,
                          ctx.params.getDouble("dense_max_range_m"));
   DenseScan scan;
   while (stream.next(scan)) {
     read.update(scan.row, stream.size());
+    const Eigen::Vector3f origin = scan.origin_m.cast<float>();
     std::uint64_t k = 0;
     for (const auto& p : scan.points)
       if (keys.key(p, k) && occupied.count(k)) {
-        in.cloud.points.push_back(p);
-        origin_index.push_back(static_cast<std::uint32_t>(scan.row));
+        ++in.filtered_points;
+        thin.add(p, (origin - p).normalized());
       }
   }
+  read.checkCancelled();
+  CellThinning::Result cells = thin.result();
+  in.cloud.points = std::move(cells.points);
+  in.thinning_cell_m = thin.cellSize();
   in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
   t0 = Clock::now();
   in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.1, 0.25, "normals")).degenerate;
-  std::vector<Eigen::Vector3d> origins;
-  origins.reserve(reg.trajectory.size());
-  for (const auto& s : reg.trajectory) origins.push_back(s.pose.translation());
-  orientNormalsToward(in.cloud, origins, origin_index);
+  std::vector<Eigen::Vector3f> origin(in.cloud.size());
+  for (std::size_t i = 0; i < in.cloud.size(); ++i) {
+    const Eigen::Vector3f& c = in.cloud.points[i];
+    if (cells.view_dirs[i].squaredNorm() > 1e-12f) {
+      origin[i] = c + cells.view_dirs[i].normalized();
+    } else {  // seen from opposite sides in equal measure
+      origin[i] = nearestOrigin(reg.trajectory, c).cast<float>();
+      ++in.orientation_fallbacks;
+    }
+  }
+  orientNormalsToward(in.cloud, origin);
   in.normals_s = secondsSince(t0);
   return in;
 }
@@ -272,6 +306,8 @@ json MeshStage::run(StageContext& ctx) {
           {"occupied_voxels", in.occupied_voxels},
           {"unhit_voxels_dropped", in.unhit_voxels},
           {"small_cluster_voxels_dropped", in.small_cluster_voxels},
+          {"filtered_dense_points", in.filtered_points},
+          {"thinning_cell_m", in.thinning_cell_m},
           {"cleanup",
            {{"merged_vertices", c.merged_vertices},
             {"degenerate_faces", c.degenerate_faces},

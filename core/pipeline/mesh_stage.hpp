@@ -2,10 +2,12 @@
 // Stage "mesh" (seed paper Sec. 4.2, Figs. 13-16): the mesher input is either the
 // occupied voxel centres of occupancy_export (the paper's input, mesh_input =
 // occupied_voxels) or the occupancy-filtered dense cloud (filtered_dense: the dense
-// points whose voxel is occupied at the threshold, streamed from the scans). Normals by
-// local PCA (core/surface), each oriented toward the sensor that saw the point (a voxel
+// points whose voxel is occupied at the threshold, streamed from the scans and thinned
+// to one centroid per cell of half a voxel: core/surface/cell_thinning). Normals by
+// local PCA (core/surface), each oriented toward the sensors that saw the point (a voxel
 // centre: the mean direction toward the sensors whose rays ended in it, recorded by the
-// occupancy stage; a dense point: its scan's sensor origin), then ball pivoting or
+// occupancy stage; a thinned dense point: the mean direction toward the sensor origins
+// of its cell's points), then ball pivoting or
 // screened Poisson and clean-up (core/surface meshCloud). Writes mesh.ply (binary PLY).
 //
 // --export obj,stl (waterline-cli reconstruct) is applied after the run by
@@ -34,7 +36,9 @@ class MeshStage : public Stage {
   }
   // 2: mesher input without never-hit voxels and small clusters (mesh_min_cluster_voxels);
   //    Poisson trimmed no closer than one voxel.
-  std::string revision() const override { return "2"; }
+  // 3: filtered_dense thinned to one centroid per cell of half a voxel (and at most half
+  //    the smallest BPA radius), normals facing the cell's mean view direction.
+  std::string revision() const override { return "3"; }
   std::vector<std::string> outputs() const override { return {"mesh.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

@@ -107,7 +107,7 @@ void writeViewDirections(const fs::path& file, const ViewDirections& dirs) {
   f.commit();
 }
 
-ViewDirections readViewDirections(const fs::path& file) {
+ViewDirections readViewDirections(const fs::path& file, const Progress& progress) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot open");
   char magic[sizeof kViewMagic];
@@ -124,6 +124,7 @@ ViewDirections readViewDirections(const fs::path& file) {
   dirs.reserve(n);
   std::vector<char> rec(kViewRecordBytes);
   for (std::uint64_t i = 0; i < n; ++i) {
+    if ((i & 0xFFFF) == 0) progress.checkCancelled();
     if (!in.read(rec.data(), static_cast<std::streamsize>(rec.size())))
       throw InputError(file, "truncated", sizeof kViewMagic + 8 + i * kViewRecordBytes, i);
     std::uint64_t key;
@@ -181,6 +182,7 @@ json OccupancyStage::run(StageContext& ctx) {
       ctx.progress.update(static_cast<std::uint64_t>((k + f) * 1000), n * 1000,
                           "scan " + std::to_string(k + 1) + "/" + std::to_string(n));
     });
+    scan_progress.shareCancellation(ctx.progress);  // the fusion's own checks see the cancel
     fusion.insertScan(std::span<const Eigen::Vector3f>(scan.points), scan.origin_m, scan_progress);
     const auto tv = Clock::now();
     addViewDirections(fusion.tree(), scan.points, scan.origin_m, op.max_range_m, dirs);

@@ -43,7 +43,9 @@ std::unique_ptr<octomap::OcTree> loadOccupancyTree(const std::filesystem::path& 
 using ViewDirections = std::unordered_map<std::uint64_t, Eigen::Vector3f>;
 std::uint64_t packVoxelKey(std::uint16_t x, std::uint16_t y, std::uint16_t z);
 void writeViewDirections(const std::filesystem::path& file, const ViewDirections& dirs);
-ViewDirections readViewDirections(const std::filesystem::path& file);  // InputError when bad
+// InputError when bad; CancelledError when progress is cancelled (checked while reading).
+ViewDirections readViewDirections(const std::filesystem::path& file,
+                                  const Progress& progress = Progress::null());
 
 class OccupancyStage : public Stage {
  public:

@@ -50,8 +50,12 @@ struct Ticker {
   std::atomic<std::uint64_t> done{0};
   std::mutex mutex;
   std::string message;
+  // Called by every front engine (any thread) every few milliseconds: each caller checks
+  // the cancel flag itself (a worker that never wins the lock still stops promptly; an
+  // exception in a tbb::parallel_for body cancels the other blocks).
   void operator()(std::size_t faces) {
     const std::uint64_t now = done += faces;
+    progress.checkCancelled();
     if (mutex.try_lock()) {
       std::lock_guard lock(mutex, std::adopt_lock);
       progress.update(std::min(now, total), total, message);
@@ -82,6 +86,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   // The points are renumbered in the first grid's (block, cell) order, so that the
   // per-vertex state (edges, flags) of neighbouring points is adjacent in memory; the
   // faces are mapped back to the input indices at the end.
+  progress.checkCancelled();
   auto grid = std::make_unique<surface::PointGrid>(cloud.points, cellFor(radii[0]),
                                                    blockCellsFor(cellFor(radii[0])), cloud.normals);
   const std::vector<Eigen::Vector3f> points = grid->sortedPoints(), normals = grid->sortedNormals();
@@ -92,6 +97,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
 
   for (std::size_t ri = 0; ri < radii.size(); ++ri) {
     const double r = radii[ri];
+    progress.checkCancelled();
     if (ri > 0) {
       grid.reset();
       const float cell_m = cellFor(r);
@@ -150,6 +156,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     result.parallel_s += secondsSince(tp);
 
     // Serial seam pass: the deferred edges and the seeds near block faces, unrestricted.
+    progress.checkCancelled();
     const auto ts = Clock::now();
     std::fill(state.locked.begin(), state.locked.end(), 0);
     const std::size_t before_seam = faces.size();

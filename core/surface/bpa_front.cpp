@@ -16,6 +16,10 @@ constexpr std::size_t kMaxSeedNeighbours = 12;  // nearest free neighbours paire
 // Rotations this close below a full turn count as touching at the start (about 1e-4 rad:
 // near 0 the pseudo-angle below equals tan t / (1 + tan t)).
 constexpr float kWrapPseudoAngle = 1e-4f;
+// Pivots / seed attempts between two ticks. One attempt gathers the points within 2r
+// (up to a few thousand on a dense cloud with a large ball) and costs ~5-300 us, so 32
+// attempts stay well under the 0.1 s between progress reports the project asks for.
+constexpr std::size_t kTickWork = 32;
 
 Eigen::Vector3d d(const Eigen::Vector3f& v) { return v.cast<double>(); }
 
@@ -196,6 +200,13 @@ void FrontEngine::addTriangle(int a, int b, int c) {
   }
 }
 
+void FrontEngine::workDone() {
+  if (++work_since_tick_ < kTickWork) return;
+  work_since_tick_ = 0;
+  tick_(since_tick_);
+  since_tick_ = 0;
+}
+
 // Join onto a used vertex only if it is on the front and both new edges of triangle
 // (b, a, k) either do not exist yet or bound exactly one triangle of the opposite
 // direction (glue); anything else would make an edge non-manifold or flip orientation.
@@ -308,6 +319,7 @@ void FrontEngine::grow() {
       continue;
     }
     pivot(*e, from, to);
+    workDone();
   }
 }
 
@@ -350,6 +362,7 @@ void FrontEngine::seedAndGrow(std::span<const int> candidates) {
     if (s_.used[v] || s_.seed_tried[v]) continue;
     if (block_ >= 0 && s_.locked[v]) continue;
     const bool seeded = trySeed(v);
+    workDone();
     // A restricted engine saw the whole neighbourhood only away from its block's faces.
     if (block_ < 0 || grid_.neighbourhoodInsideBlock(v)) s_.seed_tried[v] = 1;
     if (seeded) {

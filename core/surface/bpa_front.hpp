@@ -91,8 +91,11 @@ struct EdgeKey {
 
 class FrontEngine {
  public:
-  // block < 0: unrestricted (seam pass). The grid must hold the normals. tick() is
-  // called every few hundred triangles (progress and cancellation; it may throw).
+  // block < 0: unrestricted (seam pass). The grid must hold the normals. tick(faces) is
+  // called every few hundred triangles and at least every kTickWork pivots or seed
+  // attempts (with the triangles made since the last call, possibly none), so that
+  // progress and cancellation (tick may throw) are reached every few milliseconds even
+  // where nothing is being built (failing seed searches on a dense, noisy cloud).
   FrontEngine(MeshState& state, const PointGrid& grid, double radius_m, int block,
               std::vector<Eigen::Vector3i>& out_faces, std::function<void(std::size_t)> tick);
 
@@ -119,6 +122,8 @@ class FrontEngine {
   // Gathers the points within 2r of origin in local float coordinates (relative to
   // origin's float rounding; shift_ is the remainder), with their normals and indices.
   void gatherNear(const Eigen::Vector3d& origin);
+  // One pivot or seed attempt done: calls tick_ when due.
+  void workDone();
 
   MeshState& s_;
   const PointGrid& grid_;
@@ -138,7 +143,7 @@ class FrontEngine {
   } near_;
   Eigen::Vector3f shift_ = Eigen::Vector3f::Zero();  // exact gather origin - its float rounding
   std::vector<std::pair<float, int>> free_;  // trySeed scratch
-  std::size_t seeds_ = 0, since_tick_ = 0;
+  std::size_t seeds_ = 0, since_tick_ = 0, work_since_tick_ = 0;
 };
 
 }  // namespace wl::surface::bpa

@@ -45,6 +45,7 @@ NormalResult estimateNormals(PointCloud& cloud, const NormalParams& params, Prog
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    progress.checkCancelled();  // every worker, not only the one reporting below
     Scratch& s = scratch.local();
     s.idx.resize(k);
     s.d2.resize(k);

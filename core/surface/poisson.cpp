@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -25,6 +26,31 @@ struct Solved {
   pcl::PointCloud<pcl::PointNormal> vertices;
   std::vector<pcl::Vertices> polygons;
 };
+
+// Solves launched and not yet returned (counted up before the thread starts, down by the
+// solve itself before its result becomes ready), and those of them whose caller was
+// cancelled. A solve's state goes running -> finished, or running -> abandoned ->
+// finished; whichever side loses the race for running undoes its count, so
+// g_solves_abandoned counts exactly the abandoned, unfinished solves.
+enum : int { kRunning = 0, kAbandoned = 1, kFinished = 2 };
+std::atomic<std::size_t> g_solves_running{0};
+std::atomic<int> g_solves_abandoned{0};
+struct SolveDone {
+  std::shared_ptr<std::atomic<int>> state;
+  ~SolveDone() {
+    int expected = kRunning;
+    if (!state->compare_exchange_strong(expected, kFinished)) {
+      state->store(kFinished);
+      --g_solves_abandoned;
+    }
+    --g_solves_running;
+  }
+};
+void abandon(std::atomic<int>& state) {
+  ++g_solves_abandoned;
+  int expected = kRunning;
+  if (!state.compare_exchange_strong(expected, kAbandoned)) --g_solves_abandoned;  // finished meanwhile
+}
 
 }  // namespace
 
@@ -81,6 +107,8 @@ std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double 
   return removed;
 }
 
+std::size_t poissonSolvesRunning() { return g_solves_running.load(); }
+
 PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params, Progress& progress) {
   const auto t0 = Clock::now();
   if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
@@ -104,7 +132,9 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     p.normal_z = cloud.normals[i].z();
   }
   // Solve on a worker so that cancellation is honoured within ~100 ms.
-  auto task = std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params] {
+  auto state = std::make_shared<std::atomic<int>>(kRunning);
+  auto task = std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params, state] {
+    const SolveDone done{state};  // destroyed (counts down) before the result is stored
     pcl::Poisson<pcl::PointNormal> poisson;
     poisson.setDepth(params.depth);
     poisson.setPointWeight(float(params.point_weight));
@@ -118,12 +148,27 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     return out;
   });
   auto future = task->get_future();
-  std::thread([task] { (*task)(); }).detach();
+  while (g_solves_abandoned.load() > 0) {  // the solve of a cancelled call
+    progress.message("waiting for a cancelled Poisson solve to finish");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ++g_solves_running;
+  try {
+    std::thread([task] { (*task)(); }).detach();
+  } catch (...) {
+    --g_solves_running;
+    throw;
+  }
   const auto ts = Clock::now();
   // No progress from inside PCL: report elapsed time against a rough 40 s/million estimate.
   const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
-  while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
-    progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000, "Poisson solve");
+  try {
+    while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+      progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000, "Poisson solve");
+  } catch (...) {  // cancelled (or the progress sink threw): leave the solve behind
+    abandon(*state);
+    throw;
+  }
   const std::shared_ptr<Solved> solved = future.get();  // rethrows a solver exception
   result.solve_s = secondsSince(ts);
 

@@ -38,8 +38,16 @@ struct PoissonResult {
 };
 
 // Needs oriented normals. Cancellation is checked every 100 ms; PCL's solver itself
-// cannot be interrupted, so a cancelled solve finishes in the background and is dropped.
+// cannot be interrupted (no callback, no abort flag), so the solve runs on its own
+// thread and a cancelled call returns at once (CancelledError) while the abandoned solve
+// finishes in the background and is dropped. A later call first waits (cancellably,
+// reporting "waiting for a cancelled Poisson solve") until no abandoned solve is left,
+// so cancel-and-restart never runs two solves side by side.
 PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params, Progress& progress);
+
+// Number of PCL Poisson solves still running (abandoned ones included); e.g. for a
+// test or an application that wants them finished before it exits.
+std::size_t poissonSolvesRunning();
 
 // The trimming step alone (exposed for tests): removes vertices of mesh farther than
 // max_distance_m (> 0) from the samples, or below the density quantile (counts of samples

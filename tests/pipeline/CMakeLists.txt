@@ -8,3 +8,6 @@ add_dependencies(test_pipeline_occupancy_mesh waterline-cli)
 waterline_test(test_pipeline_given_trajectory SOURCES test_given_trajectory.cpp
   LIBS wl_pipeline wl_eval wl_sim Qt6::Core LABELS core pipeline TIMEOUT 600)
 add_dependencies(test_pipeline_given_trajectory waterline-cli)
+# Cancelling the mesh stage (BPA, Poisson; both mesher inputs) from another thread.
+waterline_test(test_pipeline_mesh_cancel SOURCES test_mesh_cancel.cpp
+  LIBS wl_pipeline Qt6::Core LABELS core pipeline surface TIMEOUT 600)

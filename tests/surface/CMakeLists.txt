@@ -12,3 +12,7 @@ waterline_test(test_surface_cli SOURCES test_cli_mesh.cpp LIBS ${_surface_libs} 
 add_dependencies(test_surface_cli waterline-cli)
 # The ball-pivoting neighbour grid against brute force.
 waterline_test(test_surface_point_grid SOURCES test_point_grid.cpp LIBS ${_surface_libs} LABELS surface)
+# Cancelling meshCloud (normals, ball pivoting, Poisson) from another thread.
+waterline_test(test_surface_mesh_cancel SOURCES test_mesh_cancel.cpp LIBS ${_surface_libs} LABELS surface TIMEOUT 600)
+# The filtered_dense thinning (cell centroids) against brute force.
+waterline_test(test_surface_cell_thinning SOURCES test_cell_thinning.cpp LIBS ${_surface_libs} LABELS surface)
