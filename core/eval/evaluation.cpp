@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/eval/surface_sampling.hpp"
+#include "core/geometry/voxel_key.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 
@@ -17,14 +18,13 @@ namespace fs = std::filesystem;
 
 // 21 bits per axis (cells of 2 cm span +-21 km); farther points share the edge cells.
 std::uint64_t cellKey(const Eigen::Vector3f& p, double cell_m) {
-  constexpr std::int64_t kHalf = 1 << 20;
-  std::uint64_t key = 0;
+  constexpr std::int32_t kHalf = 1 << 20;
+  VoxelKey cell;
   for (int a = 0; a < 3; ++a) {
     const double c = std::floor(static_cast<double>(p[a]) / cell_m);
-    const auto v = static_cast<std::int64_t>(std::clamp(c, -double(kHalf), double(kHalf - 1))) + kHalf;
-    key = (key << 21) | static_cast<std::uint64_t>(v);
+    cell[a] = static_cast<int>(std::clamp(c, -double(kHalf), double(kHalf - 1)));
   }
-  return key;
+  return packVoxelKey(cell);
 }
 
 fs::path requireFile(const fs::path& file, const std::string& what) {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
-#include "core/registration/voxel_key.hpp"
+#include "core/geometry/voxel_key.hpp"
 
 namespace wl {
 

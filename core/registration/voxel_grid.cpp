@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
-#include "core/registration/voxel_key.hpp"
+#include "core/geometry/voxel_key.hpp"
 
 namespace wl {
 namespace {

@@ -9,7 +9,7 @@
 #include "core/common/error.hpp"
 #include "core/registration/cached_normal.hpp"
 #include "core/registration/rigid_solvers.hpp"
-#include "core/registration/voxel_key.hpp"
+#include "core/geometry/voxel_key.hpp"
 
 namespace wl {
 namespace {

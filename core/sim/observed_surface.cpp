@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/geometry/voxel_key.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace wl::sim {
@@ -15,27 +16,18 @@ namespace {
 // 21 bits per axis: cells of 5 cm span +-52 km, far beyond any scene; points farther
 // out share the edge cells (harmless: they are only thinned more).
 std::uint64_t cellKey(const Eigen::Vector3f& p, double inv_cell) {
-  constexpr std::int64_t kHalf = 1 << 20;
-  std::uint64_t key = 0;
+  constexpr std::int32_t kHalf = 1 << 20;
+  VoxelKey cell;
   for (int a = 0; a < 3; ++a) {
     // floor() by truncation and a correction (std::floor is a libm call without SSE4.1,
     // and this runs once per LiDAR return); clamping first gives the same cell as
     // floor, then clamp.
     const double x = std::clamp(static_cast<double>(p[a]) * inv_cell, -double(kHalf), double(kHalf - 1));
-    auto c = static_cast<std::int64_t>(x);
+    auto c = static_cast<std::int32_t>(x);
     if (static_cast<double>(c) > x) --c;
-    key = (key << 21) | static_cast<std::uint64_t>(c + kHalf);
+    cell[a] = c;
   }
-  return key;
-}
-
-// splitmix64 finaliser (Steele, Lea & Flood 2014): spreads neighbouring cell keys.
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
+  return packVoxelKey(cell);
 }
 
 }  // namespace
@@ -48,7 +40,7 @@ ObservedSurface::ObservedSurface(double cell_m)
 
 bool ObservedSurface::insertCell(std::uint64_t key) {
   std::size_t mask = cells_.size() - 1;
-  for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
+  for (std::size_t i = hashVoxelKey(key) & mask;; i = (i + 1) & mask) {
     if (cells_[i] == key) return false;
     if (cells_[i] == kEmpty) {
       cells_[i] = key;
@@ -61,7 +53,7 @@ bool ObservedSurface::insertCell(std::uint64_t key) {
     mask = cells_.size() - 1;
     for (std::uint64_t k : old) {
       if (k == kEmpty) continue;
-      std::size_t i = mix(k) & mask;
+      std::size_t i = hashVoxelKey(k) & mask;
       while (cells_[i] != kEmpty) i = (i + 1) & mask;
       cells_[i] = k;
     }
@@ -73,7 +65,7 @@ bool ObservedSurface::add(const Eigen::Vector3f& p, PointSource source) {
   ++hits_seen_;
   if (!p.allFinite()) return false;
   const std::uint64_t key = cellKey(p, inv_cell_);
-  std::uint64_t& recent = recent_[mix(key ^ 0x9e3779b97f4a7c15ULL) & (kRecent - 1)];
+  std::uint64_t& recent = recent_[hashVoxelKey(key ^ 0x9e3779b97f4a7c15ULL) & (kRecent - 1)];
   if (recent == key) return false;
   recent = key;
   if (!insertCell(key)) return false;

@@ -4,13 +4,12 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/geometry/voxel_key.hpp"
 
 namespace wl {
 namespace {
 
-constexpr int kBits = 21;                          // per axis
-constexpr std::int64_t kOffset = std::int64_t(1) << (kBits - 1);
-constexpr std::uint64_t kMask = (std::uint64_t(1) << kBits) - 1;
+constexpr std::int64_t kOffset = std::int64_t(1) << 20;  // packVoxelKey's 21 bits per axis
 
 }  // namespace
 
@@ -20,16 +19,16 @@ CellThinning::CellThinning(double cell_m) : cell_m_(cell_m), inv_cell_(1.0 / cel
 }
 
 void CellThinning::add(const Eigen::Vector3f& p, const Eigen::Vector3f& view_dir) {
-  std::uint64_t key = 0;
+  VoxelKey cell;
   for (int a = 0; a < 3; ++a) {
     const double q = std::floor(double(p[a]) * inv_cell_);
     if (!std::isfinite(q) || q < -double(kOffset) || q >= double(kOffset)) {
       ++skipped_;
       return;
     }
-    key = (key << kBits) | (std::uint64_t(std::int64_t(q) + kOffset) & kMask);
+    cell[a] = static_cast<int>(q);
   }
-  Acc& c = cells_[key];
+  Acc& c = cells_[packVoxelKey(cell)];
   c.sum += p.cast<double>();
   c.dir += view_dir;
   ++c.count;

@@ -1,6 +1,8 @@
 #pragma once
 // Integer cell keys of a regular grid anchored at the origin: cell (i,j,k) covers
-// [i*s, (i+1)*s) x [j*s, (j+1)*s) x [k*s, (k+1)*s). Shared by voxel_grid and voxel_map.
+// [i*s, (i+1)*s) x [j*s, (j+1)*s) x [k*s, (k+1)*s). Shared by the registration voxel grid
+// and map, the mapping accumulator, the surface and evaluation thinning grids and the
+// simulator's observed-surface set.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
