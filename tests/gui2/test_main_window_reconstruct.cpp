@@ -15,7 +15,6 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStandardPaths>
-#include <fstream>
 
 #include "app/gui/layers_panel.hpp"
 #include "app/gui/main_window.hpp"
@@ -23,8 +22,8 @@
 #include "app/gui/reconstruction_layers.hpp"
 #include "core/common/progress.hpp"
 #include "core/io/tum.hpp"
-#include "core/occupancy/occupancy_export.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/common/occupancy_ramp.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
 #include "widgets/cloud_layer.hpp"
@@ -184,16 +183,7 @@ class TestMainWindowReconstruct : public QObject {
     // A result folder with a known occupancy grid written by core/occupancy's writer:
     // a 20 x 20 x 5 block of 0.1 m voxels with P rising from 0.5 to 0.97 along x.
     const auto dir = wl::test::scratchDir("gui2_mw_occ");
-    wl::OccupiedVoxels v;
-    v.voxel_size_m = 0.1;
-    for (int x = 0; x < 20; ++x)
-      for (int y = 0; y < 20; ++y)
-        for (int z = 0; z < 5; ++z) {
-          v.centres.points.emplace_back(0.1f * x, 0.1f * y, 0.1f * z);
-          v.probability.push_back(0.5f + 0.47f * static_cast<float>(x) / 19.0f);
-        }
-    wl::writeOccupancyPly(dir / "occupancy.ply", v);
-    std::ofstream(dir / "report.json") << nlohmann::json{{"parameters", {{"voxel_m", 0.1}, {"occupancy_threshold", 0.5}}}}.dump();
+    const wl::OccupiedVoxels v = wl::test::writeOccupancyRampResult(dir, 20, 20, 5);
 
     MainWindow w;
     w.resize(1100, 700);

@@ -13,7 +13,6 @@
 #include <QProcess>
 #include <QSlider>
 #include <QStandardPaths>
-#include <fstream>
 
 #include "app/gui/layers_panel.hpp"
 #include "app/gui/main_window.hpp"
@@ -21,9 +20,9 @@
 #include "app/gui/result_view.hpp"
 #include "app/gui/screenshot.hpp"
 #include "core/common/progress.hpp"
-#include "core/occupancy/occupancy_export.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/common/occupancy_ramp.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
 #include "widgets/layer_list.hpp"
@@ -95,17 +94,7 @@ class TestResultView : public QObject {
     // A 40 x 8 x 3 block of 0.1 m voxels, P rising from 0.5 to 0.97 along x (the range of
     // an export at threshold 0.5 with OctoMap's clamp_max 0.971).
     block_ = wl::test::scratchDir("result_view_block");
-    wl::OccupiedVoxels v;
-    v.voxel_size_m = 0.1;
-    for (int x = 0; x < 40; ++x)
-      for (int y = 0; y < 8; ++y)
-        for (int z = 0; z < 3; ++z) {
-          v.centres.points.emplace_back(0.1f * x, 0.1f * y, 0.1f * z);
-          v.probability.push_back(0.5f + 0.47f * static_cast<float>(x) / 39.0f);
-        }
-    wl::writeOccupancyPly(block_ / "occupancy.ply", v);
-    std::ofstream(block_ / "report.json")
-        << nlohmann::json{{"parameters", {{"voxel_m", 0.1}, {"occupancy_threshold", 0.5}}}}.dump();
+    wl::test::writeOccupancyRampResult(block_, 40, 8, 3);
 
     // The real pipeline on a 3 s simulated jetty (every other scan, small Poisson depth).
     mission_ = wl::test::scratchDir("result_view_mission") / "jetty3";
