@@ -26,6 +26,11 @@ const bool registered = wl::cli::registerCommand({
       sub.add_option("--scene", opt->sim.scene, "Scene: jetty, platform or boat")
           ->check(CLI::IsMember({"jetty", "platform", "boat"}))
           ->default_val("jetty");
+      sub.add_option("--sea", opt->sim.sea,
+                     "Sea state: calm, moderate or rough (currents, waves, ship wakes and "
+                     "the kayak's turn-rate limit; docs/sim.md)")
+          ->check(CLI::IsMember(wl::sim::seaStateNames()))
+          ->default_val(wl::sim::kDefaultSeaState);
       sub.add_option("--duration", opt->sim.duration_s, "Mission length in seconds")->required();
       sub.add_option("--seed", opt->sim.seed, "Random seed (same seed, same bytes)")->default_val(1);
       sub.add_option("--sonar", opt->sonar, "Simulate the sonar: on or off")
@@ -59,6 +64,8 @@ const bool registered = wl::cli::registerCommand({
         std::printf("  empty scans      %zu (fewer than 0.5 %% of rays returned)\n", s.empty_scans);
         std::printf("  spurious water   %zu points\n", s.spurious_points);
         std::printf("  sonar pings      %zu (%.0f rays)\n", s.pings, static_cast<double>(s.sonar_rays));
+        std::printf("  sea state        %s: mean current %.2f m/s, %zu ship wakes\n",
+                    s.sea_state.c_str(), s.current_mean_mps, s.wakes);
         std::printf("  vehicle          %.1f m driven, max cross-track %.2f m, max roll %.1f deg, "
                     "max tilt (roll and pitch) %.1f deg\n",
                     s.path_length_m, s.max_cross_track_m, s.max_roll_deg, s.max_tilt_deg);

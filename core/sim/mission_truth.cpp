@@ -70,6 +70,7 @@ void writeTruth(const std::filesystem::path& out, const SimOptions& o, const Sce
                   {"structure_ray_hits", truth.sonar_structure_hits},
                   {"seabed_ray_hits", truth.sonar_seabed_hits}};
   j["sea"] = sea.toJson();
+  j["sea"]["sea_state"] = seaStateProfile(o.sea).toJson();
   j["vehicle"] = {{"speed_mps", scene.speed_mps},
                   {"path_length_m", sum.path_length_m},
                   {"max_cross_track_m", sum.max_cross_track_m},

@@ -84,17 +84,23 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     throw UsageError("simulate: sonar rate must be in (0, 60] Hz");
   if (std::find(sceneNames().begin(), sceneNames().end(), o.scene) == sceneNames().end())
     throw UsageError("simulate: unknown scene '" + o.scene + "' (jetty, platform or boat)");
+  const SeaStateProfile& sea_state = seaStateProfile(o.sea);  // UsageError for unknown names
   const auto t_start = std::chrono::steady_clock::now();
   prepareOutput(o.out);
 
   // Independent random streams per sub-system (rng.hpp).
   Rng root(o.seed);
   Rng sea_rng = root.fork(1), scene_rng = root.fork(2), clock_rng = root.fork(3);
-  SeaParams sea_params;
-  sea_params.current_mean_mps = sea_rng.uniform(1.0, 2.0);
+  // Every sea state makes the same draws in the same order; only their ranges differ.
+  SeaParams sea_params = sea_state.sea;
+  sea_params.current_mean_mps =
+      sea_rng.uniform(sea_state.current_mean_min_mps, sea_state.current_mean_max_mps);
   const SeaState sea(sea_params, sea_rng.fork(7), o.duration_s);
   Scene scene = makeScene(o.scene, scene_rng, sea.waterLevel(0.5 * o.duration_s));
-  const VehicleTrack track = VehicleTrack::simulate(scene, sea, o.duration_s);
+  scene.speed_mps *= sea_state.speed_factor;
+  VehicleParams vehicle;
+  vehicle.max_turn_rate_deg_s = sea_state.max_turn_rate_deg_s;
+  const VehicleTrack track = VehicleTrack::simulate(scene, sea, o.duration_s, vehicle);
   const Rig rig = Rig::standard();
   const RayCaster structure(scene.mesh);
   const RayCaster seabed(scene.seabed);
@@ -112,6 +118,7 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   Mission m;
   m.root = o.out;
   m.name = o.scene + "-seed" + std::to_string(o.seed);
+  if (sea_state.name != kDefaultSeaState) m.name += "-" + sea_state.name;
   m.created_by = std::string("waterline-cli simulate ") + kVersion;
   m.lidar_model = lidar.model;
   m.lidar_rate_hz = lidar.rate_hz;
@@ -221,6 +228,11 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   sum.max_cross_track_m = track.maxCrossTrackM();
   sum.max_roll_deg = track.maxRollDeg();
   sum.max_tilt_deg = track.maxTiltDeg();
+  sum.sea_state = sea_state.name;
+  sum.current_mean_mps = sea_params.current_mean_mps;
+  sum.wakes =
+      static_cast<std::size_t>(std::count_if(sea.wakes().begin(), sea.wakes().end(),
+                                             [&](const Wake& w) { return w.t0_s < o.duration_s; }));
 
   truth.points_per_scan = points;
   const auto c_truth = std::chrono::steady_clock::now();

@@ -9,12 +9,14 @@
 #include "core/common/progress.hpp"
 #include "core/geometry/pose.hpp"
 #include "core/sim/lidar_model.hpp"
+#include "core/sim/sea_state.hpp"
 #include "core/sim/sonar_model.hpp"
 
 namespace wl::sim {
 
 struct SimOptions {
   std::string scene = "jetty";
+  std::string sea = kDefaultSeaState;  // calm, moderate or rough (seaStateProfile)
   double duration_s = 60;
   std::uint64_t seed = 1;
   bool sonar = true;
@@ -46,13 +48,17 @@ struct SimSummary {
   std::size_t observed_points = 0;
   double observed_seconds = 0;
   double path_length_m = 0, max_cross_track_m = 0, max_roll_deg = 0, max_tilt_deg = 0;
+  std::string sea_state;        // the profile's name
+  double current_mean_mps = 0;  // drawn from the profile's range
+  std::size_t wakes = 0;        // ship wakes arriving during the mission
   // A scan is nearly empty when fewer than 0.5 % of its rays return (1280 points for
   // 64 x 4000 rays), e.g. when a wake tilts the sensor towards the sky.
   static std::size_t emptyThreshold(std::size_t rays_per_scan) { return rays_per_scan / 200; }
 };
 
-// Throws UsageError for bad options (unknown scene, non-positive duration or rate,
-// output folder not empty and not a previous mission), CancelledError when cancelled.
+// Throws UsageError for bad options (unknown scene or sea state, non-positive duration
+// or rate, output folder not empty and not a previous mission), CancelledError when
+// cancelled.
 SimSummary simulateMission(const SimOptions& options, Progress& progress);
 
 }  // namespace wl::sim

@@ -2,8 +2,8 @@
 // deterministic per seed, their scans put back with the truth poses lie on the truth
 // mesh, tilted-away scans come back nearly empty, and the sonar pings hold the
 // structure above the noise floor, and truth/observed.ply holds exact hits on the
-// structure in its own frame. Short missions with fewer azimuth steps keep each
-// case to a few seconds.
+// structure in its own frame; naming no sea state is naming the rough one. Short
+// missions with fewer azimuth steps keep each case to a few seconds.
 #include <QtTest/QtTest>
 #include <tbb/global_control.h>
 
@@ -43,6 +43,37 @@ SimOptions quick(const std::string& scene, const fs::path& out, std::uint64_t se
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool sameBytes(const fs::path& p, const fs::path& q) {
+  const auto size = fs::file_size(p);
+  if (fs::file_size(q) != size) return false;
+  std::string x(size, '\0'), y(size, '\0');
+  std::ifstream(p, std::ios::binary).read(x.data(), static_cast<std::streamsize>(size));
+  std::ifstream(q, std::ios::binary).read(y.data(), static_cast<std::streamsize>(size));
+  return x == y;
+}
+
+// Files of mission a that mission b holds with the same bytes; *different names the
+// first one b lacks or holds with other bytes (empty when none).
+std::size_t identicalFiles(const fs::path& a, const fs::path& b, std::string* different) {
+  std::size_t same = 0;
+  different->clear();
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), a);
+    if (fs::exists(b / rel) && sameBytes(e.path(), b / rel))
+      ++same;
+    else if (different->empty())
+      *different = rel.string();
+  }
+  return same;
+}
+
+std::size_t fileCount(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
+  return n;
 }
 
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -124,17 +155,40 @@ class TestSimMission : public QObject {
     simulateMission(quick("platform", a, 5), Progress::null());
     simulateMission(quick("platform", b, 5), Progress::null());
     simulateMission(quick("platform", c, 6), Progress::null());
-    std::size_t files = 0;
-    for (const auto& e : fs::recursive_directory_iterator(a)) {
-      if (!e.is_regular_file()) continue;
-      const fs::path rel = fs::relative(e.path(), a);
-      QVERIFY2(fs::exists(b / rel), qPrintable(QString::fromStdString(rel.string())));
-      QVERIFY2(slurp(e.path()) == slurp(b / rel), qPrintable(QString::fromStdString(rel.string())));
-      ++files;
-    }
+    std::string different;
+    const std::size_t files = identicalFiles(a, b, &different);
+    QVERIFY2(different.empty(), different.c_str());
     QVERIFY(files > 20 + 30 + 5);
     QVERIFY(slurp(a / "truth/trajectory.tum") != slurp(c / "truth/trajectory.tum"));
     QVERIFY(slurp(a / "lidar/000010.pcd") != slurp(c / "lidar/000010.pcd"));
+  }
+
+  // No --sea is --sea rough, every file byte for byte; truth.json names the state, the
+  // mission name stays the plain scene-seed one. Another sea state changes the ride.
+  void roughIsTheDefaultSeaState() {
+    const fs::path a = test::scratchDir("sim_sea_default"), b = test::scratchDir("sim_sea_rough"),
+                   c = test::scratchDir("sim_sea_moderate");
+    SimOptions o = quick("platform", a, 3);
+    o.azimuth_steps = 64;  // every file still written, the ray casting is not under test
+    simulateMission(o, Progress::null());
+    o.sea = "rough";
+    o.out = b;
+    simulateMission(o, Progress::null());
+    std::string different;
+    const std::size_t files = identicalFiles(a, b, &different);
+    QVERIFY2(different.empty(), different.c_str());
+    QCOMPARE(files, fileCount(b));
+    QVERIFY(files > 20 + 30 + 5);
+    std::ifstream truth_file(a / "truth/truth.json");
+    const auto tj = nlohmann::json::parse(truth_file);
+    QCOMPARE(tj.at("sea").at("sea_state").at("name").get<std::string>(), std::string("rough"));
+    QCOMPARE(readMission(a).name, std::string("platform-seed3"));
+    o.sea = "moderate";
+    o.sonar = false;
+    o.out = c;
+    simulateMission(o, Progress::null());
+    QVERIFY(!sameBytes(a / "truth/vehicle_in_world.tum", c / "truth/vehicle_in_world.tum"));
+    QCOMPARE(readMission(c).name, std::string("platform-seed3-moderate"));
   }
 
   void pointsLieOnTheTruthMesh() {
