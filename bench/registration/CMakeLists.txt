@@ -7,3 +7,10 @@ target_include_directories(bench_registration SYSTEM PRIVATE ${WATERLINE_PCL_INC
 # Algorithm 1 on a simulated mission against its truth (issue 4 accuracy/speed figures).
 waterline_bench(bench_sim_registration SOURCES bench_sim_registration.cpp
   LIBS wl_pipeline wl_eval wl_mapping wl_io CLI11::CLI11)
+
+# Convergence basin: our ICP and Open3D's point-to-plane ICP and GICP (basin_open3d.py,
+# run with python3-open3d) from the same perturbed starts, simulated and bunny pairs.
+waterline_bench(bench_basin SOURCES bench_basin.cpp
+  LIBS wl_pipeline wl_mapping wl_registration wl_io CLI11::CLI11 TBB::tbb)
+target_compile_definitions(bench_basin PRIVATE WATERLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WATERLINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
