@@ -1,5 +1,6 @@
 #include "widgets/trajectory_layer.hpp"
 
+#include <algorithm>
 #include <utility>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -20,6 +21,8 @@ TrajectoryLayer::TrajectoryLayer(QString name, QObject* parent)
       rejected_points_(vtkSmartPointer<vtkPolyData>::New()),
       rejected_sphere_(vtkSmartPointer<vtkSphereSource>::New()),
       rejected_actor_(vtkSmartPointer<vtkActor>::New()),
+      lost_(vtkSmartPointer<vtkPolyData>::New()),
+      lost_actor_(vtkSmartPointer<vtkActor>::New()),
       current_sphere_(vtkSmartPointer<vtkSphereSource>::New()),
       current_actor_(vtkSmartPointer<vtkActor>::New()) {
   line_->SetPoints(vtkSmartPointer<vtkPoints>::New());
@@ -40,6 +43,14 @@ TrajectoryLayer::TrajectoryLayer(QString name, QObject* parent)
   rejected_actor_->SetMapper(glyphs);
   rejected_actor_->GetProperty()->SetColor(0.9, 0.1, 0.1);
 
+  lost_->SetPoints(vtkSmartPointer<vtkPoints>::New());
+  auto lost_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  lost_mapper->SetInputData(lost_);
+  lost_actor_->SetMapper(lost_mapper);
+  lost_actor_->GetProperty()->SetColor(0.95, 0.05, 0.05);
+  lost_actor_->GetProperty()->SetLineWidth(4.0f);
+  lost_actor_->GetProperty()->SetLighting(false);
+
   current_sphere_->SetThetaResolution(16);
   current_sphere_->SetPhiResolution(12);
   auto current_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -50,6 +61,7 @@ TrajectoryLayer::TrajectoryLayer(QString name, QObject* parent)
 
   addSceneProp(line_actor_);
   addSceneProp(rejected_actor_);
+  addSceneProp(lost_actor_);
   addSceneProp(current_actor_);
 }
 
@@ -58,6 +70,7 @@ TrajectoryLayer::~TrajectoryLayer() = default;
 void TrajectoryLayer::setTrajectory(const Trajectory& trajectory,
                                     const std::vector<std::size_t>& rejected) {
   positions_.clear();
+  times_.clear();
   bounds_ = Bounds3f{};
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto polyline = vtkSmartPointer<vtkPolyLine>::New();
@@ -65,6 +78,7 @@ void TrajectoryLayer::setTrajectory(const Trajectory& trajectory,
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     const Eigen::Vector3f p = trajectory[i].pose.translation().cast<float>();
     positions_.push_back(p);
+    times_.push_back(trajectory[i].t);
     bounds_.extend(p);
     points->InsertNextPoint(p.x(), p.y(), p.z());
     polyline->GetPointIds()->SetId(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
@@ -86,6 +100,30 @@ void TrajectoryLayer::setTrajectory(const Trajectory& trajectory,
   rejected_points_->Modified();
   pose_count_ = trajectory.size();
   if (current_ >= static_cast<int>(pose_count_)) current_ = -1;
+  setLostIntervals({});
+}
+
+void TrajectoryLayer::setLostIntervals(const std::vector<std::pair<double, double>>& intervals) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  lost_count_ = 0;
+  for (const auto& [start, end] : intervals) {
+    if (positions_.empty() || !(end >= start)) continue;
+    // The last pose at or before the start and the first at or after the end.
+    const auto after = std::lower_bound(times_.begin(), times_.end(), end);
+    const auto upto = std::upper_bound(times_.begin(), times_.end(), start);
+    ++lost_count_;
+    if (upto == times_.begin() || after == times_.end()) continue;  // at an end: nothing to draw
+    const std::size_t a = static_cast<std::size_t>(upto - times_.begin()) - 1;
+    const std::size_t b = static_cast<std::size_t>(after - times_.begin());
+    const vtkIdType ia = points->InsertNextPoint(positions_[a].x(), positions_[a].y(), positions_[a].z());
+    const vtkIdType ib = points->InsertNextPoint(positions_[b].x(), positions_[b].y(), positions_[b].z());
+    const vtkIdType ids[2] = {ia, ib};
+    cells->InsertNextCell(2, ids);
+  }
+  lost_->SetPoints(points);
+  lost_->SetLines(cells);
+  lost_->Modified();
   updateMarkers();
   emit changed();
 }
@@ -110,6 +148,7 @@ void TrajectoryLayer::setLineWidth(double pixels) {
 
 void TrajectoryLayer::applyPixelSizes() {
   line_actor_->GetProperty()->SetLineWidth(static_cast<float>(line_width_px_ * devicePixelRatio()));
+  lost_actor_->GetProperty()->SetLineWidth(static_cast<float>(2.0 * line_width_px_ * devicePixelRatio()));
 }
 
 std::optional<Bounds3f> TrajectoryLayer::bounds() const {

@@ -1,6 +1,8 @@
 #pragma once
 // A sensor trajectory drawn as a polyline through the pose positions, with a marker at
-// every pose whose registration was rejected (red) and one at the current pose (yellow).
+// every pose whose registration was rejected (red), one at the current pose (yellow), and
+// the stretches where the track was lost drawn over in red (report.json
+// track.lost_intervals: the straight line across each gap is no measured path).
 // Marker radius follows the trajectory's extent unless set explicitly.
 #include <vector>
 #include <vtkSmartPointer.h>
@@ -24,6 +26,10 @@ class TrajectoryLayer : public Layer {
   void setTrajectory(const Trajectory& trajectory, const std::vector<std::size_t>& rejected = {});
   std::size_t poseCount() const { return pose_count_; }
   std::size_t rejectedCount() const { return rejected_count_; }
+  // Time intervals [start_s, end_s] where the track was lost; each is drawn from the last
+  // pose before it to the first pose after it. Call after setTrajectory.
+  void setLostIntervals(const std::vector<std::pair<double, double>>& intervals);
+  std::size_t lostCount() const { return lost_count_; }
   // Highlights one pose (-1: none).
   void setCurrentIndex(int index);
   void setMarkerRadius(double radius_m);  // <= 0: automatic (1 % of the extent)
@@ -43,10 +49,13 @@ class TrajectoryLayer : public Layer {
   vtkSmartPointer<vtkPolyData> rejected_points_;
   vtkSmartPointer<vtkSphereSource> rejected_sphere_;
   vtkSmartPointer<vtkActor> rejected_actor_;
+  vtkSmartPointer<vtkPolyData> lost_;
+  vtkSmartPointer<vtkActor> lost_actor_;
   vtkSmartPointer<vtkSphereSource> current_sphere_;
   vtkSmartPointer<vtkActor> current_actor_;
   std::vector<Eigen::Vector3f> positions_;
-  std::size_t pose_count_ = 0, rejected_count_ = 0;
+  std::vector<double> times_;
+  std::size_t pose_count_ = 0, rejected_count_ = 0, lost_count_ = 0;
   int current_ = -1;
   double marker_radius_m_ = 0.0;
   double line_width_px_ = 2.0;

@@ -12,6 +12,7 @@
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
 #include "core/common/error.hpp"
+#include "core/mapping/track_summary.hpp"
 #include "core/pipeline/mesh_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
 
@@ -86,6 +87,22 @@ const bool registered = wl::cli::registerCommand({
                       rep["icp"]["iterations_mean"].get<double>());
         std::printf("peak RSS %.0f MiB; outputs in %s\n", rep["peak_rss_mb"].get<double>(),
                     std::filesystem::absolute(opt->out).c_str());
+        if (rep.contains("track")) {
+          const wl::TrackSummary track = wl::trackSummaryFromJson(rep["track"]);
+          std::printf("track: %.1f %% of the mission tracked, %zu lost interval(s), %d recover%s\n",
+                      track.tracked_pct, track.lost_intervals.size(), track.recoveries,
+                      track.recoveries == 1 ? "y" : "ies");
+          if (!track.ok()) {
+            std::fprintf(stderr,
+                         "waterline-cli: warning: only %.1f %% of the mission was tracked (min_tracked_pct "
+                         "= %.0f %%); the model covers part of the survey only. Lost:",
+                         track.tracked_pct, track.min_tracked_pct);
+            for (const auto& l : track.lost_intervals)
+              std::fprintf(stderr, " %.1f-%.1f s (%s)", l.start_s, l.end_s, l.reason.c_str());
+            std::fprintf(stderr, "\n");
+            return static_cast<int>(wl::cli::kFailed);
+          }
+        }
         return 0;
       };
     }});

@@ -51,6 +51,7 @@ void ReconstructionLayers::show(std::shared_ptr<const ReconstructionResult> r) {
   dense_->setCloud(result_->dense);
   std::vector<std::size_t> marked;
   trajectory_->setTrajectory(result_->trajectoryWithRejected(&marked), marked);
+  trajectory_->setLostIntervals(result_->lost_intervals);
   if (result_->hasOccupancy() && result_->voxel_size_m > 0)
     occupancy_->setVoxels(result_->occupancy_centres, result_->occupancy_probability, result_->voxel_size_m);
   else
@@ -98,7 +99,12 @@ QString ReconstructionLayers::detail(widgets::Layer* layer) const {
     return tr("%L1 points").arg(dense_->pointCount());
   }
   if (layer == trajectory_)
-    return tr("%L1 poses, %L2 rejected").arg(result_->trajectory.size()).arg(trajectory_->rejectedCount());
+    return trajectory_->lostCount() == 0
+               ? tr("%L1 poses, %L2 rejected").arg(result_->trajectory.size()).arg(trajectory_->rejectedCount())
+               : tr("%L1 poses, %L2 rejected, track lost %L3 time(s)")
+                     .arg(result_->trajectory.size())
+                     .arg(trajectory_->rejectedCount())
+                     .arg(trajectory_->lostCount());
   if (layer == occupancy_)
     return tr("%L1 of %L2 voxels").arg(occupancy_->shownVoxelCount()).arg(occupancy_->voxelCount());
   if (layer == mesh_) return tr("%L1 faces").arg(mesh_->faceCount());

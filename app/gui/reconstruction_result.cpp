@@ -25,7 +25,7 @@ double parameterFrom(const json& report, const std::string& key) {
   return parameterSpec(key).default_value.get<double>();
 }
 
-// report.json scans_detail[]: every scan whose status is not "used".
+// report.json scans_detail[]: every scan without a pose (status neither used nor tracked).
 std::vector<RejectedScan> rejectedScans(const json& report, const fs::path& file) {
   std::vector<RejectedScan> out;
   if (!report.contains("scans_detail") || !report["scans_detail"].is_array()) return out;
@@ -34,7 +34,7 @@ std::vector<RejectedScan> rejectedScans(const json& report, const fs::path& file
     if (!s.is_object() || !s.contains("status") || !s.contains("t") || !s["t"].is_number())
       throw InputError(file, "scans_detail entry without status and t", std::nullopt, record);
     const std::string status = s["status"].get<std::string>();
-    if (status != "used")
+    if (status != "used" && status != "tracked")
       out.push_back({s.value("index", std::size_t{0}), s["t"].get<double>(), status});
     ++record;
   }
@@ -75,6 +75,15 @@ ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t d
     r.files.push_back("report.json");
     if (r.report.contains("input") && r.report["input"].is_string()) r.input = r.report["input"].get<std::string>();
     r.rejected = rejectedScans(r.report, dir / "report.json");
+    if (r.report.contains("track") && r.report["track"].is_object()) {
+      const json& t = r.report["track"];
+      r.tracked_pct = t.value("tracked_pct", 100.0);
+      if (t.contains("lost_intervals") && t["lost_intervals"].is_array())
+        for (const auto& l : t["lost_intervals"])
+          if (l.is_object() && l.contains("start_s") && l.contains("end_s") && l["start_s"].is_number() &&
+              l["end_s"].is_number())
+            r.lost_intervals.emplace_back(l["start_s"].get<double>(), l["end_s"].get<double>());
+    }
   }
   r.voxel_size_m = parameterFrom(r.report, "voxel_m");
   r.occupancy_threshold = parameterFrom(r.report, "occupancy_threshold");
@@ -143,6 +152,8 @@ QString summaryText(const ReconstructionResult& r) {
   QStringList parts;
   parts << tr("%1 poses").arg(r.trajectory.size());
   parts << tr("%1 rejected").arg(r.rejected.size());
+  if (!r.lost_intervals.empty())
+    parts << tr("track lost %1 time(s), %2 % tracked").arg(r.lost_intervals.size()).arg(r.tracked_pct, 0, 'f', 1);
   if (!r.map.empty()) parts << tr("map %1 points").arg(count(r.map.size()));
   if (r.dense_points_in_file) {
     QString d = tr("dense %1 points").arg(count(r.dense_points_in_file));

@@ -22,7 +22,8 @@ class Progress;
 
 namespace wl::gui {
 
-// One scan the registration rejected (report.json scans_detail[] with status != used).
+// One scan the registration rejected (report.json scans_detail[] with a status other than
+// used or tracked).
 struct RejectedScan {
   std::size_t index = 0;  // index in the scan sequence
   double t = 0;           // time stamp, s
@@ -31,8 +32,11 @@ struct RejectedScan {
 
 struct ReconstructionResult {
   std::filesystem::path input, out_dir;
-  Trajectory trajectory;               // trajectory.tum: one pose per used scan (map frame)
+  Trajectory trajectory;               // trajectory.tum: one pose per registered scan (map frame)
   std::vector<RejectedScan> rejected;  // from report.json
+  // report.json track: the tracked share of the mission and the intervals lost.
+  double tracked_pct = 100.0;
+  std::vector<std::pair<double, double>> lost_intervals;
   Trajectory rejected_poses;           // where they were: the trajectory interpolated at their t
   PointCloud map;                      // map.ply (Algorithm 1)
   PointCloud dense;                    // dense.ply, every k-th point when over the display budget

@@ -114,7 +114,7 @@ struct Method {
 
 // The pipeline's ICP settings (parameter table defaults) with the pair's lengths scaled.
 IcpParams pipelineIcp(const BasinPair& pair, const Start& s) {
-  IcpParams p = pair.params->icp;
+  IcpParams p = pair.params->fine.icp;
   p.max_correspondence_m = s.bound_m;
   p.max_iterations = s.max_iterations;
   p.kernel_scale_m *= pair.length_scale;
@@ -132,7 +132,7 @@ Pose wlPlaneKdTree(const BasinPair& pair, const Start& s) {
 // (b) the pipeline's fine stage: the same ICP against a VoxelMap of the target scan
 // (map_voxel_m 0.5 m, map_points_per_voxel 30; bunny scaled), built inside the call.
 Pose wlPlaneVoxelMap(const BasinPair& pair, const Start& s) {
-  VoxelMap map(pair.params->map_voxel_m * pair.length_scale, pair.params->map_points_per_voxel);
+  VoxelMap map(pair.params->map.voxel_m * pair.length_scale, pair.params->map.points_per_voxel);
   map.insert(pair.target, Pose::Identity());
   return icp(map, pair.source, s.initial, pipelineIcp(pair, s)).transform;
 }
@@ -146,6 +146,27 @@ Pose wlPointKdTree(const BasinPair& pair, const Start& s) {
   return icp(pair.target, pair.source, s.initial, p).transform;
 }
 
+// (d) plane-to-plane (generalized ICP) against the VoxelMap: the fine stage with
+// icp_metric = plane_to_plane.
+Pose wlGicpVoxelMap(const BasinPair& pair, const Start& s) {
+  VoxelMap map(pair.params->map.voxel_m * pair.length_scale, pair.params->map.points_per_voxel);
+  map.insert(pair.target, Pose::Identity());
+  IcpParams p = pipelineIcp(pair, s);
+  p.metric = IcpMetric::PlaneToPlane;
+  return icp(map, pair.source, s.initial, p).transform;
+}
+
+// (e) the whole per-scan registration of Algorithm 1 (attitude search, coarse stage, fine
+// stage with hypotheses, rejection) with the target scan as the map and the start as the
+// prediction (LiDAR pairs only). A rejected registration returns the start.
+Pose wlFullRegistration(const BasinPair& pair, const Start& s) {
+  if (!pair.target_scan || !pair.source_scan) return s.initial;
+  OnlineRegistration reg(*pair.params);
+  reg.add(*pair.target_scan, ScanRole::Map);
+  const ScanRecord r = reg.addFrom(*pair.source_scan, s.initial, ScanRole::Track, /*search_attitude=*/true);
+  return hasPose(r.status) ? reg.trajectory().back().pose : s.initial;
+}
+
 // Our methods. Each is (pair, start) -> estimated source -> target pose; the table row
 // reports it for every bound. Open3D's methods are in basin_open3d.py.
 const std::vector<Method>& methods() {
@@ -153,9 +174,9 @@ const std::vector<Method>& methods() {
       {"wl_p2plane_kdtree", "ours: point-to-plane, k-d tree target, Huber", wlPlaneKdTree},
       {"wl_p2plane_voxelmap", "ours: pipeline fine stage, VoxelMap target, Huber", wlPlaneVoxelMap},
       {"wl_p2point_kdtree", "ours: point-to-point, k-d tree target, no kernel", wlPointKdTree},
-      // Our full per-scan registration (attitude search + coarse + fine stage) goes here,
-      // from pair.target_scan, pair.source_scan and pair.params (LiDAR pairs only), e.g.:
-      //   {"wl_full_registration", "ours: attitude search + coarse + fine", wlFull},
+      {"wl_gicp_voxelmap", "ours: plane-to-plane (generalized ICP), VoxelMap target", wlGicpVoxelMap},
+      {"wl_full_registration", "ours: Algorithm 1's per-scan registration (attitude search + coarse + fine)",
+       wlFullRegistration},
   };
   return table;
 }
@@ -434,7 +455,7 @@ int main(int argc, char** argv) {
                         {"length_scale", p.length_scale},
                         {"bounds_m", jb},
                         {"max_iterations", max_iterations},
-                        {"huber_m", rp.icp.kernel_scale_m * p.length_scale},
+                        {"huber_m", rp.fine.icp.kernel_scale_m * p.length_scale},
                         {"starts", starts}});
     }
     const fs::path pairs_file = work / "pairs.json";
@@ -645,9 +666,9 @@ int main(int argc, char** argv) {
            {"bunny_cell_m", bunny_cell_m},
            {"load_average_start_end", {load_start, loadAverage()}},
            {"cell_size_m", rp.cell_size_m},
-           {"map_voxel_m", rp.map_voxel_m},
-           {"map_points_per_voxel", rp.map_points_per_voxel},
-           {"huber_m", rp.icp.kernel_scale_m},
+           {"map_voxel_m", rp.map.voxel_m},
+           {"map_points_per_voxel", rp.map.points_per_voxel},
+           {"huber_m", rp.fine.icp.kernel_scale_m},
            {"simulated",
             {{"scenes", scenes},
              {"duration_s", duration_s},

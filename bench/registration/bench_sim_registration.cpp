@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> pair;
   app.add_option("--pair", pair, "register scan j to scan i (cloud target) from identity and truth")
       ->expected(2);
-  bool oracle = false;
+  bool oracle = false, oracle_kd = false;
+  app.add_flag("--oracle-kd", oracle_kd, "with --oracle: the target is a k-d tree over the map's points with per-point PCA normals instead of the voxel map");
   app.add_flag("--oracle", oracle,
                "fine stage only, against a map built from the true poses: its error floor");
   std::vector<double> oracle_perturb;
@@ -82,8 +83,8 @@ int main(int argc, char** argv) {
       const Pose rel = Ti.inverse() * Tj;
       std::printf("true motion %.3f m %.2f deg; %zu / %zu sampled points\n", rel.translation().norm(),
                   rotationAngleDeg(rel.linear()), pi.sampled.size(), pj.sampled.size());
-      IcpParams ip = rp.icp;
-      ip.max_correspondence_m = rp.fine_correspondence_m > 0 ? rp.fine_correspondence_m : 1.0;
+      IcpParams ip = rp.fine.icp;
+      ip.max_correspondence_m = rp.fine.correspondence_m > 0 ? rp.fine.correspondence_m : 1.0;
       for (const auto& [name, init] : {std::pair<const char*, Pose>{"truth", rel}, {"identity", Pose::Identity()}}) {
         for (double bound : {ip.max_correspondence_m, 2.0, 4.0}) {
           IcpParams q = ip;
@@ -101,9 +102,9 @@ int main(int argc, char** argv) {
       // The fine stage alone (the configured ICP against the voxel map), each scan from its
       // true pose, the map built from the true poses of the scans before it: what the
       // fine stage itself adds to the error, with no earlier error fed back through the map.
-      VoxelMap map(rp.map_voxel_m, rp.map_points_per_voxel);
-      IcpParams ip = rp.icp;
-      ip.max_correspondence_m = rp.fine_correspondence_m > 0 ? rp.fine_correspondence_m : 1.0;
+      VoxelMap map(rp.map.voxel_m, rp.map.points_per_voxel);
+      IcpParams ip = rp.fine.icp;
+      ip.max_correspondence_m = rp.fine.correspondence_m > 0 ? rp.fine.correspondence_m : 1.0;
       const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(rp.dt_s * 10)));
       std::vector<double> et, er;
       for (std::size_t i = 0; i < seq.size(); i += stride) {
@@ -130,7 +131,8 @@ int main(int argc, char** argv) {
           const double m = oracle_perturb.size() == 2 ? oracle_perturb[1] : 0.0;
           const Pose T0 = T * poseFromXyzRpyDeg(Eigen::Vector3d(m, -0.5 * m, 0.3 * m),
                                                 Eigen::Vector3d(a, -0.7 * a, 0.5 * a));
-          const IcpResult r = icp(map, s.sampled, T0, ip);
+          const IcpResult r = oracle_kd ? icp(IcpCloudTarget(map.pointCloud(), ip.normal_neighbours, true), s.sampled, T0, ip)
+                                        : icp(map, s.sampled, T0, ip);
           const Pose e = T.inverse() * r.transform;
           et.push_back(e.translation().norm());
           er.push_back(rotationAngleDeg(e.linear()));
@@ -139,7 +141,7 @@ int main(int argc, char** argv) {
                         er.back(), r.iterations, r.residual_rmse_m, r.correspondences, s.sampled.size());
         }
         map.insert(s.sampled, T);
-        map.removeFarFrom(T.translation(), rp.map_radius_m);
+        map.removeFarFrom(T.translation(), rp.map.radius_m);
       }
       std::printf("oracle: %zu scans, error median %.4f m %.4f deg, max %.3f m %.3f deg\n", et.size(),
                   median(et), median(er), et.empty() ? 0 : *std::max_element(et.begin(), et.end()),

@@ -1,40 +1,27 @@
 #pragma once
 // Algorithm 1 of the seed paper, one scan at a time:
 //   P' = SpatialSubSampling(P[i], s); T = ICP(MergedData, P', T0); MergedData += T P'.
-// Differences from the paper, each documented in docs/pipeline.md:
-//  - the merged map is kept in the first used scan's frame (the map frame of CONTRACT.md)
-//    and the scan is registered into it; the paper transforms the map into each new
-//    scan's frame instead, which is the same registration with the inverse bookkeeping;
-//  - T0 is the last good pose with its position advanced by the last motion (constant
-//    velocity, over a span comparable to the gap: registerSequence registers every scan
-//    for bootstrap_s after the first, so the first dt step already has a velocity) and
-//    its rotation kept (waves reverse the roll within seconds, so
-//    extrapolating it is worse; predict_rotation switches that on);
-//  - waves roll/pitch the kayak by up to ~20 deg between scans 1 s apart, beyond a local
-//    ICP's basin. So each scan goes through three steps (docs/registration.md):
-//    1. attitude search: a coarse-to-fine grid over rotation offsets about the sensor
-//       axes from both rotation hypotheses, scored by the truncated distance of the
-//       scan re-sampled at coarse_cell_m to the coarse map (one point per
-//       coarse_map_cell_m cell, k-d tree);
-//    2. coarse stage: point-to-plane ICP (damped, point rows where no plane, a prior on
-//       the predicted position so the 4 m pillar period cannot alias) against the coarse
-//       map with the bound halved from max(coarse_correspondence_m, speed bound);
-//    3. fine stage: the configured ICP (Eq. (1) or point-to-plane) of the whole
-//       sub-sampled scan against the voxel map with fine_correspondence_m, then again
-//       from its result shifted by +-fine_hypothesis_m along the direction of travel,
-//       keeping the result with the most scan points within the overlap distance (a
-//       jetty's beams and pillars give the fine stage false minima ~0.36 m along the
-//       track, with twice the residual, and the coarse stage's start is often 0.3 m off);
-//  - a pass that reaches the iteration cap is kept (the cap is the paper's time bound);
-//    a registration fails ("not_converged") when ICP stopped for lack of
-//    correspondences or a degenerate step;
+// add() runs it as named steps (docs/registration.md "Registering a sequence"):
+//   1. predictMotion: T0 and the motion bound (motion_prediction.hpp);
+//   2. attitudeSearch: the rotation offsets a rolling, turning kayak needs
+//      (core/registration/attitude_search.hpp);
+//   3. coarseAlignment against the coarse map (coarse_alignment.hpp);
+//   4. fineAlignment against the voxel map, with its along-track hypotheses
+//      (fine_alignment.hpp);
+//   5. the rejection policy: kept, rejected with a reason, or doubtful
+//      (rejection_policy.hpp);
+//   6. a kept scan of role Map extends the trajectory and the maps (lines 6-7); a scan
+//      of role Track (registered between the dt grid's scans) only the trajectory.
+// Which scans to register, recovery after failures and segments are registerSequence's
+// (register_sequence.hpp). Differences from the paper:
+//  - the merged map is kept in the first used scan's frame (the map frame of
+//    docs/contract.md) and the scan is registered into it; the paper transforms the map
+//    into each new scan's frame instead, the same registration with the inverse
+//    bookkeeping;
+//  - T0 is the last pose advanced by the last motion (constant velocity), not the last
+//    pose;
 //  - the registration target is a bounded voxel map (VoxelMap + removeFarFrom), so the
-//    cost of a scan does not grow with the mission;
-//  - sky-looking scans and failed registrations are rejected with a reason; the next
-//    scan is registered from the last good pose. A registration whose residual jumps
-//    to max_residual_ratio x the recent median is rejected as high_residual (a small
-//    view of a boat's hull locked 20 deg off with 0.23 m against the usual 0.05-0.1 m),
-//    at most 5 times in a row (0.5 s at 10 Hz): then the view itself has changed.
+//    cost of a scan does not grow with the mission.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,102 +29,86 @@
 #include "core/geometry/point_cloud.hpp"
 #include "core/geometry/pose.hpp"
 #include "core/mapping/map_accumulator.hpp"
+#include "core/mapping/motion_prediction.hpp"
+#include "core/mapping/registration_params.hpp"
+#include "core/mapping/rejection_policy.hpp"
 #include "core/mapping/scan_record.hpp"
 #include "core/registration/icp.hpp"
 #include "core/registration/voxel_map.hpp"
 
 namespace wl {
 
-struct RegistrationParams {
-  double cell_size_m = 0.18;           // s
-  double dt_s = 1.0;                   // Δt (used by registerSequence for scan selection)
-  IcpParams icp = defaultIcp();        // max_correspondence_m is set per scan
-  static IcpParams defaultIcp() {
-    IcpParams p;
-    p.max_iterations = 60;
-    p.metric = IcpMetric::PointToPlane;  // planar decks and walls: point-to-point slides
-    p.kernel = RobustKernel::Huber;
-    p.convergence_translation_m = 5e-4;
-    p.convergence_rotation_deg = 5e-3;
-    return p;
-  }
-  double max_speed_mps = 3.0;          // bound = max_speed_mps * (t - t_last) + margin
-  double max_accel_mps2 = 1.5;         // with constant velocity: bound <= max_accel * gap^2 + margin
-  double coarse_cell_m = 1.0;          // coarse stage: scan re-sampled at this cell (0: off)
-  double coarse_map_cell_m = 0.5;      // coarse stage target: the map at this cell
-  double coarse_correspondence_m = 4.0;  // coarse stage starts at max(this, speed bound)
-  int coarse_iterations = 10;          // per annealing step
-  IcpMetric coarse_metric = IcpMetric::PointToPlane;  // wide basin, fast on large rotations
-  double coarse_prior_sigma_m = 0.5;   // coarse stage: prior on the predicted position (0: off)
-  double attitude_search_deg = 15.0;   // coarse stage first scores roll/pitch offsets up to this
-  double attitude_search_yaw_deg = 15.0;  // and yaw offsets up to this (turns at the ends)
-  double attitude_search_step_deg = 5.0;
-  double attitude_search_radius_m = 1.0;  // truncation of the score's distances
-  double bootstrap_s = 1.0;            // registerSequence: every scan for this long after the first
-  bool predict_rotation = false;       // constant velocity also extrapolates the rotation
-  double correspondence_margin_m = 0.3;
-  double fine_correspondence_m = 0.5;  // 0: single pass
-  double fine_hypothesis_m = 0.4;      // fine stage also from +-this along the travel (0: off)
-  bool constant_velocity = true;
-  double min_range_m = 0.5, max_range_m = 120.0;
-  std::size_t min_points_per_scan = 1000;
-  double min_goodness = 0.3;
-  // A registration whose fine residual exceeds this many times the median of the last 5
-  // used scans' is rejected (high_residual), at most 5 times in a row (0: off).
-  double max_residual_ratio = 2.5;
-  double max_jump_m = 4.0, max_rotation_deg = 60.0;  // a turning kayak in a wake: 35 deg/s + 20 deg roll
-  double map_voxel_m = 0.5;
-  int map_points_per_voxel = 30;
-  double map_radius_m = 100.0;
-};
-
 // A scan after range crop and sub-sampling (computed off the registration thread).
 struct PreparedScan {
   std::size_t index = 0;
   double t = 0;
   std::size_t points_raw = 0, points_used = 0;
-  PointCloud sampled;  // at cell_size_m: the second ICP pass and the map
-  PointCloud coarse;   // at coarse_cell_m: the first ICP pass (empty: use sampled)
+  PointCloud sampled;  // at cell_size_m: the fine stage and the map
+  PointCloud coarse;   // at the coarse cell: the attitude search and the coarse stage
 };
 // Range crop [min_range_m, max_range_m] of the finite points, then voxelDownsample at s
-// (and at coarse_cell_m when that is coarser).
+// (and at the coarse cell when that is coarser).
 PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const RegistrationParams& p);
+
+// Map: a scan of Algorithm 1's dt grid, merged into the map when kept. Track: registered
+// only for its pose (tracking through fast motion between grid scans).
+enum class ScanRole { Map, Track };
 
 class OnlineRegistration {
  public:
   explicit OnlineRegistration(RegistrationParams p);
   ~OnlineRegistration();
 
-  // Registers one prepared scan; returns its record. Used scans extend trajectory() and
-  // the maps; rejected ones change nothing.
-  ScanRecord add(const PreparedScan& scan);
+  // Registers one prepared scan from the motion prediction; returns its record. A kept
+  // scan extends trajectory() (and, for role Map, the maps); a rejected one changes nothing.
+  // Without keep_doubtful a doubtful registration is not kept either (status Doubtful):
+  // the caller shortens the gap and tries again. With demote_doubtful a doubtful
+  // registration of role Map is kept as a tracking scan (its pose, not its points: a
+  // doubtful scan must not shape the map that later scans are registered to).
+  ScanRecord add(const PreparedScan& scan, ScanRole role = ScanRole::Map, bool keep_doubtful = true,
+                 bool demote_doubtful = false);
   ScanRecord add(const PointCloud& raw, std::size_t index = 0);
+  // The same registration (coarse and fine stages, rejection) from a given start pose
+  // instead of the prediction, by default with no attitude search: a global
+  // relocalisation's candidate. On success the motion model restarts from this pose.
+  ScanRecord addFrom(const PreparedScan& scan, const Pose& start, ScanRole role, bool search_attitude = false);
 
-  const Trajectory& trajectory() const { return trajectory_; }
-  const std::vector<std::size_t>& usedIndices() const { return used_; }
+  // Absorbs a segment registered in its own frame: its map joins this one and its poses,
+  // mapped by T_this_segment, follow this trajectory (they must be later than its end).
+  void absorb(const OnlineRegistration& segment, const Pose& T_this_segment);
+
+  // The motion model's prediction at time t (trajectory() must not be empty).
+  MotionPrediction predict(double t) const { return predictMotion(motion_, t, p_.prediction); }
+  const Trajectory& trajectory() const { return trajectory_; }  // every kept scan
+  const std::vector<std::size_t>& usedIndices() const { return used_; }  // their indices
+  const std::vector<ScanRole>& roles() const { return roles_; }          // and roles
   const VoxelMap& target() const { return target_; }
+  const VoxelMap& coarseMap() const { return coarse_map_; }
   // The merged sub-sampled map in the map frame (map.ply).
   PointCloud mergedMap() const { return merged_.cloud(); }
   const RegistrationParams& params() const { return p_; }
+  const RejectionPolicy& policy() const { return policy_; }
 
  private:
-  Pose predict(double t) const;
-  // predict(t) and, with constant velocity, the same position with the other rotation
-  // hypothesis (last rotation kept / extrapolated).
-  std::vector<Pose> predictions(double t) const;
-  // The last pose advanced by the last motion over t (capped at 3 intervals); none
-  // without constant_velocity or two poses.
-  std::optional<Pose> constantVelocity(double t) const;
+  ScanRecord recordFor(const PreparedScan& scan) const;
+  ScanRecord defineMapFrame(const PreparedScan& scan, ScanRecord r, ScanRole role);
+  // Steps 2-6 from a prediction; attitude search only when search_attitude.
+  ScanRecord registerFrom(const PreparedScan& scan, const MotionPrediction& prediction,
+                          bool search_attitude, ScanRole role, bool keep_doubtful, bool demote_doubtful,
+                          ScanRecord r);
+  void commit(const PreparedScan& scan, const Pose& pose, ScanRole role);
+  void rebuildCoarseTarget();
 
   RegistrationParams p_;
   VoxelMap target_;
   VoxelMap coarse_map_;                            // one point per coarse cell
   std::unique_ptr<IcpCloudTarget> coarse_target_;  // k-d tree over coarse_map_
   MapAccumulator merged_;
+  RejectionPolicy policy_;
   Trajectory trajectory_;
+  Trajectory motion_;  // the poses the motion model extrapolates (since the last restart)
   std::vector<std::size_t> used_;
-  std::vector<double> used_residuals_m_;  // fine-stage residual of each registered used scan
-  int residual_rejections_ = 0;           // consecutive high_residual rejections
+  std::vector<ScanRole> roles_;
 };
 
 }  // namespace wl

@@ -8,7 +8,9 @@ namespace {
 constexpr ScanStatus kAll[] = {ScanStatus::Used, ScanStatus::TooFewPoints,
                                ScanStatus::NotConverged, ScanStatus::LowGoodness,
                                ScanStatus::ImplausibleJump, ScanStatus::NoPose,
-                               ScanStatus::HighResidual};
+                               ScanStatus::HighResidual, ScanStatus::Tracked,
+                               ScanStatus::BeyondMotionBound, ScanStatus::UnjoinedSegment,
+                               ScanStatus::LowOverlap, ScanStatus::Doubtful};
 }
 
 const char* scanStatusName(ScanStatus s) {
@@ -20,6 +22,11 @@ const char* scanStatusName(ScanStatus s) {
     case ScanStatus::ImplausibleJump: return "implausible_jump";
     case ScanStatus::NoPose: return "no_pose";
     case ScanStatus::HighResidual: return "high_residual";
+    case ScanStatus::Tracked: return "tracked";
+    case ScanStatus::BeyondMotionBound: return "beyond_motion_bound";
+    case ScanStatus::UnjoinedSegment: return "unjoined_segment";
+    case ScanStatus::LowOverlap: return "low_overlap";
+    case ScanStatus::Doubtful: return "doubtful";
   }
   return "?";
 }
@@ -49,7 +56,11 @@ nlohmann::json toJson(const ScanRecord& r) {
           {"bound_m", r.bound_m},
           {"correction_m", r.correction_m},
           {"correction_deg", r.correction_deg},
-          {"wall_ms", r.wall_ms}};
+          {"wall_ms", r.wall_ms},
+          {"attempts", r.attempts},
+          {"doubtful", r.doubtful},
+          {"relocalised", r.relocalised},
+          {"segment", r.segment}};
 }
 
 ScanRecord scanRecordFromJson(const nlohmann::json& j) {
@@ -72,6 +83,11 @@ ScanRecord scanRecordFromJson(const nlohmann::json& j) {
   r.correction_m = j.at("correction_m").get<double>();
   r.correction_deg = j.at("correction_deg").get<double>();
   r.wall_ms = j.at("wall_ms").get<double>();
+  // Optional keys: a missing one takes its default.
+  r.attempts = j.value("attempts", 1);
+  r.doubtful = j.value("doubtful", false);
+  r.relocalised = j.value("relocalised", false);
+  r.segment = j.value("segment", 0);
   return r;
 }
 

@@ -15,11 +15,20 @@ enum class ScanStatus {
   ImplausibleJump,  // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
   NoPose,           // given trajectory (trajectory_file) has no pose at the scan's time stamp
   HighResidual,     // fine-stage residual > max_residual_ratio x the recent used scans' median
+  Tracked,          // registered between the dt grid's scans: carries a pose, not in the map
+  BeyondMotionBound,  // moved farther than the motion bound without a clearly better fit
+  UnjoinedSegment,  // registered in a segment that was never joined to the map
+  LowOverlap,       // less of the scan on the map than min_overlap_share x the recent scans'
+  Doubtful,         // a doubtful registration over a long gap, not kept (registered again
+                    // once a tracking scan has shortened the gap)
 };
 
 // "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump",
-// "no_pose", "high_residual".
+// "no_pose", "high_residual", "tracked", "beyond_motion_bound", "unjoined_segment",
+// "low_overlap", "doubtful".
 const char* scanStatusName(ScanStatus s);
+// Used or Tracked: the scan has a pose in trajectory.tum.
+inline bool hasPose(ScanStatus s) { return s == ScanStatus::Used || s == ScanStatus::Tracked; }
 ScanStatus scanStatusFromName(const std::string& name);  // throws wl::Error when unknown
 
 struct ScanRecord {
@@ -38,6 +47,11 @@ struct ScanRecord {
   double correction_m = 0;     // |ICP result - prediction|, translation
   double correction_deg = 0;   // same, rotation angle
   double wall_ms = 0;          // sub-sampling + ICP + map update
+  int attempts = 1;            // registrations of this scan (a doubtful one is retried
+                               // after a tracking scan shortened the gap)
+  bool doubtful = false;       // the last registration was doubtful (docs/registration.md)
+  bool relocalised = false;    // registered from a global relocalisation
+  int segment = 0;             // 0: the main map; k > 0: the k-th segment started after a loss
 };
 
 nlohmann::json toJson(const ScanRecord& r);

@@ -2,6 +2,7 @@
 // here (sonar): see core/pipeline/stage.hpp.
 #include "core/pipeline/mesh_stage.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
+#include "core/pipeline/refinement_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/stage.hpp"
 
@@ -10,6 +11,7 @@ namespace wl {
 std::vector<std::unique_ptr<Stage>> defaultStages() {
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(std::make_unique<RegistrationStage>());
+  s.push_back(std::make_unique<RefinementStage>());       // offline: the pose graph
   s.push_back(std::make_unique<DenseStage>());
   s.push_back(std::make_unique<OccupancyStage>());        // Algorithm 2 line 10
   s.push_back(std::make_unique<OccupancyExportStage>());  // threshold: occupancy.ply / .bt

@@ -108,7 +108,7 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::
       rec.points_raw = scan.points_raw;
       rec.points_used = scan.points_used;
       rec.points_sampled = scan.sampled.size();
-      if (scan.points_used < p.min_points_per_scan || scan.sampled.empty()) {
+      if (scan.points_used < p.scan.min_points_per_scan || scan.sampled.empty()) {
         rec.status = ScanStatus::TooFewPoints;
       } else {
         rec.status = ScanStatus::Used;

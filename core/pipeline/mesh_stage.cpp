@@ -207,7 +207,7 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
     occupied.insert(sv.keys.begin(), sv.keys.end());
   }
   CellThinning thin(denseThinningCell(ctx.params, mp));
-  DenseScanStream stream(ctx.scans, reg.trajectory, reg.used_indices,
+  DenseScanStream stream(ctx.scans, reg.map_trajectory, reg.map_indices,
                          ctx.params.getDouble("dense_max_range_m"));
   DenseScan scan;
   while (stream.next(scan)) {
@@ -268,7 +268,7 @@ json MeshStage::run(StageContext& ctx) {
   const auto t0 = Clock::now();
   const MeshParams mp = meshParamsFrom(ctx.params);
   const std::string input = ctx.params.getString("mesh_input");
-  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRegistration).dir);
+  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRefinement).dir);
   PhasedProgress phases(ctx.progress);
   MesherInput in = input == "filtered_dense" ? filteredDenseInput(ctx, reg, mp, phases)
                                              : occupiedVoxelInput(ctx, reg, mp, phases);

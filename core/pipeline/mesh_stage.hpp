@@ -29,7 +29,7 @@ class MeshStage : public Stage {
  public:
   std::string name() const override { return kStageMesh; }
   std::vector<std::string> inputs() const override {
-    return {kStageRegistration, kStageDense, kStageOccupancy, kStageOccupancyExport};
+    return {kStageRefinement, kStageDense, kStageOccupancy, kStageOccupancyExport};
   }
   bool runsIn(ReconstructMode m, const ParameterSet& p) const override {
     return m != ReconstructMode::Online && p.getString("mesher") != "none";

@@ -166,8 +166,8 @@ std::unique_ptr<octomap::OcTree> loadOccupancyTree(const fs::path& dir) {
 json OccupancyStage::run(StageContext& ctx) {
   const auto t0 = Clock::now();
   const OccupancyParams op = occupancyParamsFrom(ctx.params);
-  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRegistration).dir);
-  DenseScanStream stream(ctx.scans, reg.trajectory, reg.used_indices,
+  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRefinement).dir);
+  DenseScanStream stream(ctx.scans, reg.map_trajectory, reg.map_indices,
                          ctx.params.getDouble("dense_max_range_m"));
   OccupancyFusion fusion(op);
   ViewDirections dirs;

@@ -51,7 +51,7 @@ class OccupancyStage : public Stage {
  public:
   std::string name() const override { return kStageOccupancy; }
   // dense: its dense_max_range_m decides which points are fused (as in dense.ply).
-  std::vector<std::string> inputs() const override { return {kStageRegistration, kStageDense}; }
+  std::vector<std::string> inputs() const override { return {kStageRefinement, kStageDense}; }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }

@@ -46,9 +46,12 @@ std::vector<ParamSpec> makeTable() {
                   "temporal resolution: use one scan every dt seconds (0 = every scan)", "--dt"));
   t.push_back(row("icp_max_iterations", T::Int, "", 60, 1, 500, 1, reg, "Registration",
                   "ICP iteration cap per pass (Sec. 4.2: ensures termination in the required time)"));
-  t.push_back(row("icp_metric", T::Choice, "", "point_to_plane", 0, 0, 0, reg, "Registration",
-                  "ICP error metric: point-to-plane (default: decks and walls let point-to-point slide) or Eq. (1) point-to-point as in the paper",
-                  {}, {"point_to_point", "point_to_plane"}));
+  t.push_back(row("icp_metric", T::Choice, "", "plane_to_plane", 0, 0, 0, reg, "Registration",
+                  "ICP error metric of the fine stage: plane-to-plane (generalized ICP: both "
+                  "clouds' local planes; the default: on small views of hulls and platforms "
+                  "point-to-plane walks 0.2-1 deg off the true pose), point-to-plane (decks and "
+                  "walls let point-to-point slide), or Eq. (1) point-to-point as in the paper",
+                  {}, {"point_to_point", "point_to_plane", "plane_to_plane"}));
   t.push_back(row("icp_kernel", T::Choice, "", "huber", 0, 0, 0, reg, "Registration",
                   "robust kernel on the ICP residuals (none = Eq. (1) exactly)", {},
                   {"none", "huber", "cauchy"}));
@@ -132,6 +135,15 @@ std::vector<ParamSpec> makeTable() {
                   "(a wrong lock on a small view: 0.23 m against 0.05-0.1 m); 0 = off"));
   t.push_back(row("min_goodness", T::Double, "", 0.3, 0.0, 1.0, 0.05, reg, "Rejection",
                   "registrations whose ICP goodness (share of matched points) is lower are rejected"));
+  t.push_back(row("min_overlap_share", T::Double, "", 0.4, 0.0, 1.0, 0.05, reg, "Rejection",
+                  "registrations with less of the scan on the map (within 0.1 m) than this share of "
+                  "the recent registrations' median are rejected as low_overlap (a lock on the wrong "
+                  "place, or a structure that changed); 0 = off"));
+  t.push_back(row("beyond_bound_overlap_gain", T::Double, "", 0.05, 0.0, 1.0, 0.01, reg, "Rejection",
+                  "a registration moving farther from the prediction than the motion bound "
+                  "(max_speed_mps / max_accel_mps2) is kept only when this much more of the scan "
+                  "lies on the map than with the best fit within the bound; else it is rejected "
+                  "as beyond_motion_bound (never clipped)"));
   t.push_back(row("max_jump_m", T::Double, "m", 4.0, 0.01, 100.0, 0.1, reg, "Rejection",
                   "registrations moving this far from the prediction are rejected as implausible"));
   t.push_back(row("max_rotation_deg", T::Double, "deg", 60.0, 0.1, 180.0, 1.0, reg, "Rejection",
@@ -146,6 +158,38 @@ std::vector<ParamSpec> makeTable() {
                   "voxel of a plane holds ~8 points per scan at s = 0.18 m)"));
   t.push_back(row("map_radius_m", T::Double, "m", 100.0, 1.0, 10000.0, 5.0, reg, "Merged map",
                   "map voxels farther than this from the vehicle are dropped"));
+  // --- Tracking and recovery ---
+  t.push_back(row("adaptive_tracking", T::Bool, "", true, 0, 0, 0, reg, "Tracking",
+                  "register scans between the dt grid's scans when the motion outruns one "
+                  "registration (a fast turn, a failed or doubtful registration), down to the "
+                  "sensor's rate; they carry a pose but do not enter the map"));
+  t.push_back(row("tracking_rotation_budget", T::Double, "", 0.5, 0.05, 1.0, 0.05, reg, "Tracking",
+                  "share of attitude_search_yaw_deg the rotation predicted until the next scan "
+                  "may reach; a faster turn registers tracking scans in between"));
+  t.push_back(row("relocalise_after_failures", T::Int, "", 5, 1, 1000, 1, reg, "Tracking",
+                  "after this many consecutive failed scans at the sensor's rate, relocalise "
+                  "globally against the map (FPFH features and sample consensus)"));
+  t.push_back(row("segment_after_s", T::Double, "s", 3.0, 0.1, 3600.0, 0.5, reg, "Tracking",
+                  "when relocalisation fails for this long, start a new segment in its own frame, "
+                  "joined to the map once the structure is recognised again"));
+  t.push_back(row("min_tracked_pct", T::Double, "%", 90.0, 0.0, 100.0, 1.0, kStageNone, "Tracking",
+                  "below this share of the mission's time tracked, reconstruct warns and exits 4"));
+  // --- Offline refinement (pose graph) ---
+  const char* refine = kStageRefinement;
+  t.push_back(row("refine_trajectory", T::Bool, "", true, 0, 0, 0, refine, "Refinement",
+                  "offline and combined modes: refine the registered trajectory by a pose graph "
+                  "over the map scans, with loop closures where the vehicle revisits the structure"));
+  t.push_back(row("refine_method", T::Choice, "", "map", 0, 0, 0, refine, "Refinement",
+                  "map: each map scan registered again against the map of the other half of the "
+                  "scans, 3 passes (the default); pose_graph: pairwise scan-to-scan registrations "
+                  "with loop closures, optimised together (measured worse: single scans are "
+                  "sparser targets than the map, docs/registration.md)",
+                  {}, {"pose_graph", "map"}));
+  t.push_back(row("refine_loop_radius_m", T::Double, "m", 10.0, 0.5, 200.0, 0.5, refine, "Refinement",
+                  "loop closure candidates: map scans whose sensor positions are this close and "
+                  "8 s or more apart in time"));
+  t.push_back(row("refine_loop_neighbours", T::Int, "", 3, 0, 50, 1, refine, "Refinement",
+                  "loop closures tried per map scan (the closest candidates)"));
   // --- Dense cloud (Algorithm 2, line 6-7) ---
   t.push_back(row("dense_max_range_m", T::Double, "m", 100.0, 1.0, 1000.0, 1.0, kStageDense,
                   "Dense cloud", "raw returns farther than this are left out of dense.ply"));

@@ -14,6 +14,7 @@ enum class ParamType { Bool, Int, Double, Choice, Vec3, DoubleList, String };
 
 // Stage names (the pipeline's stages). kStageNone: affects no result (e.g. threads).
 inline constexpr const char* kStageRegistration = "registration";
+inline constexpr const char* kStageRefinement = "refinement";  // offline pose graph
 inline constexpr const char* kStageDense = "dense";
 inline constexpr const char* kStageOccupancy = "occupancy";            // OctoMap fusion
 inline constexpr const char* kStageOccupancyExport = "occupancy_export";  // threshold, export

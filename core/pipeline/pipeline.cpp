@@ -15,6 +15,8 @@
 #include "core/common/stopwatch.hpp"
 #include "core/common/version.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/mapping/register_sequence.hpp"
+#include "core/mapping/track_summary.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/resource_usage.hpp"
 
@@ -256,8 +258,16 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     json detail = json::array();
     for (const auto& r : reg.scans) detail.push_back(toJson(r));
     report["scans_detail"] = detail;
-    report["trajectory"] = {{"poses", reg.trajectory.size()},
-                            {"path_length_m", pathLength(reg.trajectory)},
+    // The honest outcome: the tracked share of the mission and the intervals lost.
+    report["track"] = toJson(summariseTrack(reg.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1),
+                                            params.getDouble("dt_s"), scanPeriod(seq), reg.recovery,
+                                            params.getDouble("min_tracked_pct")));
+    // The published trajectory: the refined one when the refinement ran.
+    const Trajectory& published_traj =
+        done.count(kStageRefinement) ? loadRegistrationFiles(done[kStageRefinement].dir).trajectory : reg.trajectory;
+    report["trajectory"] = {{"poses", published_traj.size()},
+                            {"refined", done.count(kStageRefinement) > 0},
+                            {"path_length_m", pathLength(published_traj)},
                             {"frame", "sensor frame of the first used scan"}};
   }
   report["outputs"] = json(std::vector<std::string>(published.begin(), published.end()));

@@ -19,6 +19,7 @@ namespace {
 using nlohmann::json;
 
 IcpMetric metricFrom(const std::string& s) {
+  if (s == "plane_to_plane") return IcpMetric::PlaneToPlane;
   return s == "point_to_plane" ? IcpMetric::PointToPlane : IcpMetric::PointToPoint;
 }
 RobustKernel kernelFrom(const std::string& s) {
@@ -33,62 +34,81 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   RegistrationParams r;
   r.cell_size_m = p.getDouble("cell_size_m");
   r.dt_s = p.getDouble("dt_s");
-  r.icp.max_iterations = p.getInt("icp_max_iterations");
-  r.icp.metric = metricFrom(p.getString("icp_metric"));
-  r.icp.kernel = kernelFrom(p.getString("icp_kernel"));
-  r.icp.kernel_scale_m = p.getDouble("icp_kernel_scale_m");
-  r.icp.convergence_translation_m = p.getDouble("icp_convergence_m");
-  r.icp.convergence_rotation_deg = p.getDouble("icp_convergence_deg");
-  r.max_speed_mps = p.getDouble("max_speed_mps");
-  r.max_accel_mps2 = p.getDouble("max_accel_mps2");
-  r.coarse_cell_m = p.getDouble("coarse_cell_m");
-  r.coarse_map_cell_m = p.getDouble("coarse_map_cell_m");
-  r.coarse_correspondence_m = p.getDouble("coarse_correspondence_m");
-  r.coarse_iterations = p.getInt("coarse_iterations");
-  r.coarse_metric = metricFrom(p.getString("coarse_icp_metric"));
-  r.predict_rotation = p.getBool("predict_rotation");
-  r.bootstrap_s = p.getDouble("bootstrap_s");
-  r.coarse_prior_sigma_m = p.getDouble("coarse_prior_sigma_m");
-  r.icp.point_fallback = p.getBool("icp_point_fallback");
-  r.attitude_search_deg = p.getDouble("attitude_search_deg");
-  r.attitude_search_step_deg = p.getDouble("attitude_search_step_deg");
-  r.attitude_search_yaw_deg = p.getDouble("attitude_search_yaw_deg");
-  r.attitude_search_radius_m = p.getDouble("attitude_search_radius_m");
-  r.correspondence_margin_m = p.getDouble("correspondence_margin_m");
-  r.fine_correspondence_m = p.getDouble("fine_correspondence_m");
-  r.fine_hypothesis_m = p.getDouble("fine_hypothesis_m");
-  r.constant_velocity = p.getBool("constant_velocity");
-  r.min_range_m = p.getDouble("min_range_m");
-  r.max_range_m = p.getDouble("max_scan_range_m");
-  r.min_points_per_scan = static_cast<std::size_t>(p.getInt("min_points_per_scan"));
-  r.min_goodness = p.getDouble("min_goodness");
-  r.max_residual_ratio = p.getDouble("max_residual_ratio");
-  r.max_jump_m = p.getDouble("max_jump_m");
-  r.max_rotation_deg = p.getDouble("max_rotation_deg");
-  r.map_voxel_m = p.getDouble("map_voxel_m");
-  r.map_points_per_voxel = p.getInt("map_points_per_voxel");
-  r.map_radius_m = p.getDouble("map_radius_m");
-  if (r.min_range_m >= r.max_range_m)
-    throw UsageError("parameter min_range_m (" + std::to_string(r.min_range_m) +
-                     ") must be smaller than max_scan_range_m (" + std::to_string(r.max_range_m) + ")");
+  // Scan filter.
+  r.scan.min_range_m = p.getDouble("min_range_m");
+  r.scan.max_range_m = p.getDouble("max_scan_range_m");
+  r.scan.min_points_per_scan = static_cast<std::size_t>(p.getInt("min_points_per_scan"));
+  // Prediction and the motion bound.
+  r.prediction.constant_velocity = p.getBool("constant_velocity");
+  r.prediction.predict_rotation = p.getBool("predict_rotation");
+  r.prediction.max_speed_mps = p.getDouble("max_speed_mps");
+  r.prediction.max_accel_mps2 = p.getDouble("max_accel_mps2");
+  r.prediction.correspondence_margin_m = p.getDouble("correspondence_margin_m");
+  // Attitude search.
+  r.attitude.roll_pitch_deg = p.getDouble("attitude_search_deg");
+  r.attitude.yaw_deg = p.getDouble("attitude_search_yaw_deg");
+  r.attitude.step_deg = p.getDouble("attitude_search_step_deg");
+  r.attitude.radius_m = p.getDouble("attitude_search_radius_m");
+  // Coarse alignment.
+  r.coarse.cell_m = p.getDouble("coarse_cell_m");
+  r.coarse.map_cell_m = p.getDouble("coarse_map_cell_m");
+  r.coarse.correspondence_m = p.getDouble("coarse_correspondence_m");
+  r.coarse.iterations = p.getInt("coarse_iterations");
+  r.coarse.metric = metricFrom(p.getString("coarse_icp_metric"));
+  r.coarse.prior_sigma_m = p.getDouble("coarse_prior_sigma_m");
+  // Fine alignment.
+  r.fine.icp.max_iterations = p.getInt("icp_max_iterations");
+  r.fine.icp.metric = metricFrom(p.getString("icp_metric"));
+  r.fine.icp.kernel = kernelFrom(p.getString("icp_kernel"));
+  r.fine.icp.kernel_scale_m = p.getDouble("icp_kernel_scale_m");
+  r.fine.icp.convergence_translation_m = p.getDouble("icp_convergence_m");
+  r.fine.icp.convergence_rotation_deg = p.getDouble("icp_convergence_deg");
+  r.fine.icp.point_fallback = p.getBool("icp_point_fallback");
+  r.fine.correspondence_m = p.getDouble("fine_correspondence_m");
+  r.fine.hypothesis_m = p.getDouble("fine_hypothesis_m");
+  // Rejection.
+  r.rejection.min_goodness = p.getDouble("min_goodness");
+  r.rejection.min_overlap_share = p.getDouble("min_overlap_share");
+  r.rejection.max_residual_ratio = p.getDouble("max_residual_ratio");
+  r.rejection.max_jump_m = p.getDouble("max_jump_m");
+  r.rejection.max_rotation_deg = p.getDouble("max_rotation_deg");
+  r.rejection.beyond_bound_overlap_gain = p.getDouble("beyond_bound_overlap_gain");
+  // Map.
+  r.map.voxel_m = p.getDouble("map_voxel_m");
+  r.map.points_per_voxel = p.getInt("map_points_per_voxel");
+  r.map.radius_m = p.getDouble("map_radius_m");
+  // Tracking and recovery.
+  r.tracking.bootstrap_s = p.getDouble("bootstrap_s");
+  r.tracking.adaptive = p.getBool("adaptive_tracking");
+  r.tracking.rotation_budget_share = p.getDouble("tracking_rotation_budget");
+  r.tracking.min_tracked_pct = p.getDouble("min_tracked_pct");
+  r.recovery.failures_before_relocalise = p.getInt("relocalise_after_failures");
+  r.recovery.segment_after_s = p.getDouble("segment_after_s");
+  if (r.scan.min_range_m >= r.scan.max_range_m)
+    throw UsageError("parameter min_range_m (" + std::to_string(r.scan.min_range_m) +
+                     ") must be smaller than max_scan_range_m (" + std::to_string(r.scan.max_range_m) + ")");
   return r;
 }
 
 json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available) {
   std::map<std::string, int> reasons;
-  int used = 0;
+  int used = 0, tracked = 0;
   for (const auto& r : scans) {
     if (r.status == ScanStatus::Used) ++used;
+    else if (r.status == ScanStatus::Tracked) ++tracked;
     else ++reasons[scanStatusName(r.status)];
   }
   json by_reason = json::object();
   for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
-                        "high_residual"})
+                        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
     by_reason[n] = reasons[n];
+  // used: merged into the map (Algorithm 1's dt grid); tracked: registered between them
+  // for their pose only.
   return {{"available", available},
           {"read", scans.size()},
           {"used", used},
-          {"rejected", static_cast<int>(scans.size()) - used},
+          {"tracked", tracked},
+          {"rejected", static_cast<int>(scans.size()) - used - tracked},
           {"rejected_by_reason", by_reason}};
 }
 
@@ -124,6 +144,21 @@ RegistrationFiles loadRegistrationFiles(const std::filesystem::path& dir) {
   }
   if (f.used_indices.size() != f.trajectory.size())
     throw InputError(dir / "registration.json", "used_indices and trajectory.tum differ in length");
+  if (j.contains("recovery")) {
+    const json& r = j["recovery"];
+    f.recovery.relocalisations = r.value("relocalisations", 0);
+    f.recovery.relocalisation_attempts = r.value("relocalisation_attempts", 0);
+    f.recovery.segments_started = r.value("segments_started", 0);
+    f.recovery.segments_joined = r.value("segments_joined", 0);
+  }
+  std::map<std::size_t, ScanStatus> status;
+  for (const auto& r : f.scans) status[r.index] = r.status;
+  for (std::size_t k = 0; k < f.trajectory.size(); ++k) {
+    const auto it = status.find(f.used_indices[k]);
+    if (it != status.end() && it->second == ScanStatus::Tracked) continue;
+    f.map_trajectory.push_back(f.trajectory[k]);
+    f.map_indices.push_back(f.used_indices[k]);
+  }
   return f;
 }
 
@@ -139,14 +174,19 @@ json RegistrationStage::run(StageContext& ctx) {
                                            : registerFromTrajectory(ctx.scans, given, rp, ctx.progress);
   if (reg.trajectory.empty())
     throw Error("registration failed: no scan of " + ctx.scans.root().string() +
-                " has at least min_points_per_scan = " + std::to_string(rp.min_points_per_scan) +
+                " has at least min_points_per_scan = " + std::to_string(rp.scan.min_points_per_scan) +
                 " returns");
   writeTum(ctx.dir / "trajectory.tum", reg.trajectory);
   writePlyCloud(ctx.dir / "map.ply", reg.map);
   json detail = json::array();
   for (const auto& r : reg.scans) detail.push_back(toJson(r));
+  const json recovery = {{"relocalisations", reg.recovery.relocalisations},
+                         {"relocalisation_attempts", reg.recovery.relocalisation_attempts},
+                         {"segments_started", reg.recovery.segments_started},
+                         {"segments_joined", reg.recovery.segments_joined}};
   writeJsonFile(ctx.dir / "registration.json", {{"scans_available", reg.scans_available},
                                                 {"used_indices", reg.used_indices},
+                                                {"recovery", recovery},
                                                 {"scans_detail", detail}});
   return {{"trajectory_source", given.empty() ? std::string("icp") : given},
           {"trajectory_poses", reg.trajectory.size()},
@@ -154,13 +194,14 @@ json RegistrationStage::run(StageContext& ctx) {
           {"path_length_m", pathLength(reg.trajectory)},
           {"compute_wall_s", reg.wall_s},
           {"scans", scanSummaryJson(reg.scans, reg.scans_available)},
+          {"recovery", recovery},
           {"icp", icpSummaryJson(reg.scans)}};
 }
 
 json DenseStage::run(StageContext& ctx) {
-  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRegistration).dir);
+  const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRefinement).dir);
   const DenseCloudResult d =
-      writeDenseCloud(ctx.scans, reg.trajectory, reg.used_indices, ctx.dir / "dense.ply",
+      writeDenseCloud(ctx.scans, reg.map_trajectory, reg.map_indices, ctx.dir / "dense.ply",
                       ctx.params.getDouble("dense_max_range_m"), ctx.progress);
   return {{"points", d.points}, {"scans", d.scans}, {"compute_wall_s", d.wall_s}};
 }

@@ -6,6 +6,7 @@
 
 #include "core/mapping/online_registration.hpp"
 #include "core/mapping/scan_record.hpp"
+#include "core/mapping/track_summary.hpp"
 #include "core/pipeline/stage.hpp"
 
 namespace wl {
@@ -15,10 +16,14 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p);
 
 // What later stages read from the registration stage's folder.
 struct RegistrationFiles {
-  Trajectory trajectory;                  // one pose per used scan, map frame
+  Trajectory trajectory;                  // every registered scan (map and tracking), map frame
   std::vector<std::size_t> used_indices;  // ScanSequence index of each pose
   std::vector<ScanRecord> scans;          // every scan looked at
   std::size_t scans_available = 0;
+  RecoveryCounts recovery;
+  // The map scans only (status used): what Algorithm 2 projects (dense, occupancy, mesh).
+  Trajectory map_trajectory;
+  std::vector<std::size_t> map_indices;
 };
 RegistrationFiles loadRegistrationFiles(const std::filesystem::path& stage_dir);
 
@@ -26,11 +31,7 @@ class RegistrationStage : public Stage {
  public:
   std::string name() const override { return kStageRegistration; }
   std::vector<std::string> inputs() const override { return {}; }
-  // 2: attitude search + coarse stage + damped, centred point-to-plane (session 2).
-  // 3: 0.5 m / 30-point map, full-range yaw search, bootstrap at the sensor rate.
-  // 4: the fine stage also tries +-fine_hypothesis_m along the direction of travel;
-  //    high_residual rejections.
-  std::string revision() const override { return "4"; }
+  std::string revision() const override { return "5"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
   // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).
   std::string externalInputKey(const ParameterSet& params) const override;
@@ -43,7 +44,7 @@ class RegistrationStage : public Stage {
 class DenseStage : public Stage {
  public:
   std::string name() const override { return kStageDense; }
-  std::vector<std::string> inputs() const override { return {kStageRegistration}; }
+  std::vector<std::string> inputs() const override { return {kStageRefinement}; }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }

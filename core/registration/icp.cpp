@@ -86,11 +86,17 @@ struct Sums {
   }
 };
 
-enum class Pass { PointToPoint, PointToPlane, Final };
+enum class Pass { PointToPoint, PointToPlane, PlaneToPlane, Final };
+
+// Plane covariance of a unit normal n: I - (1 - eps) n n^T (eigenvalues eps, 1, 1).
+Eigen::Matrix3d planeCovariance(const Eigen::Vector3d& n, double eps) {
+  return Eigen::Matrix3d::Identity() - (1.0 - eps) * n * n.transpose();
+}
 
 template <class Target>
 Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, const Pose& T,
-                const IcpParams& p, Pass pass, NearestCache& cache) {
+                const IcpParams& p, Pass pass, NearestCache& cache,
+                const std::vector<Eigen::Vector3f>* src_normals = nullptr) {
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f t = T.translation().cast<float>();
   // Increments rotate about the sensor's position in the map (T's translation), not the
@@ -117,6 +123,29 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
           }
           Eigen::Vector3f nf;
           const bool plane = target.normal(id, &nf);
+          if (pass == Pass::PlaneToPlane) {
+            // d = p - q weighed by (C_q + R C_p R^T)^-1; J = [-[p - c]x, I].
+            const double eps = p.gicp_epsilon;
+            Eigen::Matrix3d C = plane ? planeCovariance(nf.cast<double>(), eps) : Eigen::Matrix3d::Identity();
+            const Eigen::Vector3f& ns = (*src_normals)[i];
+            C += ns.allFinite() && ns.squaredNorm() > 0.5f ? planeCovariance((R * ns).cast<double>(), eps)
+                                                           : Eigen::Matrix3d::Identity();
+            const Eigen::Matrix3d M = C.inverse();
+            const Eigen::Vector3d e = pd - qd;
+            // The kernel acts on the Mahalanobis distance expressed in metres (for two
+            // agreeing planes: the distance along their normal).
+            const double r = std::sqrt(std::max(e.dot(M * e), 0.0) * 2.0 * eps);
+            const double w = kernelWeight(p.kernel, r, p.kernel_scale_m);
+            Eigen::Matrix<double, 3, 6> Jp;
+            const Eigen::Vector3d pc = pd - centre;
+            Jp.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;
+            Jp.rightCols<3>().setIdentity();
+            const Eigen::Matrix<double, 6, 3> JtM = Jp.transpose() * M;
+            s.H.noalias() += w * JtM * Jp;
+            s.g.noalias() += w * JtM * e;
+            ++s.planes;
+            continue;
+          }
           if (pass == Pass::Final) {
             if (d2 <= overlap_d2) ++s.overlapping;
             s.psum += pd;
@@ -177,17 +206,37 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
   res.source_points = src.size();
   const std::size_t min_corr = static_cast<std::size_t>(std::max(p.min_correspondences, 6));
   if (target.empty() || src.size() < min_corr || !initial.matrix().allFinite() ||
-      !(p.max_correspondence_m > 0) || p.max_iterations < 1)
+      !(p.max_correspondence_m > 0) || p.max_iterations < 0)
     return res;
 
+  // Plane-to-plane: the source's own PCA normals (its frame), zero where no plane.
+  std::vector<Eigen::Vector3f> src_normals;
+  if (p.metric == IcpMetric::PlaneToPlane) {
+    src_normals.assign(src.size(), Eigen::Vector3f::Zero());
+    const KdTree3f tree(src);
+    const int k = std::clamp(p.source_neighbours, 4, kMaxNormalNeighbours);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, src.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      std::uint32_t idx[kMaxNormalNeighbours];
+      float d2[kMaxNormalNeighbours];
+      Eigen::Vector3f pts[kMaxNormalNeighbours];
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const int found = tree.knn(src[i], k, idx, d2);
+        for (int j = 0; j < found; ++j) pts[j] = src[idx[j]];
+        Eigen::Vector3f n;
+        if (planeNormalPca(pts, found, &n)) src_normals[i] = n;
+      }
+    });
+  }
   Pose T = initial;
   NearestCache cache(src.size());
   bool failed = false;
   const double conv_rot_rad = p.convergence_rotation_deg * M_PI / 180.0;
   for (int it = 1; it <= p.max_iterations; ++it) {
-    const Pass pass = p.metric == IcpMetric::PointToPlane ? Pass::PointToPlane : Pass::PointToPoint;
-    const Sums s = correspond(target, src, T, p, pass, cache);
-    if (s.matched < min_corr || (pass == Pass::PointToPlane && s.planes < min_corr)) {
+    const Pass pass = p.metric == IcpMetric::PointToPlane    ? Pass::PointToPlane
+                      : p.metric == IcpMetric::PlaneToPlane ? Pass::PlaneToPlane
+                                                            : Pass::PointToPoint;
+    const Sums s = correspond(target, src, T, p, pass, cache, &src_normals);
+    if (s.matched < min_corr || (pass != Pass::PointToPoint && s.planes < min_corr)) {
       failed = true;
       break;
     }
@@ -355,7 +404,7 @@ IcpResult icp(const IcpCloudTarget& target, const PointCloud& source, const Pose
 
 IcpResult icp(const PointCloud& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p) {
-  const IcpCloudTarget t(target, p.normal_neighbours, p.metric == IcpMetric::PointToPlane);
+  const IcpCloudTarget t(target, p.normal_neighbours, p.metric != IcpMetric::PointToPoint);
   return runIcp(t, source, initial, p);
 }
 

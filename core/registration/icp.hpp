@@ -23,11 +23,15 @@ class VoxelMap;
 class KdTree3f;
 class NearestTree3f;
 
-enum class IcpMetric { PointToPoint, PointToPlane };
+// PlaneToPlane: generalized ICP (Segal, Haehnel and Thrun 2009) with plane covariances
+// from the normals of both clouds (eigenvalues gicp_epsilon, 1, 1 where a local plane
+// exists, isotropic where not): matches whose surfaces disagree weigh little, which keeps
+// non-overlapping parts and edges from biasing the pose.
+enum class IcpMetric { PointToPoint, PointToPlane, PlaneToPlane };
 enum class RobustKernel { None, Huber, Cauchy };
 
 struct IcpParams {
-  int max_iterations = 50;
+  int max_iterations = 50;  // 0: no update, only the result figures at the initial pose
   double max_correspondence_m = 1.0;        // w_kl = 0 beyond this distance (Eq. (1))
   double convergence_translation_m = 1e-4;  // stop when an update moves less than this...
   double convergence_rotation_deg = 1e-3;   // ...and rotates less than this
@@ -49,6 +53,10 @@ struct IcpParams {
   double prior_sigma_m = 0;
   Eigen::Vector3d prior_translation = Eigen::Vector3d::Zero();
   double max_step_deg = 3.0;
+  // PlaneToPlane: the covariances' smallest eigenvalue (relative to the in-plane ones) and
+  // the source neighbours of its PCA normals.
+  double gicp_epsilon = 1e-3;
+  int source_neighbours = 12;
 };
 
 struct IcpResult {

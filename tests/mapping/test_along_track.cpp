@@ -40,13 +40,18 @@ double maxAlongTrackError(const Trajectory& result, const Trajectory& truth) {
   return worst;
 }
 
-double registerAndMeasure(double hypothesis_m) {
+struct Outcome {
+  std::size_t poses = 0;
+  double max_along_track_m = 0;
+};
+
+Outcome registerAndMeasure(double hypothesis_m, bool adaptive_tracking) {
   // The product's defaults (parameter table): s = 0.18 m, dt = 1 s.
   RegistrationParams p = registrationParamsFrom(ParameterSet());
-  p.fine_hypothesis_m = hypothesis_m;
+  p.fine.hypothesis_m = hypothesis_m;
+  p.tracking.adaptive = adaptive_tracking;
   const SequenceRegistration r = registerSequence(ScanSequence::open(g_mission), p, Progress::null());
-  if (r.trajectory.size() < 60) return 1e9;  // lost scans: fail loudly below
-  return maxAlongTrackError(r.trajectory, readTum(g_mission / "truth" / "trajectory.tum"));
+  return {r.trajectory.size(), maxAlongTrackError(r.trajectory, readTum(g_mission / "truth" / "trajectory.tum"))};
 }
 
 }  // namespace
@@ -70,19 +75,34 @@ class TestAlongTrack : public QObject {
   }
 
   void withoutHypothesesStretchesLockOffAlongTrack() {
-    // Measured 0.43 m: a false minimum, not noise (the fine stage's error floor on this
-    // scene is ~1 cm, docs/registration.md).
-    const double e = registerAndMeasure(0.0);
-    qInfo("max along-track error without hypotheses: %.3f m", e);
-    QVERIFY2(e > 0.3, "the premise of this test: the jetty's false minima ~0.4 m along the track");
+    // The dt grid alone (no tracking scans), no hypotheses. Measured 0.43 m: a false
+    // minimum, not noise (the fine stage's error floor on this scene is ~1 cm,
+    // docs/registration.md). Every scan of the grid must be registered, or the error
+    // would measure a lost track instead.
+    const Outcome o = registerAndMeasure(0.0, false);
+    qInfo("max along-track error without hypotheses: %.3f m over %zu poses", o.max_along_track_m, o.poses);
+    QVERIFY2(o.poses >= 75, "the grid's scans (70 s at dt = 1 s, plus the 1 s bootstrap) were not all registered");
+    QVERIFY2(o.max_along_track_m > 0.3, "the premise of this test: the jetty's false minima ~0.4 m along the track");
   }
 
   void hypothesesKeepTheAlongTrackErrorSmall() {
     // Measured 0.08 m; 0.2 m is half the distance to the nearest false minimum, so any
     // scan left in one fails.
-    const double e = registerAndMeasure(0.4);
-    qInfo("max along-track error with hypotheses: %.3f m", e);
-    QVERIFY2(e < 0.2, "a scan stayed in a false minimum along the track");
+    const Outcome o = registerAndMeasure(0.4, false);
+    qInfo("max along-track error with hypotheses: %.3f m over %zu poses", o.max_along_track_m, o.poses);
+    QVERIFY(o.poses >= 75);
+    QVERIFY2(o.max_along_track_m < 0.2, "a scan stayed in a false minimum along the track");
+  }
+
+  void trackingScansAloneKeepTheAlongTrackErrorSmall() {
+    // Adaptive tracking without hypotheses: a registration that lands in a false minimum
+    // is doubtful (its residual is twice the recent scans'), so a tracking scan halves the
+    // gap and the grid scan is registered again from closer. Measured 0.07 m.
+    const Outcome o = registerAndMeasure(0.0, true);
+    qInfo("max along-track error with tracking scans, no hypotheses: %.3f m over %zu poses",
+          o.max_along_track_m, o.poses);
+    QVERIFY(o.poses >= 75);
+    QVERIFY2(o.max_along_track_m < 0.2, "a scan stayed in a false minimum along the track");
   }
 };
 

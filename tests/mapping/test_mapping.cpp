@@ -71,7 +71,7 @@ class TestMapping : public QObject {
     };
     for (const double ratio : {2.5, 0.0}) {
       RegistrationParams p = defaults();
-      p.max_residual_ratio = ratio;
+      p.rejection.max_residual_ratio = ratio;
       OnlineRegistration reg(p);
       std::size_t i = 0;
       std::vector<double> clean;
@@ -124,8 +124,8 @@ class TestMapping : public QObject {
   void implausibleJumpRejected() {
     const auto scene = test::SyntheticScene::quay();
     RegistrationParams p = defaults();
-    p.max_jump_m = 0.05;  // any real correction of the prediction exceeds this
-    p.constant_velocity = false;
+    p.rejection.max_jump_m = 0.05;  // any real correction of the prediction exceeds this
+    p.prediction.constant_velocity = false;
     OnlineRegistration reg(p);
     reg.add(test::syntheticScan(scene, 0, 1, 20.0f), 0);
     const ScanRecord r = reg.add(test::syntheticScan(scene, 1.0, 2, 20.0f), 1);  // 1.2 m away
@@ -140,7 +140,7 @@ class TestMapping : public QObject {
     QCOMPARE(seq.size(), std::size_t{61});
     RegistrationParams p = defaults();
     p.dt_s = 1.0;
-    p.bootstrap_s = 0;  // the dt grid alone (bootstrapSelectsEveryScanFirst covers it)
+    p.tracking.bootstrap_s = 0;  // the dt grid alone (bootstrapSelectsEveryScanFirst covers it)
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     // Scans 0, 10, 20 used; 30 is sky -> rejected; 31 tried next; then 41? No: the grid
     // of multiples of dt is kept, so 40, 50, 60.
@@ -163,7 +163,7 @@ class TestMapping : public QObject {
     const ScanSequence seq = ScanSequence::open(dir);
     RegistrationParams p = defaults();
     p.dt_s = 1.0;
-    p.bootstrap_s = 0.5;
+    p.tracking.bootstrap_s = 0.5;
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     // Every scan during the first 0.5 s (0..5), then the dt grid of the first scan (10,
     // 20, ...), not one shifted to the last bootstrap scan (15, 25, ...).
@@ -178,7 +178,7 @@ class TestMapping : public QObject {
     const ScanSequence seq = ScanSequence::open(dir / "scans");
     RegistrationParams p = defaults();
     p.dt_s = 0.5;
-    p.bootstrap_s = 0;
+    p.tracking.bootstrap_s = 0;
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     QCOMPARE(r.trajectory.size(), std::size_t{5});
     std::size_t expected = 0;

@@ -12,3 +12,5 @@ waterline_test(test_icp SOURCES test_icp.cpp
   LIBS wl_registration LABELS registration)
 waterline_test(test_icp_real_data SOURCES test_icp_real_data.cpp
   LIBS wl_registration wl_io LABELS registration real-data)
+waterline_test(test_pose_graph SOURCES test_pose_graph.cpp
+  LIBS wl_registration LABELS registration)

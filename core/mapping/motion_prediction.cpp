@@ -1,0 +1,66 @@
+#include "core/mapping/motion_prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace wl {
+namespace {
+
+struct LastMotion {
+  Pose extrapolated;      // the last pose advanced by the motion over the gap
+  Pose delta;             // the motion over `span_s`
+  double span_s = 0;
+};
+
+std::optional<LastMotion> lastMotion(const Trajectory& poses, double t, const PredictionParams& p) {
+  if (!p.constant_velocity || poses.size() < 2) return std::nullopt;
+  const StampedPose& b = poses.back();
+  std::size_t ia = poses.size() - 2;
+  while (ia > 0 && b.t - poses[ia].t < 0.5 * (t - b.t)) --ia;
+  const StampedPose& a = poses[ia];
+  const double span = b.t - a.t;
+  if (!(span > 1e-9)) return std::nullopt;
+  LastMotion m;
+  m.delta = a.pose.inverse() * b.pose;
+  m.span_s = span;
+  const double ratio = std::clamp((t - b.t) / span, 0.0, 3.0);
+  m.extrapolated = b.pose * scaleMotion(m.delta, ratio);
+  return m;
+}
+
+}  // namespace
+
+MotionPrediction predictMotion(const Trajectory& poses, double t, const PredictionParams& p) {
+  MotionPrediction m;
+  m.t = t;
+  m.last = poses.back().pose;
+  m.gap_s = std::max(t - poses.back().t, 0.0);
+  const std::optional<LastMotion> cv = lastMotion(poses, t, p);
+  m.have_velocity = cv.has_value();
+  m.predicted = m.last;
+  if (cv) {
+    // The translation of the motion, and its rotation only with predict_rotation
+    // (rolling seas reverse the roll within seconds).
+    if (p.predict_rotation) m.predicted = cv->extrapolated;
+    else m.predicted.translation() = cv->extrapolated.translation();
+    m.rotation_rate_deg_s = rotationAngleDeg(cv->delta.linear()) / cv->span_s;
+    // The increment in the map frame, R_b R_a^T = R_last (R_a^T R_b) R_last^T.
+    const Eigen::AngleAxisd inc(Eigen::Matrix3d(m.last.linear() * cv->delta.linear() * m.last.linear().transpose()));
+    m.yaw_rate_deg_s = std::abs(inc.angle() * inc.axis().z()) * 180.0 / M_PI / cv->span_s;
+  }
+  m.hypotheses.push_back(m.predicted);
+  if (cv) {
+    Pose other = m.predicted;
+    other.linear() = p.predict_rotation ? Eigen::Matrix3d(m.last.linear()) : Eigen::Matrix3d(cv->extrapolated.linear());
+    m.hypotheses.push_back(other);
+  }
+  m.motion_bound_m = p.max_speed_mps * m.gap_s;
+  if (m.have_velocity) m.motion_bound_m = std::min(m.motion_bound_m, p.max_accel_mps2 * m.gap_s * m.gap_s);
+  m.correspondence_m = m.motion_bound_m + p.correspondence_margin_m;
+  const Eigen::Vector3d along = m.predicted.translation() - m.last.translation();
+  if (along.norm() > 1e-3) m.along = along.normalized();
+  return m;
+}
+
+}  // namespace wl

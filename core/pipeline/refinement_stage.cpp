@@ -1,0 +1,54 @@
+#include "core/pipeline/refinement_stage.hpp"
+
+#include <filesystem>
+
+#include "core/io/ply.hpp"
+#include "core/io/tum.hpp"
+#include "core/mapping/offline_refinement.hpp"
+#include "core/pipeline/registration_stage.hpp"
+
+namespace wl {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json RefinementStage::run(StageContext& ctx) {
+  const fs::path from = ctx.upstream(kStageRegistration).dir;
+  const RegistrationFiles reg = loadRegistrationFiles(from);
+  fs::copy_file(from / "registration.json", ctx.dir / "registration.json");
+  const bool given = !ctx.params.getString("trajectory_file").empty();
+  if (!ctx.params.getBool("refine_trajectory") || given) {
+    fs::copy_file(from / "trajectory.tum", ctx.dir / "trajectory.tum");
+    fs::copy_file(from / "map.ply", ctx.dir / "map.ply");
+    return {{"refined", false}, {"reason", given ? "trajectory_file" : "refine_trajectory is off"}};
+  }
+  const RegistrationParams rp = registrationParamsFrom(ctx.params);
+  RefinementParams p;
+  p.loop_radius_m = ctx.params.getDouble("refine_loop_radius_m");
+  p.loop_neighbours = ctx.params.getInt("refine_loop_neighbours");
+  p.method = ctx.params.getString("refine_method") == "map" ? RefinementMethod::MapReRegistration
+                                                            : RefinementMethod::PoseGraph;
+  std::vector<bool> in_map(reg.trajectory.size(), true);
+  std::vector<bool> tracked(reg.scans_available, false);
+  for (const auto& s : reg.scans)
+    if (s.status == ScanStatus::Tracked && s.index < tracked.size()) tracked[s.index] = true;
+  for (std::size_t k = 0; k < reg.trajectory.size(); ++k) in_map[k] = !tracked[reg.used_indices[k]];
+  const RefinementResult r = refineTrajectory(ctx.scans, reg.trajectory, reg.used_indices, in_map, rp, p, ctx.progress);
+  writeTum(ctx.dir / "trajectory.tum", r.trajectory);
+  if (r.map.empty()) fs::copy_file(from / "map.ply", ctx.dir / "map.ply");
+  else writePlyCloud(ctx.dir / "map.ply", r.map);
+  return {{"refined", r.nodes >= 3},
+          {"nodes", r.nodes},
+          {"edges", r.edges},
+          {"sequential_edges", r.sequential_edges},
+          {"loop_edges", r.loop_edges},
+          {"rejected_pairs", r.rejected_pairs},
+          {"outlier_edges", r.outlier_edges},
+          {"iterations", r.iterations},
+          {"initial_cost", r.initial_cost},
+          {"final_cost", r.final_cost},
+          {"mean_change_m", r.mean_change_m},
+          {"max_change_m", r.max_change_m},
+          {"compute_wall_s", r.wall_s}};
+}
+
+}  // namespace wl

@@ -1,0 +1,20 @@
+#pragma once
+// Stage "refinement" (offline and combined modes): the pose graph over the map scans of
+// the registration stage (core/mapping/offline_refinement.hpp). Its folder holds the same
+// files as the registration stage's (trajectory.tum, map.ply, registration.json) with the
+// refined poses, so every later stage reads them alike (loadRegistrationFiles). With
+// refine_trajectory off, or poses given by trajectory_file, it passes the poses through.
+#include "core/pipeline/stage.hpp"
+
+namespace wl {
+
+class RefinementStage : public Stage {
+ public:
+  std::string name() const override { return kStageRefinement; }
+  std::vector<std::string> inputs() const override { return {kStageRegistration}; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override { return m != ReconstructMode::Online; }
+  std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
+  nlohmann::json run(StageContext& ctx) override;
+};
+
+}  // namespace wl

@@ -1,0 +1,180 @@
+// Tracking that keeps the track and says when it did not (core/mapping/register_sequence,
+// track_summary, core/registration/global_alignment), on a simulated jetty:
+//  - global alignment finds a scan's pose in the map from no guess at all;
+//  - a 6 s blackout (scans missing from the folder) is bridged: the poses after it are
+//    right again, and the summary reports one lost interval over the gap;
+//  - when the structure itself changes (the scans after 20 s are of another scene), the
+//    run ends with a short tracked share, and `waterline-cli reconstruct` exits 4 with a
+//    warning naming the lost interval.
+#include <QProcess>
+#include <QtTest/QtTest>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/common/progress.hpp"
+#include "core/io/json_file.hpp"
+#include "core/io/scan_sequence.hpp"
+#include "core/io/tum.hpp"
+#include "core/mapping/register_sequence.hpp"
+#include "core/pipeline/parameter_set.hpp"
+#include "core/pipeline/registration_stage.hpp"
+#include "core/registration/global_alignment.hpp"
+#include "core/registration/voxel_grid.hpp"
+#include "core/sim/simulator.hpp"
+#include "tests/common/test_support.hpp"
+
+using namespace wl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path g_jetty, g_platform;
+
+// A scan folder of symbolic links to the mission's scans whose time passes keep(t), with
+// their time stamps in timestamps.txt (docs/formats.md).
+template <class Keep>
+fs::path scanFolder(const std::string& name, const std::vector<std::pair<fs::path, Keep>>& sources) {
+  const fs::path dir = test::scratchDir(name);
+  std::ofstream stamps(dir / "timestamps.txt");
+  int k = 0;
+  for (const auto& [mission, keep] : sources) {
+    const ScanSequence seq = ScanSequence::open(mission);
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      if (!keep(seq.timestamp(i))) continue;
+      char file[32];
+      std::snprintf(file, sizeof file, "%06d.pcd", k++);
+      fs::create_symlink(seq.file(i), dir / file);
+      stamps << seq.timestamp(i) << "\n";
+    }
+  }
+  return dir;
+}
+
+double positionError(const Trajectory& result, const Trajectory& truth, double t) {
+  const Pose align = interpolate(truth, result.front().t) * result.front().pose.inverse();
+  return ((align * interpolate(result, t)).translation() - interpolate(truth, t).translation()).norm();
+}
+
+}  // namespace
+
+class TestTracking : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    sim::SimOptions o;
+    o.scene = "jetty";
+    o.duration_s = 40;
+    o.seed = 3;
+    o.sonar = false;
+    o.out = test::scratchDir("tracking_jetty");
+    sim::simulateMission(o, Progress::null());
+    g_jetty = o.out;
+    o.scene = "platform";
+    o.duration_s = 20;
+    o.out = test::scratchDir("tracking_platform");
+    sim::simulateMission(o, Progress::null());
+    g_platform = o.out;
+  }
+
+  void globalAlignmentFindsAScanWithoutAGuess() {
+    // The map: the platform's scans of the first 5 s, registered; then the scan at 8 s,
+    // some 3-4 m further round the platform and turned, relocalised from nothing: global
+    // alignment, then the coarse and fine stages from its candidate (registerSequence's
+    // recovery). (On the jetty a single scan is ambiguous by the 4 m pillar period; there
+    // the region the vehicle can have reached has to decide.)
+    const ScanSequence seq = ScanSequence::open(g_platform);
+    const Trajectory truth = readTum(g_platform / "truth" / "trajectory.tum");
+    RegistrationParams p = registrationParamsFrom(ParameterSet());
+    // The geometry of the recovery, not the rejection policy: the scan sees a part of the
+    // platform the map lacks, so its residual is above the recent scans' (high_residual).
+    p.rejection.max_residual_ratio = 0;
+    OnlineRegistration reg(p);
+    for (std::size_t i = 0; i <= 50; ++i) reg.add(prepareScan(seq.load(i), i, p));
+    QVERIFY(reg.trajectory().size() >= 40);
+    const PreparedScan scan = prepareScan(seq.load(80), 80, p);
+    // The region the vehicle can have reached in the 3 s since the last pose, as
+    // registerSequence's relocalisation gives it (3 m/s; 45 deg/s plus 30 deg of waves).
+    const Pose last = reg.trajectory().back().pose;
+    const GlobalAlignmentResult g = alignGlobally(scan.sampled, reg.coarseMap().pointCloud(), last.translation(),
+                                                  GlobalAlignmentParams{},
+                                                  PlausibleRegion{last.translation(), 9.3, last.linear(), 165.0});
+    QVERIFY2(g.found, "no consensus found");
+    const Pose align = interpolate(truth, seq.timestamp(0)) * reg.trajectory().front().pose.inverse();
+    const Pose T_true = interpolate(truth, seq.timestamp(80));
+    const Pose e_candidate = T_true.inverse() * align * g.transform;
+    const ScanRecord r = reg.addFrom(scan, g.transform, ScanRole::Track);
+    QVERIFY2(hasPose(r.status), qPrintable(QString::fromStdString(toJson(r).dump())));
+    const Pose e = T_true.inverse() * align * reg.trajectory().back().pose;
+    qInfo("candidate %.2f m %.2f deg off (inliers %.2f); registered %.3f m %.2f deg off",
+          e_candidate.translation().norm(), rotationAngleDeg(e_candidate.linear()), g.inlier_fraction,
+          e.translation().norm(), rotationAngleDeg(e.linear()));
+    // The candidate lies in the coarse stage's basin (4 m bound, the attitude search's 15
+    // degrees); from it the registration comes back to within the error of a one-sided
+    // view of this small scene (measured 0.20 m, 2.9 degrees; from the candidate alone
+    // 1.6 m, 16 degrees).
+    QVERIFY(e_candidate.translation().norm() < 3.0);
+    QVERIFY(rotationAngleDeg(e_candidate.linear()) < 30.0);
+    QVERIFY(e.translation().norm() < 0.3);
+    QVERIFY(rotationAngleDeg(e.linear()) < 4.0);
+  }
+
+  void aBlackoutIsBridgedAndReported() {
+    const fs::path folder = scanFolder<std::function<bool(double)>>(
+        "tracking_blackout", {{g_jetty, [](double t) { return t < 15.0 || t >= 21.0; }}});
+    const RegistrationParams p = registrationParamsFrom(ParameterSet());
+    const ScanSequence seq = ScanSequence::open(folder);
+    const SequenceRegistration r = registerSequence(seq, p, Progress::null());
+    const Trajectory truth = readTum(g_jetty / "truth" / "trajectory.tum");
+    const TrackSummary s = summariseTrack(r.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), p.dt_s,
+                                          scanPeriod(seq), r.recovery, p.tracking.min_tracked_pct);
+    qInfo("tracked %.1f %%, %zu lost, relocalisations %d; error at 30 s %.3f m, at 39 s %.3f m", s.tracked_pct,
+          s.lost_intervals.size(), s.recovery.relocalisations, positionError(r.trajectory, truth, 30.0),
+          positionError(r.trajectory, truth, 39.0));
+    // The gap is 6 s of 40: the rest is tracked.
+    QCOMPARE(s.lost_intervals.size(), std::size_t{1});
+    // Lost: from half a map period after the last pose before the gap to half a period
+    // before the first after it (track_summary.hpp).
+    QVERIFY(s.lost_intervals[0].start_s > 14.5 && s.lost_intervals[0].start_s < 16.0);
+    QVERIFY(s.lost_intervals[0].end_s > 20.0 && s.lost_intervals[0].end_s < 21.5);
+    QCOMPARE(QString::fromStdString(s.lost_intervals[0].reason), QString("no_scans"));
+    QVERIFY(s.tracked_pct > 80 && s.tracked_pct < 88);
+    // After the gap the poses are right again (the fine stage's own level, not metres).
+    QVERIFY(positionError(r.trajectory, truth, 30.0) < 0.3);
+    QVERIFY(positionError(r.trajectory, truth, 39.0) < 0.3);
+  }
+
+  void aChangedStructureIsReportedAsLostAndExitsFour() {
+    // 0-20 s of the jetty, then 20 s of a floating platform: nothing of the map is seen
+    // again, so neither tracking nor relocalisation nor a segment can rejoin it.
+    const fs::path folder = scanFolder<std::function<bool(double)>>(
+        "tracking_changed", {{g_jetty, [](double t) { return t < 20.0; }}, {g_platform, [](double) { return true; }}});
+    // The platform's scans restart at t = 0: shift them after the jetty's.
+    {
+      std::ifstream in(folder / "timestamps.txt");
+      std::vector<double> t;
+      for (double x; in >> x;) t.push_back(x);
+      std::ofstream out(folder / "timestamps.txt");
+      for (std::size_t i = 0; i < t.size(); ++i) out << (i < 200 ? t[i] : 20.0 + t[i]) << "\n";
+    }
+    const fs::path out = test::scratchDir("tracking_changed_out");
+    QProcess cli;
+    cli.start(QString::fromUtf8(WATERLINE_CLI), {"reconstruct", QString::fromStdString(folder.string()), "--out",
+                                                 QString::fromStdString(out.string()), "--mode", "online"});
+    QVERIFY(cli.waitForFinished(600000));
+    const QString err = QString::fromUtf8(cli.readAllStandardError());
+    qInfo("%s", qPrintable(err.trimmed()));
+    QCOMPARE(cli.exitCode(), 4);
+    QVERIFY(err.contains("warning: only"));
+    const nlohmann::json report = readJsonFile(out / "report.json");
+    const double tracked = report["track"]["tracked_pct"].get<double>();
+    QVERIFY2(tracked > 40 && tracked < 65, qPrintable(QString::number(tracked)));
+    QVERIFY(!report["track"]["ok"].get<bool>());
+    QVERIFY(!report["track"]["lost_intervals"].empty());
+    QVERIFY(report["track"]["segments_started"].get<int>() >= 1);
+    QCOMPARE(report["track"]["segments_joined"].get<int>(), 0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestTracking)
+#include "test_tracking.moc"
