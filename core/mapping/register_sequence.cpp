@@ -265,7 +265,8 @@ void Tracker::tryJoin(double t) {
   IcpParams eval = ip;
   eval.max_iterations = 0;
   const IcpResult back = icp(segment_->target(), main_inside, res.transform.inverse(), eval);
-  if (main_inside.size() >= 50 && back.overlap < kJoinOverlapShare * recent) return;
+  constexpr double kJoinReverseShare = 0.5;  // the main map also holds what the segment never saw
+  if (main_inside.size() >= 50 && back.overlap < kJoinReverseShare * recent) return;
   main_->absorb(*segment_, res.transform);
   segment_.reset();
   ++recovery_.segments_joined;

@@ -16,6 +16,9 @@ constexpr int kMaxResidualRejections = 5;
 constexpr double kDoubtResidualRatio = 1.6;
 constexpr double kDoubtOverlapShare = 0.75;
 constexpr std::size_t kMinCorrespondences = 10;
+// A result this many times beyond the motion bound is rejected whatever its fit (at 10 Hz
+// the bound is ~0.32 m: a lock 1 m away in 0.1 s is a wrong one, not a correction).
+constexpr double kBeyondBoundFactor = 3.0;
 
 double medianOfLast(const std::vector<double>& v) {
   if (v.empty()) return 0;
@@ -56,8 +59,10 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
     // Beyond what the vehicle can move since the last pose: kept only on a clearly better
     // fit than the best one within the bound (a small or one-sided view lets ICP slide
     // along the direction it does not constrain, and the fit barely changes as it does).
+    // Far beyond it (kBeyondBoundFactor times), no fit makes it plausible.
     v.beyond_bound = true;
-    if (!(res.overlap > best_in_bound_overlap() + p_.beyond_bound_overlap_gain))
+    if (moved_m > kBeyondBoundFactor * prediction.correspondence_m ||
+        !(res.overlap > best_in_bound_overlap() + p_.beyond_bound_overlap_gain))
       v.status = ScanStatus::BeyondMotionBound;
   }
   if (v.status != ScanStatus::Used) return v;
