@@ -1,6 +1,7 @@
 #pragma once
-// Step 4 of each registration: the configured ICP (Eq. (1) or point-to-plane) of the
-// whole sub-sampled scan against the voxel map, then again from its result shifted by
+// Step 4 of each registration: the configured ICP (Eq. (1), point-to-plane or
+// plane-to-plane) of the whole sub-sampled scan against the voxel map (plane-to-plane with
+// a point-to-plane second opinion over long gaps), then again from its result shifted by
 // +-hypothesis_m along the direction of travel. The direction of travel is the one a
 // structure of transverse beams and pillar rows constrains least and the motion model
 // predicts worst (surge in waves); on the jetty the fine stage's basin there is only
@@ -18,6 +19,7 @@ struct FineResult {
   int iterations = 0;       // every pass together (first, screens, refinements)
   bool failed = false;      // ICP stopped for lack of matches or a degenerate step
   int hypothesis = 0;       // -1 / +1: an along-track hypothesis replaced the first result
+  bool second_opinion = false;  // point-to-plane replaced the plane-to-plane result
   double bound_m = 0;       // the correspondence bound used
 };
 

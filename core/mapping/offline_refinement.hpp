@@ -1,12 +1,15 @@
 #pragma once
-// Offline refinement of a registered trajectory, the accuracy step beyond the paper: a
-// pose graph over the map scans (docs/registration.md "Offline refinement"). Nodes are the
-// map scans' poses from the online pass; edges are pairwise point-to-plane registrations
-// between scans that see the same part of the structure: the next scans in time, and loop
-// closures where the vehicle revisits it (scans close in space, far apart in time), each
-// weighted by its own information matrix (registration_information.hpp). The graph is
-// optimised with node 0 fixed (the map frame); tracking scans keep their pose relative
-// to the map scan before them.
+// Offline refinement of a registered trajectory, the accuracy step beyond the paper
+// (docs/registration.md "Offline refinement"). Two methods:
+//  - MapReRegistration (the default): every map scan registered again from its online
+//    pose against a map of the other map scans (odd against even and back, map_passes
+//    times), so no scan is aligned with itself;
+//  - PoseGraph: nodes are the map scans' poses from the online pass; edges are pairwise
+//    point-to-plane registrations between scans that see the same part of the structure
+//    (the next scans in time, and loop closures: close in space, far apart in time), each
+//    weighted by its own information matrix (registration_information.hpp), optimised
+//    with node 0 fixed (the map frame).
+// Tracking scans keep their pose relative to the map scan before them.
 #include <vector>
 
 #include "core/common/progress.hpp"

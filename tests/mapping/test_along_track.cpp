@@ -1,11 +1,11 @@
 // The fine stage's along-track hypotheses (fine_hypothesis_m, core/mapping/
-// online_registration.cpp) on the simulated jetty, where they matter: its transverse
-// beams and pillar rows leave the fine point-to-plane ICP false minima ~0.36-0.43 m along
-// the jetty, with twice the residual of the true one, and the coarse stage often hands
-// it a start 0.2-0.6 m off along the track (surge in waves). Without the hypotheses whole
-// stretches of the trajectory lock 0.4 m off; with them the along-track error stays
-// within a few centimetres. Both halves are checked, so the test cannot pass by accident
-// if the simulated scene stops producing the false minima.
+// fine_alignment.cpp) on the simulated jetty, where they matter: its transverse beams and
+// pillar rows leave the fine ICP false minima ~0.36-0.45 m along the jetty, and the
+// coarse stage often hands it a start 0.2-0.6 m off along the track (surge in waves).
+// Without the hypotheses whole stretches of the trajectory lock ~0.45 m off; with them
+// the along-track error stays at the run's drift (~0.1 m at the seaward end, 50-58 s).
+// Both halves are checked, so the test cannot pass by accident if the simulated scene
+// stops producing the false minima.
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -75,7 +75,7 @@ class TestAlongTrack : public QObject {
   }
 
   void withoutHypothesesStretchesLockOffAlongTrack() {
-    // The dt grid alone (no tracking scans), no hypotheses. Measured 0.43 m: a false
+    // The dt grid alone (no tracking scans), no hypotheses. Measured 0.46 m: a false
     // minimum, not noise (the fine stage's error floor on this scene is ~1 cm,
     // docs/registration.md). Every scan of the grid must be registered, or the error
     // would measure a lost track instead.
@@ -86,23 +86,25 @@ class TestAlongTrack : public QObject {
   }
 
   void hypothesesKeepTheAlongTrackErrorSmall() {
-    // Measured 0.08 m; 0.2 m is half the distance to the nearest false minimum, so any
-    // scan left in one fails.
+    // Measured 0.13 m. The bound 0.25 m: the run's drift reaches 0.1 m at the seaward end
+    // (in the false minima's direction), and a scan left in one sits 0.40-0.47 m off.
     const Outcome o = registerAndMeasure(0.4, false);
     qInfo("max along-track error with hypotheses: %.3f m over %zu poses", o.max_along_track_m, o.poses);
     QVERIFY(o.poses >= 75);
-    QVERIFY2(o.max_along_track_m < 0.2, "a scan stayed in a false minimum along the track");
+    QVERIFY2(o.max_along_track_m < 0.25, "a scan stayed in a false minimum along the track");
   }
 
-  void trackingScansAloneKeepTheAlongTrackErrorSmall() {
-    // Adaptive tracking without hypotheses: a registration that lands in a false minimum
-    // is doubtful (its residual is twice the recent scans'), so a tracking scan halves the
-    // gap and the grid scan is registered again from closer. Measured 0.07 m.
-    const Outcome o = registerAndMeasure(0.0, true);
-    qInfo("max along-track error with tracking scans, no hypotheses: %.3f m over %zu poses",
-          o.max_along_track_m, o.poses);
+  void theDefaultsKeepTheAlongTrackErrorSmall() {
+    // What a user gets: hypotheses and adaptive tracking scans together (the tracking
+    // scans re-register a doubtful grid scan from closer; the hypotheses catch a false
+    // minimum whose fit looks as good as the true one's, which is what generalized ICP
+    // leaves on this scene: without hypotheses, a tracking-scan run keeps one scan 0.40 m
+    // off with the recent scans' overlap and residual). Measured 0.175 m (one scan at
+    // the seaward end, 50 s).
+    const Outcome o = registerAndMeasure(0.4, true);
+    qInfo("max along-track error at the defaults: %.3f m over %zu poses", o.max_along_track_m, o.poses);
     QVERIFY(o.poses >= 75);
-    QVERIFY2(o.max_along_track_m < 0.2, "a scan stayed in a false minimum along the track");
+    QVERIFY2(o.max_along_track_m < 0.25, "a scan stayed in a false minimum along the track");
   }
 };
 

@@ -72,6 +72,10 @@ class TestMapping : public QObject {
     for (const double ratio : {2.5, 0.0}) {
       RegistrationParams p = defaults();
       p.rejection.max_residual_ratio = ratio;
+      // The overlap rule alone (min_overlap_share) would also reject these scans: 0.3 m
+      // of noise puts many points beyond the overlap distance. It is checked by its own
+      // test (test_tracking); here it is off so the residual rule is what decides.
+      p.rejection.min_overlap_share = 0;
       OnlineRegistration reg(p);
       std::size_t i = 0;
       std::vector<double> clean;
