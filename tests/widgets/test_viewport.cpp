@@ -321,6 +321,47 @@ class TestViewport : public QObject {
     QVERIFY2(mark.red() > 120 && mark.green() < 60, qPrintable(mark.name()));  // red marker at pose 2
   }
 
+  void trajectoryLayerMarksLostIntervals() {
+    // report.json track.lost_intervals: the straight line across a gap of the trajectory
+    // is drawn red over the orange path, so a reviewer sees which part was not measured.
+    Viewport v;
+    v.resize(400, 300);
+    v.setBackground(Qt::black, Qt::black);
+    auto* traj = new wl::widgets::TrajectoryLayer("trajectory");
+    wl::Trajectory t;
+    const double xs[] = {-0.8, -0.4, 0.0, 0.4, 0.8}, ts[] = {0, 1, 2, 6, 7};
+    for (int i = 0; i < 5; ++i) {
+      wl::StampedPose sp;
+      sp.t = ts[i];
+      sp.pose.translation() = Eigen::Vector3d(xs[i], 0.0, 0.0);
+      t.push_back(sp);
+    }
+    traj->setTrajectory(t, {});
+    v.addLayer(traj);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    wl::test::setTopDownCamera(v, kHalfHeight);
+    const auto gap = [&] {
+      const QImage img = render(v);
+      return wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, 0.2, 0.0), 2);
+    };
+    const QColor before = gap();
+    QVERIFY2(before.red() > 200 && before.green() > 80, qPrintable(before.name()));  // orange path
+    traj->setLostIntervals({{2.5, 5.5}});
+    QCOMPARE(traj->lostCount(), std::size_t{1});
+    const QColor lost = gap();
+    QVERIFY2(lost.red() > 200 && lost.green() < 60 && lost.blue() < 60, qPrintable(lost.name()));
+    // Not across the measured part: between poses 0 and 1 the path stays orange.
+    const QImage img = render(v);
+    const QColor measured = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, -0.6, 0.0), 2);
+    QVERIFY2(measured.green() > 80, qPrintable(measured.name()));
+    // An interval at the trajectory's end has no pose after it: counted, nothing drawn.
+    traj->setLostIntervals({{7.5, 9.0}});
+    QCOMPARE(traj->lostCount(), std::size_t{1});
+    const QColor cleared = gap();
+    QVERIFY2(cleared.green() > 80, qPrintable(cleared.name()));
+  }
+
   void survivesMovingToAnotherWindow() {
     // Reparenting to another top-level window gives the QOpenGLWidget a new context:
     // the viewport releases VTK's GL resources on the old one and re-initialises.
