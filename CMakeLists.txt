@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because VTK's VTK::mpi target needs MPI::MPI_C (ARCHITECTURE.md).
+# C is enabled because VTK's VTK::mpi target needs MPI::MPI_C (docs/architecture.md).
 project(Waterline VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Inspection workbench for partially submerged marine structures")
 

@@ -1,6 +1,6 @@
 # All third-party dependencies, found once. Targets are linked explicitly: never use
 # ${PCL_LIBRARIES} or ${VTK_LIBRARIES}, which drag Debian's Qt5 VTK module in
-# (ARCHITECTURE.md, "CMake pitfalls").
+# (docs/architecture.md, "Build facts").
 # Qt6 for widgets, app and the QtTest-based test suite (never for core/).
 # Found first: VTK/PCL would otherwise define Qt5's versionless Qt:: targets.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test LinguistTools)

@@ -1,4 +1,4 @@
-# One warnings helper applied to every Waterline target (STYLE.md habit 13).
+# One warnings helper applied to every Waterline target (docs/architecture.md habit 13).
 function(waterline_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor -Wcast-align

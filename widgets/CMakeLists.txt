@@ -1,5 +1,5 @@
 # widgets/: reusable Qt6 widgets. The VTK viewport is our own QOpenGLWidget host around
-# vtkGenericOpenGLRenderWindow (Debian's VTK Qt module is Qt5-only: ARCHITECTURE.md), and
+# vtkGenericOpenGLRenderWindow (Debian's VTK Qt module is Qt5-only: docs/architecture.md), and
 # the layers drawn in it (clouds, trajectories; occupancy and meshes join later).
 file(GLOB WATERLINE_WIDGETS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)

@@ -7,7 +7,7 @@
 // by setVoxels(), so a voxel keeps its colour while the threshold moves. The layer holds
 // every voxel it was given with its probability; the occupied threshold only re-filters
 // which of them are drawn, so moving the threshold never re-runs the fusion (issue 5,
-// ARCHITECTURE.md "Data flow").
+// docs/architecture.md "Data flow").
 #include <utility>
 #include <vector>
 #include <vtkSmartPointer.h>

@@ -1,13 +1,13 @@
 #pragma once
 // The reconstruction parameters as a form generated from wl's one parameter table
-// (core/pipeline/parameter_table.hpp, ARCHITECTURE.md "Parameters"): one editor per row
+// (core/pipeline/parameter_table.hpp, docs/architecture.md "Parameters"): one editor per row
 // (spin box with the unit as suffix, the row's range and step; check box; combo box;
 // three spin boxes for a Vec3; a line edit for a list), its help text as tool tip, the
 // rows grouped by their table group. Nothing here lists parameters.
 //
 // Every user edit goes through the QUndoStack given at construction as a typed command
 // carrying the old and new value of one key; consecutive edits of the same key merge,
-// so a spin-box drag or wheel scroll is one undo step (STYLE.md 10).
+// so a spin-box drag or wheel scroll is one undo step (docs/architecture.md habit 10).
 #include <QHash>
 #include <QString>
 #include <QWidget>

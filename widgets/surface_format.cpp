@@ -7,7 +7,7 @@ namespace wl::widgets {
 void setDefaultSurfaceFormat() {
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);  // ARCHITECTURE.md: OpenGL 3.2 core profile
+  format.setVersion(3, 2);  // docs/architecture.md "The viewport": OpenGL 3.2 core profile
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setRedBufferSize(8);
   format.setGreenBufferSize(8);

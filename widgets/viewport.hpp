@@ -1,6 +1,6 @@
 #pragma once
 // The 3-D view: a QOpenGLWidget hosting a vtkGenericOpenGLRenderWindow (our own Qt6
-// host; Debian's VTK Qt module is Qt5-only, ARCHITECTURE.md "Verified build facts").
+// host; Debian's VTK Qt module is Qt5-only, docs/architecture.md "Build facts").
 // Mouse, wheel and keys reach a vtkGenericRenderWindowInteractor with ViewportStyle
 // (rotate, pan, zoom; r reset view; p pick). Sizes are in device pixels, so high-DPI
 // screens render at full resolution. Several viewports can live in one window: each has

@@ -1,6 +1,6 @@
 // waterline-cli evaluate RESULT_DIR --truth MISSION_DIR: measures a reconstruction against
 // a simulated mission's truth, prints a table and writes RESULT_DIR/metrics.json
-// (CONTRACT.md; every figure is defined in docs/metrics.md).
+// (docs/contract.md; every figure is defined in docs/metrics.md).
 #include <cstdio>
 #include <iostream>
 #include <memory>

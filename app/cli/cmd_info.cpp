@@ -1,5 +1,5 @@
 // waterline-cli info INPUT [--json] [--sample N]: what a mission, scan folder or cloud
-// file holds (CONTRACT.md). Reads every scan by default, with progress.
+// file holds (docs/contract.md). Reads every scan by default, with progress.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>

@@ -1,5 +1,5 @@
 // waterline-cli reconstruct INPUT --out DIR [--mode online|offline|combined] [parameters]
-//   [--export obj,stl] (CONTRACT.md): the staged reconstruction of core/pipeline.
+//   [--export obj,stl] (docs/contract.md): the staged reconstruction of core/pipeline.
 // online = Algorithm 1 (trajectory.tum, map.ply); offline adds dense.ply, occupancy.bt,
 // occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
 // mesh.obj / mesh.stl from mesh.ply. --trajectory FILE.tum skips ICP and uses the

@@ -9,7 +9,7 @@
 //         return [opt] { ...; return 0; };   // exit code
 //       }}); }
 //
-// Exit codes (CONTRACT.md): 0 success, 2 bad usage, 3 bad input data, 4 pipeline
+// Exit codes (docs/contract.md): 0 success, 2 bad usage, 3 bad input data, 4 pipeline
 // failed or cancelled. Throw wl::UsageError / wl::InputError / wl::CancelledError /
 // wl::Error and main() maps them.
 #include <CLI/CLI.hpp>

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     parser.process(core);  // prints and exits
     return 0;
   }
-  wl::widgets::setDefaultSurfaceFormat();  // before QApplication (ARCHITECTURE.md)
+  wl::widgets::setDefaultSurfaceFormat();  // before QApplication (docs/architecture.md)
   QApplication app(argc, argv);
   setApplicationInfo();
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/waterline.svg")));

@@ -50,7 +50,7 @@ class MainWindow : public QMainWindow {
   // false when none is open or one is running.
   bool startReconstruction();
   bool isReconstructing() const;
-  // Shows the outputs found in a result folder (CONTRACT.md file names) without running
+  // Shows the outputs found in a result folder (docs/contract.md file names) without running
   // anything. False with *error on a bad file.
   bool openResult(const std::filesystem::path& dir, QString* error = nullptr);
   void showReconstruction(std::shared_ptr<const ReconstructionResult> result);

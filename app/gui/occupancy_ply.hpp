@@ -1,5 +1,5 @@
 #pragma once
-// Reads occupancy.ply (CONTRACT.md: occupied voxel centres with vertex property
+// Reads occupancy.ply (docs/contract.md: occupied voxel centres with vertex property
 // `probability`) for the GUI's occupancy layer. core/io's cloud reader keeps only x y z,
 // intensity, normals and source, so the probability channel is read here, with core/io's
 // PLY header parser and the same scalar conversions. Any of PLY's three encodings.

@@ -1,6 +1,6 @@
 #pragma once
 // The open project: its input (a mission or scan folder) and the view parameters, edited
-// only through typed, mergeable commands on the document's QUndoStack (STYLE.md 10). The
+// only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit 10). The
 // document is modified while the stack is away from its clean index. Results and
 // pipeline parameters join here as the reconstruction issues land.
 #include <QObject>

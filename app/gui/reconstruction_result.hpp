@@ -1,6 +1,6 @@
 #pragma once
 // What the GUI shows of one reconstruction, read back from the output files of
-// CONTRACT.md ("Reconstruction outputs") after a run: trajectory.tum, map.ply, dense.ply,
+// docs/contract.md ("Reconstruction outputs") after a run: trajectory.tum, map.ply, dense.ply,
 // occupancy.ply (with `probability`), mesh.ply and report.json. Every file is optional:
 // whichever exist are loaded, so the GUI shows what the pipeline's stages produced
 // (registration and dense only, or occupancy and mesh as well).

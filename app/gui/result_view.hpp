@@ -29,7 +29,7 @@ struct ResultViewStatus {
   int exit_code = 0;  // 2: bad usage (unknown name), 3: the result lacks what was asked for
 };
 
-// True when dir holds reconstruction outputs (CONTRACT.md names): report.json, or
+// True when dir holds reconstruction outputs (docs/contract.md names): report.json, or
 // trajectory.tum / occupancy.ply / mesh.ply without a mission.json. `waterline DIR` then
 // opens it as a result (nothing runs), not as a folder of scans.
 bool isResultFolder(const std::filesystem::path& dir);

@@ -1,5 +1,5 @@
 #pragma once
-// The one root of Waterline's exceptions (STYLE.md habit 5). Algorithms return result
+// The one root of Waterline's exceptions (docs/architecture.md habit 5). Algorithms return result
 // structs; exceptions are for misuse and for I/O at the boundary.
 #include <cstdint>
 #include <filesystem>

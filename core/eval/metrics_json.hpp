@@ -1,5 +1,5 @@
 #pragma once
-// metrics.json of `waterline-cli evaluate`: exactly the keys of CONTRACT.md at the top
+// metrics.json of `waterline-cli evaluate`: exactly the keys of docs/contract.md at the top
 // level (null where a figure could not be measured), plus one `details` object with the
 // supporting figures (docs/metrics.md lists every key).
 #include <filesystem>

@@ -3,7 +3,7 @@
 //  - accuracy: distance from every reconstruction sample (points of a cloud, or uniform
 //    samples of a mesh) to the nearest truth triangle; mean and 95th percentile;
 //  - completeness: share of the truth structure's surface (uniform samples) whose
-//    nearest reconstruction sample is within threshold_m (0.10 m, CONTRACT.md);
+//    nearest reconstruction sample is within threshold_m (0.10 m, docs/contract.md);
 //  - optionally, the share of it the sensors observed and completeness over that share.
 // Both are split above / below the waterline by the truth faces' `submerged` flag:
 // accuracy by the nearest truth face, completeness by the face the truth sample lies on.

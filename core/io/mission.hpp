@@ -1,5 +1,5 @@
 #pragma once
-// The mission directory (CONTRACT.md; schema in docs/formats.md): mission.json, lidar/,
+// The mission directory (docs/contract.md; schema in docs/formats.md): mission.json, lidar/,
 // sonar/, optionally truth/.
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // What leaves the occupancy stage: occupied voxel centres with their probability (for
 // the mesher, the GUI and occupancy.ply) and the OctoMap binary tree (occupancy.bt).
 // The occupied-probability threshold is applied here, on the fused tree, so changing it
-// never re-runs fusion (ARCHITECTURE.md, "Data flow").
+// never re-runs fusion (docs/architecture.md, "Data flow").
 #include <filesystem>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The built-in demo mission (CONTRACT.md: "waterline --demo opens the demo mission,
+// The built-in demo mission (docs/contract.md: "waterline --demo opens the demo mission,
 // generated on first use into the user cache directory"). One place decides what the
 // demo is, for the GUI and for `waterline-cli demo`.
 #include <filesystem>

@@ -177,8 +177,8 @@ std::vector<ParamSpec> makeTable() {
   // --- Offline refinement (pose graph) ---
   const char* refine = kStageRefinement;
   t.push_back(row("refine_trajectory", T::Bool, "", true, 0, 0, 0, refine, "Refinement",
-                  "offline and combined modes: refine the registered trajectory by a pose graph "
-                  "over the map scans, with loop closures where the vehicle revisits the structure"));
+                  "offline and combined modes: refine the registered trajectory before the dense "
+                  "cloud, the occupancy grid and the mesh are built (refine_method)"));
   t.push_back(row("refine_method", T::Choice, "", "map", 0, 0, 0, refine, "Refinement",
                   "map: each map scan registered again against the map of the other half of the "
                   "scans, 3 passes (the default); pose_graph: pairwise scan-to-scan registrations "

@@ -1,5 +1,5 @@
 #pragma once
-// The ONE declarative parameter table of Waterline (ARCHITECTURE.md, "Parameters").
+// The ONE declarative parameter table of Waterline (docs/architecture.md, "Parameters").
 // Every parameter of the reconstruction is a row here: key, type, unit, default, range,
 // step, the stage whose result it invalidates, and a one-line help text. The CLI flags,
 // the JSON config, validation, the docs table (`waterline-cli reconstruct --help-params`)

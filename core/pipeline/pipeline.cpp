@@ -235,7 +235,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
         fs::remove(o.out_dir / file, ec);
       }
 
-  // report.json (CONTRACT.md keys).
+  // report.json (docs/contract.md keys).
   json report;
   report["waterline_version"] = kVersion;
   report["input"] = fs::absolute(o.input).string();

@@ -4,7 +4,7 @@
 // OUT/.cache/<stage>-<hash>/ where hash = f(input scans, the stage's parameters, the
 // upstream stages' hashes), so a stage re-runs only when one of those changed (changing
 // occupancy_threshold never re-runs ICP). Outputs are published into OUT atomically and
-// report.json (CONTRACT.md keys) is written last.
+// report.json (docs/contract.md keys) is written last.
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The stage interface of the staged reconstruction (ARCHITECTURE.md "Data flow"). Each
+// The stage interface of the staged reconstruction (docs/architecture.md "Data flow"). Each
 // stage is a pure function of its inputs (the scan sequence and upstream stages' results)
 // and of its own parameters; the pipeline caches its result in OUT/.cache/<name>-<hash>/
 // and runs it again only when that hash changes.

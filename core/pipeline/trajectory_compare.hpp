@@ -26,7 +26,7 @@ struct SimpleAte {
   double rmse_pct = 0;       // 100 * rmse_m / path_length_m
 };
 
-// ATE after aligning the first pose: T = truth(t0) * result(t0)^-1 (CONTRACT.md metric).
+// ATE after aligning the first pose: T = truth(t0) * result(t0)^-1 (docs/contract.md metric).
 SimpleAte firstPoseAte(const Trajectory& result, const Trajectory& truth);
 
 }  // namespace wl

@@ -1,6 +1,6 @@
 #pragma once
 // simulateMission: the whole synthetic mission (scene, sea, vehicle, LiDAR, sonar)
-// written as a mission directory with ground truth (CONTRACT.md, docs/formats.md,
+// written as a mission directory with ground truth (docs/contract.md, docs/formats.md,
 // docs/sim.md). Deterministic for a seed: the same options give byte-identical files.
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,5 @@
 # core/ must stay free of Qt: no Qt header included under core/, and no Qt library in
-# the link closure of the core targets (STYLE.md habit 14).
+# the link closure of the core targets (docs/architecture.md habit 14).
 add_executable(core_link_probe core_link_probe.cpp)
 target_link_libraries(core_link_probe PRIVATE waterline::core)
 add_test(NAME core_has_no_qt_headers

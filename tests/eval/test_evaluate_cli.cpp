@@ -1,5 +1,5 @@
 // `waterline-cli evaluate` end to end on a hand-made mission and result folder, written
-// with core/io's writers (CONTRACT.md, docs/metrics.md).
+// with core/io's writers (docs/contract.md, docs/metrics.md).
 #include <QtTest/QtTest>
 
 #include <cmath>

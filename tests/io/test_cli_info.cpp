@@ -1,5 +1,5 @@
 // waterline-cli info: exit codes (0 ok, 2 usage, 3 bad input), --json keys of
-// CONTRACT.md, figures against the file's own header.
+// docs/contract.md, figures against the file's own header.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>

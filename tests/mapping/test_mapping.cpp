@@ -19,7 +19,7 @@ using namespace wl;
 
 namespace {
 
-// Truth relative to the first used scan: the map frame of CONTRACT.md.
+// Truth relative to the first used scan: the map frame of docs/contract.md.
 Pose truthInMap(double t0, double t) { return test::truePose(t0).inverse() * test::truePose(t); }
 
 RegistrationParams defaults() {

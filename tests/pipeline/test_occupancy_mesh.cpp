@@ -268,7 +268,7 @@ class TestOccupancyMesh : public QObject {
     // Poisson is trimmed 2 leaf cells from the samples (leaf <= 0.3 m at depth 8 here).
     QVERIFY(((mb.min - ob.min).array() > -0.7f).all() && ((mb.max - ob.max).array() < 0.7f).all());
 
-    // 5. report.json figures (CONTRACT.md keys) for every stage that ran.
+    // 5. report.json figures (docs/contract.md keys) for every stage that ran.
     for (const char* s : {"occupancy", "occupancy_export", "mesh"}) {
       QVERIFY2(r.report["stages"][s]["wall_s"].get<double>() > 0, s);
       QVERIFY2(r.report["stages"][s].contains("peak_rss_mb"), s);

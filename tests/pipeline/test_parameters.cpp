@@ -27,7 +27,7 @@ class TestParameters : public QObject {
   Q_OBJECT
  private slots:
   void tableIsComplete() {
-    // CONTRACT.md flags exist with their names.
+    // docs/contract.md flags exist with their names.
     QCOMPARE(QString::fromStdString(parameterSpec("cell_size_m").flag()), QString("--cell-size"));
     QCOMPARE(QString::fromStdString(parameterSpec("dt_s").flag()), QString("--dt"));
     QCOMPARE(QString::fromStdString(parameterSpec("voxel_m").flag()), QString("--voxel"));

@@ -1,5 +1,5 @@
 // core/pipeline: the staged reconstruction on a synthetic scan folder: outputs and
-// report.json keys (CONTRACT.md), trajectory accuracy, stage caching (a second run skips
+// report.json keys (docs/contract.md), trajectory accuracy, stage caching (a second run skips
 // registration; a changed occupancy threshold re-runs only what depends on it),
 // cancellation within a second without half-written outputs, and sweep.json.
 #include <QtTest/QtTest>
@@ -90,7 +90,7 @@ class TestPipeline : public QObject {
       QVERIFY2(fs::exists(out / f), f);
     QVERIFY(noTempFiles(out));
     const auto& rep = r.report;
-    // CONTRACT.md keys.
+    // docs/contract.md keys.
     QVERIFY(rep["stages"]["registration"]["wall_s"].is_number());
     QVERIFY(rep["stages"]["dense"]["wall_s"].is_number());
     QVERIFY(rep["peak_rss_mb"].get<double>() > 1);

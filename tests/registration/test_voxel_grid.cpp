@@ -1,4 +1,4 @@
-// voxelDownsample against pcl::VoxelGrid (the reference named in STYLE.md habit 7): same
+// voxelDownsample against pcl::VoxelGrid (the reference named in docs/architecture.md habit 7): same
 // number of points and the same centroids, on PCL's own test clouds and random clouds.
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>

@@ -1,4 +1,4 @@
-// `waterline-cli mesh` end to end: exit codes (CONTRACT.md) and the files it writes.
+// `waterline-cli mesh` end to end: exit codes (docs/contract.md) and the files it writes.
 #include <QProcess>
 #include <QtTest/QtTest>
 
