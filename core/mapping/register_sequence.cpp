@@ -137,8 +137,15 @@ std::size_t Tracker::chooseCandidate(std::size_t from) {
     // search's yaw budget (a turn rate that changes, as at a structure's end, leaves both
     // the kept and the extrapolated heading behind).
     const double budget_deg = p_.tracking.rotation_budget_share * std::max(p_.attitude.yaw_deg, 1.0);
-    const double rate = r.predict(grid_t_).yaw_rate_deg_s;
+    const MotionPrediction pred = r.predict(grid_t_);
+    const double rate = pred.yaw_rate_deg_s;
     if (rate * (grid_t_ - t_last) > budget_deg) want = std::min(want, t_last + std::max(period_, budget_deg / rate));
+    // The translation the motion model cannot predict (max_accel * gap^2) must stay within
+    // the coarse stage's reach: at the defaults (1.5 m/s^2, 4 m) a gap up to 1.6 s, so
+    // only a longer dt takes tracking scans for this.
+    const double accel = p_.prediction.max_accel_mps2, reach = p_.coarse.correspondence_m;
+    if (pred.have_velocity && accel > 0 && reach > 0 && accel * std::pow(grid_t_ - t_last, 2) > reach)
+      want = std::min(want, t_last + std::max(period_, std::sqrt(reach / accel)));
     target = std::min(target, want);
   }
   std::size_t j = from;

@@ -145,7 +145,13 @@ std::uint64_t inputFingerprint(const ScanSequence& seq) {
 }
 
 Pipeline::Pipeline() : stages_(defaultStages()) {}
-Pipeline::Pipeline(std::vector<std::unique_ptr<Stage>> stages) : stages_(std::move(stages)) {}
+Pipeline::Pipeline(std::vector<std::unique_ptr<Stage>> stages) : stages_(std::move(stages)) {
+  // A stage's name keys its cache folder, its report entry and its downstream inputs: two
+  // stages of one name would overwrite each other's records.
+  std::set<std::string> names;
+  for (const auto& s : stages_)
+    if (!names.insert(s->name()).second) throw Error("pipeline: two stages are named \"" + s->name() + "\"");
+}
 
 ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress) const {
   const auto t_run = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@ foreach(_t test_pcd test_ply test_kitti_tum_pgm test_mission test_scan_sequence)
   target_include_directories(${_t} SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
 endforeach()
 
-waterline_test(test_cli_info SOURCES test_cli_info.cpp LIBS wl_io LABELS io cli)
+waterline_test(test_cli_info SOURCES test_cli_info.cpp LIBS wl_io ${PCL_IO_LIBRARY} pcl_common LABELS io cli)
+target_include_directories(test_cli_info SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
 target_compile_definitions(test_cli_info PRIVATE WATERLINE_CLI="$<TARGET_FILE:waterline-cli>")
 add_dependencies(test_cli_info waterline-cli)

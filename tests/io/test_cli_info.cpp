@@ -1,9 +1,14 @@
 // waterline-cli info: exit codes (0 ok, 2 usage, 3 bad input), --json keys of
-// docs/contract.md, figures against the file's own header.
+// docs/contract.md, figures against the file's own header and PCL's reading of it.
+#include <cmath>
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <pcl/common/common.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
 
 #include "io_test_util.hpp"
 
@@ -53,9 +58,19 @@ class TestCliInfo : public QObject {
     const QJsonArray mx = j["bounds_m"].toObject()["max"].toArray();
     QCOMPARE(mn.size(), 3);
     QCOMPARE(mx.size(), 3);
-    // bun0's first record is (0.0054216, 0.11349, 0.040749): inside the box.
-    QVERIFY(mn[0].toDouble() <= 0.0054216 && mx[0].toDouble() >= 0.0054216);
-    QVERIFY(mn[1].toDouble() <= 0.11349 && mx[1].toDouble() >= 0.11349);
+    // The box against PCL's: pcl::getMinMax3D of the file as pcl::io reads it, every axis
+    // (the file's coordinates are float32: equal to float precision).
+    pcl::PointCloud<pcl::PointXYZ> ref;
+    QCOMPARE(pcl::io::loadPCDFile(file.string(), ref), 0);
+    pcl::PointXYZ lo, hi;
+    pcl::getMinMax3D(ref, lo, hi);
+    const float want_min[3] = {lo.x, lo.y, lo.z}, want_max[3] = {hi.x, hi.y, hi.z};
+    for (int a = 0; a < 3; ++a) {
+      QVERIFY2(std::abs(mn[a].toDouble() - want_min[a]) <= 1e-6 * (1 + std::abs(want_min[a])),
+               qPrintable(QString("min[%1] %2 vs PCL %3").arg(a).arg(mn[a].toDouble()).arg(want_min[a])));
+      QVERIFY2(std::abs(mx[a].toDouble() - want_max[a]) <= 1e-6 * (1 + std::abs(want_max[a])),
+               qPrintable(QString("max[%1] %2 vs PCL %3").arg(a).arg(mx[a].toDouble()).arg(want_max[a])));
+    }
   }
 
   void textOnScanFolder() {

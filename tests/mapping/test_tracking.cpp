@@ -3,6 +3,7 @@
 //  - global alignment finds a scan's pose in the map from no guess at all;
 //  - a 6 s blackout (scans missing from the folder) is bridged: the poses after it are
 //    right again, and the summary reports one lost interval over the gap;
+//  - at dt = 3 s tracking scans keep every gap within the coarse stage's reach;
 //  - when the structure itself changes (the scans after 20 s are of another scene), the
 //    run ends with a short tracked share, and `waterline-cli reconstruct` exits 4 with a
 //    warning naming the lost interval.
@@ -142,6 +143,29 @@ class TestTracking : public QObject {
     // After the gap the poses are right again (the fine stage's own level, not metres).
     QVERIFY(positionError(r.trajectory, truth, 30.0) < 0.3);
     QVERIFY(positionError(r.trajectory, truth, 39.0) < 0.3);
+  }
+
+  void aLongDtKeepsTheGapsWithinTheCoarseReach() {
+    // dt = 3 s: the motion the constant-velocity model cannot predict (max_accel * gap^2
+    // = 13.5 m) is beyond the coarse stage's 4 m reach, so tracking scans cut every gap to
+    // at most sqrt(4 / 1.5) = 1.63 s; the map keeps its one scan per 3 s.
+    ParameterSet ps;
+    ps.set("dt_s", 3.0);
+    const RegistrationParams p = registrationParamsFrom(ps);
+    const SequenceRegistration r = registerSequence(ScanSequence::open(g_jetty), p, Progress::null());
+    const Trajectory truth = readTum(g_jetty / "truth" / "trajectory.tum");
+    double max_gap = 0;
+    for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+      max_gap = std::max(max_gap, r.trajectory[k].t - r.trajectory[k - 1].t);
+    std::size_t map_scans = 0;
+    for (const auto& rec : r.scans) map_scans += rec.status == ScanStatus::Used;
+    const double err = positionError(r.trajectory, truth, 35.0);
+    qInfo("dt 3 s: %zu poses, %zu map scans, largest gap %.2f s, error at 35 s %.3f m", r.trajectory.size(),
+          map_scans, max_gap, err);
+    QVERIFY2(max_gap < 1.63 + 0.15, "a gap beyond the coarse reach (plus one scan period)");
+    // 40 s at dt 3 after the 1 s bootstrap: ~13 grid scans and the bootstrap's 10.
+    QVERIFY(map_scans >= 20 && map_scans <= 30);
+    QVERIFY(err < 0.3);
   }
 
   void aChangedStructureIsReportedAsLostAndExitsFour() {

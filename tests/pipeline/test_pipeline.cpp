@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "core/common/error.hpp"
@@ -15,6 +16,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/sweep.hpp"
+#include "core/pipeline/trajectory_compare.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/mapping/synthetic_scene.hpp"
 
@@ -22,28 +24,6 @@ using namespace wl;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Stands in for the occupancy-export stage (threshold + export) until it exists: reads
-// dense.ply and writes the points whose scan index is odd; its hash depends on
-// occupancy_threshold, so it must re-run alone when the threshold changes.
-class ThresholdProbeStage : public Stage {
- public:
-  std::string name() const override { return kStageOccupancyExport; }
-  std::vector<std::string> inputs() const override { return {kStageDense}; }
-  bool runsIn(ReconstructMode m, const ParameterSet&) const override { return m != ReconstructMode::Online; }
-  std::vector<std::string> outputs() const override { return {"probe.txt"}; }
-  nlohmann::json run(StageContext& ctx) override {
-    const PointCloud c = readPlyCloud(ctx.upstream(kStageDense).dir / "dense.ply");
-    std::ofstream(ctx.dir / "probe.txt") << c.size() << " " << ctx.params.getDouble("occupancy_threshold");
-    return {{"points", c.size()}};
-  }
-};
-
-Pipeline pipelineWithProbe() {
-  auto stages = defaultStages();
-  stages.push_back(std::make_unique<ThresholdProbeStage>());
-  return Pipeline(std::move(stages));
-}
 
 const StageRecord& stageOf(const ReconstructResult& r, const std::string& name) {
   for (const auto& s : r.stages)
@@ -124,7 +104,7 @@ class TestPipeline : public QObject {
 
   void cachingSkipsUnchangedStages() {
     const fs::path out = test::scratchDir("pipeline_cache");
-    const Pipeline pl = pipelineWithProbe();
+    const Pipeline pl;
     ReconstructOptions o;
     o.input = scans_;
     o.out_dir = out;
@@ -133,20 +113,20 @@ class TestPipeline : public QObject {
     QVERIFY(!stageOf(a, "registration").cached && !stageOf(a, "occupancy_export").cached);
     // Same parameters: nothing runs.
     const ReconstructResult b = pl.run(o, Progress::null());
-    QVERIFY(stageOf(b, "registration").cached);
-    QVERIFY(stageOf(b, "dense").cached);
-    QVERIFY(stageOf(b, "occupancy_export").cached);
+    for (const char* s : {"registration", "refinement", "dense", "occupancy", "occupancy_export"})
+      QVERIFY2(stageOf(b, s).cached, s);
     QVERIFY(b.report["stages"]["registration"]["cached"].get<bool>());
     QCOMPARE(b.report["scans"]["used"], a.report["scans"]["used"]);  // report from the cache
-    // A changed occupancy threshold re-runs only the stage that reads it.
+    // A changed occupancy threshold re-runs only the stage that reads it, and its output
+    // follows: occupancy.bt and occupancy.ply now hold the voxels at or above 0.65.
     o.params.set("occupancy_threshold", 0.65);
     const ReconstructResult c = pl.run(o, Progress::null());
-    QVERIFY(stageOf(c, "registration").cached);
-    QVERIFY(stageOf(c, "dense").cached);
+    for (const char* s : {"registration", "refinement", "dense", "occupancy"}) QVERIFY2(stageOf(c, s).cached, s);
     QVERIFY(!stageOf(c, "occupancy_export").cached);
-    std::string probe;
-    std::getline(std::ifstream(out / "probe.txt"), probe);
-    QVERIFY2(probe.find("0.65") != std::string::npos, probe.c_str());
+    QCOMPARE(c.report["stages"]["occupancy_export"]["threshold"].get<double>(), 0.65);
+    QVERIFY(c.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>() <=
+            a.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>());
+    QVERIFY(c.report["stages"]["occupancy_export"]["probability_min"].get<double>() >= 0.65);
     // A changed cell size re-runs registration and everything after it.
     o.params.set("cell_size_m", 0.3);
     const ReconstructResult d = pl.run(o, Progress::null());
@@ -158,6 +138,20 @@ class TestPipeline : public QObject {
     QVERIFY(noTempFiles(out));
   }
 
+  void refusesTwoStagesOfOneName() {
+    // Two stages of one name would share a cache key and overwrite each other's records.
+    auto stages = defaultStages();
+    auto more = defaultStages();
+    stages.push_back(std::move(more.front()));
+    bool refused = false;
+    try {
+      const Pipeline pl(std::move(stages));
+    } catch (const Error& e) {
+      refused = std::string(e.what()).find("registration") != std::string::npos;
+    }
+    QVERIFY(refused);
+  }
+
   void cancellationStopsQuicklyAndLeavesNoPartialFile() {
     for (const std::string when : {"registration", "dense"}) {
       const fs::path out = test::scratchDir("pipeline_cancel_" + when);
@@ -165,6 +159,7 @@ class TestPipeline : public QObject {
       o.input = scans_;
       o.out_dir = out;
       o.params.set("dt_s", 0.0);  // every scan: long enough to cancel in the middle
+      o.params.set("refine_trajectory", false);  // not what is tested: 3 passes over 151 map scans
       Progress progress;
       std::atomic<bool> asked{false};
       std::chrono::steady_clock::time_point t_cancel;
@@ -202,6 +197,11 @@ class TestPipeline : public QObject {
     const auto j = runSweep(o, Progress::null());
     QVERIFY(fs::exists(out / "sweep.json"));
     QCOMPARE(j["runs"].size(), std::size_t{3});
+    // A finer dt uses more scans (15 s at dt 1, 0.5, 0.2: ~16, ~31, ~76 with the bootstrap).
+    std::map<double, std::size_t> used;
+    for (const auto& r : j["runs"]) used[r["dt_s"].get<double>()] = r["scans_used"].get<std::size_t>();
+    QVERIFY2(used[0.2] > used[0.5] && used[0.5] > used[1.0], j.dump().c_str());
+    QVERIFY(used[1.0] >= 14);
     for (const auto& r : j["runs"]) {
       QVERIFY(r["wall_s"].get<double>() > 0);
       const double diff = r["diff_to_finest_dt"]["rms_m"].get<double>();
@@ -209,6 +209,17 @@ class TestPipeline : public QObject {
       else QVERIFY2(diff < 0.1 && r["diff_to_finest_dt"]["common_poses"].get<int>() > 10, qPrintable(QString::number(diff)));
       QVERIFY(fs::exists(out / r["trajectory"].get<std::string>()));
     }
+    // The comparison itself: a copy moved by a known offset differs by exactly it.
+    std::string finest_file;
+    for (const auto& r : j["runs"])
+      if (r["dt_s"].get<double>() == 0.2) finest_file = r["trajectory"].get<std::string>();
+    const Trajectory finest = readTum(out / finest_file);
+    Trajectory moved = finest;
+    for (auto& p : moved) p.pose.translation() += Eigen::Vector3d(0.3, -0.4, 0.0);
+    const TrajectoryDifference d = trajectoryDifference(moved, finest);
+    QCOMPARE(d.common, finest.size());
+    QVERIFY(std::abs(d.rms_m - 0.5) < 1e-9 && std::abs(d.max_m - 0.5) < 1e-9);
+    QVERIFY(d.rms_deg < 1e-6);
     // Impossible values are usage errors naming the parameter.
     o.dt_s = {-1};
     bool usage = false;
