@@ -79,7 +79,8 @@ struct TrackingParams {
   double bootstrap_s = 1.0;  // every scan for this long after the first used one
   // Tracking scans between the dt grid's scans: the gap to the last registered pose is cut
   // so that the predicted rotation stays within this share of the attitude search's yaw
-  // range, and halved after a failed or doubtful registration (down to the scan period).
+  // range and the unpredictable translation (max_accel * gap^2) within the coarse stage's
+  // reach, and halved after a failed or doubtful registration (down to the scan period).
   bool adaptive = true;
   double rotation_budget_share = 0.5;
   // Below this share of the mission tracked, the run reports failure (CLI exit 4).
