@@ -1,5 +1,5 @@
 #pragma once
-// The Reconstruct dock's content (issue 4): the parameter panel generated from the
+// The Reconstruct dock's content: the parameter panel generated from the
 // pipeline's parameter table, the Reconstruct action, a progress bar with the running
 // stage, Cancel, and the last run's summary (which stages ran, which came from the
 // cache). It owns the ReconstructJob; results leave through resultReady().

@@ -1,4 +1,4 @@
-// Fusion benchmark (issue 5): N points at voxel v, our OccupancyFusion against
+// Fusion benchmark: N points at voxel v, our OccupancyFusion against
 // OctoMap 1.9.7's own single-threaded OcTree::insertPointCloud on the same scans, in the
 // same run, median of --runs; the two trees must be identical (OcTree::operator==, which
 // compares structure and every value) and their occupied voxel sets equal.

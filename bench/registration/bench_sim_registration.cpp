@@ -1,5 +1,5 @@
 // Algorithm 1 (registerSequence) on a simulated mission, scored against its truth: the
-// figures of issue 4 (ATE RMSE as % of path, registration wall time, peak RSS, rejected
+// figures docs/registration.md reports (ATE RMSE as % of path, registration wall time, peak RSS, rejected
 // scans by reason) and, per used scan, the error of the estimated motion since the
 // previous used scan against the true motion (what localises a failure).
 //   bench_sim_registration MISSION [--set key=value ...] [--runs N] [--out file.json]

@@ -48,7 +48,7 @@ class TestMapping : public QObject {
     qInfo("max position error %.3f m, rotation %.3f deg over 24 m", max_err, max_rot);
     // 2 cm range noise, fresh samples per scan (20 per m^2) and centroids at s = 0.18 m give a few
     // cm per registration at most, without drift beyond that over 20 registrations:
-    // 0.12 m is 0.5 % of the 24 m path (the moving-scene target of issue 4).
+    // 0.12 m is 0.5 % of the 24 m path (the moving-scene target of docs/registration.md).
     QVERIFY2(max_err < 0.12, qPrintable(QString::number(max_err)));
     QVERIFY2(max_rot < 0.5, qPrintable(QString::number(max_rot)));
     QCOMPARE(reg.trajectory().size(), std::size_t{21});

@@ -112,7 +112,7 @@ class TestGivenTrajectory : public QObject {
     qInfo("truth poses: mesh accuracy above p95 %.3f m mean %.3f m, completeness %.1f %%",
           *above.accuracy_p95_m, *above.accuracy_mean_m, *above.completeness_pct);
     // Without pose error the mesh error is the mapping's own: voxel centres are up to
-    // v*sqrt(3)/2 = 0.07 m from the surface, plus the sensor's 2 cm noise; issue 5 asks
+    // v*sqrt(3)/2 = 0.07 m from the surface, plus the sensor's 2 cm noise; the product target is
     // p95 <= 0.16 m on the full mission, and a short one must meet it as well.
     QVERIFY2(*above.accuracy_p95_m < 0.16, qPrintable(QString::number(*above.accuracy_p95_m)));
     // 20 s see part of the jetty only, and the LiDAR below the deck never sees the deck's
