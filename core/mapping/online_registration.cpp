@@ -65,7 +65,7 @@ ScanRecord OnlineRegistration::add(const PointCloud& raw, std::size_t index) {
   return add(prepareScan(raw, index, p_));
 }
 
-ScanRecord OnlineRegistration::recordFor(const PreparedScan& scan) const {
+ScanRecord recordFor(const PreparedScan& scan) {
   ScanRecord r;
   r.index = scan.index;
   r.t = scan.t;

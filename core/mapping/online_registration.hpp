@@ -49,6 +49,8 @@ struct PreparedScan {
 // Range crop [min_range_m, max_range_m] of the finite points, then voxelDownsample at s
 // (and at the coarse cell when that is coarser).
 PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const RegistrationParams& p);
+// A record of the scan before registration: index, time and point counts.
+ScanRecord recordFor(const PreparedScan& scan);
 
 // Map: a scan of Algorithm 1's dt grid, merged into the map when kept. Track: registered
 // only for its pose (tracking through fast motion between grid scans).
@@ -90,7 +92,6 @@ class OnlineRegistration {
   const RejectionPolicy& policy() const { return policy_; }
 
  private:
-  ScanRecord recordFor(const PreparedScan& scan) const;
   ScanRecord defineMapFrame(const PreparedScan& scan, ScanRecord r, ScanRole role);
   // Steps 2-6 from a prediction; attitude search only when search_attitude.
   ScanRecord registerFrom(const PreparedScan& scan, const MotionPrediction& prediction,

@@ -198,12 +198,7 @@ ScanRecord Tracker::relocalise(const PreparedScan& scan, ScanRole role) {
                     PlausibleRegion{last.pose.translation(), reach, last.pose.linear(), turn});
   ++recovery_.relocalisation_attempts;
   if (!ga.found) {
-    ScanRecord rec;
-    rec.index = scan.index;
-    rec.t = scan.t;
-    rec.points_raw = scan.points_raw;
-    rec.points_used = scan.points_used;
-    rec.points_sampled = scan.sampled.size();
+    ScanRecord rec = recordFor(scan);
     rec.status = ScanStatus::NotConverged;
     rec.relocalised = true;
     return rec;
