@@ -34,6 +34,12 @@ Eigen::Vector3d rpyDegFromRotation(const Eigen::Matrix3d& R) {
   return Eigen::Vector3d(roll, pitch, yaw) / kDeg;
 }
 
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
 double rotationAngleDeg(const Eigen::Matrix3d& R) {
   const double c = std::clamp((R.trace() - 1.0) * 0.5, -1.0, 1.0);
   return std::acos(c) / kDeg;

@@ -19,6 +19,8 @@ using Trajectory = std::vector<StampedPose>;
 Pose poseFromXyzRpyDeg(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy_deg);
 // Inverse of poseFromXyzRpyDeg: roll, pitch, yaw in degrees.
 Eigen::Vector3d rpyDegFromRotation(const Eigen::Matrix3d& R);
+// The cross-product matrix [v]x: skew(v) * u = v.cross(u).
+Eigen::Matrix3d skew(const Eigen::Vector3d& v);
 // Rotation angle of R in degrees (0..180).
 double rotationAngleDeg(const Eigen::Matrix3d& R);
 // Total length of the translation path, metres.

@@ -187,7 +187,7 @@ ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan, const Moti
   }
   // Step 6, Algorithm 1 lines 6-7: MergedData = MergedData U T P'.
   if (v.doubtful && demote_doubtful) role = ScanRole::Track;
-  policy_.accepted(res, v.doubtful);
+  policy_.accepted(res, v.doubtful, role == ScanRole::Map);
   commit(scan, res.transform, role);
   r.status = role == ScanRole::Map ? ScanStatus::Used : ScanStatus::Tracked;
   return r;

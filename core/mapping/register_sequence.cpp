@@ -243,7 +243,8 @@ void Tracker::tryJoin(double t) {
   const double reach = p_.prediction.max_speed_mps * (t_seg0 - main_last.t) + p_.prediction.correspondence_margin_m;
   ++recovery_.relocalisation_attempts;
   const GlobalAlignmentResult ga = alignGlobally(seg_map, main_map, main_last.pose.translation(), gp,
-                                                 PlausibleRegion{main_last.pose.translation(), reach});
+                                                 PlausibleRegion{main_last.pose.translation(), reach,
+                                                                 main_last.pose.linear(), 180.0});
   if (!ga.found) return;
   // Refined by the fine stage's ICP, map against map, and joined only on a fit as good as
   // the main map's recent registrations both ways: most of the segment's map on the main

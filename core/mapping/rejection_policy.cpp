@@ -32,6 +32,13 @@ double medianOfLast(const std::vector<double>& v) {
 
 double RejectionPolicy::recentResidualM() const { return medianOfLast(residuals_m_); }
 double RejectionPolicy::recentOverlap() const { return medianOfLast(overlaps_); }
+double RejectionPolicy::recentOverlapPoints() const { return medianOfLast(overlap_points_); }
+
+namespace {
+
+double overlapPoints(const IcpResult& r) { return r.overlap * static_cast<double>(r.source_points); }
+
+}  // namespace
 
 Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
                                const MotionPrediction& prediction,
@@ -42,13 +49,20 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
   const double moved_m = correction.translation().norm();
   const double moved_deg = rotationAngleDeg(correction.linear());
   const bool full_window = residuals_m_.size() >= kWindow;
+  // Less of the scan on the map than recently: both as a share of the scan and as a
+  // number of points. A view that grows (approaching a structure, a new side coming into
+  // sight) lowers the share while as many points as before still lie on the map; a lock
+  // on the wrong place lowers both.
+  auto less_on_map = [&](double share) {
+    return res.overlap < share * recentOverlap() && overlapPoints(res) < share * recentOverlapPoints();
+  };
   if (fine.failed || res.correspondences < kMinCorrespondences) {
     v.status = ScanStatus::NotConverged;
   } else if (res.goodness < p_.min_goodness) {
     v.status = ScanStatus::LowGoodness;
   } else if (moved_m > p_.max_jump_m || moved_deg > p_.max_rotation_deg) {
     v.status = ScanStatus::ImplausibleJump;
-  } else if (full_window && res.overlap < p_.min_overlap_share * recentOverlap()) {
+  } else if (full_window && less_on_map(p_.min_overlap_share)) {
     v.status = ScanStatus::LowOverlap;
   } else if (p_.max_residual_ratio > 0 && full_window && residual_rejections_ < kMaxResidualRejections &&
              res.residual_rmse_m > p_.max_residual_ratio * recentResidualM()) {
@@ -70,19 +84,28 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
   // than the recent registrations' (a lock on the wrong part of the structure).
   if (attitude && attitude->at_edge) v.doubtful = true;
   if (full_window && res.residual_rmse_m > kDoubtResidualRatio * recentResidualM()) v.doubtful = true;
-  if (full_window && res.overlap < kDoubtOverlapShare * recentOverlap()) v.doubtful = true;
+  if (full_window && less_on_map(kDoubtOverlapShare)) v.doubtful = true;
   if (v.beyond_bound) v.doubtful = true;
   return v;
 }
 
-void RejectionPolicy::accepted(const IcpResult& r, bool doubtful) {
+void RejectionPolicy::accepted(const IcpResult& r, bool doubtful, bool enters_map) {
+  const bool view_changed = residual_rejections_ >= kMaxResidualRejections || (doubtful && enters_map);
   residual_rejections_ = 0;
-  if (doubtful) return;
+  if (view_changed) {
+    residuals_m_.clear();
+    overlaps_.clear();
+    overlap_points_.clear();
+  } else if (doubtful) {
+    return;
+  }
   residuals_m_.push_back(r.residual_rmse_m);
   overlaps_.push_back(r.overlap);
+  overlap_points_.push_back(overlapPoints(r));
   if (residuals_m_.size() > 4 * kWindow) {
     residuals_m_.erase(residuals_m_.begin(), residuals_m_.end() - kWindow);
     overlaps_.erase(overlaps_.begin(), overlaps_.end() - kWindow);
+    overlap_points_.erase(overlap_points_.begin(), overlap_points_.end() - kWindow);
   }
 }
 

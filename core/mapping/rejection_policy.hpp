@@ -31,15 +31,22 @@ class RejectionPolicy {
   Verdict judge(const FineResult& fine, const Pose& correction, const MotionPrediction& prediction,
                 const AttitudeSearchResult* attitude, const std::function<double()>& best_in_bound_overlap);
   // A registration was kept: a confident one's residual and overlap join the recent window
-  // (a doubtful one does not, so a run of poor fits cannot lower the standard).
-  void accepted(const IcpResult& r, bool doubtful);
+  // (a doubtful one does not, so a run of poor fits cannot lower the standard). When the
+  // view has changed for good, the window restarts from this registration: a doubtful
+  // scan that enters the map anyway (enters_map), or the first kept one after the
+  // high_residual limit. The map now holds the new view, and the level measured while it
+  // did not (or, after the bootstrap, while every scan met a map of its own view) no
+  // longer applies.
+  void accepted(const IcpResult& r, bool doubtful, bool enters_map);
   // Median residual and overlap of the recent kept registrations (0 before any).
   double recentResidualM() const;
   double recentOverlap() const;
+  // Median number of scan points within the overlap distance of the map (0 before any).
+  double recentOverlapPoints() const;
 
  private:
   RejectionParams p_;
-  std::vector<double> residuals_m_, overlaps_;
+  std::vector<double> residuals_m_, overlaps_, overlap_points_;
   int residual_rejections_ = 0;  // consecutive high_residual rejections
 };
 

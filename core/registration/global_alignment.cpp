@@ -6,7 +6,9 @@
 #include <pcl/registration/sample_consensus_prerejective.h>
 #include <pcl/search/kdtree.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 
 #include "core/registration/voxel_grid.hpp"
 
@@ -78,9 +80,21 @@ GlobalAlignmentResult alignGlobally(const PointCloud& source, const PointCloud& 
   if (src->size() < kMinPoints || tgt->size() < kMinPoints) return out;
   const Features::Ptr fs = fpfh(src, p.feature_radius_m);
   const Features::Ptr ft = fpfh(tgt, p.feature_radius_m);
-  // Implausible candidates (outside the region the vehicle can have reached) are retried
-  // with another sample sequence, at most this many times.
+  // Several consensus runs, each from its own sample sequence. Without a plausible region
+  // the first one found is taken. With one, implausible candidates (outside the region the
+  // vehicle can have reached) are dropped, and among those whose inlier share is close to
+  // the best one's, the one turned least from the region's rotation wins: a symmetric
+  // structure (a square platform, a pontoon) matches about as well turned by 90 or 180
+  // degrees, and the vehicle is far likelier to have kept its heading than to have turned
+  // by a symmetry angle while it was lost.
   constexpr int kAttempts = 4;
+  constexpr double kCloseInlierShare = 0.85;
+  struct Candidate {
+    Pose T;
+    double inliers;
+    double turn_deg;
+  };
+  std::vector<Candidate> found;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     pcl::SampleConsensusPrerejective<PointN, PointN, pcl::FPFHSignature33> sac;
     sac.setInputSource(src);
@@ -99,14 +113,26 @@ GlobalAlignmentResult alignGlobally(const PointCloud& source, const PointCloud& 
     if (!sac.hasConverged()) continue;
     Pose T = Pose::Identity();
     T.matrix() = sac.getFinalTransformation().cast<double>();
-    if (plausible && ((T.translation() - plausible->centre).norm() > plausible->max_distance_m ||
-                      rotationAngleDeg(plausible->rotation.transpose() * T.linear()) > plausible->max_rotation_deg))
+    const double inliers = static_cast<double>(sac.getInliers().size()) / static_cast<double>(src->size());
+    if (!plausible) {
+      found.push_back({T, inliers, 0.0});
+      break;
+    }
+    const double turn = rotationAngleDeg(plausible->rotation.transpose() * T.linear());
+    if ((T.translation() - plausible->centre).norm() > plausible->max_distance_m ||
+        turn > plausible->max_rotation_deg)
       continue;
-    out.found = true;
-    out.transform = T;
-    out.inlier_fraction = static_cast<double>(sac.getInliers().size()) / static_cast<double>(src->size());
-    return out;
+    found.push_back({T, inliers, turn});
   }
+  if (found.empty()) return out;
+  double best_inliers = 0;
+  for (const Candidate& c : found) best_inliers = std::max(best_inliers, c.inliers);
+  const Candidate* pick = nullptr;
+  for (const Candidate& c : found)
+    if (c.inliers >= kCloseInlierShare * best_inliers && (!pick || c.turn_deg < pick->turn_deg)) pick = &c;
+  out.found = true;
+  out.transform = pick->T;
+  out.inlier_fraction = pick->inliers;
   return out;
 }
 

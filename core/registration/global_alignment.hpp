@@ -34,8 +34,9 @@ struct GlobalAlignmentResult {
 // normals (e.g. the last sensor position); the source's face its own origin. When
 // plausible is given, a candidate whose translation lies farther than max_distance_m from
 // centre, or whose rotation differs from rotation by more than max_rotation_deg, is
-// refused and the consensus drawn again (the vehicle cannot have got there; a symmetric
-// platform otherwise matches turned by 180 degrees).
+// refused, and of the plausible candidates of several consensus runs that fit about as
+// well as the best, the one turned least from rotation is taken (the vehicle cannot have
+// got there; a symmetric platform otherwise matches turned by 90 or 180 degrees).
 struct PlausibleRegion {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double max_distance_m = 0;

@@ -10,12 +10,6 @@
 namespace wl {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
 // Adjoint of T on twists ordered (rotation, translation).
 Matrix6d adjoint(const Pose& T) {
   Matrix6d A = Matrix6d::Zero();

@@ -6,15 +6,6 @@
 #include <cmath>
 
 namespace wl {
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
-
-}  // namespace
 
 std::optional<Pose> umeyamaRigid(const PairMoments& m) {
   if (!(m.w > 0)) return std::nullopt;

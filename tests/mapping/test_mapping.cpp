@@ -11,6 +11,7 @@
 #include "core/mapping/dense_cloud.hpp"
 #include "core/mapping/online_registration.hpp"
 #include "core/mapping/register_sequence.hpp"
+#include "core/mapping/rejection_policy.hpp"
 #include "core/mapping/streaming_ply_writer.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/mapping/synthetic_scene.hpp"
@@ -23,7 +24,9 @@ namespace {
 Pose truthInMap(double t0, double t) { return test::truePose(t0).inverse() * test::truePose(t); }
 
 RegistrationParams defaults() {
-  return RegistrationParams{};  // point-to-plane, Huber, 30 iterations per pass
+  RegistrationParams p;
+  p.fine.icp.point_fallback = false;  // the figures below predate the table's default (true)
+  return p;
 }
 
 }  // namespace
@@ -60,7 +63,9 @@ class TestMapping : public QObject {
     // the same scene with 0.3 m noise registers (goodness stays high: every point still
     // has a map point within the bound) with a residual several times the recent median:
     // rejected. 5 rejections in a row at most: the 6th such scan is used (the view has
-    // changed, the old level no longer applies). With the rule off it is used at once.
+    // changed, the old level no longer applies), and the recent level restarts from it (a
+    // level kept from before would reject the next ones five at a time and starve the map
+    // of the new view). With the rule off it is used at once.
     const auto scene = test::SyntheticScene::quay();
     auto noisy = [&](double t, unsigned seed) {
       PointCloud c = test::syntheticScan(scene, t, seed, 20.0f);
@@ -94,9 +99,43 @@ class TestMapping : public QObject {
         const bool expect_rejected = ratio > 0 && k < 5;
         QCOMPARE(scanStatusName(r.status), expect_rejected ? "high_residual" : "used");
         if (ratio == 0) break;
+        if (k == 5) QCOMPARE(reg.policy().recentResidualM(), r.residual_m);
       }
     }
     QCOMPARE(scanStatusFromName("high_residual"), ScanStatus::HighResidual);
+  }
+
+  void overlapCountsPointsAsWellAsShare() {
+    // A view that grows (approaching a structure): the share of the scan on the map falls
+    // while as many points as before lie on it: not low_overlap, not doubtful. The same
+    // share with few points on the map (a lock on the wrong place) is rejected.
+    RejectionParams rp;
+    rp.max_residual_ratio = 0;
+    RejectionPolicy policy(rp);
+    auto result = [](double overlap, std::size_t points) {
+      FineResult f;
+      f.icp.converged = true;
+      f.icp.correspondences = points;
+      f.icp.source_points = points;
+      f.icp.goodness = 0.95;
+      f.icp.overlap = overlap;
+      f.icp.residual_rmse_m = 0.05;
+      return f;
+    };
+    for (int k = 0; k < 5; ++k) policy.accepted(result(0.9, 500).icp, false, true);
+    QCOMPARE(policy.recentOverlap(), 0.9);
+    QCOMPARE(policy.recentOverlapPoints(), 450.0);
+    MotionPrediction pred;
+    pred.correspondence_m = 0.5;
+    const auto none = [] { return 0.0; };
+    const Verdict grown = policy.judge(result(0.3, 1500), Pose::Identity(), pred, nullptr, none);
+    QCOMPARE(scanStatusName(grown.status), "used");
+    QVERIFY(!grown.doubtful);
+    const Verdict wrong = policy.judge(result(0.3, 500), Pose::Identity(), pred, nullptr, none);
+    QCOMPARE(scanStatusName(wrong.status), "low_overlap");
+    const Verdict fewer = policy.judge(result(0.6, 500), Pose::Identity(), pred, nullptr, none);
+    QCOMPARE(scanStatusName(fewer.status), "used");
+    QVERIFY(fewer.doubtful);  // 0.6 < 0.75 x 0.9 and 300 < 0.75 x 450 points
   }
 
   void rejectsSkyAndFailedRegistrations() {
