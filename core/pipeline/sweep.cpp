@@ -6,13 +6,14 @@
 #include <optional>
 
 #include "core/common/error.hpp"
+#include "core/eval/trajectory_difference.hpp"
+#include "core/eval/trajectory_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/io/tum.hpp"
 #include "core/mapping/register_sequence.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/resource_usage.hpp"
-#include "core/pipeline/trajectory_compare.hpp"
 
 namespace wl {
 namespace fs = std::filesystem;
@@ -68,9 +69,10 @@ json runSweep(const SweepOptions& o, Progress& progress) {
                   {"path_length_m", pathLength(reg.trajectory)},
                   {"trajectory", (fs::path("runs") / runName(dt, s) / "trajectory.tum").string()}};
       if (truth && !reg.trajectory.empty()) {
-        const SimpleAte a = firstPoseAte(reg.trajectory, *truth);
-        run["ate"] = {{"poses", a.poses}, {"rmse_m", a.rmse_m}, {"rmse_pct", a.rmse_pct},
-                      {"truth_path_length_m", a.path_length_m}, {"alignment", "first pose"}};
+        // The same figure as `evaluate` (core/eval, docs/metrics.md).
+        const TrajectoryError e = computeTrajectoryError(reg.trajectory, *truth);
+        run["ate"] = {{"poses", e.ate.poses}, {"rmse_m", e.ate.rmse_m}, {"rmse_pct", e.ate.rmse_pct},
+                      {"truth_path_length_m", e.truth_path_length_m}, {"alignment", "first pose"}};
       }
       trajs[{s, dt}] = std::move(reg.trajectory);
       runs.push_back(run);

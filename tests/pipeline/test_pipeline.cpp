@@ -16,7 +16,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/sweep.hpp"
-#include "core/pipeline/trajectory_compare.hpp"
+#include "core/eval/trajectory_difference.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/mapping/synthetic_scene.hpp"
 
