@@ -2,7 +2,7 @@
 // Named colour maps as VTK lookup tables (256 entries). Viridis and Inferno are the
 // perceptually uniform maps of matplotlib (van der Walt and Smith), sampled at their
 // published 9/10-step hex stops; CoolWarm is Moreland's diverging map (blue low, red
-// high: the occupancy-probability map of issue 5).
+// high: the occupancy-probability map, docs/occupancy_and_meshes.md).
 #include <QString>
 #include <QStringList>
 #include <vtkSmartPointer.h>

@@ -40,7 +40,7 @@ OccupancyLayer::OccupancyLayer(QString name, QObject* parent)
   mapper_->SelectColorArray(kProbabilityArray);
   mapper_->SetColorModeToMapScalars();
   mapper_->ScalarVisibilityOn();
-  // Blue low, red high (issue 5); setVoxels() sets the range to the voxels' own.
+  // Blue low, red high; setVoxels() sets the range to the voxels' own.
   lut_ = makeLookupTable(ColourMap::CoolWarm, colour_range_.first, colour_range_.second);
   mapper_->SetLookupTable(lut_);
   mapper_->UseLookupTableScalarRangeOn();

@@ -6,8 +6,8 @@
 // every occupied voxel (P >= 0.5) would be grey to red and none blue. The range is fixed
 // by setVoxels(), so a voxel keeps its colour while the threshold moves. The layer holds
 // every voxel it was given with its probability; the occupied threshold only re-filters
-// which of them are drawn, so moving the threshold never re-runs the fusion (issue 5,
-// docs/architecture.md "Data flow").
+// which of them are drawn, so moving the threshold never re-runs the fusion
+// (docs/occupancy_and_meshes.md, docs/architecture.md "Data flow").
 #include <utility>
 #include <vector>
 #include <vtkSmartPointer.h>

@@ -1,7 +1,11 @@
-// waterline-cli mesh CLOUD.ply|.pcd --out MESH.ply [--mesher bpa|poisson] [--radius M ...]
-//   [--depth N] [--export obj,stl]: meshes any cloud with the pipeline's own meshCloud().
+// waterline-cli mesh CLOUD.ply|.pcd --out MESH.ply [--mesher bpa|poisson] [--bpa-radii-m M ...]
+//   [--poisson-depth N] [--export obj,stl]: meshes any cloud with the pipeline's own
+//   meshCloud(). The flags are the parameter table's keys (--depth, --radius, ... are the
+//   older aliases); the defaults are MeshParams' except three of a generic cloud's: ball
+//   pivoting, radii from the point spacing, no density trimming.
 #include <tbb/global_control.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -18,14 +22,32 @@
 namespace {
 
 struct Options {
+  // Unlike the pipeline's input (voxel centres at a known voxel size), any cloud: ball
+  // pivoting with radii from its spacing (empty) and no density trimming.
   std::string input, out, mesher = "bpa", viewpoint;
   std::vector<double> radii;
+  double trim_quantile = 0.0;
   std::vector<std::string> exports;
-  int depth = 10, k = 16, threads = 0;
-  double point_weight = 4.0, trim_distance = -1, trim_quantile = 0.0;
-  std::size_t min_component_faces = 5;
-  bool reestimate = false;
+  // The rest at MeshParams' defaults (the pipeline's).
+  int depth = wl::MeshParams{}.poisson.depth, k = wl::MeshParams{}.normals.k_neighbours;
+  int threads = wl::MeshParams{}.poisson.threads;
+  double point_weight = wl::MeshParams{}.poisson.point_weight;
+  double trim_distance = wl::MeshParams{}.poisson.trim_distance_m;
+  std::size_t min_component_faces = wl::MeshParams{}.cleanup.min_component_faces;
+  bool reestimate = wl::MeshParams{}.reestimate_normals;
 };
+
+// >= 0, infinity included (CLI::NonNegativeNumber stops at the largest double).
+CLI::Validator nonNegativeOrInf() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double d = std::strtod(text.c_str(), &end);
+        const bool ok = !text.empty() && end && *end == '\0' && d >= 0;
+        return ok ? std::string() : "must be >= 0 (0 = automatic, inf = off), got " + text;
+      },
+      "NONNEGATIVE");
+}
 
 int run(const Options& o) {
   wl::MeshParams p;
@@ -94,17 +116,27 @@ const bool registered = wl::cli::registerCommand({
       sub.add_option("--out", o->out, "output mesh (binary PLY)")->required();
       sub.add_option("--mesher", o->mesher, "bpa (ball pivoting) or poisson")
           ->check(CLI::IsMember({"bpa", "poisson"}));
-      sub.add_option("--radius", o->radii, "ball radii in metres (several allowed; default: 1, 2, 4 x twice the point spacing)")
+      // Flags named after the parameter table's keys; the older names are aliases.
+      sub.add_option("--bpa-radii-m,--radius", o->radii,
+                     "ball radii in metres (several allowed; default: 1, 2, 4 x twice the point spacing; "
+                     "alias --radius)")
           ->check(CLI::PositiveNumber);
-      sub.add_option("--depth", o->depth, "Poisson octree depth")->check(CLI::Range(1, 16));
-      sub.add_option("--point-weight", o->point_weight, "Poisson screening weight")->check(CLI::NonNegativeNumber);
-      sub.add_option("--trim-distance", o->trim_distance,
-                     "Poisson: drop vertices farther than this from the points (m; default 2 leaf cells, 0 off)");
-      sub.add_option("--trim-quantile", o->trim_quantile, "Poisson: drop this share of lowest-density vertices")
+      sub.add_option("--poisson-depth,--depth", o->depth, "Poisson octree depth (alias --depth)")
+          ->check(CLI::Range(1, 16))->capture_default_str();
+      sub.add_option("--poisson-point-weight,--point-weight", o->point_weight,
+                     "Poisson screening weight (alias --point-weight)")
+          ->check(CLI::NonNegativeNumber)->capture_default_str();
+      sub.add_option("--poisson-trim-distance-m,--trim-distance", o->trim_distance,
+                     "Poisson: drop vertices farther than this from the points (m; 0 = automatic: 2 leaf "
+                     "cells, the default; inf = no distance trimming; alias --trim-distance)")
+          ->check(nonNegativeOrInf());
+      sub.add_option("--poisson-trim-quantile,--trim-quantile", o->trim_quantile,
+                     "Poisson: drop this share of lowest-density vertices (default 0; alias --trim-quantile)")
           ->check(CLI::Range(0.0, 1.0));
       sub.add_option("--export", o->exports, "also write obj and/or stl next to --out")->delimiter(',');
       sub.add_option("--viewpoint", o->viewpoint, "orient estimated normals toward \"x y z\"");
-      sub.add_option("--k", o->k, "neighbours for normal estimation")->check(CLI::Range(3, 200));
+      sub.add_option("--normal-neighbours,--k", o->k, "neighbours for normal estimation (alias --k)")
+          ->check(CLI::Range(3, 200))->capture_default_str();
       sub.add_flag("--reestimate-normals", o->reestimate, "ignore the cloud's normals");
       sub.add_option("--min-component-faces", o->min_component_faces, "drop smaller connected components");
       sub.add_option("--threads", o->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);

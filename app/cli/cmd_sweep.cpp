@@ -1,4 +1,4 @@
-// waterline-cli sweep INPUT --dt 0.1,0.5,1,2 --cell-size 0.18,0.3 --out DIR: registration
+// waterline-cli sweep INPUT --dt-s 0.1,0.5,1,2 --cell-size-m 0.18,0.3 --out DIR: registration
 // for every combination, with cost and the trajectories' convergence as dt shrinks (seed
 // paper Fig. 5), and the ATE when the mission has truth/. Writes DIR/sweep.json.
 #include <cstdio>
@@ -24,9 +24,10 @@ const bool registered = wl::cli::registerCommand({
       auto opt = std::make_shared<Options>();
       sub.add_option("input", opt->input, "mission directory or folder of scans")->required();
       sub.add_option("--out", opt->out, "output directory (sweep.json, runs/)")->required();
-      sub.add_option("--dt", opt->dt, "temporal resolutions, s (comma separated)")
+      // The parameters dt_s and cell_size_m, several values each; --dt, --cell-size: aliases.
+      sub.add_option("--dt-s,--dt", opt->dt, "temporal resolutions, s (comma separated)")
           ->delimiter(',')->capture_default_str();
-      sub.add_option("--cell-size", opt->cell, "cell sizes s, m (comma separated)")
+      sub.add_option("--cell-size-m,--cell-size", opt->cell, "cell sizes s, m (comma separated)")
           ->delimiter(',')->capture_default_str();
       auto params = wl::cli::addParameterOptions(sub, {"dt_s", "cell_size_m"});
       return [opt, params] {

@@ -1,7 +1,8 @@
 #pragma once
 // CLI flags generated from the one parameter table (core/pipeline/parameter_table.hpp):
-// every row becomes an option (its flag, e.g. --cell-size or --icp-max-iterations) whose
-// help shows unit, range and default. Values are validated by ParameterSet::setFromText,
+// every row becomes an option named after its key (--cell-size-m, --icp-max-iterations),
+// also reachable by the row's older aliases (--cell-size), whose help shows unit, range,
+// default and the aliases. Values are validated by ParameterSet::setFromText,
 // which throws wl::UsageError naming the parameter and its range (exit code 2).
 #include <CLI/CLI.hpp>
 #include <map>
@@ -31,8 +32,17 @@ struct ParameterOptions {
 inline std::string parameterHelp(const ParamSpec& s) {
   std::ostringstream o;
   o << s.help << " [" << paramRangeText(s) << ", default " << s.default_value.dump()
-    << "; invalidates " << s.stage << "]";
+    << "; invalidates " << s.stage;
+  for (std::size_t i = 0; i < s.aliases.size(); ++i) o << (i ? ", " : "; alias ") << s.aliases[i];
+  o << "]";
   return o.str();
+}
+
+// CLI11's option name: the flag, then the aliases ("--cell-size-m,--cell-size").
+inline std::string optionNames(const ParamSpec& s) {
+  std::string names = s.flag();
+  for (const auto& a : s.aliases) names += "," + a;
+  return names;
 }
 
 // Adds one option per table row except those in `skip`.
@@ -45,7 +55,7 @@ inline std::shared_ptr<ParameterOptions> addParameterOptions(CLI::App& app,
     if (skip.count(s.key)) continue;
     const std::string key = s.key;
     app.add_option_function<std::string>(
-           s.flag(), [po, key](const std::string& v) { po->raw[key] = v; }, parameterHelp(s))
+           optionNames(s), [po, key](const std::string& v) { po->raw[key] = v; }, parameterHelp(s))
         ->group(s.group.empty() ? "Parameters" : s.group);
   }
   return po;

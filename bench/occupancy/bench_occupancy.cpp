@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   app.add_option("--points", points, "total points (approximately)");
   app.add_option("--scans", scans, "scans (sensor origins along the path)");
   app.add_option("--voxel", voxel, "voxel size in metres");
-  app.add_option("--max-range", max_range, "max range in metres (< 0: none)");
+  app.add_option("--max-range", max_range, "max range in metres (0: none)")->check(CLI::NonNegativeNumber);
   app.add_option("--runs", runs, "runs per variant (median reported)");
   app.add_option("--threads", threads, "TBB threads (0: all cores)");
   app.add_option("--out", out_path, "JSON result file");
@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
   wl::OccupancyParams params;
   params.voxel_size_m = voxel;
   params.max_range_m = max_range;
+  params.prob_miss = 0.4;  // OctoMap's own, as bench/results/occupancy.json was measured
 
   nlohmann::json j;
   j["benchmark"] = "occupancy_fusion";

@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
     wl::OccupancyParams p;
     p.voxel_size_m = voxel;
     p.max_range_m = 25;
+    p.prob_miss = 0.4;  // OctoMap's own, as the figure in docs/occupancy.md was made
     auto res = wl::fuseOccupancy(set.dense, set.scans, p);
     voxels = wl::occupiedCentres(*res.tree, threshold);
     std::printf("synthetic jetty: %zu points, %d scans\n", set.dense.size(), opt.scans);

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Accuracy, speed and memory of the reconstruction (issue 4), stdlib only.
+"""Accuracy, speed and memory of the reconstruction, stdlib only.
 
 Simulates jetty 180 s, platform 60 s, boat 60 s (fixed seeds, sonar off), runs
 `reconstruct --mode online` at s=0.18/dt=1, s=0.18/dt=0.1, s=0.30/dt=1 and one offline

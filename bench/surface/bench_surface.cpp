@@ -221,6 +221,7 @@ int main(int argc, char** argv) {
     PoissonParams p;
     p.depth = depth;
     p.point_weight = point_weight;
+    p.density_trim_quantile = 0;  // bench/results/surface.json was measured without it
     std::vector<double> times, cpu;
     PoissonResult last;
     for (int i = 0; i < std::max(1, runs - 1); ++i) {

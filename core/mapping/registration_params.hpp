@@ -45,6 +45,7 @@ struct FineParams {
     p.max_iterations = 60;
     p.metric = IcpMetric::PlaneToPlane;  // docs/registration.md: the most accurate on small views
     p.kernel = RobustKernel::Huber;
+    p.point_fallback = true;             // the parameter table's icp_point_fallback
     p.convergence_translation_m = 5e-4;
     p.convergence_rotation_deg = 5e-3;
     return p;

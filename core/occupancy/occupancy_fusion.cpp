@@ -50,7 +50,7 @@ void OccupancyFusion::insertScan(std::span<const Eigen::Vector3f> points,
   // OctoMap's point3d is float: the origin is rounded exactly as insertPointCloud's
   // caller would round it.
   const occupancy_detail::ScanKeys keys =
-      keys_->compute(points, origin_m.cast<float>(), params_.max_range_m, progress);
+      keys_->compute(points, origin_m.cast<float>(), params_.octomapMaxRange(), progress);
   stats_.keys_s += secondsSince(t0);
   progress.checkCancelled();  // last chance: nothing of this scan is in the tree yet
 
@@ -113,7 +113,7 @@ std::unique_ptr<octomap::OcTree> fuseOccupancyWithOctomap(const PointCloud& dens
       cloud.push_back(p.x(), p.y(), p.z());
     }
     const Eigen::Vector3f o = s.origin_m.cast<float>();
-    tree->insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), params.max_range_m,
+    tree->insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), params.octomapMaxRange(),
                            /*lazy_eval=*/false, /*discretize=*/false);
   }
   return tree;

@@ -25,8 +25,9 @@ void OccupancyParams::validate() const {
   if (!std::isfinite(voxel_size_m) || voxel_size_m < 1e-4 || voxel_size_m > 100.0)
     throw UsageError("occupancy: voxel_size_m must be in [0.0001, 100] m, got " +
                      std::to_string(voxel_size_m));
-  if (!std::isfinite(max_range_m))
-    throw UsageError("occupancy: max_range_m must be finite (negative for no limit)");
+  if (!std::isfinite(max_range_m) || max_range_m < 0)
+    throw UsageError("occupancy: max_range_m must be finite and >= 0 (0 = no limit), got " +
+                     std::to_string(max_range_m));
   requireProbability(prob_hit, "prob_hit", true);
   requireProbability(prob_miss, "prob_miss", true);
   requireProbability(clamp_min, "clamp_min", true);

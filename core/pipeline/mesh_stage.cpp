@@ -259,7 +259,7 @@ MeshParams meshParamsFrom(const ParameterSet& p) {
   m.poisson.threads = p.getInt("threads");
   // Both mesher inputs are no denser than one sample per occupied voxel on a surface.
   m.poisson.min_trim_distance_m = p.getDouble("voxel_m");
-  if (p.getDouble("poisson_trim_distance_m") > 0) m.poisson.trim_distance_m = p.getDouble("poisson_trim_distance_m");
+  m.poisson.trim_distance_m = p.getDouble("poisson_trim_distance_m");  // 0 = automatic
   m.normals.k_neighbours = p.getInt("normal_neighbours");
   return m;
 }

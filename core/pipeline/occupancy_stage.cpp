@@ -56,7 +56,7 @@ void addViewDirections(const octomap::OcTree& tree, std::span<const Eigen::Vecto
   for (const Eigen::Vector3f& q : points) {
     const octomap::point3d p(q.x(), q.y(), q.z());
     const double r = (p - origin).norm();
-    if (max_range_m >= 0.0 && !(r <= max_range_m)) continue;  // cut ray: no hit
+    if (max_range_m > 0.0 && !(r <= max_range_m)) continue;  // cut ray: no hit (0: no limit)
     if (!tree.coordToKeyChecked(p, k)) continue;
     if (!(r > 0)) continue;
     // Eigen's default constructor leaves the vector uninitialised: start at zero.
@@ -70,8 +70,7 @@ void addViewDirections(const octomap::OcTree& tree, std::span<const Eigen::Vecto
 OccupancyParams occupancyParamsFrom(const ParameterSet& p) {
   OccupancyParams o;
   o.voxel_size_m = p.getDouble("voxel_m");
-  const double r = p.getDouble("max_range_m");
-  o.max_range_m = r > 0 ? r : -1.0;  // table: 0 = unlimited; OccupancyParams: < 0
+  o.max_range_m = p.getDouble("max_range_m");  // 0 = unlimited, as in the table
   o.prob_hit = p.getDouble("prob_hit");
   o.prob_miss = p.getDouble("prob_miss");
   o.clamp_min = p.getDouble("clamp_min");

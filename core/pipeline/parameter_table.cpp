@@ -3,263 +3,382 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/mapping/offline_refinement.hpp"
+#include "core/mapping/registration_params.hpp"
+#include "core/occupancy/occupancy_params.hpp"
+#include "core/pipeline/choice_names.hpp"
+#include "core/surface/mesher.hpp"
 
 namespace wl {
 namespace {
 
 using nlohmann::json;
 
-ParamSpec row(std::string key, ParamType type, std::string unit, json def, double min,
-              double max, double step, const char* stage, std::string group, std::string help,
-              std::string flag = {}, std::vector<std::string> choices = {}) {
-  ParamSpec s;
-  s.key = std::move(key);
-  s.type = type;
-  s.unit = std::move(unit);
-  s.default_value = std::move(def);
-  s.min = min;
-  s.max = max;
-  s.step = step;
-  s.stage = stage;
-  s.group = std::move(group);
-  s.help = std::move(help);
-  s.cli_flag = std::move(flag);
-  s.choices = std::move(choices);
-  return s;
-}
-
+// Rows laid out by hand, several named fields to a line (clang-format would give each its own).
+// A row leaves out the fields it does not need: GCC's -Wextra would warn for each of them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+// clang-format off
 std::vector<ParamSpec> makeTable() {
   using T = ParamType;
+  // A parameter that a core struct holds has its default written once, in that struct; its
+  // row reads it from there (R.fine.icp.max_iterations), so the table, the CLI, the GUI, the
+  // docs and a struct built without the table agree. tests/pipeline/test_stage_defaults.cpp
+  // checks that each stage's xxxParamsFrom(ParameterSet()) gives back the struct's defaults.
+  const RegistrationParams R;
+  const RefinementParams RF;
+  const OccupancyParams O;
+  const MeshParams M;
   const char* reg = kStageRegistration;
   std::vector<ParamSpec> t;
   // --- Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2) ---
-  t.push_back(row("trajectory_file", T::String, "", "", 0, 0, 0, reg, "Registration",
-                  "TUM file of the scans' poses in the map frame (t tx ty tz qx qy qz qw): "
-                  "skips ICP and uses these poses for map, dense cloud, occupancy and mesh "
-                  "(scans selected every dt_s as Algorithm 1; a scan without a pose within "
-                  "1 ms is rejected as no_pose); empty = register with ICP",
-                  "--trajectory"));
-  t.push_back(row("cell_size_m", T::Double, "m", 0.18, 0.02, 5.0, 0.01, reg, "Registration",
-                  "spatial resolution s: sub-sampling cell size of every used scan (Sec. 4.2)",
-                  "--cell-size"));
-  t.push_back(row("dt_s", T::Double, "s", 1.0, 0.0, 60.0, 0.1, reg, "Registration",
-                  "temporal resolution: use one scan every dt seconds (0 = every scan)", "--dt"));
-  t.push_back(row("icp_max_iterations", T::Int, "", 60, 1, 500, 1, reg, "Registration",
-                  "ICP iteration cap per pass (Sec. 4.2: ensures termination in the required time)"));
-  t.push_back(row("icp_metric", T::Choice, "", "plane_to_plane", 0, 0, 0, reg, "Registration",
-                  "ICP error metric of the fine stage: plane-to-plane (generalized ICP: both "
-                  "clouds' local planes; the default: on small views of hulls and platforms "
-                  "point-to-plane walks 0.2-1 deg off the true pose), point-to-plane (decks and "
-                  "walls let point-to-point slide), or Eq. (1) point-to-point as in the paper",
-                  {}, {"point_to_point", "point_to_plane", "plane_to_plane"}));
-  t.push_back(row("icp_kernel", T::Choice, "", "huber", 0, 0, 0, reg, "Registration",
-                  "robust kernel on the ICP residuals (none = Eq. (1) exactly)", {},
-                  {"none", "huber", "cauchy"}));
-  t.push_back(row("icp_kernel_scale_m", T::Double, "m", 0.1, 0.001, 5.0, 0.01, reg,
-                  "Registration", "scale of the robust kernel"));
-  t.push_back(row("icp_convergence_m", T::Double, "m", 5e-4, 1e-7, 0.1, 1e-4, reg,
-                  "Registration", "ICP stops when an iteration moves less than this ..."));
-  t.push_back(row("icp_convergence_deg", T::Double, "deg", 5e-3, 1e-6, 1.0, 1e-3, reg,
-                  "Registration", "... and rotates less than this"));
-  t.push_back(row("max_speed_mps", T::Double, "m/s", 3.0, 0.05, 50.0, 0.1, reg, "Registration",
-                  "max speed of the vehicle relative to the structure; correspondence bound = "
-                  "max_speed_mps * dt_s + correspondence_margin_m (Sec. 4.2)"));
-  t.push_back(row("max_accel_mps2", T::Double, "m/s^2", 1.5, 0.0, 100.0, 0.1, reg, "Registration",
-                  "max change of that speed per second: with constant_velocity the prediction "
-                  "error, hence the bound, is at most max_accel_mps2 * gap^2 (whichever is smaller)"));
-  t.push_back(row("coarse_cell_m", T::Double, "m", 1.0, 0.0, 10.0, 0.1, reg, "Registration",
-                  "coarse ICP stage on the scan re-sampled at this cell, against the map at "
-                  "coarse_map_cell_m, with the bound halved from the wide one (0 = no coarse stage)"));
-  t.push_back(row("coarse_map_cell_m", T::Double, "m", 0.5, 0.05, 10.0, 0.05, reg, "Registration",
-                  "cell of the coarse stage's target: the merged map, one point per cell"));
-  t.push_back(row("coarse_correspondence_m", T::Double, "m", 4.0, 0.0, 50.0, 0.5, reg,
-                  "Registration",
-                  "the coarse stage starts at the larger of this bound and the speed bound: it "
-                  "must cover the rotation of the vehicle between used scans times their range"));
-  t.push_back(row("coarse_iterations", T::Int, "", 10, 1, 200, 1, reg, "Registration",
-                  "ICP iteration cap of each step of the coarse stage"));
-  t.push_back(row("coarse_icp_metric", T::Choice, "", "point_to_plane", 0, 0, 0, reg,
-                  "Registration",
-                  "error metric of the coarse stage (point-to-plane converges in fewer "
-                  "iterations from large rotations)",
-                  {}, {"point_to_point", "point_to_plane"}));
-  t.push_back(row("coarse_prior_sigma_m", T::Double, "m", 0.5, 0.0, 100.0, 0.1, reg,
-                  "Registration",
-                  "coarse stage: Gaussian prior of this sigma on the position the constant-"
-                  "velocity model predicts; it decides the directions the structure leaves "
-                  "free or periodic (pillar rows), 0 = off"));
-  t.push_back(row("attitude_search_deg", T::Double, "deg", 15.0, 0.0, 45.0, 1.0, reg,
-                  "Registration",
-                  "before the coarse stage, score roll/pitch offsets up to this angle from the "
-                  "prediction (waves roll the kayak by up to ~20 deg between scans 1 s apart); 0 = off"));
-  t.push_back(row("attitude_search_yaw_deg", T::Double, "deg", 15.0, 0.0, 45.0, 1.0, reg,
-                  "Registration",
-                  "the attitude search's yaw offsets reach this angle (a kayak turning at a "
-                  "structure's end at up to 35 deg/s changes its turn rate within a second)"));
-  t.push_back(row("attitude_search_step_deg", T::Double, "deg", 5.0, 0.5, 45.0, 0.5, reg,
-                  "Registration", "grid step of that search"));
-  t.push_back(row("attitude_search_radius_m", T::Double, "m", 1.0, 0.05, 20.0, 0.1, reg,
-                  "Registration", "distances in the search's score are truncated at this"));
-  t.push_back(row("icp_point_fallback", T::Bool, "", true, 0, 0, 0, reg, "Registration",
-                  "point-to-plane: matches on targets with no reliable plane (pillars, posts, "
-                  "edges) add point-to-point rows instead of being left out, so a long deck and "
-                  "wall do not leave the along-structure direction free"));
-  t.push_back(row("bootstrap_s", T::Double, "s", 1.0, 0.0, 60.0, 0.1, reg, "Registration",
-                  "every scan is registered for this long after the first used one, so the "
-                  "constant-velocity prediction exists before the first dt step (without it the "
-                  "first step's bound, max_speed * dt, reaches a jetty's pillar period); 0: off"));
-  t.push_back(row("predict_rotation", T::Bool, "", false, 0, 0, 0, reg, "Registration",
-                  "constant_velocity also extrapolates the last rotation (off: rolling seas "
-                  "reverse the roll within seconds, so extrapolating it is worse than keeping it)"));
-  t.push_back(row("correspondence_margin_m", T::Double, "m", 0.3, 0.0, 20.0, 0.05, reg,
-                  "Registration",
-                  "added to the speed bound: sensor noise plus rotation-induced displacement"));
-  t.push_back(row("fine_correspondence_m", T::Double, "m", 0.5, 0.0, 20.0, 0.05, reg,
-                  "Registration",
-                  "second ICP pass with this tighter bound from the first result (0 = off)"));
-  t.push_back(row("fine_hypothesis_m", T::Double, "m", 0.4, 0.0, 5.0, 0.05, reg, "Registration",
-                  "the fine pass runs again from its result shifted by +- this along the "
-                  "direction of travel and keeps the result with the most inliers (a jetty's "
-                  "beams and pillars leave false minima ~0.36 m along the track); 0 = off"));
-  t.push_back(row("constant_velocity", T::Bool, "", true, 0, 0, 0, reg, "Registration",
-                  "initial guess = last pose + last motion (else the last pose, as Algorithm 1)"));
-  t.push_back(row("min_range_m", T::Double, "m", 0.5, 0.0, 100.0, 0.1, reg, "Registration",
-                  "LiDAR returns closer than this are ignored (own vehicle)"));
-  t.push_back(row("max_scan_range_m", T::Double, "m", 120.0, 1.0, 1000.0, 1.0, reg,
-                  "Registration", "LiDAR returns farther than this are ignored for registration"));
-  t.push_back(row("min_points_per_scan", T::Int, "", 1000, 0, 10000000, 100, reg, "Rejection",
-                  "scans with fewer returns are rejected as sky-looking (Sec. 6)"));
-  t.push_back(row("max_residual_ratio", T::Double, "", 2.5, 0.0, 100.0, 0.1, reg, "Rejection",
-                  "registrations whose fine-stage residual exceeds this many times the median "
-                  "of the last 5 used scans' are rejected as high_residual, at most 5 in a row "
-                  "(a wrong lock on a small view: 0.23 m against 0.05-0.1 m); 0 = off"));
-  t.push_back(row("min_goodness", T::Double, "", 0.3, 0.0, 1.0, 0.05, reg, "Rejection",
-                  "registrations whose ICP goodness (share of matched points) is lower are rejected"));
-  t.push_back(row("min_overlap_share", T::Double, "", 0.4, 0.0, 1.0, 0.05, reg, "Rejection",
-                  "registrations with less of the scan on the map (within 0.1 m) than this share of "
-                  "the recent registrations' median are rejected as low_overlap (a lock on the wrong "
-                  "place, or a structure that changed); 0 = off"));
-  t.push_back(row("beyond_bound_overlap_gain", T::Double, "", 0.05, 0.0, 1.0, 0.01, reg, "Rejection",
-                  "a registration moving farther from the prediction than the motion bound "
-                  "(max_speed_mps / max_accel_mps2) is kept only when this much more of the scan "
-                  "lies on the map than with the best fit within the bound; else it is rejected "
-                  "as beyond_motion_bound (never clipped)"));
-  t.push_back(row("max_jump_m", T::Double, "m", 4.0, 0.01, 100.0, 0.1, reg, "Rejection",
-                  "registrations moving this far from the prediction are rejected as implausible"));
-  t.push_back(row("max_rotation_deg", T::Double, "deg", 60.0, 0.1, 180.0, 1.0, reg, "Rejection",
-                  "registrations rotating this far from the prediction are rejected"));
-  t.push_back(row("map_voxel_m", T::Double, "m", 0.5, 0.02, 10.0, 0.05, reg, "Merged map",
-                  "voxel size of the merged map used as registration target; also the "
-                  "neighbourhood of its point-to-plane normals (1 m voxels spanning a pillar or "
-                  "a deck edge bias the fine stage by ~0.15 deg against a map built from the "
-                  "truth, 0.5 m by ~0.05 deg)"));
-  t.push_back(row("map_points_per_voxel", T::Int, "", 30, 1, 1000, 1, reg, "Merged map",
-                  "points kept per map voxel (bounds the merged map, KISS-ICP style; a 0.5 m "
-                  "voxel of a plane holds ~8 points per scan at s = 0.18 m)"));
-  t.push_back(row("map_radius_m", T::Double, "m", 100.0, 1.0, 10000.0, 5.0, reg, "Merged map",
-                  "map voxels farther than this from the vehicle are dropped"));
+  t.push_back({.key = "trajectory_file", .type = T::String, .default_value = "", .stage = reg,
+               .group = "Registration",
+               .help = "TUM file of the scans' poses in the map frame (t tx ty tz qx qy qz qw): "
+                       "skips ICP and uses these poses for map, dense cloud, occupancy and mesh "
+                       "(scans selected every dt_s as Algorithm 1; a scan without a pose within 1 "
+                       "ms is rejected as no_pose); empty = register with ICP",
+               .aliases = {"--trajectory"}});
+  t.push_back({.key = "cell_size_m", .type = T::Double, .unit = "m", .default_value = R.cell_size_m,
+               .min = 0.02, .max = 5.0, .step = 0.01, .stage = reg, .group = "Registration",
+               .help = "spatial resolution s: sub-sampling cell size of every used scan (Sec. 4.2)",
+               .aliases = {"--cell-size"}});
+  t.push_back({.key = "dt_s", .type = T::Double, .unit = "s", .default_value = R.dt_s, .min = 0.0,
+               .max = 60.0, .step = 0.1, .stage = reg, .group = "Registration",
+               .help = "temporal resolution: use one scan every dt seconds (0 = every scan)",
+               .aliases = {"--dt"}});
+  t.push_back({.key = "icp_max_iterations", .type = T::Int,
+               .default_value = R.fine.icp.max_iterations, .min = 1, .max = 500, .step = 1,
+               .stage = reg, .group = "Registration",
+               .help = "ICP iteration cap per pass (Sec. 4.2: ensures termination in the "
+                       "required time)"});
+  t.push_back({.key = "icp_metric", .type = T::Choice,
+               .default_value = icpMetricName(R.fine.icp.metric),
+               .choices = {"point_to_point", "point_to_plane", "plane_to_plane"}, .stage = reg,
+               .group = "Registration",
+               .help = "ICP error metric of the fine stage: plane-to-plane (generalized ICP: "
+                       "both clouds' local planes; the default: on small views of hulls and "
+                       "platforms point-to-plane walks 0.2-1 deg off the true pose), "
+                       "point-to-plane (decks and walls let point-to-point slide), or Eq. (1) "
+                       "point-to-point as in the paper"});
+  t.push_back({.key = "icp_kernel", .type = T::Choice,
+               .default_value = robustKernelName(R.fine.icp.kernel),
+               .choices = {"none", "huber", "cauchy"}, .stage = reg, .group = "Registration",
+               .help = "robust kernel on the ICP residuals (none = Eq. (1) exactly)"});
+  t.push_back({.key = "icp_kernel_scale_m", .type = T::Double, .unit = "m",
+               .default_value = R.fine.icp.kernel_scale_m, .min = 0.001, .max = 5.0, .step = 0.01,
+               .stage = reg, .group = "Registration", .help = "scale of the robust kernel"});
+  t.push_back({.key = "icp_convergence_m", .type = T::Double, .unit = "m",
+               .default_value = R.fine.icp.convergence_translation_m, .min = 1e-7, .max = 0.1,
+               .step = 1e-4, .stage = reg, .group = "Registration",
+               .help = "ICP stops when an iteration moves less than this ..."});
+  t.push_back({.key = "icp_convergence_deg", .type = T::Double, .unit = "deg",
+               .default_value = R.fine.icp.convergence_rotation_deg, .min = 1e-6, .max = 1.0,
+               .step = 1e-3, .stage = reg, .group = "Registration",
+               .help = "... and rotates less than this"});
+  t.push_back({.key = "max_speed_mps", .type = T::Double, .unit = "m/s",
+               .default_value = R.prediction.max_speed_mps, .min = 0.05, .max = 50.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "max speed of the vehicle relative to the structure; correspondence "
+                       "bound = max_speed_mps * dt_s + correspondence_margin_m (Sec. 4.2)"});
+  t.push_back({.key = "max_accel_mps2", .type = T::Double, .unit = "m/s^2",
+               .default_value = R.prediction.max_accel_mps2, .min = 0.0, .max = 100.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "max change of that speed per second: with constant_velocity the "
+                       "prediction error, hence the bound, is at most max_accel_mps2 * gap^2 "
+                       "(whichever is smaller)"});
+  t.push_back({.key = "coarse_cell_m", .type = T::Double, .unit = "m",
+               .default_value = R.coarse.cell_m, .min = 0.0, .max = 10.0, .step = 0.1, .stage = reg,
+               .group = "Registration",
+               .help = "coarse ICP stage on the scan re-sampled at this cell, against the map "
+                       "at coarse_map_cell_m, with the bound halved from the wide one (0 = no "
+                       "coarse stage)"});
+  t.push_back({.key = "coarse_map_cell_m", .type = T::Double, .unit = "m",
+               .default_value = R.coarse.map_cell_m, .min = 0.05, .max = 10.0, .step = 0.05,
+               .stage = reg, .group = "Registration",
+               .help = "cell of the coarse stage's target: the merged map, one point per cell"});
+  t.push_back({.key = "coarse_correspondence_m", .type = T::Double, .unit = "m",
+               .default_value = R.coarse.correspondence_m, .min = 0.0, .max = 50.0, .step = 0.5,
+               .stage = reg, .group = "Registration",
+               .help = "the coarse stage starts at the larger of this bound and the speed "
+                       "bound: it must cover the rotation of the vehicle between used scans "
+                       "times their range"});
+  t.push_back({.key = "coarse_iterations", .type = T::Int, .default_value = R.coarse.iterations,
+               .min = 1, .max = 200, .step = 1, .stage = reg, .group = "Registration",
+               .help = "ICP iteration cap of each step of the coarse stage"});
+  t.push_back({.key = "coarse_icp_metric", .type = T::Choice,
+               .default_value = icpMetricName(R.coarse.metric),
+               .choices = {"point_to_point", "point_to_plane"}, .stage = reg,
+               .group = "Registration",
+               .help = "error metric of the coarse stage (point-to-plane converges in fewer "
+                       "iterations from large rotations)"});
+  t.push_back({.key = "coarse_prior_sigma_m", .type = T::Double, .unit = "m",
+               .default_value = R.coarse.prior_sigma_m, .min = 0.0, .max = 100.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "coarse stage: Gaussian prior of this sigma on the position the "
+                       "constant-velocity model predicts; it decides the directions the "
+                       "structure leaves free or periodic (pillar rows), 0 = off"});
+  t.push_back({.key = "attitude_search_deg", .type = T::Double, .unit = "deg",
+               .default_value = R.attitude.roll_pitch_deg, .min = 0.0, .max = 45.0, .step = 1.0,
+               .stage = reg, .group = "Registration",
+               .help = "before the coarse stage, score roll/pitch offsets up to this angle from "
+                       "the prediction (waves roll the kayak by up to ~20 deg between scans 1 s "
+                       "apart); 0 = off"});
+  t.push_back({.key = "attitude_search_yaw_deg", .type = T::Double, .unit = "deg",
+               .default_value = R.attitude.yaw_deg, .min = 0.0, .max = 45.0, .step = 1.0,
+               .stage = reg, .group = "Registration",
+               .help = "the attitude search's yaw offsets reach this angle (a kayak turning at "
+                       "a structure's end at up to 35 deg/s changes its turn rate within a "
+                       "second)"});
+  t.push_back({.key = "attitude_search_step_deg", .type = T::Double, .unit = "deg",
+               .default_value = R.attitude.step_deg, .min = 0.5, .max = 45.0, .step = 0.5,
+               .stage = reg, .group = "Registration", .help = "grid step of that search"});
+  t.push_back({.key = "attitude_search_radius_m", .type = T::Double, .unit = "m",
+               .default_value = R.attitude.radius_m, .min = 0.05, .max = 20.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "distances in the search's score are truncated at this"});
+  t.push_back({.key = "icp_point_fallback", .type = T::Bool,
+               .default_value = R.fine.icp.point_fallback, .stage = reg, .group = "Registration",
+               .help = "point-to-plane: matches on targets with no reliable plane (pillars, "
+                       "posts, edges) add point-to-point rows instead of being left out, so a "
+                       "long deck and wall do not leave the along-structure direction free"});
+  t.push_back({.key = "bootstrap_s", .type = T::Double, .unit = "s",
+               .default_value = R.tracking.bootstrap_s, .min = 0.0, .max = 60.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "every scan is registered for this long after the first used one, so the "
+                       "constant-velocity prediction exists before the first dt step (without "
+                       "it the first step's bound, max_speed * dt, reaches a jetty's pillar "
+                       "period); 0 = off"});
+  t.push_back({.key = "predict_rotation", .type = T::Bool,
+               .default_value = R.prediction.predict_rotation, .stage = reg,
+               .group = "Registration",
+               .help = "constant_velocity also extrapolates the last rotation (off: rolling "
+                       "seas reverse the roll within seconds, so extrapolating it is worse than "
+                       "keeping it)"});
+  t.push_back({.key = "correspondence_margin_m", .type = T::Double, .unit = "m",
+               .default_value = R.prediction.correspondence_margin_m, .min = 0.0, .max = 20.0,
+               .step = 0.05, .stage = reg, .group = "Registration",
+               .help = "added to the speed bound: sensor noise plus rotation-induced "
+                       "displacement"});
+  t.push_back({.key = "fine_correspondence_m", .type = T::Double, .unit = "m",
+               .default_value = R.fine.correspondence_m, .min = 0.0, .max = 20.0, .step = 0.05,
+               .stage = reg, .group = "Registration",
+               .help = "second ICP pass with this tighter bound from the first result (0 = off)"});
+  t.push_back({.key = "fine_hypothesis_m", .type = T::Double, .unit = "m",
+               .default_value = R.fine.hypothesis_m, .min = 0.0, .max = 5.0, .step = 0.05,
+               .stage = reg, .group = "Registration",
+               .help = "the fine pass runs again from its result shifted by +- this along the "
+                       "direction of travel and keeps the result with the most inliers (a "
+                       "jetty's beams and pillars leave false minima ~0.36 m along the track); "
+                       "0 = off"});
+  t.push_back({.key = "constant_velocity", .type = T::Bool,
+               .default_value = R.prediction.constant_velocity, .stage = reg,
+               .group = "Registration",
+               .help = "initial guess = last pose + last motion (else the last pose, as "
+                       "Algorithm 1)"});
+  t.push_back({.key = "min_range_m", .type = T::Double, .unit = "m",
+               .default_value = R.scan.min_range_m, .min = 0.0, .max = 100.0, .step = 0.1,
+               .stage = reg, .group = "Registration",
+               .help = "LiDAR returns closer than this are ignored (own vehicle)"});
+  t.push_back({.key = "max_scan_range_m", .type = T::Double, .unit = "m",
+               .default_value = R.scan.max_range_m, .min = 1.0, .max = 1000.0, .step = 1.0,
+               .stage = reg, .group = "Registration",
+               .help = "LiDAR returns farther than this are ignored for registration"});
+  t.push_back({.key = "min_points_per_scan", .type = T::Int,
+               .default_value = R.scan.min_points_per_scan, .min = 0, .max = 10000000, .step = 100,
+               .stage = reg, .group = "Rejection",
+               .help = "scans with fewer returns are rejected as sky-looking (Sec. 6)"});
+  t.push_back({.key = "max_residual_ratio", .type = T::Double,
+               .default_value = R.rejection.max_residual_ratio, .min = 0.0, .max = 100.0,
+               .step = 0.1, .stage = reg, .group = "Rejection",
+               .help = "registrations whose fine-stage residual exceeds this many times the "
+                       "median of the last 5 used scans' are rejected as high_residual, at most "
+                       "5 in a row (a wrong lock on a small view: 0.23 m against 0.05-0.1 m); 0 "
+                       "= off"});
+  t.push_back({.key = "min_goodness", .type = T::Double, .default_value = R.rejection.min_goodness,
+               .min = 0.0, .max = 1.0, .step = 0.05, .stage = reg, .group = "Rejection",
+               .help = "registrations whose ICP goodness (share of matched points) is lower are "
+                       "rejected"});
+  t.push_back({.key = "min_overlap_share", .type = T::Double,
+               .default_value = R.rejection.min_overlap_share, .min = 0.0, .max = 1.0, .step = 0.05,
+               .stage = reg, .group = "Rejection",
+               .help = "registrations with less of the scan on the map (within 0.1 m) than this "
+                       "share of the recent registrations' median are rejected as low_overlap "
+                       "(a lock on the wrong place, or a structure that changed); 0 = off"});
+  t.push_back({.key = "beyond_bound_overlap_gain", .type = T::Double,
+               .default_value = R.rejection.beyond_bound_overlap_gain, .min = 0.0, .max = 1.0,
+               .step = 0.01, .stage = reg, .group = "Rejection",
+               .help = "a registration moving farther from the prediction than the motion bound "
+                       "(max_speed_mps / max_accel_mps2) is kept only when this much more of "
+                       "the scan lies on the map than with the best fit within the bound; else "
+                       "it is rejected as beyond_motion_bound (never clipped)"});
+  t.push_back({.key = "max_jump_m", .type = T::Double, .unit = "m",
+               .default_value = R.rejection.max_jump_m, .min = 0.01, .max = 100.0, .step = 0.1,
+               .stage = reg, .group = "Rejection",
+               .help = "registrations moving this far from the prediction are rejected as "
+                       "implausible"});
+  t.push_back({.key = "max_rotation_deg", .type = T::Double, .unit = "deg",
+               .default_value = R.rejection.max_rotation_deg, .min = 0.1, .max = 180.0, .step = 1.0,
+               .stage = reg, .group = "Rejection",
+               .help = "registrations rotating this far from the prediction are rejected"});
+  t.push_back({.key = "map_voxel_m", .type = T::Double, .unit = "m", .default_value = R.map.voxel_m,
+               .min = 0.02, .max = 10.0, .step = 0.05, .stage = reg, .group = "Merged map",
+               .help = "voxel size of the merged map used as registration target; also the "
+                       "neighbourhood of its point-to-plane normals (1 m voxels spanning a "
+                       "pillar or a deck edge bias the fine stage by ~0.15 deg against a map "
+                       "built from the truth, 0.5 m by ~0.05 deg)"});
+  t.push_back({.key = "map_points_per_voxel", .type = T::Int,
+               .default_value = R.map.points_per_voxel, .min = 1, .max = 1000, .step = 1,
+               .stage = reg, .group = "Merged map",
+               .help = "points kept per map voxel (bounds the merged map, KISS-ICP style; a 0.5 "
+                       "m voxel of a plane holds ~8 points per scan at s = 0.18 m)"});
+  t.push_back({.key = "map_radius_m", .type = T::Double, .unit = "m",
+               .default_value = R.map.radius_m, .min = 1.0, .max = 10000.0, .step = 5.0,
+               .stage = reg, .group = "Merged map",
+               .help = "map voxels farther than this from the vehicle are dropped"});
   // --- Tracking and recovery ---
-  t.push_back(row("adaptive_tracking", T::Bool, "", true, 0, 0, 0, reg, "Tracking",
-                  "register scans between the dt grid's scans when the motion outruns one "
-                  "registration (a fast turn, a failed or doubtful registration), down to the "
-                  "sensor's rate; they carry a pose but do not enter the map"));
-  t.push_back(row("tracking_rotation_budget", T::Double, "", 0.5, 0.05, 1.0, 0.05, reg, "Tracking",
-                  "share of attitude_search_yaw_deg the rotation predicted until the next scan "
-                  "may reach; a faster turn registers tracking scans in between"));
-  t.push_back(row("relocalise_after_failures", T::Int, "", 5, 1, 1000, 1, reg, "Tracking",
-                  "after this many consecutive failed scans at the sensor's rate, relocalise "
-                  "globally against the map (FPFH features and sample consensus)"));
-  t.push_back(row("segment_after_s", T::Double, "s", 3.0, 0.1, 3600.0, 0.5, reg, "Tracking",
-                  "when relocalisation fails for this long, start a new segment in its own frame, "
-                  "joined to the map once the structure is recognised again"));
-  t.push_back(row("min_tracked_pct", T::Double, "%", 90.0, 0.0, 100.0, 1.0, kStageNone, "Tracking",
-                  "below this share of the mission's time tracked, reconstruct warns and exits 4"));
+  t.push_back({.key = "adaptive_tracking", .type = T::Bool, .default_value = R.tracking.adaptive,
+               .stage = reg, .group = "Tracking",
+               .help = "register scans between the dt grid's scans when the motion outruns one "
+                       "registration (a fast turn, a failed or doubtful registration), down to "
+                       "the sensor's rate; they carry a pose but do not enter the map"});
+  t.push_back({.key = "tracking_rotation_budget", .type = T::Double,
+               .default_value = R.tracking.rotation_budget_share, .min = 0.05, .max = 1.0,
+               .step = 0.05, .stage = reg, .group = "Tracking",
+               .help = "share of attitude_search_yaw_deg the rotation predicted until the next "
+                       "scan may reach; a faster turn registers tracking scans in between"});
+  t.push_back({.key = "relocalise_after_failures", .type = T::Int,
+               .default_value = R.recovery.failures_before_relocalise, .min = 1, .max = 1000,
+               .step = 1, .stage = reg, .group = "Tracking",
+               .help = "after this many consecutive failed scans at the sensor's rate, "
+                       "relocalise globally against the map (FPFH features and sample consensus)"});
+  t.push_back({.key = "segment_after_s", .type = T::Double, .unit = "s",
+               .default_value = R.recovery.segment_after_s, .min = 0.1, .max = 3600.0, .step = 0.5,
+               .stage = reg, .group = "Tracking",
+               .help = "when relocalisation fails for this long, start a new segment in its own "
+                       "frame, joined to the map once the structure is recognised again"});
+  t.push_back({.key = "min_tracked_pct", .type = T::Double, .unit = "%",
+               .default_value = R.tracking.min_tracked_pct, .min = 0.0, .max = 100.0, .step = 1.0,
+               .stage = kStageNone, .group = "Tracking",
+               .help = "below this share of the mission's time tracked, reconstruct warns and "
+                       "exits 4"});
   // --- Offline refinement (pose graph) ---
   const char* refine = kStageRefinement;
-  t.push_back(row("refine_trajectory", T::Bool, "", true, 0, 0, 0, refine, "Refinement",
-                  "offline and combined modes: refine the registered trajectory before the dense "
-                  "cloud, the occupancy grid and the mesh are built (refine_method)"));
-  t.push_back(row("refine_method", T::Choice, "", "map", 0, 0, 0, refine, "Refinement",
-                  "map: each map scan registered again against the map of the other half of the "
-                  "scans, 3 passes (the default); pose_graph: pairwise scan-to-scan registrations "
-                  "with loop closures, optimised together (measured worse: single scans are "
-                  "sparser targets than the map, docs/registration.md)",
-                  {}, {"pose_graph", "map"}));
-  t.push_back(row("refine_loop_radius_m", T::Double, "m", 10.0, 0.5, 200.0, 0.5, refine, "Refinement",
-                  "loop closure candidates: map scans whose sensor positions are this close and "
-                  "8 s or more apart in time"));
-  t.push_back(row("refine_loop_neighbours", T::Int, "", 3, 0, 50, 1, refine, "Refinement",
-                  "loop closures tried per map scan (the closest candidates)"));
+  t.push_back({.key = "refine_trajectory", .type = T::Bool, .default_value = true, .stage = refine,
+               .group = "Refinement",
+               .help = "offline and combined modes: refine the registered trajectory before the "
+                       "dense cloud, the occupancy grid and the mesh are built (refine_method)"});
+  t.push_back({.key = "refine_method", .type = T::Choice,
+               .default_value = refinementMethodName(RF.method), .choices = {"pose_graph", "map"},
+               .stage = refine, .group = "Refinement",
+               .help = "map: each map scan registered again against the map of the other half "
+                       "of the scans, 3 passes (the default); pose_graph: pairwise scan-to-scan "
+                       "registrations with loop closures, optimised together (measured worse: "
+                       "single scans are sparser targets than the map, docs/registration.md)"});
+  t.push_back({.key = "refine_loop_radius_m", .type = T::Double, .unit = "m",
+               .default_value = RF.loop_radius_m, .min = 0.5, .max = 200.0, .step = 0.5,
+               .stage = refine, .group = "Refinement",
+               .help = "loop closure candidates: map scans whose sensor positions are this "
+                       "close and 8 s or more apart in time"});
+  t.push_back({.key = "refine_loop_neighbours", .type = T::Int, .default_value = RF.loop_neighbours,
+               .min = 0, .max = 50, .step = 1, .stage = refine, .group = "Refinement",
+               .help = "loop closures tried per map scan (the closest candidates)"});
   // --- Dense cloud (Algorithm 2, line 6-7) ---
-  t.push_back(row("dense_max_range_m", T::Double, "m", 100.0, 1.0, 1000.0, 1.0, kStageDense,
-                  "Dense cloud", "raw returns farther than this are left out of dense.ply"));
+  t.push_back({.key = "dense_max_range_m", .type = T::Double, .unit = "m", .default_value = 100.0,
+               .min = 1.0, .max = 1000.0, .step = 1.0, .stage = kStageDense, .group = "Dense cloud",
+               .help = "raw returns farther than this are left out of dense.ply"});
   // --- Occupancy (Algorithm 2 line 10, OctoMap) ---
   const char* occ = kStageOccupancy;
-  t.push_back(row("voxel_m", T::Double, "m", 0.08, 0.01, 2.0, 0.01, occ, "Occupancy",
-                  "OctoMap voxel size v (the paper used 8 cm)", "--voxel"));
-  t.push_back(row("max_range_m", T::Double, "m", 60.0, 0.0, 1000.0, 1.0, occ, "Occupancy",
-                  "rays longer than this are truncated (0 = unlimited)"));
-  t.push_back(row("prob_hit", T::Double, "", 0.7, 0.5, 1.0, 0.01, occ, "Occupancy",
-                  "OctoMap hit probability"));
-  t.push_back(row("prob_miss", T::Double, "", 0.47, 0.0, 0.5, 0.01, occ, "Occupancy",
-                  "OctoMap miss probability (OctoMap's default 0.4 erodes surfaces seen at "
-                  "grazing angles, e.g. a deck's underside: 0.47 keeps a voxel occupied until "
-                  "7 rays passed through it per ray that ended in it; docs/occupancy.md)"));
-  t.push_back(row("clamp_min", T::Double, "", 0.1192, 0.0, 0.5, 0.01, occ, "Occupancy",
-                  "OctoMap lower clamping probability"));
-  t.push_back(row("clamp_max", T::Double, "", 0.971, 0.5, 1.0, 0.01, occ, "Occupancy",
-                  "OctoMap upper clamping probability"));
-  t.push_back(row("occupancy_threshold", T::Double, "", 0.5, 0.0, 1.0, 0.01,
-                  kStageOccupancyExport, "Occupancy",
-                  "occupied-probability threshold (high: clean, low: dense; Figs. 13-14)",
-                  "--occupancy-threshold"));
+  t.push_back({.key = "voxel_m", .type = T::Double, .unit = "m", .default_value = O.voxel_size_m,
+               .min = 0.01, .max = 2.0, .step = 0.01, .stage = occ, .group = "Occupancy",
+               .help = "OctoMap voxel size v (the paper used 8 cm)", .aliases = {"--voxel"}});
+  t.push_back({.key = "max_range_m", .type = T::Double, .unit = "m", .default_value = O.max_range_m,
+               .min = 0.0, .max = 1000.0, .step = 1.0, .stage = occ, .group = "Occupancy",
+               .help = "occupancy rays longer than this are truncated (0 = unlimited; the "
+                       "registration's scan crop is max_scan_range_m)"});
+  t.push_back({.key = "prob_hit", .type = T::Double, .default_value = O.prob_hit, .min = 0.5,
+               .max = 1.0, .step = 0.01, .stage = occ, .group = "Occupancy",
+               .help = "OctoMap hit probability"});
+  t.push_back({.key = "prob_miss", .type = T::Double, .default_value = O.prob_miss, .min = 0.0,
+               .max = 0.5, .step = 0.01, .stage = occ, .group = "Occupancy",
+               .help = "OctoMap miss probability (OctoMap's default 0.4 erodes surfaces seen at "
+                       "grazing angles, e.g. a deck's underside: 0.47 keeps a voxel occupied "
+                       "until 7 rays passed through it per ray that ended in it; "
+                       "docs/occupancy.md)"});
+  t.push_back({.key = "clamp_min", .type = T::Double, .default_value = O.clamp_min, .min = 0.0,
+               .max = 0.5, .step = 0.01, .stage = occ, .group = "Occupancy",
+               .help = "OctoMap lower clamping probability"});
+  t.push_back({.key = "clamp_max", .type = T::Double, .default_value = O.clamp_max, .min = 0.5,
+               .max = 1.0, .step = 0.01, .stage = occ, .group = "Occupancy",
+               .help = "OctoMap upper clamping probability"});
+  t.push_back({.key = "occupancy_threshold", .type = T::Double, .default_value = 0.5, .min = 0.0,
+               .max = 1.0, .step = 0.01, .stage = kStageOccupancyExport, .group = "Occupancy",
+               .help = "occupied-probability threshold (high: clean, low: dense; Figs. 13-14)"});
   // --- Mesh ---
   const char* mesh = kStageMesh;
-  t.push_back(row("mesher", T::Choice, "", "poisson", 0, 0, 0, mesh, "Mesh",
-                  "surface reconstruction: ball pivoting, screened Poisson, or none", "--mesher",
-                  {"bpa", "poisson", "none"}));
-  t.push_back(row("mesh_input", T::Choice, "", "occupied_voxels", 0, 0, 0, mesh, "Mesh",
-                  "mesher input: occupied voxel centres (paper) or the occupancy-filtered dense cloud",
-                  {}, {"occupied_voxels", "filtered_dense"}));
-  t.push_back(row("mesh_min_cluster_voxels", T::Int, "", 10, 0, 1000000, 1, mesh, "Mesh",
-                  "occupied voxels in clusters of fewer voxels are left out of the mesher input "
-                  "(sparse spurious returns, e.g. glints on the water); 0 = keep all"));
-  t.push_back(row("mesh_cluster_reach_voxels", T::Int, "", 2, 1, 5, 1, mesh, "Mesh",
-                  "two occupied voxels belong to one cluster when at most this many voxels apart "
-                  "on every axis (1 = touching; 2-3 bridge the gaps of surfaces seen at grazing angles)"));
-  t.push_back(row("normal_neighbours", T::Int, "", 16, 3, 200, 1, mesh, "Mesh",
-                  "neighbours of the local PCA normal estimate"));
-  t.push_back(row("bpa_radii_m", T::DoubleList, "m", json::array({0.1, 0.16, 0.24}), 0.001,
-                  10.0, 0.01, mesh, "Mesh", "ball pivoting radii, smallest first"));
-  t.push_back(row("poisson_depth", T::Int, "", 10, 4, 14, 1, mesh, "Mesh",
-                  "screened Poisson octree depth"));
-  t.push_back(row("poisson_point_weight", T::Double, "", 4.0, 0.0, 100.0, 0.5, mesh, "Mesh",
-                  "screened Poisson point (interpolation) weight"));
-  t.push_back(row("poisson_trim_distance_m", T::Double, "m", 0.0, 0.0, 10.0, 0.01, mesh, "Mesh",
-                  "drop Poisson vertices farther than this from every mesher input point "
-                  "(0 = automatic: the larger of 2 octree leaves and voxel_m)"));
-  t.push_back(row("poisson_trim_quantile", T::Double, "", 0.05, 0.0, 0.5, 0.01, mesh, "Mesh",
-                  "drop Poisson vertices in the lowest density quantile"));
+  t.push_back({.key = "mesher", .type = T::Choice, .default_value = mesherName(M.mesher),
+               .choices = {"bpa", "poisson", "none"}, .stage = mesh, .group = "Mesh",
+               .help = "surface reconstruction: ball pivoting, screened Poisson, or none"});
+  t.push_back({.key = "mesh_input", .type = T::Choice, .default_value = "occupied_voxels",
+               .choices = {"occupied_voxels", "filtered_dense"}, .stage = mesh, .group = "Mesh",
+               .help = "mesher input: occupied voxel centres (paper) or the occupancy-filtered "
+                       "dense cloud"});
+  t.push_back({.key = "mesh_min_cluster_voxels", .type = T::Int, .default_value = 10, .min = 0,
+               .max = 1000000, .step = 1, .stage = mesh, .group = "Mesh",
+               .help = "occupied voxels in clusters of fewer voxels are left out of the mesher "
+                       "input (sparse spurious returns, e.g. glints on the water); 0 = keep all"});
+  t.push_back({.key = "mesh_cluster_reach_voxels", .type = T::Int, .default_value = 2, .min = 1,
+               .max = 5, .step = 1, .stage = mesh, .group = "Mesh",
+               .help = "two occupied voxels belong to one cluster when at most this many voxels "
+                       "apart on every axis (1 = touching; 2-3 bridge the gaps of surfaces seen "
+                       "at grazing angles)"});
+  t.push_back({.key = "normal_neighbours", .type = T::Int, .default_value = M.normals.k_neighbours,
+               .min = 3, .max = 200, .step = 1, .stage = mesh, .group = "Mesh",
+               .help = "neighbours of the local PCA normal estimate"});
+  t.push_back({.key = "bpa_radii_m", .type = T::DoubleList, .unit = "m", .default_value = M.radii_m,
+               .min = 0.001, .max = 10.0, .step = 0.01, .stage = mesh, .group = "Mesh",
+               .help = "ball pivoting radii, smallest first"});
+  t.push_back({.key = "poisson_depth", .type = T::Int, .default_value = M.poisson.depth, .min = 4,
+               .max = 14, .step = 1, .stage = mesh, .group = "Mesh",
+               .help = "screened Poisson octree depth"});
+  t.push_back({.key = "poisson_point_weight", .type = T::Double,
+               .default_value = M.poisson.point_weight, .min = 0.0, .max = 100.0, .step = 0.5,
+               .stage = mesh, .group = "Mesh",
+               .help = "screened Poisson point (interpolation) weight"});
+  t.push_back({.key = "poisson_trim_distance_m", .type = T::Double, .unit = "m",
+               .default_value = M.poisson.trim_distance_m, .min = 0.0, .max = 10.0, .step = 0.01,
+               .stage = mesh, .group = "Mesh",
+               .help = "drop Poisson vertices farther than this from every mesher input point "
+                       "(0 = automatic: the larger of 2 octree leaves and voxel_m)"});
+  t.push_back({.key = "poisson_trim_quantile", .type = T::Double,
+               .default_value = M.poisson.density_trim_quantile, .min = 0.0, .max = 0.5,
+               .step = 0.01, .stage = mesh, .group = "Mesh",
+               .help = "drop Poisson vertices in the lowest density quantile"});
   // --- Sonar (Sec. 4.3, Algorithm 3) ---
   const char* sonar = kStageSonar;
-  t.push_back(row("sonar_to_lidar_translation_m", T::Vec3, "m", json::array({0.0, 0.0, 0.0}),
-                  -100.0, 100.0, 0.01, sonar, "Sonar",
-                  "sonar-to-LiDAR translation b (Eq. 5); default: the mission's value"));
-  t.push_back(row("sonar_to_lidar_rpy_deg", T::Vec3, "deg", json::array({0.0, 0.0, 0.0}),
-                  -360.0, 360.0, 0.1, sonar, "Sonar",
-                  "sonar-to-LiDAR roll, pitch, yaw R (Eq. 5); default: the mission's value"));
-  t.push_back(row("sonar_clusters", T::Int, "", 6, 1, 64, 1, sonar, "Sonar",
-                  "background-filter clusters (Sec. 4.3: 6)"));
+  t.push_back({.key = "sonar_to_lidar_translation_m", .type = T::Vec3, .unit = "m",
+               .default_value = json::array({0.0, 0.0, 0.0}), .min = -100.0, .max = 100.0,
+               .step = 0.01, .stage = sonar, .group = "Sonar",
+               .help = "sonar-to-LiDAR translation b (Eq. 5); default: the mission's value"});
+  t.push_back({.key = "sonar_to_lidar_rpy_deg", .type = T::Vec3, .unit = "deg",
+               .default_value = json::array({0.0, 0.0, 0.0}), .min = -360.0, .max = 360.0,
+               .step = 0.1, .stage = sonar, .group = "Sonar",
+               .help = "sonar-to-LiDAR roll, pitch, yaw R (Eq. 5); default: the mission's value"});
+  t.push_back({.key = "sonar_clusters", .type = T::Int, .default_value = 6, .min = 1, .max = 64,
+               .step = 1, .stage = sonar, .group = "Sonar",
+               .help = "background-filter clusters (Sec. 4.3: 6)"});
   // --- Execution ---
-  t.push_back(row("threads", T::Int, "", 0, 0, 256, 1, kStageNone, "Execution",
-                  "worker threads (0 = all cores); does not change results", "--threads"));
+  t.push_back({.key = "threads", .type = T::Int, .default_value = 0, .min = 0, .max = 256,
+               .step = 1, .stage = kStageNone, .group = "Execution",
+               .help = "worker threads (0 = all cores); does not change results"});
   return t;
 }
+// clang-format on
+#pragma GCC diagnostic pop
 
 }  // namespace
 
 std::string ParamSpec::flag() const {
-  if (!cli_flag.empty()) return cli_flag;
   std::string f = "--" + key;
   for (char& c : f)
     if (c == '_') c = '-';
@@ -314,7 +433,9 @@ std::string parameterTableMarkdown() {
   o << "| key | flag | type | unit | default | range | step | invalidates | help |\n"
     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : parameterTable()) {
-    o << "| `" << s.key << "` | `" << s.flag() << "` | " << paramTypeName(s.type) << " | "
+    o << "| `" << s.key << "` | `" << s.flag() << "`";
+    for (const auto& a : s.aliases) o << " (alias `" << a << "`)";
+    o << " | " << paramTypeName(s.type) << " | "
       << s.unit << " | `" << s.default_value.dump() << "` | " << paramRangeText(s) << " | ";
     if (s.step > 0) o << s.step;
     o << " | " << s.stage << " | " << s.help << " |\n";

@@ -1,9 +1,10 @@
 #pragma once
 // The ONE declarative parameter table of Waterline (docs/architecture.md, "Parameters").
 // Every parameter of the reconstruction is a row here: key, type, unit, default, range,
-// step, the stage whose result it invalidates, and a one-line help text. The CLI flags,
-// the JSON config, validation, the docs table (`waterline-cli reconstruct --help-params`)
-// and the GUI panels are all generated from this table; nothing else lists parameters.
+// step, the stage whose result it invalidates, and a one-line help text. The CLI flags
+// (--<key with '_' as '-'>, plus a few older aliases), the JSON config, validation, the docs
+// table (`waterline-cli reconstruct --help-params`) and the GUI panels are all generated
+// from this table; nothing else lists parameters.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ inline constexpr const char* kStageMesh = "mesh";
 inline constexpr const char* kStageSonar = "sonar";
 inline constexpr const char* kStageNone = "none";
 
+// One row of the table, written with designated initialisers so that every value is named:
+//   {.key = "cell_size_m", .type = T::Double, .unit = "m", .default_value = 0.18, ...}
+// (C++20: the fields must appear in declaration order; omitted fields keep these defaults).
 struct ParamSpec {
   std::string key;    // snake_case with unit suffix: cell_size_m
   ParamType type = ParamType::Double;
@@ -29,13 +33,14 @@ struct ParamSpec {
   nlohmann::json default_value;
   double min = 0, max = 0;   // inclusive range (Int/Double and every element of Vec3/list)
   double step = 0;           // GUI spin-box step
-  std::string stage;         // the stage whose cached result it invalidates
-  std::string help;          // one line
-  std::string cli_flag;      // "--cell-size"; empty: "--" + key with '_' -> '-'
   std::vector<std::string> choices;  // for Choice
+  std::string stage;         // the stage whose cached result it invalidates
   std::string group;         // GUI grouping ("Registration", "Occupancy", ...)
+  std::string help;          // one line
+  // Older, shorter flags that still work (docs/cli.md): {"--cell-size"} for cell_size_m.
+  std::vector<std::string> aliases;
 
-  std::string flag() const;  // the CLI flag actually used
+  std::string flag() const;  // the CLI flag: "--" + key with '_' -> '-' (--cell-size-m)
 };
 
 // All parameters, in display order.

@@ -5,11 +5,20 @@
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 #include "core/mapping/offline_refinement.hpp"
+#include "core/pipeline/choice_names.hpp"
 #include "core/pipeline/registration_stage.hpp"
 
 namespace wl {
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+RefinementParams refinementParamsFrom(const ParameterSet& params) {
+  RefinementParams p;
+  p.method = refinementMethodFromName(params.getString("refine_method"));
+  p.loop_radius_m = params.getDouble("refine_loop_radius_m");
+  p.loop_neighbours = params.getInt("refine_loop_neighbours");
+  return p;
+}
 
 json RefinementStage::run(StageContext& ctx) {
   const fs::path from = ctx.upstream(kStageRegistration).dir;
@@ -22,11 +31,7 @@ json RefinementStage::run(StageContext& ctx) {
     return {{"refined", false}, {"reason", given ? "trajectory_file" : "refine_trajectory is off"}};
   }
   const RegistrationParams rp = registrationParamsFrom(ctx.params);
-  RefinementParams p;
-  p.loop_radius_m = ctx.params.getDouble("refine_loop_radius_m");
-  p.loop_neighbours = ctx.params.getInt("refine_loop_neighbours");
-  p.method = ctx.params.getString("refine_method") == "map" ? RefinementMethod::MapReRegistration
-                                                            : RefinementMethod::PoseGraph;
+  const RefinementParams p = refinementParamsFrom(ctx.params);
   std::vector<bool> in_map(reg.trajectory.size(), true);
   std::vector<bool> tracked(reg.scans_available, false);
   for (const auto& s : reg.scans)

@@ -4,9 +4,14 @@
 // files as the registration stage's (trajectory.tum, map.ply, registration.json) with the
 // refined poses, so every later stage reads them alike (loadRegistrationFiles). With
 // refine_trajectory off, or poses given by trajectory_file, it passes the poses through.
+#include "core/mapping/offline_refinement.hpp"
 #include "core/pipeline/stage.hpp"
 
 namespace wl {
+
+// refine_method, refine_loop_radius_m, refine_loop_neighbours; the rest at the struct's
+// defaults (which the parameter table's rows read).
+RefinementParams refinementParamsFrom(const ParameterSet& p);
 
 class RefinementStage : public Stage {
  public:

@@ -11,22 +11,13 @@
 #include "core/io/tum.hpp"
 #include "core/mapping/dense_cloud.hpp"
 #include "core/mapping/register_sequence.hpp"
+#include "core/pipeline/choice_names.hpp"
 #include "core/pipeline/given_trajectory.hpp"
 
 namespace wl {
 namespace {
 
 using nlohmann::json;
-
-IcpMetric metricFrom(const std::string& s) {
-  if (s == "plane_to_plane") return IcpMetric::PlaneToPlane;
-  return s == "point_to_plane" ? IcpMetric::PointToPlane : IcpMetric::PointToPoint;
-}
-RobustKernel kernelFrom(const std::string& s) {
-  if (s == "huber") return RobustKernel::Huber;
-  if (s == "cauchy") return RobustKernel::Cauchy;
-  return RobustKernel::None;
-}
 
 }  // namespace
 
@@ -36,7 +27,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.dt_s = p.getDouble("dt_s");
   // Scan filter.
   r.scan.min_range_m = p.getDouble("min_range_m");
-  r.scan.max_range_m = p.getDouble("max_scan_range_m");
+  r.scan.max_range_m = p.getDouble("max_scan_range_m");  // not max_range_m: occupancy rays
   r.scan.min_points_per_scan = static_cast<std::size_t>(p.getInt("min_points_per_scan"));
   // Prediction and the motion bound.
   r.prediction.constant_velocity = p.getBool("constant_velocity");
@@ -54,12 +45,12 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.coarse.map_cell_m = p.getDouble("coarse_map_cell_m");
   r.coarse.correspondence_m = p.getDouble("coarse_correspondence_m");
   r.coarse.iterations = p.getInt("coarse_iterations");
-  r.coarse.metric = metricFrom(p.getString("coarse_icp_metric"));
+  r.coarse.metric = icpMetricFromName(p.getString("coarse_icp_metric"));
   r.coarse.prior_sigma_m = p.getDouble("coarse_prior_sigma_m");
   // Fine alignment.
   r.fine.icp.max_iterations = p.getInt("icp_max_iterations");
-  r.fine.icp.metric = metricFrom(p.getString("icp_metric"));
-  r.fine.icp.kernel = kernelFrom(p.getString("icp_kernel"));
+  r.fine.icp.metric = icpMetricFromName(p.getString("icp_metric"));
+  r.fine.icp.kernel = robustKernelFromName(p.getString("icp_kernel"));
   r.fine.icp.kernel_scale_m = p.getDouble("icp_kernel_scale_m");
   r.fine.icp.convergence_translation_m = p.getDouble("icp_convergence_m");
   r.fine.icp.convergence_rotation_deg = p.getDouble("icp_convergence_deg");

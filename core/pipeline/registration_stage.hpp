@@ -31,7 +31,7 @@ class RegistrationStage : public Stage {
  public:
   std::string name() const override { return kStageRegistration; }
   std::vector<std::string> inputs() const override { return {}; }
-  std::string revision() const override { return "6"; }
+  std::string revision() const override { return "8"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
   // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).
   std::string externalInputKey(const ParameterSet& params) const override;

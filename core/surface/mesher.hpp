@@ -22,9 +22,10 @@ Mesher mesherFromString(const std::string& name);  // "bpa" | "poisson"; UsageEr
 const char* mesherName(Mesher m);
 
 struct MeshParams {
-  Mesher mesher = Mesher::BallPivoting;
-  // Ball radii (metres). Empty: {1, 2, 4} x the factor x the mean point spacing.
-  std::vector<double> radii_m;
+  Mesher mesher = Mesher::Poisson;
+  // Ball radii (metres), smallest first. Empty: {1, 2, 4} x the factor x the mean point
+  // spacing (waterline-cli mesh's default).
+  std::vector<double> radii_m = {0.1, 0.16, 0.24};
   double auto_radius_spacing_factor = 2.0;
   PoissonParams poisson;
   NormalParams normals;

@@ -114,6 +114,8 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
     throw UsageError("Poisson reconstruction needs oriented normals (estimate them first)");
   if (params.depth < 1 || params.depth > 16) throw UsageError("Poisson depth must be within 1..16");
+  if (!(params.trim_distance_m >= 0))
+    throw UsageError("Poisson trim_distance_m must be >= 0 (0 = automatic, infinity = no distance trimming)");
   if (cloud.size() < 4) throw UsageError("Poisson reconstruction needs at least 4 points");
   PoissonResult result;
   const Bounds3f b = cloud.bounds();
@@ -187,7 +189,7 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   progress.update(960, 1000, "Poisson trimming");
 
   const auto tt = Clock::now();
-  const double trim_m = params.trim_distance_m < 0
+  const double trim_m = params.trim_distance_m == 0
                             ? std::max(2.0 * result.leaf_size_m, params.min_trim_distance_m)
                             : params.trim_distance_m;
   result.trimmed_vertices = trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);

@@ -19,13 +19,15 @@ struct PoissonParams {
   double point_weight = 4.0;          // screening weight (0: unscreened Poisson)
   double samples_per_node = 1.5;      // minimum samples per octree leaf
   double scale = 1.1;                 // reconstruction cube / bounding cube
-  double trim_distance_m = -1;        // < 0: 2 leaf cells; 0: no distance trimming
-  // With trim_distance_m < 0, the distance is at least this: the input's own sample
+  // Vertices farther than this from every sample are dropped. 0: automatic (2 leaf cells,
+  // at least min_trim_distance_m); infinity: no distance trimming.
+  double trim_distance_m = 0;
+  // With trim_distance_m = 0, the distance is at least this: the input's own sample
   // spacing (the pipeline: the voxel size). Between samples spaced s apart the surface
   // is up to ~0.7-0.9 s from every sample, so a trim of 2 leaves finer than s would cut
   // the surface to shreds (a small structure at fixed depth has leaves of ~2 cm).
   double min_trim_distance_m = 0;
-  double density_trim_quantile = 0.0; // 0..1 share of lowest-density vertices removed
+  double density_trim_quantile = 0.05; // 0..1 share of lowest-density vertices removed (0: none)
   int threads = 0;                    // 0: all cores
 };
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make_figures.sh: the six figures of docs/occupancy_and_meshes.md (issue 5; the seed
+# make_figures.sh: the six figures of docs/occupancy_and_meshes.md (the seed
 # paper's Figs. 13-15 and 18), made by Waterline itself: `waterline-cli reconstruct
 # --mode offline` builds the occupancy grid and the meshes, the GUI (`waterline
 # RESULT_DIR`, our Qt6 VTK viewport under Xvfb) renders them.

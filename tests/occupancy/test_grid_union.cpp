@@ -38,6 +38,7 @@ std::pair<std::unique_ptr<octomap::OcTree>, std::unique_ptr<octomap::OcTree>> tw
   OccupancyParams p;
   p.voxel_size_m = 0.25;
   p.max_range_m = 8;
+  p.prob_miss = 0.4;  // OctoMap's own, the figures below were measured with it
   test::SyntheticScanOptions a;
   a.scans = 3;
   a.channels = 8;

@@ -31,6 +31,7 @@ std::unique_ptr<octomap::OcTree> smallTree() {
   OccupancyParams p;
   p.voxel_size_m = 0.1;
   p.max_range_m = 30;
+  p.prob_miss = 0.4;  // OctoMap's own, the figures below were measured with it
   return fuseOccupancy(set.dense, set.scans, p).tree;
 }
 

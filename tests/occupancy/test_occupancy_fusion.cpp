@@ -53,6 +53,16 @@ test::SyntheticScanSet realCloudAsScans(const PointCloud& cloud) {
   return s;
 }
 
+// OctoMap 1.9's own sensor model (prob_miss 0.4) and no range limit: what
+// OccupancyParams{} was before it took the pipeline's defaults (prob_miss 0.47, 60 m); the
+// figures below were measured with these.
+OccupancyParams octomapDefaults() {
+  OccupancyParams p;
+  p.prob_miss = 0.4;
+  p.max_range_m = 0;
+  return p;
+}
+
 }  // namespace
 
 class TestOccupancyFusion : public QObject {
@@ -67,7 +77,7 @@ class TestOccupancyFusion : public QObject {
     const auto set = test::makeSyntheticScans(opt);
     qInfo("%zu points", set.dense.size());
     QVERIFY(set.dense.size() > 30000);
-    OccupancyParams p;  // the paper's 8 cm, unlimited range
+    OccupancyParams p = octomapDefaults();  // the paper's 8 cm, unlimited range
     const auto ours = fuseOccupancy(set.dense, set.scans, p);
     const auto ref = fuseOccupancyWithOctomap(set.dense, set.scans, p);
     requireIdentical(*ours.tree, *ref, "synthetic, 5 scans, 8 cm");
@@ -81,7 +91,7 @@ class TestOccupancyFusion : public QObject {
     opt.azimuth_steps = 600;
     opt.seed = 7;
     const auto set = test::makeSyntheticScans(opt);
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     p.voxel_size_m = 0.1;
     p.max_range_m = 12.0;  // the quay wall at 45 m and far ground are cut
     const auto ours = fuseOccupancy(set.dense, set.scans, p);
@@ -106,7 +116,7 @@ class TestOccupancyFusion : public QObject {
         for (std::size_t i = s.begin; i < s.begin + s.count; ++i)
           set.dense.points.push_back(base.dense.points[i]);
       }
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     p.voxel_size_m = 0.2;
     p.prob_hit = 0.8;
     p.prob_miss = 0.3;
@@ -132,7 +142,7 @@ class TestOccupancyFusion : public QObject {
     opt.azimuth_steps = 400;
     opt.seed = 3;
     const auto set = test::makeSyntheticScans(opt);
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     p.max_range_m = 25.0;
     OccupancyFusion fusion(p);
     auto ref = makeOcTree(p);
@@ -159,7 +169,7 @@ class TestOccupancyFusion : public QObject {
                 {0.16f, 0.08f, 0.0f}};
     std::vector<ScanSpan> scans = {{0, c.size(), {0.0, 0.0, 0.0}},
                                    {0, c.size(), {0.08, 0.16, -0.24}}};
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     const auto ours = fuseOccupancy(c, scans, p);
     const auto ref = fuseOccupancyWithOctomap(c, scans, p);
     requireIdentical(*ours.tree, *ref, "edge cases");
@@ -179,7 +189,7 @@ class TestOccupancyFusion : public QObject {
     const PointCloud cloud = readPcd(test::dataDir() / file.toStdString());
     QVERIFY(cloud.size() > 300);
     const auto set = realCloudAsScans(cloud);
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     // About 150 voxels across the object, so that rays cross many voxels whatever the
     // cloud's units (car6 is metres, the bunny a few centimetres).
     const Bounds3f b = cloud.bounds();
@@ -195,7 +205,7 @@ class TestOccupancyFusion : public QObject {
     opt.channels = 16;
     opt.azimuth_steps = 4000;  // > one progress chunk per scan
     const auto set = test::makeSyntheticScans(opt);
-    OccupancyFusion fusion(OccupancyParams{});
+    OccupancyFusion fusion(octomapDefaults());
     std::span<const Eigen::Vector3f> all(set.dense.points);
     fusion.insertScan(all.subspan(set.scans[0].begin, set.scans[0].count), set.scans[0].origin_m);
     const std::size_t before = fusion.tree().size();
@@ -212,24 +222,24 @@ class TestOccupancyFusion : public QObject {
   }
 
   void badParametersAreUsageErrors() {
-    OccupancyParams p;
+    OccupancyParams p = octomapDefaults();
     p.voxel_size_m = 0;
     QVERIFY_THROWS_EXCEPTION(UsageError, OccupancyFusion{p});
-    p = {};
+    p = octomapDefaults();
     p.prob_hit = 0.3;
     QVERIFY_THROWS_EXCEPTION(UsageError, OccupancyFusion{p});
-    p = {};
+    p = octomapDefaults();
     p.clamp_max = 0.4;
     QVERIFY_THROWS_EXCEPTION(UsageError, OccupancyFusion{p});
-    p = {};
+    p = octomapDefaults();
     p.max_range_m = std::numeric_limits<double>::quiet_NaN();
     QVERIFY_THROWS_EXCEPTION(UsageError, OccupancyFusion{p});
     PointCloud c;
     c.points = {{1, 2, 3}};
-    QVERIFY_THROWS_EXCEPTION(UsageError, fuseOccupancy(c, {{0, 2, {0, 0, 0}}}, OccupancyParams{}));
+    QVERIFY_THROWS_EXCEPTION(UsageError, fuseOccupancy(c, {{0, 2, {0, 0, 0}}}, octomapDefaults()));
     QVERIFY_THROWS_EXCEPTION(
         UsageError,
-        fuseOccupancy(c, {{0, 1, {std::numeric_limits<double>::infinity(), 0, 0}}}, OccupancyParams{}));
+        fuseOccupancy(c, {{0, 1, {std::numeric_limits<double>::infinity(), 0, 0}}}, octomapDefaults()));
   }
 };
 

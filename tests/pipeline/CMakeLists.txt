@@ -11,3 +11,9 @@ add_dependencies(test_pipeline_given_trajectory waterline-cli)
 # Cancelling the mesh stage (BPA, Poisson; both mesher inputs) from another thread.
 waterline_test(test_pipeline_mesh_cancel SOURCES test_mesh_cancel.cpp
   LIBS wl_pipeline Qt6::Core LABELS core pipeline surface TIMEOUT 600)
+# One default per parameter: each stage's struct from the default ParameterSet equals the
+# struct's own default, and every row of the stage is read.
+waterline_test(test_stage_defaults SOURCES test_stage_defaults.cpp LIBS wl_pipeline LABELS core pipeline)
+# CLI flags are the keys (--cell-size-m), the older short flags still work (--cell-size).
+waterline_test(test_cli_flags SOURCES test_cli_flags.cpp LIBS wl_pipeline Qt6::Core LABELS cli pipeline)
+add_dependencies(test_cli_flags waterline-cli)

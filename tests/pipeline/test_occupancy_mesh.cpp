@@ -1,4 +1,4 @@
-// core/pipeline stages occupancy, occupancy_export and mesh (issue 5) on a small
+// core/pipeline stages occupancy, occupancy_export and mesh on a small
 // synthetic scan folder (the quay of tests/mapping, 5 used scans):
 // - the fused tree is identical to OctoMap's own insertPointCloud on dense.ply (read
 //   here by an independent parser), each scan's rays from its trajectory.tum origin;

@@ -2,6 +2,7 @@
 // parameter and its range, JSON round trip, stage hashes.
 #include <QtTest/QtTest>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/common/error.hpp"
@@ -27,17 +28,29 @@ class TestParameters : public QObject {
   Q_OBJECT
  private slots:
   void tableIsComplete() {
-    // docs/contract.md flags exist with their names.
-    QCOMPARE(QString::fromStdString(parameterSpec("cell_size_m").flag()), QString("--cell-size"));
-    QCOMPARE(QString::fromStdString(parameterSpec("dt_s").flag()), QString("--dt"));
-    QCOMPARE(QString::fromStdString(parameterSpec("voxel_m").flag()), QString("--voxel"));
+    // Every flag is the key with '-' for '_'; the older short flags of docs/cli.md and
+    // docs/contract.md are aliases.
+    const auto aliases = [](const char* key) { return parameterSpec(key).aliases; };
+    using Names = std::vector<std::string>;
+    QCOMPARE(QString::fromStdString(parameterSpec("cell_size_m").flag()), QString("--cell-size-m"));
+    QCOMPARE(aliases("cell_size_m"), Names{"--cell-size"});
+    QCOMPARE(QString::fromStdString(parameterSpec("dt_s").flag()), QString("--dt-s"));
+    QCOMPARE(aliases("dt_s"), Names{"--dt"});
+    QCOMPARE(QString::fromStdString(parameterSpec("voxel_m").flag()), QString("--voxel-m"));
+    QCOMPARE(aliases("voxel_m"), Names{"--voxel"});
+    QCOMPARE(QString::fromStdString(parameterSpec("trajectory_file").flag()), QString("--trajectory-file"));
+    QCOMPARE(aliases("trajectory_file"), Names{"--trajectory"});
     QCOMPARE(QString::fromStdString(parameterSpec("occupancy_threshold").flag()), QString("--occupancy-threshold"));
     QCOMPARE(QString::fromStdString(parameterSpec("mesher").flag()), QString("--mesher"));
     QCOMPARE(QString::fromStdString(parameterSpec("threads").flag()), QString("--threads"));
     std::set<std::string> keys, flags;
     for (const auto& s : parameterTable()) {
       QVERIFY2(keys.insert(s.key).second, s.key.c_str());
+      std::string expected = "--" + s.key;
+      std::replace(expected.begin(), expected.end(), '_', '-');
+      QCOMPARE(QString::fromStdString(s.flag()), QString::fromStdString(expected));
       QVERIFY2(flags.insert(s.flag()).second, s.flag().c_str());
+      for (const auto& a : s.aliases) QVERIFY2(flags.insert(a).second, a.c_str());
       QVERIFY2(!s.help.empty(), s.key.c_str());
       // Every default passes its own validation.
       QVERIFY2(validateParameter(s, s.default_value) == s.default_value || s.type == ParamType::Double,
@@ -47,7 +60,8 @@ class TestParameters : public QObject {
     QCOMPARE(ParameterSet().getDouble("dt_s"), 1.0);
     QCOMPARE(ParameterSet().getDouble("voxel_m"), 0.08);
     const std::string md = parameterTableMarkdown();
-    QVERIFY(md.find("| `cell_size_m` | `--cell-size` | double | m | `0.18` |") != std::string::npos);
+    QVERIFY(md.find("| `cell_size_m` | `--cell-size-m` (alias `--cell-size`) | double | m | `0.18` |") !=
+            std::string::npos);
   }
 
   void validationNamesParameterAndRange() {

@@ -24,7 +24,7 @@ class TestIcpRealData : public QObject {
  private slots:
   // Each scan registered to its neighbour around the turntable, starting 3 degrees and
   // 4.7 mm off the published relative pose (plus the two top scans to their closest side
-  // scans). Required: within 0.5 degree and 2 mm of bun.conf (issue 4). The bound, 5 mm,
+  // scans). Required: within 0.5 degree and 2 mm of bun.conf. The bound, 5 mm,
   // covers the start error at the bunny's ~8 cm radius (3 deg x 8 cm = 4 mm).
   void bunnyPairsMatchPublishedPoses_data() {
     QTest::addColumn<QString>("target");

@@ -1,5 +1,5 @@
 # `waterline RESULT_DIR --layers/--occupancy-threshold/--view/--screenshot-viewport` (the
-# figures of issue 5): the result-view options applied in-process to the real MainWindow
+# docs figures): the result-view options applied in-process to the real MainWindow
 # on a synthetic grid and on a pipeline result of a 3 s simulated jetty, and the binary.
 waterline_test(test_result_view SOURCES test_result_view.cpp
   LIBS waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy wl_sim wl_io

@@ -1,5 +1,5 @@
 // `waterline RESULT_DIR --layers ... --occupancy-threshold P --view iso|top|side
-// --screenshot FILE.png [--screenshot-viewport]` (the figures of issue 5), under Xvfb:
+// --screenshot FILE.png [--screenshot-viewport]` (the docs' figures), under Xvfb:
 // - a synthetic occupancy grid whose probability rises along x is drawn blue at low x and
 //   red at high x (seed paper Fig. 18: low probability blue, high red), from the top and
 //   from the side, and raising the threshold removes the blue voxels, not the red ones;

@@ -197,6 +197,7 @@ class TestBallPivoting : public QObject {
     c.normals = truth.vertex_normals;
     const double r = estimateBallRadius(c, 1.0);  // mean spacing
     MeshParams mp;
+    mp.mesher = Mesher::BallPivoting;  // MeshParams{} is the table's Poisson
     mp.radii_m = {r, 2 * r, 4 * r};
     const MeshResult res = meshCloud(c, mp, Progress::null());
     const TriangleMesh& m = res.mesh;

@@ -138,6 +138,7 @@ class TestMeshCancel : public QObject {
     MeshParams p;
     p.mesher = Mesher::Poisson;
     p.poisson.depth = 9;
+    p.poisson.density_trim_quantile = 0;  // as before MeshParams{} took the table's 0.05
     checkCancelled(cancelDuring(cloud_, p, "poisson", std::chrono::milliseconds(300)), "poisson solve");
     // The abandoned solve ends on its own (depth 9 on 300k points: ~5-20 s here).
     const auto t0 = Clock::now();
@@ -152,11 +153,13 @@ class TestMeshCancel : public QObject {
     MeshParams big;
     big.mesher = Mesher::Poisson;
     big.poisson.depth = 9;
+    big.poisson.density_trim_quantile = 0;
     checkCancelled(cancelDuring(cloud_, big, "poisson", std::chrono::milliseconds(300)), "poisson solve");
     QVERIFY(poissonSolvesRunning() > 0);
     MeshParams p;
     p.mesher = Mesher::Poisson;
     p.poisson.depth = 6;
+    p.poisson.density_trim_quantile = 0;
     bool waited = false;
     Progress progress([&](const std::string&, double f, const std::string& msg) {
       if (f < 0 && msg.find("waiting for a cancelled Poisson solve") != std::string::npos) waited = true;

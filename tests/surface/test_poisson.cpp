@@ -1,6 +1,7 @@
 // Screened Poisson through PCL on surfaces with known geometry, and its trimming.
 #include <QtTest/QtTest>
 
+#include <limits>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -19,6 +20,7 @@ class TestPoisson : public QObject {
     const PointCloud c = test::fibonacciSphere(20000, 1.0, {3, -2, 1});
     PoissonParams p;
     p.depth = 7;
+    p.density_trim_quantile = 0;  // as PoissonParams{} had it before the table's 0.05
     const PoissonResult r = poissonReconstruct(c, p, Progress::null());
     QVERIFY(r.mesh.faceCount() > 1000);
     QCOMPARE(r.trimmed_vertices, std::size_t(0));  // a closed sample set: nothing to trim
@@ -56,7 +58,8 @@ class TestPoisson : public QObject {
       }
     PoissonParams p;
     p.depth = 7;
-    p.trim_distance_m = 0;
+    p.trim_distance_m = std::numeric_limits<double>::infinity();  // no distance trimming
+    p.density_trim_quantile = 0;  // nor by density (PoissonParams{} before the table's 0.05)
     const PoissonResult untrimmed = poissonReconstruct(half, p, Progress::null());
     p.trim_distance_m = 0.05;
     const PoissonResult trimmed = poissonReconstruct(half, p, Progress::null());
@@ -90,6 +93,7 @@ class TestPoisson : public QObject {
     MeshParams mp;
     mp.mesher = Mesher::Poisson;
     mp.poisson.depth = 7;
+    mp.poisson.density_trim_quantile = 0;  // as MeshParams{} had it before the table's 0.05
     const MeshResult r = meshCloud(c, mp, Progress::null());
     QVERIFY(r.normals_estimated);
     QVERIFY(r.mesh.faceCount() > 1000);
