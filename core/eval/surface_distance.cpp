@@ -8,7 +8,8 @@
 
 #include <cmath>
 #include <limits>
-#include <nanoflann.hpp>
+
+#include "core/spatial/kd_tree.hpp"
 
 namespace wl {
 namespace {
@@ -35,16 +36,6 @@ void chunked(std::size_t n, Progress& progress, const Fn& fn) {
   }
   progress.update(n, n);
 }
-
-struct CloudAdaptor {
-  const std::vector<Eigen::Vector3f>* pts;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>,
-                                                   CloudAdaptor, 3, std::size_t>;
 
 }  // namespace
 
@@ -95,16 +86,12 @@ NearestFace MeshDistance::query(const std::vector<Eigen::Vector3f>& points, Prog
 }
 
 struct PointNeighbours::Impl {
-  CloudAdaptor adaptor;
-  std::unique_ptr<KdTree> tree;
+  std::unique_ptr<KdTree3f> tree;
 };
 
 PointNeighbours::PointNeighbours(const std::vector<Eigen::Vector3f>& points)
     : impl_(std::make_unique<Impl>()) {
-  impl_->adaptor.pts = &points;
-  if (points.empty()) return;
-  impl_->tree = std::make_unique<KdTree>(3, impl_->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  impl_->tree->buildIndex();
+  if (!points.empty()) impl_->tree = std::make_unique<KdTree3f>(points);
 }
 
 PointNeighbours::~PointNeighbours() = default;
@@ -114,9 +101,9 @@ std::vector<float> PointNeighbours::nearestDistance(const std::vector<Eigen::Vec
   std::vector<float> d(queries.size(), std::numeric_limits<float>::infinity());
   if (!impl_->tree) return d;
   chunked(queries.size(), progress, [&](std::size_t i) {
-    std::size_t idx = 0;
+    std::uint32_t idx = 0;
     float dist_sq = 0;
-    if (impl_->tree->knnSearch(queries[i].data(), 1, &idx, &dist_sq) == 1) d[i] = std::sqrt(dist_sq);
+    if (impl_->tree->knn(queries[i], 1, &idx, &dist_sq) == 1) d[i] = std::sqrt(dist_sq);
   });
   return d;
 }

@@ -2,7 +2,7 @@
 // Nearest-surface and nearest-point queries used by the surface metrics:
 //  - MeshDistance: exact point-to-triangle distance to a mesh (CGAL AABB tree), also
 //    telling which face is nearest;
-//  - PointNeighbours: distance to the nearest point of a set (nanoflann k-d tree).
+//  - PointNeighbours: distance to the nearest point of a set (core/spatial's KdTree3f).
 // Both answer batches in parallel (oneTBB) and report progress between chunks.
 #include <Eigen/Core>
 #include <cstdint>

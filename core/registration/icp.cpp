@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/registration/cached_normal.hpp"
-#include "core/registration/kd_tree.hpp"
 #include "core/registration/nearest_cache.hpp"
-#include "core/registration/nearest_tree.hpp"
 #include "core/registration/rigid_solvers.hpp"
 #include "core/registration/voxel_map.hpp"
+#include "core/spatial/kd_tree.hpp"
+#include "core/spatial/nearest_tree.hpp"
 
 namespace wl {
 namespace {

@@ -113,7 +113,7 @@ class IcpCloudTarget {
 // Registers source (points in its own frame) to the map, starting from initial.
 IcpResult icp(const VoxelMap& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p);
-// Same, against a plain cloud: builds a nanoflann k-d tree once (and PCA normals when
+// Same, against a plain cloud: builds a k-d tree once (core/spatial; PCA normals too when
 // the metric needs them and target has none).
 IcpResult icp(const PointCloud& target, const PointCloud& source, const Pose& initial,
               const IcpParams& p);

@@ -2,8 +2,8 @@
 # poisson4), mesh clean-up, point-to-mesh distances, and meshCloud() used by both the
 # pipeline and `waterline-cli mesh` (docs/surface.md).
 waterline_core_module(surface
-  DEPS wl_io wl_geometry
-  LIBS TBB::tbb nanoflann::nanoflann Eigen3::Eigen
+  DEPS wl_spatial wl_io wl_geometry
+  LIBS TBB::tbb Eigen3::Eigen
   PRIVATE_LIBS pcl_common pcl_surface pcl_search pcl_kdtree CGAL::CGAL)
 target_include_directories(wl_surface SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
 # The ball-pivoting inner loops are branch-free float code (sqrt of values clamped to

@@ -16,7 +16,7 @@
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/surface/bpa_front.hpp"
-#include "core/surface/kd_tree.hpp"
+#include "core/spatial/kd_tree.hpp"
 #include "core/surface/point_grid.hpp"
 
 namespace wl {
@@ -189,14 +189,14 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
 
 double estimateBallRadius(const PointCloud& cloud, double spacing_factor) {
   if (cloud.size() < 2) throw UsageError("estimateBallRadius: need at least two points");
-  const surface::PointKdTree kd(cloud.points);
+  const KdTree3f kd(cloud.points);
   const std::size_t step = std::max<std::size_t>(1, cloud.size() / 20000);
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < cloud.size(); i += step) {
-    std::size_t idx[2];
+    std::uint32_t idx[2];
     float d2[2];
-    if (kd.tree().knnSearch(cloud.points[i].data(), 2, idx, d2) == 2 && d2[1] > 0) {
+    if (kd.knn(cloud.points[i], 2, idx, d2) == 2 && d2[1] > 0) {
       sum += std::sqrt(double(d2[1]));
       ++count;
     }

@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "core/common/error.hpp"
-#include "core/surface/kd_tree.hpp"
+#include "core/spatial/kd_tree.hpp"
 
 namespace wl {
 namespace {
@@ -33,14 +33,13 @@ NormalResult estimateNormals(PointCloud& cloud, const NormalParams& params, Prog
   const std::size_t n = cloud.size();
   cloud.normals.assign(n, Eigen::Vector3f::UnitZ());
   if (n == 0) return result;
-  const surface::PointKdTree kd(cloud.points);
-  const auto& tree = kd.tree();
+  const KdTree3f tree(cloud.points);
   const std::size_t k = std::min<std::size_t>(std::size_t(params.k_neighbours), n);
 
   std::atomic<std::size_t> done{0}, degenerate{0};
   std::mutex progress_mutex;
   struct Scratch {
-    std::vector<std::size_t> idx;
+    std::vector<std::uint32_t> idx;
     std::vector<float> d2;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
@@ -50,7 +49,7 @@ NormalResult estimateNormals(PointCloud& cloud, const NormalParams& params, Prog
     s.idx.resize(k);
     s.d2.resize(k);
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const std::size_t found = tree.knnSearch(cloud.points[i].data(), k, s.idx.data(), s.d2.data());
+      const auto found = std::size_t(tree.knn(cloud.points[i], int(k), s.idx.data(), s.d2.data()));
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (std::size_t j = 0; j < found; ++j) mean += cloud.points[s.idx[j]].cast<double>();
       mean /= double(std::max<std::size_t>(found, 1));

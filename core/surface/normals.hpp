@@ -1,7 +1,7 @@
 #pragma once
 // Surface normals by local PCA (Hoppe et al. 1992): the normal of a point is the
 // eigenvector of the smallest eigenvalue of the covariance of its k nearest neighbours
-// (k-d tree: nanoflann; all points in parallel: oneTBB). PCA gives a direction only; the
+// (k-d tree: core/spatial's KdTree3f; all points in parallel: oneTBB). PCA gives a direction only; the
 // sign is chosen so that the normal faces the sensor that saw the point (a LiDAR / sonar
 // return comes from a surface facing its sensor), or one viewpoint.
 #include <Eigen/Core>

@@ -14,7 +14,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
-#include "core/surface/kd_tree.hpp"
+#include "core/spatial/kd_tree.hpp"
 #include "core/surface/mesh_cleanup.hpp"
 
 namespace wl {
@@ -57,23 +57,21 @@ void abandon(std::atomic<int>& state) {
 std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double max_distance_m,
                           double density_radius_m, double density_quantile) {
   if (mesh.vertices.empty() || samples.empty()) return 0;
-  const surface::PointKdTree kd(samples.points);
+  const KdTree3f kd(samples.points);
   const std::size_t nv = mesh.vertices.size();
   std::vector<char> remove(nv, 0);
   std::vector<std::uint32_t> count(nv, 0);
   const bool by_density = density_quantile > 0 && density_radius_m > 0;
-  const float r2 = float(density_radius_m * density_radius_m);
+  const auto radius = float(density_radius_m);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<std::pair<std::size_t, float>> found;
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       if (max_distance_m > 0) {
-        std::size_t idx;
+        std::uint32_t idx;
         float d2;
-        if (kd.nearest(mesh.vertices[v], idx, d2) && double(d2) > max_distance_m * max_distance_m) remove[v] = 1;
+        if (kd.knn(mesh.vertices[v], 1, &idx, &d2) == 1 && double(d2) > max_distance_m * max_distance_m) remove[v] = 1;
       }
       if (by_density) {
-        found.clear();
-        count[v] = std::uint32_t(kd.tree().radiusSearch(mesh.vertices[v].data(), r2, found, nanoflann::SearchParams(32, 0, false)));
+        count[v] = std::uint32_t(kd.countWithin(mesh.vertices[v], radius));
       }
     }
   });

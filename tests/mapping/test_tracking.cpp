@@ -110,12 +110,17 @@ class TestTracking : public QObject {
     qInfo("candidate %.2f m %.2f deg off (inliers %.2f); registered %.3f m %.2f deg off",
           e_candidate.translation().norm(), rotationAngleDeg(e_candidate.linear()), g.inlier_fraction,
           e.translation().norm(), rotationAngleDeg(e.linear()));
-    // The candidate lies in the coarse stage's basin (4 m bound, the attitude search's 15
-    // degrees); from it the registration comes back to within the error of a one-sided
-    // view of this small scene (measured 0.20 m, 2.9 degrees; from the candidate alone
-    // 1.6 m, 16 degrees).
+    // The candidate is a rough one: among candidates of nearly the best inlier share,
+    // global alignment takes the least turn from the last pose, and which one that is
+    // depends on the sample consensus's draws, which follow the last bits of the FPFH
+    // features; those differ between CPUs (the same sources gave a candidate 1.6 m and 16
+    // degrees off on one machine, 2.9 m and 33 degrees on another). Either lies in the
+    // basin of the coarse stage (4 m bound) and its attitude search, and from it the
+    // registration comes back to within the error of a one-sided view of this small scene
+    // (measured 0.10-0.20 m, 0.2-2.9 degrees). The first two checks rule out a candidate
+    // far outside that basin (more than 3 m or 45 degrees off, a mirrored one).
     QVERIFY(e_candidate.translation().norm() < 3.0);
-    QVERIFY(rotationAngleDeg(e_candidate.linear()) < 30.0);
+    QVERIFY(rotationAngleDeg(e_candidate.linear()) < 45.0);
     QVERIFY(e.translation().norm() < 0.3);
     QVERIFY(rotationAngleDeg(e.linear()) < 4.0);
   }

@@ -6,7 +6,7 @@ waterline_test(test_voxel_grid SOURCES test_voxel_grid.cpp
 target_include_directories(test_voxel_grid SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
 waterline_test(test_voxel_map SOURCES test_voxel_map.cpp
   LIBS wl_registration LABELS registration)
-waterline_test(test_kd_tree SOURCES test_kd_tree.cpp
+waterline_test(test_nearest_cache SOURCES test_nearest_cache.cpp
   LIBS wl_registration LABELS registration)
 waterline_test(test_icp SOURCES test_icp.cpp
   LIBS wl_registration LABELS registration)

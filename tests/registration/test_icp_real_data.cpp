@@ -5,8 +5,8 @@
 #include "core/io/pcd.hpp"
 #include "core/io/ply.hpp"
 #include "core/registration/icp.hpp"
-#include "core/registration/kd_tree.hpp"
 #include "core/registration/voxel_map.hpp"
+#include "core/spatial/kd_tree.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/registration/bunny_poses.hpp"
 

@@ -9,8 +9,8 @@
 
 #include "core/common/error.hpp"
 #include "core/io/pcd.hpp"
-#include "core/registration/kd_tree.hpp"
 #include "core/registration/voxel_grid.hpp"
+#include "core/spatial/kd_tree.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;

@@ -1,13 +1,16 @@
 #pragma once
-// A static 3-D k-d tree for nearest-point and radius queries (the ICP correspondences),
-// built once and queried from many threads. Exact: nearest() returns what a brute-force
-// scan returns (ties aside). Median splits, points copied in leaf order (contiguous, no
-// index indirection in the inner loop): about 1.4x faster than nanoflann on the coarse
-// registration map. KdTree3f (nanoflann) keeps the k-nearest queries of the normals, so
-// their neighbour order, and hence the normals, stay bit-identical.
+// NearestTree3f: a static 3-D k-d tree for the nearest and within queries of
+// point_index.hpp (the ICP correspondences), built once and queried from many threads.
+// Exact: nearest() returns what a brute-force scan returns (ties aside). Median splits,
+// points copied in leaf order (contiguous, no index indirection in the inner loop): about
+// 1.4x faster than nanoflann on the coarse registration map. It answers no k-nearest
+// queries: KdTree3f (nanoflann) does, so the neighbour order of the PCA normals, and hence
+// the normals, stay those of nanoflann.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include "core/spatial/point_index.hpp"
 
 namespace wl {
 

@@ -1,10 +1,12 @@
 #pragma once
-// A static 3-D k-d tree over float points (nanoflann), built once and queried from many
-// threads. nanoflann stays out of the public headers.
+// KdTree3f: a static 3-D k-d tree over float points (nanoflann, leaf size 16), with the
+// queries of point_index.hpp, k nearest included. nanoflann stays out of this header.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "core/spatial/point_index.hpp"
 
 namespace wl {
 
@@ -16,14 +18,12 @@ class KdTree3f {
   KdTree3f(const KdTree3f&) = delete;
   KdTree3f& operator=(const KdTree3f&) = delete;
 
-  // Nearest point within max_distance_m (inclusive); false if none. Thread-safe.
   bool nearest(const Eigen::Vector3f& q, float max_distance_m, std::uint32_t* index,
                float* distance2) const;
-  // Up to k nearest points (sorted by distance); returns how many were found.
   int knn(const Eigen::Vector3f& q, int k, std::uint32_t* indices, float* distances2) const;
-  // Every point closer than radius_m, in no particular order: stores up to capacity
-  // indices and returns how many there are, or capacity + 1 as soon as there are more.
   int within(const Eigen::Vector3f& q, float radius_m, std::uint32_t* indices, int capacity) const;
+  // How many points lie within radius_m of q (inclusive), without a limit.
+  std::size_t countWithin(const Eigen::Vector3f& q, float radius_m) const;
   std::size_t size() const;
 
  private:

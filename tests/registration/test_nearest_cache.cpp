@@ -1,16 +1,14 @@
-// KdTree3f (nearest, knn, within), NearestTree3f (nearest, within) and VoxelMap::within against brute force over the same
-// points, and NearestCache (the ICP's reuse of earlier matches) against the targets' own
-// nearest() on queries that move as ICP iterations move them: the cache must return the
-// very same point, not merely a close one.
+// VoxelMap::within against brute force over the same points, and NearestCache (the ICP's
+// reuse of earlier matches) against the targets' own nearest() on queries that move as ICP
+// iterations move them: the cache must return the very same point, not merely a close one.
+// (The point indices themselves: tests/spatial/test_point_index.cpp.)
 #include <QtTest/QtTest>
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "core/registration/icp.hpp"
-#include "core/registration/kd_tree.hpp"
 #include "core/registration/nearest_cache.hpp"
-#include "core/registration/nearest_tree.hpp"
 #include "core/registration/voxel_map.hpp"
 
 using namespace wl;
@@ -43,102 +41,9 @@ std::vector<Eigen::Vector3f> queries(std::size_t n, unsigned seed) {
 
 }  // namespace
 
-class TestKdTree : public QObject {
+class TestNearestCache : public QObject {
   Q_OBJECT
  private slots:
-  void nearestKnnWithinAreExact() {
-    const auto pts = sceneCloud(4000, 1u);
-    const KdTree3f tree(pts);
-    const NearestTree3f fast(pts);
-    QCOMPARE(tree.size(), pts.size());
-    QCOMPARE(fast.size(), pts.size());
-    int found = 0;
-    for (const Eigen::Vector3f& q : queries(1500, 2u)) {
-      for (float r : {0.05f, 0.3f, 2.f}) {
-        // Brute force: nearest within r, the 10 nearest, and everything within r.
-        float best = r * r;
-        long best_i = -1;
-        std::vector<std::pair<float, std::uint32_t>> all;
-        for (std::uint32_t i = 0; i < pts.size(); ++i) {
-          const float d2 = (pts[i] - q).squaredNorm();
-          all.push_back({d2, i});
-          if (d2 <= best) {
-            best = d2;
-            best_i = i;
-          }
-        }
-        std::uint32_t idx = 0;
-        float d2 = 0;
-        const bool ok = tree.nearest(q, r, &idx, &d2);
-        QCOMPARE(ok, best_i >= 0);
-        if (ok) {
-          QCOMPARE(d2, best);  // equal distance (random floats: the same point)
-          QCOMPARE(static_cast<long>(idx), best_i);
-          ++found;
-        }
-        std::uint32_t fidx = 0;
-        float fd2 = 0;
-        QCOMPARE(fast.nearest(q, r, &fidx, &fd2), best_i >= 0);
-        if (best_i >= 0) {
-          QCOMPARE(fd2, best);
-          QCOMPARE(static_cast<long>(fidx), best_i);
-        }
-        std::vector<std::uint32_t> in_incl;
-        for (const auto& [d, i] : all)
-          if (d <= r * r) in_incl.push_back(i);  // NearestTree3f::within is inclusive
-        std::uint32_t fgot[64];
-        const int fn = fast.within(q, r, fgot, 64);
-        if (in_incl.size() > 64) {
-          QCOMPARE(fn, 65);
-        } else {
-          QCOMPARE(fn, static_cast<int>(in_incl.size()));
-          std::sort(fgot, fgot + fn);
-          QVERIFY(std::equal(in_incl.begin(), in_incl.end(), fgot));
-        }
-        std::vector<std::uint32_t> in;
-        for (const auto& [d, i] : all)
-          if (d < r * r) in.push_back(i);  // KdTree3f::within is strict
-        std::uint32_t got[64];
-        const int n = tree.within(q, r, got, 64);
-        if (in.size() > 64) {
-          QCOMPARE(n, 65);  // overflow is reported, not truncated silently
-        } else {
-          QCOMPARE(n, static_cast<int>(in.size()));
-          std::sort(got, got + n);
-          QVERIFY(std::equal(in.begin(), in.end(), got));
-        }
-      }
-      std::vector<std::pair<float, std::uint32_t>> sorted;
-      for (std::uint32_t i = 0; i < pts.size(); ++i) sorted.push_back({(pts[i] - q).squaredNorm(), i});
-      std::sort(sorted.begin(), sorted.end());
-      std::uint32_t ki[10];
-      float kd[10];
-      QCOMPARE(tree.knn(q, 10, ki, kd), 10);
-      for (int j = 0; j < 10; ++j) {
-        QCOMPARE(kd[j], sorted[j].first);
-        QCOMPARE(ki[j], sorted[j].second);
-      }
-    }
-    QVERIFY(found > 1000);  // the found branch was exercised
-    // Degenerate inputs: empty, one point, all points equal.
-    // (The tree keeps a reference to its points: they must outlive it.)
-    const std::vector<Eigen::Vector3f> none, equal(50, Eigen::Vector3f(1, 1, 1));
-    const KdTree3f empty(none);
-    std::uint32_t idx;
-    float d2;
-    QVERIFY(!empty.nearest({0, 0, 0}, 1.f, &idx, &d2));
-    const KdTree3f same(equal);
-    QVERIFY(same.nearest({1, 1, 1.5f}, 1.f, &idx, &d2));
-    QCOMPARE(d2, 0.25f);
-    QVERIFY(!same.nearest({1, 1, 2.5f}, 1.f, &idx, &d2));
-    const NearestTree3f fast_empty(none), fast_same(equal);
-    QVERIFY(!fast_empty.nearest({0, 0, 0}, 1.f, &idx, &d2));
-    QVERIFY(fast_same.nearest({1, 1, 1.5f}, 1.f, &idx, &d2));
-    QCOMPARE(d2, 0.25f);
-    QVERIFY(!fast_same.nearest({1, 1, 2.5f}, 1.f, &idx, &d2));
-    QCOMPARE(fast_same.within({1, 1, 1.2f}, 0.5f, &idx, 0), 1);  // overflow of an empty buffer
-  }
-
   void voxelMapWithinIsExact() {
     VoxelMap map(0.5, 6);
     PointCloud c;
@@ -231,5 +136,5 @@ class TestKdTree : public QObject {
   }
 };
 
-QTEST_APPLESS_MAIN(TestKdTree)
-#include "test_kd_tree.moc"
+QTEST_APPLESS_MAIN(TestNearestCache)
+#include "test_nearest_cache.moc"

@@ -1,4 +1,4 @@
-#include "core/registration/nearest_tree.hpp"
+#include "core/spatial/nearest_tree.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -25,6 +25,7 @@ struct NearestTree3f::Node {
 };
 
 NearestTree3f::NearestTree3f(const std::vector<Eigen::Vector3f>& points) {
+  checkPointIndexSize(points.size(), "NearestTree3f");
   const auto n = static_cast<std::uint32_t>(points.size());
   if (n == 0) return;
   std::vector<std::uint32_t> perm(n);
@@ -212,5 +213,7 @@ int NearestTree3f::within(const Eigen::Vector3f& q, float radius_m, std::uint32_
   s.run(0, mind);
   return s.count;
 }
+
+static_assert(PointIndex3f<NearestTree3f>);
 
 }  // namespace wl
