@@ -11,7 +11,8 @@ function(waterline_test name)
   target_compile_definitions(${name} PRIVATE
     WATERLINE_DATA_DIR="${WATERLINE_DATA_DIR}"
     WATERLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    WATERLINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    WATERLINE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    WATERLINE_CLI="$<TARGET_FILE:waterline-cli>")
   waterline_target_defaults(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT ARG_TIMEOUT)

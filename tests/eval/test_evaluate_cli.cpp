@@ -10,6 +10,7 @@
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 #include "eval_fixtures.hpp"
+#include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -17,21 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  QString out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
-  Run r;
-  if (!p.waitForFinished(60000)) return r;
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
+test::CliRun cli(const QStringList& args) { return test::runCli(args, 60000); }
 
 QStringList evalArgs(const fs::path& result, const fs::path& mission) {
   return {"evaluate", QString::fromStdString(result.string()), "--truth", QString::fromStdString(mission.string())};
@@ -93,8 +80,8 @@ class TestEvaluateCli : public QObject {
     test::addQuad(rec, {-3, 0, 2.04f}, {-0.04f, 0, 2.04f}, {-0.04f, 10, 2.04f}, {-3, 10, 2.04f}, 0);
     writePlyMesh(result / "mesh.ply", test::transformed(rec, to_map.cast<float>()));
 
-    const Run r = cli(evalArgs(result, m.dir));
-    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    const test::CliRun r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.contains("ATE RMSE"));
     const nlohmann::json j = readJson(result / "metrics.json");
     for (const char* k : {"ate_rmse_m", "ate_rmse_pct", "rpe_trans_pct", "rpe_rot_deg_per_m", "mesh_accuracy_mean_m",
@@ -136,8 +123,8 @@ class TestEvaluateCli : public QObject {
     for (int i = 0; i <= 100; ++i)  // the deck, 0.03 m above, ending 0.1 m short of the wall
       for (int k = 0; k < 30; ++k) c.points.emplace_back(-3 + 0.1f * float(k), 0.1f * float(i), 2.03f);
     writePlyCloud(result / "map.ply", c);
-    Run r = cli(evalArgs(result, m.dir));
-    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    test::CliRun r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.code == 0, qPrintable(r.err));
     nlohmann::json j = readJson(result / "metrics.json");
     QCOMPARE(j["mesh_source"].get<std::string>(), std::string("map.ply"));
     QVERIFY(std::abs(j["mesh_accuracy_mean_m"].get<double>() - 0.03) < 1e-5);
@@ -146,7 +133,7 @@ class TestEvaluateCli : public QObject {
     QCOMPARE(j["mesh_completeness_pct"].get<double>(), 100.0);
     writePlyCloud(result / "dense.ply", c);
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 0);
+    QCOMPARE(r.code, 0);
     QCOMPARE(readJson(result / "metrics.json")["mesh_source"].get<std::string>(), std::string("dense.ply"));
   }
 
@@ -180,8 +167,8 @@ class TestEvaluateCli : public QObject {
     const fs::path obs_file = m.dir / "truth" / "observed.ply";
     writePlyCloud(obs_file, obs);
 
-    Run r = cli(evalArgs(result, m.dir));
-    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    test::CliRun r = cli(evalArgs(result, m.dir));
+    QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY2(r.out.contains("observed by sensors") && r.out.contains("completeness of obs."), qPrintable(r.out));
     nlohmann::json j = readJson(result / "metrics.json");
     // Areas are sampled one per (0.05 m)^2, each strip within a few samples (400 per m^2)
@@ -199,7 +186,7 @@ class TestEvaluateCli : public QObject {
 
     fs::remove(obs_file);  // an older mission: keys present, null, and why
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 0);
+    QCOMPARE(r.code, 0);
     j = readJson(result / "metrics.json");
     for (const auto* part : {&j, &j["above"], &j["below"]}) {
       QVERIFY(part->contains("observed_pct") && (*part)["observed_pct"].is_null());
@@ -213,7 +200,7 @@ class TestEvaluateCli : public QObject {
     fs::resize_file(obs_file, fs::file_size(obs_file) - 7);
     fs::remove(result / "metrics.json");
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("observed.ply") && r.err.contains("at byte"), qPrintable(r.err));
     QVERIFY(!fs::exists(result / "metrics.json"));
   }
@@ -224,21 +211,21 @@ class TestEvaluateCli : public QObject {
     const Mission m = makeMission(root / "mission");
     const fs::path result = root / "result";
     fs::create_directories(result);
-    Run r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    test::CliRun r = cli(evalArgs(result, m.dir));
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("trajectory.tum"), qPrintable(r.err));
     writeTum(result / "trajectory.tum", m.truth);
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("mesh.ply") && r.err.contains("map.ply"), qPrintable(r.err));
     writePlyMesh(result / "mesh.ply", m.mesh);
     fs::remove(m.dir / "truth" / "truth.json");
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("truth.json"), qPrintable(r.err));
     std::ofstream(m.dir / "truth" / "truth.json") << "{\"seabed_faces\": [0, ";  // truncated
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("truth.json"), qPrintable(r.err));
     QVERIFY(!fs::exists(result / "metrics.json"));
     // No result pose inside the truth's time span.
@@ -248,7 +235,7 @@ class TestEvaluateCli : public QObject {
     fs::remove(m.dir / "truth" / "truth.json");
     std::ofstream(m.dir / "truth" / "truth.json") << "{}";
     r = cli(evalArgs(result, m.dir));
-    QCOMPARE(r.exit_code, 3);
+    QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains("time span"), qPrintable(r.err));
   }
 };

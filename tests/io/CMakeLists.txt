@@ -9,5 +9,4 @@ endforeach()
 
 waterline_test(test_cli_info SOURCES test_cli_info.cpp LIBS wl_io ${PCL_IO_LIBRARY} pcl_common LABELS io cli)
 target_include_directories(test_cli_info SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
-target_compile_definitions(test_cli_info PRIVATE WATERLINE_CLI="$<TARGET_FILE:waterline-cli>")
 add_dependencies(test_cli_info waterline-cli)

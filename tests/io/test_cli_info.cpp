@@ -5,32 +5,18 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <pcl/common/common.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
 #include "io_test_util.hpp"
+#include "tests/common/cli_runner.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(WATERLINE_CLI, args);
-  Run r;
-  if (!p.waitForFinished(120000)) return r;
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
+wl::test::CliRun cli(const QStringList& args) { return wl::test::runCli(args, 120000); }
 
 }  // namespace
 
@@ -41,11 +27,11 @@ class TestCliInfo : public QObject {
   void jsonOnRealFile() {
     WL_REQUIRE_DATA("pcl_testdata/bun0.pcd");
     const fs::path file = wl::test::dataDir() / "pcl_testdata/bun0.pcd";
-    const Run r = cli({"info", QString::fromStdString(file.string()), "--json"});
+    const wl::test::CliRun r = cli({"info", QString::fromStdString(file.string()), "--json"});
     QCOMPARE(r.code, 0);
     QJsonParseError pe;
-    const QJsonObject j = QJsonDocument::fromJson(r.out, &pe).object();
-    QVERIFY2(pe.error == QJsonParseError::NoError, r.out.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8(), &pe).object();
+    QVERIFY2(pe.error == QJsonParseError::NoError, qPrintable(r.out));
     for (const char* k : {"sensor", "scans", "points_per_scan", "pings", "duration_s", "bounds_m"})
       QVERIFY2(j.contains(k), k);
     QVERIFY(j["sensor"].isString());
@@ -75,15 +61,15 @@ class TestCliInfo : public QObject {
 
   void textOnScanFolder() {
     WL_REQUIRE_DATA("stanford_bunny/data/bun000.ply");
-    const Run r = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string())});
+    const wl::test::CliRun r = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string())});
     QCOMPARE(r.code, 0);
     QVERIFY(r.out.contains("scans            10"));
     QVERIFY(r.out.contains("min 30379"));  // bun090, PROVENANCE.txt
     QVERIFY(r.out.contains("max 40256"));  // bun000
-    const Run s = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string()),
+    const wl::test::CliRun s = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string()),
                        "--sample", "3", "--json"});
     QCOMPARE(s.code, 0);
-    const QJsonObject j = QJsonDocument::fromJson(s.out).object();
+    const QJsonObject j = QJsonDocument::fromJson(s.out.toUtf8()).object();
     QCOMPARE(j["scans"].toInt(), 10);
     QCOMPARE(j["scans_read"].toInt(), 3);
     QVERIFY(j["sampled"].toBool());
@@ -93,21 +79,21 @@ class TestCliInfo : public QObject {
     const auto dir = wl::test::scratchDir("cli_corrupt");
     const fs::path bad = dir / "bad.pcd";
     wl::test::spit(bad, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 10\nPOINTS 10\nDATA binary\n12345");
-    const Run r = cli({"info", QString::fromStdString(bad.string()), "--json"});
+    const wl::test::CliRun r = cli({"info", QString::fromStdString(bad.string()), "--json"});
     QCOMPARE(r.code, 3);
-    QVERIFY2(r.err.contains(bad.string().c_str()), r.err.constData());
-    QVERIFY2(r.err.contains("at byte"), r.err.constData());
-    const Run m = cli({"info", QString::fromStdString((dir / "missing").string())});
+    QVERIFY2(r.err.contains(QString::fromStdString(bad.string())), qPrintable(r.err));
+    QVERIFY2(r.err.contains("at byte"), qPrintable(r.err));
+    const wl::test::CliRun m = cli({"info", QString::fromStdString((dir / "missing").string())});
     QCOMPARE(m.code, 3);
   }
 
   void usageAndVersion() {
     QCOMPARE(cli({"info"}).code, 2);
     QCOMPARE(cli({"info", "--bogus", "x"}).code, 2);
-    const Run v = cli({"info", "--version"});
+    const wl::test::CliRun v = cli({"info", "--version"});
     QCOMPARE(v.code, 0);
     QVERIFY(v.out.contains("waterline-cli"));
-    const Run h = cli({"info", "--help"});
+    const wl::test::CliRun h = cli({"info", "--help"});
     QCOMPARE(h.code, 0);
     QVERIFY(h.out.contains("--json"));
   }

@@ -3,5 +3,4 @@ waterline_test(test_along_track SOURCES test_along_track.cpp LIBS wl_pipeline wl
                LABELS core mapping TIMEOUT 300)
 waterline_test(test_tracking SOURCES test_tracking.cpp LIBS wl_pipeline wl_sim Qt6::Core
                LABELS core mapping TIMEOUT 600)
-target_compile_definitions(test_tracking PRIVATE WATERLINE_CLI="$<TARGET_FILE:waterline-cli>")
 add_dependencies(test_tracking waterline-cli)

@@ -7,7 +7,6 @@
 //  - when the structure itself changes (the scans after 20 s are of another scene), the
 //    run ends with a short tracked share, and `waterline-cli reconstruct` exits 4 with a
 //    warning naming the lost interval.
-#include <QProcess>
 #include <QtTest/QtTest>
 
 #include <cmath>
@@ -23,6 +22,7 @@
 #include "core/registration/global_alignment.hpp"
 #include "core/registration/voxel_grid.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -187,13 +187,12 @@ class TestTracking : public QObject {
       for (std::size_t i = 0; i < t.size(); ++i) out << (i < 200 ? t[i] : 20.0 + t[i]) << "\n";
     }
     const fs::path out = test::scratchDir("tracking_changed_out");
-    QProcess cli;
-    cli.start(QString::fromUtf8(WATERLINE_CLI), {"reconstruct", QString::fromStdString(folder.string()), "--out",
-                                                 QString::fromStdString(out.string()), "--mode", "online"});
-    QVERIFY(cli.waitForFinished(600000));
-    const QString err = QString::fromUtf8(cli.readAllStandardError());
+    const test::CliRun cli = test::runCli({"reconstruct", QString::fromStdString(folder.string()), "--out",
+                                           QString::fromStdString(out.string()), "--mode", "online"},
+                                          600000);
+    const QString err = cli.err;
     qInfo("%s", qPrintable(err.trimmed()));
-    QCOMPARE(cli.exitCode(), 4);
+    QCOMPARE(cli.code, 4);
     QVERIFY(err.contains("warning: only"));
     const nlohmann::json report = readJsonFile(out / "report.json");
     const double tracked = report["track"]["tracked_pct"].get<double>();

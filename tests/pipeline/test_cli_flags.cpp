@@ -4,26 +4,13 @@
 #include <QtTest/QtTest>
 
 #include "core/pipeline/parameter_table.hpp"
+#include "tests/common/cli_runner.hpp"
 
 using namespace wl;
+using test::CliRun;
+using test::runCli;
 
 namespace {
-
-struct Run {
-  int code = -1;
-  QString out, err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
-  Run r;
-  if (!p.waitForFinished(60000)) return r;
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
 
 // flag appears as a whole name (--cell-size, not the start of --cell-size-m).
 bool hasFlag(const QString& text, const QString& flag) {
@@ -37,7 +24,7 @@ class TestCliFlags : public QObject {
   Q_OBJECT
  private slots:
   void reconstructHelpListsEveryFlagAndAlias() {
-    const Run r = runCli({"reconstruct", "--help"});
+    const CliRun r = runCli({"reconstruct", "--help"});
     QCOMPARE(r.code, 0);
     for (const auto& s : parameterTable()) {
       QVERIFY2(hasFlag(r.out, s.flag()), s.flag().c_str());
@@ -51,14 +38,14 @@ class TestCliFlags : public QObject {
     const QString dir = QDir::temp().filePath("waterline-test-cli-flags");
     for (const QStringList& flags : {QStringList{"--cell-size", "0.3", "--voxel-m", "0"},
                                      QStringList{"--cell-size-m", "0.3", "--voxel", "0"}}) {
-      const Run r = runCli(QStringList{"reconstruct", dir + "/no-input", "--out", dir + "/out"} + flags);
+      const CliRun r = runCli(QStringList{"reconstruct", dir + "/no-input", "--out", dir + "/out"} + flags);
       QCOMPARE(r.code, 2);
       QVERIFY2(r.err.contains("voxel_m") && !r.err.contains("not expected"), qPrintable(r.err));
     }
   }
 
   void meshAndSweepFlagsFollowTheKeys() {
-    const Run mesh = runCli({"mesh", "--help"});
+    const CliRun mesh = runCli({"mesh", "--help"});
     QCOMPARE(mesh.code, 0);
     for (const char* f : {"--bpa-radii-m", "--radius", "--poisson-depth", "--depth", "--poisson-point-weight",
                           "--point-weight", "--poisson-trim-distance-m", "--trim-distance",
@@ -71,7 +58,7 @@ class TestCliFlags : public QObject {
     for (const char* v : {"0", "inf"})
       QCOMPARE(runCli({"mesh", none, "--out", out, "--trim-distance", v}).code, 3);
     QCOMPARE(runCli({"mesh", none, "--out", out, "--poisson-trim-distance-m", "-1"}).code, 2);
-    const Run sweep = runCli({"sweep", "--help"});
+    const CliRun sweep = runCli({"sweep", "--help"});
     QCOMPARE(sweep.code, 0);
     for (const char* f : {"--dt-s", "--dt", "--cell-size-m", "--cell-size"}) QVERIFY2(hasFlag(sweep.out, QString(f)), f);
   }

@@ -8,7 +8,6 @@
 // - missing file, malformed line (InputError with its line number), no matching time
 //   stamp: clear InputErrors; through the CLI, exit code 3;
 // - the registration stage's cache key follows the file's content.
-#include <QProcess>
 #include <QtTest/QtTest>
 
 #include <fstream>
@@ -19,6 +18,7 @@
 #include "core/io/tum.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -65,12 +65,7 @@ std::optional<InputError> inputErrorOf(const fs::path& trajectory) {
   return std::nullopt;
 }
 
-int runCli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
-  if (!p.waitForFinished(300000)) return -1;
-  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-}
+int runCli(const QStringList& args) { return test::runCli(args, 300000).code; }
 
 }  // namespace
 

@@ -10,7 +10,6 @@
 // - cancellation inside the occupancy and mesh stages stops within a second.
 // Registration accuracy is not tested here (tests/pipeline/test_pipeline does): every
 // check compares stage outputs with each other or with OctoMap on the same input.
-#include <QProcess>
 #include <QtTest/QtTest>
 
 #include <octomap/OcTree.h>
@@ -26,6 +25,7 @@
 #include "core/io/tum.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/mapping/synthetic_scene.hpp"
 #include "tests/occupancy/tree_compare.hpp"
@@ -158,12 +158,7 @@ bool noTempFiles(const fs::path& dir) {
   return true;
 }
 
-int runCli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
-  if (!p.waitForFinished(120000)) return -1;
-  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-}
+int runCli(const QStringList& args) { return test::runCli(args, 120000).code; }
 QString q(const fs::path& p) { return QString::fromStdString(p.string()); }
 
 // Small and quick: 10 cm voxels, returns beyond 12 m left out of the dense cloud (OctoMap's

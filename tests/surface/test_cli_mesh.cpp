@@ -1,5 +1,4 @@
 // `waterline-cli mesh` end to end: exit codes (docs/contract.md) and the files it writes.
-#include <QProcess>
 #include <QtTest/QtTest>
 
 #include <fstream>
@@ -7,17 +6,16 @@
 #include "core/io/ply.hpp"
 #include "core/surface/mesh_cleanup.hpp"
 #include "surface_samples.hpp"
+#include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
 
 namespace {
 int runCli(const QStringList& args, QString* err = nullptr) {
-  QProcess p;
-  p.start(QString(WATERLINE_BINARY_DIR) + "/bin/waterline-cli", args);
-  if (!p.waitForFinished(300000)) return -1;
-  if (err) *err = QString::fromUtf8(p.readAllStandardError());
-  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  const test::CliRun r = test::runCli(args);
+  if (err) *err = r.err;
+  return r.code;
 }
 QString q(const std::filesystem::path& p) { return QString::fromStdString(p.string()); }
 }  // namespace
