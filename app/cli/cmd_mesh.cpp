@@ -13,6 +13,7 @@
 
 #include "app/cli/command_registry.hpp"
 #include "core/common/error.hpp"
+#include "core/common/third_party_output.hpp"
 #include "core/io/mesh_obj.hpp"
 #include "core/io/mesh_stl.hpp"
 #include "core/io/ply.hpp"
@@ -78,6 +79,10 @@ int run(const Options& o) {
   const wl::PointCloud cloud = wl::readCloud(o.input);
   if (cloud.empty()) throw wl::InputError(o.input, "the cloud has no points");
   auto& progress = wl::cli::progress();
+  // What the mesher's libraries print goes to MESH.third_party.log (only when they do).
+  const std::filesystem::path third_party_log = std::filesystem::path(o.out).replace_extension(".third_party.log");
+  std::filesystem::remove(third_party_log);
+  const wl::ThirdPartyLogScope log_scope(third_party_log);
   const wl::MeshResult r = wl::meshCloud(cloud, p, progress);
   if (r.mesh.empty()) throw wl::Error("the mesher produced no triangles (try a larger --radius)");
 
@@ -105,6 +110,8 @@ int run(const Options& o) {
   }
   std::cout << (r.normals_estimated ? ", normals estimated" : "") << "\n";
   for (const auto& f : written) std::cout << "wrote " << f.string() << "\n";
+  std::cout.flush();
+  wl::cli::reportThirdPartyLog(third_party_log);
   return wl::cli::kOk;
 }
 

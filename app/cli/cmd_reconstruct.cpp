@@ -87,6 +87,7 @@ const bool registered = wl::cli::registerCommand({
                       rep["icp"]["iterations_mean"].get<double>());
         std::printf("peak RSS %.0f MiB; outputs in %s\n", rep["peak_rss_mb"].get<double>(),
                     std::filesystem::absolute(opt->out).c_str());
+        wl::cli::reportThirdPartyLog(ro.out_dir / wl::kThirdPartyLogFile);
         if (rep.contains("track")) {
           const wl::TrackSummary track = wl::trackSummaryFromJson(rep["track"]);
           std::printf("track: %.1f %% of the mission tracked, %zu lost interval(s), %d recover%s\n",

@@ -13,6 +13,7 @@
 // failed or cancelled. Throw wl::UsageError / wl::InputError / wl::CancelledError /
 // wl::Error and main() maps them.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,6 +36,10 @@ const std::vector<Command>& commands();
 // The process-wide progress sink: a bar on a TTY, plain lines otherwise; SIGINT
 // (Ctrl-C) cancels it. Long jobs pass it down to core.
 Progress& progress();
+
+// One line on stderr when third-party libraries printed during the job: how many lines
+// were kept out of the terminal and the file that holds them (nothing when none).
+void reportThirdPartyLog(const std::filesystem::path& log_file);
 
 enum ExitCode : int { kOk = 0, kUsage = 2, kBadInput = 3, kFailed = 4 };
 

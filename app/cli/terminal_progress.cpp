@@ -4,7 +4,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <string>
 
 #include "app/cli/command_registry.hpp"
 
@@ -56,6 +59,16 @@ class TerminalSink {
 };
 
 }  // namespace
+
+void reportThirdPartyLog(const std::filesystem::path& log_file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(log_file, ec)) return;
+  std::ifstream in(log_file);
+  std::size_t lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  std::fprintf(stderr, "third-party libraries printed %zu line%s, kept in %s\n", lines,
+               lines == 1 ? "" : "s", std::filesystem::absolute(log_file).c_str());
+}
 
 Progress& progress() {
   static Progress p = [] {

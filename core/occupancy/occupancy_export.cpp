@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/common/third_party_output.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/ply.hpp"
 
@@ -88,6 +89,7 @@ void writeOccupancyBt(const std::filesystem::path& file, octomap::OcTree& tree, 
   checkThreshold(threshold);
   ThresholdOverride override_threshold(tree, threshold);
   AtomicFile out(file);
+  const ThirdPartyOutputScope third_party_output;  // OctoMap: "Writing N nodes ... done."
   if (!tree.writeBinaryConst(out.stream()))
     throw Error("occupancy: OctoMap could not write " + file.string());
   out.commit();

@@ -13,6 +13,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
+#include "core/common/third_party_output.hpp"
 #include "core/common/version.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/mapping/register_sequence.hpp"
@@ -165,6 +166,9 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
                     static_cast<std::size_t>(params.getInt("threads")));
 
   fs::create_directories(o.out_dir);
+  // What third-party libraries print during this run (core/common/third_party_output.hpp).
+  fs::remove(o.out_dir / kThirdPartyLogFile);
+  const ThirdPartyLogScope third_party_log(o.out_dir / kThirdPartyLogFile);
   const fs::path cache = o.out_dir / ".cache";
   fs::create_directories(cache);
   const std::uint64_t input_hash = inputFingerprint(seq);

@@ -17,6 +17,10 @@
 
 namespace wl {
 
+// In the output folder: the lines third-party libraries printed during the run (only
+// when they printed any; core/common/third_party_output.hpp).
+inline constexpr const char* kThirdPartyLogFile = "third_party.log";
+
 struct ReconstructOptions {
   std::filesystem::path input;    // mission directory or scan folder
   std::filesystem::path out_dir;

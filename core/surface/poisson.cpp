@@ -14,6 +14,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
+#include "core/common/third_party_output.hpp"
 #include "core/spatial/kd_tree.hpp"
 #include "core/surface/mesh_cleanup.hpp"
 
@@ -148,6 +149,10 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     return out;
   });
   auto future = task->get_future();
+  // PCL's solver prints to stdout and stderr ("Vertex pair not in list", "Initial residual
+  // too low"): kept out of the terminal while this function waits for it (a solve left
+  // behind by a cancel may still print after it returns).
+  const ThirdPartyOutputScope third_party_output;
   while (g_solves_abandoned.load() > 0) {  // the solve of a cancelled call
     progress.message("waiting for a cancelled Poisson solve to finish");
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
