@@ -2,7 +2,7 @@
 # tests (tests/app) drive directly.
 set(_gui_sources
   change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
-  main_window.cpp main_window.hpp occupancy_ply.cpp occupancy_ply.hpp
+  main_window.cpp main_window.hpp
   project_document.cpp project_document.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
   reconstruction_result.cpp reconstruction_result.hpp result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp

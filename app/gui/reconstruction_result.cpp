@@ -5,12 +5,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/gui/occupancy_ply.hpp"
 #include "core/common/error.hpp"
 #include "core/common/progress.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
+#include "core/occupancy/occupancy_export.hpp"
 #include "core/pipeline/parameter_table.hpp"
 
 namespace wl::gui {
@@ -110,7 +110,7 @@ ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t d
   }
   progress.update(4, kSteps, "occupancy.ply");
   if (fs::exists(dir / "occupancy.ply")) {
-    OccupancyVoxels v = readOccupancyPly(dir / "occupancy.ply");
+    OccupiedVoxels v = readOccupancyPly(dir / "occupancy.ply");
     r.occupancy_centres = std::move(v.centres);
     r.occupancy_probability = std::move(v.probability);
     r.files.push_back("occupancy.ply");

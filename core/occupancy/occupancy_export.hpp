@@ -28,6 +28,13 @@ OccupiedVoxels occupiedCentres(const octomap::OcTree& tree, double threshold);
 // occupancy.ply: binary little-endian PLY, vertex x y z probability (float). Atomic.
 void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& voxels);
 
+// Reads occupancy.ply back (docs/contract.md: occupied voxel centres with vertex property
+// `probability`), in any of PLY's three encodings; voxel_size_m is 0 (the file does not
+// hold it). Throws InputError (file, byte offset or record, what is wrong) when the file
+// is not a PLY, lacks x / y / z / probability, is truncated, or holds a probability
+// outside [0, 1] or a non-finite coordinate.
+OccupiedVoxels readOccupancyPly(const std::filesystem::path& file);
+
 // occupancy.bt: OctoMap's binary format (octovis, octomap tools), which stores the
 // maximum-likelihood state of every node: occupied means P >= threshold. The tree's own
 // occupancy threshold is set to `threshold` for the write and restored afterwards, so do

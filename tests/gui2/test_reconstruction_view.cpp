@@ -1,16 +1,14 @@
 // ReconstructJob on a tiny simulated jetty mission (3 s, core/sim): it runs core/pipeline
 // in a worker, results come back to the GUI thread read from the contract's output files,
-// a changed parameter re-runs only the stages it made stale, Cancel stops within a second.
-// occupancy.ply is read back exactly as core/occupancy wrote it (binary and ASCII), bad
-// files are refused with the file and record named, and rejected scans are drawn red on
-// the trajectory at their interpolated position.
+// a changed parameter re-runs only the stages it made stale, Cancel stops within a second,
+// and rejected scans are drawn red on the trajectory at their interpolated position.
+// (occupancy.ply's reader: tests/occupancy/test_occupancy_export.cpp.)
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <fstream>
 #include <memory>
 
-#include "app/gui/occupancy_ply.hpp"
 #include "app/gui/reconstruct_job.hpp"
 #include "app/gui/reconstruction_layers.hpp"
 #include "core/common/error.hpp"
@@ -57,16 +55,6 @@ bool pipelineHas(const std::string& stage) {
 std::size_t countAtLeast(const std::vector<float>& p, double t) {
   const auto tf = static_cast<float>(t);
   return static_cast<std::size_t>(std::count_if(p.begin(), p.end(), [&](float v) { return v >= tf; }));
-}
-
-wl::OccupiedVoxels someVoxels(std::size_t n) {
-  wl::OccupiedVoxels v;
-  v.voxel_size_m = 0.1;
-  for (std::size_t i = 0; i < n; ++i) {
-    v.centres.points.emplace_back(0.1f * static_cast<float>(i % 10), 0.1f * static_cast<float>(i / 10), 0.05f);
-    v.probability.push_back(0.5f + 0.47f * static_cast<float>(i) / static_cast<float>(n));
-  }
-  return v;
 }
 
 }  // namespace
@@ -179,63 +167,6 @@ class TestReconstructionView : public QObject {
     QVERIFY2(finished.isEmpty(), "the job finished before it could be cancelled");
     QVERIFY2(ms < 1000, qPrintable(QString("cancel took %1 ms").arg(ms)));
     QVERIFY(!job.isRunning());
-  }
-
-  void occupancyPlyReadsBackWhatCoreWrote() {
-    const auto dir = wl::test::scratchDir("gui2_occ_ply");
-    const wl::OccupiedVoxels v = someVoxels(250);
-    wl::writeOccupancyPly(dir / "bin.ply", v);  // core/occupancy's writer (binary LE)
-    wl::PlyCloudExtras extras;
-    extras.float_props.emplace_back("probability", &v.probability);
-    wl::writePlyCloud(dir / "ascii.ply", v.centres, extras, wl::PlyEncoding::Ascii);
-    for (const char* f : {"bin.ply", "ascii.ply"}) {
-      const wl::gui::OccupancyVoxels r = wl::gui::readOccupancyPly(dir / f);
-      QCOMPARE(r.probability.size(), v.probability.size());
-      for (std::size_t i = 0; i < v.probability.size(); ++i) {
-        // ASCII holds 9 significant digits (%.9g): float round-trips exactly.
-        QCOMPARE(r.probability[i], v.probability[i]);
-        QCOMPARE(r.centres.points[i], v.centres.points[i]);
-      }
-    }
-  }
-
-  void badOccupancyPlyNamesFileAndRecord() {
-    const auto dir = wl::test::scratchDir("gui2_occ_bad");
-    const wl::OccupiedVoxels v = someVoxels(100);
-    wl::writeOccupancyPly(dir / "good.ply", v);
-    // Truncated: cut the last record in half.
-    std::filesystem::copy_file(dir / "good.ply", dir / "cut.ply");
-    std::filesystem::resize_file(dir / "cut.ply", std::filesystem::file_size(dir / "good.ply") - 8);
-    try {
-      wl::gui::readOccupancyPly(dir / "cut.ply");
-      QFAIL("a truncated occupancy.ply was accepted");
-    } catch (const wl::InputError& e) {
-      QVERIFY(e.file() == dir / "cut.ply");
-      QVERIFY(e.record().has_value());
-      QCOMPARE(*e.record(), std::uint64_t{99});  // 99 complete records
-    }
-    // A cloud without probability (map.ply is not an occupancy grid).
-    wl::writePlyCloud(dir / "map.ply", v.centres);
-    try {
-      wl::gui::readOccupancyPly(dir / "map.ply");
-      QFAIL("a PLY without probability was accepted");
-    } catch (const wl::InputError& e) {
-      QVERIFY(QString::fromStdString(e.reason()).contains("probability"));
-    }
-    // A probability outside [0, 1], record 3.
-    {
-      std::ofstream f(dir / "range.ply");
-      f << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-           "property float z\nproperty float probability\nend_header\n"
-           "0 0 0 0.6\n1 0 0 0.7\n2 0 0 0.8\n3 0 0 1.5\n";
-    }
-    try {
-      wl::gui::readOccupancyPly(dir / "range.ply");
-      QFAIL("probability 1.5 was accepted");
-    } catch (const wl::InputError& e) {
-      QCOMPARE(*e.record(), std::uint64_t{3});
-      QVERIFY(e.byteOffset().has_value());
-    }
   }
 
   void rejectedScansAreRedAtTheirInterpolatedPose() {

@@ -1,7 +1,10 @@
 // Exports: occupiedCentres against OctoMap's own isNodeOccupied on every voxel;
 // occupancy.bt re-read with octomap::OcTree::readBinary (same occupied voxels);
 // occupancy.ply re-read with an independent minimal PLY parser written here (header
-// and binary little-endian floats), probabilities compared with the tree.
+// and binary little-endian floats), probabilities compared with the tree; readOccupancyPly
+// (what the GUI reads) gives back what the writer wrote, in binary and ASCII, and names
+// file and record for a truncated file, a cloud without probability, a probability out
+// of range.
 #include <octomap/OcTree.h>
 
 #include <QtTest/QtTest>
@@ -12,6 +15,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/ply.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "tests/common/test_support.hpp"
@@ -75,6 +79,18 @@ PlyVertices readFloatPly(const std::filesystem::path& file) {
   v.rows.assign(n, std::vector<float>(v.props.size()));
   for (auto& r : v.rows) in.read(reinterpret_cast<char*>(r.data()), std::streamsize(r.size() * 4));
   if (!in) throw std::runtime_error("truncated");
+  return v;
+}
+
+
+// n voxels on a 10-wide grid with probabilities rising from 0.5 to 0.97.
+wl::OccupiedVoxels someVoxels(std::size_t n) {
+  wl::OccupiedVoxels v;
+  v.voxel_size_m = 0.1;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.centres.points.emplace_back(0.1f * static_cast<float>(i % 10), 0.1f * static_cast<float>(i / 10), 0.05f);
+    v.probability.push_back(0.5f + 0.47f * static_cast<float>(i) / static_cast<float>(n));
+  }
   return v;
 }
 
@@ -155,6 +171,63 @@ class TestOccupancyExport : public QObject {
       const octomap::OcTreeNode* n = tree->search(double(back.rows[i][0]), double(back.rows[i][1]),
                                                   double(back.rows[i][2]));
       QVERIFY(n != nullptr && tree->isNodeOccupied(n));
+    }
+  }
+
+  void occupancyPlyReadsBackWhatCoreWrote() {
+    const auto dir = wl::test::scratchDir("occupancy_ply_read");
+    const wl::OccupiedVoxels v = someVoxels(250);
+    wl::writeOccupancyPly(dir / "bin.ply", v);  // core/occupancy's writer (binary LE)
+    wl::PlyCloudExtras extras;
+    extras.float_props.emplace_back("probability", &v.probability);
+    wl::writePlyCloud(dir / "ascii.ply", v.centres, extras, wl::PlyEncoding::Ascii);
+    for (const char* f : {"bin.ply", "ascii.ply"}) {
+      const wl::OccupiedVoxels r = wl::readOccupancyPly(dir / f);
+      QCOMPARE(r.probability.size(), v.probability.size());
+      for (std::size_t i = 0; i < v.probability.size(); ++i) {
+        // ASCII holds 9 significant digits (%.9g): float round-trips exactly.
+        QCOMPARE(r.probability[i], v.probability[i]);
+        QCOMPARE(r.centres.points[i], v.centres.points[i]);
+      }
+    }
+  }
+
+  void badOccupancyPlyNamesFileAndRecord() {
+    const auto dir = wl::test::scratchDir("occupancy_ply_bad");
+    const wl::OccupiedVoxels v = someVoxels(100);
+    wl::writeOccupancyPly(dir / "good.ply", v);
+    // Truncated: cut the last record in half.
+    std::filesystem::copy_file(dir / "good.ply", dir / "cut.ply");
+    std::filesystem::resize_file(dir / "cut.ply", std::filesystem::file_size(dir / "good.ply") - 8);
+    try {
+      wl::readOccupancyPly(dir / "cut.ply");
+      QFAIL("a truncated occupancy.ply was accepted");
+    } catch (const wl::InputError& e) {
+      QVERIFY(e.file() == dir / "cut.ply");
+      QVERIFY(e.record().has_value());
+      QCOMPARE(*e.record(), std::uint64_t{99});  // 99 complete records
+    }
+    // A cloud without probability (map.ply is not an occupancy grid).
+    wl::writePlyCloud(dir / "map.ply", v.centres);
+    try {
+      wl::readOccupancyPly(dir / "map.ply");
+      QFAIL("a PLY without probability was accepted");
+    } catch (const wl::InputError& e) {
+      QVERIFY(QString::fromStdString(e.reason()).contains("probability"));
+    }
+    // A probability outside [0, 1], record 3.
+    {
+      std::ofstream f(dir / "range.ply");
+      f << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+           "property float z\nproperty float probability\nend_header\n"
+           "0 0 0 0.6\n1 0 0 0.7\n2 0 0 0.8\n3 0 0 1.5\n";
+    }
+    try {
+      wl::readOccupancyPly(dir / "range.ply");
+      QFAIL("probability 1.5 was accepted");
+    } catch (const wl::InputError& e) {
+      QCOMPARE(*e.record(), std::uint64_t{3});
+      QVERIFY(e.byteOffset().has_value());
     }
   }
 };

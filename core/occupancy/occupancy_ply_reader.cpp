@@ -1,4 +1,7 @@
-#include "app/gui/occupancy_ply.hpp"
+// readOccupancyPly (occupancy_export.hpp): core/io's cloud reader keeps only x y z,
+// intensity, normals and source, so the probability channel is read here, with core/io's
+// PLY header parser and the same scalar conversions. Any of PLY's three encodings.
+#include "core/occupancy/occupancy_export.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -10,7 +13,7 @@
 #include "core/io/ply_header.hpp"
 #include "core/io/scalar_type.hpp"
 
-namespace wl::gui {
+namespace wl {
 namespace {
 
 // Next whitespace-separated token of an ASCII body as float; false at the end.
@@ -36,7 +39,7 @@ void checkVoxel(const std::filesystem::path& file, std::uint64_t record, std::ui
 
 }  // namespace
 
-OccupancyVoxels readOccupancyPly(const std::filesystem::path& file) {
+OccupiedVoxels readOccupancyPly(const std::filesystem::path& file) {
   const MappedFile map(file);
   const PlyHeader header = parsePlyHeader(file, map.data(), map.size());
   const PlyElement* vertex = header.find("vertex");
@@ -49,7 +52,7 @@ OccupancyVoxels readOccupancyPly(const std::filesystem::path& file) {
     if (vertex->properties[static_cast<std::size_t>(k)].is_list)
       throw InputError(file, "PLY vertex x/y/z/probability must not be list properties", 0);
 
-  OccupancyVoxels out;
+  OccupiedVoxels out;
   const std::size_t n = vertex->count;
   out.centres.points.resize(n);
   out.probability.resize(n);
@@ -128,4 +131,4 @@ OccupancyVoxels readOccupancyPly(const std::filesystem::path& file) {
   return out;
 }
 
-}  // namespace wl::gui
+}  // namespace wl
