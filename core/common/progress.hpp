@@ -46,4 +46,25 @@ class Progress {
   std::shared_ptr<std::atomic<bool>> cancelled_ = std::make_shared<std::atomic<bool>>(false);
 };
 
+// One progress bar for a job of several phases (normals, mesher, writing, ...): each
+// phase reports its own 0..1 into its band [lo, hi] of the outer bar, its stage name and
+// message joined into the outer message. Cancellation: every report goes through the
+// outer Progress, whose update() throws once cancel() was called, and checkCancelled() in
+// a phase sees the outer cancel flag (also on worker threads that do not report).
+class PhasedProgress {
+ public:
+  explicit PhasedProgress(Progress& outer);
+  PhasedProgress(const PhasedProgress&) = delete;
+  PhasedProgress& operator=(const PhasedProgress&) = delete;
+
+  // Starts a phase (reports lo at once) and returns the Progress the phase reports into;
+  // the same object each time, so one phase at a time.
+  Progress& phase(double lo, double hi, const std::string& name);
+
+ private:
+  Progress& outer_;
+  Progress inner_;
+  double lo_ = 0, hi_ = 1;
+};
+
 }  // namespace wl

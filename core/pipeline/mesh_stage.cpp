@@ -27,40 +27,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 
-// One progress bar for the whole stage: each phase (normals, mesher, ...) reports its own
-// 0..1 into its band of the stage's bar. Cancellation: every report goes through the
-// stage's Progress, whose update() throws once cancel() was called.
-class PhasedProgress {
- public:
-  explicit PhasedProgress(Progress& outer)
-      : outer_(outer), inner_([this](const std::string& stage, double f, const std::string& msg) {
-          const std::string text = msg.empty() ? stage : stage + ": " + msg;
-          if (f < 0) {
-            outer_.message(text);
-            return;
-          }
-          outer_.update(static_cast<std::uint64_t>((lo_ + (hi_ - lo_) * std::min(f, 1.0)) * 1000),
-                        1000, text);
-        }) {
-    inner_.shareCancellation(outer_);  // checkCancelled() in the phases sees the stage's cancel
-  }
-  PhasedProgress(const PhasedProgress&) = delete;
-  PhasedProgress& operator=(const PhasedProgress&) = delete;
-
-  Progress& phase(double lo, double hi, const std::string& name) {
-    lo_ = lo;
-    hi_ = hi;
-    inner_.setStage(name);
-    outer_.update(static_cast<std::uint64_t>(lo * 1000), 1000, name);
-    return inner_;
-  }
-
- private:
-  Progress& outer_;
-  Progress inner_;
-  double lo_ = 0, hi_ = 1;
-};
-
 // Key of the OctoMap voxel containing p (an empty tree of the fusion's resolution
 // computes exactly the fused tree's keys).
 class VoxelKeys {
