@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/common/error.hpp"
+#include "core/mapping/project_scan.hpp"
 
 namespace wl {
 namespace {
@@ -68,26 +69,17 @@ std::size_t StreamingPlyWriter::append(const PointCloud& cloud, const Pose& pose
                                        std::uint32_t scan, PointSource source,
                                        double max_range_m) {
   if (!f_) throw Error("StreamingPlyWriter: append after commit");
-  const Eigen::Matrix3f R = pose.linear().cast<float>();
-  const Eigen::Vector3f b = pose.translation().cast<float>();
-  const float r2max = max_range_m > 0 ? static_cast<float>(max_range_m * max_range_m) : 0.0f;
   const bool inten = cloud.hasIntensity();
   buffer_.resize(cloud.size() * kVertexBytes);
   char* p = buffer_.data();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3f& q = cloud.points[i];
-    if (!q.allFinite()) continue;
-    if (r2max > 0 && q.squaredNorm() > r2max) continue;
-    const Eigen::Vector3f m = R * q + b;
+  const std::size_t n = projectScan(cloud, pose, max_range_m, [&](std::size_t i, const Eigen::Vector3f& m) {
     put(p, m.x());
     put(p, m.y());
     put(p, m.z());
     put(p, inten ? cloud.intensity[i] : 0.0f);
     put(p, static_cast<std::uint8_t>(source));
     put(p, scan);
-    ++n;
-  }
+  });
   const std::size_t bytes = static_cast<std::size_t>(p - buffer_.data());
   if (bytes && std::fwrite(buffer_.data(), 1, bytes, f_) != bytes) fail("write vertices");
   count_ += n;

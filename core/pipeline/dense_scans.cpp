@@ -1,24 +1,15 @@
 #include "core/pipeline/dense_scans.hpp"
 
 #include "core/common/error.hpp"
+#include "core/mapping/project_scan.hpp"
 
 namespace wl {
 
 std::vector<Eigen::Vector3f> denseScanPoints(const PointCloud& raw, const Pose& pose,
                                              double max_range_m) {
-  // Float arithmetic identical to StreamingPlyWriter::append (core/mapping), so the
-  // points are bit for bit those of dense.ply.
-  const Eigen::Matrix3f R = pose.linear().cast<float>();
-  const Eigen::Vector3f b = pose.translation().cast<float>();
-  const float r2max = max_range_m > 0 ? static_cast<float>(max_range_m * max_range_m) : 0.0f;
   std::vector<Eigen::Vector3f> out;
   out.reserve(raw.size());
-  for (const Eigen::Vector3f& q : raw.points) {
-    if (!q.allFinite()) continue;
-    if (r2max > 0 && q.squaredNorm() > r2max) continue;
-    const Eigen::Vector3f m = R * q + b;
-    out.push_back(m);
-  }
+  projectScan(raw, pose, max_range_m, [&](std::size_t, const Eigen::Vector3f& m) { out.push_back(m); });
   return out;
 }
 

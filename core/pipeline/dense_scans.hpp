@@ -2,9 +2,9 @@
 // The dense cloud of Algorithm 2 (seed paper, lines 6-7) regenerated scan by scan from
 // the scan files, for the stages that need every point together with the sensor origin
 // of its scan (OctoMap fusion, the occupancy-filtered mesher input). Yields exactly the
-// points StreamingPlyWriter::append writes into dense.ply, in the same order (same
-// range filter, same float transform), without ever holding the whole cloud: the next
-// scan is read on another thread while the caller works on the current one.
+// points StreamingPlyWriter::append writes into dense.ply, in the same order (both place
+// them with core/mapping/project_scan.hpp), without ever holding the whole cloud: the
+// next scan is read on another thread while the caller works on the current one.
 #include <Eigen/Core>
 #include <cstddef>
 #include <future>
@@ -47,7 +47,7 @@ class DenseScanStream {
   std::future<DenseScan> pending_;
 };
 
-// The transform of one raw scan into the map frame, as dense.ply stores it.
+// The points of one raw scan in the map frame, as dense.ply stores them (projectScan).
 std::vector<Eigen::Vector3f> denseScanPoints(const PointCloud& raw, const Pose& pose,
                                              double max_range_m);
 
