@@ -10,36 +10,9 @@
 #include "core/registration/icp.hpp"
 #include "core/registration/nearest_cache.hpp"
 #include "core/registration/voxel_map.hpp"
+#include "tests/common/scene_points.hpp"
 
 using namespace wl;
-
-namespace {
-
-// Points on three planes plus clutter, like a LiDAR view of a deck, a wall and a pillar.
-std::vector<Eigen::Vector3f> sceneCloud(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-5.f, 5.f);
-  std::vector<Eigen::Vector3f> p;
-  for (std::size_t i = 0; i < n; ++i) {
-    switch (i % 4) {
-      case 0: p.push_back({u(rng), u(rng), 0.f}); break;
-      case 1: p.push_back({u(rng), 2.f, u(rng)}); break;
-      case 2: p.push_back({-3.f, u(rng), u(rng)}); break;
-      default: p.push_back({u(rng), u(rng), u(rng)}); break;
-    }
-  }
-  return p;
-}
-
-std::vector<Eigen::Vector3f> queries(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-6.f, 6.f);
-  std::vector<Eigen::Vector3f> q;
-  for (std::size_t i = 0; i < n; ++i) q.push_back({u(rng), u(rng), u(rng)});
-  return q;
-}
-
-}  // namespace
 
 class TestNearestCache : public QObject {
   Q_OBJECT
@@ -47,10 +20,10 @@ class TestNearestCache : public QObject {
   void voxelMapWithinIsExact() {
     VoxelMap map(0.5, 6);
     PointCloud c;
-    c.points = sceneCloud(6000, 3u);
+    c.points = test::sceneCloud(6000, 3u);
     map.insert(c, Pose::Identity());
     const PointCloud stored = map.pointCloud();
-    for (const Eigen::Vector3f& q : queries(800, 4u)) {
+    for (const Eigen::Vector3f& q : test::queryPoints(800, 4u)) {
       for (float r : {0.1f, 0.4f, 0.9f}) {
         std::size_t expect = 0;
         for (const Eigen::Vector3f& p : stored.points) expect += (p - q).squaredNorm() <= r * r;
@@ -75,11 +48,11 @@ class TestNearestCache : public QObject {
   // far off the surface and close to it: the cache returns what the target returns.
   void nearestCacheMatchesTarget() {
     PointCloud c;
-    c.points = sceneCloud(8000, 5u);
+    c.points = test::sceneCloud(8000, 5u);
     VoxelMap map(1.0, 20);
     map.insert(c, Pose::Identity());
     const IcpCloudTarget cloud_target(c, 10, false);
-    const auto start = queries(3000, 6u);
+    const auto start = test::queryPoints(3000, 6u);
     std::mt19937 rng(7);
     std::normal_distribution<float> step(0.f, 1.f);
     for (float bound : {0.5f, 2.f}) {

@@ -10,6 +10,7 @@
 
 #include "core/spatial/kd_tree.hpp"
 #include "core/spatial/nearest_tree.hpp"
+#include "tests/common/scene_points.hpp"
 
 using namespace wl;
 
@@ -17,30 +18,6 @@ static_assert(KnnPointIndex3f<KdTree3f>);
 static_assert(PointIndex3f<NearestTree3f>);
 
 namespace {
-
-// Points on three planes plus clutter, like a LiDAR view of a deck, a wall and a pillar.
-std::vector<Eigen::Vector3f> sceneCloud(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-5.f, 5.f);
-  std::vector<Eigen::Vector3f> p;
-  for (std::size_t i = 0; i < n; ++i) {
-    switch (i % 4) {
-      case 0: p.push_back({u(rng), u(rng), 0.f}); break;
-      case 1: p.push_back({u(rng), 2.f, u(rng)}); break;
-      case 2: p.push_back({-3.f, u(rng), u(rng)}); break;
-      default: p.push_back({u(rng), u(rng), u(rng)}); break;
-    }
-  }
-  return p;
-}
-
-std::vector<Eigen::Vector3f> queries(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-6.f, 6.f);
-  std::vector<Eigen::Vector3f> q;
-  for (std::size_t i = 0; i < n; ++i) q.push_back({u(rng), u(rng), u(rng)});
-  return q;
-}
 
 // The brute-force answers for one query and radius.
 struct Brute {
@@ -94,13 +71,13 @@ class TestPointIndex : public QObject {
   Q_OBJECT
  private slots:
   void queriesMatchBruteForce() {
-    const auto pts = sceneCloud(4000, 1u);
+    const auto pts = test::sceneCloud(4000, 1u);
     const KdTree3f kd(pts);
     const NearestTree3f fast(pts);
     QCOMPARE(kd.size(), pts.size());
     QCOMPARE(fast.size(), pts.size());
     int found = 0, overflowed = 0;
-    for (const Eigen::Vector3f& q : queries(1500, 2u)) {
+    for (const Eigen::Vector3f& q : test::queryPoints(1500, 2u)) {
       for (float r : {0.05f, 0.3f, 2.f}) {
         const Brute want = bruteForce(pts, q, r);
         const int a = checkIndex(kd, want, q, r);
