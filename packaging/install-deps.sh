@@ -13,7 +13,7 @@ packages=(
   libvtk9-dev libpcl-dev liboctomap-dev libcgal-dev libgmp-dev libmpfr-dev
   libeigen3-dev libtbb-dev libembree-dev libnanoflann-dev libpcap-dev
   nlohmann-json3-dev libcli11-dev
-  xvfb xauth fonts-dejavu-core
+  xvfb xauth fonts-dejavu-core clang-format-14
 )
 bench_packages=(python3 python3-open3d python3-numpy colmap pcl-tools octomap-tools meshlab hyperfine time)
 

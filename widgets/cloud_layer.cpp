@@ -1,7 +1,5 @@
 #include "widgets/cloud_layer.hpp"
 
-#include <algorithm>
-#include <utility>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -14,6 +12,9 @@
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <utility>
 
 #include "widgets/robust_bounds.hpp"
 
@@ -115,7 +116,6 @@ void CloudLayer::setCloud(const PointCloud& cloud) {
   updateColouring();
   emit changed();
 }
-
 
 CloudColouring CloudLayer::effectiveColouring() const {
   if (colouring_ == CloudColouring::Intensity && !has_intensity_) return CloudColouring::Uniform;

@@ -1,10 +1,11 @@
 #pragma once
 // A point cloud drawn as vertices, coloured by height (z), by intensity, or in one
 // colour, through a named colour map with a scalar bar. Point size in screen pixels.
-#include <QColor>
 #include <vtkActor.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
+
+#include <QColor>
 
 #include "core/geometry/point_cloud.hpp"
 #include "widgets/colour_map.hpp"

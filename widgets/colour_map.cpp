@@ -1,8 +1,9 @@
 #include "widgets/colour_map.hpp"
 
-#include <vector>
 #include <vtkColorTransferFunction.h>
 #include <vtkLookupTable.h>
+
+#include <vector>
 
 namespace wl::widgets {
 namespace {
@@ -15,11 +16,11 @@ struct Stop {
 std::vector<Stop> stopsFor(ColourMap map) {
   switch (map) {
     case ColourMap::Viridis:
-      return {{0.0, 0x440154}, {0.125, 0x482878}, {0.25, 0x3e4989}, {0.375, 0x31688e},
-              {0.5, 0x26828e}, {0.625, 0x1f9e89}, {0.75, 0x35b779}, {0.875, 0x6ece58},
-              {1.0, 0xfde725}};
+      return {{0.0, 0x440154},   {0.125, 0x482878}, {0.25, 0x3e4989},
+              {0.375, 0x31688e}, {0.5, 0x26828e},   {0.625, 0x1f9e89},
+              {0.75, 0x35b779},  {0.875, 0x6ece58}, {1.0, 0xfde725}};
     case ColourMap::Inferno:
-      return {{0.0, 0x000004}, {0.111, 0x1b0c41}, {0.222, 0x4a0c6b}, {0.333, 0x781c6d},
+      return {{0.0, 0x000004},   {0.111, 0x1b0c41}, {0.222, 0x4a0c6b}, {0.333, 0x781c6d},
               {0.444, 0xa52c60}, {0.556, 0xcf4446}, {0.667, 0xed6925}, {0.778, 0xfb9b06},
               {0.889, 0xf7d13d}, {1.0, 0xfcffa4}};
     case ColourMap::CoolWarm:
@@ -56,10 +57,14 @@ vtkSmartPointer<vtkLookupTable> makeLookupTable(ColourMap map, double min, doubl
 
 QString colourMapName(ColourMap map) {
   switch (map) {
-    case ColourMap::Viridis: return QStringLiteral("viridis");
-    case ColourMap::Inferno: return QStringLiteral("inferno");
-    case ColourMap::CoolWarm: return QStringLiteral("coolwarm");
-    case ColourMap::Grey: return QStringLiteral("grey");
+    case ColourMap::Viridis:
+      return QStringLiteral("viridis");
+    case ColourMap::Inferno:
+      return QStringLiteral("inferno");
+    case ColourMap::CoolWarm:
+      return QStringLiteral("coolwarm");
+    case ColourMap::Grey:
+      return QStringLiteral("grey");
   }
   return QStringLiteral("viridis");
 }

@@ -3,9 +3,10 @@
 // perceptually uniform maps of matplotlib (van der Walt and Smith), sampled at their
 // published 9/10-step hex stops; CoolWarm is Moreland's diverging map (blue low, red
 // high: the occupancy-probability map, docs/occupancy_and_meshes.md).
+#include <vtkSmartPointer.h>
+
 #include <QString>
 #include <QStringList>
-#include <vtkSmartPointer.h>
 
 class vtkLookupTable;
 

@@ -1,12 +1,13 @@
 #include "widgets/interactor_bridge.hpp"
 
+#include <vtkCommand.h>
+#include <vtkRenderWindowInteractor.h>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <cmath>
 #include <string>
-#include <vtkCommand.h>
-#include <vtkRenderWindowInteractor.h>
 
 namespace wl::widgets {
 namespace {
@@ -14,27 +15,48 @@ namespace {
 // X11 keysym names VTK's interactor styles compare against.
 const char* keySymFor(int key) {
   switch (key) {
-    case Qt::Key_Left: return "Left";
-    case Qt::Key_Right: return "Right";
-    case Qt::Key_Up: return "Up";
-    case Qt::Key_Down: return "Down";
-    case Qt::Key_PageUp: return "Prior";
-    case Qt::Key_PageDown: return "Next";
-    case Qt::Key_Home: return "Home";
-    case Qt::Key_End: return "End";
-    case Qt::Key_Escape: return "Escape";
-    case Qt::Key_Return: return "Return";
-    case Qt::Key_Enter: return "KP_Enter";
-    case Qt::Key_Space: return "space";
-    case Qt::Key_Tab: return "Tab";
-    case Qt::Key_Backspace: return "BackSpace";
-    case Qt::Key_Delete: return "Delete";
-    case Qt::Key_Shift: return "Shift_L";
-    case Qt::Key_Control: return "Control_L";
-    case Qt::Key_Alt: return "Alt_L";
-    case Qt::Key_Plus: return "plus";
-    case Qt::Key_Minus: return "minus";
-    default: return nullptr;
+    case Qt::Key_Left:
+      return "Left";
+    case Qt::Key_Right:
+      return "Right";
+    case Qt::Key_Up:
+      return "Up";
+    case Qt::Key_Down:
+      return "Down";
+    case Qt::Key_PageUp:
+      return "Prior";
+    case Qt::Key_PageDown:
+      return "Next";
+    case Qt::Key_Home:
+      return "Home";
+    case Qt::Key_End:
+      return "End";
+    case Qt::Key_Escape:
+      return "Escape";
+    case Qt::Key_Return:
+      return "Return";
+    case Qt::Key_Enter:
+      return "KP_Enter";
+    case Qt::Key_Space:
+      return "space";
+    case Qt::Key_Tab:
+      return "Tab";
+    case Qt::Key_Backspace:
+      return "BackSpace";
+    case Qt::Key_Delete:
+      return "Delete";
+    case Qt::Key_Shift:
+      return "Shift_L";
+    case Qt::Key_Control:
+      return "Control_L";
+    case Qt::Key_Alt:
+      return "Alt_L";
+    case Qt::Key_Plus:
+      return "plus";
+    case Qt::Key_Minus:
+      return "minus";
+    default:
+      return nullptr;
   }
 }
 
@@ -49,20 +71,27 @@ void setPosition(vtkRenderWindowInteractor* rwi, const QPointF& pos, double dpr,
 
 unsigned long buttonEvent(Qt::MouseButton b, bool press) {
   switch (b) {
-    case Qt::LeftButton: return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
-    case Qt::MiddleButton: return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
-    case Qt::RightButton: return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
-    default: return vtkCommand::NoEvent;
+    case Qt::LeftButton:
+      return press ? vtkCommand::LeftButtonPressEvent : vtkCommand::LeftButtonReleaseEvent;
+    case Qt::MiddleButton:
+      return press ? vtkCommand::MiddleButtonPressEvent : vtkCommand::MiddleButtonReleaseEvent;
+    case Qt::RightButton:
+      return press ? vtkCommand::RightButtonPressEvent : vtkCommand::RightButtonReleaseEvent;
+    default:
+      return vtkCommand::NoEvent;
   }
 }
 
 bool forwardKey(vtkRenderWindowInteractor* rwi, QKeyEvent* e, bool press) {
   const QString text = e->text();
   char keycode = 0;
-  if (text.size() == 1 && text.at(0).unicode() < 128) keycode = static_cast<char>(text.at(0).unicode());
+  if (text.size() == 1 && text.at(0).unicode() < 128)
+    keycode = static_cast<char>(text.at(0).unicode());
   std::string sym;
-  if (const char* s = keySymFor(e->key())) sym = s;
-  else if (keycode > 32) sym = std::string(1, keycode);
+  if (const char* s = keySymFor(e->key()))
+    sym = s;
+  else if (keycode > 32)
+    sym = std::string(1, keycode);
   const auto mods = e->modifiers();
   rwi->SetKeyEventInformation((mods & Qt::ControlModifier) ? 1 : 0,
                               (mods & Qt::ShiftModifier) ? 1 : 0, keycode,
@@ -105,14 +134,22 @@ bool forwardToInteractor(vtkRenderWindowInteractor* rwi, QEvent* event, double d
       const int dy = e->angleDelta().y();
       if (dy == 0) return false;
       setPosition(rwi, e->position(), dpr, height_px, e->modifiers(), 0);
-      rwi->InvokeEvent(dy > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
+      rwi->InvokeEvent(
+          dy > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
       return true;
     }
-    case QEvent::KeyPress: return forwardKey(rwi, static_cast<QKeyEvent*>(event), true);
-    case QEvent::KeyRelease: return forwardKey(rwi, static_cast<QKeyEvent*>(event), false);
-    case QEvent::Enter: rwi->InvokeEvent(vtkCommand::EnterEvent, event); return true;
-    case QEvent::Leave: rwi->InvokeEvent(vtkCommand::LeaveEvent, event); return true;
-    default: return false;
+    case QEvent::KeyPress:
+      return forwardKey(rwi, static_cast<QKeyEvent*>(event), true);
+    case QEvent::KeyRelease:
+      return forwardKey(rwi, static_cast<QKeyEvent*>(event), false);
+    case QEvent::Enter:
+      rwi->InvokeEvent(vtkCommand::EnterEvent, event);
+      return true;
+    case QEvent::Leave:
+      rwi->InvokeEvent(vtkCommand::LeaveEvent, event);
+      return true;
+    default:
+      return false;
   }
 }
 

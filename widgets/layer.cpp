@@ -1,7 +1,8 @@
 #include "widgets/layer.hpp"
 
-#include <utility>
 #include <vtkProp.h>
+
+#include <utility>
 
 namespace wl::widgets {
 

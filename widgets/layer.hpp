@@ -4,11 +4,12 @@
 // adds them to its renderer once and removes them when the layer goes away. What a layer
 // shows changes through its own setters, which emit changed() so every viewport showing
 // it repaints. Subclasses: CloudLayer, TrajectoryLayer (occupancy and mesh layers later).
+#include <vtkSmartPointer.h>
+
 #include <QObject>
 #include <QString>
 #include <optional>
 #include <vector>
-#include <vtkSmartPointer.h>
 
 #include "core/geometry/bounds.hpp"
 

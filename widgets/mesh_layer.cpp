@@ -1,6 +1,5 @@
 #include "widgets/mesh_layer.hpp"
 
-#include <utility>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -12,6 +11,8 @@
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <utility>
 
 #include "widgets/robust_bounds.hpp"
 
@@ -56,7 +57,8 @@ void MeshLayer::setMesh(const TriangleMesh& mesh) {
   }
   framing_ = robustBounds(mesh.vertices);
   auto tris = vtkSmartPointer<vtkCellArray>::New();
-  tris->AllocateExact(static_cast<vtkIdType>(mesh.faces.size()), 3 * static_cast<vtkIdType>(mesh.faces.size()));
+  tris->AllocateExact(static_cast<vtkIdType>(mesh.faces.size()),
+                      3 * static_cast<vtkIdType>(mesh.faces.size()));
   for (const auto& f : mesh.faces) {
     const vtkIdType ids[3] = {f.x(), f.y(), f.z()};
     tris->InsertNextCell(3, ids);
@@ -85,7 +87,8 @@ void MeshLayer::setMesh(const TriangleMesh& mesh) {
                                     static_cast<unsigned char>(colour_.green()),
                                     static_cast<unsigned char>(colour_.blue())};
     for (std::size_t i = 0; i < mesh.faces.size(); ++i)
-      colours->SetTypedTuple(static_cast<vtkIdType>(i), mesh.face_submerged[i] ? kSubmergedRgb : above);
+      colours->SetTypedTuple(static_cast<vtkIdType>(i),
+                             mesh.face_submerged[i] ? kSubmergedRgb : above);
     fresh->GetCellData()->SetScalars(colours);
   }
   if (!mesh_normals_ && !mesh.faces.empty()) {

@@ -2,8 +2,9 @@
 // A triangle mesh (seed paper Figs. 13-16) drawn shaded: Gouraud shading with the mesh's
 // vertex normals, or normals computed here (vtkPolyDataNormals) when it has none. Faces
 // flagged submerged (Algorithm 3's sonar part) are tinted blue, the others one colour.
-#include <QColor>
 #include <vtkSmartPointer.h>
+
+#include <QColor>
 
 #include "core/geometry/mesh.hpp"
 #include "widgets/layer.hpp"

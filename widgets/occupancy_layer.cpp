@@ -1,7 +1,5 @@
 #include "widgets/occupancy_layer.hpp"
 
-#include <algorithm>
-#include <utility>
 #include <vtkActor.h>
 #include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
@@ -13,6 +11,9 @@
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "widgets/colour_map.hpp"

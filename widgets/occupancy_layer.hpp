@@ -8,9 +8,10 @@
 // every voxel it was given with its probability; the occupied threshold only re-filters
 // which of them are drawn, so moving the threshold never re-runs the fusion
 // (docs/occupancy_and_meshes.md, docs/architecture.md "Data flow").
+#include <vtkSmartPointer.h>
+
 #include <utility>
 #include <vector>
-#include <vtkSmartPointer.h>
 
 #include "core/geometry/point_cloud.hpp"
 #include "widgets/layer.hpp"
@@ -32,7 +33,8 @@ class OccupancyLayer : public Layer {
 
   // centres: voxel centres (metres); probability: P(occupied) per centre in [0, 1].
   // Throws wl::Error when the sizes differ or voxel_size_m is not positive.
-  void setVoxels(const PointCloud& centres, const std::vector<float>& probability, double voxel_size_m);
+  void setVoxels(const PointCloud& centres, const std::vector<float>& probability,
+                 double voxel_size_m);
   std::size_t voxelCount() const { return probability_.size(); }
   // Voxels drawn: P >= threshold.
   std::size_t shownVoxelCount() const { return shown_; }

@@ -32,7 +32,10 @@ class ParameterCommand : public QUndoCommand {
                    nlohmann::json new_value)
       : QUndoCommand(QCoreApplication::translate("wl::widgets::ParameterPanel", "Change %1")
                          .arg(QString::fromStdString(key))),
-        panel_(panel), row_(row), key_(std::move(key)), old_(std::move(old_value)),
+        panel_(panel),
+        row_(row),
+        key_(std::move(key)),
+        old_(std::move(old_value)),
         new_(std::move(new_value)) {}
   void redo() override { panel_->apply(key_, new_); }
   void undo() override { panel_->apply(key_, old_); }
@@ -63,7 +66,8 @@ int decimalsFor(const ParamSpec& s) {
     if (v == 0) return 0;
     for (int d = 0; d <= 7; ++d) {
       const double scaled = v * std::pow(10.0, d);  // an integer (relatively) at enough digits
-      if (std::round(scaled) >= 1 && std::abs(scaled - std::round(scaled)) < 1e-6 * scaled) return d;
+      if (std::round(scaled) >= 1 && std::abs(scaled - std::round(scaled)) < 1e-6 * scaled)
+        return d;
     }
     return 7;
   };
@@ -74,11 +78,14 @@ int decimalsFor(const ParamSpec& s) {
   return std::min(d, 7);
 }
 
-QString suffixFor(const ParamSpec& s) { return s.unit.empty() ? QString() : QStringLiteral(" ") + qs(s.unit); }
+QString suffixFor(const ParamSpec& s) {
+  return s.unit.empty() ? QString() : QStringLiteral(" ") + qs(s.unit);
+}
 
 QString toolTipFor(const ParamSpec& s) {
   return QStringLiteral("<b>%1</b> (%2, %3)<br>%4")
-      .arg(qs(s.key), qs(s.flag()), qs(paramRangeText(s)).toHtmlEscaped(), qs(s.help).toHtmlEscaped());
+      .arg(qs(s.key), qs(s.flag()), qs(paramRangeText(s)).toHtmlEscaped(),
+           qs(s.help).toHtmlEscaped());
 }
 
 QDoubleSpinBox* makeDoubleSpin(const ParamSpec& s, QWidget* parent) {
@@ -100,7 +107,8 @@ std::string listText(const nlohmann::json& v) {
 
 }  // namespace
 
-ParameterPanel::ParameterPanel(QUndoStack* stack, QWidget* parent) : QWidget(parent), stack_(stack) {
+ParameterPanel::ParameterPanel(QUndoStack* stack, QWidget* parent)
+    : QWidget(parent), stack_(stack) {
   setObjectName(QStringLiteral("parameterPanel"));
   build();
 }
@@ -114,7 +122,8 @@ void ParameterPanel::build() {
   for (const ParamSpec& s : parameterTable()) {
     QFormLayout*& form = forms[s.group];
     if (!form) {
-      auto* box = new QGroupBox(QCoreApplication::translate("wl::params", s.group.c_str()), content);
+      auto* box =
+          new QGroupBox(QCoreApplication::translate("wl::params", s.group.c_str()), content);
       box->setObjectName(qs("group_" + s.group));
       form = new QFormLayout(box);
       form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -145,7 +154,8 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
   switch (s.type) {
     case ParamType::Double: {
       auto* box = makeDoubleSpin(s, this);
-      connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, key](double v) { edit(key, v); });
+      connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+              [this, key](double v) { edit(key, v); });
       return box;
     }
     case ParamType::Int: {
@@ -155,7 +165,8 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
       box->setSuffix(suffixFor(s));
       box->setKeyboardTracking(false);
       box->setAccelerated(true);
-      connect(box, qOverload<int>(&QSpinBox::valueChanged), this, [this, key](int v) { edit(key, v); });
+      connect(box, qOverload<int>(&QSpinBox::valueChanged), this,
+              [this, key](int v) { edit(key, v); });
       return box;
     }
     case ParamType::Bool: {
@@ -166,9 +177,8 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
     case ParamType::Choice: {
       auto* box = new QComboBox(this);
       for (const auto& c : s.choices) box->addItem(qs(c), qs(c));
-      connect(box, qOverload<int>(&QComboBox::activated), this, [this, key, box](int i) {
-        edit(key, box->itemData(i).toString().toStdString());
-      });
+      connect(box, qOverload<int>(&QComboBox::activated), this,
+              [this, key, box](int i) { edit(key, box->itemData(i).toString().toStdString()); });
       return box;
     }
     case ParamType::Vec3: {
@@ -179,11 +189,12 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
         auto* box = makeDoubleSpin(s, holder);
         box->setObjectName(qs(key + "_" + std::to_string(i)));
         row->addWidget(box);
-        connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, key, i](double v) {
-          nlohmann::json value = params_.value(key);
-          value[static_cast<std::size_t>(i)] = v;
-          edit(key, value);
-        });
+        connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                [this, key, i](double v) {
+                  nlohmann::json value = params_.value(key);
+                  value[static_cast<std::size_t>(i)] = v;
+                  edit(key, value);
+                });
       }
       return holder;
     }
@@ -215,7 +226,8 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
 
 bool ParameterPanel::edit(const std::string& key, const nlohmann::json& value) {
   const auto& table = parameterTable();
-  const auto it = std::find_if(table.begin(), table.end(), [&](const ParamSpec& s) { return s.key == key; });
+  const auto it =
+      std::find_if(table.begin(), table.end(), [&](const ParamSpec& s) { return s.key == key; });
   if (it == table.end()) return false;
   nlohmann::json normalised;
   try {
@@ -226,7 +238,8 @@ bool ParameterPanel::edit(const std::string& key, const nlohmann::json& value) {
   }
   const nlohmann::json old = params_.value(key);
   if (normalised == old) return true;
-  stack_->push(new ParameterCommand(this, static_cast<int>(it - table.begin()), key, old, normalised));
+  stack_->push(
+      new ParameterCommand(this, static_cast<int>(it - table.begin()), key, old, normalised));
   return true;
 }
 
@@ -269,7 +282,9 @@ void ParameterPanel::syncEditor(const std::string& key) {
   }
 }
 
-QWidget* ParameterPanel::editor(const std::string& key) const { return editors_.value(qs(key), nullptr); }
+QWidget* ParameterPanel::editor(const std::string& key) const {
+  return editors_.value(qs(key), nullptr);
+}
 
 QStringList ParameterPanel::keys() const {
   QStringList out;

@@ -9,7 +9,8 @@ constexpr std::size_t kMinPointsForQuantiles = 50;
 
 // The q-quantile (nearest rank) of values; reorders them.
 float quantileOf(std::vector<float>& values, double q) {
-  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1));
+  const auto k =
+      static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1));
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
 }

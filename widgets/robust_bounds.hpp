@@ -13,6 +13,7 @@ namespace wl::widgets {
 // The box between the (1 - share) / 2 and (1 + share) / 2 quantiles of the finite points
 // on each axis, grown by pad times its size on every side and clipped to the points' full
 // bounds. Fewer than 50 points: their full bounds. Invalid when there is no finite point.
-Bounds3f robustBounds(const std::vector<Eigen::Vector3f>& points, double share = 0.96, double pad = 0.05);
+Bounds3f robustBounds(const std::vector<Eigen::Vector3f>& points, double share = 0.96,
+                      double pad = 0.05);
 
 }  // namespace wl::widgets

@@ -1,7 +1,5 @@
 #include "widgets/trajectory_layer.hpp"
 
-#include <algorithm>
-#include <utility>
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkGlyph3DMapper.h>
@@ -11,6 +9,9 @@
 #include <vtkPolyLine.h>
 #include <vtkProperty.h>
 #include <vtkSphereSource.h>
+
+#include <algorithm>
+#include <utility>
 
 namespace wl::widgets {
 
@@ -116,8 +117,10 @@ void TrajectoryLayer::setLostIntervals(const std::vector<std::pair<double, doubl
     if (upto == times_.begin() || after == times_.end()) continue;  // at an end: nothing to draw
     const std::size_t a = static_cast<std::size_t>(upto - times_.begin()) - 1;
     const std::size_t b = static_cast<std::size_t>(after - times_.begin());
-    const vtkIdType ia = points->InsertNextPoint(positions_[a].x(), positions_[a].y(), positions_[a].z());
-    const vtkIdType ib = points->InsertNextPoint(positions_[b].x(), positions_[b].y(), positions_[b].z());
+    const vtkIdType ia =
+        points->InsertNextPoint(positions_[a].x(), positions_[a].y(), positions_[a].z());
+    const vtkIdType ib =
+        points->InsertNextPoint(positions_[b].x(), positions_[b].y(), positions_[b].z());
     const vtkIdType ids[2] = {ia, ib};
     cells->InsertNextCell(2, ids);
   }
@@ -148,7 +151,8 @@ void TrajectoryLayer::setLineWidth(double pixels) {
 
 void TrajectoryLayer::applyPixelSizes() {
   line_actor_->GetProperty()->SetLineWidth(static_cast<float>(line_width_px_ * devicePixelRatio()));
-  lost_actor_->GetProperty()->SetLineWidth(static_cast<float>(2.0 * line_width_px_ * devicePixelRatio()));
+  lost_actor_->GetProperty()->SetLineWidth(
+      static_cast<float>(2.0 * line_width_px_ * devicePixelRatio()));
 }
 
 std::optional<Bounds3f> TrajectoryLayer::bounds() const {

@@ -4,8 +4,9 @@
 // the stretches where the track was lost drawn over in red (report.json
 // track.lost_intervals: the straight line across each gap is no measured path).
 // Marker radius follows the trajectory's extent unless set explicitly.
-#include <vector>
 #include <vtkSmartPointer.h>
+
+#include <vector>
 
 #include "core/geometry/pose.hpp"
 #include "widgets/layer.hpp"

@@ -1,9 +1,6 @@
 #include "widgets/viewport.hpp"
 
-#include <QEvent>
-#include <QOpenGLContext>
 #include <QtGui/qopengl.h>
-#include <algorithm>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -13,6 +10,10 @@
 #include <vtkPointPicker.h>
 #include <vtkProp.h>
 #include <vtkRenderer.h>
+
+#include <QEvent>
+#include <QOpenGLContext>
+#include <algorithm>
 
 #include "widgets/interactor_bridge.hpp"
 #include "widgets/viewport_style.hpp"
@@ -35,8 +36,10 @@ void fitBoxToView(vtkCamera* cam, const Bounds3f& b, double aspect) {
                             (i & 4) ? b.max.z() : b.min.z(), 1.0};
       double p[4];
       m->MultiplyPoint(in, p);
-      if (p[3] <= 1e-9) behind = true;
-      else span = std::max({span, std::abs(p[0] / p[3]), std::abs(p[1] / p[3])});
+      if (p[3] <= 1e-9)
+        behind = true;
+      else
+        span = std::max({span, std::abs(p[0] / p[3]), std::abs(p[1] / p[3])});
     }
     if (behind) {
       cam->Dolly(0.5);  // a corner behind the camera: back off and measure again
@@ -52,7 +55,8 @@ void fitBoxToView(vtkCamera* cam, const Bounds3f& b, double aspect) {
 }  // namespace
 
 struct Viewport::Vtk {
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window =
+      vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor =
       vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
@@ -73,7 +77,7 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_uniq
   setMouseTracking(true);
   setMinimumSize(64, 64);
   auto& v = *vtk_;
-  v.window->SetOwnContext(false);        // Qt owns the context
+  v.window->SetOwnContext(false);         // Qt owns the context
   v.window->SetReadyForRendering(false);  // until initializeGL
   v.window->SetFrameBlitModeToNoBlit();   // paintGL blits into the widget's FBO
   v.window->AddRenderer(v.renderer);
@@ -92,8 +96,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_uniq
   v.is_current->SetCallback([](vtkObject*, unsigned long, void* self, void* call_data) {
     auto* w = static_cast<Viewport*>(self);
     QOpenGLContext* ctx = w->context();
-    *static_cast<bool*>(call_data) = ctx && QOpenGLContext::currentContext() == ctx &&
-                                     ctx->surface() == w->surface_;
+    *static_cast<bool*>(call_data) =
+        ctx && QOpenGLContext::currentContext() == ctx && ctx->surface() == w->surface_;
   });
   v.window->AddObserver(vtkCommand::WindowIsCurrentEvent, v.is_current);
 
@@ -102,9 +106,8 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_uniq
   v.interactor->SetPicker(v.picker);
   v.interactor->EnableRenderOff();  // renders go through Qt: update() -> paintGL
   v.render_request->SetClientData(this);
-  v.render_request->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<Viewport*>(self)->update();
-  });
+  v.render_request->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void*) { static_cast<Viewport*>(self)->update(); });
   v.interactor->AddObserver(vtkCommand::RenderEvent, v.render_request);
   v.picker->SetTolerance(0.005);  // fraction of the window diagonal
   v.style->SetDefaultRenderer(v.renderer);
@@ -143,14 +146,16 @@ void Viewport::addLayer(Layer* layer) {
   for (const auto& p : entry.props) vtk_->renderer->AddViewProp(p);
   vtk_->entries.push_back(std::move(entry));
   connect(layer, &Layer::changed, this, qOverload<>(&QWidget::update));
-  connect(layer, &QObject::destroyed, this, [this](QObject* o) { removeLayer(static_cast<Layer*>(o)); });
+  connect(layer, &QObject::destroyed, this,
+          [this](QObject* o) { removeLayer(static_cast<Layer*>(o)); });
   if (!camera_set_ && layer->bounds()) resetCamera();
   update();
 }
 
 void Viewport::removeLayer(Layer* layer) {
   auto& entries = vtk_->entries;
-  auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.layer == layer; });
+  auto it =
+      std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.layer == layer; });
   if (it == entries.end()) return;
   for (const auto& p : it->props) vtk_->renderer->RemoveViewProp(p);
   disconnect(layer, nullptr, this, nullptr);  // safe on a QObject being destroyed
@@ -247,7 +252,7 @@ void Viewport::syncSize() {
     v.window->SetSize(w, h);
     v.interactor->SetSize(w, h);
   }
-  v.window->SetDPI(static_cast<int>(std::lround(72 * dpr)));  // text scales with the screen
+  v.window->SetDPI(static_cast<int>(std::lround(72 * dpr)));    // text scales with the screen
   for (auto& e : v.entries) e.layer->setDevicePixelRatio(dpr);  // point sizes, line widths
 }
 
@@ -308,7 +313,8 @@ bool Viewport::event(QEvent* e) {
   if (forwardToInteractor(vtk_->interactor, e, devicePixelRatioF(), vtk_->window->GetSize()[1])) {
     e->accept();
     // Let Qt see key presses too (shortcuts), but not as unhandled mouse events.
-    if (e->type() == QEvent::KeyPress || e->type() == QEvent::KeyRelease) return QOpenGLWidget::event(e);
+    if (e->type() == QEvent::KeyPress || e->type() == QEvent::KeyRelease)
+      return QOpenGLWidget::event(e);
     return true;
   }
   return QOpenGLWidget::event(e);

@@ -22,8 +22,21 @@ void ViewportStyle::OnChar() {
       if (on_pick) on_pick(pos[0], pos[1]);
       return;
     }
-    case 'e': case 'E': case 'q': case 'Q': case '3': case 'w': case 'W': case 's': case 'S':
-    case 'j': case 'J': case 't': case 'T': case 'u': case 'U':
+    case 'e':
+    case 'E':
+    case 'q':
+    case 'Q':
+    case '3':
+    case 'w':
+    case 'W':
+    case 's':
+    case 'S':
+    case 'j':
+    case 'J':
+    case 't':
+    case 'T':
+    case 'u':
+    case 'U':
       return;
     default:
       vtkInteractorStyleTrackballCamera::OnChar();

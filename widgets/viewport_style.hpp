@@ -3,8 +3,9 @@
 // zoom, ctrl+left: spin) with Waterline's keys: r resets the view to the layers, p picks
 // the point under the cursor. VTK's keys that would quit the application (e, q), switch to
 // stereo (3) or change representations (w, s) are swallowed.
-#include <functional>
 #include <vtkInteractorStyleTrackballCamera.h>
+
+#include <functional>
 
 namespace wl::widgets {
 
@@ -13,8 +14,8 @@ class ViewportStyle : public vtkInteractorStyleTrackballCamera {
   static ViewportStyle* New();
   vtkTypeMacro(ViewportStyle, vtkInteractorStyleTrackballCamera)
 
-  std::function<void()> on_reset;               // key r
-  std::function<void(int x, int y)> on_pick;     // key p, VTK display coordinates
+      std::function<void()> on_reset;         // key r
+  std::function<void(int x, int y)> on_pick;  // key p, VTK display coordinates
 
   void OnChar() override;
 

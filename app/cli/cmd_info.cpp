@@ -23,15 +23,21 @@ struct Options {
 
 const char* timeSourceName(wl::ScanSequence::TimeSource s) {
   switch (s) {
-    case wl::ScanSequence::TimeSource::Mission: return "mission.json";
-    case wl::ScanSequence::TimeSource::SideFile: return "timestamps.txt";
-    case wl::ScanSequence::TimeSource::FileName: return "file names";
-    case wl::ScanSequence::TimeSource::Rate: return "index / 10 Hz";
+    case wl::ScanSequence::TimeSource::Mission:
+      return "mission.json";
+    case wl::ScanSequence::TimeSource::SideFile:
+      return "timestamps.txt";
+    case wl::ScanSequence::TimeSource::FileName:
+      return "file names";
+    case wl::ScanSequence::TimeSource::Rate:
+      return "index / 10 Hz";
   }
   return "?";
 }
 
-nlohmann::json vec(const Eigen::Vector3f& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json vec(const Eigen::Vector3f& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 int run(const Options& opt) {
   const auto seq = wl::ScanSequence::open(opt.input);
@@ -59,7 +65,8 @@ int run(const Options& opt) {
     total += c.size();
     dropped += stats.dropped_non_finite;
     bounds.extend(c.bounds());
-    if (formats.find(stats.format) == std::string::npos) formats += (formats.empty() ? "" : ", ") + stats.format;
+    if (formats.find(stats.format) == std::string::npos)
+      formats += (formats.empty() ? "" : ", ") + stats.format;
   }
   progress.update(which.size(), which.size(), "done");
 
@@ -104,8 +111,10 @@ int run(const Options& opt) {
     j["duration_s"] = duration_s;
     j["time_source"] = timeSourceName(seq.timeSource());
     j["formats"] = formats;
-    if (bounds.valid()) j["bounds_m"] = {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}};
-    else j["bounds_m"] = nullptr;
+    if (bounds.valid())
+      j["bounds_m"] = {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}};
+    else
+      j["bounds_m"] = nullptr;
     if (seq.mission()) j["truth"] = seq.mission()->hasTruth();
     std::cout << j.dump(2) << "\n";
     return wl::cli::kOk;
@@ -116,18 +125,25 @@ int run(const Options& opt) {
      << "sensor           " << seq.sensor() << (formats.empty() ? "" : " (" + formats + ")") << "\n"
      << "scans            " << n;
   if (sampled) os << " (statistics from a sample of " << which.size() << ")";
-  os << "\npoints per scan  min " << min_pts << ", median " << median_pts << ", max " << max_pts << "\n"
+  os << "\npoints per scan  min " << min_pts << ", median " << median_pts << ", max " << max_pts
+     << "\n"
      << "points read      " << total << " (" << dropped << " non-finite points dropped)\n"
-     << "pings            " << pings << (sonar_model.empty() ? "" : " (" + sonar_model + ")") << "\n"
-     << "duration         " << duration_s << " s (timestamps from " << timeSourceName(seq.timeSource()) << ")\n";
+     << "pings            " << pings << (sonar_model.empty() ? "" : " (" + sonar_model + ")")
+     << "\n"
+     << "duration         " << duration_s << " s (timestamps from "
+     << timeSourceName(seq.timeSource()) << ")\n";
   if (bounds.valid()) {
-    os << "bounds (m)       min [" << bounds.min.x() << ", " << bounds.min.y() << ", " << bounds.min.z() << "]\n"
-       << "                 max [" << bounds.max.x() << ", " << bounds.max.y() << ", " << bounds.max.z() << "]\n"
-       << "extent (m)       " << bounds.size().x() << " x " << bounds.size().y() << " x " << bounds.size().z() << "\n";
+    os << "bounds (m)       min [" << bounds.min.x() << ", " << bounds.min.y() << ", "
+       << bounds.min.z() << "]\n"
+       << "                 max [" << bounds.max.x() << ", " << bounds.max.y() << ", "
+       << bounds.max.z() << "]\n"
+       << "extent (m)       " << bounds.size().x() << " x " << bounds.size().y() << " x "
+       << bounds.size().z() << "\n";
   } else {
     os << "bounds (m)       none (no points)\n";
   }
-  if (seq.mission()) os << "ground truth     " << (seq.mission()->hasTruth() ? "yes (truth/)" : "no") << "\n";
+  if (seq.mission())
+    os << "ground truth     " << (seq.mission()->hasTruth() ? "yes (truth/)" : "no") << "\n";
   std::cout << os.str();
   return wl::cli::kOk;
 }
@@ -136,7 +152,8 @@ const bool registered = wl::cli::registerCommand(
     {"info", "What a mission, scan folder or cloud file holds (scans, points, duration, extent)",
      [](CLI::App& sub) -> wl::cli::Runner {
        auto opt = std::make_shared<Options>();
-       sub.add_option("input", opt->input, "Mission directory, folder of scans (.pcd .ply .bin) or one cloud file")
+       sub.add_option("input", opt->input,
+                      "Mission directory, folder of scans (.pcd .ply .bin) or one cloud file")
            ->required();
        sub.add_flag("--json", opt->json, "Print one JSON object instead of text");
        sub.add_option("--sample", opt->sample,

@@ -64,23 +64,29 @@ int run(const Options& o) {
   if (!o.viewpoint.empty()) {
     std::istringstream in(o.viewpoint);
     Eigen::Vector3d v;
-    if (!(in >> v.x() >> v.y() >> v.z())) throw wl::UsageError("--viewpoint expects \"x y z\" in metres");
+    if (!(in >> v.x() >> v.y() >> v.z()))
+      throw wl::UsageError("--viewpoint expects \"x y z\" in metres");
     p.viewpoint = v;
   }
   bool obj = false, stl = false;
   for (const auto& e : o.exports) {
-    if (e == "obj") obj = true;
-    else if (e == "stl") stl = true;
-    else if (e != "ply") throw wl::UsageError("--export takes obj, stl (or ply), not '" + e + "'");
+    if (e == "obj")
+      obj = true;
+    else if (e == "stl")
+      stl = true;
+    else if (e != "ply")
+      throw wl::UsageError("--export takes obj, stl (or ply), not '" + e + "'");
   }
   std::optional<tbb::global_control> threads;
-  if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
+  if (o.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(o.threads));
 
   const wl::PointCloud cloud = wl::readCloud(o.input);
   if (cloud.empty()) throw wl::InputError(o.input, "the cloud has no points");
   auto& progress = wl::cli::progress();
   // What the mesher's libraries print goes to MESH.third_party.log (only when they do).
-  const std::filesystem::path third_party_log = std::filesystem::path(o.out).replace_extension(".third_party.log");
+  const std::filesystem::path third_party_log =
+      std::filesystem::path(o.out).replace_extension(".third_party.log");
   std::filesystem::remove(third_party_log);
   const wl::ThirdPartyLogScope log_scope(third_party_log);
   const wl::MeshResult r = wl::meshCloud(cloud, p, progress);
@@ -102,7 +108,8 @@ int run(const Options& o) {
     wl::writeStlMesh(written.back(), r.mesh);
   }
   std::cout << "mesher " << wl::mesherName(p.mesher) << ": " << r.input_points << " points -> "
-            << r.mesh.vertexCount() << " vertices, " << r.mesh.faceCount() << " faces in " << r.wall_s << " s";
+            << r.mesh.vertexCount() << " vertices, " << r.mesh.faceCount() << " faces in "
+            << r.wall_s << " s";
   if (!r.radii_m.empty()) {
     std::cout << " (radii";
     for (double x : r.radii_m) std::cout << ' ' << x;
@@ -115,39 +122,49 @@ int run(const Options& o) {
   return wl::cli::kOk;
 }
 
-const bool registered = wl::cli::registerCommand({
-    "mesh", "Mesh any cloud (ball pivoting or screened Poisson), the pipeline's own code",
-    [](CLI::App& sub) -> wl::cli::Runner {
-      auto o = std::make_shared<Options>();
-      sub.add_option("cloud", o->input, "input cloud (.ply, .pcd or KITTI .bin)")->required();
-      sub.add_option("--out", o->out, "output mesh (binary PLY)")->required();
-      sub.add_option("--mesher", o->mesher, "bpa (ball pivoting) or poisson")
-          ->check(CLI::IsMember({"bpa", "poisson"}));
-      // Flags named after the parameter table's keys; the older names are aliases.
-      sub.add_option("--bpa-radii-m,--radius", o->radii,
-                     "ball radii in metres (several allowed; default: 1, 2, 4 x twice the point spacing; "
-                     "alias --radius)")
-          ->check(CLI::PositiveNumber);
-      sub.add_option("--poisson-depth,--depth", o->depth, "Poisson octree depth (alias --depth)")
-          ->check(CLI::Range(1, 16))->capture_default_str();
-      sub.add_option("--poisson-point-weight,--point-weight", o->point_weight,
-                     "Poisson screening weight (alias --point-weight)")
-          ->check(CLI::NonNegativeNumber)->capture_default_str();
-      sub.add_option("--poisson-trim-distance-m,--trim-distance", o->trim_distance,
-                     "Poisson: drop vertices farther than this from the points (m; 0 = automatic: 2 leaf "
-                     "cells, the default; inf = no distance trimming; alias --trim-distance)")
-          ->check(nonNegativeOrInf());
-      sub.add_option("--poisson-trim-quantile,--trim-quantile", o->trim_quantile,
-                     "Poisson: drop this share of lowest-density vertices (default 0; alias --trim-quantile)")
-          ->check(CLI::Range(0.0, 1.0));
-      sub.add_option("--export", o->exports, "also write obj and/or stl next to --out")->delimiter(',');
-      sub.add_option("--viewpoint", o->viewpoint, "orient estimated normals toward \"x y z\"");
-      sub.add_option("--normal-neighbours,--k", o->k, "neighbours for normal estimation (alias --k)")
-          ->check(CLI::Range(3, 200))->capture_default_str();
-      sub.add_flag("--reestimate-normals", o->reestimate, "ignore the cloud's normals");
-      sub.add_option("--min-component-faces", o->min_component_faces, "drop smaller connected components");
-      sub.add_option("--threads", o->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-      return [o] { return run(*o); };
-    }});
+const bool registered = wl::cli::registerCommand(
+    {"mesh", "Mesh any cloud (ball pivoting or screened Poisson), the pipeline's own code",
+     [](CLI::App& sub) -> wl::cli::Runner {
+       auto o = std::make_shared<Options>();
+       sub.add_option("cloud", o->input, "input cloud (.ply, .pcd or KITTI .bin)")->required();
+       sub.add_option("--out", o->out, "output mesh (binary PLY)")->required();
+       sub.add_option("--mesher", o->mesher, "bpa (ball pivoting) or poisson")
+           ->check(CLI::IsMember({"bpa", "poisson"}));
+       // Flags named after the parameter table's keys; the older names are aliases.
+       sub.add_option(
+              "--bpa-radii-m,--radius", o->radii,
+              "ball radii in metres (several allowed; default: 1, 2, 4 x twice the point spacing; "
+              "alias --radius)")
+           ->check(CLI::PositiveNumber);
+       sub.add_option("--poisson-depth,--depth", o->depth, "Poisson octree depth (alias --depth)")
+           ->check(CLI::Range(1, 16))
+           ->capture_default_str();
+       sub.add_option("--poisson-point-weight,--point-weight", o->point_weight,
+                      "Poisson screening weight (alias --point-weight)")
+           ->check(CLI::NonNegativeNumber)
+           ->capture_default_str();
+       sub.add_option(
+              "--poisson-trim-distance-m,--trim-distance", o->trim_distance,
+              "Poisson: drop vertices farther than this from the points (m; 0 = automatic: 2 leaf "
+              "cells, the default; inf = no distance trimming; alias --trim-distance)")
+           ->check(nonNegativeOrInf());
+       sub.add_option("--poisson-trim-quantile,--trim-quantile", o->trim_quantile,
+                      "Poisson: drop this share of lowest-density vertices (default 0; alias "
+                      "--trim-quantile)")
+           ->check(CLI::Range(0.0, 1.0));
+       sub.add_option("--export", o->exports, "also write obj and/or stl next to --out")
+           ->delimiter(',');
+       sub.add_option("--viewpoint", o->viewpoint, "orient estimated normals toward \"x y z\"");
+       sub.add_option("--normal-neighbours,--k", o->k,
+                      "neighbours for normal estimation (alias --k)")
+           ->check(CLI::Range(3, 200))
+           ->capture_default_str();
+       sub.add_flag("--reestimate-normals", o->reestimate, "ignore the cloud's normals");
+       sub.add_option("--min-component-faces", o->min_component_faces,
+                      "drop smaller connected components");
+       sub.add_option("--threads", o->threads, "worker threads (default: all cores)")
+           ->check(CLI::NonNegativeNumber);
+       return [o] { return run(*o); };
+     }});
 
 }  // namespace

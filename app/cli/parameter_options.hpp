@@ -46,8 +46,8 @@ inline std::string optionNames(const ParamSpec& s) {
 }
 
 // Adds one option per table row except those in `skip`.
-inline std::shared_ptr<ParameterOptions> addParameterOptions(CLI::App& app,
-                                                             const std::set<std::string>& skip = {}) {
+inline std::shared_ptr<ParameterOptions> addParameterOptions(
+    CLI::App& app, const std::set<std::string>& skip = {}) {
   auto po = std::make_shared<ParameterOptions>();
   app.add_option("--config", po->config, "JSON file of parameters ({\"cell_size_m\": 0.3, ...})")
       ->group("Parameters");

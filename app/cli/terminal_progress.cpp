@@ -43,7 +43,8 @@ class TerminalSink {
       const int filled = static_cast<int>(fraction * width);
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.resize(width, '.');
-      std::fprintf(stderr, "\r\033[K%-14s [%s] %3d%% %s", stage.c_str(), bar.c_str(), pct, msg.c_str());
+      std::fprintf(stderr, "\r\033[K%-14s [%s] %3d%% %s", stage.c_str(), bar.c_str(), pct,
+                   msg.c_str());
       if (fraction >= 1.0) std::fputc('\n', stderr);
     } else {
       std::fprintf(stderr, "%s: %d%% %s\n", stage.c_str(), pct, msg.c_str());
@@ -74,7 +75,8 @@ Progress& progress() {
   static Progress p = [] {
     Progress pr;
     auto sink = std::make_shared<TerminalSink>();
-    pr.setCallback([sink](const std::string& s, double f, const std::string& m) { (*sink)(s, f, m); });
+    pr.setCallback(
+        [sink](const std::string& s, double f, const std::string& m) { (*sink)(s, f, m); });
     return pr;
   }();
   static const bool installed = [] {

@@ -16,7 +16,10 @@ class ChangeValueCommand : public QUndoCommand {
  public:
   using Apply = std::function<void(const T&)>;
   ChangeValueCommand(ValueId id, const QString& text, T old_value, T new_value, Apply apply)
-      : QUndoCommand(text), id_(id), old_(std::move(old_value)), new_(std::move(new_value)),
+      : QUndoCommand(text),
+        id_(id),
+        old_(std::move(old_value)),
+        new_(std::move(new_value)),
         apply_(std::move(apply)) {}
 
   void redo() override { apply_(new_); }

@@ -1,8 +1,8 @@
 #include "app/gui/layers_panel.hpp"
 
 #include <QGridLayout>
-#include <QListWidgetItem>
 #include <QLabel>
+#include <QListWidgetItem>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -31,10 +31,12 @@ LayersPanel::LayersPanel(widgets::Layer* scan, ReconstructionLayers* layers, QWi
   slider_->setRange(0, kSliderSteps);
   slider_->setSingleStep(1);
   slider_->setPageStep(5);
-  slider_->setToolTip(tr("Occupied-probability threshold: voxels with P(occupied) at or above it are drawn. "
-                         "A display filter; the occupancy_threshold parameter decides what is exported."));
+  slider_->setToolTip(
+      tr("Occupied-probability threshold: voxels with P(occupied) at or above it are drawn. "
+         "A display filter; the occupancy_threshold parameter decides what is exported."));
   value_label_->setObjectName(QStringLiteral("occupancyThresholdValue"));
-  value_label_->setMinimumWidth(value_label_->fontMetrics().horizontalAdvance(QStringLiteral("0.00")) + 4);
+  value_label_->setMinimumWidth(
+      value_label_->fontMetrics().horizontalAdvance(QStringLiteral("0.00")) + 4);
   note_->setObjectName(QStringLiteral("occupancyNote"));
   note_->setWordWrap(true);
 
@@ -54,10 +56,12 @@ LayersPanel::LayersPanel(widgets::Layer* scan, ReconstructionLayers* layers, QWi
   list_->setLayers(all);
   connect(slider_, &QSlider::valueChanged, this, &LayersPanel::onSlider);
   connect(layers_, &ReconstructionLayers::shown, this, [this] {
-    if (const auto& r = layers_->result(); r && r->hasOccupancy()) setThreshold(r->occupancy_threshold);
+    if (const auto& r = layers_->result(); r && r->hasOccupancy())
+      setThreshold(r->occupancy_threshold);
     refreshDetails();
   });
-  for (widgets::Layer* l : all) connect(l, &widgets::Layer::changed, this, &LayersPanel::refreshDetails);
+  for (widgets::Layer* l : all)
+    connect(l, &widgets::Layer::changed, this, &LayersPanel::refreshDetails);
   setThreshold(layers_->threshold());
   refreshDetails();
 }
@@ -66,8 +70,10 @@ LayersPanel::~LayersPanel() = default;
 
 void LayersPanel::setThreshold(double p) {
   const int v = static_cast<int>(std::lround(p * kSliderSteps));
-  if (v == slider_->value()) onSlider(v);  // sync the layer even when the slider stays
-  else slider_->setValue(v);
+  if (v == slider_->value())
+    onSlider(v);  // sync the layer even when the slider stays
+  else
+    slider_->setValue(v);
 }
 
 double LayersPanel::threshold() const { return layers_->threshold(); }
@@ -101,7 +107,8 @@ bool LayersPanel::showOnly(const QStringList& keys, QString* unknown) {
   for (widgets::Layer* l : list_->layers()) {
     if (!l) continue;
     const bool wanted = keys.contains(l->objectName().remove(QStringLiteral("Layer")));
-    if (QListWidgetItem* item = list_->item(l)) item->setCheckState(wanted ? Qt::Checked : Qt::Unchecked);
+    if (QListWidgetItem* item = list_->item(l))
+      item->setCheckState(wanted ? Qt::Checked : Qt::Unchecked);
   }
   return true;
 }
@@ -109,7 +116,9 @@ bool LayersPanel::showOnly(const QStringList& keys, QString* unknown) {
 void LayersPanel::refreshDetails() {
   if (scan_) {
     auto* cloud = qobject_cast<widgets::CloudLayer*>(scan_);
-    list_->setDetail(scan_, cloud && cloud->pointCount() ? tr("%L1 points, raw").arg(cloud->pointCount()) : QString());
+    list_->setDetail(scan_, cloud && cloud->pointCount()
+                                ? tr("%L1 points, raw").arg(cloud->pointCount())
+                                : QString());
   }
   for (widgets::Layer* l : layers_->layers()) list_->setDetail(l, layers_->detail(l));
   const auto& r = layers_->result();
@@ -118,9 +127,10 @@ void LayersPanel::refreshDetails() {
   if (!occ) {
     note_->setText(r ? tr("No occupancy.ply in this result.") : QString());
   } else if (layers_->threshold() < r->occupancy_threshold - 1e-9) {
-    note_->setText(tr("occupancy.ply holds the voxels with P >= %1 only; lower the occupancy_threshold "
-                      "parameter and Reconstruct to see the others (only the export re-runs).")
-                       .arg(r->occupancy_threshold, 0, 'f', 2));
+    note_->setText(
+        tr("occupancy.ply holds the voxels with P >= %1 only; lower the occupancy_threshold "
+           "parameter and Reconstruct to see the others (only the export re-runs).")
+            .arg(r->occupancy_threshold, 0, 'f', 2));
   } else {
     note_->setText(tr("%L1 of %L2 voxels at P >= %3")
                        .arg(layers_->occupancyLayer()->shownVoxelCount())

@@ -87,9 +87,11 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open Mission or Scan Folder..."), this, &MainWindow::openFromDialog);
+  QAction* open =
+      file->addAction(tr("&Open Mission or Scan Folder..."), this, &MainWindow::openFromDialog);
   open->setShortcut(QKeySequence::Open);
-  file->addAction(tr("Open Reconstruction &Result Folder..."), this, &MainWindow::openResultFromDialog);
+  file->addAction(tr("Open Reconstruction &Result Folder..."), this,
+                  &MainWindow::openResultFromDialog);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -104,14 +106,17 @@ void MainWindow::buildActions() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset View"), viewport_, &widgets::Viewport::resetCamera);
-  QAction* next = view->addAction(tr("&Next Scan"), this, [this] { doc_->setCurrentScan(doc_->view().current_scan + 1); });
+  QAction* next = view->addAction(tr("&Next Scan"), this,
+                                  [this] { doc_->setCurrentScan(doc_->view().current_scan + 1); });
   next->setShortcut(QKeySequence(Qt::Key_PageDown));
-  QAction* prev = view->addAction(tr("&Previous Scan"), this, [this] { doc_->setCurrentScan(doc_->view().current_scan - 1); });
+  QAction* prev = view->addAction(tr("&Previous Scan"), this,
+                                  [this] { doc_->setCurrentScan(doc_->view().current_scan - 1); });
   prev->setShortcut(QKeySequence(Qt::Key_PageUp));
 
   QMenu* recon = menuBar()->addMenu(tr("&Reconstruction"));
   recon->addAction(recon_panel_->reconstructAction());
-  QAction* cancel = recon->addAction(tr("&Cancel Reconstruction"), recon_panel_, &ReconstructPanel::cancel);
+  QAction* cancel =
+      recon->addAction(tr("&Cancel Reconstruction"), recon_panel_, &ReconstructPanel::cancel);
   cancel->setShortcut(QKeySequence(Qt::Key_Escape));
   cancel->setEnabled(false);
   connect(recon_panel_, &ReconstructPanel::runningChanged, cancel, &QAction::setEnabled);
@@ -146,14 +151,14 @@ void MainWindow::buildDocks() {
     view->addAction(recon_dock_->toggleViewAction());
     view->addAction(layers_dock_->toggleViewAction());
   }
-  connect(recon_panel_, &ReconstructPanel::statusMessage, this, [this](const QString& m) {
-    statusBar()->showMessage(m, 10000);
-  });
-  connect(recon_panel_, &ReconstructPanel::resultReady, this, [this](std::shared_ptr<const ReconstructionResult> r) {
-    recon_error_.clear();
-    showReconstruction(std::move(r));
-    emit reconstructionEnded(true);
-  });
+  connect(recon_panel_, &ReconstructPanel::statusMessage, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(recon_panel_, &ReconstructPanel::resultReady, this,
+          [this](std::shared_ptr<const ReconstructionResult> r) {
+            recon_error_.clear();
+            showReconstruction(std::move(r));
+            emit reconstructionEnded(true);
+          });
   connect(recon_panel_->job(), &ReconstructJob::failed, this, [this](const QString& m) {
     recon_error_ = m;
     emit reconstructionEnded(false);
@@ -172,19 +177,24 @@ bool MainWindow::isReconstructing() const { return recon_panel_->isRunning(); }
 
 bool MainWindow::openResult(const std::filesystem::path& dir, QString* error) {
   try {
-    auto r = std::make_shared<ReconstructionResult>(loadReconstructionResult(dir, kDenseDisplayBudget, Progress::null()));
-    if (r->files.empty()) throw InputError(dir, "no reconstruction output (trajectory.tum, map.ply, dense.ply, ...) in this folder");
+    auto r = std::make_shared<ReconstructionResult>(
+        loadReconstructionResult(dir, kDenseDisplayBudget, Progress::null()));
+    if (r->files.empty())
+      throw InputError(
+          dir, "no reconstruction output (trajectory.tum, map.ply, dense.ply, ...) in this folder");
     showReconstruction(std::move(r));
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
-    statusBar()->showMessage(tr("Cannot open result %1: %2").arg(toQString(dir), QString::fromStdString(e.what())));
+    statusBar()->showMessage(
+        tr("Cannot open result %1: %2").arg(toQString(dir), QString::fromStdString(e.what())));
     return false;
   }
 }
 
 void MainWindow::openResultFromDialog() {
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Reconstruction Result Folder"));
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Open Reconstruction Result Folder"));
   if (dir.isEmpty()) return;
   QString error;
   if (!openResult(dir.toStdString(), &error))
@@ -233,7 +243,8 @@ void MainWindow::buildToolBars() {
   bar->addSeparator();
   accumulate_box_ = new QCheckBox(tr("All scans so far"), bar);
   accumulate_box_->setObjectName(QStringLiteral("accumulate"));
-  accumulate_box_->setToolTip(tr("Show scans 1..current merged (raw, unregistered) instead of the current scan only"));
+  accumulate_box_->setToolTip(
+      tr("Show scans 1..current merged (raw, unregistered) instead of the current scan only"));
   bar->addWidget(accumulate_box_);
 
   connect(colouring_box_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
@@ -242,7 +253,8 @@ void MainWindow::buildToolBars() {
   connect(colour_map_box_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
     doc_->setColourMap(static_cast<widgets::ColourMap>(colour_map_box_->itemData(i).toInt()));
   });
-  connect(point_size_box_, qOverload<double>(&QDoubleSpinBox::valueChanged), doc_, &ProjectDocument::setPointSize);
+  connect(point_size_box_, qOverload<double>(&QDoubleSpinBox::valueChanged), doc_,
+          &ProjectDocument::setPointSize);
   connect(accumulate_box_, &QCheckBox::toggled, doc_, &ProjectDocument::setAccumulate);
 }
 
@@ -255,7 +267,8 @@ bool MainWindow::openInput(const std::filesystem::path& input, QString* error, i
     doc_->open(input, first_scan);
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
-    statusBar()->showMessage(tr("Cannot open %1: %2").arg(toQString(input), QString::fromStdString(e.what())));
+    statusBar()->showMessage(
+        tr("Cannot open %1: %2").arg(toQString(input), QString::fromStdString(e.what())));
     return false;
   }
   scan_panel_->setScanCount(static_cast<int>(doc_->scanCount()));
@@ -263,14 +276,17 @@ bool MainWindow::openInput(const std::filesystem::path& input, QString* error, i
   cloud_->setVisible(true);
   recon_panel_->setInput(doc_->inputPath());
   QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));
-  setWindowTitle(tr("%1[*] - Waterline").arg(toQString(input.filename().empty() ? input.parent_path().filename() : input.filename())));
+  setWindowTitle(tr("%1[*] - Waterline")
+                     .arg(toQString(input.filename().empty() ? input.parent_path().filename()
+                                                             : input.filename())));
   showCurrentScan();
   return load_error_.isEmpty();
 }
 
 void MainWindow::openFromDialog() {
   const QString start = QSettings().value(QStringLiteral("paths/lastInput")).toString();
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open Mission or Scan Folder"), start);
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Open Mission or Scan Folder"), start);
   if (dir.isEmpty()) return;
   QString error;
   if (!openInput(dir.toStdString(), &error))
@@ -282,7 +298,8 @@ void MainWindow::showCurrentScan() {
   const auto& view = doc_->view();
   const auto index = static_cast<std::size_t>(view.current_scan);
   const ScanSequence& seq = doc_->sequence();
-  scan_panel_->setCurrent(view.current_scan, seq.timestamp(index), toQString(seq.file(index).filename()));
+  scan_panel_->setCurrent(view.current_scan, seq.timestamp(index),
+                          toQString(seq.file(index).filename()));
   cloud_->setColouring(view.colouring);
   cloud_->setColourMap(view.colour_map);
   cloud_->setPointSize(view.point_size_px);
@@ -291,8 +308,11 @@ void MainWindow::showCurrentScan() {
     cloud_->setCloud(*shown.cloud);
     load_error_.clear();
     QString text = tr("%L1 points").arg(shown.cloud->size());
-    if (view.accumulate) text += tr(" from %n scan(s)", nullptr, static_cast<int>(shown.scans_merged));
-    if (shown.scans_skipped) text += tr(", %n scan(s) over the memory budget not shown", nullptr, static_cast<int>(shown.scans_skipped));
+    if (view.accumulate)
+      text += tr(" from %n scan(s)", nullptr, static_cast<int>(shown.scans_merged));
+    if (shown.scans_skipped)
+      text += tr(", %n scan(s) over the memory budget not shown", nullptr,
+                 static_cast<int>(shown.scans_skipped));
     if (view.colouring == widgets::CloudColouring::Intensity && !cloud_->hasIntensity())
       text += tr(" (no intensity in this scan)");
     points_label_->setText(text);
@@ -310,7 +330,8 @@ void MainWindow::showCurrentScan() {
 
 void MainWindow::syncControls() {
   const auto& view = doc_->view();
-  const QSignalBlocker b1(colouring_box_), b2(colour_map_box_), b3(point_size_box_), b4(accumulate_box_);
+  const QSignalBlocker b1(colouring_box_), b2(colour_map_box_), b3(point_size_box_),
+      b4(accumulate_box_);
   colouring_box_->setCurrentIndex(colouring_box_->findData(static_cast<int>(view.colouring)));
   colour_map_box_->setCurrentIndex(colour_map_box_->findData(static_cast<int>(view.colour_map)));
   point_size_box_->setValue(view.point_size_px);
@@ -318,7 +339,10 @@ void MainWindow::syncControls() {
 }
 
 void MainWindow::showPicked(const QVector3D& p) {
-  pick_label_->setText(tr("picked (%1, %2, %3) m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3));
+  pick_label_->setText(tr("picked (%1, %2, %3) m")
+                           .arg(p.x(), 0, 'f', 3)
+                           .arg(p.y(), 0, 'f', 3)
+                           .arg(p.z(), 0, 'f', 3));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -90,7 +90,6 @@ class MainWindow : public QMainWindow {
   void reconstructionEnded(bool ok);
 
  private:
-
   ProjectDocument* doc_;
   widgets::Viewport* viewport_;
   widgets::CloudLayer* cloud_;

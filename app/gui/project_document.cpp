@@ -17,7 +17,8 @@ void ProjectDocument::open(const std::filesystem::path& input, int first_scan) {
   ScanSequence seq = ScanSequence::open(input);  // throws before anything changes
   sequence_ = std::move(seq);
   input_ = input;
-  view_.current_scan = sequence_->empty() ? 0 : std::clamp(first_scan, 0, static_cast<int>(sequence_->size()) - 1);
+  view_.current_scan =
+      sequence_->empty() ? 0 : std::clamp(first_scan, 0, static_cast<int>(sequence_->size()) - 1);
   undo_.clear();
   emit inputChanged();
   emit currentScanChanged(view_.current_scan);
@@ -35,16 +36,18 @@ void ProjectDocument::change(int id, const QString& text, T ViewParameters::*fie
 }
 
 void ProjectDocument::setPointSize(double px) {
-  change(static_cast<int>(ValueId::PointSize), tr("Change point size"), &ViewParameters::point_size_px,
-         std::clamp(px, 1.0, 20.0));
+  change(static_cast<int>(ValueId::PointSize), tr("Change point size"),
+         &ViewParameters::point_size_px, std::clamp(px, 1.0, 20.0));
 }
 
 void ProjectDocument::setColouring(widgets::CloudColouring c) {
-  change(static_cast<int>(ValueId::Colouring), tr("Change colouring"), &ViewParameters::colouring, c);
+  change(static_cast<int>(ValueId::Colouring), tr("Change colouring"), &ViewParameters::colouring,
+         c);
 }
 
 void ProjectDocument::setColourMap(widgets::ColourMap m) {
-  change(static_cast<int>(ValueId::ColourMap), tr("Change colour map"), &ViewParameters::colour_map, m);
+  change(static_cast<int>(ValueId::ColourMap), tr("Change colour map"), &ViewParameters::colour_map,
+         m);
 }
 
 void ProjectDocument::setAccumulate(bool on) {

@@ -1,8 +1,8 @@
 #pragma once
 // The open project: its input (a mission or scan folder) and the view parameters, edited
-// only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit 10). The
-// document is modified while the stack is away from its clean index. Results and
-// pipeline parameters join here as the reconstruction issues land.
+// only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit
+// 10). The document is modified while the stack is away from its clean index. Results and pipeline
+// parameters join here as the reconstruction issues land.
 #include <QObject>
 #include <QUndoStack>
 #include <filesystem>
@@ -43,7 +43,7 @@ class ProjectDocument : public QObject {
 
  signals:
   void inputChanged();
-  void viewChanged();         // any view parameter
+  void viewChanged();  // any view parameter
   void currentScanChanged(int index);
   void modifiedChanged(bool modified);
 

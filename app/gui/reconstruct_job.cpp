@@ -53,7 +53,8 @@ fs::path ReconstructJob::defaultOutputDir(const fs::path& input) {
   const fs::path abs = fs::absolute(input).lexically_normal();
   std::string name = abs.filename().string();
   if (name.empty()) name = abs.parent_path().filename().string();
-  return demo::cacheDir() / "gui-results" / (name + "-" + hex64(fnv1a64(abs.string())).substr(0, 8));
+  return demo::cacheDir() / "gui-results" /
+         (name + "-" + hex64(fnv1a64(abs.string())).substr(0, 8));
 }
 
 bool ReconstructJob::start(ReconstructRequest request) {
@@ -63,16 +64,21 @@ bool ReconstructJob::start(ReconstructRequest request) {
   const std::vector<std::string> plan = plannedStages(request);
   auto last_emit = std::make_shared<double>(0.0);
   // Runs on the worker: throttled to ~20 updates a second, queued to the GUI thread.
-  progress_->setCallback([this, plan, last_emit](const std::string& stage, double f, const std::string& msg) {
+  progress_->setCallback([this, plan, last_emit](const std::string& stage, double f,
+                                                 const std::string& msg) {
     auto it = std::find(plan.begin(), plan.end(), stage);
     const double index = it == plan.end() ? 0.0 : static_cast<double>(it - plan.begin());
-    const double overall = std::clamp((index + std::clamp(f, 0.0, 1.0)) / static_cast<double>(plan.size()), 0.0, 1.0);
+    const double overall =
+        std::clamp((index + std::clamp(f, 0.0, 1.0)) / static_cast<double>(plan.size()), 0.0, 1.0);
     const double t = nowS();
     if (t - *last_emit < 0.05 && f > 0.0 && f < 1.0) return;
     *last_emit = t;
-    QMetaObject::invokeMethod(this, [this, overall, s = QString::fromStdString(stage), m = QString::fromStdString(msg)] {
-      emit progressChanged(overall, s, m);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this, overall, s = QString::fromStdString(stage), m = QString::fromStdString(msg)] {
+          emit progressChanged(overall, s, m);
+        },
+        Qt::QueuedConnection);
   });
 
   auto progress = progress_;
@@ -82,14 +88,16 @@ bool ReconstructJob::start(ReconstructRequest request) {
       Progress& pr = *progress;
       if (request.demo && request.input.empty()) request.input = demo::ensureMission(pr);
       if (request.out_dir.empty())
-        request.out_dir = request.demo ? demo::resultDir() : ReconstructJob::defaultOutputDir(request.input);
+        request.out_dir =
+            request.demo ? demo::resultDir() : ReconstructJob::defaultOutputDir(request.input);
       ReconstructOptions o;
       o.input = request.input;
       o.out_dir = request.out_dir;
       o.mode = request.mode;
       o.params = request.params;
       const ReconstructResult run = Pipeline().run(o, pr);
-      auto r = std::make_shared<ReconstructionResult>(loadReconstructionResult(o.out_dir, request.dense_budget, pr));
+      auto r = std::make_shared<ReconstructionResult>(
+          loadReconstructionResult(o.out_dir, request.dense_budget, pr));
       r->input = o.input;
       r->stages = run.stages;
       outcome->result = std::move(r);
@@ -121,9 +129,12 @@ void ReconstructJob::onWorkerDone() {
   thread_ = nullptr;
   const auto outcome = outcome_;
   emit runningChanged(false);
-  if (outcome->cancelled) emit cancelled();
-  else if (outcome->result) emit finished(outcome->result);
-  else emit failed(outcome->error);
+  if (outcome->cancelled)
+    emit cancelled();
+  else if (outcome->result)
+    emit finished(outcome->result);
+  else
+    emit failed(outcome->error);
 }
 
 }  // namespace wl::gui

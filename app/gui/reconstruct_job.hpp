@@ -28,11 +28,12 @@ class Progress;
 namespace wl::gui {
 
 struct ReconstructRequest {
-  std::filesystem::path input;    // mission or scan folder; may be empty with demo = true
-  std::filesystem::path out_dir;  // empty: demo::resultDir() for the demo, else defaultOutputDir(input)
+  std::filesystem::path input;  // mission or scan folder; may be empty with demo = true
+  std::filesystem::path
+      out_dir;  // empty: demo::resultDir() for the demo, else defaultOutputDir(input)
   ParameterSet params;
   ReconstructMode mode = ReconstructMode::Offline;
-  bool demo = false;              // the demo mission (simulated first when input is empty)
+  bool demo = false;  // the demo mission (simulated first when input is empty)
   std::size_t dense_budget = kDenseDisplayBudget;  // dense points kept for display
 };
 

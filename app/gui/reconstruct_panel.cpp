@@ -25,8 +25,9 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
   params_->setObjectName(QStringLiteral("parameterPanel"));
   reconstruct_action_->setObjectName(QStringLiteral("reconstructAction"));
   reconstruct_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-  reconstruct_action_->setToolTip(tr("Run the reconstruction with these parameters in the background "
-                                     "(only the stages a changed parameter made stale run again)"));
+  reconstruct_action_->setToolTip(
+      tr("Run the reconstruction with these parameters in the background "
+         "(only the stages a changed parameter made stale run again)"));
   run_button_->setObjectName(QStringLiteral("reconstructButton"));
   run_button_->setToolTip(reconstruct_action_->toolTip());
   cancel_button_->setObjectName(QStringLiteral("cancelButton"));
@@ -64,12 +65,13 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
     syncEnabled();
     emit runningChanged(running);
   });
-  connect(job_, &ReconstructJob::finished, this, [this](std::shared_ptr<const ReconstructionResult> r) {
-    progress_->setValue(progress_->maximum());
-    status_->setText(summaryText(*r));
-    emit statusMessage(tr("Reconstruction done: %1").arg(summaryText(*r)));
-    emit resultReady(std::move(r));
-  });
+  connect(job_, &ReconstructJob::finished, this,
+          [this](std::shared_ptr<const ReconstructionResult> r) {
+            progress_->setValue(progress_->maximum());
+            status_->setText(summaryText(*r));
+            emit statusMessage(tr("Reconstruction done: %1").arg(summaryText(*r)));
+            emit resultReady(std::move(r));
+          });
   connect(job_, &ReconstructJob::failed, this, [this](const QString& message) {
     progress_->setValue(0);
     status_->setText(tr("Failed: %1").arg(message));

@@ -53,21 +53,25 @@ void ReconstructionLayers::show(std::shared_ptr<const ReconstructionResult> r) {
   trajectory_->setTrajectory(result_->trajectoryWithRejected(&marked), marked);
   trajectory_->setLostIntervals(result_->lost_intervals);
   if (result_->hasOccupancy() && result_->voxel_size_m > 0)
-    occupancy_->setVoxels(result_->occupancy_centres, result_->occupancy_probability, result_->voxel_size_m);
+    occupancy_->setVoxels(result_->occupancy_centres, result_->occupancy_probability,
+                          result_->voxel_size_m);
   else
     occupancy_->setVoxels(PointCloud{}, {}, 1.0);
-  if (result_->mesh) mesh_->setMesh(*result_->mesh);
-  else mesh_->setMesh(TriangleMesh{});
+  if (result_->mesh)
+    mesh_->setMesh(*result_->mesh);
+  else
+    mesh_->setMesh(TriangleMesh{});
   if (!defaults_applied_) {
     // First result of an input: the trajectory and the most finished product (mesh, else
     // occupancy, else dense cloud, else map); the others one click away in the list. Later
     // results keep the user's choice.
-    widgets::Layer* best = mesh_->bounds() ? static_cast<widgets::Layer*>(mesh_)
+    widgets::Layer* best = mesh_->bounds()        ? static_cast<widgets::Layer*>(mesh_)
                            : occupancy_->bounds() ? static_cast<widgets::Layer*>(occupancy_)
-                           : dense_->bounds() ? static_cast<widgets::Layer*>(dense_)
-                                              : static_cast<widgets::Layer*>(map_);
-    for (widgets::Layer* l : {static_cast<widgets::Layer*>(map_), static_cast<widgets::Layer*>(dense_),
-                              static_cast<widgets::Layer*>(occupancy_), static_cast<widgets::Layer*>(mesh_)})
+                           : dense_->bounds()     ? static_cast<widgets::Layer*>(dense_)
+                                                  : static_cast<widgets::Layer*>(map_);
+    for (widgets::Layer* l :
+         {static_cast<widgets::Layer*>(map_), static_cast<widgets::Layer*>(dense_),
+          static_cast<widgets::Layer*>(occupancy_), static_cast<widgets::Layer*>(mesh_)})
       l->setVisible(l == best);
     trajectory_->setVisible(true);
     defaults_applied_ = true;
@@ -99,12 +103,13 @@ QString ReconstructionLayers::detail(widgets::Layer* layer) const {
     return tr("%L1 points").arg(dense_->pointCount());
   }
   if (layer == trajectory_)
-    return trajectory_->lostCount() == 0
-               ? tr("%L1 poses, %L2 rejected").arg(result_->trajectory.size()).arg(trajectory_->rejectedCount())
-               : tr("%L1 poses, %L2 rejected, track lost %L3 time(s)")
-                     .arg(result_->trajectory.size())
-                     .arg(trajectory_->rejectedCount())
-                     .arg(trajectory_->lostCount());
+    return trajectory_->lostCount() == 0 ? tr("%L1 poses, %L2 rejected")
+                                               .arg(result_->trajectory.size())
+                                               .arg(trajectory_->rejectedCount())
+                                         : tr("%L1 poses, %L2 rejected, track lost %L3 time(s)")
+                                               .arg(result_->trajectory.size())
+                                               .arg(trajectory_->rejectedCount())
+                                               .arg(trajectory_->lostCount());
   if (layer == occupancy_)
     return tr("%L1 of %L2 voxels").arg(occupancy_->shownVoxelCount()).arg(occupancy_->voxelCount());
   if (layer == mesh_) return tr("%L1 faces").arg(mesh_->faceCount());

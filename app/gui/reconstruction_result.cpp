@@ -20,7 +20,8 @@ using nlohmann::json;
 namespace {
 
 double parameterFrom(const json& report, const std::string& key) {
-  if (report.contains("parameters") && report["parameters"].contains(key) && report["parameters"][key].is_number())
+  if (report.contains("parameters") && report["parameters"].contains(key) &&
+      report["parameters"][key].is_number())
     return report["parameters"][key].get<double>();
   return parameterSpec(key).default_value.get<double>();
 }
@@ -64,7 +65,8 @@ PointCloud strideSubsample(const PointCloud& c, std::size_t budget) {
   return out;
 }
 
-ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t dense_budget, Progress& progress) {
+ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t dense_budget,
+                                              Progress& progress) {
   ReconstructionResult r;
   r.out_dir = dir;
   constexpr std::uint64_t kSteps = 6;
@@ -73,15 +75,16 @@ ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t d
   if (fs::exists(dir / "report.json")) {
     r.report = readJsonFile(dir / "report.json");
     r.files.push_back("report.json");
-    if (r.report.contains("input") && r.report["input"].is_string()) r.input = r.report["input"].get<std::string>();
+    if (r.report.contains("input") && r.report["input"].is_string())
+      r.input = r.report["input"].get<std::string>();
     r.rejected = rejectedScans(r.report, dir / "report.json");
     if (r.report.contains("track") && r.report["track"].is_object()) {
       const json& t = r.report["track"];
       r.tracked_pct = t.value("tracked_pct", 100.0);
       if (t.contains("lost_intervals") && t["lost_intervals"].is_array())
         for (const auto& l : t["lost_intervals"])
-          if (l.is_object() && l.contains("start_s") && l.contains("end_s") && l["start_s"].is_number() &&
-              l["end_s"].is_number())
+          if (l.is_object() && l.contains("start_s") && l.contains("end_s") &&
+              l["start_s"].is_number() && l["end_s"].is_number())
             r.lost_intervals.emplace_back(l["start_s"].get<double>(), l["end_s"].get<double>());
     }
   }
@@ -92,9 +95,11 @@ ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t d
   if (fs::exists(dir / "trajectory.tum")) {
     r.trajectory = readTum(dir / "trajectory.tum");
     r.files.push_back("trajectory.tum");
-    std::sort(r.trajectory.begin(), r.trajectory.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+    std::sort(r.trajectory.begin(), r.trajectory.end(),
+              [](const auto& a, const auto& b) { return a.t < b.t; });
     if (!r.trajectory.empty())
-      for (const auto& s : r.rejected) r.rejected_poses.push_back({s.t, interpolate(r.trajectory, s.t)});
+      for (const auto& s : r.rejected)
+        r.rejected_poses.push_back({s.t, interpolate(r.trajectory, s.t)});
   }
   progress.update(2, kSteps, "map.ply");
   if (fs::exists(dir / "map.ply")) {
@@ -129,7 +134,8 @@ Trajectory ReconstructionResult::trajectoryWithRejected(std::vector<std::size_t>
   all.insert(all.end(), rejected_poses.begin(), rejected_poses.end());
   std::vector<std::size_t> order(all.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a].t < all[b].t; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return all[a].t < all[b].t; });
   Trajectory out;
   if (marked) marked->clear();
   for (std::size_t i : order) {
@@ -140,20 +146,26 @@ Trajectory ReconstructionResult::trajectoryWithRejected(std::vector<std::size_t>
 }
 
 bool ReconstructionResult::ran(const std::string& stage) const {
-  return std::any_of(stages.begin(), stages.end(), [&](const StageRecord& s) { return s.name == stage && !s.cached; });
+  return std::any_of(stages.begin(), stages.end(),
+                     [&](const StageRecord& s) { return s.name == stage && !s.cached; });
 }
 
 bool ReconstructionResult::cached(const std::string& stage) const {
-  return std::any_of(stages.begin(), stages.end(), [&](const StageRecord& s) { return s.name == stage && s.cached; });
+  return std::any_of(stages.begin(), stages.end(),
+                     [&](const StageRecord& s) { return s.name == stage && s.cached; });
 }
 
 QString summaryText(const ReconstructionResult& r) {
-  const auto tr = [](const char* s) { return QCoreApplication::translate("ReconstructionResult", s); };
+  const auto tr = [](const char* s) {
+    return QCoreApplication::translate("ReconstructionResult", s);
+  };
   QStringList parts;
   parts << tr("%1 poses").arg(r.trajectory.size());
   parts << tr("%1 rejected").arg(r.rejected.size());
   if (!r.lost_intervals.empty())
-    parts << tr("track lost %1 time(s), %2 % tracked").arg(r.lost_intervals.size()).arg(r.tracked_pct, 0, 'f', 1);
+    parts << tr("track lost %1 time(s), %2 % tracked")
+                 .arg(r.lost_intervals.size())
+                 .arg(r.tracked_pct, 0, 'f', 1);
   if (!r.map.empty()) parts << tr("map %1 points").arg(count(r.map.size()));
   if (r.dense_points_in_file) {
     QString d = tr("dense %1 points").arg(count(r.dense_points_in_file));

@@ -37,18 +37,18 @@ struct ReconstructionResult {
   // report.json track: the tracked share of the mission and the intervals lost.
   double tracked_pct = 100.0;
   std::vector<std::pair<double, double>> lost_intervals;
-  Trajectory rejected_poses;           // where they were: the trajectory interpolated at their t
-  PointCloud map;                      // map.ply (Algorithm 1)
-  PointCloud dense;                    // dense.ply, every k-th point when over the display budget
+  Trajectory rejected_poses;  // where they were: the trajectory interpolated at their t
+  PointCloud map;             // map.ply (Algorithm 1)
+  PointCloud dense;           // dense.ply, every k-th point when over the display budget
   std::size_t dense_points_in_file = 0;
-  PointCloud occupancy_centres;        // occupancy.ply
+  PointCloud occupancy_centres;  // occupancy.ply
   std::vector<float> occupancy_probability;
-  double voxel_size_m = 0;             // report.json parameters.voxel_m
-  double occupancy_threshold = 0.5;    // report.json parameters.occupancy_threshold
-  std::optional<TriangleMesh> mesh;    // mesh.ply
-  std::vector<StageRecord> stages;     // the pipeline's stages of this run (cached = re-used)
-  nlohmann::json report;               // report.json
-  std::vector<std::string> files;      // output files found and loaded
+  double voxel_size_m = 0;           // report.json parameters.voxel_m
+  double occupancy_threshold = 0.5;  // report.json parameters.occupancy_threshold
+  std::optional<TriangleMesh> mesh;  // mesh.ply
+  std::vector<StageRecord> stages;   // the pipeline's stages of this run (cached = re-used)
+  nlohmann::json report;             // report.json
+  std::vector<std::string> files;    // output files found and loaded
 
   // trajectory and rejected_poses merged in time order; *marked = indices of the rejected.
   Trajectory trajectoryWithRejected(std::vector<std::size_t>* marked) const;

@@ -34,14 +34,19 @@ bool isResultFolder(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) return false;
   if (isFile(dir / "report.json")) return true;
   if (isFile(dir / "mission.json")) return false;
-  return isFile(dir / "trajectory.tum") || isFile(dir / "occupancy.ply") || isFile(dir / "mesh.ply");
+  return isFile(dir / "trajectory.tum") || isFile(dir / "occupancy.ply") ||
+         isFile(dir / "mesh.ply");
 }
 
 QString parseLayerList(const QString& csv, QStringList* keys) {
   QStringList out;
   for (const QString& part : csv.split(QLatin1Char(','))) {
     const QString k = part.trimmed().toLower();
-    if (k.isEmpty()) return QStringLiteral("--layers wants a comma list of layer names, e.g. occupancy,trajectory; got \"%1\"").arg(csv);
+    if (k.isEmpty())
+      return QStringLiteral(
+                 "--layers wants a comma list of layer names, e.g. occupancy,trajectory; got "
+                 "\"%1\"")
+          .arg(csv);
     if (!out.contains(k)) out << k;
   }
   if (keys) *keys = out;
@@ -52,17 +57,22 @@ QString parseThreshold(const QString& text, double* p) {
   bool ok = false;
   const double v = text.toDouble(&ok);
   if (!ok || !(v >= 0.0 && v <= 1.0))
-    return QStringLiteral("--occupancy-threshold wants a probability in [0, 1], not \"%1\"").arg(text);
+    return QStringLiteral("--occupancy-threshold wants a probability in [0, 1], not \"%1\"")
+        .arg(text);
   if (p) *p = v;
   return {};
 }
 
 QString parseViewPreset(const QString& text, widgets::ViewPreset* preset) {
   widgets::ViewPreset v;
-  if (text == QLatin1String("iso")) v = widgets::ViewPreset::Iso;
-  else if (text == QLatin1String("top")) v = widgets::ViewPreset::Top;
-  else if (text == QLatin1String("side")) v = widgets::ViewPreset::Side;
-  else return QStringLiteral("--view wants iso, top or side, not \"%1\"").arg(text);
+  if (text == QLatin1String("iso"))
+    v = widgets::ViewPreset::Iso;
+  else if (text == QLatin1String("top"))
+    v = widgets::ViewPreset::Top;
+  else if (text == QLatin1String("side"))
+    v = widgets::ViewPreset::Side;
+  else
+    return QStringLiteral("--view wants iso, top or side, not \"%1\"").arg(text);
   if (preset) *preset = v;
   return {};
 }
@@ -70,7 +80,8 @@ QString parseViewPreset(const QString& text, widgets::ViewPreset* preset) {
 ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& o) {
   LayersPanel* panel = window.layersPanel();
   // Every name listed and filled: the layers, else the error (option: "--layers").
-  auto check = [&](const QStringList& keys, const char* option, QList<widgets::Layer*>* out) -> ResultViewStatus {
+  auto check = [&](const QStringList& keys, const char* option,
+                   QList<widgets::Layer*>* out) -> ResultViewStatus {
     for (const QString& k : keys) {
       widgets::Layer* l = panel->layerForKey(k);
       if (!l)
@@ -78,7 +89,9 @@ ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& o)
                     .arg(QLatin1String(option), k, panel->layerKeys().join(QStringLiteral(", "))),
                 2};
       if (!l->bounds())
-        return {QStringLiteral("%1: layer %2 is empty here (no %3 in this result)").arg(QLatin1String(option), k, sourceFileOf(k)), 3};
+        return {QStringLiteral("%1: layer %2 is empty here (no %3 in this result)")
+                    .arg(QLatin1String(option), k, sourceFileOf(k)),
+                3};
       if (out) out->append(l);
     }
     return {};
@@ -87,7 +100,8 @@ ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& o)
   if (o.frame)
     if (ResultViewStatus st = check(*o.frame, "--frame", &framed); st.exit_code) return st;
   if (o.layers) {
-    if (ResultViewStatus st = check(*o.layers, "--layers", nullptr); st.exit_code == 2) return st;  // nothing changed
+    if (ResultViewStatus st = check(*o.layers, "--layers", nullptr); st.exit_code == 2)
+      return st;  // nothing changed
     panel->showOnly(*o.layers);
     if (ResultViewStatus st = check(*o.layers, "--layers", nullptr); st.exit_code) return st;
   }
@@ -98,8 +112,10 @@ ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& o)
     panel->setThreshold(*o.occupancy_threshold);  // the slider, as a drag would
   }
   if (o.z_down) window.viewport()->setZDown(true);
-  if (o.view) window.viewport()->setViewPreset(*o.view);
-  else if ((o.layers || o.z_down) && !o.frame) window.viewport()->resetCamera();  // frame what is now visible
+  if (o.view)
+    window.viewport()->setViewPreset(*o.view);
+  else if ((o.layers || o.z_down) && !o.frame)
+    window.viewport()->resetCamera();  // frame what is now visible
   if (o.frame) window.viewport()->frameLayers(framed);
   return {};
 }

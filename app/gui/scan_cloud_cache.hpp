@@ -13,7 +13,7 @@ namespace wl::gui {
 struct ScanCloud {
   const PointCloud* cloud = nullptr;  // owned by the cache, valid until the next call
   std::size_t scans_merged = 0;
-  std::size_t scans_skipped = 0;      // accumulation past max_points
+  std::size_t scans_skipped = 0;  // accumulation past max_points
 };
 
 class ScanCloudCache {

@@ -1,5 +1,7 @@
 #include "app/gui/screenshot.hpp"
 
+#include <vtkRenderer.h>
+
 #include <QColor>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -9,7 +11,6 @@
 #include <QWidget>
 #include <algorithm>
 #include <cstdlib>
-#include <vtkRenderer.h>
 
 #include "widgets/viewport.hpp"
 
@@ -17,13 +18,15 @@ namespace wl::gui {
 namespace {
 
 // Runs the event loop until the window is visible and the viewport painted min_frames.
-QString waitForFrames(QWidget* window, widgets::Viewport* viewport, int min_frames, int timeout_ms) {
+QString waitForFrames(QWidget* window, widgets::Viewport* viewport, int min_frames,
+                      int timeout_ms) {
   QElapsedTimer timer;
   timer.start();
   const int start = viewport->frameCount();
   viewport->update();
   while (viewport->frameCount() - start < min_frames || !window->isVisible()) {
-    if (timer.elapsed() > timeout_ms) return QStringLiteral("the viewport did not paint within %1 ms").arg(timeout_ms);
+    if (timer.elapsed() > timeout_ms)
+      return QStringLiteral("the viewport did not paint within %1 ms").arg(timeout_ms);
     QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     viewport->update();
     QThread::msleep(5);
@@ -35,30 +38,41 @@ QString waitForFrames(QWidget* window, widgets::Viewport* viewport, int min_fram
 QString savePng(const QImage& image, const QString& file) {
   if (image.isNull()) return QStringLiteral("grabbing the window gave an empty image");
   QSaveFile out(file);  // temporary file + rename: never a half-written PNG
-  if (!out.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write %1: %2").arg(file, out.errorString());
-  if (!image.save(&out, "PNG", 0)) return QStringLiteral("cannot encode PNG %1").arg(file);  // 0: smallest file
+  if (!out.open(QIODevice::WriteOnly))
+    return QStringLiteral("cannot write %1: %2").arg(file, out.errorString());
+  if (!image.save(&out, "PNG", 0))
+    return QStringLiteral("cannot encode PNG %1").arg(file);  // 0: smallest file
   if (!out.commit()) return QStringLiteral("cannot write %1: %2").arg(file, out.errorString());
   return {};
 }
 
-QColor toQColor(const double* rgb) { return QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2])); }
+QColor toQColor(const double* rgb) {
+  return QColor::fromRgbF(static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+                          static_cast<float>(rgb[2]));
+}
 
 }  // namespace
 
 QString saveWindowScreenshot(QWidget* window, widgets::Viewport* viewport, const QString& file,
                              int min_frames, int timeout_ms) {
-  if (QString err = waitForFrames(window, viewport, min_frames, timeout_ms); !err.isEmpty()) return err;
+  if (QString err = waitForFrames(window, viewport, min_frames, timeout_ms); !err.isEmpty())
+    return err;
   return savePng(window->grab().toImage(), file);
 }
 
 QString saveViewportScreenshot(QWidget* window, widgets::Viewport* viewport, const QString& file,
                                int margin_px, int min_frames, int timeout_ms) {
-  if (QString err = waitForFrames(window, viewport, min_frames, timeout_ms); !err.isEmpty()) return err;
+  if (QString err = waitForFrames(window, viewport, min_frames, timeout_ms); !err.isEmpty())
+    return err;
   const QImage frame = viewport->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   vtkRenderer* ren = viewport->renderer();
-  const QRect content = contentRect(frame, toQColor(ren->GetBackground()), toQColor(ren->GetBackground2()));
+  const QRect content =
+      contentRect(frame, toQColor(ren->GetBackground()), toQColor(ren->GetBackground2()));
   if (content.isEmpty()) return savePng(frame, file);  // nothing drawn: the whole view
-  return savePng(frame.copy(content.adjusted(-margin_px, -margin_px, margin_px, margin_px).intersected(frame.rect())), file);
+  return savePng(
+      frame.copy(
+          content.adjusted(-margin_px, -margin_px, margin_px, margin_px).intersected(frame.rect())),
+      file);
 }
 
 QRect contentRect(const QImage& image_in, const QColor& bottom, const QColor& top, int tolerance) {
@@ -74,7 +88,8 @@ QRect contentRect(const QImage& image_in, const QColor& bottom, const QColor& to
     const auto* row = reinterpret_cast<const QRgb*>(image.constScanLine(y));
     for (int x = 0; x < w; ++x) {
       const QRgb p = row[x];
-      if (std::abs(qRed(p) - br) <= tolerance && std::abs(qGreen(p) - bg) <= tolerance && std::abs(qBlue(p) - bb) <= tolerance)
+      if (std::abs(qRed(p) - br) <= tolerance && std::abs(qGreen(p) - bg) <= tolerance &&
+          std::abs(qBlue(p) - bb) <= tolerance)
         continue;
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);

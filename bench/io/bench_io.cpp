@@ -5,6 +5,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,9 +14,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
-#include <unistd.h>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "JSON result file");
   CLI11_PARSE(app, argc, argv);
 
-  const fs::path dir = fs::temp_directory_path() / ("waterline-bench-io-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("waterline-bench-io-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   wl::PointCloud cloud;
   std::mt19937 rng(42);
@@ -73,7 +74,8 @@ int main(int argc, char** argv) {
   auto pcl_pcd = [](fs::path f) {
     return [f] {
       pcl::PointCloud<pcl::PointXYZI> c;
-      if (pcl::io::loadPCDFile(f.string(), c) != 0) throw std::runtime_error("PCL failed on " + f.string());
+      if (pcl::io::loadPCDFile(f.string(), c) != 0)
+        throw std::runtime_error("PCL failed on " + f.string());
       return static_cast<std::size_t>(c.size());
     };
   };
@@ -88,15 +90,18 @@ int main(int argc, char** argv) {
   std::vector<Variant> variants = {
       {"waterline readPcd", "pcd binary", "waterline", pcd_bin, ours_pcd(pcd_bin)},
       {"pcl::io::loadPCDFile<PointXYZI>", "pcd binary", "pcl", pcd_bin, pcl_pcd(pcd_bin)},
-      {"pcl::PCDReader::read (PCLPointCloud2)", "pcd binary", "pcl-blob", pcd_bin, pcl_pcd_blob(pcd_bin)},
+      {"pcl::PCDReader::read (PCLPointCloud2)", "pcd binary", "pcl-blob", pcd_bin,
+       pcl_pcd_blob(pcd_bin)},
       {"waterline readPcd", "pcd binary_compressed", "waterline", pcd_cmp, ours_pcd(pcd_cmp)},
-      {"pcl::io::loadPCDFile<PointXYZI>", "pcd binary_compressed", "pcl", pcd_cmp, pcl_pcd(pcd_cmp)},
+      {"pcl::io::loadPCDFile<PointXYZI>", "pcd binary_compressed", "pcl", pcd_cmp,
+       pcl_pcd(pcd_cmp)},
       {"waterline readPlyCloud", "ply binary_little_endian", "waterline", ply_bin,
        [ply_bin] { return wl::readPlyCloud(ply_bin).size(); }},
       {"pcl::io::loadPLYFile<PointXYZI>", "ply binary_little_endian", "pcl", ply_bin,
        [ply_bin] {
          pcl::PointCloud<pcl::PointXYZI> c;
-         if (pcl::io::loadPLYFile(ply_bin.string(), c) != 0) throw std::runtime_error("PCL PLY failed");
+         if (pcl::io::loadPLYFile(ply_bin.string(), c) != 0)
+           throw std::runtime_error("PCL PLY failed");
          return static_cast<std::size_t>(c.size());
        }},
   };
@@ -112,11 +117,19 @@ int main(int argc, char** argv) {
     const double med = t[t.size() / 2];
     const double bytes = static_cast<double>(fs::file_size(v.file));
     median_of[v.format + "/" + v.reader] = med;
-    results.push_back({{"name", v.name}, {"format", v.format}, {"reader", v.reader}, {"file_bytes", bytes},
-                       {"points_read", pts}, {"median_s", med}, {"min_s", t.front()}, {"max_s", t.back()},
-                       {"mb_per_s", bytes / med / 1e6}, {"mpoints_per_s", static_cast<double>(pts) / med / 1e6}});
-    std::printf("%-26s %-40s %8.1f MB/s  %7.2f Mpts/s  median %.4f s (min %.4f, max %.4f)\n", v.format.c_str(),
-                v.name.c_str(), bytes / med / 1e6, static_cast<double>(pts) / med / 1e6, med, t.front(), t.back());
+    results.push_back({{"name", v.name},
+                       {"format", v.format},
+                       {"reader", v.reader},
+                       {"file_bytes", bytes},
+                       {"points_read", pts},
+                       {"median_s", med},
+                       {"min_s", t.front()},
+                       {"max_s", t.back()},
+                       {"mb_per_s", bytes / med / 1e6},
+                       {"mpoints_per_s", static_cast<double>(pts) / med / 1e6}});
+    std::printf("%-26s %-40s %8.1f MB/s  %7.2f Mpts/s  median %.4f s (min %.4f, max %.4f)\n",
+                v.format.c_str(), v.name.c_str(), bytes / med / 1e6,
+                static_cast<double>(pts) / med / 1e6, med, t.front(), t.back());
   }
   nlohmann::json ratios;
   for (const char* f : {"pcd binary", "pcd binary_compressed", "ply binary_little_endian"})

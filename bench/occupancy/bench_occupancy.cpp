@@ -5,8 +5,10 @@
 //   bench_occupancy [--points 10000000] [--scans 50] [--voxel 0.08] [--max-range 30]
 //                   [--runs 3] [--threads N] [--out bench/results/occupancy.json]
 #include <octomap/OcTree.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -18,8 +20,6 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
@@ -37,12 +37,13 @@ double rssMb() {
 // Samples the resident set every 5 ms while a variant runs: its peak above the baseline.
 class PeakRss {
  public:
-  PeakRss() : base_(rssMb()), peak_(base_), thread_([this] {
-    while (!stop_) {
-      peak_ = std::max(peak_.load(), rssMb());
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  }) {}
+  PeakRss()
+      : base_(rssMb()), peak_(base_), thread_([this] {
+          while (!stop_) {
+            peak_ = std::max(peak_.load(), rssMb());
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          }
+        }) {}
   double stop() {
     stop_ = true;
     thread_.join();
@@ -89,7 +90,8 @@ int main(int argc, char** argv) {
   app.add_option("--points", points, "total points (approximately)");
   app.add_option("--scans", scans, "scans (sensor origins along the path)");
   app.add_option("--voxel", voxel, "voxel size in metres");
-  app.add_option("--max-range", max_range, "max range in metres (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-range", max_range, "max range in metres (0: none)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--runs", runs, "runs per variant (median reported)");
   app.add_option("--threads", threads, "TBB threads (0: all cores)");
   app.add_option("--out", out_path, "JSON result file");
@@ -106,10 +108,10 @@ int main(int argc, char** argv) {
   opt.scans = scans;
   opt.azimuth_steps = int(std::ceil(double(points) / (scans * 64.0 * hit_rate)));
   const auto set = wl::test::makeSyntheticScans(opt);
-  std::printf("input: %zu points in %d scans (%d x %d rays, hit rate %.2f), voxel %.3f m, "
-              "max range %.1f m, %d threads\n",
-              set.dense.size(), scans, opt.channels, opt.azimuth_steps, hit_rate, voxel, max_range,
-              cores);
+  std::printf(
+      "input: %zu points in %d scans (%d x %d rays, hit rate %.2f), voxel %.3f m, "
+      "max range %.1f m, %d threads\n",
+      set.dense.size(), scans, opt.channels, opt.azimuth_steps, hit_rate, voxel, max_range, cores);
 
   wl::OccupancyParams params;
   params.voxel_size_m = voxel;
@@ -118,13 +120,17 @@ int main(int argc, char** argv) {
 
   nlohmann::json j;
   j["benchmark"] = "occupancy_fusion";
-  j["input"] = {{"points", set.dense.size()}, {"scans", scans}, {"voxel_m", voxel},
-                {"max_range_m", max_range}, {"generator", "synthetic jetty, 64-channel scanner"}};
+  j["input"] = {{"points", set.dense.size()},
+                {"scans", scans},
+                {"voxel_m", voxel},
+                {"max_range_m", max_range},
+                {"generator", "synthetic jetty, 64-channel scanner"}};
   j["threads"] = cores;
   j["runs"] = runs;
   j["load_average_start"] = loadAverage();
 
-  std::vector<double> ours_s, ref_s, ours_keys_s, ours_update_s, ours_rss, ref_rss, ours_cpu, ref_cpu;
+  std::vector<double> ours_s, ref_s, ours_keys_s, ours_update_s, ours_rss, ref_rss, ours_cpu,
+      ref_cpu;
   std::unique_ptr<octomap::OcTree> ours_tree, ref_tree;
   wl::OccupancyFusionStats stats;
   for (int r = 0; r < runs; ++r) {
@@ -134,7 +140,8 @@ int main(int argc, char** argv) {
       const double c0 = cpuSeconds();
       const auto t0 = std::chrono::steady_clock::now();
       auto res = wl::fuseOccupancy(set.dense, set.scans, params);
-      ours_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      ours_s.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       ours_cpu.push_back(cpuSeconds() - c0);
       ours_rss.push_back(rss.stop());
       stats = res.stats;
@@ -152,9 +159,11 @@ int main(int argc, char** argv) {
       ref_cpu.push_back(cpuSeconds() - c0);
       ref_rss.push_back(rss.stop());
     }
-    std::printf("run %d: waterline %.2f s (keys %.2f, update %.2f; CPU %.1f s), octomap %.2f s (CPU %.1f s)\n",
-                r + 1, ours_s.back(), ours_keys_s.back(), ours_update_s.back(), ours_cpu.back(),
-                ref_s.back(), ref_cpu.back());
+    std::printf(
+        "run %d: waterline %.2f s (keys %.2f, update %.2f; CPU %.1f s), octomap %.2f s (CPU %.1f "
+        "s)\n",
+        r + 1, ours_s.back(), ours_keys_s.back(), ours_update_s.back(), ours_cpu.back(),
+        ref_s.back(), ref_cpu.back());
     std::fflush(stdout);
   }
   const bool identical = *ours_tree == *ref_tree;
@@ -167,7 +176,8 @@ int main(int argc, char** argv) {
 
   auto variant = [](const std::vector<double>& s, const std::vector<double>& rss,
                     const octomap::OcTree& t) {
-    return nlohmann::json{{"median_s", median(s)}, {"runs_s", s},
+    return nlohmann::json{{"median_s", median(s)},
+                          {"runs_s", s},
                           {"peak_rss_delta_mb", *std::max_element(rss.begin(), rss.end())},
                           {"tree_nodes", t.size()},
                           {"tree_memory_mb", double(t.memoryUsage()) / (1024.0 * 1024.0)}};
@@ -192,10 +202,11 @@ int main(int argc, char** argv) {
   j["occupied_updates"] = stats.occupied_updates;
   j["clipped_rays"] = stats.clipped_rays;
 
-  std::printf("median: waterline %.2f s, octomap %.2f s, speedup %.2fx, identical tree %s, "
-              "occupied voxels %zu (%s)\n",
-              median(ours_s), median(ref_s), median(ref_s) / median(ours_s),
-              identical ? "yes" : "NO", occ_ours.centres.size(), same_occupied ? "same" : "DIFFERENT");
+  std::printf(
+      "median: waterline %.2f s, octomap %.2f s, speedup %.2fx, identical tree %s, "
+      "occupied voxels %zu (%s)\n",
+      median(ours_s), median(ref_s), median(ref_s) / median(ours_s), identical ? "yes" : "NO",
+      occ_ours.centres.size(), same_occupied ? "same" : "DIFFERENT");
   std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   std::ofstream(out) << j.dump(2) << "\n";

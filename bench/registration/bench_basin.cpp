@@ -163,7 +163,8 @@ Pose wlFullRegistration(const BasinPair& pair, const Start& s) {
   if (!pair.target_scan || !pair.source_scan) return s.initial;
   OnlineRegistration reg(*pair.params);
   reg.add(*pair.target_scan, ScanRole::Map);
-  const ScanRecord r = reg.addFrom(*pair.source_scan, s.initial, ScanRole::Track, /*search_attitude=*/true);
+  const ScanRecord r =
+      reg.addFrom(*pair.source_scan, s.initial, ScanRole::Track, /*search_attitude=*/true);
   return hasPose(r.status) ? reg.trajectory().back().pose : s.initial;
 }
 
@@ -174,8 +175,10 @@ const std::vector<Method>& methods() {
       {"wl_p2plane_kdtree", "ours: point-to-plane, k-d tree target, Huber", wlPlaneKdTree},
       {"wl_p2plane_voxelmap", "ours: pipeline fine stage, VoxelMap target, Huber", wlPlaneVoxelMap},
       {"wl_p2point_kdtree", "ours: point-to-point, k-d tree target, no kernel", wlPointKdTree},
-      {"wl_gicp_voxelmap", "ours: plane-to-plane (generalized ICP), VoxelMap target", wlGicpVoxelMap},
-      {"wl_full_registration", "ours: Algorithm 1's per-scan registration (attitude search + coarse + fine)",
+      {"wl_gicp_voxelmap", "ours: plane-to-plane (generalized ICP), VoxelMap target",
+       wlGicpVoxelMap},
+      {"wl_full_registration",
+       "ours: Algorithm 1's per-scan registration (attitude search + coarse + fine)",
        wlFullRegistration},
   };
   return table;

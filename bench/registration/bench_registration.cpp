@@ -250,12 +250,18 @@ nlohmann::json sequenceRun(int n, double cell_m) {
     max_err_m = std::max(max_err_m, (pose.translation() - truth[i].translation()).norm());
   }
   std::sort(times.begin(), times.end());
-  std::printf("\n== sequence: %d scans at s=%.2f m, %.0f points/scan: ICP median %.2f ms, total %.3f s, "
-              "max position error %.3f m, map %zu points\n",
-              n, cell_m, double(pts) / (n - 1), times[times.size() / 2] * 1e3, total_s, max_err_m, map.size());
-  return {{"scans", n}, {"cell_m", cell_m}, {"points_per_scan", double(pts) / (n - 1)},
-          {"icp_median_s", times[times.size() / 2]}, {"icp_total_s", total_s},
-          {"max_position_error_m", max_err_m}, {"map_points", map.size()}};
+  std::printf(
+      "\n== sequence: %d scans at s=%.2f m, %.0f points/scan: ICP median %.2f ms, total %.3f s, "
+      "max position error %.3f m, map %zu points\n",
+      n, cell_m, double(pts) / (n - 1), times[times.size() / 2] * 1e3, total_s, max_err_m,
+      map.size());
+  return {{"scans", n},
+          {"cell_m", cell_m},
+          {"points_per_scan", double(pts) / (n - 1)},
+          {"icp_median_s", times[times.size() / 2]},
+          {"icp_total_s", total_s},
+          {"max_position_error_m", max_err_m},
+          {"map_points", map.size()}};
 }
 
 }  // namespace
@@ -265,7 +271,8 @@ int main(int argc, char** argv) {
   int runs = 5;
   std::string out_path = "bench/results/registration.json", only;
   fs::path data = WATERLINE_DATA_DIR;
-  app.add_option("--runs", runs, "timed runs per variant (median reported)")->check(CLI::PositiveNumber);
+  app.add_option("--runs", runs, "timed runs per variant (median reported)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--out", out_path, "JSON result file");
   app.add_option("--only", only, "run only cases whose name contains this");
   app.add_option("--data", data, "the shared data folder");
@@ -282,8 +289,10 @@ int main(int argc, char** argv) {
   j["runs"] = runs;
   for (const Case& c : cases) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
-    nlohmann::json jc{{"name", c.name}, {"target_points", c.target.size()},
-                      {"source_points", c.source.size()}, {"bound_m", c.bound_m},
+    nlohmann::json jc{{"name", c.name},
+                      {"target_points", c.target.size()},
+                      {"source_points", c.source.size()},
+                      {"bound_m", c.bound_m},
                       {"max_iterations", c.max_iterations}};
     std::printf("\n== %s (target %zu, source %zu points, bound %.3f m, cap %d)\n", c.name.c_str(),
                 c.target.size(), c.source.size(), c.bound_m, c.max_iterations);
@@ -303,10 +312,10 @@ int main(int argc, char** argv) {
       IcpParams sp = paramsOf(c, IcpMetric::PointToPoint);
       sp.max_iterations = 1;
       const IcpResult s = icp(c.target, c.source, o.transform, sp);
-      nlohmann::json jr{{"variant", v.name}, {"threads", v.threads == 0 ? "all" : "1"},
-                        {"median_s", median}, {"runs_s", times}, {"converged", o.converged},
-                        {"iterations", o.iterations}, {"rmse_m", s.residual_rmse_m},
-                        {"goodness", s.goodness}};
+      nlohmann::json jr{{"variant", v.name},           {"threads", v.threads == 0 ? "all" : "1"},
+                        {"median_s", median},          {"runs_s", times},
+                        {"converged", o.converged},    {"iterations", o.iterations},
+                        {"rmse_m", s.residual_rmse_m}, {"goodness", s.goodness}};
       double re = -1, te = -1;
       if (c.truth) {
         re = rotationAngleDeg((c.truth->inverse() * o.transform).linear());
@@ -314,8 +323,9 @@ int main(int argc, char** argv) {
         jr["rotation_error_deg"] = re;
         jr["translation_error_m"] = te;
       }
-      std::printf("  %-28s %9.2f ms  conv=%d it=%3d  rot_err=%8.4f deg  trans_err=%9.5f m  rmse=%.5f m\n",
-                  v.name.c_str(), median * 1e3, int(o.converged), o.iterations, re, te, s.residual_rmse_m);
+      std::printf(
+          "  %-28s %9.2f ms  conv=%d it=%3d  rot_err=%8.4f deg  trans_err=%9.5f m  rmse=%.5f m\n",
+          v.name.c_str(), median * 1e3, int(o.converged), o.iterations, re, te, s.residual_rmse_m);
       jc["results"].push_back(jr);
     }
     j["cases"].push_back(jc);

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     std::size_t points = 0;
     for (int k = 0; k < scans; ++k) {
       // Poses along the close pass, rolling a little.
-      const Pose T = poseFromXyzRpyDeg({-18.0 + 2.0 * k, 7.0, 0.0}, {4.0 * std::sin(k), 2.0, 0.0}) * mount;
+      const Pose T =
+          poseFromXyzRpyDeg({-18.0 + 2.0 * k, 7.0, 0.0}, {4.0 * std::sin(k), 2.0, 0.0}) * mount;
       WaterPlane water;
       LidarScanStats st;
       const auto t0 = std::chrono::steady_clock::now();

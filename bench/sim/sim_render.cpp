@@ -5,10 +5,10 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
-#include <vtkCellData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
     const PointCloud c = readPcd(dir / m.scans[k].file);
     for (std::size_t i = 0; i < c.size(); i += 2) {
       const Eigen::Vector3d p = lidar[k].pose * c.points[i].cast<double>();
-      const double h = std::clamp((p.z() - b.min.z()) / std::max(1e-3f, b.max.z() - b.min.z()), 0.0, 1.0);
+      const double h =
+          std::clamp((p.z() - b.min.z()) / std::max(1e-3f, b.max.z() - b.min.z()), 0.0, 1.0);
       const unsigned char rgb[3] = {static_cast<unsigned char>(40 + 60 * h),
                                     static_cast<unsigned char>(90 + 120 * h), 230};
       addPoint(pts, col, verts, p, rgb);
@@ -93,7 +94,8 @@ int main(int argc, char** argv) {
           const double range = s.range_min_m + (r + 0.5) * (s.range_max_m - s.range_min_m) / p.bins;
           const double phi = (-s.fan_deg / 2 + (bm + 0.5) * s.fan_deg / p.beams) * M_PI / 180;
           // Eqs. (2)-(4): the sonar-frame point; the truth pose puts it in the structure frame.
-          const Eigen::Vector3d q = sonar[k].pose * Eigen::Vector3d(range * std::cos(phi), 0, range * std::sin(phi));
+          const Eigen::Vector3d q =
+              sonar[k].pose * Eigen::Vector3d(range * std::cos(phi), 0, range * std::sin(phi));
           const unsigned char rgb[3] = {220, 50, 40};
           addPoint(pts, col, verts, q, rgb);
           ++n_sonar;

@@ -8,7 +8,8 @@ namespace wl {
 
 void Progress::update(std::uint64_t done, std::uint64_t total, const std::string& message) {
   checkCancelled();
-  if (cb_) cb_(stage_, total ? static_cast<double>(done) / static_cast<double>(total) : 0.0, message);
+  if (cb_)
+    cb_(stage_, total ? static_cast<double>(done) / static_cast<double>(total) : 0.0, message);
 }
 
 void Progress::message(const std::string& message) {
@@ -32,7 +33,8 @@ PhasedProgress::PhasedProgress(Progress& outer)
           outer_.message(text);
           return;
         }
-        outer_.update(static_cast<std::uint64_t>((lo_ + (hi_ - lo_) * std::min(f, 1.0)) * 1000), 1000, text);
+        outer_.update(static_cast<std::uint64_t>((lo_ + (hi_ - lo_) * std::min(f, 1.0)) * 1000),
+                      1000, text);
       }) {
   inner_.shareCancellation(outer_);
 }

@@ -13,8 +13,8 @@ namespace wl {
 class Progress {
  public:
   // stage: short name ("registration"); fraction in [0, 1]; message: free text.
-  using Callback = std::function<void(const std::string& stage, double fraction,
-                                      const std::string& message)>;
+  using Callback =
+      std::function<void(const std::string& stage, double fraction, const std::string& message)>;
   Progress() = default;
   explicit Progress(Callback cb) : cb_(std::move(cb)) {}
 

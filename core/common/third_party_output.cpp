@@ -26,7 +26,7 @@ struct Known {
   bool anywhere;
 };
 constexpr std::array<Known, 5> kKnown{{
-    {"Vertex pair not in list", "PCL Poisson", true},            // poisson4 marching cubes
+    {"Vertex pair not in list", "PCL Poisson", true},             // poisson4 marching cubes
     {"[WARNING] Initial residual too low", "PCL Poisson", true},  // poisson4 conjugate gradients
     {"Writing ", "OctoMap", true},  // "Writing N nodes to output stream... done." (writeBinary)
     {" done.", "OctoMap", false},   // its second half, when the first came on its own
@@ -194,7 +194,8 @@ std::string thirdPartySource(const std::string& text) {
   for (const Known& k : kKnown) {
     if (!line.starts_with(k.start)) continue;
     // OctoMap's first half names what it writes; any other "Writing ..." line is not its.
-    if (k.start == "Writing " && line.find(" nodes to output stream") == std::string_view::npos) continue;
+    if (k.start == "Writing " && line.find(" nodes to output stream") == std::string_view::npos)
+      continue;
     return std::string(k.source);
   }
   return {};

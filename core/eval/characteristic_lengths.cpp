@@ -23,8 +23,10 @@ CharacteristicLengths measureLengths(const std::vector<Eigen::Vector3f>& pts, do
   return out;
 }
 
-std::optional<double> ratioErrorPct(const CharacteristicLengths& r, const CharacteristicLengths& t) {
-  if (!(r.L_m > 0 && r.W_m > 0 && r.D_m > 0 && t.L_m > 0 && t.W_m > 0 && t.D_m > 0)) return std::nullopt;
+std::optional<double> ratioErrorPct(const CharacteristicLengths& r,
+                                    const CharacteristicLengths& t) {
+  if (!(r.L_m > 0 && r.W_m > 0 && r.D_m > 0 && t.L_m > 0 && t.W_m > 0 && t.D_m > 0))
+    return std::nullopt;
   const double lw = std::abs((r.L_m / r.W_m) / (t.L_m / t.W_m) - 1.0);
   const double ld = std::abs((r.L_m / r.D_m) / (t.L_m / t.D_m) - 1.0);
   return 100.0 * 0.5 * (lw + ld);

@@ -34,7 +34,8 @@ fs::path requireFile(const fs::path& file, const std::string& what) {
 
 }  // namespace
 
-ReconstructionSamples samplesFromMesh(const TriangleMesh& mesh, double spacing_m, std::string source) {
+ReconstructionSamples samplesFromMesh(const TriangleMesh& mesh, double spacing_m,
+                                      std::string source) {
   ReconstructionSamples out;
   out.source = std::move(source);
   out.input_elements = mesh.faceCount();
@@ -79,10 +80,12 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
     ev.observed_lidar_points = observed->lidar;
     ev.observed_sonar_points = observed->sonar;
     if (observed->points.empty())
-      ev.observed_note = "the observed truth surface holds no point: observed_pct is 0 and "
-                         "mesh_completeness_observed_pct null";
+      ev.observed_note =
+          "the observed truth surface holds no point: observed_pct is 0 and "
+          "mesh_completeness_observed_pct null";
   } else {
-    ev.observed_note = "no observed truth surface given: observed_pct and mesh_completeness_observed_pct are null";
+    ev.observed_note =
+        "no observed truth surface given: observed_pct and mesh_completeness_observed_pct are null";
   }
   ev.mesh_source = rec.source;
   ev.structure_rule = desc.structure_rule;
@@ -91,7 +94,8 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
   progress.setStage("evaluate: trajectory");
   ev.trajectory = computeTrajectoryError(result, truth, p.trajectory);
   if (ev.trajectory.poses.size() == 0) return ev;
-  ev.rpe = computeRelativePoseError(ev.trajectory.poses, truthPathDistances(truth, ev.trajectory.poses), p.rpe);
+  ev.rpe = computeRelativePoseError(ev.trajectory.poses,
+                                    truthPathDistances(truth, ev.trajectory.poses), p.rpe);
 
   // The reconstruction is in the result's map frame: bring it into the truth frame with
   // the same first-pose alignment as the trajectory.
@@ -112,26 +116,34 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
   if (above_mask.empty()) above_mask.assign(truth_mesh.faces.size(), 1);
   for (std::size_t f = 0; f < above_mask.size() && !truth_mesh.face_submerged.empty(); ++f)
     if (truth_mesh.face_submerged[f]) above_mask[f] = 0;
-  const SurfaceSamples truth_above = sampleSurface(truth_mesh, p.surface.truth_spacing_m, above_mask);
+  const SurfaceSamples truth_above =
+      sampleSurface(truth_mesh, p.surface.truth_spacing_m, above_mask);
   ev.truth_lengths = measureLengths(truth_above.points, desc.waterline_z_m, p.lengths);
   std::vector<Eigen::Vector3f> rec_above;
   rec_above.reserve(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (ev.surface.reconstruction_part[i] == SurfaceMetrics::kAbove) rec_above.push_back(pts[i]);
   ev.reconstruction_lengths = measureLengths(rec_above, desc.waterline_z_m, p.lengths);
-  if (!rec_above.empty()) ev.ratio_error_pct = ratioErrorPct(ev.reconstruction_lengths, ev.truth_lengths);
+  if (!rec_above.empty())
+    ev.ratio_error_pct = ratioErrorPct(ev.reconstruction_lengths, ev.truth_lengths);
   return ev;
 }
 
 Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& mission_dir,
                                const EvaluationParams& p, Progress& progress) {
-  if (!fs::is_directory(result_dir)) throw InputError(result_dir, "not a directory (expected a reconstruction output folder)");
-  if (!fs::is_directory(mission_dir)) throw InputError(mission_dir, "not a directory (expected a simulated mission folder)");
+  if (!fs::is_directory(result_dir))
+    throw InputError(result_dir, "not a directory (expected a reconstruction output folder)");
+  if (!fs::is_directory(mission_dir))
+    throw InputError(mission_dir, "not a directory (expected a simulated mission folder)");
   const fs::path truth_dir = mission_dir / "truth";
-  const fs::path result_traj = requireFile(result_dir / "trajectory.tum", "the reconstruction's trajectory (run reconstruct first)");
-  const fs::path truth_traj = requireFile(truth_dir / "trajectory.tum", "the truth trajectory (only simulated missions have truth/)");
-  const fs::path truth_mesh_file = requireFile(truth_dir / "structure.ply", "the truth mesh (only simulated missions have truth/)");
-  const fs::path truth_json_file = requireFile(truth_dir / "truth.json", "the truth description (only simulated missions have truth/)");
+  const fs::path result_traj = requireFile(
+      result_dir / "trajectory.tum", "the reconstruction's trajectory (run reconstruct first)");
+  const fs::path truth_traj = requireFile(
+      truth_dir / "trajectory.tum", "the truth trajectory (only simulated missions have truth/)");
+  const fs::path truth_mesh_file = requireFile(
+      truth_dir / "structure.ply", "the truth mesh (only simulated missions have truth/)");
+  const fs::path truth_json_file = requireFile(
+      truth_dir / "truth.json", "the truth description (only simulated missions have truth/)");
 
   fs::path surface_file;
   for (const char* name : {"mesh.ply", "dense.ply", "map.ply"})
@@ -140,7 +152,8 @@ Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& missi
       break;
     }
   if (surface_file.empty())
-    throw InputError(result_dir / "mesh.ply", "missing: no mesh.ply, dense.ply or map.ply in the result folder");
+    throw InputError(result_dir / "mesh.ply",
+                     "missing: no mesh.ply, dense.ply or map.ply in the result folder");
 
   progress.setStage("evaluate: reading");
   progress.message("reading " + result_traj.string());
@@ -150,7 +163,8 @@ Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& missi
   if (result.empty()) throw InputError(result_traj, "holds no pose");
   TriangleMesh truth_mesh = readPlyMesh(truth_mesh_file);
   if (truth_mesh.empty()) throw InputError(truth_mesh_file, "holds no face");
-  TruthDescription desc = describeTruth(readTruthJson(truth_json_file), truth_mesh, truth_json_file);
+  TruthDescription desc =
+      describeTruth(readTruthJson(truth_json_file), truth_mesh, truth_json_file);
   // Optional sea bed in the structure frame (fixed structures): reconstruction samples
   // nearest to it are sea bed returns, not structure errors.
   if (const fs::path seabed = truth_dir / "seabed.ply"; fs::is_regular_file(seabed))
@@ -159,8 +173,9 @@ Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& missi
   progress.message("reading " + surface_file.string());
   const std::string source = surface_file.filename().string();
   const ReconstructionSamples rec =
-      source == "mesh.ply" ? samplesFromMesh(readPlyMesh(surface_file), p.mesh_sample_spacing_m, source)
-                           : samplesFromCloud(readPlyCloud(surface_file), p.cloud_thin_cell_m, source);
+      source == "mesh.ply"
+          ? samplesFromMesh(readPlyMesh(surface_file), p.mesh_sample_spacing_m, source)
+          : samplesFromCloud(readPlyCloud(surface_file), p.cloud_thin_cell_m, source);
 
   // The observed truth surface, when the simulator recorded it (older missions and real
   // data have none: the observed figures are then null and `details` says why).
@@ -170,15 +185,18 @@ Evaluation evaluateDirectories(const fs::path& result_dir, const fs::path& missi
     progress.message("reading " + observed_file.string());
     observed = readObservedPly(observed_file);
   }
-  Evaluation ev = evaluate(result, truth, rec, truth_mesh, desc, observed ? &*observed : nullptr, p, progress);
+  Evaluation ev =
+      evaluate(result, truth, rec, truth_mesh, desc, observed ? &*observed : nullptr, p, progress);
   if (observed)
     ev.observed_file = "truth/observed.ply";
   else
-    ev.observed_note = "truth/observed.ply absent (mission simulated before the observed surface was recorded, "
-                       "or not simulated): observed_pct and mesh_completeness_observed_pct are null";
+    ev.observed_note =
+        "truth/observed.ply absent (mission simulated before the observed surface was recorded, "
+        "or not simulated): observed_pct and mesh_completeness_observed_pct are null";
   if (ev.trajectory.poses.size() == 0)
-    throw InputError(result_traj, "no pose's time stamp lies within the truth trajectory's time span (" +
-                                      truth_traj.string() + ")");
+    throw InputError(result_traj,
+                     "no pose's time stamp lies within the truth trajectory's time span (" +
+                         truth_traj.string() + ")");
   return ev;
 }
 

@@ -37,7 +37,8 @@ struct ReconstructionSamples {
   std::size_t input_elements = 0;  // faces of the mesh or points of the cloud
 };
 
-ReconstructionSamples samplesFromMesh(const TriangleMesh& mesh, double spacing_m, std::string source);
+ReconstructionSamples samplesFromMesh(const TriangleMesh& mesh, double spacing_m,
+                                      std::string source);
 // Keeps the first point (file order) of every occupied cell_m cube: deterministic, and
 // accuracy then weighs surface area, not how often a spot was scanned.
 ReconstructionSamples samplesFromCloud(const PointCloud& cloud, double cell_m, std::string source);
@@ -49,8 +50,8 @@ struct Evaluation {
   RelativePoseError rpe;
   SurfaceMetrics surface;
   std::string structure_rule;
-  CharacteristicLengths reconstruction_lengths;     // measured in the truth-aligned frame
-  CharacteristicLengths truth_lengths;              // same estimator on the truth surface
+  CharacteristicLengths reconstruction_lengths;           // measured in the truth-aligned frame
+  CharacteristicLengths truth_lengths;                    // same estimator on the truth surface
   std::optional<CharacteristicLengths> declared_lengths;  // truth.json, for reference
   std::optional<double> ratio_error_pct;
   // Observed truth surface (truth/observed.ply; docs/metrics.md): the file used, its

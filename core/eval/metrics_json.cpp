@@ -28,11 +28,13 @@ json surfaceDetails(const SurfaceStats& s) {
 }
 
 json ate(const AteStats& a) {
-  return {{"poses", a.poses},   {"rmse_m", a.rmse_m}, {"rmse_pct", a.rmse_pct},
+  return {{"poses", a.poses},   {"rmse_m", a.rmse_m},     {"rmse_pct", a.rmse_pct},
           {"mean_m", a.mean_m}, {"median_m", a.median_m}, {"max_m", a.max_m}};
 }
 
-json lengths(const CharacteristicLengths& l) { return {{"L_m", l.L_m}, {"W_m", l.W_m}, {"D_m", l.D_m}}; }
+json lengths(const CharacteristicLengths& l) {
+  return {{"L_m", l.L_m}, {"W_m", l.W_m}, {"D_m", l.D_m}};
+}
 
 }  // namespace
 

@@ -3,7 +3,6 @@
 // level (null where a figure could not be measured), plus one `details` object with the
 // supporting figures (docs/metrics.md lists every key).
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "core/eval/evaluation.hpp"

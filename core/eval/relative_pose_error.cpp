@@ -23,8 +23,7 @@ std::vector<double> truthPathDistances(const Trajectory& truth, const Associated
 }
 
 RelativePoseError computeRelativePoseError(const AssociatedPoses& a,
-                                           const std::vector<double>& dist,
-                                           const RpeParams& p) {
+                                           const std::vector<double>& dist, const RpeParams& p) {
   RelativePoseError out;
   const std::size_t n = std::min(a.size(), dist.size());
   const std::size_t step = std::max<std::size_t>(1, p.start_step);

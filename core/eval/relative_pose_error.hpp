@@ -20,13 +20,13 @@ struct RpeParams {
 struct RpeSegmentStats {
   double length_m = 0;
   std::size_t segments = 0;
-  double trans_pct = 0;       // mean of 100 |t(E)| / L
-  double rot_deg_per_m = 0;   // mean of angle(E) / L
+  double trans_pct = 0;      // mean of 100 |t(E)| / L
+  double rot_deg_per_m = 0;  // mean of angle(E) / L
 };
 
 struct RelativePoseError {
-  std::size_t segments = 0;       // over all lengths
-  double trans_pct = 0;           // mean over all segments of every length
+  std::size_t segments = 0;  // over all lengths
+  double trans_pct = 0;      // mean over all segments of every length
   double rot_deg_per_m = 0;
   std::vector<RpeSegmentStats> per_length;
   bool valid() const { return segments > 0; }

@@ -70,7 +70,8 @@ MeshDistance::~MeshDistance() = default;
 
 std::size_t MeshDistance::faces() const { return impl_->triangles.size(); }
 
-NearestFace MeshDistance::query(const std::vector<Eigen::Vector3f>& points, Progress& progress) const {
+NearestFace MeshDistance::query(const std::vector<Eigen::Vector3f>& points,
+                                Progress& progress) const {
   NearestFace out;
   out.distance_m.assign(points.size(), std::numeric_limits<float>::infinity());
   out.face.assign(points.size(), -1);

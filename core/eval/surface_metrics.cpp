@@ -13,14 +13,17 @@ namespace {
 
 enum Part { kAll = 0, kAbove = 1, kBelow = 2 };
 
-SurfaceStats& part(SurfaceMetrics& m, int k) { return k == kAll ? m.all : (k == kAbove ? m.above : m.below); }
+SurfaceStats& part(SurfaceMetrics& m, int k) {
+  return k == kAll ? m.all : (k == kAbove ? m.above : m.below);
+}
 
 bool submerged(const TriangleMesh& m, std::int64_t f) {
   return !m.face_submerged.empty() && m.face_submerged[static_cast<std::size_t>(f)] != 0;
 }
 
-void accuracy(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, const TriangleMesh& truth,
-              const std::vector<std::uint8_t>& structure, Progress& progress) {
+void accuracy(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec,
+              const TriangleMesh& truth, const std::vector<std::uint8_t>& structure,
+              Progress& progress) {
   const MeshDistance dist(truth);
   const NearestFace near = dist.query(rec, progress);
   std::vector<float> d[3];
@@ -48,9 +51,10 @@ void accuracy(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, cons
   }
 }
 
-void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, const TriangleMesh& truth,
-                  const std::vector<std::uint8_t>& structure, const std::vector<Eigen::Vector3f>* observed,
-                  const SurfaceMetricsParams& p, Progress& progress) {
+void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec,
+                  const TriangleMesh& truth, const std::vector<std::uint8_t>& structure,
+                  const std::vector<Eigen::Vector3f>* observed, const SurfaceMetricsParams& p,
+                  Progress& progress) {
   const SurfaceSamples samples = sampleSurface(truth, p.truth_spacing_m, structure);
   const PointNeighbours nn(rec);
   const std::vector<float> d = nn.nearestDistance(samples.points, progress);
@@ -86,18 +90,21 @@ void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec, 
                                   .cross(truth.vertices[ix[2]].cast<double>() - a)
                                   .norm();
     out.all.truth_area_m2 += area;
-    part(out, submerged(truth, static_cast<std::int64_t>(f)) ? kBelow : kAbove).truth_area_m2 += area;
+    part(out, submerged(truth, static_cast<std::int64_t>(f)) ? kBelow : kAbove).truth_area_m2 +=
+        area;
   }
   for (int k = 0; k < 3; ++k) {
     SurfaceStats& s = part(out, k);
     s.completeness_samples = n[k];
-    if (n[k] > 0) s.completeness_pct = 100.0 * static_cast<double>(hit[k]) / static_cast<double>(n[k]);
+    if (n[k] > 0)
+      s.completeness_pct = 100.0 * static_cast<double>(hit[k]) / static_cast<double>(n[k]);
     if (!observed) continue;
     s.observed_samples = seen[k];
     s.observed_complete_samples = seen_hit[k];
     if (n[k] > 0) s.observed_pct = 100.0 * static_cast<double>(seen[k]) / static_cast<double>(n[k]);
     if (seen[k] > 0)
-      s.completeness_observed_pct = 100.0 * static_cast<double>(seen_hit[k]) / static_cast<double>(seen[k]);
+      s.completeness_observed_pct =
+          100.0 * static_cast<double>(seen_hit[k]) / static_cast<double>(seen[k]);
   }
 }
 

@@ -26,7 +26,7 @@ struct SurfaceMetricsParams {
 
 struct SurfaceStats {
   std::size_t accuracy_samples = 0;
-  std::optional<double> accuracy_mean_m;   // empty when no sample was measured
+  std::optional<double> accuracy_mean_m;  // empty when no sample was measured
   std::optional<double> accuracy_p95_m;
   std::size_t completeness_samples = 0;
   std::optional<double> completeness_pct;  // empty when the truth has no such surface
@@ -35,8 +35,8 @@ struct SurfaceStats {
   // threshold_m of an observed point, and those of them also within threshold_m of the
   // reconstruction. Both percentages are empty without observed points (or samples).
   std::size_t observed_samples = 0, observed_complete_samples = 0;
-  std::optional<double> observed_pct;                    // 100 observed / completeness_samples
-  std::optional<double> completeness_observed_pct;       // 100 observed_complete / observed
+  std::optional<double> observed_pct;               // 100 observed / completeness_samples
+  std::optional<double> completeness_observed_pct;  // 100 observed_complete / observed
 };
 
 struct SurfaceMetrics {

@@ -1,8 +1,8 @@
 #include "core/eval/surface_sampling.hpp"
 
-#include <Eigen/Geometry>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -33,7 +33,8 @@ SurfaceSamples sampleSurface(const TriangleMesh& mesh, double spacing_m,
   mesh.checkConsistent();
   const std::size_t nf = mesh.faces.size();
   const bool masked = !face_mask.empty();
-  if (masked && face_mask.size() != nf) throw UsageError("sampleSurface: face mask size differs from faces");
+  if (masked && face_mask.size() != nf)
+    throw UsageError("sampleSurface: face mask size differs from faces");
 
   SurfaceSamples out;
   out.spacing_m = spacing_m;

@@ -11,7 +11,7 @@ namespace wl {
 struct TrajectoryDifference {
   std::size_t common = 0;  // poses of `a` inside b's time span
   double rms_m = 0, max_m = 0;
-  double rms_deg = 0;      // rotation difference, RMS of the angle
+  double rms_deg = 0;  // rotation difference, RMS of the angle
 };
 
 // Position/rotation difference of a's poses to b interpolated at a's time stamps (both

@@ -125,7 +125,8 @@ TrajectoryError computeTrajectoryError(const Trajectory& result, const Trajector
   e.alignment = firstPoseAlignment(e.poses);
   e.ate_m = positionErrors(e.poses, e.alignment);
   e.ate = statsOf(e.ate_m, e.truth_path_length_m);
-  e.ate_best_fit = statsOf(positionErrors(e.poses, bestFitAlignment(e.poses)), e.truth_path_length_m);
+  e.ate_best_fit =
+      statsOf(positionErrors(e.poses, bestFitAlignment(e.poses)), e.truth_path_length_m);
   return e;
 }
 

@@ -36,7 +36,8 @@ std::optional<CharacteristicLengths> lengths(const json& j, const std::filesyste
     const json& num = v->is_object() && v->contains("value_m") ? v->at("value_m") : *v;
     *dst[a] = number(num, file, std::string("characteristic_lengths.") + names[a][0]);
     if (!(*dst[a] > 0))
-      throw InputError(file, std::string("characteristic_lengths.") + names[a][0] + " must be positive");
+      throw InputError(file,
+                       std::string("characteristic_lengths.") + names[a][0] + " must be positive");
   }
   return out;
 }
@@ -60,8 +61,8 @@ bool faceRange(const json& v, std::size_t faces, const std::filesystem::path& fi
   first = f->get<std::size_t>();
   count = c->get<std::size_t>();
   if (first > faces || count > faces - first)
-    throw InputError(file, "key '" + key + "' names faces beyond the truth mesh's " +
-                               std::to_string(faces));
+    throw InputError(
+        file, "key '" + key + "' names faces beyond the truth mesh's " + std::to_string(faces));
   return true;
 }
 
@@ -73,8 +74,8 @@ void structureFaces(const json& j, const TriangleMesh& mesh, const std::filesyst
     faceRange(*v, nf, file, "seabed_faces", first, count);
     out.structure_faces.assign(nf, 1);
     for (std::size_t f = first; f < first + count; ++f) out.structure_faces[f] = 0;
-    out.structure_rule = "truth.json seabed_faces [" + std::to_string(first) + ", +" +
-                         std::to_string(count) + ")";
+    out.structure_rule =
+        "truth.json seabed_faces [" + std::to_string(first) + ", +" + std::to_string(count) + ")";
     return;
   }
   if (const json* v = find(j, {"structure_faces"})) {
@@ -110,22 +111,26 @@ TruthDescription describeTruth(const json& j, const TriangleMesh& mesh,
   if (const json* s = find(j, {"scene"}); s && s->is_string()) out.scene = s->get<std::string>();
   out.declared_lengths = lengths(j, file);
   if (const json* st = find(j, {"structure"}); st && st->is_object())
-    if (const json* w = find(*st, {"waterline_split_m"})) out.waterline_z_m = number(*w, file, "structure.waterline_split_m");
+    if (const json* w = find(*st, {"waterline_split_m"}))
+      out.waterline_z_m = number(*w, file, "structure.waterline_split_m");
   structureFaces(j, mesh, file, out);
   return out;
 }
 
-void appendSeabed(TriangleMesh& mesh, TruthDescription& d, const TriangleMesh& seabed, const std::string& rule) {
+void appendSeabed(TriangleMesh& mesh, TruthDescription& d, const TriangleMesh& seabed,
+                  const std::string& rule) {
   seabed.checkConsistent();
   if (d.structure_faces.empty()) d.structure_faces.assign(mesh.faces.size(), 1);
   if (mesh.face_submerged.empty()) mesh.face_submerged.assign(mesh.faces.size(), 0);
   const int base = static_cast<int>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), seabed.vertices.begin(), seabed.vertices.end());
-  if (!mesh.vertex_normals.empty()) mesh.vertex_normals.resize(mesh.vertices.size(), Eigen::Vector3f::UnitZ());
+  if (!mesh.vertex_normals.empty())
+    mesh.vertex_normals.resize(mesh.vertices.size(), Eigen::Vector3f::UnitZ());
   for (const auto& f : seabed.faces) mesh.faces.emplace_back(f + Eigen::Vector3i::Constant(base));
   mesh.face_submerged.resize(mesh.faces.size(), 1);
   d.structure_faces.resize(mesh.faces.size(), 0);
-  d.structure_rule = d.structure_rule.rfind("every", 0) == 0 ? rule : d.structure_rule + "; " + rule;
+  d.structure_rule =
+      d.structure_rule.rfind("every", 0) == 0 ? rule : d.structure_rule + "; " + rule;
 }
 
 }  // namespace wl

@@ -10,11 +10,10 @@
 //    frame is appended as sea bed by evaluateDirectories.
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/eval/characteristic_lengths.hpp"
 #include "core/geometry/mesh.hpp"

@@ -18,7 +18,9 @@ struct Bounds3f {
     extend(b.min);
     extend(b.max);
   }
-  Eigen::Vector3f size() const { return valid() ? Eigen::Vector3f(max - min) : Eigen::Vector3f::Zero(); }
+  Eigen::Vector3f size() const {
+    return valid() ? Eigen::Vector3f(max - min) : Eigen::Vector3f::Zero();
+  }
   Eigen::Vector3f center() const { return 0.5f * (min + max); }
 };
 

@@ -1,4 +1,5 @@
 #include "core/geometry/mesh.hpp"
+
 #include <Eigen/Geometry>  // cross()
 
 #include "core/common/error.hpp"

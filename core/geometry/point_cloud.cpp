@@ -24,8 +24,10 @@ void PointCloud::append(const PointCloud& o) {
   auto merge = [&](auto& mine, const auto& theirs, auto fill) {
     if (mine.empty() && theirs.empty()) return;
     if (mine.empty()) mine.assign(n0, fill);
-    if (theirs.empty()) mine.resize(n1, fill);
-    else mine.insert(mine.end(), theirs.begin(), theirs.end());
+    if (theirs.empty())
+      mine.resize(n1, fill);
+    else
+      mine.insert(mine.end(), theirs.begin(), theirs.end());
   };
   merge(intensity, o.intensity, 0.0f);
   merge(normals, o.normals, Eigen::Vector3f::Zero().eval());

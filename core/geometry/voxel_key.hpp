@@ -21,17 +21,14 @@ inline VoxelKey voxelKeyOf(const Eigen::Vector3f& p, float inv_cell_size) {
                   static_cast<int>(std::floor(p.z() * inv_cell_size)));
 }
 
-inline bool voxelKeyInRange(const VoxelKey& k) {
-  return k.cwiseAbs().maxCoeff() <= kVoxelKeyLimit;
-}
+inline bool voxelKeyInRange(const VoxelKey& k) { return k.cwiseAbs().maxCoeff() <= kVoxelKeyLimit; }
 
 // Packs a key (each component within +-kVoxelKeyLimit) into one 64-bit integer whose
 // order is lexicographic in (x, y, z).
 inline std::uint64_t packVoxelKey(const VoxelKey& k) {
   constexpr std::int64_t off = std::int64_t{1} << 20;
   return (static_cast<std::uint64_t>(k.x() + off) << 42) |
-         (static_cast<std::uint64_t>(k.y() + off) << 21) |
-         static_cast<std::uint64_t>(k.z() + off);
+         (static_cast<std::uint64_t>(k.y() + off) << 21) | static_cast<std::uint64_t>(k.z() + off);
 }
 
 inline VoxelKey unpackVoxelKey(std::uint64_t packed) {

@@ -15,8 +15,10 @@ std::optional<LzfError> lzfDecompress(const std::uint8_t* in, std::size_t in_siz
     std::size_t ctrl = in[ip++];
     if (ctrl < 32) {  // literal run of ctrl + 1 bytes
       const std::size_t len = ctrl + 1;
-      if (ip + len > in_size) return LzfError{ctrl_at, "literal run past the end of the compressed data"};
-      if (op + len > out_size) return LzfError{ctrl_at, "decompressed data longer than the declared size"};
+      if (ip + len > in_size)
+        return LzfError{ctrl_at, "literal run past the end of the compressed data"};
+      if (op + len > out_size)
+        return LzfError{ctrl_at, "decompressed data longer than the declared size"};
       std::memcpy(o + op, in + ip, len);
       ip += len;
       op += len;
@@ -30,7 +32,8 @@ std::optional<LzfError> lzfDecompress(const std::uint8_t* in, std::size_t in_siz
       const std::size_t dist = ((ctrl & 0x1f) << 8) + in[ip++] + 1;
       len += 2;
       if (dist > op) return LzfError{ctrl_at, "back-reference before the start of the output"};
-      if (op + len > out_size) return LzfError{ctrl_at, "decompressed data longer than the declared size"};
+      if (op + len > out_size)
+        return LzfError{ctrl_at, "decompressed data longer than the declared size"};
       const std::uint8_t* ref = o + op - dist;
       if (dist >= len) {
         std::memcpy(o + op, ref, len);
@@ -48,8 +51,8 @@ std::optional<LzfError> lzfDecompress(const std::uint8_t* in, std::size_t in_siz
 
 std::vector<std::uint8_t> lzfCompress(const std::uint8_t* in, std::size_t n) {
   constexpr std::size_t kHashBits = 14;
-  constexpr std::size_t kMaxDistance = 8192;  // 13-bit offset
-  constexpr std::size_t kMaxMatch = 264;      // 7 + 255 + 2
+  constexpr std::size_t kMaxDistance = 8192;                         // 13-bit offset
+  constexpr std::size_t kMaxMatch = 264;                             // 7 + 255 + 2
   std::vector<std::uint32_t> table(std::size_t{1} << kHashBits, 0);  // position + 1, 0 = empty
   std::vector<std::uint8_t> out;
   out.reserve(n + n / 32 + 16);
@@ -58,8 +61,10 @@ std::vector<std::uint8_t> lzfCompress(const std::uint8_t* in, std::size_t n) {
   std::size_t i = 0;
   while (i < n) {
     if (i + 2 < n) {
-      const std::uint32_t v = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) | in[i + 2];
-      const std::size_t h = ((v * 2654435761u) >> (32 - kHashBits)) & ((std::size_t{1} << kHashBits) - 1);
+      const std::uint32_t v =
+          (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) | in[i + 2];
+      const std::size_t h =
+          ((v * 2654435761u) >> (32 - kHashBits)) & ((std::size_t{1} << kHashBits) - 1);
       const std::size_t ref1 = table[h];
       table[h] = static_cast<std::uint32_t>(i + 1);
       if (ref1 != 0) {

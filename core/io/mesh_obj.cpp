@@ -4,8 +4,8 @@
 #include <string>
 
 #include "core/common/error.hpp"
-#include "core/io/atomic_file.hpp"
 #include "core/common/version.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace wl {
 namespace {

@@ -13,7 +13,8 @@
 namespace wl {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "STL writer assumes a little-endian host");
+static_assert(std::endian::native == std::endian::little,
+              "STL writer assumes a little-endian host");
 
 void put(char*& p, const Eigen::Vector3f& v) {
   std::memcpy(p, v.data(), 12);

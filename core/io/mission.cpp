@@ -23,7 +23,8 @@ class Checker {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw InputError(file_, "key \"" + key + "\": " + what);
   }
-  const json& member(const json& obj, const std::string& parent, const char* name, bool required) const {
+  const json& member(const json& obj, const std::string& parent, const char* name,
+                     bool required) const {
     static const json kNull;
     const std::string key = parent.empty() ? name : parent + "." + name;
     if (!obj.contains(name)) {
@@ -39,7 +40,8 @@ class Checker {
     if (!v.is_string()) fail(join(parent, name), "must be a string");
     return v.get<std::string>();
   }
-  double num(const json& obj, const std::string& parent, const char* name, bool required, double def) const {
+  double num(const json& obj, const std::string& parent, const char* name, bool required,
+             double def) const {
     const json& v = member(obj, parent, name, required);
     if (v.is_null()) return def;
     if (!v.is_number()) fail(join(parent, name), "must be a number");
@@ -47,7 +49,8 @@ class Checker {
     if (!std::isfinite(d)) fail(join(parent, name), "must be finite");
     return d;
   }
-  int integer(const json& obj, const std::string& parent, const char* name, bool required, int def) const {
+  int integer(const json& obj, const std::string& parent, const char* name, bool required,
+              int def) const {
     const json& v = member(obj, parent, name, required);
     if (v.is_null()) return def;
     if (!v.is_number_integer()) fail(join(parent, name), "must be an integer");
@@ -63,9 +66,11 @@ class Checker {
     if (!v.is_string()) fail(key, "must be a string (a path relative to the mission folder)");
     const fs::path rel = fs::path(v.get<std::string>()).lexically_normal();
     if (rel.empty() || rel.is_absolute() || *rel.begin() == "..")
-      fail(key, "\"" + v.get<std::string>() + "\" must be a relative path inside the mission folder");
+      fail(key,
+           "\"" + v.get<std::string>() + "\" must be a relative path inside the mission folder");
     std::error_code ec;
-    if (!fs::is_regular_file(root / rel, ec)) fail(key, "listed file " + (root / rel).string() + " does not exist");
+    if (!fs::is_regular_file(root / rel, ec))
+      fail(key, "listed file " + (root / rel).string() + " does not exist");
     return rel;
   }
   // A list of {"file": ..., "t": ...} with finite, strictly increasing t.
@@ -111,8 +116,10 @@ Eigen::Vector3d vec3From(const json& j, const std::string& key, const Checker& c
 }
 
 Pose extrinsicsWith(const json& j, const Checker& c, const std::string& key) {
-  if (!j.is_object()) c.fail(key, "must be an object {\"translation_m\": [x, y, z], \"rpy_deg\": [r, p, y]}");
-  const Eigen::Vector3d t = vec3From(c.member(j, key, "translation_m", true), key + ".translation_m", c);
+  if (!j.is_object())
+    c.fail(key, "must be an object {\"translation_m\": [x, y, z], \"rpy_deg\": [r, p, y]}");
+  const Eigen::Vector3d t =
+      vec3From(c.member(j, key, "translation_m", true), key + ".translation_m", c);
   const Eigen::Vector3d rpy = vec3From(c.member(j, key, "rpy_deg", true), key + ".rpy_deg", c);
   return poseFromXyzRpyDeg(t, rpy);
 }
@@ -125,7 +132,8 @@ bool Mission::hasTruth() const {
 }
 
 json extrinsicsToJson(const Pose& p) {
-  return json{{"translation_m", vec3(p.translation())}, {"rpy_deg", vec3(rpyDegFromRotation(p.rotation()))}};
+  return json{{"translation_m", vec3(p.translation())},
+              {"rpy_deg", vec3(rpyDegFromRotation(p.rotation()))}};
 }
 
 Pose extrinsicsFromJson(const json& j, const fs::path& file_for_errors) {
@@ -154,7 +162,8 @@ Mission readMission(const fs::path& dir) {
   if (format != kFormatName) c.fail("format", "\"" + format + "\" is not \"" + kFormatName + "\"");
   m.format_version = c.integer(j, "", "format_version", true, 0);
   if (m.format_version != kMissionFormatVersion)
-    c.fail("format_version", std::to_string(m.format_version) + " is not supported (this build reads version " +
+    c.fail("format_version", std::to_string(m.format_version) +
+                                 " is not supported (this build reads version " +
                                  std::to_string(kMissionFormatVersion) + ")");
   m.name = c.str(j, "", "name", false);
   m.created_by = c.str(j, "", "created_by", false);
@@ -177,7 +186,8 @@ Mission readMission(const fs::path& dir) {
     s.range_min_m = c.num(sonar, "sonar", "range_min_m", false, s.range_min_m);
     if (s.range_min_m < 0) c.fail("sonar.range_min_m", "must not be negative");
     s.range_max_m = c.positive(sonar, "sonar", "range_max_m", false, s.range_max_m);
-    if (!(s.range_min_m < s.range_max_m)) c.fail("sonar.range_max_m", "must be greater than range_min_m");
+    if (!(s.range_min_m < s.range_max_m))
+      c.fail("sonar.range_max_m", "must be greater than range_min_m");
     s.range_bins = c.integer(sonar, "sonar", "range_bins", false, 0);
     if (s.range_bins < 0) c.fail("sonar.range_bins", "must not be negative");
     const json& bg = c.member(sonar, "sonar", "background", false);
@@ -207,10 +217,14 @@ json missionToJson(const Mission& m) {
     const SonarSpec& s = *m.sonar;
     json pings = json::array();
     for (const auto& p : s.pings) pings.push_back({{"file", p.file.generic_string()}, {"t", p.t}});
-    json js{{"model", s.model},         {"beams", s.beams},
-            {"fan_deg", s.fan_deg},     {"beam_width_deg", s.beam_width_deg},
-            {"range_min_m", s.range_min_m}, {"range_max_m", s.range_max_m},
-            {"range_bins", s.range_bins}, {"pings", std::move(pings)}};
+    json js{{"model", s.model},
+            {"beams", s.beams},
+            {"fan_deg", s.fan_deg},
+            {"beam_width_deg", s.beam_width_deg},
+            {"range_min_m", s.range_min_m},
+            {"range_max_m", s.range_max_m},
+            {"range_bins", s.range_bins},
+            {"pings", std::move(pings)}};
     if (!s.background.empty()) js["background"] = s.background.generic_string();
     j["sonar"] = std::move(js);
   }

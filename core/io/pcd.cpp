@@ -48,8 +48,8 @@ std::size_t decode(const Channel* ch, bool with_intensity, std::size_t n, PointC
   return kept;
 }
 
-void readAscii(const std::filesystem::path& file, const MappedFile& map, const PcdHeader& h, const int* pick,
-               PointCloud& cloud, ReadStats& stats) {
+void readAscii(const std::filesystem::path& file, const MappedFile& map, const PcdHeader& h,
+               const int* pick, PointCloud& cloud, ReadStats& stats) {
   // Role of every column of a record: 0..3 = x, y, z, intensity; -1 = skipped.
   std::vector<int> role;
   for (std::size_t f = 0; f < h.fields.size(); ++f)
@@ -67,8 +67,8 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
     cur.skipWhitespace();
     if (cur.atEnd())
       throw InputError(file,
-                       "header says POINTS " + std::to_string(h.points) + " but the data ends after " +
-                           std::to_string(rec) + " records",
+                       "header says POINTS " + std::to_string(h.points) +
+                           " but the data ends after " + std::to_string(rec) + " records",
                        map.size(), rec);
     float v[4] = {0, 0, 0, 0};
     for (std::size_t col = 0; col < role.size(); ++col) {
@@ -76,16 +76,19 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
       if (!ok) {
         cur.skipBlanks();
         throw InputError(file,
-                         cur.atLineEnd() ? "record has " + std::to_string(col) + " values, FIELDS/COUNT declare " +
-                                               std::to_string(role.size())
-                                         : "value " + std::to_string(col + 1) + " is not a number",
+                         cur.atLineEnd()
+                             ? "record has " + std::to_string(col) +
+                                   " values, FIELDS/COUNT declare " + std::to_string(role.size())
+                             : "value " + std::to_string(col + 1) + " is not a number",
                          cur.pos, rec);
       }
     }
     cur.skipBlanks();
     if (!cur.atLineEnd())
-      throw InputError(file, "record has more values than FIELDS/COUNT declare (" + std::to_string(role.size()) + ")",
-                       cur.pos, rec);
+      throw InputError(
+          file,
+          "record has more values than FIELDS/COUNT declare (" + std::to_string(role.size()) + ")",
+          cur.pos, rec);
     if (std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])) {
       cloud.points.emplace_back(v[0], v[1], v[2]);
       if (with_i) cloud.intensity.push_back(v[3]);
@@ -94,8 +97,9 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
   }
   cur.skipWhitespace();
   if (!cur.atEnd())
-    throw InputError(file, "data holds more records than the header's POINTS " + std::to_string(h.points), cur.pos,
-                     rec);
+    throw InputError(file,
+                     "data holds more records than the header's POINTS " + std::to_string(h.points),
+                     cur.pos, rec);
   stats.dropped_non_finite = h.points - kept;
 }
 
@@ -116,13 +120,16 @@ PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
   for (int k = 0; k < 4; ++k) pick[k] = h.findField(names[k]);
   for (int k = 0; k < 3; ++k)
     if (pick[k] < 0)
-      throw InputError(file, std::string("PCD has no field \"") + names[k] + "\" (FIELDS must include x y z)", 0);
+      throw InputError(
+          file, std::string("PCD has no field \"") + names[k] + "\" (FIELDS must include x y z)",
+          0);
   const bool with_i = pick[3] >= 0;
   PointCloud cloud;
 
   if (h.data == PcdHeader::Data::Ascii) {
     stats.format = "pcd ascii";
-    const std::size_t guess = std::min<std::uint64_t>(h.points, (map.size() - h.data_offset) / 2 + 1);
+    const std::size_t guess =
+        std::min<std::uint64_t>(h.points, (map.size() - h.data_offset) / 2 + 1);
     cloud.points.reserve(guess);
     if (with_i) cloud.intensity.reserve(guess);
     readAscii(file, map, h, pick, cloud, stats);
@@ -138,8 +145,9 @@ PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
     if (h.point_size != 0 && avail / h.point_size < n) {
       const std::uint64_t whole = avail / h.point_size;
       throw InputError(file,
-                       "truncated: header says POINTS " + std::to_string(n) + " of " + std::to_string(h.point_size) +
-                           " bytes, the file holds " + std::to_string(whole) + " whole records",
+                       "truncated: header says POINTS " + std::to_string(n) + " of " +
+                           std::to_string(h.point_size) + " bytes, the file holds " +
+                           std::to_string(whole) + " whole records",
                        h.data_offset + whole * h.point_size, whole);
     }
     for (int k = 0; k < 4; ++k)
@@ -149,24 +157,25 @@ PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
       }
   } else {
     stats.format = "pcd binary_compressed";
-    if (avail < 8) throw InputError(file, "truncated: binary_compressed size words missing", map.size());
+    if (avail < 8)
+      throw InputError(file, "truncated: binary_compressed size words missing", map.size());
     std::uint32_t sizes[2];
     std::memcpy(sizes, map.data() + h.data_offset, 8);
     const std::size_t packed = sizes[0], raw = sizes[1];
     if (n > raw / h.point_size || raw != n * h.point_size)
       throw InputError(file,
-                       "binary_compressed: uncompressed size " + std::to_string(raw) + " bytes but POINTS x point size = " +
-                           std::to_string(n * h.point_size),
+                       "binary_compressed: uncompressed size " + std::to_string(raw) +
+                           " bytes but POINTS x point size = " + std::to_string(n * h.point_size),
                        h.data_offset + 4);
     if (raw > 0 && raw / 100 > packed)  // LZF expands at most ~88x (3 bytes -> 264)
       throw InputError(file,
-                       "binary_compressed: declared sizes impossible for LZF (" + std::to_string(packed) + " -> " +
-                           std::to_string(raw) + " bytes)",
+                       "binary_compressed: declared sizes impossible for LZF (" +
+                           std::to_string(packed) + " -> " + std::to_string(raw) + " bytes)",
                        h.data_offset);
     if (packed > avail - 8)
       throw InputError(file,
-                       "truncated: compressed block of " + std::to_string(packed) + " bytes, only " +
-                           std::to_string(avail - 8) + " present",
+                       "truncated: compressed block of " + std::to_string(packed) +
+                           " bytes, only " + std::to_string(avail - 8) + " present",
                        map.size());
     if (raw > 0) {
       const auto* src = reinterpret_cast<const std::uint8_t*>(map.data() + h.data_offset + 8);
@@ -186,7 +195,8 @@ PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
   if (with_i) cloud.intensity.resize(n);
   bool all_f32 = true;
   for (int k = 0; k < (with_i ? 4 : 3); ++k) all_f32 = all_f32 && ch[k].type == ScalarType::F32;
-  const std::size_t kept = all_f32 ? decode<true>(ch, with_i, n, cloud) : decode<false>(ch, with_i, n, cloud);
+  const std::size_t kept =
+      all_f32 ? decode<true>(ch, with_i, n, cloud) : decode<false>(ch, with_i, n, cloud);
   cloud.points.resize(kept);
   if (with_i) cloud.intensity.resize(kept);
   stats.dropped_non_finite = n - kept;
@@ -200,13 +210,17 @@ void writePcd(const std::filesystem::path& file, const PointCloud& c, PcdEncodin
   const int n_fields = 3 + (wi ? 1 : 0) + (wn ? 3 : 0);
   std::string fields = "x y z", sizes = "4 4 4", types = "F F F", counts = "1 1 1";
   if (wi) fields += " intensity", sizes += " 4", types += " F", counts += " 1";
-  if (wn) fields += " normal_x normal_y normal_z", sizes += " 4 4 4", types += " F F F", counts += " 1 1 1";
-  const char* data = e == PcdEncoding::Ascii ? "ascii" : e == PcdEncoding::Binary ? "binary" : "binary_compressed";
+  if (wn)
+    fields += " normal_x normal_y normal_z", sizes += " 4 4 4", types += " F F F",
+        counts += " 1 1 1";
+  const char* data = e == PcdEncoding::Ascii    ? "ascii"
+                     : e == PcdEncoding::Binary ? "binary"
+                                                : "binary_compressed";
   AtomicFile out(file);
   auto& os = out.stream();
-  os << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " << fields << "\nSIZE " << sizes
-     << "\nTYPE " << types << "\nCOUNT " << counts << "\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
-     << n << "\nDATA " << data << "\n";
+  os << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " << fields << "\nSIZE "
+     << sizes << "\nTYPE " << types << "\nCOUNT " << counts << "\nWIDTH " << n
+     << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA " << data << "\n";
   auto value = [&](std::size_t i, int k) -> float {
     if (k < 3) return c.points[i][k];
     if (wi && k == 3) return c.intensity[i];
@@ -230,15 +244,18 @@ void writePcd(const std::filesystem::path& file, const PointCloud& c, PcdEncodin
     const bool soa = e == PcdEncoding::BinaryCompressed;
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < n_fields; ++k)
-        buf[soa ? static_cast<std::size_t>(k) * n + i : i * static_cast<std::size_t>(n_fields) + static_cast<std::size_t>(k)] =
+        buf[soa ? static_cast<std::size_t>(k) * n + i
+                : i * static_cast<std::size_t>(n_fields) + static_cast<std::size_t>(k)] =
             value(i, k);
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(buf.data());
     const std::size_t raw = buf.size() * sizeof(float);
     if (soa) {
       const auto packed = lzfCompress(bytes, raw);
-      const std::uint32_t sizes_le[2] = {static_cast<std::uint32_t>(packed.size()), static_cast<std::uint32_t>(raw)};
+      const std::uint32_t sizes_le[2] = {static_cast<std::uint32_t>(packed.size()),
+                                         static_cast<std::uint32_t>(raw)};
       os.write(reinterpret_cast<const char*>(sizes_le), 8);
-      os.write(reinterpret_cast<const char*>(packed.data()), static_cast<std::streamsize>(packed.size()));
+      os.write(reinterpret_cast<const char*>(packed.data()),
+               static_cast<std::streamsize>(packed.size()));
     } else {
       os.write(reinterpret_cast<const char*>(bytes), static_cast<std::streamsize>(raw));
     }

@@ -16,8 +16,10 @@ namespace {
 class RecordCursor {
  public:
   RecordCursor(const MappedFile& map, const PlyHeader& h)
-      : map_(map), ascii_(h.format == PlyHeader::Format::Ascii),
-        swap_(h.format == PlyHeader::Format::BinaryBigEndian), text_{map.data(), map.size(), h.data_offset} {}
+      : map_(map),
+        ascii_(h.format == PlyHeader::Format::Ascii),
+        swap_(h.format == PlyHeader::Format::BinaryBigEndian),
+        text_{map.data(), map.size(), h.data_offset} {}
 
   void setRecord(const PlyElement& e, std::uint64_t rec) {
     elem_ = &e;
@@ -52,7 +54,8 @@ class RecordCursor {
   std::int64_t listCount(const PlyProperty& prop) {
     const std::size_t at = text_.pos;
     const std::int64_t n = integer(prop.count_type);
-    if (n < 0 || n > 1000000) fail(at, "list " + prop.name + " has an invalid length " + std::to_string(n));
+    if (n < 0 || n > 1000000)
+      fail(at, "list " + prop.name + " has an invalid length " + std::to_string(n));
     return n;
   }
   void skip(const PlyProperty& prop) {
@@ -81,7 +84,8 @@ class RecordCursor {
     if (e.properties.empty()) return;
     std::size_t min_rec = 0;
     for (const auto& p : e.properties)
-      min_rec += ascii_ ? 2 : static_cast<std::size_t>(scalarSize(p.is_list ? p.count_type : p.type));
+      min_rec +=
+          ascii_ ? 2 : static_cast<std::size_t>(scalarSize(p.is_list ? p.count_type : p.type));
     const std::size_t left = map_.size() - text_.pos + (ascii_ ? 1 : 0);
     if (left / min_rec < e.count) truncated(e, left / min_rec);
   }
@@ -99,7 +103,8 @@ class RecordCursor {
     }
   }
   [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-    throw InputError(map_.path(), "element " + (elem_ ? elem_->name : std::string("?")) + ": " + what, at, rec_);
+    throw InputError(map_.path(),
+                     "element " + (elem_ ? elem_->name : std::string("?")) + ": " + what, at, rec_);
   }
   [[noreturn]] void truncated(const PlyElement& e, std::uint64_t whole) const {
     throw InputError(map_.path(),
@@ -138,7 +143,9 @@ struct VertexLayout {
     xyz[0] = v.find("x"), xyz[1] = v.find("y"), xyz[2] = v.find("z");
     intensity = v.find("intensity") >= 0 ? v.find("intensity") : v.find("scalar_intensity");
     normal[0] = v.find("nx"), normal[1] = v.find("ny"), normal[2] = v.find("nz");
-    if (normal[0] < 0) normal[0] = v.find("normal_x"), normal[1] = v.find("normal_y"), normal[2] = v.find("normal_z");
+    if (normal[0] < 0)
+      normal[0] = v.find("normal_x"), normal[1] = v.find("normal_y"),
+      normal[2] = v.find("normal_z");
     if (normal[0] < 0 || normal[1] < 0 || normal[2] < 0) normal[0] = normal[1] = normal[2] = -1;
     source = v.find("source");
   }
@@ -146,11 +153,12 @@ struct VertexLayout {
 };
 
 // Reads the vertex element into `cloud` (all records, finite or not, in file order).
-void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v, const VertexLayout& lay,
-                  PointCloud& cloud) {
+void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
+                  const VertexLayout& lay, PointCloud& cloud) {
   const std::size_t n = v.count;
   for (int k = 0; k < 3; ++k) {
-    if (lay.xyz[k] < 0) throw InputError(map.path(), "PLY element vertex has no property x, y or z", 0);
+    if (lay.xyz[k] < 0)
+      throw InputError(map.path(), "PLY element vertex has no property x, y or z", 0);
     if (v.properties[static_cast<std::size_t>(lay.xyz[k])].is_list)
       throw InputError(map.path(), "PLY vertex x/y/z must not be list properties", 0);
   }
@@ -181,7 +189,8 @@ void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
   if (!cur.ascii() && rec_size > 0) {  // fixed-size binary records: strided decode
     std::vector<std::size_t> off(v.properties.size());
     std::size_t o = 0;
-    for (std::size_t p = 0; p < v.properties.size(); ++p) off[p] = o, o += scalarSize(v.properties[p].type);
+    for (std::size_t p = 0; p < v.properties.size(); ++p)
+      off[p] = o, o += scalarSize(v.properties[p].type);
     const char* base = map.data() + cur.pos();
     const bool swap = cur.swap();
     auto chan = [&](int prop) { return base + off[static_cast<std::size_t>(prop)]; };
@@ -189,8 +198,8 @@ void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
     const char* px = chan(lay.xyz[0]);
     const char* py = chan(lay.xyz[1]);
     const char* pz = chan(lay.xyz[2]);
-    const bool f32 = !swap && type(lay.xyz[0]) == ScalarType::F32 && type(lay.xyz[1]) == ScalarType::F32 &&
-                     type(lay.xyz[2]) == ScalarType::F32;
+    const bool f32 = !swap && type(lay.xyz[0]) == ScalarType::F32 &&
+                     type(lay.xyz[1]) == ScalarType::F32 && type(lay.xyz[2]) == ScalarType::F32;
     Eigen::Vector3f* out = cloud.points.data();
     if (f32) {
       for (std::size_t i = 0; i < n; ++i) {
@@ -204,20 +213,23 @@ void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
     } else {
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t a = i * rec_size;
-        out[i] = Eigen::Vector3f(loadScalar(type(lay.xyz[0]), px + a, swap), loadScalar(type(lay.xyz[1]), py + a, swap),
+        out[i] = Eigen::Vector3f(loadScalar(type(lay.xyz[0]), px + a, swap),
+                                 loadScalar(type(lay.xyz[1]), py + a, swap),
                                  loadScalar(type(lay.xyz[2]), pz + a, swap));
       }
     }
     if (wi) {
       const char* p = chan(lay.intensity);
       const ScalarType t = type(lay.intensity);
-      for (std::size_t i = 0; i < n; ++i) cloud.intensity[i] = loadScalar(t, p + i * rec_size, swap);
+      for (std::size_t i = 0; i < n; ++i)
+        cloud.intensity[i] = loadScalar(t, p + i * rec_size, swap);
     }
     if (wn) {
       for (int k = 0; k < 3; ++k) {
         const char* p = chan(lay.normal[k]);
         const ScalarType t = type(lay.normal[k]);
-        for (std::size_t i = 0; i < n; ++i) cloud.normals[i][k] = loadScalar(t, p + i * rec_size, swap);
+        for (std::size_t i = 0; i < n; ++i)
+          cloud.normals[i][k] = loadScalar(t, p + i * rec_size, swap);
       }
     }
     if (ws) {
@@ -233,8 +245,10 @@ void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
     cur.setRecord(v, i);
     float val[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (std::size_t p = 0; p < v.properties.size(); ++p) {
-      if (role[p] < 0) cur.skip(v.properties[p]);
-      else val[role[p]] = cur.scalar(v.properties[p].type);
+      if (role[p] < 0)
+        cur.skip(v.properties[p]);
+      else
+        val[role[p]] = cur.scalar(v.properties[p].type);
     }
     cloud.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
     if (wi) cloud.intensity[i] = val[3];
@@ -303,7 +317,9 @@ TriangleMesh readPlyMesh(const std::filesystem::path& file) {
       readVertices(cur, map, e, VertexLayout(e), v);
       for (std::size_t i = 0; i < v.size(); ++i)
         if (!v.points[i].allFinite())
-          throw InputError(file, "mesh vertex " + std::to_string(i) + " has a non-finite coordinate", std::nullopt, i);
+          throw InputError(file,
+                           "mesh vertex " + std::to_string(i) + " has a non-finite coordinate",
+                           std::nullopt, i);
       mesh.vertices = std::move(v.points);
       mesh.vertex_normals = std::move(v.normals);
       have_vertices = true;
@@ -311,7 +327,8 @@ TriangleMesh readPlyMesh(const std::filesystem::path& file) {
       int idx = e.find("vertex_indices");
       if (idx < 0) idx = e.find("vertex_index");
       if (idx < 0 || !e.properties[static_cast<std::size_t>(idx)].is_list)
-        throw InputError(file, "PLY element face has no list property vertex_indices", h.data_offset);
+        throw InputError(file, "PLY element face has no list property vertex_indices",
+                         h.data_offset);
       cur.checkPlausible(e);
       const int sub = e.find("submerged");
       if (sub >= 0) mesh.face_submerged.reserve(e.count);
@@ -328,17 +345,21 @@ TriangleMesh readPlyMesh(const std::filesystem::path& file) {
           } else if (static_cast<int>(p) == idx) {
             const std::size_t at = cur.pos();
             const std::int64_t k = cur.listCount(prop);
-            if (k < 3) cur.fail(at, "face with " + std::to_string(k) + " vertices (at least 3 needed)");
+            if (k < 3)
+              cur.fail(at, "face with " + std::to_string(k) + " vertices (at least 3 needed)");
             std::int64_t first = 0, prev = 0;
-            for (std::int64_t j = 0; j < k; ++j) {  // polygons: triangle fan around the first vertex
+            for (std::int64_t j = 0; j < k;
+                 ++j) {  // polygons: triangle fan around the first vertex
               const std::size_t vat = cur.pos();
               const std::int64_t vi = cur.integer(prop.type);
               if (!have_vertices || vi < 0 || vi >= nv)
-                cur.fail(vat, "vertex index " + std::to_string(vi) + " out of range (" + std::to_string(nv) +
-                                  " vertices before this face)");
-              if (j == 0) first = vi;
+                cur.fail(vat, "vertex index " + std::to_string(vi) + " out of range (" +
+                                  std::to_string(nv) + " vertices before this face)");
+              if (j == 0)
+                first = vi;
               else if (j >= 2)
-                mesh.faces.emplace_back(static_cast<int>(first), static_cast<int>(prev), static_cast<int>(vi));
+                mesh.faces.emplace_back(static_cast<int>(first), static_cast<int>(prev),
+                                        static_cast<int>(vi));
               prev = vi;
             }
           } else {
@@ -347,7 +368,8 @@ TriangleMesh readPlyMesh(const std::filesystem::path& file) {
         }
         if (sub >= 0) {
           mesh.face_submerged.resize(mesh.faces.size(), 0);
-          for (std::size_t t = tri_begin; t < mesh.faces.size(); ++t) mesh.face_submerged[t] = submerged;
+          for (std::size_t t = tri_begin; t < mesh.faces.size(); ++t)
+            mesh.face_submerged[t] = submerged;
         }
       }
     } else {

@@ -47,9 +47,12 @@ const PlyElement* PlyHeader::find(const std::string& element) const {
 
 const char* plyFormatName(PlyHeader::Format f) {
   switch (f) {
-    case PlyHeader::Format::Ascii: return "ascii";
-    case PlyHeader::Format::BinaryLittleEndian: return "binary_little_endian";
-    case PlyHeader::Format::BinaryBigEndian: return "binary_big_endian";
+    case PlyHeader::Format::Ascii:
+      return "ascii";
+    case PlyHeader::Format::BinaryLittleEndian:
+      return "binary_little_endian";
+    case PlyHeader::Format::BinaryBigEndian:
+      return "binary_big_endian";
   }
   return "?";
 }
@@ -61,7 +64,9 @@ PlyHeader parsePlyHeader(const std::filesystem::path& file, const char* data, st
   PlyHeader h;
   bool have_format = false;
   std::size_t pos = 0;
-  auto fail = [&](std::size_t at, const std::string& what) { throw InputError(file, "PLY header: " + what, at); };
+  auto fail = [&](std::size_t at, const std::string& what) {
+    throw InputError(file, "PLY header: " + what, at);
+  };
   for (int line_no = 0;; ++line_no) {
     if (pos >= size) fail(size, "no end_header line (truncated header)");
     const std::size_t line_at = pos;
@@ -82,10 +87,14 @@ PlyHeader parsePlyHeader(const std::filesystem::path& file, const char* data, st
     }
     if (key == "format") {
       if (tok.size() < 2) fail(line_at, "format line without a format");
-      if (tok[1] == "ascii") h.format = PlyHeader::Format::Ascii;
-      else if (tok[1] == "binary_little_endian") h.format = PlyHeader::Format::BinaryLittleEndian;
-      else if (tok[1] == "binary_big_endian") h.format = PlyHeader::Format::BinaryBigEndian;
-      else fail(line_at, "unknown format \"" + printable(tok[1]) + "\"");
+      if (tok[1] == "ascii")
+        h.format = PlyHeader::Format::Ascii;
+      else if (tok[1] == "binary_little_endian")
+        h.format = PlyHeader::Format::BinaryLittleEndian;
+      else if (tok[1] == "binary_big_endian")
+        h.format = PlyHeader::Format::BinaryBigEndian;
+      else
+        fail(line_at, "unknown format \"" + printable(tok[1]) + "\"");
       have_format = true;
     } else if (key == "element") {
       if (tok.size() != 3) fail(line_at, "element line needs a name and a count");
@@ -93,16 +102,20 @@ PlyHeader parsePlyHeader(const std::filesystem::path& file, const char* data, st
       e.name = std::string(tok[1]);
       auto [p, ec] = std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), e.count);
       if (ec != std::errc() || p != tok[2].data() + tok[2].size())
-        fail(line_at, "element " + e.name + " count \"" + printable(tok[2]) + "\" is not a non-negative integer");
+        fail(line_at, "element " + e.name + " count \"" + printable(tok[2]) +
+                          "\" is not a non-negative integer");
       h.elements.push_back(std::move(e));
     } else if (key == "property") {
       if (h.elements.empty()) fail(line_at, "property before any element");
       PlyProperty prop;
       if (tok.size() >= 2 && tok[1] == "list") {
-        if (tok.size() != 5) fail(line_at, "list property needs: property list COUNT_TYPE ITEM_TYPE name");
+        if (tok.size() != 5)
+          fail(line_at, "list property needs: property list COUNT_TYPE ITEM_TYPE name");
         const auto ct = plyType(tok[2]), it = plyType(tok[3]);
-        if (!ct || !it) fail(line_at, "unknown property type \"" + printable(!ct ? tok[2] : tok[3]) + "\"");
-        if (*ct == ScalarType::F32 || *ct == ScalarType::F64) fail(line_at, "list count type must be an integer");
+        if (!ct || !it)
+          fail(line_at, "unknown property type \"" + printable(!ct ? tok[2] : tok[3]) + "\"");
+        if (*ct == ScalarType::F32 || *ct == ScalarType::F64)
+          fail(line_at, "list count type must be an integer");
         prop.is_list = true;
         prop.count_type = *ct;
         prop.type = *it;

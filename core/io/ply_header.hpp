@@ -12,7 +12,7 @@ namespace wl {
 
 struct PlyProperty {
   std::string name;
-  ScalarType type = ScalarType::F32;   // value type (of the items, for a list)
+  ScalarType type = ScalarType::F32;  // value type (of the items, for a list)
   bool is_list = false;
   ScalarType count_type = ScalarType::U8;  // list length type
 };

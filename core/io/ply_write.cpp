@@ -68,19 +68,22 @@ const char* formatLine(PlyEncoding e) {
 
 }  // namespace
 
-void writePlyCloud(const std::filesystem::path& file, const PointCloud& c, const PlyCloudExtras& extra) {
+void writePlyCloud(const std::filesystem::path& file, const PointCloud& c,
+                   const PlyCloudExtras& extra) {
   writePlyCloud(file, c, extra, PlyEncoding::BinaryLittleEndian);
 }
 
-void writePlyCloud(const std::filesystem::path& file, const PointCloud& c, const PlyCloudExtras& extra,
-                   PlyEncoding encoding) {
+void writePlyCloud(const std::filesystem::path& file, const PointCloud& c,
+                   const PlyCloudExtras& extra, PlyEncoding encoding) {
   c.checkConsistent();
   for (const auto& [name, values] : extra.float_props)
     if (!values || values->size() != c.size())
-      throw UsageError("writePlyCloud: extra property \"" + name + "\" does not have one value per point");
+      throw UsageError("writePlyCloud: extra property \"" + name +
+                       "\" does not have one value per point");
   AtomicFile out(file);
   auto& os = out.stream();
-  os << "ply\n" << formatLine(encoding) << "comment written by Waterline\nelement vertex " << c.size()
+  os << "ply\n"
+     << formatLine(encoding) << "comment written by Waterline\nelement vertex " << c.size()
      << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (c.hasIntensity()) os << "property float intensity\n";
   if (c.hasNormals()) os << "property float nx\nproperty float ny\nproperty float nz\n";
@@ -112,7 +115,8 @@ void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m, PlyE
   const bool ws = m.face_submerged.size() == m.faces.size() && !m.face_submerged.empty();
   AtomicFile out(file);
   auto& os = out.stream();
-  os << "ply\n" << formatLine(encoding) << "comment written by Waterline\nelement vertex " << m.vertices.size()
+  os << "ply\n"
+     << formatLine(encoding) << "comment written by Waterline\nelement vertex " << m.vertices.size()
      << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (wn) os << "property float nx\nproperty float ny\nproperty float nz\n";
   os << "element face " << m.faces.size() << "\nproperty list uchar int vertex_indices\n";

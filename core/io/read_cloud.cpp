@@ -22,10 +22,14 @@ CloudFormat cloudFormatOf(const std::filesystem::path& file) {
 
 const char* cloudFormatName(CloudFormat f) {
   switch (f) {
-    case CloudFormat::Pcd: return "pcd";
-    case CloudFormat::Ply: return "ply";
-    case CloudFormat::KittiBin: return "kitti bin";
-    case CloudFormat::Unknown: break;
+    case CloudFormat::Pcd:
+      return "pcd";
+    case CloudFormat::Ply:
+      return "ply";
+    case CloudFormat::KittiBin:
+      return "kitti bin";
+    case CloudFormat::Unknown:
+      break;
   }
   return "unknown";
 }
@@ -37,10 +41,14 @@ PointCloud readCloud(const std::filesystem::path& file) {
 
 PointCloud readCloud(const std::filesystem::path& file, ReadStats& stats) {
   switch (cloudFormatOf(file)) {
-    case CloudFormat::Pcd: return readPcd(file, stats);
-    case CloudFormat::Ply: return readPlyCloud(file, stats);
-    case CloudFormat::KittiBin: return readKittiBin(file, stats);
-    case CloudFormat::Unknown: break;
+    case CloudFormat::Pcd:
+      return readPcd(file, stats);
+    case CloudFormat::Ply:
+      return readPlyCloud(file, stats);
+    case CloudFormat::KittiBin:
+      return readKittiBin(file, stats);
+    case CloudFormat::Unknown:
+      break;
   }
   throw InputError(file, "unknown point cloud format \"" + file.extension().string() +
                              "\" (expected .pcd, .ply or KITTI .bin)");

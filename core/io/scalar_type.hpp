@@ -7,22 +7,27 @@
 
 namespace wl {
 
-static_assert(std::endian::native == std::endian::little, "Waterline's readers assume a little-endian host");
+static_assert(std::endian::native == std::endian::little,
+              "Waterline's readers assume a little-endian host");
 
 enum class ScalarType : std::uint8_t { I8, U8, I16, U16, I32, U32, I64, U64, F32, F64 };
 
 constexpr int scalarSize(ScalarType t) {
   switch (t) {
     case ScalarType::I8:
-    case ScalarType::U8: return 1;
+    case ScalarType::U8:
+      return 1;
     case ScalarType::I16:
-    case ScalarType::U16: return 2;
+    case ScalarType::U16:
+      return 2;
     case ScalarType::I32:
     case ScalarType::U32:
-    case ScalarType::F32: return 4;
+    case ScalarType::F32:
+      return 4;
     case ScalarType::I64:
     case ScalarType::U64:
-    case ScalarType::F64: return 8;
+    case ScalarType::F64:
+      return 8;
   }
   return 0;
 }
@@ -43,16 +48,26 @@ inline T loadAs(const char* p, bool swap) {
 // The value at p as float (integers converted by value).
 inline float loadScalar(ScalarType t, const char* p, bool swap = false) {
   switch (t) {
-    case ScalarType::I8: return static_cast<float>(loadAs<std::int8_t>(p, false));
-    case ScalarType::U8: return static_cast<float>(loadAs<std::uint8_t>(p, false));
-    case ScalarType::I16: return static_cast<float>(loadAs<std::int16_t>(p, swap));
-    case ScalarType::U16: return static_cast<float>(loadAs<std::uint16_t>(p, swap));
-    case ScalarType::I32: return static_cast<float>(loadAs<std::int32_t>(p, swap));
-    case ScalarType::U32: return static_cast<float>(loadAs<std::uint32_t>(p, swap));
-    case ScalarType::I64: return static_cast<float>(loadAs<std::int64_t>(p, swap));
-    case ScalarType::U64: return static_cast<float>(loadAs<std::uint64_t>(p, swap));
-    case ScalarType::F32: return loadAs<float>(p, swap);
-    case ScalarType::F64: return static_cast<float>(loadAs<double>(p, swap));
+    case ScalarType::I8:
+      return static_cast<float>(loadAs<std::int8_t>(p, false));
+    case ScalarType::U8:
+      return static_cast<float>(loadAs<std::uint8_t>(p, false));
+    case ScalarType::I16:
+      return static_cast<float>(loadAs<std::int16_t>(p, swap));
+    case ScalarType::U16:
+      return static_cast<float>(loadAs<std::uint16_t>(p, swap));
+    case ScalarType::I32:
+      return static_cast<float>(loadAs<std::int32_t>(p, swap));
+    case ScalarType::U32:
+      return static_cast<float>(loadAs<std::uint32_t>(p, swap));
+    case ScalarType::I64:
+      return static_cast<float>(loadAs<std::int64_t>(p, swap));
+    case ScalarType::U64:
+      return static_cast<float>(loadAs<std::uint64_t>(p, swap));
+    case ScalarType::F32:
+      return loadAs<float>(p, swap);
+    case ScalarType::F64:
+      return static_cast<float>(loadAs<double>(p, swap));
   }
   return 0.0f;
 }
@@ -60,16 +75,26 @@ inline float loadScalar(ScalarType t, const char* p, bool swap = false) {
 // The value at p as a 64-bit integer (for PLY list counts and vertex indices).
 inline std::int64_t loadInteger(ScalarType t, const char* p, bool swap = false) {
   switch (t) {
-    case ScalarType::I8: return loadAs<std::int8_t>(p, false);
-    case ScalarType::U8: return loadAs<std::uint8_t>(p, false);
-    case ScalarType::I16: return loadAs<std::int16_t>(p, swap);
-    case ScalarType::U16: return loadAs<std::uint16_t>(p, swap);
-    case ScalarType::I32: return loadAs<std::int32_t>(p, swap);
-    case ScalarType::U32: return loadAs<std::uint32_t>(p, swap);
-    case ScalarType::I64: return loadAs<std::int64_t>(p, swap);
-    case ScalarType::U64: return static_cast<std::int64_t>(loadAs<std::uint64_t>(p, swap));
-    case ScalarType::F32: return static_cast<std::int64_t>(loadAs<float>(p, swap));
-    case ScalarType::F64: return static_cast<std::int64_t>(loadAs<double>(p, swap));
+    case ScalarType::I8:
+      return loadAs<std::int8_t>(p, false);
+    case ScalarType::U8:
+      return loadAs<std::uint8_t>(p, false);
+    case ScalarType::I16:
+      return loadAs<std::int16_t>(p, swap);
+    case ScalarType::U16:
+      return loadAs<std::uint16_t>(p, swap);
+    case ScalarType::I32:
+      return loadAs<std::int32_t>(p, swap);
+    case ScalarType::U32:
+      return loadAs<std::uint32_t>(p, swap);
+    case ScalarType::I64:
+      return loadAs<std::int64_t>(p, swap);
+    case ScalarType::U64:
+      return static_cast<std::int64_t>(loadAs<std::uint64_t>(p, swap));
+    case ScalarType::F32:
+      return static_cast<std::int64_t>(loadAs<float>(p, swap));
+    case ScalarType::F64:
+      return static_cast<std::int64_t>(loadAs<double>(p, swap));
   }
   return 0;
 }

@@ -83,16 +83,19 @@ std::vector<double> readSideFile(const fs::path& file, std::size_t expected) {
     std::istringstream ss(line);
     double v = 0;
     if (!(ss >> v) || !std::isfinite(v))
-      throw InputError(file, "line " + std::to_string(line_no) + ": expected one finite number (seconds)", at,
-                       line_no);
+      throw InputError(file,
+                       "line " + std::to_string(line_no) + ": expected one finite number (seconds)",
+                       at, line_no);
     if (!t.empty() && !(v > t.back()))
-      throw InputError(file, "line " + std::to_string(line_no) + ": timestamps must be strictly increasing", at,
-                       line_no);
+      throw InputError(
+          file, "line " + std::to_string(line_no) + ": timestamps must be strictly increasing", at,
+          line_no);
     t.push_back(v);
   }
   if (t.size() != expected)
     throw InputError(file, "holds " + std::to_string(t.size()) + " timestamps but the folder has " +
-                               std::to_string(expected) + " scan files (one line per file, in file order)");
+                               std::to_string(expected) +
+                               " scan files (one line per file, in file order)");
   return t;
 }
 
@@ -140,8 +143,9 @@ ScanSequence ScanSequence::open(const fs::path& input) {
     throw InputError(input, what + "; keep one format per folder");
   }
   auto& files = by_format.begin()->second;
-  std::sort(files.begin(), files.end(),
-            [](const fs::path& a, const fs::path& b) { return naturalLess(a.filename().string(), b.filename().string()); });
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    return naturalLess(a.filename().string(), b.filename().string());
+  });
   for (const auto& f : files) seq.files_.push_back(fs::absolute(f).lexically_normal());
   seq.sensor_ = "unknown";
 
@@ -162,7 +166,8 @@ ScanSequence ScanSequence::open(const fs::path& input) {
     return seq;
   }
   constexpr double kDefaultRateHz = 10.0;  // a spinning LiDAR's usual revolution rate
-  for (std::size_t i = 0; i < files.size(); ++i) seq.times_s_.push_back(static_cast<double>(i) / kDefaultRateHz);
+  for (std::size_t i = 0; i < files.size(); ++i)
+    seq.times_s_.push_back(static_cast<double>(i) / kDefaultRateHz);
   seq.time_source_ = TimeSource::Rate;
   return seq;
 }

@@ -28,7 +28,7 @@ class ScanSequence {
   bool empty() const { return files_.empty(); }
   double timestamp(std::size_t i) const;
   const std::filesystem::path& file(std::size_t i) const;  // absolute
-  PointCloud load(std::size_t i) const;                     // reads that one file (timestamp_s set)
+  PointCloud load(std::size_t i) const;                    // reads that one file (timestamp_s set)
   PointCloud load(std::size_t i, ReadStats& stats) const;
   const std::string& sensor() const { return sensor_; }
   const std::optional<Mission>& mission() const { return mission_; }

@@ -11,7 +11,8 @@ namespace wl {
 namespace {
 
 // Reads the next whitespace-separated header integer of a PGM, skipping '#' comments.
-long pgmHeaderInt(const MappedFile& map, std::size_t& pos, const char* what, std::size_t* start_out = nullptr) {
+long pgmHeaderInt(const MappedFile& map, std::size_t& pos, const char* what,
+                  std::size_t* start_out = nullptr) {
   const char* d = map.data();
   while (pos < map.size()) {
     if (std::isspace(static_cast<unsigned char>(d[pos]))) {
@@ -27,7 +28,8 @@ long pgmHeaderInt(const MappedFile& map, std::size_t& pos, const char* what, std
   long v = 0;
   while (pos < map.size() && std::isdigit(static_cast<unsigned char>(d[pos])) && v < 1000000)
     v = v * 10 + (d[pos++] - '0');
-  if (pos == start) throw InputError(map.path(), std::string("PGM header: expected ") + what, start);
+  if (pos == start)
+    throw InputError(map.path(), std::string("PGM header: expected ") + what, start);
   return v;
 }
 
@@ -44,7 +46,9 @@ SonarPing readSonarPgm(const std::filesystem::path& file) {
   const long maxval = pgmHeaderInt(map, pos, "maxval", &maxval_at);
   if (width <= 0 || height <= 0) throw InputError(file, "PGM header: zero width or height", 2);
   if (maxval != 255)
-    throw InputError(file, "PGM maxval " + std::to_string(maxval) + " (only 8-bit, 255, is supported)", maxval_at);
+    throw InputError(file,
+                     "PGM maxval " + std::to_string(maxval) + " (only 8-bit, 255, is supported)",
+                     maxval_at);
   if (pos >= map.size() || !std::isspace(static_cast<unsigned char>(map.data()[pos])))
     throw InputError(file, "PGM header: missing whitespace before pixel data", pos);
   ++pos;

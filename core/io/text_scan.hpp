@@ -43,7 +43,8 @@ struct TextCursor {
   }
   // Skips blank lines and leading whitespace, including newlines.
   void skipWhitespace() {
-    while (pos < size && (data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n'))
+    while (pos < size &&
+           (data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n'))
       ++pos;
   }
   bool atLineEnd() const { return pos >= size || data[pos] == '\n'; }
@@ -88,7 +89,8 @@ struct TextCursor {
   bool skipToken() {
     skipBlanks();
     if (atLineEnd()) return false;
-    while (pos < size && !(data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n'))
+    while (pos < size &&
+           !(data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n'))
       ++pos;
     return true;
   }

@@ -28,21 +28,24 @@ Trajectory readTum(const std::filesystem::path& file) {
     for (int k = 0; k < 8; ++k) {
       if (!(ss >> v[k]))
         throw InputError(file,
-                         "line " + std::to_string(line_no) + ": expected 8 numbers \"t tx ty tz qx qy qz qw\", got " +
+                         "line " + std::to_string(line_no) +
+                             ": expected 8 numbers \"t tx ty tz qx qy qz qw\", got " +
                              std::to_string(k),
                          line_offset, line_no);
       if (!std::isfinite(v[k]))
-        throw InputError(file, "line " + std::to_string(line_no) + ": non-finite value", line_offset, line_no);
+        throw InputError(file, "line " + std::to_string(line_no) + ": non-finite value",
+                         line_offset, line_no);
     }
     std::string rest;
     if (ss >> rest && rest[0] != '#')
-      throw InputError(file, "line " + std::to_string(line_no) + ": more than 8 values", line_offset, line_no);
+      throw InputError(file, "line " + std::to_string(line_no) + ": more than 8 values",
+                       line_offset, line_no);
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     const double norm = q.norm();
     if (std::abs(norm - 1.0) > 1e-3)
       throw InputError(file,
-                       "line " + std::to_string(line_no) + ": quaternion is not unit length (norm " +
-                           std::to_string(norm) + ")",
+                       "line " + std::to_string(line_no) +
+                           ": quaternion is not unit length (norm " + std::to_string(norm) + ")",
                        line_offset, line_no);
     q.normalize();
     StampedPose sp;
@@ -51,8 +54,8 @@ Trajectory readTum(const std::filesystem::path& file) {
     sp.pose.linear() = q.toRotationMatrix();
     sp.pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     if (!traj.empty() && sp.t < traj.back().t)
-      throw InputError(file, "line " + std::to_string(line_no) + ": timestamps go backwards", line_offset,
-                       line_no);
+      throw InputError(file, "line " + std::to_string(line_no) + ": timestamps go backwards",
+                       line_offset, line_no);
     traj.push_back(sp);
   }
   return traj;
@@ -66,8 +69,8 @@ void writeTum(const std::filesystem::path& file, const Trajectory& t) {
   for (const auto& sp : t) {
     const Eigen::Quaterniond q(sp.pose.rotation());
     const Eigen::Vector3d p = sp.pose.translation();
-    std::snprintf(buf, sizeof buf, "%.9f %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", sp.t, p.x(), p.y(), p.z(),
-                  q.x(), q.y(), q.z(), q.w());
+    std::snprintf(buf, sizeof buf, "%.9f %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", sp.t, p.x(), p.y(),
+                  p.z(), q.x(), q.y(), q.z(), q.w());
     os << buf;
   }
   out.commit();

@@ -21,7 +21,6 @@ struct CoarseResult {
 // fine_bound_m: where the annealing ends (at least twice the coarse map cell).
 CoarseResult coarseAlignment(const IcpCloudTarget& target, const PointCloud& coarse_scan,
                              const Pose& start, const MotionPrediction& prediction,
-                             const CoarseParams& p, const IcpParams& fine_icp,
-                             double fine_bound_m);
+                             const CoarseParams& p, const IcpParams& fine_icp, double fine_bound_m);
 
 }  // namespace wl

@@ -24,7 +24,8 @@ DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& traj
   for (std::size_t k = 0; k < scan_indices.size(); ++k) {
     PointCloud cloud = next.get();
     if (k + 1 < scan_indices.size())
-      next = std::async(std::launch::async, [&seq, i = scan_indices[k + 1]] { return seq.load(i); });
+      next =
+          std::async(std::launch::async, [&seq, i = scan_indices[k + 1]] { return seq.load(i); });
     progress.update(k, scan_indices.size(), "scan " + std::to_string(scan_indices[k]));
     writer.append(cloud, trajectory[k].pose, static_cast<std::uint32_t>(k), PointSource::Lidar,
                   max_range_m);

@@ -55,7 +55,8 @@ FineResult fineAlignment(const VoxelMap& target, const PointCloud& scan, const P
     plane.metric = IcpMetric::PointToPlane;
     const IcpResult second = icp(target, scan, start, plane);
     out.iterations += second.iterations;
-    if (!stoppedEarly(second, plane) && (out.failed || second.overlap > out.icp.overlap + kSecondOpinionGain)) {
+    if (!stoppedEarly(second, plane) &&
+        (out.failed || second.overlap > out.icp.overlap + kSecondOpinionGain)) {
       out.icp = second;
       out.failed = false;
       out.second_opinion = true;
@@ -69,7 +70,8 @@ FineResult fineAlignment(const VoxelMap& target, const PointCloud& scan, const P
   IcpParams screen_p = fine;
   screen_p.max_iterations = std::min(fine.max_iterations, kScreenIterations);
   PointCloud thin;
-  for (std::size_t k = 0; k < scan.size(); k += kScreenStride) thin.points.push_back(scan.points[k]);
+  for (std::size_t k = 0; k < scan.size(); k += kScreenStride)
+    thin.points.push_back(scan.points[k]);
   const IcpResult here = icp(target, thin, out.icp.transform, fine);
   for (const int sign : {-1, 1}) {
     Pose from = out.icp.transform;

@@ -16,11 +16,11 @@ namespace wl {
 
 struct FineResult {
   IcpResult icp;
-  int iterations = 0;       // every pass together (first, screens, refinements)
-  bool failed = false;      // ICP stopped for lack of matches or a degenerate step
-  int hypothesis = 0;       // -1 / +1: an along-track hypothesis replaced the first result
+  int iterations = 0;           // every pass together (first, screens, refinements)
+  bool failed = false;          // ICP stopped for lack of matches or a degenerate step
+  int hypothesis = 0;           // -1 / +1: an along-track hypothesis replaced the first result
   bool second_opinion = false;  // point-to-plane replaced the plane-to-plane result
-  double bound_m = 0;       // the correspondence bound used
+  double bound_m = 0;           // the correspondence bound used
 };
 
 // The fine bound: min(fine correspondence_m, the prediction's correspondence bound).

@@ -8,8 +8,8 @@ namespace wl {
 namespace {
 
 struct LastMotion {
-  Pose extrapolated;      // the last pose advanced by the motion over the gap
-  Pose delta;             // the motion over `span_s`
+  Pose extrapolated;  // the last pose advanced by the motion over the gap
+  Pose delta;         // the motion over `span_s`
   double span_s = 0;
 };
 
@@ -42,21 +42,26 @@ MotionPrediction predictMotion(const Trajectory& poses, double t, const Predicti
   if (cv) {
     // The translation of the motion, and its rotation only with predict_rotation
     // (rolling seas reverse the roll within seconds).
-    if (p.predict_rotation) m.predicted = cv->extrapolated;
-    else m.predicted.translation() = cv->extrapolated.translation();
+    if (p.predict_rotation)
+      m.predicted = cv->extrapolated;
+    else
+      m.predicted.translation() = cv->extrapolated.translation();
     m.rotation_rate_deg_s = rotationAngleDeg(cv->delta.linear()) / cv->span_s;
     // The increment in the map frame, R_b R_a^T = R_last (R_a^T R_b) R_last^T.
-    const Eigen::AngleAxisd inc(Eigen::Matrix3d(m.last.linear() * cv->delta.linear() * m.last.linear().transpose()));
+    const Eigen::AngleAxisd inc(
+        Eigen::Matrix3d(m.last.linear() * cv->delta.linear() * m.last.linear().transpose()));
     m.yaw_rate_deg_s = std::abs(inc.angle() * inc.axis().z()) * 180.0 / M_PI / cv->span_s;
   }
   m.hypotheses.push_back(m.predicted);
   if (cv) {
     Pose other = m.predicted;
-    other.linear() = p.predict_rotation ? Eigen::Matrix3d(m.last.linear()) : Eigen::Matrix3d(cv->extrapolated.linear());
+    other.linear() = p.predict_rotation ? Eigen::Matrix3d(m.last.linear())
+                                        : Eigen::Matrix3d(cv->extrapolated.linear());
     m.hypotheses.push_back(other);
   }
   m.motion_bound_m = p.max_speed_mps * m.gap_s;
-  if (m.have_velocity) m.motion_bound_m = std::min(m.motion_bound_m, p.max_accel_mps2 * m.gap_s * m.gap_s);
+  if (m.have_velocity)
+    m.motion_bound_m = std::min(m.motion_bound_m, p.max_accel_mps2 * m.gap_s * m.gap_s);
   m.correspondence_m = m.motion_bound_m + p.correspondence_margin_m;
   const Eigen::Vector3d along = m.predicted.translation() - m.last.translation();
   if (along.norm() > 1e-3) m.along = along.normalized();

@@ -12,8 +12,8 @@
 namespace wl {
 
 struct MotionPrediction {
-  double t = 0;              // the scan's time
-  double gap_s = 0;          // since the last registered pose
+  double t = 0;      // the scan's time
+  double gap_s = 0;  // since the last registered pose
   bool have_velocity = false;
   Pose last = Pose::Identity();       // the last registered pose
   Pose predicted = Pose::Identity();  // the last pose advanced by the last motion

@@ -13,9 +13,9 @@
 #include "core/mapping/map_accumulator.hpp"
 #include "core/mapping/online_registration.hpp"
 #include "core/registration/icp.hpp"
-#include "core/registration/voxel_map.hpp"
 #include "core/registration/pose_graph.hpp"
 #include "core/registration/registration_information.hpp"
+#include "core/registration/voxel_map.hpp"
 
 namespace wl {
 namespace {
@@ -27,12 +27,14 @@ struct Candidate {
 
 // Sequential neighbours, and per scan the loop_neighbours closest scans in space that lie
 // at least loop_min_separation_s away in time; each pair once, i < j.
-std::vector<Candidate> candidatePairs(const std::vector<StampedPose>& nodes, const RefinementParams& p) {
+std::vector<Candidate> candidatePairs(const std::vector<StampedPose>& nodes,
+                                      const RefinementParams& p) {
   std::set<std::pair<std::size_t, std::size_t>> seen;
   std::vector<Candidate> out;
   const std::size_t n = nodes.size();
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t d = 1; d <= static_cast<std::size_t>(std::max(p.sequential_neighbours, 1)) && i + d < n; ++d)
+    for (std::size_t d = 1;
+         d <= static_cast<std::size_t>(std::max(p.sequential_neighbours, 1)) && i + d < n; ++d)
       if (seen.insert({i, i + d}).second) out.push_back({i, i + d, true});
     std::vector<std::pair<double, std::size_t>> near;
     for (std::size_t j = 0; j < n; ++j) {
@@ -41,7 +43,8 @@ std::vector<Candidate> candidatePairs(const std::vector<StampedPose>& nodes, con
       if (d <= p.loop_radius_m) near.emplace_back(d, j);
     }
     std::sort(near.begin(), near.end());
-    for (std::size_t k = 0; k < near.size() && k < static_cast<std::size_t>(std::max(p.loop_neighbours, 0)); ++k) {
+    for (std::size_t k = 0;
+         k < near.size() && k < static_cast<std::size_t>(std::max(p.loop_neighbours, 0)); ++k) {
       const std::size_t a = std::min(i, near[k].second), b = std::max(i, near[k].second);
       if (seen.insert({a, b}).second) out.push_back({a, b, false});
     }
@@ -51,9 +54,12 @@ std::vector<Candidate> candidatePairs(const std::vector<StampedPose>& nodes, con
 
 // Map scans take the refined poses; tracking scans keep their pose relative to the map scan
 // before them (or after, before the first).
-RefinementResult finishRefinement(RefinementResult out, const PoseGraphResult& g, const std::vector<StampedPose>& nodes,
-                                  const std::vector<std::size_t>& node_of, const Trajectory& trajectory,
-                                  const std::vector<PointCloud>& scans, const RegistrationParams& rp,
+RefinementResult finishRefinement(RefinementResult out, const PoseGraphResult& g,
+                                  const std::vector<StampedPose>& nodes,
+                                  const std::vector<std::size_t>& node_of,
+                                  const Trajectory& trajectory,
+                                  const std::vector<PointCloud>& scans,
+                                  const RegistrationParams& rp,
                                   std::chrono::steady_clock::time_point t0) {
   const std::size_t n = nodes.size();
   double sum = 0;
@@ -79,8 +85,9 @@ RefinementResult finishRefinement(RefinementResult out, const PoseGraphResult& g
 }  // namespace
 
 RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& trajectory,
-                                  const std::vector<std::size_t>& indices, const std::vector<bool>& in_map,
-                                  const RegistrationParams& rp, const RefinementParams& p, Progress& progress) {
+                                  const std::vector<std::size_t>& indices,
+                                  const std::vector<bool>& in_map, const RegistrationParams& rp,
+                                  const RefinementParams& p, Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   RefinementResult out;
   out.trajectory = trajectory;
@@ -117,7 +124,8 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
     IcpParams ip = rp.fine.icp;
     ip.max_correspondence_m = rp.fine.correspondence_m > 0 ? rp.fine.correspondence_m : 0.5;
     for (int pass = 0; pass < p.map_passes; ++pass) {
-      progress.update(n + (static_cast<std::size_t>(pass) * n) / p.map_passes, 2 * n, "re-registration");
+      progress.update(n + (static_cast<std::size_t>(pass) * n) / p.map_passes, 2 * n,
+                      "re-registration");
       VoxelMap half[2] = {VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel),
                           VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel)};
       for (std::size_t a = 0; a < n; ++a) half[a % 2].insert(scans[a], cur[a]);
@@ -151,7 +159,8 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
   std::size_t done = 0;
   const std::size_t chunk = 64;
   for (std::size_t c0 = 0; c0 < cand.size(); c0 += chunk) {
-    progress.update(n + (done * n) / std::max<std::size_t>(cand.size(), 1), 2 * n, "pairwise registrations");
+    progress.update(n + (done * n) / std::max<std::size_t>(cand.size(), 1), 2 * n,
+                    "pairwise registrations");
     const std::size_t c1 = std::min(cand.size(), c0 + chunk);
     tbb::parallel_for(c0, c1, [&](std::size_t c) {
       const Candidate& k = cand[c];
@@ -162,8 +171,8 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
       if (failed || r.overlap < p.min_overlap || change.translation().norm() > p.max_change_m ||
           rotationAngleDeg(change.linear()) > p.max_change_deg)
         return;
-      const RegistrationInformation info = registrationInformation(*targets[k.i], scans[k.j], r.transform,
-                                                                   ip.max_correspondence_m);
+      const RegistrationInformation info =
+          registrationInformation(*targets[k.i], scans[k.j], r.transform, ip.max_correspondence_m);
       if (info.correspondences < 50) return;
       PoseGraphEdge e;
       e.i = k.i;

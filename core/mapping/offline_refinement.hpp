@@ -24,13 +24,13 @@ enum class RefinementMethod { PoseGraph, MapReRegistration };
 
 struct RefinementParams {
   RefinementMethod method = RefinementMethod::MapReRegistration;
-  int map_passes = 3;                // MapReRegistration: passes over the scans
-  int sequential_neighbours = 2;     // edges to the next this many map scans
-  double loop_radius_m = 10.0;       // loop closure candidates: sensor positions this close ...
+  int map_passes = 3;                  // MapReRegistration: passes over the scans
+  int sequential_neighbours = 2;       // edges to the next this many map scans
+  double loop_radius_m = 10.0;         // loop closure candidates: sensor positions this close ...
   double loop_min_separation_s = 8.0;  // ... and this far apart in time
-  int loop_neighbours = 3;           // the closest this many candidates per scan
+  int loop_neighbours = 3;             // the closest this many candidates per scan
   double pair_correspondence_m = 0.5;  // bound of the pairwise ICP
-  double min_overlap = 0.3;          // a pair whose scans overlap less is no edge
+  double min_overlap = 0.3;            // a pair whose scans overlap less is no edge
   double max_change_m = 1.5, max_change_deg = 8.0;  // pairwise result vs the online relative pose
 };
 
@@ -47,7 +47,8 @@ struct RefinementResult {
 
 // trajectory[k] is the pose of scan seq[indices[k]]; in_map[k]: a map scan (a node).
 RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& trajectory,
-                                  const std::vector<std::size_t>& indices, const std::vector<bool>& in_map,
-                                  const RegistrationParams& rp, const RefinementParams& p, Progress& progress);
+                                  const std::vector<std::size_t>& indices,
+                                  const std::vector<bool>& in_map, const RegistrationParams& rp,
+                                  const RefinementParams& p, Progress& progress);
 
 }  // namespace wl

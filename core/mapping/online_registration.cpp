@@ -86,7 +86,8 @@ ScanRecord OnlineRegistration::add(const PreparedScan& scan, ScanRole role, bool
   } else {
     // Step 1, Sec. 4.2: the prediction, and the vehicle's maximum speed (or acceleration)
     // bounding the displacement since the last pose, hence the correspondence search.
-    r = registerFrom(scan, predict(scan.t), /*search_attitude=*/true, role, keep_doubtful, demote_doubtful, r);
+    r = registerFrom(scan, predict(scan.t), /*search_attitude=*/true, role, keep_doubtful,
+                     demote_doubtful, r);
   }
   r.wall_ms = msSince(t0);
   return r;
@@ -96,7 +97,8 @@ ScanRecord OnlineRegistration::addFrom(const PreparedScan& scan, const Pose& sta
                                        bool search_attitude) {
   const auto t0 = std::chrono::steady_clock::now();
   ScanRecord r = recordFor(scan);
-  if (scan.points_used < p_.scan.min_points_per_scan || scan.sampled.empty() || trajectory_.empty()) {
+  if (scan.points_used < p_.scan.min_points_per_scan || scan.sampled.empty() ||
+      trajectory_.empty()) {
     r.status = ScanStatus::TooFewPoints;
     r.wall_ms = msSince(t0);
     return r;
@@ -119,7 +121,8 @@ ScanRecord OnlineRegistration::addFrom(const PreparedScan& scan, const Pose& sta
   return r;
 }
 
-ScanRecord OnlineRegistration::defineMapFrame(const PreparedScan& scan, ScanRecord r, ScanRole role) {
+ScanRecord OnlineRegistration::defineMapFrame(const PreparedScan& scan, ScanRecord r,
+                                              ScanRole role) {
   r.converged = true;  // the first kept scan defines the map frame
   r.goodness = 1.0;
   commit(scan, Pose::Identity(), role);
@@ -127,7 +130,8 @@ ScanRecord OnlineRegistration::defineMapFrame(const PreparedScan& scan, ScanReco
   return r;
 }
 
-ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan, const MotionPrediction& prediction,
+ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan,
+                                            const MotionPrediction& prediction,
                                             bool search_attitude, ScanRole role, bool keep_doubtful,
                                             bool demote_doubtful, ScanRecord r) {
   r.registered = true;
@@ -146,8 +150,8 @@ ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan, const Moti
   if (coarse) {
     IcpParams wide = p_.fine.icp;
     wide.max_correspondence_m = prediction.correspondence_m;
-    const CoarseResult c = coarseAlignment(*coarse_target_, scan.coarse, start, prediction, p_.coarse,
-                                           wide, p_.fine.correspondence_m);
+    const CoarseResult c = coarseAlignment(*coarse_target_, scan.coarse, start, prediction,
+                                           p_.coarse, wide, p_.fine.correspondence_m);
     start = c.pose;
     iterations += c.iterations;
   }
@@ -168,18 +172,21 @@ ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan, const Moti
   // Step 5: the rejection policy. The best fit within the motion bound (only asked for a
   // result beyond it): the fine stage from the predicted position with the searched
   // attitude when it stays within the bound, else the fit at that start itself.
-  const Verdict v = policy_.judge(fine, correction, prediction, searched ? &attitude : nullptr, [&] {
-    Pose from = prediction.predicted;
-    if (searched) from.linear() = attitude.pose.linear();
-    IcpParams at = p_.fine.icp;
-    at.max_correspondence_m = fineBound(prediction, p_.fine);
-    at.max_iterations = 0;
-    double best = icp(target_, scan.sampled, from, at).overlap;
-    const FineResult alt = fineAlignment(target_, scan.sampled, from, prediction, p_.fine);
-    const double moved = (prediction.predicted.inverse() * alt.icp.transform).translation().norm();
-    if (!alt.failed && moved <= prediction.correspondence_m) best = std::max(best, alt.icp.overlap);
-    return best;
-  });
+  const Verdict v =
+      policy_.judge(fine, correction, prediction, searched ? &attitude : nullptr, [&] {
+        Pose from = prediction.predicted;
+        if (searched) from.linear() = attitude.pose.linear();
+        IcpParams at = p_.fine.icp;
+        at.max_correspondence_m = fineBound(prediction, p_.fine);
+        at.max_iterations = 0;
+        double best = icp(target_, scan.sampled, from, at).overlap;
+        const FineResult alt = fineAlignment(target_, scan.sampled, from, prediction, p_.fine);
+        const double moved =
+            (prediction.predicted.inverse() * alt.icp.transform).translation().norm();
+        if (!alt.failed && moved <= prediction.correspondence_m)
+          best = std::max(best, alt.icp.overlap);
+        return best;
+      });
   r.doubtful = v.doubtful;
   if (v.status != ScanStatus::Used || (v.doubtful && !keep_doubtful)) {
     r.status = v.status != ScanStatus::Used ? v.status : ScanStatus::Doubtful;
@@ -210,8 +217,9 @@ void OnlineRegistration::commit(const PreparedScan& scan, const Pose& pose, Scan
 }
 
 void OnlineRegistration::rebuildCoarseTarget() {
-  coarse_target_ = std::make_unique<IcpCloudTarget>(coarse_map_.pointCloud(), p_.fine.icp.normal_neighbours,
-                                                    p_.coarse.metric == IcpMetric::PointToPlane);
+  coarse_target_ =
+      std::make_unique<IcpCloudTarget>(coarse_map_.pointCloud(), p_.fine.icp.normal_neighbours,
+                                       p_.coarse.metric == IcpMetric::PointToPlane);
 }
 
 void OnlineRegistration::absorb(const OnlineRegistration& segment, const Pose& T) {

@@ -73,7 +73,8 @@ class OnlineRegistration {
   // The same registration (coarse and fine stages, rejection) from a given start pose
   // instead of the prediction, by default with no attitude search: a global
   // relocalisation's candidate. On success the motion model restarts from this pose.
-  ScanRecord addFrom(const PreparedScan& scan, const Pose& start, ScanRole role, bool search_attitude = false);
+  ScanRecord addFrom(const PreparedScan& scan, const Pose& start, ScanRole role,
+                     bool search_attitude = false);
 
   // Absorbs a segment registered in its own frame: its map joins this one and its poses,
   // mapped by T_this_segment, follow this trajectory (they must be later than its end).
@@ -81,7 +82,7 @@ class OnlineRegistration {
 
   // The motion model's prediction at time t (trajectory() must not be empty).
   MotionPrediction predict(double t) const { return predictMotion(motion_, t, p_.prediction); }
-  const Trajectory& trajectory() const { return trajectory_; }  // every kept scan
+  const Trajectory& trajectory() const { return trajectory_; }           // every kept scan
   const std::vector<std::size_t>& usedIndices() const { return used_; }  // their indices
   const std::vector<ScanRole>& roles() const { return roles_; }          // and roles
   const VoxelMap& target() const { return target_; }
@@ -95,8 +96,8 @@ class OnlineRegistration {
   ScanRecord defineMapFrame(const PreparedScan& scan, ScanRecord r, ScanRole role);
   // Steps 2-6 from a prediction; attitude search only when search_attitude.
   ScanRecord registerFrom(const PreparedScan& scan, const MotionPrediction& prediction,
-                          bool search_attitude, ScanRole role, bool keep_doubtful, bool demote_doubtful,
-                          ScanRecord r);
+                          bool search_attitude, ScanRole role, bool keep_doubtful,
+                          bool demote_doubtful, ScanRecord r);
   void commit(const PreparedScan& scan, const Pose& pose, ScanRole role);
   void rebuildCoarseTarget();
 

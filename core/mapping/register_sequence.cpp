@@ -23,8 +23,8 @@ double scanPeriod(const ScanSequence& seq) {
 }
 
 std::size_t SequenceRegistration::rejected() const {
-  return static_cast<std::size_t>(
-      std::count_if(scans.begin(), scans.end(), [](const ScanRecord& r) { return !hasPose(r.status); }));
+  return static_cast<std::size_t>(std::count_if(
+      scans.begin(), scans.end(), [](const ScanRecord& r) { return !hasPose(r.status); }));
 }
 
 namespace {
@@ -69,8 +69,13 @@ class ScanCache {
 class Tracker {
  public:
   Tracker(const ScanSequence& seq, const RegistrationParams& p, Progress& progress)
-      : seq_(seq), p_(p), progress_(progress), cache_(seq, p), period_(scanPeriod(seq)),
-        tol_(0.3 * period_), main_(std::make_unique<OnlineRegistration>(p)) {
+      : seq_(seq),
+        p_(p),
+        progress_(progress),
+        cache_(seq, p),
+        period_(scanPeriod(seq)),
+        tol_(0.3 * period_),
+        main_(std::make_unique<OnlineRegistration>(p)) {
     step_s_ = p_.dt_s > 0 ? p_.dt_s : period_;
     grid_t_ = seq.empty() ? 0.0 : seq.timestamp(0);
   }
@@ -102,9 +107,9 @@ class Tracker {
   RecoveryCounts recovery_;
   double grid_t_ = 0, step_s_ = 1.0;
   static constexpr int kMaxDemotions = 5;
-  int demotions_ = 0;           // consecutive doubtful map scans kept as tracking scans
-  int failures_ = 0;            // consecutive failed scans at the sensor's rate
-  double lost_since_t_ = 0;     // time of the first of them
+  int demotions_ = 0;        // consecutive doubtful map scans kept as tracking scans
+  int failures_ = 0;         // consecutive failed scans at the sensor's rate
+  double lost_since_t_ = 0;  // time of the first of them
   double last_relocalise_t_ = -1e300;
   double last_join_t_ = -1e300;
   int segment_id_ = 0;
@@ -112,7 +117,8 @@ class Tracker {
 
 bool Tracker::bootstrapping(double t) const {
   const Trajectory& tr = main_->trajectory();
-  return !tr.empty() && p_.tracking.bootstrap_s > 0 && t - tr.front().t < p_.tracking.bootstrap_s - tol_;
+  return !tr.empty() && p_.tracking.bootstrap_s > 0 &&
+         t - tr.front().t < p_.tracking.bootstrap_s - tol_;
 }
 
 void Tracker::advanceGrid(double t_used) {
@@ -136,15 +142,18 @@ std::size_t Tracker::chooseCandidate(std::size_t from) {
     // The turn the motion model expects until the grid scan must stay within the attitude
     // search's yaw budget (a turn rate that changes, as at a structure's end, leaves both
     // the kept and the extrapolated heading behind).
-    const double budget_deg = p_.tracking.rotation_budget_share * std::max(p_.attitude.yaw_deg, 1.0);
+    const double budget_deg =
+        p_.tracking.rotation_budget_share * std::max(p_.attitude.yaw_deg, 1.0);
     const MotionPrediction pred = r.predict(grid_t_);
     const double rate = pred.yaw_rate_deg_s;
-    if (rate * (grid_t_ - t_last) > budget_deg) want = std::min(want, t_last + std::max(period_, budget_deg / rate));
+    if (rate * (grid_t_ - t_last) > budget_deg)
+      want = std::min(want, t_last + std::max(period_, budget_deg / rate));
     // The translation the motion model cannot predict (max_accel * gap^2) must stay within
     // the coarse stage's reach: at the defaults (1.5 m/s^2, 4 m) a gap up to 1.6 s, so
     // only a longer dt takes tracking scans for this.
     const double accel = p_.prediction.max_accel_mps2, reach = p_.coarse.correspondence_m;
-    if (pred.have_velocity && accel > 0 && reach > 0 && accel * std::pow(grid_t_ - t_last, 2) > reach)
+    if (pred.have_velocity && accel > 0 && reach > 0 &&
+        accel * std::pow(grid_t_ - t_last, 2) > reach)
       want = std::min(want, t_last + std::max(period_, std::sqrt(reach / accel)));
     target = std::min(target, want);
   }
@@ -189,7 +198,8 @@ ScanRecord Tracker::relocalise(const PreparedScan& scan, ScanRole role) {
   gp.normal_radius_m = rp.normal_radius_m;
   gp.feature_radius_m = rp.feature_radius_m;
   gp.seed = static_cast<std::uint32_t>(scan.index + 1);
-  const double reach = p_.prediction.max_speed_mps * (scan.t - last.t) + p_.prediction.correspondence_margin_m;
+  const double reach =
+      p_.prediction.max_speed_mps * (scan.t - last.t) + p_.prediction.correspondence_margin_m;
   // Turn and roll since then: the kayak's turn rate (35 deg/s) plus the waves' roll.
   constexpr double kMaxTurnDegPerS = 45.0, kMaxWaveDeg = 30.0;
   const double turn = std::min(180.0, kMaxTurnDegPerS * (scan.t - last.t) + kMaxWaveDeg);
@@ -210,7 +220,8 @@ void Tracker::startSegment(std::size_t i, const PreparedScan& scan) {
   // A segment still open is abandoned: its scans stay unjoined.
   if (segment_) {
     for (auto& [k, rec] : records_)
-      if (rec.segment == segment_id_ && hasPose(rec.status)) rec.status = ScanStatus::UnjoinedSegment;
+      if (rec.segment == segment_id_ && hasPose(rec.status))
+        rec.status = ScanStatus::UnjoinedSegment;
   }
   segment_ = std::make_unique<OnlineRegistration>(p_);
   ++segment_id_;
@@ -240,11 +251,12 @@ void Tracker::tryJoin(double t) {
   // The segment's frame is its first scan's: it lies where the vehicle can have gone since
   // the main map's last pose.
   const double t_seg0 = segment_->trajectory().front().t;
-  const double reach = p_.prediction.max_speed_mps * (t_seg0 - main_last.t) + p_.prediction.correspondence_margin_m;
+  const double reach =
+      p_.prediction.max_speed_mps * (t_seg0 - main_last.t) + p_.prediction.correspondence_margin_m;
   ++recovery_.relocalisation_attempts;
-  const GlobalAlignmentResult ga = alignGlobally(seg_map, main_map, main_last.pose.translation(), gp,
-                                                 PlausibleRegion{main_last.pose.translation(), reach,
-                                                                 main_last.pose.linear(), 180.0});
+  const GlobalAlignmentResult ga = alignGlobally(
+      seg_map, main_map, main_last.pose.translation(), gp,
+      PlausibleRegion{main_last.pose.translation(), reach, main_last.pose.linear(), 180.0});
   if (!ga.found) return;
   // Refined by the fine stage's ICP, map against map, and joined only on a fit as good as
   // the main map's recent registrations both ways: most of the segment's map on the main
@@ -257,10 +269,13 @@ void Tracker::tryJoin(double t) {
   const IcpResult res = icp(main_->target(), seg_points, ga.transform, ip);
   const double recent = main_->policy().recentOverlap();
   constexpr double kJoinOverlapShare = 0.7;
-  if (!res.converged || res.goodness < p_.rejection.min_goodness || res.overlap < kJoinOverlapShare * recent) return;
+  if (!res.converged || res.goodness < p_.rejection.min_goodness ||
+      res.overlap < kJoinOverlapShare * recent)
+    return;
   // The reverse: main map points inside the segment map's bounding box (main frame).
   Eigen::AlignedBox3f box;
-  for (const auto& q : seg_points.points) box.extend((res.transform * q.cast<double>()).cast<float>());
+  for (const auto& q : seg_points.points)
+    box.extend((res.transform * q.cast<double>()).cast<float>());
   PointCloud main_inside;
   const PointCloud main_points = voxelDownsample(main_->target().pointCloud(), p_.cell_size_m);
   for (const auto& q : main_points.points)
@@ -376,7 +391,8 @@ SequenceRegistration Tracker::run() {
   progress_.update(n, n, "registered");
   if (segment_) {
     for (auto& [k, rec] : records_)
-      if (rec.segment == segment_id_ && hasPose(rec.status)) rec.status = ScanStatus::UnjoinedSegment;
+      if (rec.segment == segment_id_ && hasPose(rec.status))
+        rec.status = ScanStatus::UnjoinedSegment;
     segment_.reset();
   }
   SequenceRegistration out;

@@ -33,8 +33,8 @@ struct SequenceRegistration {
   PointCloud map;                         // merged sub-sampled map (map.ply)
   std::size_t scans_available = 0;        // scans in the sequence
   double wall_s = 0;
-  RecoveryCounts recovery;                // relocalisations, segments
-  std::size_t rejected() const;           // scans looked at without a pose
+  RecoveryCounts recovery;       // relocalisations, segments
+  std::size_t rejected() const;  // scans looked at without a pose
 };
 
 // Median interval between consecutive time stamps (the scan period), or 0.1 s; scan

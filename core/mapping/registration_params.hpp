@@ -18,34 +18,34 @@ struct ScanFilterParams {
 
 // Prediction of the pose at the scan's time and the correspondence bound (Sec. 4.2).
 struct PredictionParams {
-  bool constant_velocity = true;       // last pose + last motion (else the last pose)
-  bool predict_rotation = false;       // also extrapolate the rotation (rolling seas: worse)
-  double max_speed_mps = 3.0;          // motion bound: max_speed_mps * gap ...
-  double max_accel_mps2 = 1.5;         // ... or, with a velocity, max_accel_mps2 * gap^2
+  bool constant_velocity = true;         // last pose + last motion (else the last pose)
+  bool predict_rotation = false;         // also extrapolate the rotation (rolling seas: worse)
+  double max_speed_mps = 3.0;            // motion bound: max_speed_mps * gap ...
+  double max_accel_mps2 = 1.5;           // ... or, with a velocity, max_accel_mps2 * gap^2
   double correspondence_margin_m = 0.3;  // added to the motion bound (noise, lever arms)
 };
 
 // Coarse alignment against the coarse map (one point per coarse_map_cell_m cell).
 struct CoarseParams {
-  double cell_m = 1.0;                 // the scan re-sampled at this cell (0: no coarse stage)
-  double map_cell_m = 0.5;             // target: the merged map at this cell
-  double correspondence_m = 4.0;       // the annealed bound starts at max(this, motion bound)
-  int iterations = 10;                 // per annealing step
+  double cell_m = 1.0;            // the scan re-sampled at this cell (0: no coarse stage)
+  double map_cell_m = 0.5;        // target: the merged map at this cell
+  double correspondence_m = 4.0;  // the annealed bound starts at max(this, motion bound)
+  int iterations = 10;            // per annealing step
   IcpMetric metric = IcpMetric::PointToPlane;
-  double prior_sigma_m = 0.5;          // prior on the predicted position (0: off)
+  double prior_sigma_m = 0.5;  // prior on the predicted position (0: off)
 };
 
 // Fine alignment of the whole sub-sampled scan against the voxel map.
 struct FineParams {
-  IcpParams icp = defaultIcp();        // max_correspondence_m is set per scan
-  double correspondence_m = 0.5;       // bound of the fine stage (0: the motion bound)
-  double hypothesis_m = 0.4;           // also from +-this along the travel (0: off)
+  IcpParams icp = defaultIcp();   // max_correspondence_m is set per scan
+  double correspondence_m = 0.5;  // bound of the fine stage (0: the motion bound)
+  double hypothesis_m = 0.4;      // also from +-this along the travel (0: off)
   static IcpParams defaultIcp() {
     IcpParams p;
     p.max_iterations = 60;
     p.metric = IcpMetric::PlaneToPlane;  // docs/registration.md: the most accurate on small views
     p.kernel = RobustKernel::Huber;
-    p.point_fallback = true;             // the parameter table's icp_point_fallback
+    p.point_fallback = true;  // the parameter table's icp_point_fallback
     p.convergence_translation_m = 5e-4;
     p.convergence_rotation_deg = 5e-3;
     return p;
@@ -90,14 +90,14 @@ struct TrackingParams {
 
 // Global relocalisation after consecutive failures, and new segments when it fails.
 struct RecoveryParams {
-  int failures_before_relocalise = 5;   // consecutive failed scans at the sensor's rate
-  double relocalise_every_s = 0.5;      // then one attempt per this interval
-  double segment_after_s = 3.0;         // without success for this long: a new segment
-  double rejoin_every_s = 1.0;          // a segment tries to join the map this often
-  double feature_cell_m = 0.4;          // FPFH: the scan and the map at this cell
+  int failures_before_relocalise = 5;  // consecutive failed scans at the sensor's rate
+  double relocalise_every_s = 0.5;     // then one attempt per this interval
+  double segment_after_s = 3.0;        // without success for this long: a new segment
+  double rejoin_every_s = 1.0;         // a segment tries to join the map this often
+  double feature_cell_m = 0.4;         // FPFH: the scan and the map at this cell
   double normal_radius_m = 1.0;
   double feature_radius_m = 2.0;
-  double search_radius_m = 60.0;        // map points within this of the last pose
+  double search_radius_m = 60.0;  // map points within this of the last pose
 };
 
 struct RegistrationParams {

@@ -36,7 +36,9 @@ double RejectionPolicy::recentOverlapPoints() const { return medianOfLast(overla
 
 namespace {
 
-double overlapPoints(const IcpResult& r) { return r.overlap * static_cast<double>(r.source_points); }
+double overlapPoints(const IcpResult& r) {
+  return r.overlap * static_cast<double>(r.source_points);
+}
 
 }  // namespace
 
@@ -54,7 +56,8 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
   // sight) lowers the share while as many points as before still lie on the map; a lock
   // on the wrong place lowers both.
   auto less_on_map = [&](double share) {
-    return res.overlap < share * recentOverlap() && overlapPoints(res) < share * recentOverlapPoints();
+    return res.overlap < share * recentOverlap() &&
+           overlapPoints(res) < share * recentOverlapPoints();
   };
   if (fine.failed || res.correspondences < kMinCorrespondences) {
     v.status = ScanStatus::NotConverged;
@@ -64,7 +67,8 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
     v.status = ScanStatus::ImplausibleJump;
   } else if (full_window && less_on_map(p_.min_overlap_share)) {
     v.status = ScanStatus::LowOverlap;
-  } else if (p_.max_residual_ratio > 0 && full_window && residual_rejections_ < kMaxResidualRejections &&
+  } else if (p_.max_residual_ratio > 0 && full_window &&
+             residual_rejections_ < kMaxResidualRejections &&
              res.residual_rmse_m > p_.max_residual_ratio * recentResidualM()) {
     v.status = ScanStatus::HighResidual;
     ++residual_rejections_;
@@ -83,14 +87,16 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
   // Doubtful: the attitude may lie beyond the searched range, or the fit is clearly worse
   // than the recent registrations' (a lock on the wrong part of the structure).
   if (attitude && attitude->at_edge) v.doubtful = true;
-  if (full_window && res.residual_rmse_m > kDoubtResidualRatio * recentResidualM()) v.doubtful = true;
+  if (full_window && res.residual_rmse_m > kDoubtResidualRatio * recentResidualM())
+    v.doubtful = true;
   if (full_window && less_on_map(kDoubtOverlapShare)) v.doubtful = true;
   if (v.beyond_bound) v.doubtful = true;
   return v;
 }
 
 void RejectionPolicy::accepted(const IcpResult& r, bool doubtful, bool enters_map) {
-  const bool view_changed = residual_rejections_ >= kMaxResidualRejections || (doubtful && enters_map);
+  const bool view_changed =
+      residual_rejections_ >= kMaxResidualRejections || (doubtful && enters_map);
   residual_rejections_ = 0;
   if (view_changed) {
     residuals_m_.clear();

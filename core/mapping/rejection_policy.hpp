@@ -29,7 +29,8 @@ class RejectionPolicy {
   // best_in_bound_overlap is called: the best overlap reached within the bound (the fine
   // stage from the prediction if it stays within, else the fit at the prediction itself).
   Verdict judge(const FineResult& fine, const Pose& correction, const MotionPrediction& prediction,
-                const AttitudeSearchResult* attitude, const std::function<double()>& best_in_bound_overlap);
+                const AttitudeSearchResult* attitude,
+                const std::function<double()>& best_in_bound_overlap);
   // A registration was kept: a confident one's residual and overlap join the recent window
   // (a doubtful one does not, so a run of poor fits cannot lower the standard). When the
   // view has changed for good, the window restarts from this registration: a doubtful

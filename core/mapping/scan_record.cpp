@@ -5,28 +5,46 @@
 namespace wl {
 
 namespace {
-constexpr ScanStatus kAll[] = {ScanStatus::Used, ScanStatus::TooFewPoints,
-                               ScanStatus::NotConverged, ScanStatus::LowGoodness,
-                               ScanStatus::ImplausibleJump, ScanStatus::NoPose,
-                               ScanStatus::HighResidual, ScanStatus::Tracked,
-                               ScanStatus::BeyondMotionBound, ScanStatus::UnjoinedSegment,
-                               ScanStatus::LowOverlap, ScanStatus::Doubtful};
+constexpr ScanStatus kAll[] = {ScanStatus::Used,
+                               ScanStatus::TooFewPoints,
+                               ScanStatus::NotConverged,
+                               ScanStatus::LowGoodness,
+                               ScanStatus::ImplausibleJump,
+                               ScanStatus::NoPose,
+                               ScanStatus::HighResidual,
+                               ScanStatus::Tracked,
+                               ScanStatus::BeyondMotionBound,
+                               ScanStatus::UnjoinedSegment,
+                               ScanStatus::LowOverlap,
+                               ScanStatus::Doubtful};
 }
 
 const char* scanStatusName(ScanStatus s) {
   switch (s) {
-    case ScanStatus::Used: return "used";
-    case ScanStatus::TooFewPoints: return "too_few_points";
-    case ScanStatus::NotConverged: return "not_converged";
-    case ScanStatus::LowGoodness: return "low_goodness";
-    case ScanStatus::ImplausibleJump: return "implausible_jump";
-    case ScanStatus::NoPose: return "no_pose";
-    case ScanStatus::HighResidual: return "high_residual";
-    case ScanStatus::Tracked: return "tracked";
-    case ScanStatus::BeyondMotionBound: return "beyond_motion_bound";
-    case ScanStatus::UnjoinedSegment: return "unjoined_segment";
-    case ScanStatus::LowOverlap: return "low_overlap";
-    case ScanStatus::Doubtful: return "doubtful";
+    case ScanStatus::Used:
+      return "used";
+    case ScanStatus::TooFewPoints:
+      return "too_few_points";
+    case ScanStatus::NotConverged:
+      return "not_converged";
+    case ScanStatus::LowGoodness:
+      return "low_goodness";
+    case ScanStatus::ImplausibleJump:
+      return "implausible_jump";
+    case ScanStatus::NoPose:
+      return "no_pose";
+    case ScanStatus::HighResidual:
+      return "high_residual";
+    case ScanStatus::Tracked:
+      return "tracked";
+    case ScanStatus::BeyondMotionBound:
+      return "beyond_motion_bound";
+    case ScanStatus::UnjoinedSegment:
+      return "unjoined_segment";
+    case ScanStatus::LowOverlap:
+      return "low_overlap";
+    case ScanStatus::Doubtful:
+      return "doubtful";
   }
   return "?";
 }

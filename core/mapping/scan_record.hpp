@@ -8,19 +8,19 @@
 namespace wl {
 
 enum class ScanStatus {
-  Used,             // registered and merged into the map
-  TooFewPoints,     // sky-looking scan (seed paper Sec. 6): fewer than min_points_per_scan
-  NotConverged,     // ICP did not converge (or had too few correspondences)
-  LowGoodness,      // ICP goodness below min_goodness
-  ImplausibleJump,  // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
-  NoPose,           // given trajectory (trajectory_file) has no pose at the scan's time stamp
-  HighResidual,     // fine-stage residual > max_residual_ratio x the recent used scans' median
-  Tracked,          // registered between the dt grid's scans: carries a pose, not in the map
+  Used,               // registered and merged into the map
+  TooFewPoints,       // sky-looking scan (seed paper Sec. 6): fewer than min_points_per_scan
+  NotConverged,       // ICP did not converge (or had too few correspondences)
+  LowGoodness,        // ICP goodness below min_goodness
+  ImplausibleJump,    // ICP moved farther than max_jump_m / max_rotation_deg from the prediction
+  NoPose,             // given trajectory (trajectory_file) has no pose at the scan's time stamp
+  HighResidual,       // fine-stage residual > max_residual_ratio x the recent used scans' median
+  Tracked,            // registered between the dt grid's scans: carries a pose, not in the map
   BeyondMotionBound,  // moved farther than the motion bound without a clearly better fit
-  UnjoinedSegment,  // registered in a segment that was never joined to the map
-  LowOverlap,       // less of the scan on the map than min_overlap_share x the recent scans'
-  Doubtful,         // a doubtful registration over a long gap, not kept (registered again
-                    // once a tracking scan has shortened the gap)
+  UnjoinedSegment,    // registered in a segment that was never joined to the map
+  LowOverlap,         // less of the scan on the map than min_overlap_share x the recent scans'
+  Doubtful,           // a doubtful registration over a long gap, not kept (registered again
+                      // once a tracking scan has shortened the gap)
 };
 
 // "used", "too_few_points", "not_converged", "low_goodness", "implausible_jump",
@@ -43,15 +43,15 @@ struct ScanRecord {
   bool converged = false;
   double goodness = 0, residual_m = 0, overlap = 0, degeneracy = 0;
   std::size_t correspondences = 0;
-  double bound_m = 0;          // correspondence bound of the first pass
-  double correction_m = 0;     // |ICP result - prediction|, translation
-  double correction_deg = 0;   // same, rotation angle
-  double wall_ms = 0;          // sub-sampling + ICP + map update
-  int attempts = 1;            // registrations of this scan (a doubtful one is retried
-                               // after a tracking scan shortened the gap)
-  bool doubtful = false;       // the last registration was doubtful (docs/registration.md)
-  bool relocalised = false;    // registered from a global relocalisation
-  int segment = 0;             // 0: the main map; k > 0: the k-th segment started after a loss
+  double bound_m = 0;         // correspondence bound of the first pass
+  double correction_m = 0;    // |ICP result - prediction|, translation
+  double correction_deg = 0;  // same, rotation angle
+  double wall_ms = 0;         // sub-sampling + ICP + map update
+  int attempts = 1;           // registrations of this scan (a doubtful one is retried
+                              // after a tracking scan shortened the gap)
+  bool doubtful = false;      // the last registration was doubtful (docs/registration.md)
+  bool relocalised = false;   // registered from a global relocalisation
+  int segment = 0;            // 0: the main map; k > 0: the k-th segment started after a loss
 };
 
 nlohmann::json toJson(const ScanRecord& r);

@@ -66,20 +66,20 @@ void StreamingPlyWriter::fail(const std::string& what) {
 }
 
 std::size_t StreamingPlyWriter::append(const PointCloud& cloud, const Pose& pose,
-                                       std::uint32_t scan, PointSource source,
-                                       double max_range_m) {
+                                       std::uint32_t scan, PointSource source, double max_range_m) {
   if (!f_) throw Error("StreamingPlyWriter: append after commit");
   const bool inten = cloud.hasIntensity();
   buffer_.resize(cloud.size() * kVertexBytes);
   char* p = buffer_.data();
-  const std::size_t n = projectScan(cloud, pose, max_range_m, [&](std::size_t i, const Eigen::Vector3f& m) {
-    put(p, m.x());
-    put(p, m.y());
-    put(p, m.z());
-    put(p, inten ? cloud.intensity[i] : 0.0f);
-    put(p, static_cast<std::uint8_t>(source));
-    put(p, scan);
-  });
+  const std::size_t n =
+      projectScan(cloud, pose, max_range_m, [&](std::size_t i, const Eigen::Vector3f& m) {
+        put(p, m.x());
+        put(p, m.y());
+        put(p, m.z());
+        put(p, inten ? cloud.intensity[i] : 0.0f);
+        put(p, static_cast<std::uint8_t>(source));
+        put(p, scan);
+      });
   const std::size_t bytes = static_cast<std::size_t>(p - buffer_.data());
   if (bytes && std::fwrite(buffer_.data(), 1, bytes, f_) != bytes) fail("write vertices");
   count_ += n;
@@ -100,7 +100,9 @@ void StreamingPlyWriter::commit() {
   f_ = nullptr;
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw Error("cannot rename " + temp_.string() + " to " + target_.string() + ": " + ec.message());
+  if (ec)
+    throw Error("cannot rename " + temp_.string() + " to " + target_.string() + ": " +
+                ec.message());
   committed_ = true;
 }
 

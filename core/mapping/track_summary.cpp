@@ -55,20 +55,27 @@ TrackSummary summariseTrack(const std::vector<ScanRecord>& scans, double first_t
         best = n;
         li.reason = name;
       }
-    if (after_pose[g] >= posed.size()) li.recovered_by = "none";
-    else if (posed[after_pose[g]]->relocalised) li.recovered_by = "relocalisation";
-    else if (posed[after_pose[g]]->segment > 0) li.recovered_by = "segment_join";
-    else li.recovered_by = "tracking";
+    if (after_pose[g] >= posed.size())
+      li.recovered_by = "none";
+    else if (posed[after_pose[g]]->relocalised)
+      li.recovered_by = "relocalisation";
+    else if (posed[after_pose[g]]->segment > 0)
+      li.recovered_by = "segment_join";
+    else
+      li.recovered_by = "tracking";
     s.lost_intervals.push_back(li);
   }
-  s.tracked_pct = span > 0 ? 100.0 * std::clamp(1.0 - lost / span, 0.0, 1.0) : (posed.empty() ? 0.0 : 100.0);
+  s.tracked_pct =
+      span > 0 ? 100.0 * std::clamp(1.0 - lost / span, 0.0, 1.0) : (posed.empty() ? 0.0 : 100.0);
   return s;
 }
 
 nlohmann::json toJson(const TrackSummary& s) {
   nlohmann::json lost = nlohmann::json::array();
   for (const auto& l : s.lost_intervals)
-    lost.push_back({{"start_s", l.start_s}, {"end_s", l.end_s}, {"reason", l.reason},
+    lost.push_back({{"start_s", l.start_s},
+                    {"end_s", l.end_s},
+                    {"reason", l.reason},
                     {"recovered_by", l.recovered_by}});
   return {{"tracked_pct", s.tracked_pct},
           {"min_tracked_pct", s.min_tracked_pct},
@@ -91,7 +98,8 @@ TrackSummary trackSummaryFromJson(const nlohmann::json& j) {
   s.mission_end_s = j.value("mission_end_s", 0.0);
   for (const auto& l : j.at("lost_intervals"))
     s.lost_intervals.push_back({l.at("start_s").get<double>(), l.at("end_s").get<double>(),
-                                l.value("reason", std::string()), l.value("recovered_by", std::string())});
+                                l.value("reason", std::string()),
+                                l.value("recovered_by", std::string())});
   s.recoveries = j.value("recoveries", 0);
   s.recovery.relocalisations = j.value("relocalisations", 0);
   s.recovery.relocalisation_attempts = j.value("relocalisation_attempts", 0);

@@ -13,10 +13,10 @@
 namespace wl {
 
 struct RecoveryCounts {
-  int relocalisations = 0;     // the track recovered by global relocalisation
+  int relocalisations = 0;  // the track recovered by global relocalisation
   int relocalisation_attempts = 0;
-  int segments_started = 0;    // the track lost: a new segment in its own frame
-  int segments_joined = 0;     // segments joined to the map when it was recognised again
+  int segments_started = 0;  // the track lost: a new segment in its own frame
+  int segments_joined = 0;   // segments joined to the map when it was recognised again
 };
 
 struct LostInterval {
@@ -30,7 +30,7 @@ struct TrackSummary {
   double tracked_pct = 0;
   std::vector<LostInterval> lost_intervals;
   RecoveryCounts recovery;
-  int recoveries = 0;        // relocalisations + joined segments
+  int recoveries = 0;  // relocalisations + joined segments
   double min_tracked_pct = 90.0;
   bool ok() const { return tracked_pct >= min_tracked_pct; }
 };

@@ -81,9 +81,8 @@ class Updater {
     std::array<const std::uint64_t*, 9> cut{};
     cut[0] = b;
     for (unsigned c = 0; c < 8; ++c) {
-      cut[c + 1] = std::partition_point(cut[c], e, [&](std::uint64_t m) {
-        return childDigit(m, depth, depth_) <= c;
-      });
+      cut[c + 1] = std::partition_point(
+          cut[c], e, [&](std::uint64_t m) { return childDigit(m, depth, depth_) <= c; });
     }
     std::array<bool, 8> created{};
     for (unsigned c = 0; c < 8; ++c) {

@@ -8,9 +8,9 @@
 // discretize = false) builds (same leaves, depths, log-odds and node count): per scan
 // the same free and occupied key sets (scan_keys.hpp) and the same per-key update
 // (batch_update.hpp), computed on all cores instead of one.
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -36,14 +36,14 @@ struct ScanSpan {
 
 struct OccupancyFusionStats {
   std::uint64_t scans = 0;
-  std::uint64_t rays = 0;            // points inserted
-  std::uint64_t clipped_rays = 0;    // longer than max_range_m (free up to it, no hit)
-  std::uint64_t out_of_map = 0;      // ray skipped: origin or end beyond OctoMap's key range
-  std::uint64_t ray_voxels = 0;      // voxels traversed, repeats included
-  std::uint64_t free_updates = 0;    // miss updates applied (one per voxel per scan)
+  std::uint64_t rays = 0;          // points inserted
+  std::uint64_t clipped_rays = 0;  // longer than max_range_m (free up to it, no hit)
+  std::uint64_t out_of_map = 0;    // ray skipped: origin or end beyond OctoMap's key range
+  std::uint64_t ray_voxels = 0;    // voxels traversed, repeats included
+  std::uint64_t free_updates = 0;  // miss updates applied (one per voxel per scan)
   std::uint64_t occupied_updates = 0;
-  double keys_s = 0;                 // wall time of the ray/key phase
-  double update_s = 0;               // wall time of the tree update phase
+  double keys_s = 0;    // wall time of the ray/key phase
+  double update_s = 0;  // wall time of the tree update phase
 };
 
 class OccupancyFusion {

@@ -36,7 +36,8 @@ void OccupancyParams::validate() const {
   if (prob_hit < 0.5)
     throw UsageError("occupancy: prob_hit must be >= 0.5 (a hit is evidence of occupancy)");
   if (prob_miss > 0.5)
-    throw UsageError("occupancy: prob_miss must be <= 0.5 (a pass-through is evidence of free space)");
+    throw UsageError(
+        "occupancy: prob_miss must be <= 0.5 (a pass-through is evidence of free space)");
   if (!(clamp_min < 0.5 && clamp_max > 0.5))
     throw UsageError("occupancy: clamping needs clamp_min < 0.5 < clamp_max");
 }

@@ -13,13 +13,13 @@ class OcTree;
 namespace wl {
 
 struct OccupancyParams {
-  double voxel_size_m = 0.08;        // OcTree resolution (Figs. 13-16: "Cell-size=8cm")
-  double max_range_m = 60.0;         // rays longer than this are cut and end free; 0: no limit
-  double prob_hit = 0.7;             // P(occupied | endpoint in voxel)
-  double prob_miss = 0.47;           // P(occupied | ray passes through voxel); OctoMap's: 0.4
-  double clamp_min = 0.1192;         // log-odds clamping (OctoMap defaults)
+  double voxel_size_m = 0.08;  // OcTree resolution (Figs. 13-16: "Cell-size=8cm")
+  double max_range_m = 60.0;   // rays longer than this are cut and end free; 0: no limit
+  double prob_hit = 0.7;       // P(occupied | endpoint in voxel)
+  double prob_miss = 0.47;     // P(occupied | ray passes through voxel); OctoMap's: 0.4
+  double clamp_min = 0.1192;   // log-odds clamping (OctoMap defaults)
   double clamp_max = 0.971;
-  double occupied_threshold = 0.5;   // the tree's own isNodeOccupied() threshold
+  double occupied_threshold = 0.5;  // the tree's own isNodeOccupied() threshold
 
   // Throws wl::UsageError naming the first impossible value.
   void validate() const;

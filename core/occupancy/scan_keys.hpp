@@ -8,9 +8,9 @@
 //   otherwise: free += computeRayKeys(origin, origin + dir * max_range).
 // Then free -= occupied ("prefer occupied cells over free ones"). Rays are traced with
 // the tree's own computeRayKeys (const, one KeyRay per thread), so every key is OctoMap's.
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -33,13 +33,11 @@ const VoxelBitmap::Block* VoxelBitmap::find(std::uint64_t id) const {
   return it == map_.end() ? nullptr : it->second;
 }
 
-std::vector<std::pair<std::uint64_t, const VoxelBitmap::Block*>> VoxelBitmap::sortedBlocks()
-    const {
+std::vector<std::pair<std::uint64_t, const VoxelBitmap::Block*>> VoxelBitmap::sortedBlocks() const {
   std::vector<std::pair<std::uint64_t, const Block*>> out;
   out.reserve(map_.size());
   for (const auto& [id, block] : map_) out.emplace_back(id, block);
-  std::sort(out.begin(), out.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   return out;
 }
 

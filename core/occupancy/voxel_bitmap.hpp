@@ -5,14 +5,14 @@
 // Many threads insert at once (atomic bit-or, no locks on the hot path); reading is done
 // after all writers have finished. Replaces the per-scan octomap::KeySet (an
 // unordered_set) of OccupancyOcTreeBase::computeUpdate.
+#include <tbb/concurrent_unordered_map.h>
+
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <utility>
 #include <vector>
-
-#include <tbb/concurrent_unordered_map.h>
 
 namespace wl::occupancy_detail {
 
@@ -44,7 +44,8 @@ class VoxelBitmap {
       std::atomic<std::uint64_t>& w =
           cached_->words[(code & ((std::uint64_t{1} << kBlockCodeBits) - 1)) >> 6];
       const std::uint64_t bit = std::uint64_t{1} << (code & 63u);
-      if ((w.load(std::memory_order_relaxed) & bit) == 0) w.fetch_or(bit, std::memory_order_relaxed);
+      if ((w.load(std::memory_order_relaxed) & bit) == 0)
+        w.fetch_or(bit, std::memory_order_relaxed);
     }
 
    private:

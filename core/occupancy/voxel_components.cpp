@@ -29,8 +29,10 @@ struct UnionFind {
 
 }  // namespace
 
-VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach, const Progress& progress) {
-  if (reach < 1) throw UsageError("voxelComponents: reach must be at least 1, got " + std::to_string(reach));
+VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reach,
+                                const Progress& progress) {
+  if (reach < 1)
+    throw UsageError("voxelComponents: reach must be at least 1, got " + std::to_string(reach));
   const std::size_t n = keys.size();
   std::unordered_map<std::uint64_t, std::uint32_t> index;
   index.reserve(n);
@@ -44,14 +46,16 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
   const int r = reach;
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 0x1FFF) == 0) progress.checkCancelled();  // 8192 voxels: ~1-30 ms (reach 1-3)
-    const int x = int(keys[i] & 0xFFFF), y = int((keys[i] >> 16) & 0xFFFF), z = int((keys[i] >> 32) & 0xFFFF);
+    const int x = int(keys[i] & 0xFFFF), y = int((keys[i] >> 16) & 0xFFFF),
+              z = int((keys[i] >> 32) & 0xFFFF);
     for (int dx = 0; dx <= r; ++dx)
       for (int dy = -r; dy <= r; ++dy)
         for (int dz = -r; dz <= r; ++dz) {
           if (dx == 0 && (dy < 0 || (dy == 0 && dz <= 0))) continue;
           const int nx = x + dx, ny = y + dy, nz = z + dz;
           if (nx > 0xFFFF || ny < 0 || ny > 0xFFFF || nz < 0 || nz > 0xFFFF) continue;
-          const auto it = index.find(packVoxel(std::uint16_t(nx), std::uint16_t(ny), std::uint16_t(nz)));
+          const auto it =
+              index.find(packVoxel(std::uint16_t(nx), std::uint16_t(ny), std::uint16_t(nz)));
           if (it != index.end()) uf.unite(static_cast<std::uint32_t>(i), it->second);
         }
   }
@@ -60,7 +64,8 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
   std::unordered_map<std::uint32_t, std::uint32_t> root_label;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t r = uf.find(static_cast<std::uint32_t>(i));
-    auto [it, inserted] = root_label.try_emplace(r, static_cast<std::uint32_t>(c.component_size.size()));
+    auto [it, inserted] =
+        root_label.try_emplace(r, static_cast<std::uint32_t>(c.component_size.size()));
     if (inserted) c.component_size.push_back(0);
     c.label[i] = it->second;
     ++c.component_size[it->second];

@@ -6,9 +6,12 @@ namespace wl {
 
 const char* icpMetricName(IcpMetric m) {
   switch (m) {
-    case IcpMetric::PointToPoint: return "point_to_point";
-    case IcpMetric::PointToPlane: return "point_to_plane";
-    case IcpMetric::PlaneToPlane: return "plane_to_plane";
+    case IcpMetric::PointToPoint:
+      return "point_to_point";
+    case IcpMetric::PointToPlane:
+      return "point_to_plane";
+    case IcpMetric::PlaneToPlane:
+      return "plane_to_plane";
   }
   return "?";
 }
@@ -21,9 +24,12 @@ IcpMetric icpMetricFromName(const std::string& name) {
 
 const char* robustKernelName(RobustKernel k) {
   switch (k) {
-    case RobustKernel::None: return "none";
-    case RobustKernel::Huber: return "huber";
-    case RobustKernel::Cauchy: return "cauchy";
+    case RobustKernel::None:
+      return "none";
+    case RobustKernel::Huber:
+      return "huber";
+    case RobustKernel::Cauchy:
+      return "cauchy";
   }
   return "?";
 }

@@ -11,7 +11,7 @@ namespace wl {
 std::vector<std::unique_ptr<Stage>> defaultStages() {
   std::vector<std::unique_ptr<Stage>> s;
   s.push_back(std::make_unique<RegistrationStage>());
-  s.push_back(std::make_unique<RefinementStage>());       // offline: trajectory refinement
+  s.push_back(std::make_unique<RefinementStage>());  // offline: trajectory refinement
   s.push_back(std::make_unique<DenseStage>());
   s.push_back(std::make_unique<OccupancyStage>());        // Algorithm 2 line 10
   s.push_back(std::make_unique<OccupancyExportStage>());  // threshold: occupancy.ply / .bt

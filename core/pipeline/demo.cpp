@@ -23,8 +23,10 @@ bool missionReadsBack(const std::filesystem::path& dir) {
 }  // namespace
 
 std::filesystem::path cacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "waterline";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "waterline";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::filesystem::path(x) / "waterline";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".cache" / "waterline";
   return std::filesystem::temp_directory_path() / "waterline-cache";
 }
 

@@ -9,7 +9,8 @@ std::vector<Eigen::Vector3f> denseScanPoints(const PointCloud& raw, const Pose& 
                                              double max_range_m) {
   std::vector<Eigen::Vector3f> out;
   out.reserve(raw.size());
-  projectScan(raw, pose, max_range_m, [&](std::size_t, const Eigen::Vector3f& m) { out.push_back(m); });
+  projectScan(raw, pose, max_range_m,
+              [&](std::size_t, const Eigen::Vector3f& m) { out.push_back(m); });
   return out;
 }
 
@@ -22,8 +23,7 @@ DenseScanStream::DenseScanStream(const ScanSequence& seq, const Trajectory& traj
     if (i >= seq.size())
       throw InputError(seq.root(), "registration refers to scan " + std::to_string(i) +
                                        " but the input holds " + std::to_string(seq.size()));
-  if (!indices_.empty())
-    pending_ = std::async(std::launch::async, [this] { return load(0); });
+  if (!indices_.empty()) pending_ = std::async(std::launch::async, [this] { return load(0); });
 }
 
 DenseScanStream::~DenseScanStream() {

@@ -16,9 +16,9 @@
 namespace wl {
 
 struct DenseScan {
-  std::size_t row = 0;                  // row of the trajectory (dense.ply `scan`)
-  std::size_t sequence_index = 0;       // index in the ScanSequence
-  std::vector<Eigen::Vector3f> points;  // map frame, metres
+  std::size_t row = 0;                                 // row of the trajectory (dense.ply `scan`)
+  std::size_t sequence_index = 0;                      // index in the ScanSequence
+  std::vector<Eigen::Vector3f> points;                 // map frame, metres
   Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  // sensor position, map frame
 };
 

@@ -51,18 +51,21 @@ std::string fixed(double v) {
 
 std::string trajectoryFileFingerprint(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "cannot open TUM trajectory (parameter trajectory_file, --trajectory)");
+  if (!in)
+    throw InputError(file, "cannot open TUM trajectory (parameter trajectory_file, --trajectory)");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string bytes = ss.str();
   return hex64(fnv1a64(bytes)) + ":" + std::to_string(bytes.size());
 }
 
-SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::filesystem::path& file,
+SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
+                                            const std::filesystem::path& file,
                                             const RegistrationParams& p, Progress& progress) {
   const auto t_start = Clock::now();
   const Trajectory poses = readTum(file);
-  if (poses.empty()) throw InputError(file, "no pose in the TUM trajectory (only comments or blank lines)");
+  if (poses.empty())
+    throw InputError(file, "no pose in the TUM trajectory (only comments or blank lines)");
   SequenceRegistration out;
   out.scans_available = seq.size();
   MapAccumulator merged(p.cell_size_m);
@@ -123,7 +126,8 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::
     out.scans.push_back(rec);
     retry = rec.status != ScanStatus::Used;
     if (!retry) {
-      if (p.dt_s <= 0) grid_t = t;
+      if (p.dt_s <= 0)
+        grid_t = t;
       else
         while (grid_t <= t + tol) grid_t += p.dt_s;
     }
@@ -131,15 +135,15 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq, const std::
   if (ahead.valid()) ahead.wait();
   progress.update(seq.size(), seq.size(), "poses from " + file.filename().string());
   if (out.trajectory.empty()) {
-    const bool any_pose = std::any_of(out.scans.begin(), out.scans.end(),
-                                      [](const ScanRecord& r) { return r.status != ScanStatus::NoPose; });
+    const bool any_pose = std::any_of(out.scans.begin(), out.scans.end(), [](const ScanRecord& r) {
+      return r.status != ScanStatus::NoPose;
+    });
     if (!any_pose && !seq.empty())
-      throw InputError(file, "no pose matches a scan time stamp within " +
-                                 fixed(kPoseMatchTolerance_s * 1000) + " ms: the file's poses span " +
-                                 fixed(poses.front().t) + " .. " + fixed(poses.back().t) +
-                                 " s, the scans of " + seq.root().string() + " " +
-                                 fixed(seq.timestamp(0)) + " .. " + fixed(seq.timestamp(seq.size() - 1)) +
-                                 " s");
+      throw InputError(
+          file, "no pose matches a scan time stamp within " + fixed(kPoseMatchTolerance_s * 1000) +
+                    " ms: the file's poses span " + fixed(poses.front().t) + " .. " +
+                    fixed(poses.back().t) + " s, the scans of " + seq.root().string() + " " +
+                    fixed(seq.timestamp(0)) + " .. " + fixed(seq.timestamp(seq.size() - 1)) + " s");
   }
   out.map = merged.cloud();
   out.wall_s = secondsSince(t_start);

@@ -26,7 +26,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 // Key of the OctoMap voxel containing p (an empty tree of the fusion's resolution
 // computes exactly the fused tree's keys).
 class VoxelKeys {
@@ -57,14 +56,14 @@ Eigen::Vector3d nearestOrigin(const Trajectory& trajectory, const Eigen::Vector3
 }
 
 struct MesherInput {
-  PointCloud cloud;             // with oriented normals
+  PointCloud cloud;                       // with oriented normals
   std::size_t orientation_fallbacks = 0;  // voxels oriented toward the nearest pose instead
   std::size_t degenerate_normals = 0;
-  std::size_t occupied_voxels = 0;        // at the threshold (occupancy.ply)
-  std::size_t unhit_voxels = 0;           // left out: no ray ended in them
-  std::size_t small_cluster_voxels = 0;   // left out: mesh_min_cluster_voxels
-  std::size_t filtered_points = 0;        // filtered_dense: dense points in surface voxels
-  double thinning_cell_m = 0;             // filtered_dense: their thinning cell
+  std::size_t occupied_voxels = 0;       // at the threshold (occupancy.ply)
+  std::size_t unhit_voxels = 0;          // left out: no ray ended in them
+  std::size_t small_cluster_voxels = 0;  // left out: mesh_min_cluster_voxels
+  std::size_t filtered_points = 0;       // filtered_dense: dense points in surface voxels
+  double thinning_cell_m = 0;            // filtered_dense: their thinning cell
   double read_s = 0, normals_s = 0;
 };
 
@@ -100,8 +99,8 @@ SurfaceVoxels surfaceVoxels(StageContext& ctx, const ViewDirections& dirs, Meshe
   }
   std::vector<char> keep;
   const auto min_cluster = static_cast<std::size_t>(ctx.params.getInt("mesh_min_cluster_voxels"));
-  in.small_cluster_voxels =
-      keepLargeComponents(hit.keys, min_cluster, ctx.params.getInt("mesh_cluster_reach_voxels"), keep, ctx.progress);
+  in.small_cluster_voxels = keepLargeComponents(
+      hit.keys, min_cluster, ctx.params.getInt("mesh_cluster_reach_voxels"), keep, ctx.progress);
   if (in.small_cluster_voxels == 0) return hit;
   SurfaceVoxels out;
   for (std::size_t i = 0; i < keep.size(); ++i)
@@ -119,13 +118,15 @@ MesherInput occupiedVoxelInput(StageContext& ctx, const RegistrationFiles& reg,
   MesherInput in;
   auto t0 = Clock::now();
   phases.phase(0.0, 0.05, "reading occupied voxels");
-  const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
+  const ViewDirections dirs =
+      readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
   in.cloud.points = surfaceVoxels(ctx, dirs, in).centres;
   in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
 
   t0 = Clock::now();
-  in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.05, 0.2, "normals")).degenerate;
+  in.degenerate_normals =
+      estimateNormals(in.cloud, mp.normals, phases.phase(0.05, 0.2, "normals")).degenerate;
   const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
   std::vector<Eigen::Vector3f> origin(in.cloud.size());
   for (std::size_t i = 0; i < in.cloud.size(); ++i) {
@@ -167,7 +168,8 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
   const VoxelKeys keys(ctx.params.getDouble("voxel_m"));
   std::unordered_set<std::uint64_t> occupied;
   {
-    const ViewDirections dirs = readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
+    const ViewDirections dirs =
+        readViewDirections(ctx.upstream(kStageOccupancy).dir / "view_dirs.bin", ctx.progress);
     read.checkCancelled();
     const SurfaceVoxels sv = surfaceVoxels(ctx, dirs, in);
     occupied.insert(sv.keys.begin(), sv.keys.end());
@@ -193,7 +195,8 @@ MesherInput filteredDenseInput(StageContext& ctx, const RegistrationFiles& reg,
   in.read_s = secondsSince(t0);
   if (in.cloud.empty()) return in;
   t0 = Clock::now();
-  in.degenerate_normals = estimateNormals(in.cloud, mp.normals, phases.phase(0.1, 0.25, "normals")).degenerate;
+  in.degenerate_normals =
+      estimateNormals(in.cloud, mp.normals, phases.phase(0.1, 0.25, "normals")).degenerate;
   std::vector<Eigen::Vector3f> origin(in.cloud.size());
   for (std::size_t i = 0; i < in.cloud.size(); ++i) {
     const Eigen::Vector3f& c = in.cloud.points[i];
@@ -293,8 +296,10 @@ json MeshStage::run(StageContext& ctx) {
 MeshExportFormats meshExportFormatsFrom(const std::vector<std::string>& names) {
   MeshExportFormats f;
   for (const auto& n : names) {
-    if (n == "obj") f.obj = true;
-    else if (n == "stl") f.stl = true;
+    if (n == "obj")
+      f.obj = true;
+    else if (n == "stl")
+      f.stl = true;
     else if (n != "ply")
       throw UsageError("--export takes obj, stl (or ply, always written), not '" + n + "'");
   }

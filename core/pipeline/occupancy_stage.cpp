@@ -24,7 +24,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 constexpr char kViewMagic[8] = {'W', 'L', 'V', 'D', 'I', 'R', '1', '\n'};
 constexpr std::size_t kViewRecordBytes = 8 + 3 * 4;
 
@@ -82,7 +81,8 @@ OccupancyParams occupancyParamsFrom(const ParameterSet& p) {
 double occupancyThresholdFrom(const ParameterSet& p) {
   const double t = p.getDouble("occupancy_threshold");
   if (!(t > 0.0 && t < 1.0))
-    throw UsageError("parameter occupancy_threshold (" + parameterSpec("occupancy_threshold").flag() +
+    throw UsageError("parameter occupancy_threshold (" +
+                     parameterSpec("occupancy_threshold").flag() +
                      ") must be a probability strictly between 0 and 1, got " + std::to_string(t));
   return t;
 }
@@ -150,8 +150,10 @@ std::unique_ptr<octomap::OcTree> loadOccupancyTree(const fs::path& dir) {
     std::istringstream ls(line);
     std::string token;
     ls >> token;
-    if (token == "id") ls >> id;
-    else if (token == "res") ls >> res;
+    if (token == "id")
+      ls >> id;
+    else if (token == "res")
+      ls >> res;
     if (n > 100) throw InputError(file, "no 'data' line in the header", std::nullopt, n);
   }
   if (!in || id != "OcTree" || !(res > 0))
@@ -195,7 +197,8 @@ json OccupancyStage::run(StageContext& ctx) {
   ctx.progress.message("writing the tree");
   {
     AtomicFile f(ctx.dir / "tree.ot");
-    if (!tree->write(f.stream())) throw Error("occupancy: OctoMap could not write " + f.target().string());
+    if (!tree->write(f.stream()))
+      throw Error("occupancy: OctoMap could not write " + f.target().string());
     f.commit();
   }
   writeViewDirections(ctx.dir / "view_dirs.bin", dirs);
@@ -246,15 +249,16 @@ json OccupancyExportStage::run(StageContext& ctx) {
   }
   const double v = occ.voxel_size_m;
   std::error_code ec;
-  return {{"threshold", threshold},
-          {"occupied_voxels", occ.centres.size()},
-          {"occupied_volume_m3", double(occ.centres.size()) * v * v * v},
-          {"probability_min", occ.probability.empty() ? 0.0 : pmin},
-          {"probability_mean", occ.probability.empty() ? 0.0 : psum / double(occ.probability.size())},
-          {"probability_max", pmax},
-          {"bt_bytes", fs::file_size(ctx.dir / "occupancy.bt", ec)},
-          {"load_s", load_s},
-          {"compute_wall_s", secondsSince(t0)}};
+  return {
+      {"threshold", threshold},
+      {"occupied_voxels", occ.centres.size()},
+      {"occupied_volume_m3", double(occ.centres.size()) * v * v * v},
+      {"probability_min", occ.probability.empty() ? 0.0 : pmin},
+      {"probability_mean", occ.probability.empty() ? 0.0 : psum / double(occ.probability.size())},
+      {"probability_max", pmax},
+      {"bt_bytes", fs::file_size(ctx.dir / "occupancy.bt", ec)},
+      {"load_s", load_s},
+      {"compute_wall_s", secondsSince(t0)}};
 }
 
 }  // namespace wl

@@ -404,13 +404,20 @@ const ParamSpec& parameterSpec(const std::string& key) {
 
 std::string paramTypeName(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::Choice: return "choice";
-    case ParamType::Vec3: return "vec3";
-    case ParamType::DoubleList: return "list";
-    case ParamType::String: return "string";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::Choice:
+      return "choice";
+    case ParamType::Vec3:
+      return "vec3";
+    case ParamType::DoubleList:
+      return "list";
+    case ParamType::String:
+      return "string";
   }
   return "?";
 }
@@ -435,8 +442,8 @@ std::string parameterTableMarkdown() {
   for (const auto& s : parameterTable()) {
     o << "| `" << s.key << "` | `" << s.flag() << "`";
     for (const auto& a : s.aliases) o << " (alias `" << a << "`)";
-    o << " | " << paramTypeName(s.type) << " | "
-      << s.unit << " | `" << s.default_value.dump() << "` | " << paramRangeText(s) << " | ";
+    o << " | " << paramTypeName(s.type) << " | " << s.unit << " | `" << s.default_value.dump()
+      << "` | " << paramRangeText(s) << " | ";
     if (s.step > 0) o << s.step;
     o << " | " << s.stage << " | " << s.help << " |\n";
   }

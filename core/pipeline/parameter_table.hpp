@@ -17,7 +17,7 @@ enum class ParamType { Bool, Int, Double, Choice, Vec3, DoubleList, String };
 inline constexpr const char* kStageRegistration = "registration";
 inline constexpr const char* kStageRefinement = "refinement";  // offline pose graph
 inline constexpr const char* kStageDense = "dense";
-inline constexpr const char* kStageOccupancy = "occupancy";            // OctoMap fusion
+inline constexpr const char* kStageOccupancy = "occupancy";               // OctoMap fusion
 inline constexpr const char* kStageOccupancyExport = "occupancy_export";  // threshold, export
 inline constexpr const char* kStageMesh = "mesh";
 inline constexpr const char* kStageSonar = "sonar";
@@ -27,16 +27,16 @@ inline constexpr const char* kStageNone = "none";
 //   {.key = "cell_size_m", .type = T::Double, .unit = "m", .default_value = 0.18, ...}
 // (C++20: the fields must appear in declaration order; omitted fields keep these defaults).
 struct ParamSpec {
-  std::string key;    // snake_case with unit suffix: cell_size_m
+  std::string key;  // snake_case with unit suffix: cell_size_m
   ParamType type = ParamType::Double;
-  std::string unit;   // "m", "s", "deg", "m/s", "" (dimensionless)
+  std::string unit;  // "m", "s", "deg", "m/s", "" (dimensionless)
   nlohmann::json default_value;
-  double min = 0, max = 0;   // inclusive range (Int/Double and every element of Vec3/list)
-  double step = 0;           // GUI spin-box step
+  double min = 0, max = 0;           // inclusive range (Int/Double and every element of Vec3/list)
+  double step = 0;                   // GUI spin-box step
   std::vector<std::string> choices;  // for Choice
-  std::string stage;         // the stage whose cached result it invalidates
-  std::string group;         // GUI grouping ("Registration", "Occupancy", ...)
-  std::string help;          // one line
+  std::string stage;                 // the stage whose cached result it invalidates
+  std::string group;                 // GUI grouping ("Registration", "Occupancy", ...)
+  std::string help;                  // one line
   // Older, shorter flags that still work (docs/cli.md): {"--cell-size"} for cell_size_m.
   std::vector<std::string> aliases;
 

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <set>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
@@ -27,9 +27,12 @@ using nlohmann::json;
 
 const char* modeName(ReconstructMode m) {
   switch (m) {
-    case ReconstructMode::Online: return "online";
-    case ReconstructMode::Offline: return "offline";
-    case ReconstructMode::Combined: return "combined";
+    case ReconstructMode::Online:
+      return "online";
+    case ReconstructMode::Offline:
+      return "offline";
+    case ReconstructMode::Combined:
+      return "combined";
   }
   return "?";
 }
@@ -107,7 +110,8 @@ void pruneCache(const fs::path& cache, const std::string& stage, int keep) {
     if (n.size() != stage.size() + 17) continue;  // <stage>-<16 hex>
     dirs.emplace_back(fs::last_write_time(e.path(), ec), e.path());
   }
-  std::sort(dirs.begin(), dirs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(dirs.begin(), dirs.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t i = static_cast<std::size_t>(std::max(keep, 1)); i < dirs.size(); ++i)
     fs::remove_all(dirs[i].second, ec);
 }
@@ -151,7 +155,8 @@ Pipeline::Pipeline(std::vector<std::unique_ptr<Stage>> stages) : stages_(std::mo
   // stages of one name would overwrite each other's records.
   std::set<std::string> names;
   for (const auto& s : stages_)
-    if (!names.insert(s->name()).second) throw Error("pipeline: two stages are named \"" + s->name() + "\"");
+    if (!names.insert(s->name()).second)
+      throw Error("pipeline: two stages are named \"" + s->name() + "\"");
 }
 
 ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress) const {
@@ -183,11 +188,12 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     if (!stage->runsIn(o.mode, params)) continue;
     // Hash: stage name, input, own parameters, upstream hashes.
     std::string key = name + "|" + hex64(input_hash) + "|" +
-                      hex64(params.hashOfStages(stage->parameterStages())) + "|rev=" +
-                      stage->revision();
+                      hex64(params.hashOfStages(stage->parameterStages())) +
+                      "|rev=" + stage->revision();
     if (const std::string ext = stage->externalInputKey(params); !ext.empty()) key += "|ext=" + ext;
     for (const auto& in : stage->inputs()) {
-      if (!hashes.count(in)) throw Error("stage " + name + " needs stage " + in + ", which did not run");
+      if (!hashes.count(in))
+        throw Error("stage " + name + " needs stage " + in + ", which did not run");
       key += "|" + in + "=" + hex64(hashes[in]);
     }
     const std::uint64_t h = fnv1a64(key);
@@ -200,7 +206,8 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     const bool reset = resetPeakRss();
     const auto t0 = std::chrono::steady_clock::now();
     const json cached = o.use_cache && fs::exists(rec.dir / "stage.json")
-                            ? readJson(rec.dir / "stage.json") : json();
+                            ? readJson(rec.dir / "stage.json")
+                            : json();
     if (cached.is_object() && cached.contains("summary")) {
       rec.cached = true;
       rec.summary = cached["summary"];
@@ -212,8 +219,11 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
       fs::create_directories(tmp.path);
       StageContext ctx{params, seq, o.mode, tmp.path, done, progress};
       rec.summary = stage->run(ctx);
-      const json stage_json = {{"stage", name}, {"hash", rec.hash}, {"key", key},
-                               {"wall_s", secondsSince(t0)}, {"summary", rec.summary}};
+      const json stage_json = {{"stage", name},
+                               {"hash", rec.hash},
+                               {"key", key},
+                               {"wall_s", secondsSince(t0)},
+                               {"summary", rec.summary}};
       {
         AtomicFile f(tmp.path / "stage.json");
         f.stream() << stage_json.dump(1) << "\n";
@@ -269,12 +279,13 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     for (const auto& r : reg.scans) detail.push_back(toJson(r));
     report["scans_detail"] = detail;
     // The honest outcome: the tracked share of the mission and the intervals lost.
-    report["track"] = toJson(summariseTrack(reg.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1),
-                                            params.getDouble("dt_s"), scanPeriod(seq), reg.recovery,
-                                            params.getDouble("min_tracked_pct")));
+    report["track"] = toJson(summariseTrack(
+        reg.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), params.getDouble("dt_s"),
+        scanPeriod(seq), reg.recovery, params.getDouble("min_tracked_pct")));
     // The published trajectory: the refined one when the refinement ran.
     const Trajectory& published_traj =
-        done.count(kStageRefinement) ? loadRegistrationFiles(done[kStageRefinement].dir).trajectory : reg.trajectory;
+        done.count(kStageRefinement) ? loadRegistrationFiles(done[kStageRefinement].dir).trajectory
+                                     : reg.trajectory;
     report["trajectory"] = {{"poses", published_traj.size()},
                             {"refined", done.count(kStageRefinement) > 0},
                             {"path_length_m", pathLength(published_traj)},

@@ -22,12 +22,12 @@ namespace wl {
 inline constexpr const char* kThirdPartyLogFile = "third_party.log";
 
 struct ReconstructOptions {
-  std::filesystem::path input;    // mission directory or scan folder
+  std::filesystem::path input;  // mission directory or scan folder
   std::filesystem::path out_dir;
   ReconstructMode mode = ReconstructMode::Offline;
   ParameterSet params;
-  bool use_cache = true;          // false: every stage runs (cache is still written)
-  int keep_cache_per_stage = 3;   // older cache folders of a stage are deleted
+  bool use_cache = true;         // false: every stage runs (cache is still written)
+  int keep_cache_per_stage = 3;  // older cache folders of a stage are deleted
 };
 
 struct ReconstructResult {

@@ -37,10 +37,13 @@ json RefinementStage::run(StageContext& ctx) {
   for (const auto& s : reg.scans)
     if (s.status == ScanStatus::Tracked && s.index < tracked.size()) tracked[s.index] = true;
   for (std::size_t k = 0; k < reg.trajectory.size(); ++k) in_map[k] = !tracked[reg.used_indices[k]];
-  const RefinementResult r = refineTrajectory(ctx.scans, reg.trajectory, reg.used_indices, in_map, rp, p, ctx.progress);
+  const RefinementResult r =
+      refineTrajectory(ctx.scans, reg.trajectory, reg.used_indices, in_map, rp, p, ctx.progress);
   writeTum(ctx.dir / "trajectory.tum", r.trajectory);
-  if (r.map.empty()) fs::copy_file(from / "map.ply", ctx.dir / "map.ply");
-  else writePlyCloud(ctx.dir / "map.ply", r.map);
+  if (r.map.empty())
+    fs::copy_file(from / "map.ply", ctx.dir / "map.ply");
+  else
+    writePlyCloud(ctx.dir / "map.ply", r.map);
   return {{"refined", r.nodes >= 3},
           {"nodes", r.nodes},
           {"edges", r.edges},

@@ -17,7 +17,9 @@ class RefinementStage : public Stage {
  public:
   std::string name() const override { return kStageRefinement; }
   std::vector<std::string> inputs() const override { return {kStageRegistration}; }
-  bool runsIn(ReconstructMode m, const ParameterSet&) const override { return m != ReconstructMode::Online; }
+  bool runsIn(ReconstructMode m, const ParameterSet&) const override {
+    return m != ReconstructMode::Online;
+  }
   std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

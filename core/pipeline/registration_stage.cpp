@@ -77,7 +77,8 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.recovery.segment_after_s = p.getDouble("segment_after_s");
   if (r.scan.min_range_m >= r.scan.max_range_m)
     throw UsageError("parameter min_range_m (" + std::to_string(r.scan.min_range_m) +
-                     ") must be smaller than max_scan_range_m (" + std::to_string(r.scan.max_range_m) + ")");
+                     ") must be smaller than max_scan_range_m (" +
+                     std::to_string(r.scan.max_range_m) + ")");
   return r;
 }
 
@@ -85,13 +86,17 @@ json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available
   std::map<std::string, int> reasons;
   int used = 0, tracked = 0;
   for (const auto& r : scans) {
-    if (r.status == ScanStatus::Used) ++used;
-    else if (r.status == ScanStatus::Tracked) ++tracked;
-    else ++reasons[scanStatusName(r.status)];
+    if (r.status == ScanStatus::Used)
+      ++used;
+    else if (r.status == ScanStatus::Tracked)
+      ++tracked;
+    else
+      ++reasons[scanStatusName(r.status)];
   }
   json by_reason = json::object();
-  for (const char* n : {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
-                        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
+  for (const char* n :
+       {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
+        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
     by_reason[n] = reasons[n];
   // used: merged into the map (Algorithm 1's dt grid); tracked: registered between them
   // for their pose only.
@@ -161,12 +166,13 @@ std::string RegistrationStage::externalInputKey(const ParameterSet& params) cons
 json RegistrationStage::run(StageContext& ctx) {
   const RegistrationParams rp = registrationParamsFrom(ctx.params);
   const std::string given = ctx.params.getString("trajectory_file");
-  SequenceRegistration reg = given.empty() ? registerSequence(ctx.scans, rp, ctx.progress)
-                                           : registerFromTrajectory(ctx.scans, given, rp, ctx.progress);
+  SequenceRegistration reg = given.empty()
+                                 ? registerSequence(ctx.scans, rp, ctx.progress)
+                                 : registerFromTrajectory(ctx.scans, given, rp, ctx.progress);
   if (reg.trajectory.empty())
     throw Error("registration failed: no scan of " + ctx.scans.root().string() +
-                " has at least min_points_per_scan = " + std::to_string(rp.scan.min_points_per_scan) +
-                " returns");
+                " has at least min_points_per_scan = " +
+                std::to_string(rp.scan.min_points_per_scan) + " returns");
   writeTum(ctx.dir / "trajectory.tum", reg.trajectory);
   writePlyCloud(ctx.dir / "map.ply", reg.map);
   json detail = json::array();

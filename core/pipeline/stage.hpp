@@ -29,20 +29,20 @@ ReconstructMode modeFromName(const std::string& name);  // throws UsageError
 // A finished stage (run now or found in the cache).
 struct StageRecord {
   std::string name;
-  std::string hash;             // 16 hex digits
-  std::filesystem::path dir;    // OUT/.cache/<name>-<hash>
-  nlohmann::json summary;       // what run() returned (also in dir/stage.json)
-  bool cached = false;          // true: found in the cache, not run
-  double wall_s = 0;            // this run's time (small when cached)
-  double peak_rss_mb = 0;       // peak RSS while the stage ran (VmHWM after a reset)
+  std::string hash;           // 16 hex digits
+  std::filesystem::path dir;  // OUT/.cache/<name>-<hash>
+  nlohmann::json summary;     // what run() returned (also in dir/stage.json)
+  bool cached = false;        // true: found in the cache, not run
+  double wall_s = 0;          // this run's time (small when cached)
+  double peak_rss_mb = 0;     // peak RSS while the stage ran (VmHWM after a reset)
 };
 
 struct StageContext {
   const ParameterSet& params;
   const ScanSequence& scans;
   ReconstructMode mode;
-  std::filesystem::path dir;                        // write the stage's files here
-  const std::map<std::string, StageRecord>& done;   // upstream results by stage name
+  std::filesystem::path dir;                       // write the stage's files here
+  const std::map<std::string, StageRecord>& done;  // upstream results by stage name
   Progress& progress;
 
   // The record of an upstream stage; throws wl::Error when it did not run.

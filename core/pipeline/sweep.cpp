@@ -28,20 +28,23 @@ std::string runName(double dt, double s) {
 }
 
 json diffJson(const TrajectoryDifference& d) {
-  return {{"common_poses", d.common}, {"rms_m", d.rms_m}, {"max_m", d.max_m}, {"rms_deg", d.rms_deg}};
+  return {
+      {"common_poses", d.common}, {"rms_m", d.rms_m}, {"max_m", d.max_m}, {"rms_deg", d.rms_deg}};
 }
 
 }  // namespace
 
 json runSweep(const SweepOptions& o, Progress& progress) {
-  if (o.dt_s.empty() || o.cell_size_m.empty()) throw UsageError("sweep: --dt and --cell-size need values");
+  if (o.dt_s.empty() || o.cell_size_m.empty())
+    throw UsageError("sweep: --dt and --cell-size need values");
   const ScanSequence seq = ScanSequence::open(o.input);
   if (seq.empty()) throw InputError(o.input, "no LiDAR scans found");
   std::vector<double> dts = o.dt_s;
   std::sort(dts.begin(), dts.end());
   dts.erase(std::unique(dts.begin(), dts.end()), dts.end());
   std::optional<Trajectory> truth;
-  if (seq.mission() && seq.mission()->hasTruth()) truth = readTum(seq.root() / "truth" / "trajectory.tum");
+  if (seq.mission() && seq.mission()->hasTruth())
+    truth = readTum(seq.root() / "truth" / "trajectory.tum");
 
   fs::create_directories(o.out_dir / "runs");
   json runs = json::array();
@@ -71,8 +74,11 @@ json runSweep(const SweepOptions& o, Progress& progress) {
       if (truth && !reg.trajectory.empty()) {
         // The same figure as `evaluate` (core/eval, docs/metrics.md).
         const TrajectoryError e = computeTrajectoryError(reg.trajectory, *truth);
-        run["ate"] = {{"poses", e.ate.poses}, {"rmse_m", e.ate.rmse_m}, {"rmse_pct", e.ate.rmse_pct},
-                      {"truth_path_length_m", e.truth_path_length_m}, {"alignment", "first pose"}};
+        run["ate"] = {{"poses", e.ate.poses},
+                      {"rmse_m", e.ate.rmse_m},
+                      {"rmse_pct", e.ate.rmse_pct},
+                      {"truth_path_length_m", e.truth_path_length_m},
+                      {"alignment", "first pose"}};
       }
       trajs[{s, dt}] = std::move(reg.trajectory);
       runs.push_back(run);
@@ -95,8 +101,9 @@ json runSweep(const SweepOptions& o, Progress& progress) {
               {"scans_available", seq.size()},
               {"parameters", o.params.toJson()},
               {"has_truth", truth.has_value()},
-              {"comparison", "RMS position difference at the coarser run's time stamps, finer run "
-                             "interpolated (seed paper Fig. 5)"},
+              {"comparison",
+               "RMS position difference at the coarser run's time stamps, finer run "
+               "interpolated (seed paper Fig. 5)"},
               {"runs", runs},
               {"peak_rss_mb", peakRssMb()}};
   AtomicFile f(o.out_dir / "sweep.json");

@@ -14,9 +14,9 @@ namespace wl {
 
 struct SweepOptions {
   std::filesystem::path input, out_dir;
-  ParameterSet params;               // everything but dt_s and cell_size_m
-  std::vector<double> dt_s;          // e.g. 0.1, 0.5, 1, 2
-  std::vector<double> cell_size_m;   // e.g. 0.18, 0.3
+  ParameterSet params;              // everything but dt_s and cell_size_m
+  std::vector<double> dt_s;         // e.g. 0.1, 0.5, 1, 2
+  std::vector<double> cell_size_m;  // e.g. 0.18, 0.3
 };
 
 // Writes OUT/runs/dt<dt>_s<s>/trajectory.tum per run and OUT/sweep.json (returned).

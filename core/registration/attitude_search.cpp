@@ -23,26 +23,25 @@ struct Candidate {
 
 Pose rotated(const Pose& base, const Eigen::Vector3d& offset_deg) {
   Pose c = base;
-  c.linear() = base.linear() *
-               (Eigen::AngleAxisd(offset_deg.x() * kDeg, Eigen::Vector3d::UnitX()) *
-                Eigen::AngleAxisd(offset_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(offset_deg.z() * kDeg, Eigen::Vector3d::UnitZ()))
-                   .toRotationMatrix();
+  c.linear() = base.linear() * (Eigen::AngleAxisd(offset_deg.x() * kDeg, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(offset_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(offset_deg.z() * kDeg, Eigen::Vector3d::UnitZ()))
+                                   .toRotationMatrix();
   return c;
 }
 
 }  // namespace
 
 AttitudeSearchResult attitudeSearch(const IcpCloudTarget& target, const PointCloud& scan,
-                                    const std::vector<Pose>& bases,
-                                    const AttitudeSearchParams& p) {
+                                    const std::vector<Pose>& bases, const AttitudeSearchParams& p) {
   AttitudeSearchResult out;
   if (bases.empty()) return out;
   out.pose = bases.front();
   if (scan.empty() || target.empty() || !(p.roll_pitch_deg > 0)) return out;
   const float r = static_cast<float>(p.radius_m);
   std::vector<Eigen::Vector3f> pts;
-  const std::size_t stride = std::max<std::size_t>(1, scan.size() / std::max<std::size_t>(p.score_points, 1));
+  const std::size_t stride =
+      std::max<std::size_t>(1, scan.size() / std::max<std::size_t>(p.score_points, 1));
   for (std::size_t i = 0; i < scan.size(); i += stride) pts.push_back(scan.points[i]);
 
   // Truncated squared distance sum, abandoned once above `bound`.
@@ -73,7 +72,8 @@ AttitudeSearchResult attitudeSearch(const IcpCloudTarget& target, const PointClo
                           }
                         }
                       });
-    return static_cast<std::size_t>(std::min_element(scores.begin(), scores.end()) - scores.begin());
+    return static_cast<std::size_t>(std::min_element(scores.begin(), scores.end()) -
+                                    scores.begin());
   };
 
   // Level 1: the whole range from every base.
@@ -110,7 +110,8 @@ AttitudeSearchResult attitudeSearch(const IcpCloudTarget& target, const PointClo
   out.offset_deg = best.offset_deg;
   out.score = scores[bi];
   const double edge_rp = n * step - 0.5 * step, edge_yaw = ny * step - 0.5 * step;
-  out.at_edge = std::abs(best.offset_deg.x()) >= edge_rp || std::abs(best.offset_deg.y()) >= edge_rp ||
+  out.at_edge = std::abs(best.offset_deg.x()) >= edge_rp ||
+                std::abs(best.offset_deg.y()) >= edge_rp ||
                 (ny > 0 && std::abs(best.offset_deg.z()) >= edge_yaw);
   return out;
 }

@@ -15,21 +15,21 @@ namespace wl {
 class IcpCloudTarget;
 
 struct AttitudeSearchParams {
-  double roll_pitch_deg = 15.0;  // offsets up to +-this about x and y (0: no search)
-  double yaw_deg = 15.0;         // and up to +-this about z
-  double step_deg = 5.0;         // grid step of the first level
-  double radius_m = 1.0;         // the score's distances are truncated here
+  double roll_pitch_deg = 15.0;    // offsets up to +-this about x and y (0: no search)
+  double yaw_deg = 15.0;           // and up to +-this about z
+  double step_deg = 5.0;           // grid step of the first level
+  double radius_m = 1.0;           // the score's distances are truncated here
   std::size_t score_points = 150;  // points of the scan that are scored
 };
 
 struct AttitudeSearchResult {
   Pose pose = Pose::Identity();
-  std::size_t base = 0;           // index of the base hypothesis the best grew from
+  std::size_t base = 0;  // index of the base hypothesis the best grew from
   Eigen::Vector3d offset_deg = Eigen::Vector3d::Zero();  // best offset about x, y, z
   // The best offset lies on the first level's outer ring for roll/pitch or yaw: the true
   // attitude may lie beyond the searched range (a doubtful registration).
   bool at_edge = false;
-  double score = 0;               // truncated squared distance sum of the best
+  double score = 0;  // truncated squared distance sum of the best
   int candidates = 0;
 };
 
@@ -38,7 +38,6 @@ struct AttitudeSearchResult {
 // early-exit bound; the result does not depend on thread timing (a candidate is dropped
 // only once strictly above a score another reached; ties keep the first).
 AttitudeSearchResult attitudeSearch(const IcpCloudTarget& target, const PointCloud& scan,
-                                    const std::vector<Pose>& bases,
-                                    const AttitudeSearchParams& p);
+                                    const std::vector<Pose>& bases, const AttitudeSearchParams& p);
 
 }  // namespace wl

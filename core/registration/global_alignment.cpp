@@ -29,7 +29,8 @@ CloudN::Ptr withNormals(const PointCloud& in, double cell_m, double radius_m,
   for (const auto& p : s.points) xyz->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setInputCloud(xyz);
-  ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  ne.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
   ne.setRadiusSearch(radius_m);
   ne.setViewPoint(static_cast<float>(viewpoint.x()), static_cast<float>(viewpoint.y()),
                   static_cast<float>(viewpoint.z()));
@@ -39,7 +40,8 @@ CloudN::Ptr withNormals(const PointCloud& in, double cell_m, double radius_m,
   out->reserve(xyz->size());
   for (std::size_t i = 0; i < xyz->size(); ++i) {
     const pcl::Normal& n = normals[i];
-    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z)) continue;
+    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z))
+      continue;
     PointN q;
     q.x = (*xyz)[i].x;
     q.y = (*xyz)[i].y;
@@ -72,8 +74,10 @@ GlobalAlignmentResult alignGlobally(const PointCloud& source, const PointCloud& 
                                     const std::optional<PlausibleRegion>& plausible) {
   GlobalAlignmentResult out;
   if (source.empty() || target.empty()) return out;
-  const CloudN::Ptr src = withNormals(source, p.feature_cell_m, p.normal_radius_m, Eigen::Vector3d::Zero());
-  const CloudN::Ptr tgt = withNormals(target, p.feature_cell_m, p.normal_radius_m, target_viewpoint);
+  const CloudN::Ptr src =
+      withNormals(source, p.feature_cell_m, p.normal_radius_m, Eigen::Vector3d::Zero());
+  const CloudN::Ptr tgt =
+      withNormals(target, p.feature_cell_m, p.normal_radius_m, target_viewpoint);
   out.source_points = src->size();
   out.target_points = tgt->size();
   constexpr std::size_t kMinPoints = 30;
@@ -113,7 +117,8 @@ GlobalAlignmentResult alignGlobally(const PointCloud& source, const PointCloud& 
     if (!sac.hasConverged()) continue;
     Pose T = Pose::Identity();
     T.matrix() = sac.getFinalTransformation().cast<double>();
-    const double inliers = static_cast<double>(sac.getInliers().size()) / static_cast<double>(src->size());
+    const double inliers =
+        static_cast<double>(sac.getInliers().size()) / static_cast<double>(src->size());
     if (!plausible) {
       found.push_back({T, inliers, 0.0});
       break;
@@ -129,7 +134,8 @@ GlobalAlignmentResult alignGlobally(const PointCloud& source, const PointCloud& 
   for (const Candidate& c : found) best_inliers = std::max(best_inliers, c.inliers);
   const Candidate* pick = nullptr;
   for (const Candidate& c : found)
-    if (c.inliers >= kCloseInlierShare * best_inliers && (!pick || c.turn_deg < pick->turn_deg)) pick = &c;
+    if (c.inliers >= kCloseInlierShare * best_inliers && (!pick || c.turn_deg < pick->turn_deg))
+      pick = &c;
   out.found = true;
   out.transform = pick->T;
   out.inlier_fraction = pick->inliers;

@@ -12,15 +12,15 @@
 namespace wl {
 
 struct GlobalAlignmentParams {
-  double feature_cell_m = 0.4;    // both clouds sub-sampled at this cell
-  double normal_radius_m = 1.0;   // PCA normals within this radius
-  double feature_radius_m = 2.0;  // FPFH support radius
-  int max_iterations = 30000;     // RANSAC samples
+  double feature_cell_m = 0.4;     // both clouds sub-sampled at this cell
+  double normal_radius_m = 1.0;    // PCA normals within this radius
+  double feature_radius_m = 2.0;   // FPFH support radius
+  int max_iterations = 30000;      // RANSAC samples
   double inlier_distance_m = 0.6;  // a transformed source point within this is an inlier
   double min_inlier_fraction = 0.3;
-  double similarity = 0.9;        // edge-length similarity of the prerejection
+  double similarity = 0.9;            // edge-length similarity of the prerejection
   int correspondence_randomness = 5;  // each sample draws among this many nearest features
-  std::uint32_t seed = 1;         // PCL draws with std::rand: seeded for repeatable runs
+  std::uint32_t seed = 1;             // PCL draws with std::rand: seeded for repeatable runs
 };
 
 struct GlobalAlignmentResult {

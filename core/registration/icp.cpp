@@ -58,19 +58,22 @@ class MapTarget {
 
 double kernelWeight(RobustKernel k, double r, double scale) {
   switch (k) {
-    case RobustKernel::Huber: return r <= scale ? 1.0 : scale / r;         // IRLS weight
-    case RobustKernel::Cauchy: return 1.0 / (1.0 + (r * r) / (scale * scale));
-    case RobustKernel::None: break;
+    case RobustKernel::Huber:
+      return r <= scale ? 1.0 : scale / r;  // IRLS weight
+    case RobustKernel::Cauchy:
+      return 1.0 / (1.0 + (r * r) / (scale * scale));
+    case RobustKernel::None:
+      break;
   }
   return 1.0;
 }
 
 struct Sums {
-  PairMoments moments;                // point-to-point
-  Mat6 H = Mat6::Zero();              // point-to-plane normal equations
+  PairMoments moments;    // point-to-point
+  Mat6 H = Mat6::Zero();  // point-to-plane normal equations
   Vec6 g = Vec6::Zero();
   std::size_t matched = 0, overlapping = 0, planes = 0;
-  double sq = 0;                      // sum of squared correspondence distances
+  double sq = 0;                                   // sum of squared correspondence distances
   Eigen::Vector3d psum = Eigen::Vector3d::Zero();  // matched source points (final pass)
   double p2sum = 0;
   void merge(const Sums& o) {
@@ -126,10 +129,12 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
           if (pass == Pass::PlaneToPlane) {
             // d = p - q weighed by (C_q + R C_p R^T)^-1; J = [-[p - c]x, I].
             const double eps = p.gicp_epsilon;
-            Eigen::Matrix3d C = plane ? planeCovariance(nf.cast<double>(), eps) : Eigen::Matrix3d::Identity();
+            Eigen::Matrix3d C =
+                plane ? planeCovariance(nf.cast<double>(), eps) : Eigen::Matrix3d::Identity();
             const Eigen::Vector3f& ns = (*src_normals)[i];
-            C += ns.allFinite() && ns.squaredNorm() > 0.5f ? planeCovariance((R * ns).cast<double>(), eps)
-                                                           : Eigen::Matrix3d::Identity();
+            C += ns.allFinite() && ns.squaredNorm() > 0.5f
+                     ? planeCovariance((R * ns).cast<double>(), eps)
+                     : Eigen::Matrix3d::Identity();
             const Eigen::Matrix3d M = C.inverse();
             const Eigen::Vector3d e = pd - qd;
             // The kernel acts on the Mahalanobis distance expressed in metres (for two
@@ -215,24 +220,25 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
     src_normals.assign(src.size(), Eigen::Vector3f::Zero());
     const KdTree3f tree(src);
     const int k = std::clamp(p.source_neighbours, 4, kMaxNormalNeighbours);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, src.size(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-      std::uint32_t idx[kMaxNormalNeighbours];
-      float d2[kMaxNormalNeighbours];
-      Eigen::Vector3f pts[kMaxNormalNeighbours];
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const int found = tree.knn(src[i], k, idx, d2);
-        for (int j = 0; j < found; ++j) pts[j] = src[idx[j]];
-        Eigen::Vector3f n;
-        if (planeNormalPca(pts, found, &n)) src_normals[i] = n;
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, src.size(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        std::uint32_t idx[kMaxNormalNeighbours];
+                        float d2[kMaxNormalNeighbours];
+                        Eigen::Vector3f pts[kMaxNormalNeighbours];
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                          const int found = tree.knn(src[i], k, idx, d2);
+                          for (int j = 0; j < found; ++j) pts[j] = src[idx[j]];
+                          Eigen::Vector3f n;
+                          if (planeNormalPca(pts, found, &n)) src_normals[i] = n;
+                        }
+                      });
   }
   Pose T = initial;
   NearestCache cache(src.size());
   bool failed = false;
   const double conv_rot_rad = p.convergence_rotation_deg * M_PI / 180.0;
   for (int it = 1; it <= p.max_iterations; ++it) {
-    const Pass pass = p.metric == IcpMetric::PointToPlane    ? Pass::PointToPlane
+    const Pass pass = p.metric == IcpMetric::PointToPlane   ? Pass::PointToPlane
                       : p.metric == IcpMetric::PlaneToPlane ? Pass::PlaneToPlane
                                                             : Pass::PointToPoint;
     const Sums s = correspond(target, src, T, p, pass, cache, &src_normals);
@@ -252,8 +258,8 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
         // current offset from the prediction. Its weight is that of every row's kernel
         // scale against the prior's sigma: it decides only the directions the structure
         // leaves free or periodic (a jetty's pillar rows every 4 m).
-        const double w = static_cast<double>(s.planes) *
-                         std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
+        const double w =
+            static_cast<double>(s.planes) * std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
         H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
         g.tail<3>() += w * (T.translation() - p.prior_translation);
       }
@@ -269,10 +275,9 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
         const double angle = Eigen::AngleAxisd(step->linear()).angle();
         const double max_rot = p.max_step_deg * M_PI / 180.0;
         const double max_tr = 0.5 * p.max_correspondence_m;
-        const double f = std::min({1.0, angle > max_rot ? max_rot / angle : 1.0,
-                                   step->translation().norm() > max_tr
-                                       ? max_tr / step->translation().norm()
-                                       : 1.0});
+        const double f = std::min(
+            {1.0, angle > max_rot ? max_rot / angle : 1.0,
+             step->translation().norm() > max_tr ? max_tr / step->translation().norm() : 1.0});
         if (f < 1.0) step = scaleMotion(*step, f);
       }
     }

@@ -31,16 +31,16 @@ enum class IcpMetric { PointToPoint, PointToPlane, PlaneToPlane };
 enum class RobustKernel { None, Huber, Cauchy };
 
 struct IcpParams {
-  int max_iterations = 50;  // 0: no update, only the result figures at the initial pose
-  double max_correspondence_m = 1.0;        // w_kl = 0 beyond this distance (Eq. (1))
+  int max_iterations = 50;            // 0: no update, only the result figures at the initial pose
+  double max_correspondence_m = 1.0;  // w_kl = 0 beyond this distance (Eq. (1))
   double convergence_translation_m = 1e-4;  // stop when an update moves less than this...
   double convergence_rotation_deg = 1e-3;   // ...and rotates less than this
   IcpMetric metric = IcpMetric::PointToPoint;
   RobustKernel kernel = RobustKernel::None;
-  double kernel_scale_m = 0.1;              // Huber/Cauchy scale k
-  double overlap_distance_m = 0.1;          // overlap counts residuals <= min(this, bound)
-  int min_correspondences = 10;             // fewer: the registration fails
-  int normal_neighbours = 20;               // k of the PCA normals (PointCloud target)
+  double kernel_scale_m = 0.1;      // Huber/Cauchy scale k
+  double overlap_distance_m = 0.1;  // overlap counts residuals <= min(this, bound)
+  int min_correspondences = 10;     // fewer: the registration fails
+  int normal_neighbours = 20;       // k of the PCA normals (PointCloud target)
   // Point-to-plane: Levenberg-Marquardt damping (H + damping diag(H)) and the largest
   // rotation one iteration may apply (larger steps are scaled down, as is a translation
   // over half the bound).

@@ -28,8 +28,13 @@ class NearestCache {
  public:
   static constexpr int kCapacity = 12;
   explicit NearestCache(std::size_t n)
-      : match_(n), state_(n, kNever), centre_(n), reach_(n, 0.f), count_(n, 0),
-        pts_(n * kCapacity), ids_(n * kCapacity) {}
+      : match_(n),
+        state_(n, kNever),
+        centre_(n),
+        reach_(n, 0.f),
+        count_(n, 0),
+        pts_(n * kCapacity),
+        ids_(n * kCapacity) {}
 
   // Target: nearest(q, r, &pt, &id) and within(q, r, pts, ids, capacity) as IcpCloudTarget.
   template <class Target>

@@ -20,7 +20,9 @@ Matrix6d adjoint(const Pose& T) {
   return A;
 }
 
-double cauchyWeight(double chi, double scale) { return 1.0 / (1.0 + (chi * chi) / (scale * scale)); }
+double cauchyWeight(double chi, double scale) {
+  return 1.0 / (1.0 + (chi * chi) / (scale * scale));
+}
 
 }  // namespace
 
@@ -33,7 +35,8 @@ Vector6d poseGraphError(const Pose& Ti, const Pose& Tj, const Pose& measured) {
   return e;
 }
 
-PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial, const std::vector<PoseGraphEdge>& edges,
+PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial,
+                                  const std::vector<PoseGraphEdge>& edges,
                                   const PoseGraphOptions& o) {
   PoseGraphResult out;
   out.poses = initial;
@@ -44,7 +47,8 @@ PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial, const std::v
     double c = 0;
     for (std::size_t k = 0; k < edges.size(); ++k) {
       if (!out.active[k]) continue;
-      const Vector6d e = poseGraphError(out.poses[edges[k].i], out.poses[edges[k].j], edges[k].measured);
+      const Vector6d e =
+          poseGraphError(out.poses[edges[k].i], out.poses[edges[k].j], edges[k].measured);
       const double chi2 = e.dot(edges[k].information * e);
       c += robust ? cauchyWeight(std::sqrt(chi2), o.robust_scale) * chi2 : chi2;
     }
@@ -93,7 +97,8 @@ PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial, const std::v
       if (solver.info() != Eigen::Success) break;
       const Eigen::VectorXd dx = solver.solve(-b);
       if (solver.info() != Eigen::Success || !dx.allFinite()) break;
-      for (std::size_t k = 1; k < n; ++k) out.poses[k] = out.poses[k] * se3Exp(dx.segment<6>(static_cast<int>(6 * k)));
+      for (std::size_t k = 1; k < n; ++k)
+        out.poses[k] = out.poses[k] * se3Exp(dx.segment<6>(static_cast<int>(6 * k)));
       ++out.iterations;
       if (dx.lpNorm<Eigen::Infinity>() < o.convergence_step) break;
     }
@@ -102,12 +107,15 @@ PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial, const std::v
     std::vector<double> chi(edges.size(), 0.0), active_chi;
     for (std::size_t k = 0; k < edges.size(); ++k) {
       if (!out.active[k]) continue;
-      const Vector6d e = poseGraphError(out.poses[edges[k].i], out.poses[edges[k].j], edges[k].measured);
+      const Vector6d e =
+          poseGraphError(out.poses[edges[k].i], out.poses[edges[k].j], edges[k].measured);
       chi[k] = std::sqrt(e.dot(edges[k].information * e));
       active_chi.push_back(chi[k]);
     }
-    std::nth_element(active_chi.begin(), active_chi.begin() + active_chi.size() / 2, active_chi.end());
-    const double limit = std::max(o.outlier_threshold, o.outlier_median_factor * active_chi[active_chi.size() / 2]);
+    std::nth_element(active_chi.begin(), active_chi.begin() + active_chi.size() / 2,
+                     active_chi.end());
+    const double limit =
+        std::max(o.outlier_threshold, o.outlier_median_factor * active_chi[active_chi.size() / 2]);
     std::size_t switched = 0;
     for (std::size_t k = 0; k < edges.size(); ++k)
       if (out.active[k] && chi[k] > limit) {

@@ -19,13 +19,13 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct PoseGraphEdge {
   std::size_t i = 0, j = 0;
-  Pose measured = Pose::Identity();  // Z_ij: pose of node j in node i's frame
+  Pose measured = Pose::Identity();             // Z_ij: pose of node j in node i's frame
   Matrix6d information = Matrix6d::Identity();  // in twist coordinates (rotation, translation) of j
 };
 
 struct PoseGraphOptions {
   int max_iterations = 30;
-  double damping = 1e-6;           // Levenberg damping, times the diagonal
+  double damping = 1e-6;  // Levenberg damping, times the diagonal
   // Cauchy scale on sqrt(e^T Omega e): edges beyond it count less and less.
   double robust_scale = 3.0;
   // After convergence, edges whose sqrt(e^T Omega e) exceeds the larger of this and
@@ -50,7 +50,8 @@ struct PoseGraphResult {
 // The error twist of one edge at the given poses.
 Vector6d poseGraphError(const Pose& Ti, const Pose& Tj, const Pose& measured);
 
-PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial, const std::vector<PoseGraphEdge>& edges,
+PoseGraphResult optimisePoseGraph(const std::vector<Pose>& initial,
+                                  const std::vector<PoseGraphEdge>& edges,
                                   const PoseGraphOptions& options = {});
 
 }  // namespace wl

@@ -10,8 +10,9 @@ namespace {
 constexpr double kEffectivePoints = 100.0;
 }
 
-RegistrationInformation registrationInformation(const IcpCloudTarget& target, const PointCloud& source,
-                                                const Pose& T, double max_distance_m, double min_sigma_m) {
+RegistrationInformation registrationInformation(const IcpCloudTarget& target,
+                                                const PointCloud& source, const Pose& T,
+                                                double max_distance_m, double min_sigma_m) {
   RegistrationInformation out;
   Matrix6d H = Matrix6d::Zero();
   double r2 = 0;

@@ -22,8 +22,8 @@ struct RegistrationInformation {
 
 // source registered to target by T (p_target = T p_source), matches within max_distance_m.
 // min_sigma_m: floor of the residual's standard deviation (the range noise).
-RegistrationInformation registrationInformation(const IcpCloudTarget& target, const PointCloud& source,
-                                                const Pose& T, double max_distance_m,
-                                                double min_sigma_m = 0.02);
+RegistrationInformation registrationInformation(const IcpCloudTarget& target,
+                                                const PointCloud& source, const Pose& T,
+                                                double max_distance_m, double min_sigma_m = 0.02);
 
 }  // namespace wl

@@ -10,10 +10,10 @@ namespace wl {
 
 // Weighted moments of correspondences (p = transformed source point, q = target point).
 struct PairMoments {
-  double w = 0;                                        // sum of weights
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();         // sum w p
-  Eigen::Vector3d q = Eigen::Vector3d::Zero();         // sum w q
-  Eigen::Matrix3d pq = Eigen::Matrix3d::Zero();        // sum w p q^T
+  double w = 0;                                  // sum of weights
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();   // sum w p
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();   // sum w q
+  Eigen::Matrix3d pq = Eigen::Matrix3d::Zero();  // sum w p q^T
   void add(const Eigen::Vector3d& pi, const Eigen::Vector3d& qi, double wi) {
     w += wi;
     p += wi * pi;

@@ -85,8 +85,9 @@ std::vector<KeyedIndex> sortedByCell(const PointCloud& cloud, float inv, double 
     const Eigen::Vector3f& p = cloud.points[i];
     if (!p.allFinite()) continue;
     const Eigen::Vector3i d = Eigen::Vector3f((p * inv).array().floor()).cast<int>() - lo_i;
-    const std::uint64_t key = (static_cast<std::uint64_t>(d.x()) * ny + static_cast<std::uint64_t>(d.y())) * nz +
-                              static_cast<std::uint64_t>(d.z());
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(d.x()) * ny + static_cast<std::uint64_t>(d.y())) * nz +
+        static_cast<std::uint64_t>(d.z());
     keyed.push_back({key, static_cast<std::uint32_t>(i)});
   }
   radixSortByKey(keyed, extent.x() * ny * nz - 1);
@@ -108,7 +109,8 @@ PointCloud voxelDownsample(const PointCloud& cloud, double cell_size_m,
   // both assign every point to the same cell (tests/registration checks this).
   const float inv = 1.0f / static_cast<float>(cell_size_m);
   if (!std::isfinite(inv) || !(inv > 0.f))
-    throw UsageError("voxelDownsample: cell size out of float range: " + std::to_string(cell_size_m));
+    throw UsageError("voxelDownsample: cell size out of float range: " +
+                     std::to_string(cell_size_m));
 
   // 1-2. Points ordered by (cell key, index): equal cells become runs in input order, so
   // every centroid sums its points in the same order whatever the sort.
@@ -145,7 +147,8 @@ PointCloud voxelDownsample(const PointCloud& cloud, double cell_size_m,
                         }
                         const double cnt = static_cast<double>(e - b);
                         out.points[c] = (sum / cnt).cast<float>();
-                        if (!out.intensity.empty()) out.intensity[c] = static_cast<float>(isum / cnt);
+                        if (!out.intensity.empty())
+                          out.intensity[c] = static_cast<float>(isum / cnt);
                         if (!out.normals.empty()) {
                           const double len = nsum.norm();
                           out.normals[c] = len > 1e-12 ? Eigen::Vector3f((nsum / len).cast<float>())

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/geometry/voxel_key.hpp"
 #include "core/registration/cached_normal.hpp"
 #include "core/registration/rigid_solvers.hpp"
-#include "core/geometry/voxel_key.hpp"
 
 namespace wl {
 namespace {
@@ -175,7 +175,10 @@ bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour
         std::int64_t v = -1;
         while (true) {
           const Slot& sl = slots_[h];
-          if (sl.key == packed) { v = sl.voxel; break; }
+          if (sl.key == packed) {
+            v = sl.voxel;
+            break;
+          }
           if (sl.key == kEmpty) break;
           h = (h + 1) & slot_mask_;
         }
@@ -198,8 +201,7 @@ bool VoxelMap::nearest(const Eigen::Vector3f& q, float max_distance_m, Neighbour
   return found;
 }
 
-int VoxelMap::within(const Eigen::Vector3f& q, float radius_m, Neighbour* out,
-                     int capacity) const {
+int VoxelMap::within(const Eigen::Vector3f& q, float radius_m, Neighbour* out, int capacity) const {
   const Eigen::Vector3f lo_f = ((q.array() - radius_m) * inv_voxel_size_).floor();
   const Eigen::Vector3f hi_f = ((q.array() + radius_m) * inv_voxel_size_).floor();
   if (!lo_f.allFinite() || !hi_f.allFinite()) return 0;

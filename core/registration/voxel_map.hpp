@@ -38,7 +38,7 @@ class VoxelMap {
 
   struct Neighbour {
     Eigen::Vector3f point = Eigen::Vector3f::Zero();
-    float distance2 = 0;  // squared distance to the query, m^2
+    float distance2 = 0;      // squared distance to the query, m^2
     std::uint32_t voxel = 0;  // index for voxelPoints()
   };
   // Nearest stored point within max_distance_m of query (exact). False if none.

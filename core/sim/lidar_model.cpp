@@ -29,8 +29,8 @@ struct Slot {
 
 PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float>& reflectivity,
                              const LidarSpec& spec, const Pose& T_sl, const WaterPlane& water,
-                             std::uint64_t seed, std::uint64_t scan_index,
-                             LidarScanStats* stats, std::vector<Eigen::Vector3f>* exact_hits) {
+                             std::uint64_t seed, std::uint64_t scan_index, LidarScanStats* stats,
+                             std::vector<Eigen::Vector3f>* exact_hits) {
   const std::vector<double> elev = spec.elevationsDeg();
   const int L = static_cast<int>(elev.size());
   const int A = spec.azimuth_steps;
@@ -73,11 +73,11 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
           const std::size_t ray = static_cast<std::size_t>(a) * L + l0 + k;
           Slot& s = slots[ray];
           s.kind = 0;
-          const bool solid = hits[k].hit() && hits[k].t < t_water[k] &&
-                             hits[k].t >= spec.min_range_m;
+          const bool solid =
+              hits[k].hit() && hits[k].t < t_water[k] && hits[k].t >= spec.min_range_m;
           if (solid) {
-            const float range =
-                hits[k].t + static_cast<float>(spec.range_noise_m * counterNormal(seed, stream, ray));
+            const float range = hits[k].t + static_cast<float>(spec.range_noise_m *
+                                                               counterNormal(seed, stream, ray));
             const float cos_inc = std::abs(hits[k].normal.dot(d_s[k]));
             const float rho = reflectivity.empty() ? 0.5f : reflectivity[hits[k].face];
             // Lambertian-like return with a mild range falloff, plus receiver noise.
@@ -92,7 +92,8 @@ PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float
             const float range =
                 t_water[k] + 0.05f * static_cast<float>(counterNormal(seed, stream + 3, ray));
             const Eigen::Vector3f p = range * d_l[k];
-            const float inten = 0.02f + 0.06f * static_cast<float>(counterUniform(seed, stream + 2, ray));
+            const float inten =
+                0.02f + 0.06f * static_cast<float>(counterUniform(seed, stream + 2, ray));
             s = {p.x(), p.y(), p.z(), inten, 2};
           }
         }

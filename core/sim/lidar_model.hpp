@@ -18,13 +18,13 @@ namespace wl::sim {
 struct LidarSpec {
   std::string model = "Velodyne HDL-64E S2";
   int lasers = 64;
-  int azimuth_steps = 4000;       // firings per revolution (~0.09 degree)
+  int azimuth_steps = 4000;  // firings per revolution (~0.09 degree)
   double rate_hz = 10;
   double min_range_m = 1.0, max_range_m = 100.0;
-  double range_noise_m = 0.02;    // 1 sigma
+  double range_noise_m = 0.02;         // 1 sigma
   double spurious_water_prob = 0.002;  // per ray that meets the water within ...
   double spurious_max_range_m = 30;
-  bool packets = true;            // rtcIntersect16 per 16 lasers; false: rtcIntersect1 per ray
+  bool packets = true;  // rtcIntersect16 per 16 lasers; false: rtcIntersect1 per ray
   // Laser elevations in the sensor frame, degrees, top to bottom.
   std::vector<double> elevationsDeg() const;
 };
@@ -47,8 +47,8 @@ struct LidarScanStats {
 // return in the cloud, in the cloud's order; spurious water returns have none.
 PointCloud simulateLidarScan(const RayCaster& structure, const std::vector<float>& reflectivity,
                              const LidarSpec& spec, const Pose& T_structure_lidar,
-                             const WaterPlane& water, std::uint64_t seed,
-                             std::uint64_t scan_index, LidarScanStats* stats = nullptr,
+                             const WaterPlane& water, std::uint64_t seed, std::uint64_t scan_index,
+                             LidarScanStats* stats = nullptr,
                              std::vector<Eigen::Vector3f>* exact_hits = nullptr);
 
 }  // namespace wl::sim

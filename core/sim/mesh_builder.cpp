@@ -34,8 +34,8 @@ void MeshBuilder::addBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& s
   }
 }
 
-void MeshBuilder::addCylinder(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                              double radius_m, int segments, bool caps, float reflectivity) {
+void MeshBuilder::addCylinder(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius_m,
+                              int segments, bool caps, float reflectivity) {
   const Eigen::Vector3d axis = (p1 - p0).normalized();
   const Eigen::Vector3d helper =
       std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();

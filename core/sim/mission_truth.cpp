@@ -29,23 +29,23 @@ void writeTruth(const std::filesystem::path& out, const SimOptions& o, const Sce
   j["seed"] = o.seed;
   j["duration_s"] = o.duration_s;
   j["frames"] = {
-      {"structure", "z up; z = 0 the mean-tide water level (jetty) or the floating waterline "
-                    "(platform, boat); truth poses are relative to it"},
+      {"structure",
+       "z up; z = 0 the mean-tide water level (jetty) or the floating waterline "
+       "(platform, boat); truth poses are relative to it"},
       {"world", "z up, z = 0 mean sea level; sea bed and currents live here"},
       {"vehicle", "x forward, y port, z up, origin on the waterline"},
       {"lidar", "HDL-64E sensor frame at the start of each revolution"},
       {"sonar", "x fan centre, fan in the x-z plane, beam angle from x toward z (Eqs. 2-4)"}};
-  j["structure"] = {{"mesh", "truth/structure.ply"},
-                    {"faces", scene.mesh.faces.size()},
-                    {"faces_submerged", submerged},
-                    {"waterline_split_m", scene.waterline_split_m},
-                    {"parameters", scene.parameters},
-                    {"motion", scene.motion.toJson()}};
-  j["characteristic_lengths"] = {
-      {"L_m", c.L_m}, {"W_m", c.W_m}, {"D_m", c.D_m},
-      {"L_over_W", c.W_m > 0 ? c.L_m / c.W_m : 0.0},
-      {"L_over_D", c.D_m > 0 ? c.L_m / c.D_m : 0.0},
-      {"definitions", {{"L", c.L_def}, {"W", c.W_def}, {"D", c.D_def}}}};
+  j["structure"] = {
+      {"mesh", "truth/structure.ply"},  {"faces", scene.mesh.faces.size()},
+      {"faces_submerged", submerged},   {"waterline_split_m", scene.waterline_split_m},
+      {"parameters", scene.parameters}, {"motion", scene.motion.toJson()}};
+  j["characteristic_lengths"] = {{"L_m", c.L_m},
+                                 {"W_m", c.W_m},
+                                 {"D_m", c.D_m},
+                                 {"L_over_W", c.W_m > 0 ? c.L_m / c.W_m : 0.0},
+                                 {"L_over_D", c.D_m > 0 ? c.L_m / c.D_m : 0.0},
+                                 {"definitions", {{"L", c.L_def}, {"W", c.W_def}, {"D", c.D_def}}}};
   j["sonar_to_lidar"] = extrinsicsToJson(rig.sonarToLidar());
   j["lidar_to_vehicle"] = extrinsicsToJson(rig.T_vehicle_lidar);
   j["sonar_to_vehicle"] = extrinsicsToJson(rig.T_vehicle_sonar);

@@ -22,7 +22,8 @@ std::uint64_t cellKey(const Eigen::Vector3f& p, double inv_cell) {
     // floor() by truncation and a correction (std::floor is a libm call without SSE4.1,
     // and this runs once per LiDAR return); clamping first gives the same cell as
     // floor, then clamp.
-    const double x = std::clamp(static_cast<double>(p[a]) * inv_cell, -double(kHalf), double(kHalf - 1));
+    const double x =
+        std::clamp(static_cast<double>(p[a]) * inv_cell, -double(kHalf), double(kHalf - 1));
     auto c = static_cast<std::int32_t>(x);
     if (static_cast<double>(c) > x) --c;
     cell[a] = c;
@@ -33,7 +34,9 @@ std::uint64_t cellKey(const Eigen::Vector3f& p, double inv_cell) {
 }  // namespace
 
 ObservedSurface::ObservedSurface(double cell_m)
-    : cell_m_(cell_m), inv_cell_(1.0 / cell_m), cells_(std::size_t(1) << 16, kEmpty),
+    : cell_m_(cell_m),
+      inv_cell_(1.0 / cell_m),
+      cells_(std::size_t(1) << 16, kEmpty),
       recent_(kRecent, kEmpty) {
   if (!(cell_m > 0)) throw UsageError("ObservedSurface: cell size must be positive");
 }

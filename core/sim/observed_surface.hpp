@@ -5,11 +5,10 @@
 // truth/structure.ply and truth/trajectory.tum), thinned to the first hit per
 // cell_m cube. "First" is in call order; the simulator calls in scan order, then ray
 // order, then sonar pings, so the set does not depend on the thread count.
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/geometry/point_cloud.hpp"
 

@@ -37,15 +37,12 @@ RayCaster::RayCaster(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>())
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
   if (!empty_) {
     RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                          mesh.vertices.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
       std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0,
-                                                               RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned),
-                                                               mesh.faces.size()));
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.faces.size()));
     for (std::size_t i = 0; i < mesh.faces.size(); ++i)
       for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(mesh.faces[i][k]);
     rtcCommitGeometry(g);
@@ -64,8 +61,12 @@ RayHit RayCaster::castOne(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh{};
-  rh.ray.org_x = o.x(); rh.ray.org_y = o.y(); rh.ray.org_z = o.z();
-  rh.ray.dir_x = d.x(); rh.ray.dir_y = d.y(); rh.ray.dir_z = d.z();
+  rh.ray.org_x = o.x();
+  rh.ray.org_y = o.y();
+  rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x();
+  rh.ray.dir_y = d.y();
+  rh.ray.dir_z = d.z();
   rh.ray.tnear = 0.0f;
   rh.ray.tfar = t_max;
   rh.ray.mask = 0xFFFFFFFFu;
@@ -80,8 +81,8 @@ RayHit RayCaster::castOne(const Eigen::Vector3f& o, const Eigen::Vector3f& d, fl
   return out;
 }
 
-void RayCaster::castPacket16(const Eigen::Vector3f* o, const Eigen::Vector3f* d, int n,
-                             float t_max, RayHit* hits) const {
+void RayCaster::castPacket16(const Eigen::Vector3f* o, const Eigen::Vector3f* d, int n, float t_max,
+                             RayHit* hits) const {
   for (int i = 0; i < n; ++i) hits[i] = RayHit{};
   if (empty_) return;
   alignas(64) int valid[16];
@@ -90,8 +91,12 @@ void RayCaster::castPacket16(const Eigen::Vector3f* o, const Eigen::Vector3f* d,
     const bool on = i < n;
     valid[i] = on ? -1 : 0;
     const int k = on ? i : 0;
-    rh.ray.org_x[i] = o[k].x(); rh.ray.org_y[i] = o[k].y(); rh.ray.org_z[i] = o[k].z();
-    rh.ray.dir_x[i] = d[k].x(); rh.ray.dir_y[i] = d[k].y(); rh.ray.dir_z[i] = d[k].z();
+    rh.ray.org_x[i] = o[k].x();
+    rh.ray.org_y[i] = o[k].y();
+    rh.ray.org_z[i] = o[k].z();
+    rh.ray.dir_x[i] = d[k].x();
+    rh.ray.dir_y[i] = d[k].y();
+    rh.ray.dir_z[i] = d[k].z();
     rh.ray.tnear[i] = 0.0f;
     rh.ray.tfar[i] = t_max;
     rh.ray.time[i] = 0.0f;

@@ -10,8 +10,8 @@
 namespace wl::sim {
 
 struct RayHit {
-  float t = -1;         // distance along the (unit) direction; < 0: miss
-  unsigned face = 0;    // primitive id
+  float t = -1;       // distance along the (unit) direction; < 0: miss
+  unsigned face = 0;  // primitive id
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // unit geometric normal (mesh frame)
   bool hit() const { return t >= 0; }
 };
@@ -25,8 +25,8 @@ class RayCaster {
 
   RayHit castOne(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float t_max) const;
   // n <= 16 rays; dirs unit length; writes hits[0..n).
-  void castPacket16(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs, int n,
-                    float t_max, RayHit* hits) const;
+  void castPacket16(const Eigen::Vector3f* origins, const Eigen::Vector3f* dirs, int n, float t_max,
+                    RayHit* hits) const;
   bool empty() const { return empty_; }
 
  private:

@@ -23,9 +23,9 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(mix64(seed)) {}
   std::uint64_t bits() { return engine_(); }
-  double uniform() { return unitFromBits(engine_()); }             // [0, 1)
+  double uniform() { return unitFromBits(engine_()); }  // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  double normal();                                                  // Box-Muller, N(0, 1)
+  double normal();  // Box-Muller, N(0, 1)
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
   // A derived, independent generator (for one sub-system), so adding draws in one
   // sub-system does not shift the numbers of another.

@@ -18,7 +18,7 @@ namespace wl::sim {
 
 // Pose of a floating or fixed structure in the world over time.
 struct StructureMotion {
-  bool floating = false;                       // follows the water level and waves
+  bool floating = false;  // follows the water level and waves
   Eigen::Vector2d start_xy_m = Eigen::Vector2d::Zero();
   double heading_deg = 0;
   Eigen::Vector2d drift_mps = Eigen::Vector2d::Zero();  // slow drift / forward motion
@@ -37,17 +37,17 @@ struct CharacteristicLengths {
 
 struct Scene {
   std::string name;
-  TriangleMesh mesh;               // structure frame; face_submerged set
+  TriangleMesh mesh;                // structure frame; face_submerged set
   std::vector<float> reflectivity;  // per face, LiDAR reflectivity 0..1
-  TriangleMesh seabed;             // world frame
+  TriangleMesh seabed;              // world frame
   StructureMotion motion;
   CharacteristicLengths lengths;
   // Planned path: closed polyline in the structure frame (x, y), driven clockwise so
   // the starboard-side sonar looks at the structure; speed over ground.
   std::vector<Eigen::Vector2d> path_xy_m;
   double speed_mps = 1.1;
-  double waterline_split_m = 0;    // structure-frame z where faces were split
-  nlohmann::json parameters;       // dimensions, for truth.json
+  double waterline_split_m = 0;  // structure-frame z where faces were split
+  nlohmann::json parameters;     // dimensions, for truth.json
 };
 
 // Builds "jetty", "platform" or "boat" (throws UsageError otherwise). The mean water

@@ -49,8 +49,9 @@ Scene makeBoatScene(Rng& rng) {
     const double u = static_cast<double>(k) / stations;  // 0 transom .. 1 bow
     const double x = -length / 2 + u * length;
     // Full body aft of 55 %, elliptic taper to a fine bow; transom slightly narrower.
-    double hb = 0.5 * beam * (u < 0.55 ? 0.9 + 0.1 * std::sin(M_PI / 2 * u / 0.55)
-                                       : std::sqrt(std::max(0.0, 1 - std::pow((u - 0.55) / 0.45, 2))));
+    double hb = 0.5 * beam *
+                (u < 0.55 ? 0.9 + 0.1 * std::sin(M_PI / 2 * u / 0.55)
+                          : std::sqrt(std::max(0.0, 1 - std::pow((u - 0.55) / 0.45, 2))));
     hb = std::max(hb, 0.04);
     const double dr = draft * (u < 0.6 ? 0.75 + 0.25 * u / 0.6 : 1.0 - 0.7 * (u - 0.6) / 0.4);
     const double fb = freeboard + 0.5 * std::pow(u, 3);  // sheer rises to the bow
@@ -61,8 +62,8 @@ Scene makeBoatScene(Rng& rng) {
   const double cabin_x = -0.12 * length;
   b.addBox(at(cabin_x, 0, freeboard + 0.9), {0.32 * length, 2.2, 1.8}, kCabin);
   b.addBox(at(cabin_x, 0, freeboard + 1.85), {0.34 * length, 2.4, 0.1}, kCabin);
-  b.addCylinder({cabin_x + 0.5, 0, freeboard + 1.9}, {cabin_x + 0.5, 0, freeboard + 4.4}, 0.06,
-                8, true, kSteel);
+  b.addCylinder({cabin_x + 0.5, 0, freeboard + 1.9}, {cabin_x + 0.5, 0, freeboard + 4.4}, 0.06, 8,
+                true, kSteel);
   b.splitAtWaterline(0.0);
 
   Scene s;
@@ -85,12 +86,14 @@ Scene makeBoatScene(Rng& rng) {
   m.pitch_deg = Sinusoids::random(rng, 4, 1.5, 3, 8);
   s.seabed = makeSeabed(-120, 120, -120, 120, 12.0, 15.0, 3.0, rng);
   const double a = 0.5 * length;
-  s.path_xy_m = {{-a, 6.5},      {a, 6.5},      {a + 6.5, 0}, {a, -6.5},  {-a, -6.5},
-                 {-a - 6.5, 0},  {-a, 9.5},     {a, 9.5},     {a + 9.5, 0}, {a, -9.5},
-                 {-a, -9.5},     {-a - 9.5, 0}};
+  s.path_xy_m = {{-a, 6.5}, {a, 6.5}, {a + 6.5, 0}, {a, -6.5}, {-a, -6.5}, {-a - 6.5, 0},
+                 {-a, 9.5}, {a, 9.5}, {a + 9.5, 0}, {a, -9.5}, {-a, -9.5}, {-a - 9.5, 0}};
   s.speed_mps = 1.0;
-  s.parameters = {{"hull_length_m", length}, {"beam_m", beam}, {"draft_m", draft},
-                  {"freeboard_m", freeboard}, {"speed_ahead_mps", ahead_mps},
+  s.parameters = {{"hull_length_m", length},
+                  {"beam_m", beam},
+                  {"draft_m", draft},
+                  {"freeboard_m", freeboard},
+                  {"speed_ahead_mps", ahead_mps},
                   {"drift_mps", drift_mps}};
   return s;
 }

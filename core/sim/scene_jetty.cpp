@@ -60,10 +60,9 @@ Scene makeJettyScene(Rng& rng, double wl_m) {
   const double px0 = x1 + 3.0, plen = 6.0, pwid = 6.0, pdeck = wl_m + 0.6;
   b.addBox(at(px0 + plen / 2, 0, pdeck - 0.1), {plen, pwid, 0.2}, kWood);
   for (double y : {-2.2, 2.2})
-    b.addCylinder({px0 + 0.2, y, wl_m - 0.05}, {px0 + plen - 0.2, y, wl_m - 0.05}, 0.45, 16,
-                  true, kPlastic);
-  b.addEllipsoid(at(px0 + plen + 0.4, pwid / 2 - 0.3, wl_m + 0.1), {0.6, 0.6, 0.4}, 10, 16,
-                 kBuoy);
+    b.addCylinder({px0 + 0.2, y, wl_m - 0.05}, {px0 + plen - 0.2, y, wl_m - 0.05}, 0.45, 16, true,
+                  kPlastic);
+  b.addEllipsoid(at(px0 + plen + 0.4, pwid / 2 - 0.3, wl_m + 0.1), {0.6, 0.6, 0.4}, 10, 16, kBuoy);
   {
     // Gangway from the deck edge down to the platform deck.
     const Eigen::Vector3d a(x1, 0, deck_top), c(px0 + 0.6, 0, pdeck);
@@ -84,13 +83,17 @@ Scene makeJettyScene(Rng& rng, double wl_m) {
                         depth_sea + (depth_sea - depth_shore) * 60 / length, 2.0, rng);
   // Clockwise around the jetty (structure to starboard, where the sonar looks): first a
   // close loop ~7 m from the deck edge, then a wide loop ~12 m out.
-  s.path_xy_m = {{-20, 7},   {32, 7},    {36.5, 0}, {32, -7},   {-20, -7}, {-25, 0},
-                 {-21, 12},  {36, 12},   {42, 0},   {36, -12},  {-21, -12}, {-27, 0}};
+  s.path_xy_m = {{-20, 7},  {32, 7},  {36.5, 0}, {32, -7},  {-20, -7},  {-25, 0},
+                 {-21, 12}, {36, 12}, {42, 0},   {36, -12}, {-21, -12}, {-27, 0}};
   s.speed_mps = 1.1;  // ~200 m in 3 minutes (seed paper, Pulau Hantu mission 1)
-  s.parameters = {{"deck_length_m", length},        {"deck_width_m", width},
-                  {"deck_top_m", deck_top},         {"pillar_radius_m", pillar_r},
-                  {"pillar_spacing_m", pillar_spacing}, {"seabed_depth_shore_m", depth_shore},
-                  {"seabed_depth_sea_m", depth_sea}, {"fender_buoy_radius_m", buoy_r},
+  s.parameters = {{"deck_length_m", length},
+                  {"deck_width_m", width},
+                  {"deck_top_m", deck_top},
+                  {"pillar_radius_m", pillar_r},
+                  {"pillar_spacing_m", pillar_spacing},
+                  {"seabed_depth_shore_m", depth_shore},
+                  {"seabed_depth_sea_m", depth_sea},
+                  {"fender_buoy_radius_m", buoy_r},
                   {"platform_size_m", {plen, pwid}}};
   return s;
 }

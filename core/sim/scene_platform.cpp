@@ -56,11 +56,13 @@ Scene makePlatformScene(Rng& rng) {
   m.roll_deg = Sinusoids::random(rng, 4, 1.5, 3, 8);
   m.pitch_deg = Sinusoids::random(rng, 4, 1.0, 3, 9);
   s.seabed = makeSeabed(-80, 80, -80, 80, 11.0, 13.0, 2.5, rng);
-  s.path_xy_m = {{-8, 7.5},   {8, 7.5},   {11.5, 0}, {8, -7.5},  {-8, -7.5}, {-11.5, 0},
-                 {-9, 11},    {9, 11},    {15, 0},   {9, -11},   {-9, -11},  {-15, 0}};
+  s.path_xy_m = {{-8, 7.5}, {8, 7.5}, {11.5, 0}, {8, -7.5}, {-8, -7.5}, {-11.5, 0},
+                 {-9, 11},  {9, 11},  {15, 0},   {9, -11},  {-9, -11},  {-15, 0}};
   s.speed_mps = 1.0;
-  s.parameters = {{"deck_length_m", length}, {"deck_width_m", width},
-                  {"deck_top_m", deck_top}, {"pontoon_radius_m", pontoon_r},
+  s.parameters = {{"deck_length_m", length},
+                  {"deck_width_m", width},
+                  {"deck_top_m", deck_top},
+                  {"pontoon_radius_m", pontoon_r},
                   {"drift_speed_mps", drift_speed}};
   return s;
 }

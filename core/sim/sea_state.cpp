@@ -100,9 +100,12 @@ Eigen::Vector3d SeaState::vehicleRollPitchHeave(double t_s, double heading_rad) 
 nlohmann::json SeaState::toJson() const {
   nlohmann::json wakes = nlohmann::json::array();
   for (const auto& w : wakes_)
-    wakes.push_back({{"t0_s", w.t0_s}, {"amplitude_deg", w.amplitude_deg},
-                     {"period_s", w.period_s}, {"decay_s", w.decay_s},
-                     {"direction_deg", w.direction_rad * 180.0 / M_PI}, {"heave_m", w.heave_m}});
+    wakes.push_back({{"t0_s", w.t0_s},
+                     {"amplitude_deg", w.amplitude_deg},
+                     {"period_s", w.period_s},
+                     {"decay_s", w.decay_s},
+                     {"direction_deg", w.direction_rad * 180.0 / M_PI},
+                     {"heave_m", w.heave_m}});
   return {{"current_mean_mps", p_.current_mean_mps},
           {"current_direction_deg", current_dir_rad_ * 180.0 / M_PI},
           {"roll_sigma_deg", p_.roll_sigma_deg},

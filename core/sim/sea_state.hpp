@@ -22,8 +22,7 @@ struct Sinusoids {
   // n terms with periods in [period_min_s, period_max_s] and total standard deviation
   // sigma (each term a_k = sigma * sqrt(2 / n) with random scatter, so the sum has
   // roughly that standard deviation).
-  static Sinusoids random(Rng& rng, int n, double sigma, double period_min_s,
-                          double period_max_s);
+  static Sinusoids random(Rng& rng, int n, double sigma, double period_min_s, double period_max_s);
 };
 
 struct Wake {
@@ -75,8 +74,8 @@ class SeaState {
  public:
   SeaState(const SeaParams& p, Rng rng, double duration_s);
 
-  double waterLevel(double t_s) const;                 // world z of the water surface
-  Eigen::Vector2d current(double t_s) const;           // world current at the vehicle
+  double waterLevel(double t_s) const;        // world z of the water surface
+  Eigen::Vector2d current(double t_s) const;  // world current at the vehicle
   // Small vehicle response: roll, pitch (degrees; vehicle frame) and heave (m) for a
   // vehicle heading heading_rad (wake components project on the heading).
   Eigen::Vector3d vehicleRollPitchHeave(double t_s, double heading_rad) const;

@@ -128,7 +128,8 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   std::size_t n_pings = 0;
   if (o.sonar)
     n_pings = static_cast<std::size_t>(std::max(
-        0.0, std::ceil((o.duration_s - sonar_first_s) * sonar.rate_hz * (1 + sonar_ppm * 1e-6) - 1e-9)));
+        0.0,
+        std::ceil((o.duration_s - sonar_first_s) * sonar.rate_hz * (1 + sonar_ppm * 1e-6) - 1e-9)));
   const std::uint64_t total_work = n_scans + n_pings / 8 + 1;
   progress.setStage("simulate");
 
@@ -142,7 +143,8 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   for (std::size_t k = 0; k < n_scans; ++k) {
-    progress.update(k, total_work, "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(n_scans));
+    progress.update(k, total_work,
+                    "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(n_scans));
     const double t = static_cast<double>(k) / lidar.rate_hz;
     const double level = sea.waterLevel(t);
     const Pose T_ws = scene.motion.at(t, level);
@@ -150,8 +152,9 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     const Pose T_sl = T_ws.inverse() * T_wv * rig.T_vehicle_lidar;
     const auto c0 = std::chrono::steady_clock::now();
     LidarScanStats st;
-    PointCloud cloud = simulateLidarScan(structure, scene.reflectivity, lidar, T_sl,
-                                         waterInStructure(T_ws, level), o.seed, k, &st, &exact_hits);
+    PointCloud cloud =
+        simulateLidarScan(structure, scene.reflectivity, lidar, T_sl, waterInStructure(T_ws, level),
+                          o.seed, k, &st, &exact_hits);
     cast_s += since(c0);
     // The observed truth surface: exact hits of the returns written below, structure
     // frame (the scene is ray cast in it), first hit per cube in scan and ray order.
@@ -182,8 +185,10 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     spec.background = "sonar/background.pgm";
     writeSonarPgm(o.out / spec.background, sonarBackground(sonar, o.seed));
     for (std::size_t k = 0; k < n_pings; ++k) {
-      if (k % 8 == 0) progress.update(n_scans + k / 8, total_work, "sonar ping " + std::to_string(k + 1));
-      const double t = sonar_first_s + static_cast<double>(k) / (sonar.rate_hz * (1 + sonar_ppm * 1e-6));
+      if (k % 8 == 0)
+        progress.update(n_scans + k / 8, total_work, "sonar ping " + std::to_string(k + 1));
+      const double t =
+          sonar_first_s + static_cast<double>(k) / (sonar.rate_hz * (1 + sonar_ppm * 1e-6));
       const double level = sea.waterLevel(t);
       SonarTargets tg;
       tg.structure = &structure;
@@ -219,8 +224,8 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     sum.points_median = sorted[sorted.size() / 2];
     const std::size_t rays_per_scan = static_cast<std::size_t>(lidar.azimuth_steps) * lidar.lasers;
     const std::size_t empty_below = SimSummary::emptyThreshold(rays_per_scan);
-    sum.empty_scans = static_cast<std::size_t>(
-        std::count_if(points.begin(), points.end(), [&](std::size_t p) { return p < empty_below; }));
+    sum.empty_scans = static_cast<std::size_t>(std::count_if(
+        points.begin(), points.end(), [&](std::size_t p) { return p < empty_below; }));
   }
   sum.lidar_seconds = cast_s;
   sum.rays_per_second = cast_s > 0 ? static_cast<double>(sum.lidar_rays) / cast_s : 0;

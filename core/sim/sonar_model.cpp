@@ -30,8 +30,8 @@ SonarPing render(const SonarModel& m, const std::vector<float>& echo, std::uint6
       if (!echo.empty() && echo[i] > 0) {
         const double u2 = 1.0 - counterUniform(seed, stream + 1, i);
         // Echo amplitude: 230 for a full beam at normal incidence; speckle with mean 1.
-        const double amp = 230.0 * std::sqrt(std::min(1.5f, echo[i])) *
-                           std::sqrt(-2.0 * std::log(u2)) / 1.2533;
+        const double amp =
+            230.0 * std::sqrt(std::min(1.5f, echo[i])) * std::sqrt(-2.0 * std::log(u2)) / 1.2533;
         value = std::sqrt(noise * noise + amp * amp);
       }
       p.intensity[i] = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
@@ -68,10 +68,9 @@ SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::ui
       for (int ic = 0; ic < m.rays_across; ++ic) {
         // Eqs. (2)-(4) of the seed paper: the fan lies in the sonar x-z plane, beam angle
         // phi from x toward z; the beam's width spreads across the fan (sonar y).
-        const double phi = (m.beamAngleDeg(b) + spacing_deg * ((ia + 0.5) / m.rays_along - 0.5)) *
-                           M_PI / 180;
-        const double psi =
-            m.beam_width_deg * ((ic + 0.5) / m.rays_across - 0.5) * M_PI / 180;
+        const double phi =
+            (m.beamAngleDeg(b) + spacing_deg * ((ia + 0.5) / m.rays_along - 0.5)) * M_PI / 180;
+        const double psi = m.beam_width_deg * ((ic + 0.5) / m.rays_across - 0.5) * M_PI / 180;
         const Eigen::Vector3d d(std::cos(phi) * std::cos(psi), std::sin(psi),
                                 std::sin(phi) * std::cos(psi));
         const Eigen::Vector3d dw = Rw * d;
@@ -92,7 +91,8 @@ SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::ui
           }
         }
         if (tg.seabed) {
-          const RayHit h = tg.seabed->castOne(ow.cast<float>(), dw.cast<float>(), static_cast<float>(t_max));
+          const RayHit h =
+              tg.seabed->castOne(ow.cast<float>(), dw.cast<float>(), static_cast<float>(t_max));
           if (h.hit() && (!best.hit() || h.t < best.t)) {
             best = h;
             best.normal = (Rw.transpose() * h.normal.cast<double>()).cast<float>();
@@ -101,7 +101,8 @@ SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& tg, std::ui
         }
         if (!best.hit() || best.t < m.range_min_m) continue;
         (strength == 1.0f ? st.structure_hits : st.seabed_hits)++;
-        if (structure_hits && strength == 1.0f) structure_hits->push_back(os.cast<float>() + best.t * ds_f);
+        if (structure_hits && strength == 1.0f)
+          structure_hits->push_back(os.cast<float>() + best.t * ds_f);
         const double cos_inc = std::abs(best.normal.cast<double>().dot(d));
         const float e = strength * static_cast<float>(0.2 + 0.8 * cos_inc) / rays_per_beam;
         // Pulse spread over neighbouring bins, and side-lobe leakage to nearby beams.

@@ -21,10 +21,10 @@ struct SonarModel {
   int beams = 256;
   double fan_deg = 45, beam_width_deg = 1;
   double range_min_m = 0.5, range_max_m = 10;
-  int range_bins = 380;            // 2.5 cm bins
+  int range_bins = 380;  // 2.5 cm bins
   double rate_hz = 15;
-  int rays_across = 5;             // rays per beam across its 1 degree width
-  int rays_along = 2;              // rays per beam along the fan
+  int rays_across = 5;  // rays per beam across its 1 degree width
+  int rays_along = 2;   // rays per beam along the fan
   double beamAngleDeg(int b) const { return -fan_deg / 2 + (b + 0.5) * fan_deg / beams; }
   double binRange(int r) const {
     return range_min_m + (r + 0.5) * (range_max_m - range_min_m) / range_bins;
@@ -34,11 +34,11 @@ struct SonarModel {
 };
 
 struct SonarTargets {
-  const RayCaster* structure = nullptr;   // structure frame
-  const RayCaster* seabed = nullptr;      // world frame
+  const RayCaster* structure = nullptr;  // structure frame
+  const RayCaster* seabed = nullptr;     // world frame
   Pose T_structure_sonar = Pose::Identity();
   Pose T_world_sonar = Pose::Identity();
-  double water_level_m = 0;              // world z of the surface
+  double water_level_m = 0;  // world z of the surface
 };
 
 struct SonarPingStats {
@@ -49,9 +49,8 @@ struct SonarPingStats {
 // range), with its own key. structure_hits (optional): the exact point (structure
 // frame) of every ray whose echo in the ping comes from the structure (nearer than the
 // sea bed, within range), in ray order.
-SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& targets,
-                            std::uint64_t seed, std::uint64_t ping_index,
-                            SonarPingStats* stats = nullptr,
+SonarPing simulateSonarPing(const SonarModel& m, const SonarTargets& targets, std::uint64_t seed,
+                            std::uint64_t ping_index, SonarPingStats* stats = nullptr,
                             std::vector<Eigen::Vector3f>* structure_hits = nullptr);
 SonarPing sonarBackground(const SonarModel& m, std::uint64_t seed);
 

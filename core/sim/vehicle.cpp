@@ -25,14 +25,16 @@ struct Loop {
   explicit Loop(const std::vector<Eigen::Vector2d>& p) : pts(p) {
     pts.push_back(p.front());
     s.push_back(0);
-    for (std::size_t i = 1; i < pts.size(); ++i) s.push_back(s.back() + (pts[i] - pts[i - 1]).norm());
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      s.push_back(s.back() + (pts[i] - pts[i - 1]).norm());
   }
   double total() const { return s.back(); }
   Eigen::Vector2d point(double arc) const {
     arc = std::fmod(arc, total());
     if (arc < 0) arc += total();
     const auto it = std::upper_bound(s.begin(), s.end(), arc);
-    const std::size_t i = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin(), 1), s.size() - 1);
+    const std::size_t i =
+        std::min<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin(), 1), s.size() - 1);
     const double seg = s[i] - s[i - 1];
     const double u = seg > 0 ? (arc - s[i - 1]) / seg : 0;
     return pts[i - 1] + u * (pts[i] - pts[i - 1]);

@@ -10,15 +10,21 @@ namespace {
 struct CloudAdaptor {
   const std::vector<Eigen::Vector3f>& pts;
   std::size_t kdtree_get_point_count() const { return pts.size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts[i][static_cast<int>(dim)]; }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return pts[i][static_cast<int>(dim)];
+  }
   template <class Bbox>
-  bool kdtree_get_bbox(Bbox&) const { return false; }
+  bool kdtree_get_bbox(Bbox&) const {
+    return false;
+  }
 };
 
 // nanoflann offers a point to a result set only when its squared distance is strictly
 // below worstDist(); the sets below report the next float above their bound, so a point
 // exactly at the bound is offered and the bound is inclusive, as point_index.hpp states.
-inline float inclusive(float d2) { return std::nextafter(d2, std::numeric_limits<float>::infinity()); }
+inline float inclusive(float d2) {
+  return std::nextafter(d2, std::numeric_limits<float>::infinity());
+}
 
 // nanoflann result set that keeps only the single nearest point within a radius, so the
 // search prunes with the correspondence bound from the start.

@@ -19,8 +19,8 @@ constexpr std::uint32_t kLeaf = 3;  // Node::dim of a leaf
 // accumulates it per axis (Arya & Mount's incremental distance, as nanoflann does).
 struct NearestTree3f::Node {
   float low = 0, high = 0;
-  std::uint32_t right = 0;             // inner: index of the right child
-  std::uint32_t begin = 0, end = 0;    // leaf: range in pts_
+  std::uint32_t right = 0;           // inner: index of the right child
+  std::uint32_t begin = 0, end = 0;  // leaf: range in pts_
   std::uint32_t dim = kLeaf;
 };
 
@@ -45,7 +45,8 @@ NearestTree3f::NearestTree3f(const std::vector<Eigen::Vector3f>& points) {
 NearestTree3f::~NearestTree3f() = default;
 
 std::uint32_t NearestTree3f::build(const std::vector<Eigen::Vector3f>& points,
-                              std::vector<std::uint32_t>& perm, std::uint32_t b, std::uint32_t e) {
+                                   std::vector<std::uint32_t>& perm, std::uint32_t b,
+                                   std::uint32_t e) {
   const auto id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back();
   Eigen::Vector3f lo = points[perm[b]], hi = lo;
@@ -151,7 +152,7 @@ struct NearestTree3f::NearestSearch {
 };
 
 bool NearestTree3f::nearest(const Eigen::Vector3f& q, float max_distance_m, std::uint32_t* index,
-                       float* distance2) const {
+                            float* distance2) const {
   if (nodes_.empty() || !q.allFinite()) return false;
   NearestSearch s(*this, q, max_distance_m * max_distance_m);
   const float mind = boxDistance(q, root_lo_, root_hi_, s.axis);
@@ -171,8 +172,8 @@ struct NearestTree3f::WithinSearch {
   int capacity;
   int count = 0;
   float axis[3] = {0, 0, 0};
-  WithinSearch(const NearestTree3f& t, const Eigen::Vector3f& query, float radius2, std::uint32_t* i,
-               int cap)
+  WithinSearch(const NearestTree3f& t, const Eigen::Vector3f& query, float radius2,
+               std::uint32_t* i, int cap)
       : tree(t), q(query), r2(radius2), idx(i), capacity(cap) {}
   // False once there are more than capacity points (the search stops).
   bool run(std::uint32_t id, float mind) {
@@ -205,7 +206,7 @@ struct NearestTree3f::WithinSearch {
 };
 
 int NearestTree3f::within(const Eigen::Vector3f& q, float radius_m, std::uint32_t* indices,
-                     int capacity) const {
+                          int capacity) const {
   if (nodes_.empty() || !q.allFinite()) return 0;
   WithinSearch s(*this, q, radius_m * radius_m, indices, capacity);
   const float mind = boxDistance(q, root_lo_, root_hi_, s.axis);

@@ -38,8 +38,8 @@ class NearestTree3f {
   std::uint32_t build(const std::vector<Eigen::Vector3f>& points, std::vector<std::uint32_t>& perm,
                       std::uint32_t b, std::uint32_t e);
   std::vector<Node> nodes_;
-  std::vector<Eigen::Vector3f> pts_;   // in leaf order
-  std::vector<std::uint32_t> index_;   // pts_[i] = points[index_[i]]
+  std::vector<Eigen::Vector3f> pts_;  // in leaf order
+  std::vector<std::uint32_t> index_;  // pts_[i] = points[index_[i]]
   Eigen::Vector3f root_lo_ = Eigen::Vector3f::Zero(), root_hi_ = Eigen::Vector3f::Zero();
 };
 

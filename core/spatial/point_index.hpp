@@ -38,8 +38,8 @@ concept PointIndex3f = requires(const T& t, const Eigen::Vector3f& q, float r, s
 };
 
 template <class T>
-concept KnnPointIndex3f = PointIndex3f<T> && requires(const T& t, const Eigen::Vector3f& q, int k,
-                                                      std::uint32_t* idx, float* d2) {
+concept KnnPointIndex3f = PointIndex3f<T> &&
+    requires(const T& t, const Eigen::Vector3f& q, int k, std::uint32_t* idx, float* d2) {
   { t.knn(q, k, idx, d2) } -> std::same_as<int>;
 };
 

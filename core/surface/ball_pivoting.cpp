@@ -1,22 +1,21 @@
 #include "core/surface/ball_pivoting.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <unordered_set>
 
-#include <tbb/task_arena.h>
-
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
-#include "core/surface/bpa_front.hpp"
 #include "core/spatial/kd_tree.hpp"
+#include "core/surface/bpa_front.hpp"
 #include "core/surface/point_grid.hpp"
 
 namespace wl {
@@ -37,7 +36,8 @@ int chooseBlockCells(const std::vector<Eigen::Vector3f>& pts, float cell_m) {
     const float side = cell_m * float(b);
     for (std::size_t i = 0; i < pts.size(); i += step) {
       const Eigen::Vector3f q = (pts[i] - lo) / side;
-      blocks.insert((std::uint64_t(q.x()) << 42) ^ (std::uint64_t(q.y()) << 21) ^ std::uint64_t(q.z()));
+      blocks.insert((std::uint64_t(q.x()) << 42) ^ (std::uint64_t(q.y()) << 21) ^
+                    std::uint64_t(q.z()));
     }
     if (blocks.size() >= want) return b;
   }
@@ -113,7 +113,8 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     std::fill(state.locked.begin(), state.locked.end(), 0);
     std::fill(state.seed_tried.begin(), state.seed_tried.end(), 0);
     for (const auto& f : faces)
-      if (grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[1]) || grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[2]))
+      if (grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[1]) ||
+          grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[2]))
         state.locked[f[0]] = state.locked[f[1]] = state.locked[f[2]] = 1;
     // Bernardini Sec. 4.5: with a larger ball, every boundary edge pivots again.
     std::vector<std::vector<surface::bpa::EdgeKey>> block_front(nblocks);
@@ -135,7 +136,8 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
     std::vector<std::vector<surface::bpa::EdgeKey>> block_deferred(nblocks);
     std::vector<std::size_t> block_seeds(nblocks, 0);
     auto run_block = [&](std::size_t b) {
-      surface::bpa::FrontEngine engine(state, grid_ref, r, int(b), block_faces[b], std::ref(ticker));
+      surface::bpa::FrontEngine engine(state, grid_ref, r, int(b), block_faces[b],
+                                       std::ref(ticker));
       for (const auto& key : block_front[b]) engine.activate(key);
       engine.grow();
       engine.seedAndGrow(grid_ref.blockPoints(b));
@@ -173,13 +175,15 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   }
 
   for (std::size_t v = 0; v < n; ++v) {
-    state.edges.forEach(int(v), [&](const surface::bpa::Edge& e) { result.boundary_edges += e.faces == 1; });
+    state.edges.forEach(
+        int(v), [&](const surface::bpa::Edge& e) { result.boundary_edges += e.faces == 1; });
     result.used_points += state.used[v];
   }
   result.mesh.faces.resize(faces.size());
   tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
     const Eigen::Vector3i& f = faces[i];
-    result.mesh.faces[i] = {input_index[std::size_t(f[0])], input_index[std::size_t(f[1])], input_index[std::size_t(f[2])]};
+    result.mesh.faces[i] = {input_index[std::size_t(f[0])], input_index[std::size_t(f[1])],
+                            input_index[std::size_t(f[2])]};
   });
   result.mesh.vertices = cloud.points;
   result.mesh.vertex_normals = cloud.normals;

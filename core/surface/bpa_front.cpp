@@ -12,7 +12,7 @@ namespace {
 // sphere, e.g. four co-circular samples of a regular grid, do not block it).
 constexpr double kInsideTolerance = 1e-3;
 constexpr std::size_t kMaxPivotCandidates = 64;  // tried in angle order for an empty ball
-constexpr std::size_t kMaxSeedNeighbours = 12;  // nearest free neighbours paired for a seed
+constexpr std::size_t kMaxSeedNeighbours = 12;   // nearest free neighbours paired for a seed
 // Rotations this close below a full turn count as touching at the start (about 1e-4 rad:
 // near 0 the pseudo-angle below equals tan t / (1 + tan t)).
 constexpr float kWrapPseudoAngle = 1e-4f;
@@ -32,14 +32,15 @@ struct PivotFrame {
 // The candidate loop of FrontEngine::pivot (see there): for every gathered point, the
 // pseudo-angle of its first contact (KEY, +inf when it cannot be the next vertex) and
 // the contact direction (CS, SN). Free function with restrict pointers: it vectorises.
-void pivotKeys(std::size_t n, const PivotFrame& f, const float* __restrict X, const float* __restrict Y,
-               const float* __restrict Z, const float* __restrict NX, const float* __restrict NY,
-               const float* __restrict NZ, const int* __restrict ID, float* __restrict KEY,
-               float* __restrict CS, float* __restrict SN) {
+void pivotKeys(std::size_t n, const PivotFrame& f, const float* __restrict X,
+               const float* __restrict Y, const float* __restrict Z, const float* __restrict NX,
+               const float* __restrict NY, const float* __restrict NZ, const int* __restrict ID,
+               float* __restrict KEY, float* __restrict CS, float* __restrict SN) {
   const float e1x = f.e1.x(), e1y = f.e1.y(), e1z = f.e1.z();
   const float e2x = f.e2.x(), e2y = f.e2.y(), e2z = f.e2.z();
   const float ax = f.axis.x(), ay = f.axis.y(), az = f.axis.z();
-  const float na1 = f.na1, na2 = f.na2, nb1 = f.nb1, nb2 = f.nb2, hh = f.hh, hl = f.hl, four_r2 = f.four_r2;
+  const float na1 = f.na1, na2 = f.na2, nb1 = f.nb1, nb2 = f.nb2, hh = f.hh, hl = f.hl,
+              four_r2 = f.four_r2;
   const float inv_2rho = f.inv_2rho, min_r2 = f.min_r2;
   const int a = f.a, b = f.b, o = f.o;
   const float sx = f.shift.x(), sy = f.shift.y(), sz = f.shift.z();
@@ -70,20 +71,24 @@ void pivotKeys(std::size_t n, const PivotFrame& f, const float* __restrict X, co
     // A ball of radius r touches only points within 2r of both edge ends; (Bernardini
     // Sec. 4.1) the new triangle's normal must agree with the three vertex normals.
     const bool ok = (k2 + hh + 2 * std::abs(kz) * hl <= four_r2) & (ky * na1 - kx * na2 > 0) &
-                    (ky * nb1 - kx * nb2 > 0) & (ky * n1 - kx * n2 > 0) & (rr > min_r2) & (disc >= 0) &
-                    (ID[i] != a) & (ID[i] != b) & (ID[i] != o);
+                    (ky * nb1 - kx * nb2 > 0) & (ky * n1 - kx * n2 > 0) & (rr > min_r2) &
+                    (disc >= 0) & (ID[i] != a) & (ID[i] != b) & (ID[i] != o);
     KEY[i] = ok ? angle : inf;
     CS[i] = c;
     SN[i] = sn;
   }
 }
 
-
 }  // namespace
 
 MeshState::MeshState(const std::vector<Eigen::Vector3f>& p, const std::vector<Eigen::Vector3f>& n)
-    : points(p), normals(n), edges(p.size()), used(p.size(), 0), open(p.size(), 0),
-      locked(p.size(), 0), seed_tried(p.size(), 0) {}
+    : points(p),
+      normals(n),
+      edges(p.size()),
+      used(p.size(), 0),
+      open(p.size(), 0),
+      locked(p.size(), 0),
+      seed_tried(p.size(), 0) {}
 
 void FrontEngine::Near::reserve(std::size_t n) {
   for (auto* v : {&x, &y, &z, &nx, &ny, &nz, &key, &c, &s}) v->resize(n);
@@ -92,9 +97,15 @@ void FrontEngine::Near::reserve(std::size_t n) {
 }
 
 FrontEngine::FrontEngine(MeshState& state, const PointGrid& grid, double radius_m, int block,
-                         std::vector<Eigen::Vector3i>& out_faces, std::function<void(std::size_t)> tick)
-    : s_(state), grid_(grid), r_(radius_m), r2_(radius_m * radius_m), block_(block),
-      faces_(out_faces), tick_(std::move(tick)) {
+                         std::vector<Eigen::Vector3i>& out_faces,
+                         std::function<void(std::size_t)> tick)
+    : s_(state),
+      grid_(grid),
+      r_(radius_m),
+      r2_(radius_m * radius_m),
+      block_(block),
+      faces_(out_faces),
+      tick_(std::move(tick)) {
   near_.reserve(1024);
 }
 
@@ -110,7 +121,8 @@ bool FrontEngine::ballCenter(int a, int b, int c, Eigen::Vector3d& centre) const
   const Eigen::Vector3d w = u.cross(v);
   const double w2 = w.squaredNorm();
   if (w2 <= 1e-20 * u.squaredNorm() * v.squaredNorm() || w2 == 0.0) return false;  // collinear
-  const Eigen::Vector3d cc = (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2.0 * w2);
+  const Eigen::Vector3d cc =
+      (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2.0 * w2);
   const double h2 = r2_ - cc.squaredNorm();
   if (h2 < 0) return false;  // circumradius larger than the ball
   centre = pa + cc + w / std::sqrt(w2) * std::sqrt(h2);
@@ -122,7 +134,8 @@ bool FrontEngine::ballCenter(int a, int b, int c, Eigen::Vector3d& centre) const
 // tolerance, so no identity test is needed and the loop is branch-free.
 bool FrontEngine::emptyBall(const Eigen::Vector3f& centre) const {
   const float limit = float(r2_ * (1.0 - kInsideTolerance));
-  const float cx = centre.x() + shift_.x(), cy = centre.y() + shift_.y(), cz = centre.z() + shift_.z();
+  const float cx = centre.x() + shift_.x(), cy = centre.y() + shift_.y(),
+              cz = centre.z() + shift_.z();
   const float *X = near_.x.data(), *Y = near_.y.data(), *Z = near_.z.data();
   int inside = 0;
   for (std::size_t i = 0; i < near_.size; ++i) {
@@ -262,16 +275,18 @@ void FrontEngine::pivot(Edge& e, int a, int b) {
   f.e1 = e1.cast<float>();
   f.e2 = e2.cast<float>();
   f.axis = axis.cast<float>();
-  f.na1 = float(na.dot(e1)), f.na2 = float(na.dot(e2)), f.nb1 = float(nb.dot(e1)), f.nb2 = float(nb.dot(e2));
+  f.na1 = float(na.dot(e1)), f.na2 = float(na.dot(e2)), f.nb1 = float(nb.dot(e1)),
+  f.nb2 = float(nb.dot(e2));
   f.hh = float(h2), f.hl = float(std::sqrt(h2)), f.four_r2 = float(4 * r2_);
   f.inv_2rho = 0.5f / rho, f.min_r2 = float(1e-10 * r2_);
   f.a = a, f.b = b, f.o = o;
   f.shift = shift_;
   const std::size_t n = near_.size;
-  pivotKeys(n, f, near_.x.data(), near_.y.data(), near_.z.data(), near_.nx.data(), near_.ny.data(), near_.nz.data(),
-            near_.id.data(), near_.key.data(), near_.c.data(), near_.s.data());
+  pivotKeys(n, f, near_.x.data(), near_.y.data(), near_.z.data(), near_.nx.data(), near_.ny.data(),
+            near_.nz.data(), near_.id.data(), near_.key.data(), near_.c.data(), near_.s.data());
   const float inf = std::numeric_limits<float>::infinity();
-  const float e1x = f.e1.x(), e1y = f.e1.y(), e1z = f.e1.z(), e2x = f.e2.x(), e2y = f.e2.y(), e2z = f.e2.z();
+  const float e1x = f.e1.x(), e1y = f.e1.y(), e1z = f.e1.z(), e2x = f.e2.x(), e2y = f.e2.y(),
+              e2z = f.e2.z();
   const int* ID = near_.id.data();
   float* KEY = near_.key.data();
   const float *CS = near_.c.data(), *SN = near_.s.data();
@@ -291,7 +306,8 @@ void FrontEngine::pivot(Edge& e, int a, int b) {
     const int cand = ID[best];
     const float norm = std::sqrt(CS[best] * CS[best] + SN[best] * SN[best]);
     const float u = rho * CS[best] / norm, v = rho * SN[best] / norm;
-    if (!emptyBall(Eigen::Vector3f(u * e1x + v * e2x, u * e1y + v * e2y, u * e1z + v * e2z))) continue;
+    if (!emptyBall(Eigen::Vector3f(u * e1x + v * e2x, u * e1y + v * e2y, u * e1z + v * e2z)))
+      continue;
     if (!allowed(cand)) {  // outside this block or locked: the seam pass decides
       e.status = EdgeStatus::Deferred;
       deferred_.push_back(EdgeKey{std::min(a, b), std::max(a, b)});

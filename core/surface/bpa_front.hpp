@@ -142,7 +142,7 @@ class FrontEngine {
     void reserve(std::size_t n);
   } near_;
   Eigen::Vector3f shift_ = Eigen::Vector3f::Zero();  // exact gather origin - its float rounding
-  std::vector<std::pair<float, int>> free_;  // trySeed scratch
+  std::vector<std::pair<float, int>> free_;          // trySeed scratch
   std::size_t seeds_ = 0, since_tick_ = 0, work_since_tick_ = 0;
 };
 

@@ -39,7 +39,8 @@ CellThinning::Result CellThinning::result() const {
   std::vector<std::pair<std::uint64_t, const Acc*>> sorted;
   sorted.reserve(cells_.size());
   for (const auto& [k, acc] : cells_) sorted.emplace_back(k, &acc);
-  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   Result r;
   r.points.reserve(sorted.size());
   r.view_dirs.reserve(sorted.size());

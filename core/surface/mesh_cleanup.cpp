@@ -1,8 +1,8 @@
 #include "core/surface/mesh_cleanup.hpp"
 
-#include <Eigen/Geometry>
 #include <tbb/parallel_sort.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,8 +20,8 @@ std::uint64_t edgeKey(int u, int v) {
 struct EdgeUse {
   std::uint64_t key;
   int face;
-  std::uint8_t local;    // edge i of the face: (f[i], f[(i+1)%3])
-  bool forward;          // traversed from the smaller to the larger index
+  std::uint8_t local;  // edge i of the face: (f[i], f[(i+1)%3])
+  bool forward;        // traversed from the smaller to the larger index
 };
 
 std::vector<EdgeUse> edgeUses(const TriangleMesh& m) {
@@ -100,7 +100,8 @@ std::size_t mergeVertices(TriangleMesh& m, double tol) {
     };
     auto key = [](const Eigen::Vector3i& c) {
       return (std::uint64_t(std::uint32_t(c.x()) & 0x1fffff) << 42) |
-             (std::uint64_t(std::uint32_t(c.y()) & 0x1fffff) << 21) | (std::uint32_t(c.z()) & 0x1fffff);
+             (std::uint64_t(std::uint32_t(c.y()) & 0x1fffff) << 21) |
+             (std::uint32_t(c.z()) & 0x1fffff);
     };
     const double tol2 = tol * tol;
     for (std::size_t i = 0; i < n; ++i) {
@@ -133,8 +134,8 @@ std::size_t mergeVertices(TriangleMesh& m, double tol) {
 }
 
 struct Adjacency {
-  std::vector<int> nbr;           // 3 per face: the face across edge i, or -1
-  std::vector<char> same_dir;     // both faces traverse that edge the same way
+  std::vector<int> nbr;        // 3 per face: the face across edge i, or -1
+  std::vector<char> same_dir;  // both faces traverse that edge the same way
 };
 
 Adjacency manifoldAdjacency(const TriangleMesh& m) {
@@ -146,7 +147,8 @@ Adjacency manifoldAdjacency(const TriangleMesh& m) {
     if (j - i != 2) return;
     const EdgeUse& a = uses[i];
     const EdgeUse& b = uses[i + 1];
-    const std::size_t sa = std::size_t(a.face) * 3 + a.local, sb = std::size_t(b.face) * 3 + b.local;
+    const std::size_t sa = std::size_t(a.face) * 3 + a.local,
+                      sb = std::size_t(b.face) * 3 + b.local;
     adj.nbr[sa] = b.face;
     adj.nbr[sb] = a.face;
     adj.same_dir[sa] = adj.same_dir[sb] = a.forward == b.forward;
@@ -167,7 +169,8 @@ void computeVertexNormals(TriangleMesh& m) {
   m.vertex_normals.resize(m.vertices.size());
   for (std::size_t v = 0; v < acc.size(); ++v) {
     const double len = acc[v].norm();
-    m.vertex_normals[v] = len > 0 ? Eigen::Vector3f((acc[v] / len).cast<float>()) : Eigen::Vector3f::UnitZ();
+    m.vertex_normals[v] =
+        len > 0 ? Eigen::Vector3f((acc[v] / len).cast<float>()) : Eigen::Vector3f::UnitZ();
   }
 }
 
@@ -236,7 +239,8 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
           const int g = adj.nbr[std::size_t(f) * 3 + std::size_t(e)];
           if (g < 0) continue;
           // Consistent neighbours traverse the shared edge in opposite directions.
-          const char want = char(flip[std::size_t(f)] ^ adj.same_dir[std::size_t(f) * 3 + std::size_t(e)]);
+          const char want =
+              char(flip[std::size_t(f)] ^ adj.same_dir[std::size_t(f) * 3 + std::size_t(e)]);
           if (comp[std::size_t(g)] < 0) {
             comp[std::size_t(g)] = ncomp;
             flip[std::size_t(g)] = want;
@@ -253,7 +257,8 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
         area += 0.5 * c.norm();
         const auto& t = m.faces[std::size_t(f)];
         if (normals)
-          vote += c.dot((m.vertex_normals[t[0]] + m.vertex_normals[t[1]] + m.vertex_normals[t[2]]).cast<double>());
+          vote += c.dot((m.vertex_normals[t[0]] + m.vertex_normals[t[1]] + m.vertex_normals[t[2]])
+                            .cast<double>());
         volume += c.dot(m.vertices[t[0]].cast<double>());  // 6 x signed volume
       }
       if (!orientable) ++r.non_orientable_components;
@@ -294,7 +299,8 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
       std::vector<int> parent(fs.size());
       std::iota(parent.begin(), parent.end(), 0);
       auto findRoot = [&](int x) {
-        while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+        while (parent[std::size_t(x)] != x)
+          x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
         return x;
       };
       for (std::size_t a = 0; a < fs.size(); ++a)
@@ -319,7 +325,8 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
       for (std::size_t g = 1; g < roots.size(); ++g) {
         const int copy = int(m.vertices.size());
         m.vertices.push_back(m.vertices[v]);
-        if (m.vertex_normals.size() + 1 == m.vertices.size()) m.vertex_normals.push_back(m.vertex_normals[v]);
+        if (m.vertex_normals.size() + 1 == m.vertices.size())
+          m.vertex_normals.push_back(m.vertex_normals[v]);
         ++r.split_vertices;
         for (std::size_t a = 0; a < fs.size(); ++a)
           if (group[a] == int(g))

@@ -11,12 +11,12 @@
 namespace wl {
 
 struct CleanupParams {
-  double merge_distance_m = 0.0;         // merge vertices closer than this; 0: identical
-                                         // only; negative: no merging
-  std::size_t min_component_faces = 0;   // drop components with fewer faces
-  double min_component_area_m2 = 0.0;    // ... or with a smaller area
-  bool fix_non_manifold_edges = true;    // keep the first two faces of an edge, drop the rest
-  bool orient = true;                    // consistent orientation per component
+  double merge_distance_m = 0.0;        // merge vertices closer than this; 0: identical
+                                        // only; negative: no merging
+  std::size_t min_component_faces = 0;  // drop components with fewer faces
+  double min_component_area_m2 = 0.0;   // ... or with a smaller area
+  bool fix_non_manifold_edges = true;   // keep the first two faces of an edge, drop the rest
+  bool orient = true;                   // consistent orientation per component
   bool split_non_manifold_vertices = true;
   bool remove_unreferenced_vertices = true;
 };
@@ -28,10 +28,10 @@ struct CleanupResult {
   std::size_t non_manifold_faces = 0;  // removed to make edges manifold
   std::size_t flipped_faces = 0;
   std::size_t non_orientable_components = 0;
-  std::size_t components = 0;          // after removal
+  std::size_t components = 0;  // after removal
   std::size_t removed_components = 0;
   std::size_t removed_component_faces = 0;
-  std::size_t split_vertices = 0;      // vertex copies added
+  std::size_t split_vertices = 0;  // vertex copies added
   std::size_t unreferenced_vertices = 0;
 };
 

@@ -51,12 +51,14 @@ std::vector<float> MeshDistance::distances(const std::vector<Eigen::Vector3f>& p
   std::vector<float> out(points.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = float(distance(points[i]));
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        out[i] = float(distance(points[i]));
                     });
   return out;
 }
 
-double shareWithin(const std::vector<Eigen::Vector3f>& points, const TriangleMesh& mesh, double max_distance_m) {
+double shareWithin(const std::vector<Eigen::Vector3f>& points, const TriangleMesh& mesh,
+                   double max_distance_m) {
   if (points.empty()) return 0;
   if (mesh.faces.empty()) return 0;
   const MeshDistance md(mesh);

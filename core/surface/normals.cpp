@@ -1,9 +1,9 @@
 #include "core/surface/normals.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Eigenvalues>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -14,10 +14,10 @@
 namespace wl {
 namespace {
 
-
 template <class OriginOf>
 void orientWith(PointCloud& cloud, OriginOf&& origin_of) {
-  if (cloud.normals.size() != cloud.size()) throw UsageError("orientNormalsToward: cloud has no normals");
+  if (cloud.normals.size() != cloud.size())
+    throw UsageError("orientNormalsToward: cloud has no normals");
   tbb::parallel_for(std::size_t(0), cloud.size(), [&](std::size_t i) {
     const Eigen::Vector3d to_origin = origin_of(i) - cloud.points[i].cast<double>();
     if (to_origin.dot(cloud.normals[i].cast<double>()) < 0) cloud.normals[i] = -cloud.normals[i];
@@ -43,36 +43,38 @@ NormalResult estimateNormals(PointCloud& cloud, const NormalParams& params, Prog
     std::vector<float> d2;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    progress.checkCancelled();  // every worker, not only the one reporting below
-    Scratch& s = scratch.local();
-    s.idx.resize(k);
-    s.d2.resize(k);
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const auto found = std::size_t(tree.knn(cloud.points[i], int(k), s.idx.data(), s.d2.data()));
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (std::size_t j = 0; j < found; ++j) mean += cloud.points[s.idx[j]].cast<double>();
-      mean /= double(std::max<std::size_t>(found, 1));
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (std::size_t j = 0; j < found; ++j) {
-        const Eigen::Vector3d d = cloud.points[s.idx[j]].cast<double>() - mean;
-        cov.noalias() += d * d.transpose();
-      }
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-      eig.computeDirect(cov);
-      // Degenerate: fewer than 3 points, or all neighbours on a line (second eigenvalue 0).
-      if (found < 3 || !(eig.eigenvalues()(1) > 1e-18 * std::max(1.0, eig.eigenvalues()(2)))) {
-        ++degenerate;
-        continue;
-      }
-      cloud.normals[i] = eig.eigenvectors().col(0).normalized().cast<float>();
-    }
-    const std::size_t now = done += r.size();
-    if (progress_mutex.try_lock()) {
-      std::lock_guard lock(progress_mutex, std::adopt_lock);
-      progress.update(now, n, "normals");
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+        progress.checkCancelled();  // every worker, not only the one reporting below
+        Scratch& s = scratch.local();
+        s.idx.resize(k);
+        s.d2.resize(k);
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          const auto found =
+              std::size_t(tree.knn(cloud.points[i], int(k), s.idx.data(), s.d2.data()));
+          Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+          for (std::size_t j = 0; j < found; ++j) mean += cloud.points[s.idx[j]].cast<double>();
+          mean /= double(std::max<std::size_t>(found, 1));
+          Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+          for (std::size_t j = 0; j < found; ++j) {
+            const Eigen::Vector3d d = cloud.points[s.idx[j]].cast<double>() - mean;
+            cov.noalias() += d * d.transpose();
+          }
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+          eig.computeDirect(cov);
+          // Degenerate: fewer than 3 points, or all neighbours on a line (second eigenvalue 0).
+          if (found < 3 || !(eig.eigenvalues()(1) > 1e-18 * std::max(1.0, eig.eigenvalues()(2)))) {
+            ++degenerate;
+            continue;
+          }
+          cloud.normals[i] = eig.eigenvectors().col(0).normalized().cast<float>();
+        }
+        const std::size_t now = done += r.size();
+        if (progress_mutex.try_lock()) {
+          std::lock_guard lock(progress_mutex, std::adopt_lock);
+          progress.update(now, n, "normals");
+        }
+      });
   result.degenerate = degenerate;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -1,9 +1,9 @@
 #pragma once
 // Surface normals by local PCA (Hoppe et al. 1992): the normal of a point is the
 // eigenvector of the smallest eigenvalue of the covariance of its k nearest neighbours
-// (k-d tree: core/spatial's KdTree3f; all points in parallel: oneTBB). PCA gives a direction only; the
-// sign is chosen so that the normal faces the sensor that saw the point (a LiDAR / sonar
-// return comes from a surface facing its sensor), or one viewpoint.
+// (k-d tree: core/spatial's KdTree3f; all points in parallel: oneTBB). PCA gives a direction only;
+// the sign is chosen so that the normal faces the sensor that saw the point (a LiDAR / sonar return
+// comes from a surface facing its sensor), or one viewpoint.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>

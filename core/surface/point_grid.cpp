@@ -38,7 +38,8 @@ std::uint64_t PointGrid::packCell(const Eigen::Vector3i& c) const {
 }
 
 Eigen::Vector3i PointGrid::unpackCell(std::uint64_t key) const {
-  const std::uint64_t lmask = (std::uint64_t(1) << local_bits_) - 1, bmask = (std::uint64_t(1) << block_bits_) - 1;
+  const std::uint64_t lmask = (std::uint64_t(1) << local_bits_) - 1,
+                      bmask = (std::uint64_t(1) << block_bits_) - 1;
   const std::uint64_t block = key >> (3 * local_bits_);
   const int b = block_cells_;
   return {int((block >> (2 * block_bits_)) & bmask) * b + int((key >> (2 * local_bits_)) & lmask),
@@ -102,7 +103,8 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   origin_ = lo - Eigen::Vector3f::Constant(cell_m_);
   const Eigen::Vector3f span = (hi - origin_) / cell_m_;
   if (span.maxCoeff() >= float((1 << kMaxCellsBits) - 2))
-    throw UsageError("PointGrid: cloud extent / radius too large (more than 2 million cells per axis)");
+    throw UsageError(
+        "PointGrid: cloud extent / radius too large (more than 2 million cells per axis)");
   limit_ = cellOf(hi) + Eigen::Vector3i::Ones();
   local_bits_ = bitsFor(std::uint64_t(block_cells_ - 1));
   block_bits_ = bitsFor(std::uint64_t(limit_.maxCoeff() / block_cells_));
@@ -110,7 +112,9 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
     throw UsageError("PointGrid: cloud extent / radius too large for the block size");
 
   std::vector<SortItem> items(n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { items[i] = {packCell(cellOf(points[i])), std::uint32_t(i)}; });
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    items[i] = {packCell(cellOf(points[i])), std::uint32_t(i)};
+  });
   tbb::parallel_sort(items.begin(), items.end(), [](const SortItem& a, const SortItem& b) {
     return a.key != b.key ? a.key < b.key : a.index < b.index;
   });
@@ -138,10 +142,12 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   std::vector<SortItem>().swap(items);
 
   sorted_.resize(n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { sorted_[i] = points[std::size_t(order_[i])]; });
+  tbb::parallel_for(std::size_t(0), n,
+                    [&](std::size_t i) { sorted_[i] = points[std::size_t(order_[i])]; });
   if (!normals.empty()) {
     sorted_normals_.resize(n);
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { sorted_normals_[i] = normals[std::size_t(order_[i])]; });
+    tbb::parallel_for(std::size_t(0), n,
+                      [&](std::size_t i) { sorted_normals_[i] = normals[std::size_t(order_[i])]; });
   }
 
   // Runs of the 27 neighbour cells of every cell, block by block in parallel. z varies
@@ -150,37 +156,41 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   const std::size_t cells = cell_key_.size(), blocks = block_key_.size();
   around_begin_.assign(cells + 1, 0);
   std::vector<std::vector<Range>> block_runs(blocks);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& br) {
-    for (std::size_t b = br.begin(); b != br.end(); ++b) {
-      std::vector<Range>& runs = block_runs[b];
-      runs.reserve(std::size_t(block_cell_begin_[b + 1] - block_cell_begin_[b]) * 10);
-      for (std::uint32_t ci = block_cell_begin_[b]; ci < block_cell_begin_[b + 1]; ++ci) {
-        const Eigen::Vector3i c = unpackCell(cell_key_[ci]);
-        const std::size_t first = runs.size();
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) {
-              const std::uint32_t nc = findCell(c + Eigen::Vector3i(dx, dy, dz), ci);
-              if (nc == kNoCell) continue;
-              const Range range{cell_begin_[nc], cell_begin_[nc + 1]};
-              if (runs.size() > first && runs.back().second == range.first)
-                runs.back().second = range.second;
-              else
-                runs.push_back(range);
-            }
-        around_begin_[ci + 1] = std::uint32_t(runs.size() - first);
-      }
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, blocks, 1),
+      [&](const tbb::blocked_range<std::size_t>& br) {
+        for (std::size_t b = br.begin(); b != br.end(); ++b) {
+          std::vector<Range>& runs = block_runs[b];
+          runs.reserve(std::size_t(block_cell_begin_[b + 1] - block_cell_begin_[b]) * 10);
+          for (std::uint32_t ci = block_cell_begin_[b]; ci < block_cell_begin_[b + 1]; ++ci) {
+            const Eigen::Vector3i c = unpackCell(cell_key_[ci]);
+            const std::size_t first = runs.size();
+            for (int dx = -1; dx <= 1; ++dx)
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                  const std::uint32_t nc = findCell(c + Eigen::Vector3i(dx, dy, dz), ci);
+                  if (nc == kNoCell) continue;
+                  const Range range{cell_begin_[nc], cell_begin_[nc + 1]};
+                  if (runs.size() > first && runs.back().second == range.first)
+                    runs.back().second = range.second;
+                  else
+                    runs.push_back(range);
+                }
+            around_begin_[ci + 1] = std::uint32_t(runs.size() - first);
+          }
+        }
+      });
   for (std::size_t c = 0; c < cells; ++c) around_begin_[c + 1] += around_begin_[c];
   around_.resize(around_begin_[cells]);
   tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-    std::copy(block_runs[b].begin(), block_runs[b].end(), around_.begin() + around_begin_[block_cell_begin_[b]]);
+    std::copy(block_runs[b].begin(), block_runs[b].end(),
+              around_.begin() + around_begin_[block_cell_begin_[b]]);
   });
 }
 
 std::vector<int> PointGrid::renumber(const std::vector<Eigen::Vector3f>& renumbered_points) {
-  if (renumbered_points.size() != order_.size()) throw UsageError("PointGrid::renumber: wrong point count");
+  if (renumbered_points.size() != order_.size())
+    throw UsageError("PointGrid::renumber: wrong point count");
   std::vector<int> former = std::move(order_);
   std::vector<int> block_of(former.size());
   order_.resize(former.size());
@@ -197,7 +207,8 @@ bool PointGrid::neighbourhoodInsideBlock(int point) const {
   const Eigen::Vector3i c = cellOf((*points_)[point]);
   const Eigen::Vector3i b = c / block_cells_;
   for (int axis = 0; axis < 3; ++axis) {
-    if ((c[axis] - 1) / block_cells_ != b[axis] || (c[axis] + 1) / block_cells_ != b[axis]) return false;
+    if ((c[axis] - 1) / block_cells_ != b[axis] || (c[axis] + 1) / block_cells_ != b[axis])
+      return false;
   }
   return true;
 }

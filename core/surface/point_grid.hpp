@@ -43,7 +43,8 @@ class PointGrid {
     const Eigen::Vector3i c = cellOf(p);
     const std::uint32_t id = findCell(c);
     if (id != kNoCell) {  // cached runs of the 27 cells around a non-empty cell
-      for (std::uint32_t r = around_begin_[id]; r < around_begin_[id + 1]; ++r) f(around_[r].first, around_[r].second);
+      for (std::uint32_t r = around_begin_[id]; r < around_begin_[id + 1]; ++r)
+        f(around_[r].first, around_[r].second);
       return;
     }
     for (int dx = -1; dx <= 1; ++dx)
@@ -94,20 +95,21 @@ class PointGrid {
   float cell_m_;
   int block_cells_;
   int local_bits_ = 0, block_bits_ = 0;  // bits per axis of the packed key
-  Eigen::Vector3i limit_;                 // largest valid cell coordinate per axis
+  Eigen::Vector3i limit_;                // largest valid cell coordinate per axis
   Eigen::Vector3f origin_;
-  std::vector<int> order_;                 // points sorted by (block, cell)
-  std::vector<Eigen::Vector3f> sorted_;    // their positions, in that order (contiguous scans)
+  std::vector<int> order_;               // points sorted by (block, cell)
+  std::vector<Eigen::Vector3f> sorted_;  // their positions, in that order (contiguous scans)
   std::vector<Eigen::Vector3f> sorted_normals_;  // and their normals (if given)
-  std::vector<std::uint32_t> block_begin_; // block b = order_[block_begin_[b], block_begin_[b+1])
-  std::vector<int> block_of_;              // per point
-  std::vector<std::uint64_t> cell_key_;    // occupied cells, sorted
-  std::vector<std::uint32_t> cell_begin_;  // cell c = slots [cell_begin_[c], cell_begin_[c+1])
-  std::vector<std::uint64_t> block_key_;   // per block, sorted
+  std::vector<std::uint32_t> block_begin_;  // block b = order_[block_begin_[b], block_begin_[b+1])
+  std::vector<int> block_of_;               // per point
+  std::vector<std::uint64_t> cell_key_;     // occupied cells, sorted
+  std::vector<std::uint32_t> cell_begin_;   // cell c = slots [cell_begin_[c], cell_begin_[c+1])
+  std::vector<std::uint64_t> block_key_;    // per block, sorted
   std::vector<std::uint32_t> block_cell_begin_;  // block b = cells [.. [b], .. [b+1])
-  std::vector<std::uint32_t> cell_block_;  // per cell: its block
-  std::vector<Range> around_;              // runs covering the 27 neighbour cells of each cell
-  std::vector<std::uint32_t> around_begin_;  // cell c = around_[around_begin_[c], around_begin_[c+1])
+  std::vector<std::uint32_t> cell_block_;        // per cell: its block
+  std::vector<Range> around_;  // runs covering the 27 neighbour cells of each cell
+  std::vector<std::uint32_t>
+      around_begin_;  // cell c = around_[around_begin_[c], around_begin_[c+1])
 };
 
 }  // namespace wl::surface

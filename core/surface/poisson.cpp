@@ -50,7 +50,8 @@ struct SolveDone {
 void abandon(std::atomic<int>& state) {
   ++g_solves_abandoned;
   int expected = kRunning;
-  if (!state.compare_exchange_strong(expected, kAbandoned)) --g_solves_abandoned;  // finished meanwhile
+  if (!state.compare_exchange_strong(expected, kAbandoned))
+    --g_solves_abandoned;  // finished meanwhile
 }
 
 }  // namespace
@@ -64,21 +65,25 @@ std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double 
   std::vector<std::uint32_t> count(nv, 0);
   const bool by_density = density_quantile > 0 && density_radius_m > 0;
   const auto radius = float(density_radius_m);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      if (max_distance_m > 0) {
-        std::uint32_t idx;
-        float d2;
-        if (kd.knn(mesh.vertices[v], 1, &idx, &d2) == 1 && double(d2) > max_distance_m * max_distance_m) remove[v] = 1;
-      }
-      if (by_density) {
-        count[v] = std::uint32_t(kd.countWithin(mesh.vertices[v], radius));
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                        if (max_distance_m > 0) {
+                          std::uint32_t idx;
+                          float d2;
+                          if (kd.knn(mesh.vertices[v], 1, &idx, &d2) == 1 &&
+                              double(d2) > max_distance_m * max_distance_m)
+                            remove[v] = 1;
+                        }
+                        if (by_density) {
+                          count[v] = std::uint32_t(kd.countWithin(mesh.vertices[v], radius));
+                        }
+                      }
+                    });
   if (by_density) {
     std::vector<std::uint32_t> sorted = count;
-    const std::size_t q = std::min(nv - 1, std::size_t(std::clamp(density_quantile, 0.0, 1.0) * double(nv)));
+    const std::size_t q =
+        std::min(nv - 1, std::size_t(std::clamp(density_quantile, 0.0, 1.0) * double(nv)));
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(q), sorted.end());
     const std::uint32_t threshold = sorted[q];
     for (std::size_t v = 0; v < nv; ++v)
@@ -90,7 +95,8 @@ std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double 
   const bool sub = !mesh.face_submerged.empty();
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     const auto& t = mesh.faces[f];
-    if (remove[std::size_t(t[0])] || remove[std::size_t(t[1])] || remove[std::size_t(t[2])]) continue;
+    if (remove[std::size_t(t[0])] || remove[std::size_t(t[1])] || remove[std::size_t(t[2])])
+      continue;
     mesh.faces[out] = t;
     if (sub) mesh.face_submerged[out] = mesh.face_submerged[f];
     ++out;
@@ -108,13 +114,15 @@ std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double 
 
 std::size_t poissonSolvesRunning() { return g_solves_running.load(); }
 
-PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params, Progress& progress) {
+PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params,
+                                 Progress& progress) {
   const auto t0 = Clock::now();
   if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
     throw UsageError("Poisson reconstruction needs oriented normals (estimate them first)");
   if (params.depth < 1 || params.depth > 16) throw UsageError("Poisson depth must be within 1..16");
   if (!(params.trim_distance_m >= 0))
-    throw UsageError("Poisson trim_distance_m must be >= 0 (0 = automatic, infinity = no distance trimming)");
+    throw UsageError(
+        "Poisson trim_distance_m must be >= 0 (0 = automatic, infinity = no distance trimming)");
   if (cloud.size() < 4) throw UsageError("Poisson reconstruction needs at least 4 points");
   PoissonResult result;
   const Bounds3f b = cloud.bounds();
@@ -134,20 +142,21 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   }
   // Solve on a worker so that cancellation is honoured within ~100 ms.
   auto state = std::make_shared<std::atomic<int>>(kRunning);
-  auto task = std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params, state] {
-    const SolveDone done{state};  // destroyed (counts down) before the result is stored
-    pcl::Poisson<pcl::PointNormal> poisson;
-    poisson.setDepth(params.depth);
-    poisson.setPointWeight(float(params.point_weight));
-    poisson.setSamplesPerNode(float(params.samples_per_node));
-    poisson.setScale(float(params.scale));
-    poisson.setManifold(true);
-    if (params.threads > 0) poisson.setThreads(params.threads);
-    poisson.setInputCloud(input);
-    auto out = std::make_shared<Solved>();
-    poisson.reconstruct(out->vertices, out->polygons);
-    return out;
-  });
+  auto task =
+      std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params, state] {
+        const SolveDone done{state};  // destroyed (counts down) before the result is stored
+        pcl::Poisson<pcl::PointNormal> poisson;
+        poisson.setDepth(params.depth);
+        poisson.setPointWeight(float(params.point_weight));
+        poisson.setSamplesPerNode(float(params.samples_per_node));
+        poisson.setScale(float(params.scale));
+        poisson.setManifold(true);
+        if (params.threads > 0) poisson.setThreads(params.threads);
+        poisson.setInputCloud(input);
+        auto out = std::make_shared<Solved>();
+        poisson.reconstruct(out->vertices, out->polygons);
+        return out;
+      });
   auto future = task->get_future();
   // PCL's solver prints to stdout and stderr ("Vertex pair not in list", "Initial residual
   // too low"): kept out of the terminal while this function waits for it (a solve left
@@ -169,7 +178,8 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
   try {
     while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
-      progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000, "Poisson solve");
+      progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000,
+                      "Poisson solve");
   } catch (...) {  // cancelled (or the progress sink threw): leave the solve behind
     abandon(*state);
     throw;
@@ -195,7 +205,8 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
   const double trim_m = params.trim_distance_m == 0
                             ? std::max(2.0 * result.leaf_size_m, params.min_trim_distance_m)
                             : params.trim_distance_m;
-  result.trimmed_vertices = trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);
+  result.trimmed_vertices =
+      trimBySamples(m, cloud, trim_m, result.leaf_size_m, params.density_trim_quantile);
   computeVertexNormals(m);
   result.trim_s = secondsSince(tt);
   progress.update(1000, 1000, "Poisson done");

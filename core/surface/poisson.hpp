@@ -15,10 +15,10 @@
 namespace wl {
 
 struct PoissonParams {
-  int depth = 10;                     // octree depth: leaf = extent * scale / 2^depth
-  double point_weight = 4.0;          // screening weight (0: unscreened Poisson)
-  double samples_per_node = 1.5;      // minimum samples per octree leaf
-  double scale = 1.1;                 // reconstruction cube / bounding cube
+  int depth = 10;                 // octree depth: leaf = extent * scale / 2^depth
+  double point_weight = 4.0;      // screening weight (0: unscreened Poisson)
+  double samples_per_node = 1.5;  // minimum samples per octree leaf
+  double scale = 1.1;             // reconstruction cube / bounding cube
   // Vertices farther than this from every sample are dropped. 0: automatic (2 leaf cells,
   // at least min_trim_distance_m); infinity: no distance trimming.
   double trim_distance_m = 0;
@@ -27,12 +27,12 @@ struct PoissonParams {
   // is up to ~0.7-0.9 s from every sample, so a trim of 2 leaves finer than s would cut
   // the surface to shreds (a small structure at fixed depth has leaves of ~2 cm).
   double min_trim_distance_m = 0;
-  double density_trim_quantile = 0.05; // 0..1 share of lowest-density vertices removed (0: none)
-  int threads = 0;                    // 0: all cores
+  double density_trim_quantile = 0.05;  // 0..1 share of lowest-density vertices removed (0: none)
+  int threads = 0;                      // 0: all cores
 };
 
 struct PoissonResult {
-  TriangleMesh mesh;                  // with area-weighted vertex normals
+  TriangleMesh mesh;  // with area-weighted vertex normals
   double leaf_size_m = 0;
   std::size_t raw_vertices = 0, raw_faces = 0;
   std::size_t trimmed_vertices = 0;
@@ -45,7 +45,8 @@ struct PoissonResult {
 // finishes in the background and is dropped. A later call first waits (cancellably,
 // reporting "waiting for a cancelled Poisson solve") until no abandoned solve is left,
 // so cancel-and-restart never runs two solves side by side.
-PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params, Progress& progress);
+PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params,
+                                 Progress& progress);
 
 // Number of PCL Poisson solves still running (abandoned ones included); e.g. for a
 // test or an application that wants them finished before it exits.

@@ -6,10 +6,10 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenuBar>
-#include <QTranslator>
 #include <QProcess>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTranslator>
 #include <fstream>
 
 #include "app/gui/main_window.hpp"
@@ -85,7 +85,8 @@ class TestMainWindow : public QObject {
     auto* count = w.findChild<QLabel*>("pointCount");
     QVERIFY(count);
     QVERIFY2(count->text().contains("400"), qPrintable(count->text()));
-    QVERIFY2(w.scanPanel()->timestampLabel()->text().contains("100.000"), qPrintable(w.scanPanel()->timestampLabel()->text()));
+    QVERIFY2(w.scanPanel()->timestampLabel()->text().contains("100.000"),
+             qPrintable(w.scanPanel()->timestampLabel()->text()));
   }
 
   void sliderAndSpinBoxMoveTheScan() {
@@ -195,7 +196,8 @@ class TestMainWindow : public QObject {
   void screenshotProcessWritesAPng_data() {
     QTest::addColumn<QString>("input");
     QTest::addColumn<QStringList>("extra");
-    QTest::newRow("synthetic") << QString::fromStdString(writeScanFolder("gui_shot", 2).string()) << QStringList{};
+    QTest::newRow("synthetic") << QString::fromStdString(writeScanFolder("gui_shot", 2).string())
+                               << QStringList{};
     const auto real = wl::test::dataDir() / "pcl_testdata";
     if (std::filesystem::exists(real / "car6.pcd"))
       QTest::newRow("real pcl_testdata") << QString::fromStdString(real.string()) << QStringList{};
@@ -204,11 +206,14 @@ class TestMainWindow : public QObject {
   void screenshotProcessWritesAPng() {
     QFETCH(QString, input);
     QFETCH(QStringList, extra);
-    const auto out = wl::test::scratchDir(std::string("gui_shot_out_") + QTest::currentDataTag()) / "shot.png";
+    const auto out =
+        wl::test::scratchDir(std::string("gui_shot_out_") + QTest::currentDataTag()) / "shot.png";
     QProcess proc;
     proc.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"),
-               QStringList{input, "--screenshot", QString::fromStdString(out.string()), "--window-size", "800x600"} + extra);
+               QStringList{input, "--screenshot", QString::fromStdString(out.string()),
+                           "--window-size", "800x600"} +
+                   extra);
     QVERIFY(proc.waitForFinished(60000));
     QCOMPARE(proc.exitStatus(), QProcess::NormalExit);
     QCOMPARE(proc.exitCode(), 0);
@@ -231,7 +236,8 @@ class TestMainWindow : public QObject {
       MainWindow w;
       QStringList menus;
       for (QAction* a : w.menuBar()->actions()) menus << a->text();
-      QVERIFY2(menus.contains("&Datei") && menus.contains("&Bearbeiten"), qPrintable(menus.join(",")));
+      QVERIFY2(menus.contains("&Datei") && menus.contains("&Bearbeiten"),
+               qPrintable(menus.join(",")));
       QCOMPARE(w.colouringBox()->itemText(0), QStringLiteral("Höhe"));
     }
     QCoreApplication::removeTranslator(&de);
@@ -242,7 +248,8 @@ class TestMainWindow : public QObject {
     const QIcon icon(QStringLiteral(":/icons/waterline.svg"));
     QVERIFY(QFile::exists(":/icons/waterline.svg"));
     const QImage img = icon.pixmap(64, 64).toImage();
-    QVERIFY2(!img.isNull() && img.width() == 64, "the SVG icon did not render (is libqt6svg6 installed?)");
+    QVERIFY2(!img.isNull() && img.width() == 64,
+             "the SVG icon did not render (is libqt6svg6 installed?)");
     QVERIFY(img.pixelColor(32, 20).alpha() > 0);
   }
 

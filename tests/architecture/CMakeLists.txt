@@ -7,3 +7,7 @@ add_test(NAME core_has_no_qt_headers
 add_test(NAME core_links_no_qt
   COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:core_link_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt_libs.cmake)
 set_tests_properties(core_has_no_qt_headers core_links_no_qt PROPERTIES LABELS architecture)
+# Every C++ source keeps .clang-format's format (clang-format-14 --dry-run -Werror).
+add_test(NAME source_format
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(source_format PROPERTIES LABELS architecture)

@@ -17,8 +17,9 @@ struct CliRun {
 
 inline QString cliPath() { return QStringLiteral(WATERLINE_CLI); }
 
-inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms,
-                         const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
+inline CliRun runProgram(
+    const QString& program, const QStringList& args, int timeout_ms,
+    const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
   QProcess p;
   p.setProcessEnvironment(env);
   p.start(program, args);

@@ -6,14 +6,14 @@
 // threshold as the pipeline's does. Returns the voxels written.
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/occupancy/occupancy_export.hpp"
 
 namespace wl::test {
 
-inline OccupiedVoxels writeOccupancyRampResult(const std::filesystem::path& dir, int nx, int ny, int nz) {
+inline OccupiedVoxels writeOccupancyRampResult(const std::filesystem::path& dir, int nx, int ny,
+                                               int nz) {
   OccupiedVoxels v;
   v.voxel_size_m = 0.1;
   for (int x = 0; x < nx; ++x)

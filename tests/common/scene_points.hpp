@@ -14,10 +14,18 @@ inline std::vector<Eigen::Vector3f> sceneCloud(std::size_t n, unsigned seed) {
   std::vector<Eigen::Vector3f> p;
   for (std::size_t i = 0; i < n; ++i) {
     switch (i % 4) {
-      case 0: p.push_back({u(rng), u(rng), 0.f}); break;
-      case 1: p.push_back({u(rng), 2.f, u(rng)}); break;
-      case 2: p.push_back({-3.f, u(rng), u(rng)}); break;
-      default: p.push_back({u(rng), u(rng), u(rng)}); break;
+      case 0:
+        p.push_back({u(rng), u(rng), 0.f});
+        break;
+      case 1:
+        p.push_back({u(rng), 2.f, u(rng)});
+        break;
+      case 2:
+        p.push_back({-3.f, u(rng), u(rng)});
+        break;
+      default:
+        p.push_back({u(rng), u(rng), u(rng)});
+        break;
     }
   }
   return p;

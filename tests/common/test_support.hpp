@@ -28,11 +28,11 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 
 // Skips the current test, saying why, when a file of ../shared/data is missing (a fresh
 // clone without ../shared still passes).
-#define WL_REQUIRE_DATA(relpath)                                                          \
-  do {                                                                                     \
-    const auto wl_p_ = ::wl::test::dataDir() / (relpath);                                  \
-    if (!std::filesystem::exists(wl_p_))                                                   \
-      QSKIP(qPrintable(QString("real data not found: %1 (set WATERLINE_DATA_DIR to the "  \
-                               "shared/data folder)")                                      \
-                           .arg(QString::fromStdString(wl_p_.string()))));                 \
+#define WL_REQUIRE_DATA(relpath)                                                         \
+  do {                                                                                   \
+    const auto wl_p_ = ::wl::test::dataDir() / (relpath);                                \
+    if (!std::filesystem::exists(wl_p_))                                                 \
+      QSKIP(qPrintable(QString("real data not found: %1 (set WATERLINE_DATA_DIR to the " \
+                               "shared/data folder)")                                    \
+                           .arg(QString::fromStdString(wl_p_.string()))));               \
   } while (0)

@@ -14,7 +14,9 @@ class TestPhasedProgress : public QObject {
  private slots:
   void phasesReportIntoTheirBands() {
     std::vector<std::pair<double, std::string>> seen;
-    Progress outer([&](const std::string&, double f, const std::string& m) { seen.push_back({f, m}); });
+    Progress outer([&](const std::string&, double f, const std::string& m) {
+      seen.push_back({f, m});
+    });
     PhasedProgress phases(outer);
     Progress& a = phases.phase(0.0, 0.2, "normals");
     a.update(50, 100, "half");

@@ -61,9 +61,12 @@ class TestThirdPartyOutput : public QObject {
   Q_OBJECT
  private slots:
   void knownMessagesAreRecognised() {
-    QCOMPARE(thirdPartySource("Vertex pair not in list 1 (123) 0\t[7] (1 2 3)\n"), std::string("PCL Poisson"));
-    QCOMPARE(thirdPartySource("[WARNING] Initial residual too low: 1e-12 < 1e-10\n"), std::string("PCL Poisson"));
-    QCOMPARE(thirdPartySource("Writing 81024 nodes to output stream... done.\n"), std::string("OctoMap"));
+    QCOMPARE(thirdPartySource("Vertex pair not in list 1 (123) 0\t[7] (1 2 3)\n"),
+             std::string("PCL Poisson"));
+    QCOMPARE(thirdPartySource("[WARNING] Initial residual too low: 1e-12 < 1e-10\n"),
+             std::string("PCL Poisson"));
+    QCOMPARE(thirdPartySource("Writing 81024 nodes to output stream... done.\n"),
+             std::string("OctoMap"));
     QCOMPARE(thirdPartySource(" done.\n"), std::string("OctoMap"));
     QCOMPARE(thirdPartySource("Writing the tree\n"), std::string());  // ours, not OctoMap's
     QCOMPARE(thirdPartySource("mesh: 50% Poisson solve\n"), std::string());
@@ -72,7 +75,8 @@ class TestThirdPartyOutput : public QObject {
 
   void onlyKnownMessagesAreKeptOut() {
     const fs::path dir = test::scratchDir("third_party_output");
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", log = dir / "third_party.log";
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt",
+                   log = dir / "third_party.log";
     const std::size_t before = thirdPartyLinesCaught();
     {
       Redirected files(out, err);
@@ -100,17 +104,22 @@ class TestThirdPartyOutput : public QObject {
     QCOMPARE(slurp(err), std::string("\r\033[Kmesh [####      ]  40% Poisson solve"
                                      "an unknown library's warning\n"));
     const std::string kept = slurp(log);
-    QVERIFY2(kept.find("[PCL Poisson] Vertex pair not in list 1 (42)") != std::string::npos, kept.c_str());
-    QVERIFY2(kept.find("[PCL Poisson] Vertex pair not in list 2") != std::string::npos, kept.c_str());
-    QVERIFY2(kept.find("[PCL Poisson] [WARNING] Initial residual too low") != std::string::npos, kept.c_str());
-    QVERIFY2(kept.find("[OctoMap] Writing 5 nodes to output stream... done.") != std::string::npos, kept.c_str());
+    QVERIFY2(kept.find("[PCL Poisson] Vertex pair not in list 1 (42)") != std::string::npos,
+             kept.c_str());
+    QVERIFY2(kept.find("[PCL Poisson] Vertex pair not in list 2") != std::string::npos,
+             kept.c_str());
+    QVERIFY2(kept.find("[PCL Poisson] [WARNING] Initial residual too low") != std::string::npos,
+             kept.c_str());
+    QVERIFY2(kept.find("[OctoMap] Writing 5 nodes to output stream... done.") != std::string::npos,
+             kept.c_str());
     QCOMPARE(thirdPartyLinesCaught() - before, std::size_t(4));
   }
 
   // The real library: writing a .bt prints OctoMap's debug line, which must not show.
   void anOctoMapWriteShowsNothing() {
     const fs::path dir = test::scratchDir("third_party_octomap");
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", log = dir / "third_party.log";
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt",
+                   log = dir / "third_party.log";
     octomap::OcTree tree(0.1);
     for (int i = 0; i < 50; ++i) tree.updateNode(octomap::point3d(0.1f * float(i), 0.f, 0.f), true);
     {  // the premise: left alone, the library does print (else this test proves nothing)

@@ -9,7 +9,8 @@ namespace wl::test {
 // Planar quad a-b-c-d (counter-clockwise) split into an n x n grid of cells (2 n^2
 // triangles), every face with the given submerged flag.
 inline void addQuad(TriangleMesh& m, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                    const Eigen::Vector3f& c, const Eigen::Vector3f& d, std::uint8_t submerged, int n = 4) {
+                    const Eigen::Vector3f& c, const Eigen::Vector3f& d, std::uint8_t submerged,
+                    int n = 4) {
   const int base = static_cast<int>(m.vertices.size());
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) {

@@ -1,7 +1,6 @@
 // Characteristic lengths and the ratio error of the seed paper (Sec. 5, Fig. 19) on boxes
 // of known size (docs/metrics.md).
 #include <QtTest/QtTest>
-
 #include <cmath>
 
 #include "core/eval/characteristic_lengths.hpp"
@@ -13,7 +12,8 @@ using namespace wl;
 namespace {
 
 // Box of the given size standing on z = base_z, centred on (cx, cy).
-std::vector<Eigen::Vector3f> boxSamples(const Eigen::Vector3f& size, float base_z = 0, float cx = 12, float cy = -7) {
+std::vector<Eigen::Vector3f> boxSamples(const Eigen::Vector3f& size, float base_z = 0,
+                                        float cx = 12, float cy = -7) {
   const Eigen::Vector3f lo(cx - size.x() / 2, cy - size.y() / 2, base_z);
   return sampleSurface(test::box(lo, lo + size), 0.05).points;
 }
@@ -57,7 +57,8 @@ class TestCharacteristicLengths : public QObject {
   void robustToOutliers() {
     auto pts = boxSamples({40, 8, 10});
     const std::size_t n = pts.size();
-    for (std::size_t i = 0; i < n / 500; ++i) pts.push_back(Eigen::Vector3f(80.f + float(i), 30, 25));
+    for (std::size_t i = 0; i < n / 500; ++i)
+      pts.push_back(Eigen::Vector3f(80.f + float(i), 30, 25));
     const CharacteristicLengths l = measureLengths(pts, 0.0);
     QVERIFY(std::abs(l.L_m - 40) < 1e-3);
     QVERIFY(std::abs(l.W_m - 8) < 1e-3);

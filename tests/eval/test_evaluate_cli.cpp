@@ -1,7 +1,6 @@
 // `waterline-cli evaluate` end to end on a hand-made mission and result folder, written
 // with core/io's writers (docs/contract.md, docs/metrics.md).
 #include <QtTest/QtTest>
-
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,7 +20,8 @@ namespace {
 test::CliRun cli(const QStringList& args) { return test::runCli(args, 60000); }
 
 QStringList evalArgs(const fs::path& result, const fs::path& mission) {
-  return {"evaluate", QString::fromStdString(result.string()), "--truth", QString::fromStdString(mission.string())};
+  return {"evaluate", QString::fromStdString(result.string()), "--truth",
+          QString::fromStdString(mission.string())};
 }
 
 nlohmann::json readJson(const fs::path& f) {
@@ -42,7 +42,8 @@ Mission makeMission(const fs::path& dir) {
   Mission m{dir, {}, {}};
   fs::create_directories(dir / "truth");
   for (int k = 0; k <= 300; ++k)
-    m.truth.push_back({0.1 * k, poseFromXyzRpyDeg({4.0, -10 + 0.1 * k, 0.5}, {180, 2 * std::sin(0.3 * k), 90})});
+    m.truth.push_back(
+        {0.1 * k, poseFromXyzRpyDeg({4.0, -10 + 0.1 * k, 0.5}, {180, 2 * std::sin(0.3 * k), 90})});
   test::addQuad(m.mesh, {0, 0, 0}, {0, 10, 0}, {0, 10, 5}, {0, 0, 5}, 0);
   test::addQuad(m.mesh, {0, 0, -5}, {0, 10, -5}, {0, 10, 0}, {0, 0, 0}, 1);
   test::addQuad(m.mesh, {-3, 0, 2}, {0, 0, 2}, {0, 10, 2}, {-3, 10, 2}, 0);
@@ -50,9 +51,10 @@ Mission makeMission(const fs::path& dir) {
   test::addQuad(m.mesh, {-10, -15, -6}, {10, -15, -6}, {10, 25, -6}, {-10, 25, -6}, 1);
   writeTum(dir / "truth" / "trajectory.tum", m.truth);
   writePlyMesh(dir / "truth" / "structure.ply", m.mesh);
-  const nlohmann::json tj = {{"scene", "wall"},
-                             {"seabed_faces", {wall_faces, m.mesh.faces.size() - wall_faces}},
-                             {"characteristic_lengths", {{"L_m", 10.0}, {"W_m", 3.0}, {"D_m", 10.0}}}};
+  const nlohmann::json tj = {
+      {"scene", "wall"},
+      {"seabed_faces", {wall_faces, m.mesh.faces.size() - wall_faces}},
+      {"characteristic_lengths", {{"L_m", 10.0}, {"W_m", 3.0}, {"D_m", 10.0}}}};
   std::ofstream(dir / "truth" / "truth.json") << tj.dump(2);
   return m;
 }
@@ -73,7 +75,8 @@ class TestEvaluateCli : public QObject {
     fs::create_directories(result);
     const Pose to_map = m.truth.front().pose.inverse();
     Trajectory res;
-    for (std::size_t k = 0; k < m.truth.size(); k += 10) res.push_back({m.truth[k].t, to_map * m.truth[k].pose});
+    for (std::size_t k = 0; k < m.truth.size(); k += 10)
+      res.push_back({m.truth[k].t, to_map * m.truth[k].pose});
     writeTum(result / "trajectory.tum", res);
     TriangleMesh rec;
     test::addQuad(rec, {0.04f, 0, -5}, {0.04f, 10, -5}, {0.04f, 10, 5}, {0.04f, 0, 5}, 0);
@@ -84,8 +87,9 @@ class TestEvaluateCli : public QObject {
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.contains("ATE RMSE"));
     const nlohmann::json j = readJson(result / "metrics.json");
-    for (const char* k : {"ate_rmse_m", "ate_rmse_pct", "rpe_trans_pct", "rpe_rot_deg_per_m", "mesh_accuracy_mean_m",
-                          "mesh_accuracy_p95_m", "mesh_completeness_pct", "above", "below", "ratio_error_pct", "mesh_source"})
+    for (const char* k : {"ate_rmse_m", "ate_rmse_pct", "rpe_trans_pct", "rpe_rot_deg_per_m",
+                          "mesh_accuracy_mean_m", "mesh_accuracy_p95_m", "mesh_completeness_pct",
+                          "above", "below", "ratio_error_pct", "mesh_source"})
       QVERIFY2(j.contains(k), k);
     // Poses travel through float text (%.9g): 1e-6 m.
     QVERIFY(j["ate_rmse_m"].get<double>() < 1e-5);
@@ -93,7 +97,8 @@ class TestEvaluateCli : public QObject {
     QCOMPARE(j["mesh_source"].get<std::string>(), std::string("mesh.ply"));
     for (const char* part : {"above", "below"}) {
       const auto& s = j[part];
-      for (const char* k : {"mesh_accuracy_mean_m", "mesh_accuracy_p95_m", "mesh_completeness_pct"}) QVERIFY(s.contains(k));
+      for (const char* k : {"mesh_accuracy_mean_m", "mesh_accuracy_p95_m", "mesh_completeness_pct"})
+        QVERIFY(s.contains(k));
       // Float vertices in a frame a few metres away: 1e-5 m.
       QVERIFY(std::abs(s["mesh_accuracy_mean_m"].get<double>() - 0.04) < 1e-5);
       QVERIFY(std::abs(s["mesh_accuracy_p95_m"].get<double>() - 0.04) < 1e-5);
@@ -107,7 +112,8 @@ class TestEvaluateCli : public QObject {
     QVERIFY(j["ratio_error_pct"].is_number());
     QVERIFY(j["ratio_error_pct"].get<double>() < 2.0);
     for (const auto& e : fs::directory_iterator(result))  // no temporary left behind
-      QVERIFY2(e.path().filename().string().find(".tmp") == std::string::npos, qPrintable(QString::fromStdString(e.path().string())));
+      QVERIFY2(e.path().filename().string().find(".tmp") == std::string::npos,
+               qPrintable(QString::fromStdString(e.path().string())));
   }
 
   // Without a mesh, dense.ply is used, else map.ply, and metrics.json says which.
@@ -119,9 +125,11 @@ class TestEvaluateCli : public QObject {
     writeTum(result / "trajectory.tum", m.truth);  // identity map frame works as well
     PointCloud c;
     for (int i = 0; i <= 100; ++i)
-      for (int k = 0; k <= 100; ++k) c.points.emplace_back(0.03f, 0.1f * float(i), -5 + 0.1f * float(k));
+      for (int k = 0; k <= 100; ++k)
+        c.points.emplace_back(0.03f, 0.1f * float(i), -5 + 0.1f * float(k));
     for (int i = 0; i <= 100; ++i)  // the deck, 0.03 m above, ending 0.1 m short of the wall
-      for (int k = 0; k < 30; ++k) c.points.emplace_back(-3 + 0.1f * float(k), 0.1f * float(i), 2.03f);
+      for (int k = 0; k < 30; ++k)
+        c.points.emplace_back(-3 + 0.1f * float(k), 0.1f * float(i), 2.03f);
     writePlyCloud(result / "map.ply", c);
     test::CliRun r = cli(evalArgs(result, m.dir));
     QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -134,7 +142,8 @@ class TestEvaluateCli : public QObject {
     writePlyCloud(result / "dense.ply", c);
     r = cli(evalArgs(result, m.dir));
     QCOMPARE(r.code, 0);
-    QCOMPARE(readJson(result / "metrics.json")["mesh_source"].get<std::string>(), std::string("dense.ply"));
+    QCOMPARE(readJson(result / "metrics.json")["mesh_source"].get<std::string>(),
+             std::string("dense.ply"));
   }
 
   // truth/observed.ply (docs/metrics.md, "Observed surface"): observed points on the
@@ -169,18 +178,21 @@ class TestEvaluateCli : public QObject {
 
     test::CliRun r = cli(evalArgs(result, m.dir));
     QVERIFY2(r.code == 0, qPrintable(r.err));
-    QVERIFY2(r.out.contains("observed by sensors") && r.out.contains("completeness of obs."), qPrintable(r.out));
+    QVERIFY2(r.out.contains("observed by sensors") && r.out.contains("completeness of obs."),
+             qPrintable(r.out));
     nlohmann::json j = readJson(result / "metrics.json");
     // Areas are sampled one per (0.05 m)^2, each strip within a few samples (400 per m^2)
     // of its area: 0.2 points asserted.
-    QVERIFY2(std::abs(j["above"]["observed_pct"].get<double>() - 100.0 * 51 / 80) < 0.2, qPrintable(QString::fromStdString(j.dump())));
+    QVERIFY2(std::abs(j["above"]["observed_pct"].get<double>() - 100.0 * 51 / 80) < 0.2,
+             qPrintable(QString::fromStdString(j.dump())));
     QVERIFY(std::abs(j["below"]["observed_pct"].get<double>() - 100.0 * 1 / 50) < 0.2);
     QVERIFY(std::abs(j["observed_pct"].get<double>() - 100.0 * 52 / 130) < 0.2);
     for (const auto* part : {&j, &j["above"], &j["below"]}) {
       QCOMPARE((*part)["mesh_completeness_observed_pct"].get<double>(), 100.0);
       QCOMPARE((*part)["mesh_completeness_pct"].get<double>(), 100.0);
     }
-    QCOMPARE(j["details"]["observed"]["file"].get<std::string>(), std::string("truth/observed.ply"));
+    QCOMPARE(j["details"]["observed"]["file"].get<std::string>(),
+             std::string("truth/observed.ply"));
     QCOMPARE(j["details"]["observed"]["points"].get<std::size_t>(), obs.size());
     QVERIFY(j["details"]["observed"]["note"].is_null());
 
@@ -190,11 +202,13 @@ class TestEvaluateCli : public QObject {
     j = readJson(result / "metrics.json");
     for (const auto* part : {&j, &j["above"], &j["below"]}) {
       QVERIFY(part->contains("observed_pct") && (*part)["observed_pct"].is_null());
-      QVERIFY(part->contains("mesh_completeness_observed_pct") && (*part)["mesh_completeness_observed_pct"].is_null());
+      QVERIFY(part->contains("mesh_completeness_observed_pct") &&
+              (*part)["mesh_completeness_observed_pct"].is_null());
       QCOMPARE((*part)["mesh_completeness_pct"].get<double>(), 100.0);
     }
     QVERIFY(j["details"]["observed"]["file"].is_null());
-    QVERIFY(j["details"]["observed"]["note"].get<std::string>().find("absent") != std::string::npos);
+    QVERIFY(j["details"]["observed"]["note"].get<std::string>().find("absent") !=
+            std::string::npos);
 
     writePlyCloud(obs_file, obs);  // truncated: exit 3, the file and the byte named
     fs::resize_file(obs_file, fs::file_size(obs_file) - 7);

@@ -2,7 +2,6 @@
 // mesh_completeness_observed_pct on a truth of separate flat pieces whose observed and
 // reconstructed parts are known exactly, and truth/observed.ply read back or rejected.
 #include <QtTest/QtTest>
-
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -20,16 +19,20 @@ namespace fs = std::filesystem;
 namespace {
 
 // Horizontal rectangle [x0, x1] x [y0, y1] at height z.
-void addRect(TriangleMesh& m, float x0, float x1, float y0, float y1, float z, std::uint8_t submerged) {
+void addRect(TriangleMesh& m, float x0, float x1, float y0, float y1, float z,
+             std::uint8_t submerged) {
   test::addQuad(m, {x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, submerged);
 }
 
 // A 0.05 m grid over the rectangle, edges included: every point of the rectangle is
 // within 0.05 / sqrt(2) = 0.035 m of a grid point, well inside the 0.10 m tolerance.
 void addGrid(std::vector<Eigen::Vector3f>& pts, float x0, float x1, float y0, float y1, float z) {
-  const int nx = static_cast<int>(std::lround((x1 - x0) / 0.05f)), ny = static_cast<int>(std::lround((y1 - y0) / 0.05f));
+  const int nx = static_cast<int>(std::lround((x1 - x0) / 0.05f)),
+            ny = static_cast<int>(std::lround((y1 - y0) / 0.05f));
   for (int i = 0; i <= nx; ++i)
-    for (int j = 0; j <= ny; ++j) pts.emplace_back(x0 + (x1 - x0) * float(i) / float(nx), y0 + (y1 - y0) * float(j) / float(ny), z);
+    for (int j = 0; j <= ny; ++j)
+      pts.emplace_back(x0 + (x1 - x0) * float(i) / float(nx), y0 + (y1 - y0) * float(j) / float(ny),
+                       z);
 }
 
 // Five pieces at least 2 m apart (so no piece's points come within 0.10 m of another):
@@ -47,7 +50,8 @@ struct Pieces {
 
 Pieces makePieces() {
   Pieces p;
-  const auto piece = [&](float x0, float x1, float y1, float z, std::uint8_t sub, bool obs, bool rec) {
+  const auto piece = [&](float x0, float x1, float y1, float z, std::uint8_t sub, bool obs,
+                         bool rec) {
     p.first_face.push_back(p.truth.faces.size());
     addRect(p.truth, x0, x1, 0, y1, z, sub);
     if (obs) addGrid(p.observed, x0, x1, 0, y1, z);
@@ -90,7 +94,8 @@ class TestObservedSurface : public QObject {
     QCOMPARE(*m.above.completeness_pct, 100.0 * (n[0] + n[2]) / (n[0] + n[1] + n[2]));
     QCOMPARE(*m.below.observed_pct, 100.0 * n[3] / (n[3] + n[4]));
     QCOMPARE(*m.below.completeness_observed_pct, 100.0);
-    QCOMPARE(*m.all.observed_pct, 100.0 * (n[0] + n[1] + n[3]) / (n[0] + n[1] + n[2] + n[3] + n[4]));
+    QCOMPARE(*m.all.observed_pct,
+             100.0 * (n[0] + n[1] + n[3]) / (n[0] + n[1] + n[2] + n[3] + n[4]));
     QCOMPARE(*m.all.completeness_observed_pct, 100.0 * (n[0] + n[3]) / (n[0] + n[1] + n[3]));
     // Areas: 16 + 8 of 28 m^2 above observed, 16 of 24 of them reconstructed; below 16 of
     // 28 observed. Error diffusion keeps every run of faces within 2 samples of its
@@ -100,12 +105,15 @@ class TestObservedSurface : public QObject {
     QVERIFY(std::abs(*m.above.completeness_observed_pct - 100.0 * 16 / 24) < 0.5);
     QVERIFY(std::abs(*m.below.observed_pct - 100.0 * 16 / 28) < 0.5);
     // Without observed points: the old figures are unchanged, the new ones empty.
-    const SurfaceMetrics plain = computeSurfaceMetrics(p.reconstruction, p.truth, {}, params, Progress::null());
+    const SurfaceMetrics plain =
+        computeSurfaceMetrics(p.reconstruction, p.truth, {}, params, Progress::null());
     QCOMPARE(*plain.above.completeness_pct, *m.above.completeness_pct);
-    QVERIFY(!plain.above.observed_pct && !plain.all.completeness_observed_pct && !plain.below.observed_pct);
+    QVERIFY(!plain.above.observed_pct && !plain.all.completeness_observed_pct &&
+            !plain.below.observed_pct);
     // Nothing observed: observed_pct 0, completeness over the observed part undefined.
     const std::vector<Eigen::Vector3f> none;
-    const SurfaceMetrics blind = computeSurfaceMetrics(p.reconstruction, p.truth, {}, &none, params, Progress::null());
+    const SurfaceMetrics blind =
+        computeSurfaceMetrics(p.reconstruction, p.truth, {}, &none, params, Progress::null());
     QCOMPARE(*blind.all.observed_pct, 0.0);
     QVERIFY(!blind.all.completeness_observed_pct);
   }
@@ -134,7 +142,8 @@ class TestObservedSurface : public QObject {
       return dir / name;
     };
     const std::string header =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float "
+        "y\n"
         "property float z\nproperty uchar source\nend_header\n";
     const auto record = [](float x, float y, float z, unsigned char s) {
       std::string r(13, '\0');
@@ -149,7 +158,8 @@ class TestObservedSurface : public QObject {
     QCOMPARE(o.lidar, std::size_t(1));
     QCOMPARE(o.sonar, std::size_t(1));
     QVERIFY(o.points[1] == Eigen::Vector3f(4, 5, 6));
-    const auto rejects = [&](const std::string& name, const std::string& body, std::uint64_t offset) {
+    const auto rejects = [&](const std::string& name, const std::string& body,
+                             std::uint64_t offset) {
       try {
         readObservedPly(write(name, body));
       } catch (const InputError& e) {
@@ -159,9 +169,11 @@ class TestObservedSurface : public QObject {
       }
       QFAIL(qPrintable(QString::fromStdString(name + " was accepted")));
     };
-    rejects("truncated.ply", good.substr(0, good.size() - 5), good.size() - 5);  // where the data ends
+    rejects("truncated.ply", good.substr(0, good.size() - 5),
+            good.size() - 5);  // where the data ends
     rejects("trailing.ply", good + "xx", good.size());
-    rejects("badsource.ply", header + record(1, 2, 3, 0) + record(4, 5, 6, 7), header.size() + 13 + 12);
+    rejects("badsource.ply", header + record(1, 2, 3, 0) + record(4, 5, 6, 7),
+            header.size() + 13 + 12);
     rejects("nan.ply", header + record(1, std::nanf(""), 3, 0) + record(4, 5, 6, 1), header.size());
     rejects("notply.ply", "hello\n", 0);
     std::string no_source = header;

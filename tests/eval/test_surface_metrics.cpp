@@ -1,6 +1,5 @@
 // Surface accuracy / completeness on meshes with known distances (docs/metrics.md).
 #include <QtTest/QtTest>
-
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -22,8 +21,12 @@ TriangleMesh plane(float size_m, float z, int n = 8) {
 // Vertical wall x = x0 over y in [0, 10], z in [z0, z1], one quad per half so the
 // waterline z = 0 is a face boundary; faces below it flagged submerged.
 void addWall(TriangleMesh& m, float x0, float z0, float z1) {
-  if (z1 > 0) test::addQuad(m, {x0, 0, std::max(z0, 0.f)}, {x0, 10, std::max(z0, 0.f)}, {x0, 10, z1}, {x0, 0, z1}, 0);
-  if (z0 < 0) test::addQuad(m, {x0, 0, z0}, {x0, 10, z0}, {x0, 10, std::min(z1, 0.f)}, {x0, 0, std::min(z1, 0.f)}, 1);
+  if (z1 > 0)
+    test::addQuad(m, {x0, 0, std::max(z0, 0.f)}, {x0, 10, std::max(z0, 0.f)}, {x0, 10, z1},
+                  {x0, 0, z1}, 0);
+  if (z0 < 0)
+    test::addQuad(m, {x0, 0, z0}, {x0, 10, z0}, {x0, 10, std::min(z1, 0.f)},
+                  {x0, 0, std::min(z1, 0.f)}, 1);
 }
 
 }  // namespace
@@ -40,7 +43,9 @@ class TestSurfaceMetrics : public QObject {
     QVERIFY(std::abs(double(s.size()) - 28.0 / 0.0004) <= 1.0);
     for (std::size_t i = 0; i < s.size(); i += 97) {
       const Eigen::Vector3i& f = m.faces[s.face[i]];
-      const Eigen::Vector3f n = (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]).normalized();
+      const Eigen::Vector3f n = (m.vertices[f[1]] - m.vertices[f[0]])
+                                    .cross(m.vertices[f[2]] - m.vertices[f[0]])
+                                    .normalized();
       QVERIFY(std::abs(n.dot(s.points[i] - m.vertices[f[0]])) < 1e-5f);
     }
     const SurfaceSamples again = sampleSurface(m, 0.02);
@@ -48,7 +53,8 @@ class TestSurfaceMetrics : public QObject {
     // Uniform: each of the 1 x 1 m cells of the top face (z = 1) gets 2500 +- 2 % samples.
     std::vector<int> cells(8, 0);
     for (const auto& p : s.points)
-      if (std::abs(p.z() - 1.f) < 1e-6f) ++cells[std::min(3, int(p.x())) * 2 + std::min(1, int(p.y()))];
+      if (std::abs(p.z() - 1.f) < 1e-6f)
+        ++cells[std::min(3, int(p.x())) * 2 + std::min(1, int(p.y()))];
     for (int c : cells) QVERIFY2(std::abs(c - 2500) < 50, qPrintable(QString::number(c)));
   }
 
@@ -60,7 +66,8 @@ class TestSurfaceMetrics : public QObject {
     const SurfaceSamples s = sampleSurface(plane(1, 0, 1), 0.01);
     QCOMPARE(s.size(), std::size_t(10000));
     std::vector<int> cells(100, 0);
-    for (const auto& p : s.points) ++cells[std::min(9, int(p.x() * 10)) * 10 + std::min(9, int(p.y() * 10))];
+    for (const auto& p : s.points)
+      ++cells[std::min(9, int(p.x() * 10)) * 10 + std::min(9, int(p.y() * 10))];
     int worst = 0;
     for (int c : cells) worst = std::max(worst, std::abs(c - 100));
     qInfo("largest deviation from 100 samples per cell: %d", worst);
@@ -78,7 +85,8 @@ class TestSurfaceMetrics : public QObject {
       const SurfaceSamples rec = sampleSurface(plane(10, float(d)), 0.02);
       const SurfaceMetrics m = computeSurfaceMetrics(rec.points, truth, {}, {}, Progress::null());
       QVERIFY(m.all.accuracy_mean_m && m.all.accuracy_p95_m && m.all.completeness_pct);
-      QVERIFY2(std::abs(*m.all.accuracy_mean_m - d) < 1e-6, qPrintable(QString::number(*m.all.accuracy_mean_m)));
+      QVERIFY2(std::abs(*m.all.accuracy_mean_m - d) < 1e-6,
+               qPrintable(QString::number(*m.all.accuracy_mean_m)));
       QVERIFY(std::abs(*m.all.accuracy_p95_m - d) < 1e-6);
       QCOMPARE(*m.all.completeness_pct, d < 0.10 ? 100.0 : 0.0);
       // 100 m^2 / (0.05 m)^2, to within the one sample the rounding carry may lose.
@@ -113,9 +121,11 @@ class TestSurfaceMetrics : public QObject {
     QVERIFY(std::abs(*m.all.accuracy_p95_m - 0.07) < 1e-5);
     QCOMPARE(*m.above.completeness_pct, 100.0);
     const double below = 100 * (2.5 + std::sqrt(0.1 * 0.1 - 0.07 * 0.07)) / 5;
-    QVERIFY2(std::abs(*m.below.completeness_pct - below) < 0.5, qPrintable(QString::number(*m.below.completeness_pct)));
+    QVERIFY2(std::abs(*m.below.completeness_pct - below) < 0.5,
+             qPrintable(QString::number(*m.below.completeness_pct)));
     QVERIFY(std::abs(*m.all.completeness_pct - (100 + below) / 2) < 0.5);
-    QVERIFY(std::abs(m.above.truth_area_m2 - 50) < 1e-3 && std::abs(m.below.truth_area_m2 - 50) < 1e-3);
+    QVERIFY(std::abs(m.above.truth_area_m2 - 50) < 1e-3 &&
+            std::abs(m.below.truth_area_m2 - 50) < 1e-3);
   }
 
   // A sea bed marked in truth.json is left out of completeness, and reconstruction samples
@@ -133,26 +143,33 @@ class TestSurfaceMetrics : public QObject {
 
     TriangleMesh rec_mesh;
     addWall(rec_mesh, 0.02f, -5, 5);
-    test::addQuad(rec_mesh, {2, 0, -6.5f}, {6, 0, -6.5f}, {6, 4, -6.5f}, {2, 4, -6.5f}, 1);  // 16 m^2 of sea bed, 0.5 m off
+    test::addQuad(rec_mesh, {2, 0, -6.5f}, {6, 0, -6.5f}, {6, 4, -6.5f}, {2, 4, -6.5f},
+                  1);  // 16 m^2 of sea bed, 0.5 m off
     const SurfaceSamples rec = sampleSurface(rec_mesh, 0.02);
-    const SurfaceMetrics m = computeSurfaceMetrics(rec.points, truth, desc.structure_faces, {}, Progress::null());
+    const SurfaceMetrics m =
+        computeSurfaceMetrics(rec.points, truth, desc.structure_faces, {}, Progress::null());
     QCOMPARE(m.excluded_truth_faces, seabed_faces);
     QVERIFY(std::abs(double(m.excluded_reconstruction_samples) - 16 / 0.0004) < 2);
     QVERIFY(std::abs(*m.all.accuracy_mean_m - 0.02) < 1e-5);
     QCOMPARE(*m.all.completeness_pct, 100.0);
     QVERIFY(std::abs(m.all.truth_area_m2 - 100) < 1e-3);
 
-    const SurfaceMetrics unmasked = computeSurfaceMetrics(rec.points, truth, {}, {}, Progress::null());
+    const SurfaceMetrics unmasked =
+        computeSurfaceMetrics(rec.points, truth, {}, {}, Progress::null());
     QVERIFY(*unmasked.all.completeness_pct < 10.0);  // 100 of 1300 m^2 are the wall
     QVERIFY(*unmasked.all.accuracy_p95_m > 0.4);     // 14 % of the samples are 0.5 m off
   }
 
   void badTruthJsonIsInputError() {
     TriangleMesh truth = plane(1, 0, 1);
-    QVERIFY_THROWS_EXCEPTION(InputError, describeTruth({{"seabed_faces", {0, 5}}}, truth, "truth.json"));
-    QVERIFY_THROWS_EXCEPTION(InputError, describeTruth({{"seabed_faces", "all"}}, truth, "truth.json"));
     QVERIFY_THROWS_EXCEPTION(InputError,
-                             describeTruth({{"characteristic_lengths", {{"L_m", 40}, {"W_m", -1}, {"D_m", 3}}}}, truth, "truth.json"));
+                             describeTruth({{"seabed_faces", {0, 5}}}, truth, "truth.json"));
+    QVERIFY_THROWS_EXCEPTION(InputError,
+                             describeTruth({{"seabed_faces", "all"}}, truth, "truth.json"));
+    QVERIFY_THROWS_EXCEPTION(
+        InputError,
+        describeTruth({{"characteristic_lengths", {{"L_m", 40}, {"W_m", -1}, {"D_m", 3}}}}, truth,
+                      "truth.json"));
   }
 
   void percentileMatchesNumpy() {

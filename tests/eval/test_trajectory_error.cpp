@@ -1,6 +1,5 @@
 // Trajectory metrics on trajectories with known errors (docs/metrics.md).
 #include <QtTest/QtTest>
-
 #include <cmath>
 
 #include "core/eval/relative_pose_error.hpp"
@@ -45,7 +44,8 @@ class TestTrajectoryError : public QObject {
       QVERIFY(e.ate.rmse_m < 1e-9);
       QVERIFY(e.ate.max_m < 1e-9);
       QVERIFY(e.ate_best_fit.rmse_m < 1e-9);
-      const RelativePoseError r = computeRelativePoseError(e.poses, truthPathDistances(truth, e.poses));
+      const RelativePoseError r =
+          computeRelativePoseError(e.poses, truthPathDistances(truth, e.poses));
       QVERIFY(r.valid());
       QVERIFY(r.trans_pct < 1e-8);
       QVERIFY(r.rot_deg_per_m < 1e-6);
@@ -94,7 +94,8 @@ class TestTrajectoryError : public QObject {
     const double theta_deg = 2.0;
     const Eigen::Vector3d c = truth.front().pose.translation();
     Pose rot = Pose::Identity();
-    rot.linear() = Eigen::AngleAxisd(theta_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    rot.linear() =
+        Eigen::AngleAxisd(theta_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     Pose about_c = Pose::Identity();
     about_c.translation() = c;
     const Trajectory result = applyLeft(truth, about_c * rot * about_c.inverse(), 1);
@@ -116,7 +117,8 @@ class TestTrajectoryError : public QObject {
     TrajectoryErrorParams p;
     p.max_truth_gap_s = 2.0;
     Trajectory truth;
-    for (int k = 0; k <= 10; ++k) truth.push_back({double(k), poseFromXyzRpyDeg({double(k), 0, 0}, {0, 0, 0})});
+    for (int k = 0; k <= 10; ++k)
+      truth.push_back({double(k), poseFromXyzRpyDeg({double(k), 0, 0}, {0, 0, 0})});
     truth.push_back({20.0, poseFromXyzRpyDeg({20, 0, 0}, {0, 0, 0})});  // 10 s gap
     Trajectory result;
     for (double t : {0.0, 2.5, 7.25, 10.0, 15.0, 25.0})
@@ -145,7 +147,8 @@ class TestTrajectoryError : public QObject {
     for (int which = 0; which < 2; ++which) {
       const Trajectory& result = which == 0 ? scaled : rolled;
       const TrajectoryError e = computeTrajectoryError(result, truth);
-      const RelativePoseError r = computeRelativePoseError(e.poses, truthPathDistances(truth, e.poses));
+      const RelativePoseError r =
+          computeRelativePoseError(e.poses, truthPathDistances(truth, e.poses));
       QCOMPARE(r.segments, std::size_t(21));
       QVERIFY(std::abs(r.trans_pct - (which == 0 ? 1.0 : 0.0)) < 1e-9);
       QVERIFY(std::abs(r.rot_deg_per_m - (which == 0 ? 0.0 : 0.01)) < 1e-9);

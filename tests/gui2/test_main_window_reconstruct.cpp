@@ -176,7 +176,8 @@ class TestMainWindowReconstruct : public QObject {
     QTest::mouseClick(panel->reconstructButton(), Qt::LeftButton);
     QVERIFY2(waitForEnd(ended, 90000), qPrintable(w.lastReconstructError()));
     QVERIFY(w.reconstructionLayers()->result());
-    QVERIFY(w.reconstructionLayers()->result()->cached("registration"));  // same folder, same parameters
+    QVERIFY(w.reconstructionLayers()->result()->cached(
+        "registration"));  // same folder, same parameters
   }
 
   void thresholdSliderChangesTheVisibleVoxelCount() {
@@ -199,8 +200,9 @@ class TestMainWindowReconstruct : public QObject {
     QCOMPARE(occ->shownVoxelCount(), std::size_t{2000});
     // Reference: how many of the written probabilities are >= t (float, like OctoMap).
     auto expected = [&](double t) {
-      return static_cast<std::size_t>(std::count_if(v.probability.begin(), v.probability.end(),
-                                                    [&](float p) { return p >= static_cast<float>(t); }));
+      return static_cast<std::size_t>(
+          std::count_if(v.probability.begin(), v.probability.end(),
+                        [&](float p) { return p >= static_cast<float>(t); }));
     };
     const QImage all = grab(w);
     std::size_t last = occ->shownVoxelCount();
@@ -249,7 +251,8 @@ class TestMainWindowReconstruct : public QObject {
       qInfo() << l->name() << "checked: differs on" << d.share_different * 100 << "% of the pixels";
       // The trajectory of the 3 s mission is a 1.8 m line in a 80 m scene: a few dozen
       // pixels (> 1e-4 of ~180k); the clouds, voxels and mesh cover far more (> 0.5 %).
-      QVERIFY2(d.share_different > (l == layers->trajectoryLayer() ? 1e-4 : 0.005), qPrintable(l->name()));
+      QVERIFY2(d.share_different > (l == layers->trajectoryLayer() ? 1e-4 : 0.005),
+               qPrintable(l->name()));
       item->setCheckState(Qt::Unchecked);
       QVERIFY(!l->isVisible());
       const auto back = wl::test::compareImages(empty, grab(w));
@@ -271,7 +274,8 @@ class TestMainWindowReconstruct : public QObject {
       proc.setProcessEnvironment(env);
       proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"),
                  QStringList{QString::fromStdString(mission_.string()), "--screenshot",
-                             QString::fromStdString(png.string()), "--window-size", "800x600"} + extra);
+                             QString::fromStdString(png.string()), "--window-size", "800x600"} +
+                     extra);
       if (!proc.waitForFinished(120000)) return -1;
       if (proc.exitCode() != 0) qWarning() << proc.readAllStandardError().right(2000);
       return proc.exitCode();
@@ -282,12 +286,14 @@ class TestMainWindowReconstruct : public QObject {
     for (const auto& e : std::filesystem::directory_iterator(cache / "waterline" / "gui-results"))
       if (std::filesystem::exists(e.path() / "report.json")) report = e.path() / "report.json";
     QVERIFY2(!report.empty(), "no report.json under gui-results");
-    QVERIFY(std::filesystem::last_write_time(shots / "result.png") >= std::filesystem::last_write_time(report));
+    QVERIFY(std::filesystem::last_write_time(shots / "result.png") >=
+            std::filesystem::last_write_time(report));
     const QImage raw(QString::fromStdString((shots / "raw.png").string()));
     const QImage result(QString::fromStdString((shots / "result.png").string()));
     QVERIFY(!raw.isNull() && !result.isNull());
     const auto d = wl::test::compareImages(raw, result);
-    qInfo() << "--reconstruct screenshot differs from the raw-scan one on" << d.share_different * 100 << "% of the pixels";
+    qInfo() << "--reconstruct screenshot differs from the raw-scan one on"
+            << d.share_different * 100 << "% of the pixels";
     QVERIFY(d.share_different > 0.02);
   }
 

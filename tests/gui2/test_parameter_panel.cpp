@@ -28,7 +28,8 @@ class TestParameterPanel : public QObject {
       QWidget* w = panel.editor(s.key);
       QVERIFY2(w, qPrintable("no editor for " + key));
       QCOMPARE(w->objectName(), key);
-      QVERIFY2(w->toolTip().contains(QString::fromStdString(s.help).toHtmlEscaped()), qPrintable(key));
+      QVERIFY2(w->toolTip().contains(QString::fromStdString(s.help).toHtmlEscaped()),
+               qPrintable(key));
       const QString suffix = s.unit.empty() ? QString() : " " + QString::fromStdString(s.unit);
       switch (s.type) {
         case ParamType::Double: {
@@ -59,7 +60,8 @@ class TestParameterPanel : public QObject {
           QVERIFY2(box, qPrintable(key));
           QCOMPARE(box->count(), static_cast<int>(s.choices.size()));
           for (int i = 0; i < box->count(); ++i)
-            QCOMPARE(box->itemData(i).toString().toStdString(), s.choices[static_cast<std::size_t>(i)]);
+            QCOMPARE(box->itemData(i).toString().toStdString(),
+                     s.choices[static_cast<std::size_t>(i)]);
           QCOMPARE(box->currentData().toString().toStdString(), s.default_value.get<std::string>());
           break;
         }
@@ -71,7 +73,8 @@ class TestParameterPanel : public QObject {
           break;
         case ParamType::String:
           QVERIFY2(qobject_cast<QLineEdit*>(w), qPrintable(key));
-          QCOMPARE(qobject_cast<QLineEdit*>(w)->text().toStdString(), s.default_value.get<std::string>());
+          QCOMPARE(qobject_cast<QLineEdit*>(w)->text().toStdString(),
+                   s.default_value.get<std::string>());
           break;
       }
     }

@@ -54,7 +54,8 @@ bool pipelineHas(const std::string& stage) {
 
 std::size_t countAtLeast(const std::vector<float>& p, double t) {
   const auto tf = static_cast<float>(t);
-  return static_cast<std::size_t>(std::count_if(p.begin(), p.end(), [&](float v) { return v >= tf; }));
+  return static_cast<std::size_t>(
+      std::count_if(p.begin(), p.end(), [&](float v) { return v >= tf; }));
 }
 
 }  // namespace
@@ -107,11 +108,13 @@ class TestReconstructionView : public QObject {
     outputs.push_back("report.json");
     for (const auto& f : outputs) {
       if (f == "occupancy.bt") continue;  // OctoMap's tree: not drawn (occupancy.ply is)
-      QVERIFY2(std::find(first->files.begin(), first->files.end(), f) != first->files.end(), f.c_str());
+      QVERIFY2(std::find(first->files.begin(), first->files.end(), f) != first->files.end(),
+               f.c_str());
     }
     if (pipelineHas("occupancy_export")) {
       QVERIFY(first->hasOccupancy());
-      QCOMPARE(first->occupancy_probability.size(), wl::readPlyCloud(out_ / "occupancy.ply").size());
+      QCOMPARE(first->occupancy_probability.size(),
+               wl::readPlyCloud(out_ / "occupancy.ply").size());
       QCOMPARE(first->voxel_size_m, 0.08);
       for (float p : first->occupancy_probability) QVERIFY(p >= 0.5f && p <= 1.0f);
     }
@@ -139,7 +142,8 @@ class TestReconstructionView : public QObject {
       QVERIFY(third->ran("occupancy_export"));
       QCOMPARE(third->occupancy_threshold, 0.7);
       // The exported set at 0.7 is the 0.5 set filtered at 0.7 (the same fused tree).
-      QCOMPARE(third->occupancy_probability.size(), countAtLeast(second->occupancy_probability, 0.7));
+      QCOMPARE(third->occupancy_probability.size(),
+               countAtLeast(second->occupancy_probability, 0.7));
       QVERIFY(third->occupancy_probability.size() < second->occupancy_probability.size());
     }
   }
@@ -185,11 +189,13 @@ class TestReconstructionView : public QObject {
       report["scans_detail"] = nlohmann::json::array();
       for (int i = 0; i < 5; ++i) {
         const double t = i < 3 ? i : (i == 3 ? 2.5 : 3.0);
-        report["scans_detail"].push_back({{"index", i}, {"t", t}, {"status", i == 3 ? "low_goodness" : "used"}});
+        report["scans_detail"].push_back(
+            {{"index", i}, {"t", t}, {"status", i == 3 ? "low_goodness" : "used"}});
       }
       std::ofstream(dir / "report.json") << report.dump(1);
     }
-    const ReconstructionResult r = wl::gui::loadReconstructionResult(dir, 1000, wl::Progress::null());
+    const ReconstructionResult r =
+        wl::gui::loadReconstructionResult(dir, 1000, wl::Progress::null());
     QCOMPARE(r.rejected.size(), std::size_t{1});
     QCOMPARE(r.rejected[0].reason, std::string("low_goodness"));
     QCOMPARE(r.rejected_poses.size(), std::size_t{1});
@@ -209,8 +215,10 @@ class TestReconstructionView : public QObject {
     QTest::qWait(50);
     v.update();
     const QImage img = v.grabFramebuffer();
-    const QColor at_rejected = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, 1.0, 0.0), 3);
-    const QColor at_used = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, -0.5, 0.0), 3);
+    const QColor at_rejected =
+        wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, 1.0, 0.0), 3);
+    const QColor at_used =
+        wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalf, -0.5, 0.0), 3);
     qInfo() << "at the rejected scan" << at_rejected << "at a used pose" << at_used;
     // Red marker (0.9, 0.1, 0.1) shaded: red dominates; the line there is orange (1, 0.55, 0.1).
     QVERIFY(at_rejected.red() > 100 && at_rejected.red() > 2 * at_rejected.green());

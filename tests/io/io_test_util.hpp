@@ -31,13 +31,15 @@ inline void spit(const std::filesystem::path& p, const std::string& bytes) {
 inline std::optional<std::uint64_t> headerNumber(const std::string& text, const std::string& key) {
   std::smatch m;
   const std::string head = text.substr(0, 8192);
-  if (std::regex_search(head, m, std::regex("(^|\\n)" + key + "\\s+([0-9]+)"))) return std::stoull(m[2].str());
+  if (std::regex_search(head, m, std::regex("(^|\\n)" + key + "\\s+([0-9]+)")))
+    return std::stoull(m[2].str());
   return std::nullopt;
 }
 
 // Runs fn, expects an InputError that names `file` and, if given, the byte offset and
 // a substring of the reason. Returns the error message (for QVERIFY-free reporting).
-inline std::string expectInputError(const std::function<void()>& fn, const std::filesystem::path& file,
+inline std::string expectInputError(const std::function<void()>& fn,
+                                    const std::filesystem::path& file,
                                     std::optional<std::uint64_t> offset = std::nullopt,
                                     const std::string& reason_part = {},
                                     bool require_location = true) {
@@ -50,7 +52,8 @@ inline std::string expectInputError(const std::function<void()>& fn, const std::
       return msg;
     }
     if (offset && e.byteOffset() != offset) {
-      QTest::qFail(("wrong offset (expected " + std::to_string(*offset) + "): " + msg).c_str(), __FILE__, __LINE__);
+      QTest::qFail(("wrong offset (expected " + std::to_string(*offset) + "): " + msg).c_str(),
+                   __FILE__, __LINE__);
       return msg;
     }
     if (!reason_part.empty() && msg.find(reason_part) == std::string::npos) {
@@ -58,7 +61,8 @@ inline std::string expectInputError(const std::function<void()>& fn, const std::
       return msg;
     }
     if (require_location && !e.byteOffset() && !e.record()) {
-      QTest::qFail(("error gives neither byte offset nor record: " + msg).c_str(), __FILE__, __LINE__);
+      QTest::qFail(("error gives neither byte offset nor record: " + msg).c_str(), __FILE__,
+                   __LINE__);
       return msg;
     }
     return msg;

@@ -1,13 +1,13 @@
 // waterline-cli info: exit codes (0 ok, 2 usage, 3 bad input), --json keys of
 // docs/contract.md, figures against the file's own header and PCL's reading of it.
-#include <cmath>
+#include <pcl/common/common.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <pcl/common/common.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
+#include <cmath>
 
 #include "io_test_util.hpp"
 #include "tests/common/cli_runner.hpp"
@@ -39,7 +39,8 @@ class TestCliInfo : public QObject {
     QCOMPARE(j["pings"].toInt(), 0);
     const auto points = wl::test::headerNumber(wl::test::slurp(file), "POINTS");
     const QJsonObject pps = j["points_per_scan"].toObject();
-    for (const char* k : {"min", "median", "max"}) QCOMPARE(pps[k].toDouble(), static_cast<double>(*points));
+    for (const char* k : {"min", "median", "max"})
+      QCOMPARE(pps[k].toDouble(), static_cast<double>(*points));
     const QJsonArray mn = j["bounds_m"].toObject()["min"].toArray();
     const QJsonArray mx = j["bounds_m"].toObject()["max"].toArray();
     QCOMPARE(mn.size(), 3);
@@ -53,21 +54,25 @@ class TestCliInfo : public QObject {
     const float want_min[3] = {lo.x, lo.y, lo.z}, want_max[3] = {hi.x, hi.y, hi.z};
     for (int a = 0; a < 3; ++a) {
       QVERIFY2(std::abs(mn[a].toDouble() - want_min[a]) <= 1e-6 * (1 + std::abs(want_min[a])),
-               qPrintable(QString("min[%1] %2 vs PCL %3").arg(a).arg(mn[a].toDouble()).arg(want_min[a])));
+               qPrintable(
+                   QString("min[%1] %2 vs PCL %3").arg(a).arg(mn[a].toDouble()).arg(want_min[a])));
       QVERIFY2(std::abs(mx[a].toDouble() - want_max[a]) <= 1e-6 * (1 + std::abs(want_max[a])),
-               qPrintable(QString("max[%1] %2 vs PCL %3").arg(a).arg(mx[a].toDouble()).arg(want_max[a])));
+               qPrintable(
+                   QString("max[%1] %2 vs PCL %3").arg(a).arg(mx[a].toDouble()).arg(want_max[a])));
     }
   }
 
   void textOnScanFolder() {
     WL_REQUIRE_DATA("stanford_bunny/data/bun000.ply");
-    const wl::test::CliRun r = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string())});
+    const wl::test::CliRun r = cli(
+        {"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string())});
     QCOMPARE(r.code, 0);
     QVERIFY(r.out.contains("scans            10"));
     QVERIFY(r.out.contains("min 30379"));  // bun090, PROVENANCE.txt
     QVERIFY(r.out.contains("max 40256"));  // bun000
-    const wl::test::CliRun s = cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string()),
-                       "--sample", "3", "--json"});
+    const wl::test::CliRun s =
+        cli({"info", QString::fromStdString((wl::test::dataDir() / "stanford_bunny/data").string()),
+             "--sample", "3", "--json"});
     QCOMPARE(s.code, 0);
     const QJsonObject j = QJsonDocument::fromJson(s.out.toUtf8()).object();
     QCOMPARE(j["scans"].toInt(), 10);
@@ -78,7 +83,9 @@ class TestCliInfo : public QObject {
   void corruptFileExit3() {
     const auto dir = wl::test::scratchDir("cli_corrupt");
     const fs::path bad = dir / "bad.pcd";
-    wl::test::spit(bad, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 10\nPOINTS 10\nDATA binary\n12345");
+    wl::test::spit(bad,
+                   "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 10\nPOINTS 10\nDATA "
+                   "binary\n12345");
     const wl::test::CliRun r = cli({"info", QString::fromStdString(bad.string()), "--json"});
     QCOMPARE(r.code, 3);
     QVERIFY2(r.err.contains(QString::fromStdString(bad.string())), qPrintable(r.err));

@@ -26,7 +26,8 @@ class TestKittiTumPgm : public QObject {
       c.intensity.push_back(std::abs(u(rng)) / 80);
     }
     writeKittiBin(dir / "000000.bin", c);
-    QCOMPARE(static_cast<std::uintmax_t>(fs::file_size(dir / "000000.bin")), std::uintmax_t{16 * 10000});
+    QCOMPARE(static_cast<std::uintmax_t>(fs::file_size(dir / "000000.bin")),
+             std::uintmax_t{16 * 10000});
     // Layout check independent of our reader: the 2nd record's y at byte 16 + 4.
     const std::string raw = test::slurp(dir / "000000.bin");
     float y1;
@@ -48,14 +49,17 @@ class TestKittiTumPgm : public QObject {
     const auto dir = test::scratchDir("kitti_bad");
     const fs::path odd = dir / "odd.bin";
     test::spit(odd, std::string(16 * 3 + 5, '\0'));
-    const std::string msg = test::expectInputError([&] { readKittiBin(odd); }, odd, 48, "not a multiple of 16");
+    const std::string msg =
+        test::expectInputError([&] { readKittiBin(odd); }, odd, 48, "not a multiple of 16");
     QVERIFY(msg.find("record 3") != std::string::npos);
     const fs::path empty = dir / "empty.bin";
     test::spit(empty, "");
     test::expectInputError([&] { readKittiBin(empty); }, empty, 0, "empty");
     // NaN / Inf records are dropped and counted.
     PointCloud c;
-    c.points = {{1, 1, 1}, {std::numeric_limits<float>::quiet_NaN(), 0, 0}, {0, 0, std::numeric_limits<float>::infinity()}};
+    c.points = {{1, 1, 1},
+                {std::numeric_limits<float>::quiet_NaN(), 0, 0},
+                {0, 0, std::numeric_limits<float>::infinity()}};
     c.intensity = {0.5f, 0, 0};
     writeKittiBin(dir / "nan.bin", c);
     ReadStats stats;
@@ -87,14 +91,17 @@ class TestKittiTumPgm : public QObject {
 
   void tumParsing() {
     const auto dir = test::scratchDir("tum_parse");
-    test::spit(dir / "a.tum", "# comment\n\n0 1 2 3 0 0 0 1\n  # indented comment\n0.5 0 0 0 0 0 0.7071068 0.7071068\n");
+    test::spit(
+        dir / "a.tum",
+        "# comment\n\n0 1 2 3 0 0 0 1\n  # indented comment\n0.5 0 0 0 0 0 0.7071068 0.7071068\n");
     const Trajectory a = readTum(dir / "a.tum");
     QCOMPARE(a.size(), std::size_t{2});
     QCOMPARE(a[0].pose.translation(), Eigen::Vector3d(1, 2, 3));
     QVERIFY(std::abs(rotationAngleDeg(a[1].pose.rotation()) - 90.0) < 1e-4);  // qz = qw = sqrt(1/2)
     const fs::path bad = dir / "bad.tum";
     test::spit(bad, "0 1 2 3 0 0 0 1\n1 1 2 3 0 0\n");
-    const std::string msg = test::expectInputError([&] { readTum(bad); }, bad, 16, "expected 8 numbers");
+    const std::string msg =
+        test::expectInputError([&] { readTum(bad); }, bad, 16, "expected 8 numbers");
     QVERIFY(msg.find("line 2") != std::string::npos);
     const fs::path norm = dir / "norm.tum";
     test::spit(norm, "0 1 2 3 0 0 0 2\n");
@@ -110,7 +117,8 @@ class TestKittiTumPgm : public QObject {
     p.bins = 380;
     p.beams = 256;
     for (int r = 0; r < p.bins; ++r)
-      for (int b = 0; b < p.beams; ++b) p.intensity.push_back(static_cast<std::uint8_t>((r * 7 + b * 3) % 256));
+      for (int b = 0; b < p.beams; ++b)
+        p.intensity.push_back(static_cast<std::uint8_t>((r * 7 + b * 3) % 256));
     writeSonarPgm(dir / "000000.pgm", p);
     const SonarPing q = readSonarPgm(dir / "000000.pgm");
     QCOMPARE(q.bins, 380);
@@ -156,7 +164,8 @@ class TestKittiTumPgm : public QObject {
     } catch (const std::runtime_error&) {
     }
     QCOMPARE(test::slurp(target), std::string("new"));  // the old content survives
-    QCOMPARE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temp left
+    QCOMPARE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
+             1);  // no temp left
     QVERIFY_THROWS_EXCEPTION(wl::Error, AtomicFile(dir / "no_such_folder" / "x.txt"));
   }
 };

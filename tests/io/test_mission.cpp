@@ -15,8 +15,10 @@ namespace {
 json makeMissionDir(const fs::path& dir) {
   fs::create_directories(dir / "lidar");
   fs::create_directories(dir / "sonar");
-  for (int i = 0; i < 3; ++i) test::spit(dir / "lidar" / ("00000" + std::to_string(i) + ".pcd"), "x");
-  for (int i = 0; i < 2; ++i) test::spit(dir / "sonar" / ("00000" + std::to_string(i) + ".pgm"), "x");
+  for (int i = 0; i < 3; ++i)
+    test::spit(dir / "lidar" / ("00000" + std::to_string(i) + ".pcd"), "x");
+  for (int i = 0; i < 2; ++i)
+    test::spit(dir / "sonar" / ("00000" + std::to_string(i) + ".pgm"), "x");
   test::spit(dir / "sonar" / "background.pgm", "x");
   return json::parse(R"({
     "format": "waterline-mission", "format_version": 1, "name": "t", "created_by": "test",
@@ -85,29 +87,72 @@ class TestMission : public QObject {
   void schemaViolations_data() {
     QTest::addColumn<QString>("patch");  // JSON pointer = value ("" value = remove)
     QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("key");    // must appear in the message
-    QTest::newRow("format") << "/format" << "\"other\"" << "format";
-    QTest::newRow("no format") << "/format" << "" << "format";
-    QTest::newRow("version") << "/format_version" << "2" << "format_version";
-    QTest::newRow("version type") << "/format_version" << "\"1\"" << "format_version";
-    QTest::newRow("no lidar") << "/lidar" << "" << "lidar";
-    QTest::newRow("no scans") << "/lidar/scans" << "" << "lidar.scans";
-    QTest::newRow("scan missing file") << "/lidar/scans/1/file" << "\"lidar/nope.pcd\"" << "lidar.scans[1].file";
-    QTest::newRow("scan absolute") << "/lidar/scans/1/file" << "\"/etc/passwd\"" << "lidar.scans[1].file";
-    QTest::newRow("scan outside") << "/lidar/scans/1/file" << "\"../x.pcd\"" << "lidar.scans[1].file";
-    QTest::newRow("scan t order") << "/lidar/scans/2/t" << "0.05" << "lidar.scans[2].t";
-    QTest::newRow("scan t missing") << "/lidar/scans/0/t" << "" << "lidar.scans[0].t";
-    QTest::newRow("scan t string") << "/lidar/scans/0/t" << "\"0\"" << "lidar.scans[0].t";
-    QTest::newRow("rate") << "/lidar/rate_hz" << "-10" << "lidar.rate_hz";
-    QTest::newRow("ping order") << "/sonar/pings/1/t" << "0.031" << "sonar.pings[1].t";
-    QTest::newRow("ping file") << "/sonar/pings/0/file" << "\"sonar/x.pgm\"" << "sonar.pings[0].file";
-    QTest::newRow("beams") << "/sonar/beams" << "0" << "sonar.beams";
-    QTest::newRow("fan") << "/sonar/fan_deg" << "-45" << "sonar.fan_deg";
-    QTest::newRow("range order") << "/sonar/range_min_m" << "20" << "sonar.range_max_m";
-    QTest::newRow("background") << "/sonar/background" << "\"sonar/bg.pgm\"" << "sonar.background";
-    QTest::newRow("extrinsics missing") << "/sonar_to_lidar" << "" << "sonar_to_lidar";
-    QTest::newRow("extrinsics short") << "/sonar_to_lidar/rpy_deg" << "[1, 2]" << "sonar_to_lidar.rpy_deg";
-    QTest::newRow("extrinsics type") << "/sonar_to_lidar/translation_m" << "[1, \"a\", 2]"
+    QTest::addColumn<QString>("key");  // must appear in the message
+    QTest::newRow("format") << "/format"
+                            << "\"other\""
+                            << "format";
+    QTest::newRow("no format") << "/format"
+                               << ""
+                               << "format";
+    QTest::newRow("version") << "/format_version"
+                             << "2"
+                             << "format_version";
+    QTest::newRow("version type") << "/format_version"
+                                  << "\"1\""
+                                  << "format_version";
+    QTest::newRow("no lidar") << "/lidar"
+                              << ""
+                              << "lidar";
+    QTest::newRow("no scans") << "/lidar/scans"
+                              << ""
+                              << "lidar.scans";
+    QTest::newRow("scan missing file") << "/lidar/scans/1/file"
+                                       << "\"lidar/nope.pcd\""
+                                       << "lidar.scans[1].file";
+    QTest::newRow("scan absolute") << "/lidar/scans/1/file"
+                                   << "\"/etc/passwd\""
+                                   << "lidar.scans[1].file";
+    QTest::newRow("scan outside") << "/lidar/scans/1/file"
+                                  << "\"../x.pcd\""
+                                  << "lidar.scans[1].file";
+    QTest::newRow("scan t order") << "/lidar/scans/2/t"
+                                  << "0.05"
+                                  << "lidar.scans[2].t";
+    QTest::newRow("scan t missing") << "/lidar/scans/0/t"
+                                    << ""
+                                    << "lidar.scans[0].t";
+    QTest::newRow("scan t string") << "/lidar/scans/0/t"
+                                   << "\"0\""
+                                   << "lidar.scans[0].t";
+    QTest::newRow("rate") << "/lidar/rate_hz"
+                          << "-10"
+                          << "lidar.rate_hz";
+    QTest::newRow("ping order") << "/sonar/pings/1/t"
+                                << "0.031"
+                                << "sonar.pings[1].t";
+    QTest::newRow("ping file") << "/sonar/pings/0/file"
+                               << "\"sonar/x.pgm\""
+                               << "sonar.pings[0].file";
+    QTest::newRow("beams") << "/sonar/beams"
+                           << "0"
+                           << "sonar.beams";
+    QTest::newRow("fan") << "/sonar/fan_deg"
+                         << "-45"
+                         << "sonar.fan_deg";
+    QTest::newRow("range order") << "/sonar/range_min_m"
+                                 << "20"
+                                 << "sonar.range_max_m";
+    QTest::newRow("background") << "/sonar/background"
+                                << "\"sonar/bg.pgm\""
+                                << "sonar.background";
+    QTest::newRow("extrinsics missing") << "/sonar_to_lidar"
+                                        << ""
+                                        << "sonar_to_lidar";
+    QTest::newRow("extrinsics short") << "/sonar_to_lidar/rpy_deg"
+                                      << "[1, 2]"
+                                      << "sonar_to_lidar.rpy_deg";
+    QTest::newRow("extrinsics type") << "/sonar_to_lidar/translation_m"
+                                     << "[1, \"a\", 2]"
                                      << "sonar_to_lidar.translation_m";
   }
 
@@ -118,8 +163,10 @@ class TestMission : public QObject {
     const auto dir = test::scratchDir("mission_schema");
     json j = makeMissionDir(dir);
     const json::json_pointer ptr(patch.toStdString());
-    if (value.isEmpty()) j[ptr.parent_pointer()].erase(ptr.back());
-    else j[ptr] = json::parse(value.toStdString());
+    if (value.isEmpty())
+      j[ptr.parent_pointer()].erase(ptr.back());
+    else
+      j[ptr] = json::parse(value.toStdString());
     test::spit(dir / "mission.json", j.dump(2));
     test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt,
                            "key \"" + key.toStdString() + "\"", /*require_location=*/false);
@@ -128,15 +175,18 @@ class TestMission : public QObject {
   void badJson() {
     const auto dir = test::scratchDir("mission_badjson");
     test::spit(dir / "mission.json", "{\"format\": \"waterline-mission\",, }");
-    const std::string msg =
-        test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt, "invalid JSON");
+    const std::string msg = test::expectInputError([&] { readMission(dir); }, dir / "mission.json",
+                                                   std::nullopt, "invalid JSON");
     QVERIFY(msg.find("at byte 31") != std::string::npos);  // the second comma
     test::spit(dir / "mission.json", "");
-    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt, "invalid JSON");
+    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt,
+                           "invalid JSON");
     fs::remove(dir / "mission.json");
-    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt, "cannot open", false);
+    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt,
+                           "cannot open", false);
     test::spit(dir / "mission.json", "[1, 2]");
-    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt, "JSON object", false);
+    test::expectInputError([&] { readMission(dir); }, dir / "mission.json", std::nullopt,
+                           "JSON object", false);
   }
 };
 

@@ -29,11 +29,13 @@ PointCloud randomCloud(std::size_t n, bool intensity, bool normals, unsigned see
   return c;
 }
 
-std::string binaryPcdHeader(const std::string& fields, const std::string& sizes, const std::string& types,
-                            const std::string& counts, std::size_t n, const std::string& data = "binary") {
-  return "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts +
-         "\nWIDTH " + std::to_string(n) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) +
-         "\nDATA " + data + "\n";
+std::string binaryPcdHeader(const std::string& fields, const std::string& sizes,
+                            const std::string& types, const std::string& counts, std::size_t n,
+                            const std::string& data = "binary") {
+  return "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types +
+         "\nCOUNT " + counts + "\nWIDTH " + std::to_string(n) +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) + "\nDATA " + data +
+         "\n";
 }
 
 template <class T>
@@ -49,8 +51,8 @@ class TestPcd : public QObject {
  private slots:
   void realFiles_data() {
     QTest::addColumn<QString>("name");
-    for (const char* f : {"bun0.pcd", "bun01.pcd", "bun02.pcd", "bun03.pcd", "bun4.pcd", "bunny.pcd", "car6.pcd",
-                          "lamppost.pcd", "milk.pcd"})
+    for (const char* f : {"bun0.pcd", "bun01.pcd", "bun02.pcd", "bun03.pcd", "bun4.pcd",
+                          "bunny.pcd", "car6.pcd", "lamppost.pcd", "milk.pcd"})
       QTest::newRow(f) << QString(f);
   }
 
@@ -77,7 +79,8 @@ class TestPcd : public QObject {
     // Both readers round ASCII decimals to the nearest float (from_chars vs strtof), and
     // copy binary floats bit for bit: the clouds must be identical.
     for (std::size_t i = 0; i < c.size(); ++i)
-      QVERIFY2(c.points[i] == ref[i].getVector3fMap(), qPrintable(QString("point %1 differs").arg(i)));
+      QVERIFY2(c.points[i] == ref[i].getVector3fMap(),
+               qPrintable(QString("point %1 differs").arg(i)));
   }
 
   // Documented contents: bun0 has normals and curvature besides x y z; they are ignored.
@@ -99,7 +102,8 @@ class TestPcd : public QObject {
     QTest::addColumn<bool>("normals");
     for (int e = 0; e < 3; ++e)
       for (int ch = 0; ch < 3; ++ch)
-        QTest::newRow(qPrintable(QString("enc%1-ch%2").arg(e).arg(ch))) << e << (ch >= 1) << (ch == 2);
+        QTest::newRow(qPrintable(QString("enc%1-ch%2").arg(e).arg(ch)))
+            << e << (ch >= 1) << (ch == 2);
   }
 
   // Our writer -> our reader is lossless, and PCL's reader agrees with our files.
@@ -111,7 +115,8 @@ class TestPcd : public QObject {
     const PointCloud c = randomCloud(5000, intensity, normals, 7);
     const fs::path f = dir / "c.pcd";
     writePcd(f, c, static_cast<PcdEncoding>(encoding));
-    QCOMPARE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temp file left
+    QCOMPARE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()),
+             1);  // no temp file left
     const PointCloud r = readPcd(f);
     QCOMPARE(r.size(), c.size());
     QCOMPARE(r.hasIntensity(), intensity);
@@ -175,14 +180,15 @@ class TestPcd : public QObject {
     const std::size_t n = 50;
     std::string body;
     for (std::size_t i = 0; i < n; ++i) {
-      put<std::uint8_t>(body, static_cast<std::uint8_t>(i));    // intensity U1
+      put<std::uint8_t>(body, static_cast<std::uint8_t>(i));                // intensity U1
       put<float>(body, 1.f), put<float>(body, 2.f), put<float>(body, 3.f);  // rgbish F4 x3
-      put<double>(body, 0.25 * static_cast<double>(i));        // x F8
-      put<std::int32_t>(body, -static_cast<std::int32_t>(i));  // y I4
-      put<float>(body, 1.5f);                                  // z F4
-      put<std::uint16_t>(body, 0xBEEF);                        // _ padding U2
+      put<double>(body, 0.25 * static_cast<double>(i));                     // x F8
+      put<std::int32_t>(body, -static_cast<std::int32_t>(i));               // y I4
+      put<float>(body, 1.5f);                                               // z F4
+      put<std::uint16_t>(body, 0xBEEF);                                     // _ padding U2
     }
-    const std::string hdr = binaryPcdHeader("intensity foo x y z _", "1 4 8 4 4 2", "U F F I F U", "1 3 1 1 1 1", n);
+    const std::string hdr =
+        binaryPcdHeader("intensity foo x y z _", "1 4 8 4 4 2", "U F F I F U", "1 3 1 1 1 1", n);
     test::spit(dir / "bin.pcd", hdr + body);
     // binary_compressed stores the same fields column by column.
     const std::size_t rec = 1 + 12 + 8 + 4 + 4 + 2;
@@ -199,8 +205,8 @@ class TestPcd : public QObject {
     put<std::uint32_t>(cbody, static_cast<std::uint32_t>(soa.size()));
     cbody.append(reinterpret_cast<const char*>(packed.data()), packed.size());
     test::spit(dir / "cmp.pcd",
-               binaryPcdHeader("intensity foo x y z _", "1 4 8 4 4 2", "U F F I F U", "1 3 1 1 1 1", n,
-                               "binary_compressed") +
+               binaryPcdHeader("intensity foo x y z _", "1 4 8 4 4 2", "U F F I F U", "1 3 1 1 1 1",
+                               n, "binary_compressed") +
                    cbody);
     for (const char* name : {"bin.pcd", "cmp.pcd"}) {
       const PointCloud c = readPcd(dir / name);
@@ -218,7 +224,8 @@ class TestPcd : public QObject {
     std::mt19937 rng(11);
     for (std::size_t n : {0u, 1u, 2u, 3u, 31u, 32u, 33u, 1000u, 70000u}) {
       std::vector<std::uint8_t> in(n);
-      for (std::size_t i = 0; i < n; ++i) in[i] = static_cast<std::uint8_t>((i % 97 < 50) ? i % 7 : rng());
+      for (std::size_t i = 0; i < n; ++i)
+        in[i] = static_cast<std::uint8_t>((i % 97 < 50) ? i % 7 : rng());
       const auto packed = lzfCompress(in.data(), in.size());
       std::vector<std::uint8_t> out;
       QVERIFY(!lzfDecompress(packed.data(), packed.size(), out, n).has_value());
@@ -230,9 +237,11 @@ class TestPcd : public QObject {
   // NaN and Inf points are dropped and counted, in every encoding.
   void nonFinitePoints() {
     const auto dir = test::scratchDir("pcd_nan");
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
     test::spit(dir / "a.pcd",
-               "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 5\nHEIGHT 1\n"
+               "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 "
+               "1\nWIDTH 5\nHEIGHT 1\n"
                "POINTS 5\nDATA ascii\n1 2 3 4\nnan 0 0 1\n0 inf 0 1\n0 0 -inf 1\n5 6 7 8\n");
     PointCloud c;
     c.points = {{1, 2, 3}, {nan, 0, 0}, {0, inf, 0}, {0, 0, -inf}, {5, 6, 7}};
@@ -285,34 +294,48 @@ class TestPcd : public QObject {
 
     // Header claims more points than the ascii data holds.
     const fs::path few = dir / "few.pcd";
-    test::spit(few, "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nPOINTS 3\nDATA ascii\n"
-                    "1 2 3\n4 5 6\n");
-    const std::string few_msg = test::expectInputError([&] { readPcd(few); }, few, std::nullopt, "POINTS 3");
+    test::spit(few,
+               "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nPOINTS "
+               "3\nDATA ascii\n"
+               "1 2 3\n4 5 6\n");
+    const std::string few_msg =
+        test::expectInputError([&] { readPcd(few); }, few, std::nullopt, "POINTS 3");
     QVERIFY(few_msg.find("record 2") != std::string::npos);
 
     const fs::path extra = dir / "extra.pcd";
-    test::spit(extra, "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n4 5 6\n");
+    test::spit(extra,
+               "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 "
+               "2 3\n4 5 6\n");
     test::expectInputError([&] { readPcd(extra); }, extra, std::nullopt, "more records");
 
     const fs::path badnum = dir / "badnum.pcd";
-    const std::string hdr = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n";
+    const std::string hdr =
+        "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n";
     test::spit(badnum, hdr + "1 2 3\n4 x 6\n");
     test::expectInputError([&] { readPcd(badnum); }, badnum, hdr.size() + 8, "not a number");
 
     const fs::path type = dir / "type.pcd";
-    test::spit(type, "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F Q F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+    test::spit(
+        type,
+        "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F Q F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
     test::expectInputError([&] { readPcd(type); }, type, 35, "unknown TYPE");
 
     const fs::path size = dir / "size.pcd";
-    test::spit(size, "VERSION .7\nFIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+    test::spit(
+        size,
+        "VERSION .7\nFIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
     test::expectInputError([&] { readPcd(size); }, size, std::nullopt, "SIZE 3");
 
     const fs::path f2 = dir / "f2.pcd";  // TYPE F with SIZE 2 does not exist
-    test::spit(f2, "VERSION .7\nFIELDS x y z\nSIZE 4 4 2\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA binary\n123456789012");
+    test::spit(f2,
+               "VERSION .7\nFIELDS x y z\nSIZE 4 4 2\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA "
+               "binary\n123456789012");
     test::expectInputError([&] { readPcd(f2); }, f2, std::nullopt, "does not define");
 
     const fs::path noxyz = dir / "noxyz.pcd";
-    test::spit(noxyz, "VERSION .7\nFIELDS x y intensity\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+    test::spit(noxyz,
+               "VERSION .7\nFIELDS x y intensity\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA "
+               "ascii\n1 2 3\n");
     test::expectInputError([&] { readPcd(noxyz); }, noxyz, std::nullopt, "\"z\"");
 
     const fs::path nodata = dir / "nodata.pcd";

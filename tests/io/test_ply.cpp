@@ -51,10 +51,11 @@ class TestPly : public QObject {
   void bunnyScans_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<int>("documented");  // vertex counts stated in PROVENANCE.txt
-    const std::pair<const char*, int> files[] = {{"bun000.ply", 40256}, {"bun045.ply", 40097}, {"bun090.ply", 30379},
-                                                 {"bun180.ply", 40251}, {"bun270.ply", 31701}, {"bun315.ply", 35336},
-                                                 {"chin.ply", 37738},   {"ear_back.ply", 32193}, {"top2.ply", 38298},
-                                                 {"top3.ply", 36023}};
+    const std::pair<const char*, int> files[] = {{"bun000.ply", 40256}, {"bun045.ply", 40097},
+                                                 {"bun090.ply", 30379}, {"bun180.ply", 40251},
+                                                 {"bun270.ply", 31701}, {"bun315.ply", 35336},
+                                                 {"chin.ply", 37738},   {"ear_back.ply", 32193},
+                                                 {"top2.ply", 38298},   {"top3.ply", 36023}};
     for (const auto& [f, n] : files) QTest::newRow(f) << QString(f) << n;
   }
 
@@ -102,8 +103,10 @@ class TestPly : public QObject {
     WL_REQUIRE_DATA(rel);
     const fs::path file = test::dataDir() / rel;
     const std::string text = test::slurp(file);
-    QCOMPARE(test::headerNumber(text, "element vertex").value_or(0), static_cast<std::uint64_t>(vertices));
-    QCOMPARE(test::headerNumber(text, "element face").value_or(0), static_cast<std::uint64_t>(faces));
+    QCOMPARE(test::headerNumber(text, "element vertex").value_or(0),
+             static_cast<std::uint64_t>(vertices));
+    QCOMPARE(test::headerNumber(text, "element face").value_or(0),
+             static_cast<std::uint64_t>(faces));
     const TriangleMesh m = readPlyMesh(file);
     QCOMPARE(static_cast<int>(m.vertexCount()), vertices);
     QCOMPARE(static_cast<int>(m.faceCount()), faces);  // all triangles
@@ -194,18 +197,20 @@ class TestPly : public QObject {
   void anyLayoutBothEndians() {
     const auto dir = test::scratchDir("ply_layout");
     for (bool big : {false, true}) {
-      std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
-                      " 1.0\ncomment odd layout\nelement vertex 4\nproperty uchar scalar_intensity\n"
-                      "property double z\nproperty list uchar short junk\nproperty short y\nproperty float x\n"
-                      "element face 1\nproperty uchar submerged\nproperty list uint int vertex_indices\n"
-                      "element extra 2\nproperty int value\nend_header\n";
+      std::string s =
+          std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+          " 1.0\ncomment odd layout\nelement vertex 4\nproperty uchar scalar_intensity\n"
+          "property double z\nproperty list uchar short junk\nproperty short y\nproperty float x\n"
+          "element face 1\nproperty uchar submerged\nproperty list uint int vertex_indices\n"
+          "element extra 2\nproperty int value\nend_header\n";
       for (int i = 0; i < 4; ++i) {
         auto put8 = [&](std::uint8_t v) { s += static_cast<char>(v); };
         put8(static_cast<std::uint8_t>(10 * i));
         big ? putBE<double>(s, 0.5 * i) : putLE<double>(s, 0.5 * i);
         put8(2);
         for (int k = 0; k < 2; ++k) big ? putBE<std::int16_t>(s, 7) : putLE<std::int16_t>(s, 7);
-        big ? putBE<std::int16_t>(s, static_cast<std::int16_t>(-i)) : putLE<std::int16_t>(s, static_cast<std::int16_t>(-i));
+        big ? putBE<std::int16_t>(s, static_cast<std::int16_t>(-i))
+            : putLE<std::int16_t>(s, static_cast<std::int16_t>(-i));
         big ? putBE<float>(s, 1.25f * i) : putLE<float>(s, 1.25f * i);
       }
       s += static_cast<char>(1);
@@ -216,7 +221,8 @@ class TestPly : public QObject {
       test::spit(f, s);
       ReadStats stats;
       const PointCloud c = readPlyCloud(f, stats);
-      QCOMPARE(stats.format, std::string(big ? "ply binary_big_endian" : "ply binary_little_endian"));
+      QCOMPARE(stats.format,
+               std::string(big ? "ply binary_big_endian" : "ply binary_little_endian"));
       QCOMPARE(c.size(), std::size_t{4});
       for (int i = 0; i < 4; ++i) {
         QCOMPARE(c.points[static_cast<std::size_t>(i)], Eigen::Vector3f(1.25f * i, -i, 0.5f * i));
@@ -232,8 +238,9 @@ class TestPly : public QObject {
 
   void nonFiniteVertices() {
     const auto dir = test::scratchDir("ply_nan");
-    const std::string hdr = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                            "property float z\nend_header\n";
+    const std::string hdr =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n";
     test::spit(dir / "a.ply", hdr + "1 2 3\nnan 1 1\n1 -inf 1\n4 5 6\n");
     PointCloud c;
     c.points = {{1, 2, 3}, {std::numeric_limits<float>::quiet_NaN(), 0, 0}, {4, 5, 6}};
@@ -247,7 +254,8 @@ class TestPly : public QObject {
     QCOMPARE(b.size(), std::size_t{2});
     QCOMPARE(sb.dropped_non_finite, std::uint64_t{1});
     QCOMPARE(b.intensity[1], 3.0f);  // channels stay aligned with their points
-    test::expectInputError([&] { readPlyMesh(dir / "a.ply"); }, dir / "a.ply", std::nullopt, "non-finite");
+    test::expectInputError([&] { readPlyMesh(dir / "a.ply"); }, dir / "a.ply", std::nullopt,
+                           "non-finite");
   }
 
   void badInput() {
@@ -260,12 +268,15 @@ class TestPly : public QObject {
 
     const fs::path trunc = dir / "trunc.ply";
     test::spit(trunc, good.substr(0, data_at + 40 * 12 + 5));
-    const std::string tmsg = test::expectInputError([&] { readPlyCloud(trunc); }, trunc, std::nullopt, "truncated");
+    const std::string tmsg =
+        test::expectInputError([&] { readPlyCloud(trunc); }, trunc, std::nullopt, "truncated");
     QVERIFY(tmsg.find("record 40") != std::string::npos);
 
     const fs::path atrunc = dir / "atrunc.ply";
-    test::spit(atrunc, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "end_header\n1 2 3\n4 5 6\n");
+    test::spit(atrunc,
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+               "y\nproperty float z\n"
+               "end_header\n1 2 3\n4 5 6\n");
     test::expectInputError([&] { readPlyCloud(atrunc); }, atrunc, std::nullopt, "vertex 3");
 
     const fs::path empty = dir / "empty.ply";
@@ -281,27 +292,37 @@ class TestPly : public QObject {
     test::expectInputError([&] { readPlyCloud(noend); }, noend, std::nullopt, "end_header");
 
     const fs::path type = dir / "type.ply";
-    test::spit(type, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float128 x\nend_header\n1\n");
+    test::spit(type,
+               "ply\nformat ascii 1.0\nelement vertex 1\nproperty float128 x\nend_header\n1\n");
     test::expectInputError([&] { readPlyCloud(type); }, type, 38, "unknown property type");
 
     const fs::path noz = dir / "noz.ply";
-    test::spit(noz, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n");
+    test::spit(noz,
+               "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+               "y\nend_header\n1 2\n");
     test::expectInputError([&] { readPlyCloud(noz); }, noz, std::nullopt, "x, y or z");
 
     const fs::path badnum = dir / "badnum.ply";
-    const std::string h3 = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                           "property float z\nend_header\n";
+    const std::string h3 =
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n";
     test::spit(badnum, h3 + "1 2 3\n4 five 6\n");
-    test::expectInputError([&] { readPlyCloud(badnum); }, badnum, h3.size() + 8, "expected a number");
+    test::expectInputError([&] { readPlyCloud(badnum); }, badnum, h3.size() + 8,
+                           "expected a number");
 
     const fs::path index = dir / "index.ply";
-    test::spit(index, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+    test::spit(index,
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+               "y\nproperty float z\n"
+               "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 "
+               "0\n0 1 0\n3 0 1 7\n");
     test::expectInputError([&] { readPlyMesh(index); }, index, std::nullopt, "out of range");
 
     const fs::path list = dir / "list.ply";  // absurd list length in a binary face
-    std::string l = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+    std::string l =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float "
+        "y\n"
+        "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
     putLE<std::int32_t>(l, 2000000000);
     test::spit(list, l);
     test::expectInputError([&] { readPlyMesh(list); }, list, std::nullopt, "invalid length");
@@ -318,7 +339,8 @@ class TestPly : public QObject {
       const std::string g = test::slurp(dir / "g.ply");
       for (int k = 0; k < 300; ++k) {
         std::string b = g;
-        for (int j = 0; j < 1 + static_cast<int>(rng() % 8); ++j) b[rng() % b.size()] = static_cast<char>(rng());
+        for (int j = 0; j < 1 + static_cast<int>(rng() % 8); ++j)
+          b[rng() % b.size()] = static_cast<char>(rng());
         if (k % 3 == 0) b.resize(rng() % b.size());
         test::spit(dir / "f.ply", b);
         try {

@@ -30,7 +30,8 @@ class TestScanSequence : public QObject {
   void folderNaturalOrderAndRate() {
     const auto dir = test::scratchDir("seq_rate");
     for (int i : {10, 2, 1, 0})  // "scan10" after "scan2"
-      writePcd(dir / ("scan" + std::to_string(i) + ".pcd"), smallCloud(i + 1, static_cast<float>(i)));
+      writePcd(dir / ("scan" + std::to_string(i) + ".pcd"),
+               smallCloud(i + 1, static_cast<float>(i)));
     test::spit(dir / "README.txt", "not a scan");  // other files are ignored
     const auto seq = ScanSequence::open(dir);
     QCOMPARE(seq.size(), std::size_t{4});
@@ -38,7 +39,7 @@ class TestScanSequence : public QObject {
     QCOMPARE(seq.file(3).filename().string(), std::string("scan10.pcd"));
     QVERIFY(seq.file(0).is_absolute());
     QVERIFY(seq.timeSource() == ScanSequence::TimeSource::Rate);  // small numbers are indices
-    QCOMPARE(seq.timestamp(3), 0.3);                               // index / 10 Hz
+    QCOMPARE(seq.timestamp(3), 0.3);                              // index / 10 Hz
     const PointCloud c = seq.load(3);
     QCOMPARE(c.size(), std::size_t{11});
     QCOMPARE(c.timestamp_s, 0.3);
@@ -47,7 +48,8 @@ class TestScanSequence : public QObject {
 
   void sideFileTimestamps() {
     const auto dir = test::scratchDir("seq_side");
-    for (int i = 0; i < 3; ++i) writeKittiBin(dir / ("00000" + std::to_string(i) + ".bin"), smallCloud(3, 0));
+    for (int i = 0; i < 3; ++i)
+      writeKittiBin(dir / ("00000" + std::to_string(i) + ".bin"), smallCloud(3, 0));
     test::spit(dir / "timestamps.txt", "# seconds\n12.5\n12.6\n12.75\n");
     const auto seq = ScanSequence::open(dir);
     QVERIFY(seq.timeSource() == ScanSequence::TimeSource::SideFile);
@@ -57,7 +59,8 @@ class TestScanSequence : public QObject {
     test::expectInputError([&] { ScanSequence::open(dir); }, dir / "timestamps.txt", std::nullopt,
                            "3 scan files", false);
     test::spit(dir / "timestamps.txt", "1\n3\n2\n");
-    test::expectInputError([&] { ScanSequence::open(dir); }, dir / "timestamps.txt", 4, "increasing");
+    test::expectInputError([&] { ScanSequence::open(dir); }, dir / "timestamps.txt", 4,
+                           "increasing");
   }
 
   void fileNameTimestamps() {
@@ -113,18 +116,21 @@ class TestScanSequence : public QObject {
     writePcd(dir / "a.pcd", smallCloud(2, 0));
     writePcd(dir / "b.pcd", smallCloud(2, 0));
     writePlyCloud(dir / "c.ply", smallCloud(2, 0));
-    const std::string msg = test::expectInputError([&] { ScanSequence::open(dir); }, dir, std::nullopt, "mixed", false);
+    const std::string msg =
+        test::expectInputError([&] { ScanSequence::open(dir); }, dir, std::nullopt, "mixed", false);
     QVERIFY(msg.find("2 pcd") != std::string::npos);
     QVERIFY(msg.find("1 ply") != std::string::npos);
   }
 
   void emptyAndMissing() {
     const auto dir = test::scratchDir("seq_empty");
-    test::expectInputError([&] { ScanSequence::open(dir); }, dir, std::nullopt, "no scan files", false);
-    test::expectInputError([&] { ScanSequence::open(dir / "nope"); }, dir / "nope", std::nullopt, "no such", false);
-    test::spit(dir / "x.txt", "hello");
-    test::expectInputError([&] { ScanSequence::open(dir / "x.txt"); }, dir / "x.txt", std::nullopt, "not a scan",
+    test::expectInputError([&] { ScanSequence::open(dir); }, dir, std::nullopt, "no scan files",
                            false);
+    test::expectInputError([&] { ScanSequence::open(dir / "nope"); }, dir / "nope", std::nullopt,
+                           "no such", false);
+    test::spit(dir / "x.txt", "hello");
+    test::expectInputError([&] { ScanSequence::open(dir / "x.txt"); }, dir / "x.txt", std::nullopt,
+                           "not a scan", false);
   }
 
   // 1,000 scans: open() lists them without reading point data. Proof without timing:
@@ -133,7 +139,8 @@ class TestScanSequence : public QObject {
   void thousandScansStream() {
     const auto dir = test::scratchDir("seq_1000");
     const std::string header =
-        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA binary\n";
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT "
+        "1\nPOINTS 100\nDATA binary\n";
     for (int i = 0; i < 1000; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "%06d.pcd", i);

@@ -5,10 +5,10 @@
 // seen from a sensor moving along a curved path with roll/pitch waves, 2 cm range noise.
 // No occlusion is modelled: every surface point within range is returned.
 #include <Eigen/Geometry>
-#include <cmath>
-#include <filesystem>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <vector>
@@ -33,9 +33,9 @@ struct SyntheticScene {
 
   static SyntheticScene quay() {
     SyntheticScene s;
-    s.boxes.push_back({{-20, -12, -0.4f}, {60, 12, -0.3f}});    // ground slab
-    s.boxes.push_back({{-20, 10, -0.3f}, {60, 11, 3.0f}});      // long wall
-    s.boxes.push_back({{5, -8, -0.3f}, {8, -5, 2.0f}});         // crates
+    s.boxes.push_back({{-20, -12, -0.4f}, {60, 12, -0.3f}});  // ground slab
+    s.boxes.push_back({{-20, 10, -0.3f}, {60, 11, 3.0f}});    // long wall
+    s.boxes.push_back({{5, -8, -0.3f}, {8, -5, 2.0f}});       // crates
     s.boxes.push_back({{20, -9, -0.3f}, {22, -3, 1.2f}});
     s.boxes.push_back({{35, -7, -0.3f}, {39, -4, 3.5f}});
     s.boxes.push_back({{-8, 2, -0.3f}, {-5, 6, 1.5f}});
@@ -83,13 +83,15 @@ struct SyntheticScene {
 // and pitching the sensor by up to 4 degrees, 0.2 m heave.
 inline Pose truePose(double t) {
   const double x = 1.2 * t, y = 2.0 * std::sin(0.08 * t), z = 1.0 + 0.2 * std::sin(1.3 * t);
-  const double yaw = 10.0 * std::sin(0.05 * t), roll = 4.0 * std::sin(0.9 * t), pitch = 3.0 * std::sin(1.1 * t + 1);
+  const double yaw = 10.0 * std::sin(0.05 * t), roll = 4.0 * std::sin(0.9 * t),
+               pitch = 3.0 * std::sin(1.1 * t + 1);
   return poseFromXyzRpyDeg({x, y, z}, {roll, pitch, yaw});
 }
 
 // One scan at t: scene points within range, in the sensor frame, with range noise.
 inline PointCloud syntheticScan(const SyntheticScene& scene, double t, unsigned seed,
-                                float per_m2 = 60.0f, float range_m = 30.0f, float noise_m = 0.02f) {
+                                float per_m2 = 60.0f, float range_m = 30.0f,
+                                float noise_m = 0.02f) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> noise(0, noise_m);
   const Pose to_sensor = truePose(t).inverse();

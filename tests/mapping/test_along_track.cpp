@@ -7,7 +7,6 @@
 // Both halves are checked, so the test cannot pass by accident if the simulated scene
 // stops producing the false minima.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <cmath>
 
@@ -34,7 +33,8 @@ double maxAlongTrackError(const Trajectory& result, const Trajectory& truth) {
   const Pose align = interpolate(truth, result.front().t) * result.front().pose.inverse();
   double worst = 0;
   for (const StampedPose& p : result) {
-    const Eigen::Vector3d e = (align * p.pose).translation() - interpolate(truth, p.t).translation();
+    const Eigen::Vector3d e =
+        (align * p.pose).translation() - interpolate(truth, p.t).translation();
     worst = std::max(worst, std::abs(e.x()));
   }
   return worst;
@@ -50,8 +50,10 @@ Outcome registerAndMeasure(double hypothesis_m, bool adaptive_tracking) {
   RegistrationParams p = registrationParamsFrom(ParameterSet());
   p.fine.hypothesis_m = hypothesis_m;
   p.tracking.adaptive = adaptive_tracking;
-  const SequenceRegistration r = registerSequence(ScanSequence::open(g_mission), p, Progress::null());
-  return {r.trajectory.size(), maxAlongTrackError(r.trajectory, readTum(g_mission / "truth" / "trajectory.tum"))};
+  const SequenceRegistration r =
+      registerSequence(ScanSequence::open(g_mission), p, Progress::null());
+  return {r.trajectory.size(),
+          maxAlongTrackError(r.trajectory, readTum(g_mission / "truth" / "trajectory.tum"))};
 }
 
 }  // namespace
@@ -80,16 +82,20 @@ class TestAlongTrack : public QObject {
     // docs/registration.md). Every scan of the grid must be registered, or the error
     // would measure a lost track instead.
     const Outcome o = registerAndMeasure(0.0, false);
-    qInfo("max along-track error without hypotheses: %.3f m over %zu poses", o.max_along_track_m, o.poses);
-    QVERIFY2(o.poses >= 75, "the grid's scans (70 s at dt = 1 s, plus the 1 s bootstrap) were not all registered");
-    QVERIFY2(o.max_along_track_m > 0.3, "the premise of this test: the jetty's false minima ~0.4 m along the track");
+    qInfo("max along-track error without hypotheses: %.3f m over %zu poses", o.max_along_track_m,
+          o.poses);
+    QVERIFY2(o.poses >= 75,
+             "the grid's scans (70 s at dt = 1 s, plus the 1 s bootstrap) were not all registered");
+    QVERIFY2(o.max_along_track_m > 0.3,
+             "the premise of this test: the jetty's false minima ~0.4 m along the track");
   }
 
   void hypothesesKeepTheAlongTrackErrorSmall() {
     // Measured 0.13 m. The bound 0.25 m: the run's drift reaches 0.1 m at the seaward end
     // (in the false minima's direction), and a scan left in one sits 0.40-0.47 m off.
     const Outcome o = registerAndMeasure(0.4, false);
-    qInfo("max along-track error with hypotheses: %.3f m over %zu poses", o.max_along_track_m, o.poses);
+    qInfo("max along-track error with hypotheses: %.3f m over %zu poses", o.max_along_track_m,
+          o.poses);
     QVERIFY(o.poses >= 75);
     QVERIFY2(o.max_along_track_m < 0.25, "a scan stayed in a false minimum along the track");
   }
@@ -102,7 +108,8 @@ class TestAlongTrack : public QObject {
     // off with the recent scans' overlap and residual). Measured 0.175 m (one scan at
     // the seaward end, 50 s).
     const Outcome o = registerAndMeasure(0.4, true);
-    qInfo("max along-track error at the defaults: %.3f m over %zu poses", o.max_along_track_m, o.poses);
+    qInfo("max along-track error at the defaults: %.3f m over %zu poses", o.max_along_track_m,
+          o.poses);
     QVERIFY(o.poses >= 75);
     QVERIFY2(o.max_along_track_m < 0.25, "a scan stayed in a false minimum along the track");
   }

@@ -2,7 +2,6 @@
 // registrations with their reasons, selects one scan every dt, and Algorithm 2's dense
 // cloud streams to a PLY that re-reads with the expected count.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <random>
 
@@ -93,7 +92,8 @@ class TestMapping : public QObject {
       const double clean_residual = clean[2];  // the median the rule compares with
       for (int k = 0; k < 6; ++k, ++i) {
         const ScanRecord r = reg.add(noisy(0.5 * i, 100 + i), i);
-        qInfo("ratio %.1f scan %zu: residual %.3f (clean median %.3f) goodness %.2f %s", ratio, i, r.residual_m, clean_residual, r.goodness, scanStatusName(r.status));
+        qInfo("ratio %.1f scan %zu: residual %.3f (clean median %.3f) goodness %.2f %s", ratio, i,
+              r.residual_m, clean_residual, r.goodness, scanStatusName(r.status));
         QVERIFY2(r.registered && r.residual_m > 2.5 * clean_residual,
                  "premise: the noisy scan registers with a much larger residual");
         const bool expect_rejected = ratio > 0 && k < 5;
@@ -227,7 +227,8 @@ class TestMapping : public QObject {
     std::size_t expected = 0;
     for (std::size_t i : r.used_indices) expected += seq.load(i).size();  // all within 100 m
     const auto file = dir / "dense.ply";
-    const DenseCloudResult d = writeDenseCloud(seq, r.trajectory, r.used_indices, file, 100.0, Progress::null());
+    const DenseCloudResult d =
+        writeDenseCloud(seq, r.trajectory, r.used_indices, file, 100.0, Progress::null());
     QCOMPARE(d.points, std::uint64_t{expected});
     const PointCloud back = readPlyCloud(file);
     QCOMPARE(back.size(), expected);

@@ -8,7 +8,6 @@
 //    run ends with a short tracked share, and `waterline-cli reconstruct` exits 4 with a
 //    warning naming the lost interval.
 #include <QtTest/QtTest>
-
 #include <cmath>
 #include <fstream>
 
@@ -35,7 +34,8 @@ fs::path g_jetty, g_platform;
 // A scan folder of symbolic links to the mission's scans whose time passes keep(t), with
 // their time stamps in timestamps.txt (docs/formats.md).
 template <class Keep>
-fs::path scanFolder(const std::string& name, const std::vector<std::pair<fs::path, Keep>>& sources) {
+fs::path scanFolder(const std::string& name,
+                    const std::vector<std::pair<fs::path, Keep>>& sources) {
   const fs::path dir = test::scratchDir(name);
   std::ofstream stamps(dir / "timestamps.txt");
   int k = 0;
@@ -54,7 +54,8 @@ fs::path scanFolder(const std::string& name, const std::vector<std::pair<fs::pat
 
 double positionError(const Trajectory& result, const Trajectory& truth, double t) {
   const Pose align = interpolate(truth, result.front().t) * result.front().pose.inverse();
-  return ((align * interpolate(result, t)).translation() - interpolate(truth, t).translation()).norm();
+  return ((align * interpolate(result, t)).translation() - interpolate(truth, t).translation())
+      .norm();
 }
 
 }  // namespace
@@ -97,19 +98,20 @@ class TestTracking : public QObject {
     // The region the vehicle can have reached in the 3 s since the last pose, as
     // registerSequence's relocalisation gives it (3 m/s; 45 deg/s plus 30 deg of waves).
     const Pose last = reg.trajectory().back().pose;
-    const GlobalAlignmentResult g = alignGlobally(scan.sampled, reg.coarseMap().pointCloud(), last.translation(),
-                                                  GlobalAlignmentParams{},
-                                                  PlausibleRegion{last.translation(), 9.3, last.linear(), 165.0});
+    const GlobalAlignmentResult g = alignGlobally(
+        scan.sampled, reg.coarseMap().pointCloud(), last.translation(), GlobalAlignmentParams{},
+        PlausibleRegion{last.translation(), 9.3, last.linear(), 165.0});
     QVERIFY2(g.found, "no consensus found");
-    const Pose align = interpolate(truth, seq.timestamp(0)) * reg.trajectory().front().pose.inverse();
+    const Pose align =
+        interpolate(truth, seq.timestamp(0)) * reg.trajectory().front().pose.inverse();
     const Pose T_true = interpolate(truth, seq.timestamp(80));
     const Pose e_candidate = T_true.inverse() * align * g.transform;
     const ScanRecord r = reg.addFrom(scan, g.transform, ScanRole::Track);
     QVERIFY2(hasPose(r.status), qPrintable(QString::fromStdString(toJson(r).dump())));
     const Pose e = T_true.inverse() * align * reg.trajectory().back().pose;
     qInfo("candidate %.2f m %.2f deg off (inliers %.2f); registered %.3f m %.2f deg off",
-          e_candidate.translation().norm(), rotationAngleDeg(e_candidate.linear()), g.inlier_fraction,
-          e.translation().norm(), rotationAngleDeg(e.linear()));
+          e_candidate.translation().norm(), rotationAngleDeg(e_candidate.linear()),
+          g.inlier_fraction, e.translation().norm(), rotationAngleDeg(e.linear()));
     // The candidate is a rough one: among candidates of nearly the best inlier share,
     // global alignment takes the least turn from the last pose, and which one that is
     // depends on the sample consensus's draws, which follow the last bits of the FPFH
@@ -132,11 +134,12 @@ class TestTracking : public QObject {
     const ScanSequence seq = ScanSequence::open(folder);
     const SequenceRegistration r = registerSequence(seq, p, Progress::null());
     const Trajectory truth = readTum(g_jetty / "truth" / "trajectory.tum");
-    const TrackSummary s = summariseTrack(r.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), p.dt_s,
-                                          scanPeriod(seq), r.recovery, p.tracking.min_tracked_pct);
-    qInfo("tracked %.1f %%, %zu lost, relocalisations %d; error at 30 s %.3f m, at 39 s %.3f m", s.tracked_pct,
-          s.lost_intervals.size(), s.recovery.relocalisations, positionError(r.trajectory, truth, 30.0),
-          positionError(r.trajectory, truth, 39.0));
+    const TrackSummary s =
+        summariseTrack(r.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), p.dt_s,
+                       scanPeriod(seq), r.recovery, p.tracking.min_tracked_pct);
+    qInfo("tracked %.1f %%, %zu lost, relocalisations %d; error at 30 s %.3f m, at 39 s %.3f m",
+          s.tracked_pct, s.lost_intervals.size(), s.recovery.relocalisations,
+          positionError(r.trajectory, truth, 30.0), positionError(r.trajectory, truth, 39.0));
     // The gap is 6 s of 40: the rest is tracked.
     QCOMPARE(s.lost_intervals.size(), std::size_t{1});
     // Lost: from half a map period after the last pose before the gap to half a period
@@ -157,7 +160,8 @@ class TestTracking : public QObject {
     ParameterSet ps;
     ps.set("dt_s", 3.0);
     const RegistrationParams p = registrationParamsFrom(ps);
-    const SequenceRegistration r = registerSequence(ScanSequence::open(g_jetty), p, Progress::null());
+    const SequenceRegistration r =
+        registerSequence(ScanSequence::open(g_jetty), p, Progress::null());
     const Trajectory truth = readTum(g_jetty / "truth" / "trajectory.tum");
     double max_gap = 0;
     for (std::size_t k = 1; k < r.trajectory.size(); ++k)
@@ -165,8 +169,8 @@ class TestTracking : public QObject {
     std::size_t map_scans = 0;
     for (const auto& rec : r.scans) map_scans += rec.status == ScanStatus::Used;
     const double err = positionError(r.trajectory, truth, 35.0);
-    qInfo("dt 3 s: %zu poses, %zu map scans, largest gap %.2f s, error at 35 s %.3f m", r.trajectory.size(),
-          map_scans, max_gap, err);
+    qInfo("dt 3 s: %zu poses, %zu map scans, largest gap %.2f s, error at 35 s %.3f m",
+          r.trajectory.size(), map_scans, max_gap, err);
     QVERIFY2(max_gap < 1.63 + 0.15, "a gap beyond the coarse reach (plus one scan period)");
     // 40 s at dt 3 after the 1 s bootstrap: ~13 grid scans and the bootstrap's 10.
     QVERIFY(map_scans >= 20 && map_scans <= 30);
@@ -177,7 +181,8 @@ class TestTracking : public QObject {
     // 0-20 s of the jetty, then 20 s of a floating platform: nothing of the map is seen
     // again, so neither tracking nor relocalisation nor a segment can rejoin it.
     const fs::path folder = scanFolder<std::function<bool(double)>>(
-        "tracking_changed", {{g_jetty, [](double t) { return t < 20.0; }}, {g_platform, [](double) { return true; }}});
+        "tracking_changed",
+        {{g_jetty, [](double t) { return t < 20.0; }}, {g_platform, [](double) { return true; }}});
     // The platform's scans restart at t = 0: shift them after the jetty's.
     {
       std::ifstream in(folder / "timestamps.txt");
@@ -187,9 +192,10 @@ class TestTracking : public QObject {
       for (std::size_t i = 0; i < t.size(); ++i) out << (i < 200 ? t[i] : 20.0 + t[i]) << "\n";
     }
     const fs::path out = test::scratchDir("tracking_changed_out");
-    const test::CliRun cli = test::runCli({"reconstruct", QString::fromStdString(folder.string()), "--out",
-                                           QString::fromStdString(out.string()), "--mode", "online"},
-                                          600000);
+    const test::CliRun cli =
+        test::runCli({"reconstruct", QString::fromStdString(folder.string()), "--out",
+                      QString::fromStdString(out.string()), "--mode", "online"},
+                     600000);
     const QString err = cli.err;
     qInfo("%s", qPrintable(err.trimmed()));
     QCOMPARE(cli.code, 4);

@@ -29,14 +29,14 @@ struct SyntheticScanSet {
 
 struct SyntheticScanOptions {
   int scans = 6;
-  int channels = 32;              // elevation rows from -25 to +15 degrees
-  int azimuth_steps = 900;        // columns per revolution
-  double path_start_x_m = -4.0;   // the sensor moves along y = -7 m at z = 0.8 m
+  int channels = 32;             // elevation rows from -25 to +15 degrees
+  int azimuth_steps = 900;       // columns per revolution
+  double path_start_x_m = -4.0;  // the sensor moves along y = -7 m at z = 0.8 m
   double path_end_x_m = 30.0;
   double noise_m = 0.01;
   std::uint64_t seed = 1;
-  double wall_x_m = 45.0;         // quay wall far behind the jetty (max-range tests)
-  double max_return_m = 60.0;     // the scanner's own range: farther surfaces give nothing
+  double wall_x_m = 45.0;      // quay wall far behind the jetty (max-range tests)
+  double max_return_m = 60.0;  // the scanner's own range: farther surfaces give nothing
 };
 
 namespace synthetic_detail {
@@ -49,8 +49,12 @@ inline std::uint64_t mix(std::uint64_t x) {
 }
 inline double uniform(std::uint64_t h) { return double(h >> 11) * 0x1.0p-53; }
 
-struct Box { Eigen::Vector3d lo, hi; };
-struct Cylinder { double x, y, r, z0, z1; };
+struct Box {
+  Eigen::Vector3d lo, hi;
+};
+struct Cylinder {
+  double x, y, r, z0, z1;
+};
 
 inline double hitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Box& b) {
   double t0 = 0, t1 = std::numeric_limits<double>::infinity();
@@ -86,8 +90,8 @@ inline double hitCylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, co
 inline SyntheticScanSet makeSyntheticScans(const SyntheticScanOptions& opt) {
   using namespace synthetic_detail;
   std::vector<Box> boxes = {
-      {{0, -2, 1.0}, {30, 2, 1.3}},            // deck
-      {{12, -1.0, 1.3}, {14, 1.0, 3.0}},       // a hut on the deck
+      {{0, -2, 1.0}, {30, 2, 1.3}},                          // deck
+      {{12, -1.0, 1.3}, {14, 1.0, 3.0}},                     // a hut on the deck
       {{opt.wall_x_m, -30, -3}, {opt.wall_x_m + 1, 30, 6}},  // quay wall
   };
   std::vector<Cylinder> pillars;
@@ -109,11 +113,13 @@ inline SyntheticScanSet makeSyntheticScans(const SyntheticScanOptions& opt) {
   }
   tbb::parallel_for(std::size_t{0}, pts.size(), [&](std::size_t i) {
     const std::size_t s = i / per_scan, j = i % per_scan;
-    const int ch = int(j / std::size_t(opt.azimuth_steps)), az = int(j % std::size_t(opt.azimuth_steps));
+    const int ch = int(j / std::size_t(opt.azimuth_steps)),
+              az = int(j % std::size_t(opt.azimuth_steps));
     const std::uint64_t h = mix(opt.seed * 0x100000001B3ull + i);
     const double el = (-25.0 + 40.0 * ch / std::max(1, opt.channels - 1)) * M_PI / 180.0;
     const double yaw = (2 * M_PI * (az + 0.3 * uniform(h))) / opt.azimuth_steps + 0.01 * double(s);
-    const Eigen::Vector3d d(std::cos(el) * std::cos(yaw), std::cos(el) * std::sin(yaw), std::sin(el));
+    const Eigen::Vector3d d(std::cos(el) * std::cos(yaw), std::cos(el) * std::sin(yaw),
+                            std::sin(el));
     const Eigen::Vector3d& o = origins[s];
     double best = std::numeric_limits<double>::infinity();
     for (const Box& b : boxes)

@@ -3,7 +3,6 @@
 #include <octomap/OcTree.h>
 
 #include <QtTest/QtTest>
-
 #include <map>
 #include <tuple>
 
@@ -87,7 +86,8 @@ class TestGridUnion : public QObject {
         continue;
       }
       ++both;
-      const float v = UnionRule(rule) == UnionRule::SumLogOdds ? it->second + l : std::max(it->second, l);
+      const float v =
+          UnionRule(rule) == UnionRule::SumLogOdds ? it->second + l : std::max(it->second, l);
       it->second = std::clamp(v, lo, hi);
     }
     qInfo("voxels: a %zu, b %zu, both %zu, union %zu", va.size(), vb.size(), both, vu.size());

@@ -8,7 +8,6 @@
 #include <octomap/OcTree.h>
 
 #include <QtTest/QtTest>
-
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -82,13 +81,13 @@ PlyVertices readFloatPly(const std::filesystem::path& file) {
   return v;
 }
 
-
 // n voxels on a 10-wide grid with probabilities rising from 0.5 to 0.97.
 wl::OccupiedVoxels someVoxels(std::size_t n) {
   wl::OccupiedVoxels v;
   v.voxel_size_m = 0.1;
   for (std::size_t i = 0; i < n; ++i) {
-    v.centres.points.emplace_back(0.1f * static_cast<float>(i % 10), 0.1f * static_cast<float>(i / 10), 0.05f);
+    v.centres.points.emplace_back(0.1f * static_cast<float>(i % 10),
+                                  0.1f * static_cast<float>(i / 10), 0.05f);
     v.probability.push_back(0.5f + 0.47f * static_cast<float>(i) / static_cast<float>(n));
   }
   return v;
@@ -168,8 +167,8 @@ class TestOccupancyExport : public QObject {
     for (std::size_t i = 0; i < back.rows.size(); ++i) {
       QCOMPARE(back.rows[i][0], v.centres.points[i].x());
       QCOMPARE(back.rows[i][3], v.probability[i]);
-      const octomap::OcTreeNode* n = tree->search(double(back.rows[i][0]), double(back.rows[i][1]),
-                                                  double(back.rows[i][2]));
+      const octomap::OcTreeNode* n =
+          tree->search(double(back.rows[i][0]), double(back.rows[i][1]), double(back.rows[i][2]));
       QVERIFY(n != nullptr && tree->isNodeOccupied(n));
     }
   }

@@ -6,7 +6,6 @@
 #include <octomap/OcTree.h>
 
 #include <QtTest/QtTest>
-
 #include <atomic>
 
 #include "core/common/error.hpp"
@@ -33,7 +32,7 @@ void requireIdentical(const octomap::OcTree& ours, const octomap::OcTree& ref, c
   QVERIFY(d.max_log_odds_diff <= kLogOddsTolerance);
   QCOMPARE(ours.size(), ref.size());
   QCOMPARE(ours.size(), ours.calcNumNodes());  // our node counter is right
-  QVERIFY(ours == ref);  // OctoMap's own structural + value equality
+  QVERIFY(ours == ref);                        // OctoMap's own structural + value equality
 }
 
 // A real cloud cut into three "scans" seen from three made-up origins around it.
@@ -154,7 +153,8 @@ class TestOccupancyFusion : public QObject {
       octomap::Pointcloud cloud;
       for (const auto& q : scan.points) cloud.push_back(q.x(), q.y(), q.z());
       const Eigen::Vector3f o = s.origin_m.cast<float>();
-      ref->insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), p.max_range_m, false, false);
+      ref->insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), p.max_range_m, false,
+                            false);
       requireIdentical(fusion.tree(), *ref, "incremental");
     }
     QCOMPARE(fusion.stats().scans, std::uint64_t(3));
@@ -164,9 +164,9 @@ class TestOccupancyFusion : public QObject {
     // Points in the origin's own voxel (empty ray), duplicates, points beyond the 16-bit
     // key range (skipped by both), an origin on a voxel border.
     PointCloud c;
-    c.points = {{0.01f, 0.01f, 0.01f}, {0.01f, 0.01f, 0.01f}, {3.f, 0.f, 0.f}, {3.f, 0.f, 0.f},
-                {0.f, 3.f, 0.f},       {0.f, 0.f, -3.f},      {1e6f, 0.f, 0.f}, {-2.5f, -2.5f, 2.5f},
-                {0.16f, 0.08f, 0.0f}};
+    c.points = {{0.01f, 0.01f, 0.01f}, {0.01f, 0.01f, 0.01f}, {3.f, 0.f, 0.f},
+                {3.f, 0.f, 0.f},       {0.f, 3.f, 0.f},       {0.f, 0.f, -3.f},
+                {1e6f, 0.f, 0.f},      {-2.5f, -2.5f, 2.5f},  {0.16f, 0.08f, 0.0f}};
     std::vector<ScanSpan> scans = {{0, c.size(), {0.0, 0.0, 0.0}},
                                    {0, c.size(), {0.08, 0.16, -0.24}}};
     OccupancyParams p = octomapDefaults();
@@ -238,8 +238,8 @@ class TestOccupancyFusion : public QObject {
     c.points = {{1, 2, 3}};
     QVERIFY_THROWS_EXCEPTION(UsageError, fuseOccupancy(c, {{0, 2, {0, 0, 0}}}, octomapDefaults()));
     QVERIFY_THROWS_EXCEPTION(
-        UsageError,
-        fuseOccupancy(c, {{0, 1, {std::numeric_limits<double>::infinity(), 0, 0}}}, octomapDefaults()));
+        UsageError, fuseOccupancy(c, {{0, 1, {std::numeric_limits<double>::infinity(), 0, 0}}},
+                                  octomapDefaults()));
   }
 };
 

@@ -4,7 +4,6 @@
 // join, a gap of one voxel does not at reach 1 but does at reach 2), duplicates, and
 // keepLargeComponents dropping exactly the voxels of small components.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <cstdlib>
 #include <random>
@@ -22,7 +21,8 @@ struct V {
 
 std::vector<std::uint64_t> pack(const std::vector<V>& vs) {
   std::vector<std::uint64_t> k;
-  for (const V& v : vs) k.push_back(packVoxel(std::uint16_t(v.x), std::uint16_t(v.y), std::uint16_t(v.z)));
+  for (const V& v : vs)
+    k.push_back(packVoxel(std::uint16_t(v.x), std::uint16_t(v.y), std::uint16_t(v.z)));
   return k;
 }
 
@@ -42,8 +42,8 @@ std::vector<std::size_t> referenceSizes(const std::vector<V>& vs, int reach) {
       stack.pop_back();
       ++size_of_label[std::size_t(l)];
       for (std::size_t b = 0; b < n; ++b)
-        if (label[b] < 0 && std::abs(vs[a].x - vs[b].x) <= reach && std::abs(vs[a].y - vs[b].y) <= reach &&
-            std::abs(vs[a].z - vs[b].z) <= reach) {
+        if (label[b] < 0 && std::abs(vs[a].x - vs[b].x) <= reach &&
+            std::abs(vs[a].y - vs[b].y) <= reach && std::abs(vs[a].z - vs[b].z) <= reach) {
           label[b] = l;
           stack.push_back(b);
         }
@@ -75,7 +75,8 @@ class TestVoxelComponents : public QObject {
     QCOMPARE(d.component_size.size(), std::size_t(1));
     QCOMPARE(d.component_size[0], std::uint32_t(2));
     // Keys at the edge of the 16-bit range do not wrap around.
-    const VoxelComponents e = voxelComponents(pack({{0, 0, 0}, {65535, 0, 0}, {0, 65535, 65535}}), 1);
+    const VoxelComponents e =
+        voxelComponents(pack({{0, 0, 0}, {65535, 0, 0}, {0, 65535, 65535}}), 1);
     QCOMPARE(e.component_size.size(), std::size_t(3));
     bool threw = false;
     try {
@@ -105,11 +106,13 @@ class TestVoxelComponents : public QObject {
     std::size_t total = 0;
     for (std::uint32_t s : c.component_size) total += s;
     QCOMPARE(total, vs.size());
-    for (std::size_t i = 0; i < vs.size(); ++i) QCOMPARE(std::size_t(c.component_size[c.label[i]]), ref[i]);
+    for (std::size_t i = 0; i < vs.size(); ++i)
+      QCOMPARE(std::size_t(c.component_size[c.label[i]]), ref[i]);
     // Same label exactly when the reference puts them together (checked on pairs).
     for (std::size_t i = 0; i + 1 < vs.size(); i += 7)
       for (std::size_t j = i + 1; j < vs.size(); j += 5) {
-        const bool together = std::abs(vs[i].x - vs[j].x) <= reach && std::abs(vs[i].y - vs[j].y) <= reach &&
+        const bool together = std::abs(vs[i].x - vs[j].x) <= reach &&
+                              std::abs(vs[i].y - vs[j].y) <= reach &&
                               std::abs(vs[i].z - vs[j].z) <= reach;
         if (together) QCOMPARE(c.label[i], c.label[j]);
       }

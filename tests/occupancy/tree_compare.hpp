@@ -14,7 +14,7 @@ namespace wl::test {
 struct TreeDiff {
   std::uint64_t leaves_a = 0, leaves_b = 0;
   std::uint64_t missing_in_b = 0, missing_in_a = 0;  // leaf (key, depth) absent or not a leaf
-  double max_log_odds_diff = 0;                       // over leaves present in both
+  double max_log_odds_diff = 0;                      // over leaves present in both
   std::string first_problem;
 };
 

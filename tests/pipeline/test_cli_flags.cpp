@@ -16,7 +16,9 @@ namespace {
 bool hasFlag(const QString& text, const QString& flag) {
   return text.contains(QRegularExpression(QRegularExpression::escape(flag) + "(?![-\\w])"));
 }
-bool hasFlag(const QString& text, const std::string& flag) { return hasFlag(text, QString::fromStdString(flag)); }
+bool hasFlag(const QString& text, const std::string& flag) {
+  return hasFlag(text, QString::fromStdString(flag));
+}
 
 }  // namespace
 
@@ -38,7 +40,8 @@ class TestCliFlags : public QObject {
     const QString dir = QDir::temp().filePath("waterline-test-cli-flags");
     for (const QStringList& flags : {QStringList{"--cell-size", "0.3", "--voxel-m", "0"},
                                      QStringList{"--cell-size-m", "0.3", "--voxel", "0"}}) {
-      const CliRun r = runCli(QStringList{"reconstruct", dir + "/no-input", "--out", dir + "/out"} + flags);
+      const CliRun r =
+          runCli(QStringList{"reconstruct", dir + "/no-input", "--out", dir + "/out"} + flags);
       QCOMPARE(r.code, 2);
       QVERIFY2(r.err.contains("voxel_m") && !r.err.contains("not expected"), qPrintable(r.err));
     }
@@ -47,9 +50,10 @@ class TestCliFlags : public QObject {
   void meshAndSweepFlagsFollowTheKeys() {
     const CliRun mesh = runCli({"mesh", "--help"});
     QCOMPARE(mesh.code, 0);
-    for (const char* f : {"--bpa-radii-m", "--radius", "--poisson-depth", "--depth", "--poisson-point-weight",
-                          "--point-weight", "--poisson-trim-distance-m", "--trim-distance",
-                          "--poisson-trim-quantile", "--trim-quantile", "--normal-neighbours", "--k"})
+    for (const char* f :
+         {"--bpa-radii-m", "--radius", "--poisson-depth", "--depth", "--poisson-point-weight",
+          "--point-weight", "--poisson-trim-distance-m", "--trim-distance",
+          "--poisson-trim-quantile", "--trim-quantile", "--normal-neighbours", "--k"})
       QVERIFY2(hasFlag(mesh.out, QString(f)), f);
     // 0 = automatic, inf = no distance trimming: both pass the flag's check (the missing cloud
     // is then exit 3); a negative distance is a usage error.
@@ -60,7 +64,8 @@ class TestCliFlags : public QObject {
     QCOMPARE(runCli({"mesh", none, "--out", out, "--poisson-trim-distance-m", "-1"}).code, 2);
     const CliRun sweep = runCli({"sweep", "--help"});
     QCOMPARE(sweep.code, 0);
-    for (const char* f : {"--dt-s", "--dt", "--cell-size-m", "--cell-size"}) QVERIFY2(hasFlag(sweep.out, QString(f)), f);
+    for (const char* f : {"--dt-s", "--dt", "--cell-size-m", "--cell-size"})
+      QVERIFY2(hasFlag(sweep.out, QString(f)), f);
   }
 };
 

@@ -9,7 +9,6 @@
 //   stamp: clear InputErrors; through the CLI, exit code 3;
 // - the registration stage's cache key follows the file's content.
 #include <QtTest/QtTest>
-
 #include <fstream>
 #include <sstream>
 
@@ -101,7 +100,8 @@ class TestGivenTrajectory : public QObject {
     const Evaluation ev = evaluateDirectories(out, g_mission, EvaluationParams{}, Progress::null());
     QCOMPARE(ev.trajectory.poses.size(), std::size_t(20));
     // writeTum prints 9 significant digits: <= 1e-7 m on coordinates of tens of metres.
-    QVERIFY2(ev.trajectory.ate.rmse_m < 1e-5, qPrintable(QString::number(ev.trajectory.ate.rmse_m)));
+    QVERIFY2(ev.trajectory.ate.rmse_m < 1e-5,
+             qPrintable(QString::number(ev.trajectory.ate.rmse_m)));
     const SurfaceStats& above = ev.surface.above;
     QVERIFY(above.accuracy_p95_m && above.completeness_pct);
     qInfo("truth poses: mesh accuracy above p95 %.3f m mean %.3f m, completeness %.1f %%",
@@ -119,7 +119,8 @@ class TestGivenTrajectory : public QObject {
     const fs::path cloud_only = test::scratchDir("given_traj_truth_dense");
     fs::copy_file(out / "trajectory.tum", cloud_only / "trajectory.tum");
     fs::create_hard_link(out / "dense.ply", cloud_only / "dense.ply");
-    const Evaluation dense = evaluateDirectories(cloud_only, g_mission, EvaluationParams{}, Progress::null());
+    const Evaluation dense =
+        evaluateDirectories(cloud_only, g_mission, EvaluationParams{}, Progress::null());
     QCOMPARE(QString::fromStdString(dense.mesh_source), QString("dense.ply"));
     const double ceiling = dense.surface.above.completeness_pct.value_or(0);
     qInfo("dense.ply covers %.1f %% of the above-water truth; the mesh %.2f of that", ceiling,
@@ -141,7 +142,8 @@ class TestGivenTrajectory : public QObject {
       if (l.empty() || l[0] == '#' || ((ss >> t) && t <= t_end)) half.push_back(l);
     }
     writeLines(dir / "half.tum", half);
-    const ReconstructResult r = reconstruct(options(dir / "out", dir / "half.tum"), Progress::null());
+    const ReconstructResult r =
+        reconstruct(options(dir / "out", dir / "half.tum"), Progress::null());
     const auto& scans = r.report["scans"];
     const int no_pose = scans["rejected_by_reason"]["no_pose"].get<int>();
     QVERIFY2(no_pose > 0, scans.dump().c_str());
@@ -167,7 +169,8 @@ class TestGivenTrajectory : public QObject {
     bad[2] = bad[2].substr(0, bad[2].rfind(' '));
     writeLines(dir / "short.tum", bad);
     e = inputErrorOf(dir / "short.tum");
-    QVERIFY2(e && e->record() == std::uint64_t(3) && std::string(e->what()).find("line 3") != std::string::npos,
+    QVERIFY2(e && e->record() == std::uint64_t(3) &&
+                 std::string(e->what()).find("line 3") != std::string::npos,
              e ? e->what() : "no error");
     // Every time stamp 1000 s late: nothing matches.
     std::vector<std::string> late;
@@ -182,7 +185,8 @@ class TestGivenTrajectory : public QObject {
     }
     writeLines(dir / "late.tum", late);
     e = inputErrorOf(dir / "late.tum");
-    QVERIFY2(e && std::string(e->what()).find("no pose matches") != std::string::npos, e ? e->what() : "no error");
+    QVERIFY2(e && std::string(e->what()).find("no pose matches") != std::string::npos,
+             e ? e->what() : "no error");
     // Through the CLI: exit code 3 (bad input data).
     QCOMPARE(runCli({"reconstruct", QString::fromStdString(g_mission.string()), "--out",
                      QString::fromStdString((dir / "cli").string()), "--trajectory",
@@ -214,7 +218,8 @@ class TestGivenTrajectory : public QObject {
     moved[5] = l.str();
     writeLines(dir / "t.tum", moved);
     const ReconstructResult c = reconstruct(o, Progress::null());
-    QVERIFY(!stage(c, "registration").cached && !stage(c, "dense").cached && !stage(c, "occupancy").cached);
+    QVERIFY(!stage(c, "registration").cached && !stage(c, "dense").cached &&
+            !stage(c, "occupancy").cached);
     QVERIFY(stage(c, "registration").hash != stage(a, "registration").hash);
   }
 };

@@ -14,7 +14,6 @@
 // machine); 10x covers a loaded 2-core CI machine. A loop without checks shows up as
 // many seconds.
 #include <QtTest/QtTest>
-
 #include <chrono>
 #include <condition_variable>
 #include <future>
@@ -134,7 +133,8 @@ class TestMeshCancel : public QObject {
   }
 
   void filteredDenseInput() {
-    cancelCase("bpa", "filtered_dense", "occupancy-filtered dense cloud", std::chrono::milliseconds(50));
+    cancelCase("bpa", "filtered_dense", "occupancy-filtered dense cloud",
+               std::chrono::milliseconds(50));
   }
 
   void poisson() {

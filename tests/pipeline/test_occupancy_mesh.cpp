@@ -10,10 +10,9 @@
 // - cancellation inside the occupancy and mesh stages stops within a second.
 // Registration accuracy is not tested here (tests/pipeline/test_pipeline does): every
 // check compares stage outputs with each other or with OctoMap on the same input.
-#include <QtTest/QtTest>
-
 #include <octomap/OcTree.h>
 
+#include <QtTest/QtTest>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -119,7 +118,8 @@ SimpleMesh readObj(const fs::path& file) {
 }
 
 // Binary STL: triangles as three corners each.
-std::vector<std::array<Eigen::Vector3f, 3>> readStl(const fs::path& file, std::vector<Eigen::Vector3f>* normals) {
+std::vector<std::array<Eigen::Vector3f, 3>> readStl(const fs::path& file,
+                                                    std::vector<Eigen::Vector3f>* normals) {
   std::ifstream in(file, std::ios::binary);
   char header[80];
   std::uint32_t n = 0;
@@ -208,7 +208,8 @@ class TestOccupancyMesh : public QObject {
     const std::vector<double>& z = dense.at("z");
     const std::vector<double>& scan = dense.at("scan");
     QVERIFY(x.size() > 10000);
-    octomap::OcTree ref(0.1);  // the table's prob_hit/miss/clamping (prob_miss is not OctoMap's default)
+    octomap::OcTree ref(
+        0.1);  // the table's prob_hit/miss/clamping (prob_miss is not OctoMap's default)
     {
       const ParameterSet defaults;
       ref.setProbHit(defaults.getDouble("prob_hit"));
@@ -220,7 +221,8 @@ class TestOccupancyMesh : public QObject {
       const std::size_t row = std::size_t(scan[i]);
       QVERIFY(row < traj.size());
       octomap::Pointcloud cloud;
-      for (; i < x.size() && std::size_t(scan[i]) == row; ++i) cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
+      for (; i < x.size() && std::size_t(scan[i]) == row; ++i)
+        cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
       const Eigen::Vector3f org = traj[row].pose.translation().cast<float>();
       ref.insertPointCloud(cloud, octomap::point3d(org.x(), org.y(), org.z()), 12.0, false, false);
     }
@@ -234,12 +236,14 @@ class TestOccupancyMesh : public QObject {
     const auto occ = readPlyVertices(out / "occupancy.ply");
     const std::vector<double>& prob = occ.at("probability");
     QVERIFY(prob.size() > 1000);
-    for (double p : prob) QVERIFY2(p >= 0.5 - 1e-6 && p <= 0.971 + 1e-6, qPrintable(QString::number(p)));
+    for (double p : prob)
+      QVERIFY2(p >= 0.5 - 1e-6 && p <= 0.971 + 1e-6, qPrintable(QString::number(p)));
     for (std::size_t i = 0; i < prob.size(); i += 97) {
       const double f = occ.at("x")[i] / 0.1 - 0.5;  // centre = (k + 0.5) v
       QVERIFY(std::abs(f - std::round(f)) < 1e-3);
     }
-    QCOMPARE(r.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>(), prob.size());
+    QCOMPARE(r.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>(),
+             prob.size());
 
     // 3. occupancy.bt: OctoMap reads it back; its occupied voxels are occupancy.ply's.
     octomap::OcTree bt(0.5);
@@ -258,7 +262,8 @@ class TestOccupancyMesh : public QObject {
     QCOMPARE(r.report["stages"]["mesh"]["faces"].get<std::size_t>(), mesh.faceCount());
     QCOMPARE(r.report["stages"]["mesh"]["vertices"].get<std::size_t>(), mesh.vertexCount());
     Bounds3f ob;
-    for (std::size_t i = 0; i < prob.size(); ++i) ob.extend(Eigen::Vector3f(occ.at("x")[i], occ.at("y")[i], occ.at("z")[i]));
+    for (std::size_t i = 0; i < prob.size(); ++i)
+      ob.extend(Eigen::Vector3f(occ.at("x")[i], occ.at("y")[i], occ.at("z")[i]));
     const Bounds3f mb = mesh.bounds();
     // Poisson is trimmed 2 leaf cells from the samples (leaf <= 0.3 m at depth 8 here).
     QVERIFY(((mb.min - ob.min).array() > -0.7f).all() && ((mb.max - ob.max).array() < 0.7f).all());
@@ -281,7 +286,8 @@ class TestOccupancyMesh : public QObject {
       ReconstructOptions o = options("occupancy_mesh_normals_" + input);
       o.params.set("mesher", "bpa");
       o.params.set("mesh_input", input);
-      if (input == "filtered_dense") o.params.set("bpa_radii_m", nlohmann::json::array({0.3, 0.45}));
+      if (input == "filtered_dense")
+        o.params.set("bpa_radii_m", nlohmann::json::array({0.3, 0.45}));
       const ReconstructResult r = reconstruct(o, Progress::null());
       const TriangleMesh m = readPlyMesh(o.out_dir / "mesh.ply");
       QVERIFY(m.faceCount() > 100);
@@ -299,7 +305,10 @@ class TestOccupancyMesh : public QObject {
       QVERIFY2(ground > 50, qPrintable(QString("%1 ground vertices").arg(ground)));
       // Tolerance: at the slab's cut edges and its two-voxel thickness a few PCA normals
       // tilt; 90 % up is far from the 50 % an unoriented sign would give.
-      QVERIFY2(up > 0.9 * ground, qPrintable(QString("%1 of %2 up (%3)").arg(up).arg(ground).arg(QString::fromStdString(input))));
+      QVERIFY2(
+          up > 0.9 * ground,
+          qPrintable(
+              QString("%1 of %2 up (%3)").arg(up).arg(ground).arg(QString::fromStdString(input))));
       QCOMPARE(r.report["stages"]["mesh"]["mesh_input"].get<std::string>(), input);
     }
   }
@@ -309,7 +318,8 @@ class TestOccupancyMesh : public QObject {
     o.params.set("mesher", "bpa");
     const ReconstructResult a = reconstruct(o, Progress::null());
     for (const auto& s : a.stages) QVERIFY2(!s.cached, s.name.c_str());
-    const std::size_t occupied_a = a.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>();
+    const std::size_t occupied_a =
+        a.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>();
 
     o.params.set("occupancy_threshold", 0.7);
     const ReconstructResult b = reconstruct(o, Progress::null());
@@ -324,7 +334,8 @@ class TestOccupancyMesh : public QObject {
 
     o.params.set("mesher", "none");  // the mesh stage does not run; its output goes
     const ReconstructResult d = reconstruct(o, Progress::null());
-    QVERIFY(std::none_of(d.stages.begin(), d.stages.end(), [](const StageRecord& s) { return s.name == "mesh"; }));
+    QVERIFY(std::none_of(d.stages.begin(), d.stages.end(),
+                         [](const StageRecord& s) { return s.name == "mesh"; }));
     QVERIFY(stageOf(d, "occupancy_export").cached);
     QVERIFY(!fs::exists(o.out_dir / "mesh.ply") && fs::exists(o.out_dir / "occupancy.ply"));
     QVERIFY(noTempFiles(o.out_dir));
@@ -332,8 +343,20 @@ class TestOccupancyMesh : public QObject {
 
   void cliExportsObjAndStl() {
     const fs::path out = test::scratchDir("occupancy_mesh_cli");
-    const QStringList base{"reconstruct", q(scans_), "--out", q(out), "--mode", "offline", "--voxel", "0.1",
-                           "--dense-max-range-m", "12", "--max-range-m", "12", "--mesher", "bpa"};
+    const QStringList base{"reconstruct",
+                           q(scans_),
+                           "--out",
+                           q(out),
+                           "--mode",
+                           "offline",
+                           "--voxel",
+                           "0.1",
+                           "--dense-max-range-m",
+                           "12",
+                           "--max-range-m",
+                           "12",
+                           "--mesher",
+                           "bpa"};
     QCOMPARE(runCli(base + QStringList{"--export", "obj,stl"}), 0);
     const TriangleMesh ply = readPlyMesh(out / "mesh.ply");
     QVERIFY(ply.faceCount() > 100);
@@ -351,14 +374,18 @@ class TestOccupancyMesh : public QObject {
     for (std::size_t i = 0; i < tris.size(); ++i) {
       for (int c = 0; c < 3; ++c) QVERIFY(tris[i][c] == ply.vertices[ply.faces[i][c]]);
       const Eigen::Vector3f n = (tris[i][1] - tris[i][0]).cross(tris[i][2] - tris[i][0]);
-      if (n.norm() > 1e-9f) QVERIFY(std::abs(normals[i].norm() - 1) < 1e-3f && normals[i].dot(n) > 0);
+      if (n.norm() > 1e-9f)
+        QVERIFY(std::abs(normals[i].norm() - 1) < 1e-3f && normals[i].dot(n) > 0);
     }
     // Without --export the exports of the earlier run are removed (never stale).
     QCOMPARE(runCli(base), 0);
-    QVERIFY(fs::exists(out / "mesh.ply") && !fs::exists(out / "mesh.obj") && !fs::exists(out / "mesh.stl"));
+    QVERIFY(fs::exists(out / "mesh.ply") && !fs::exists(out / "mesh.obj") &&
+            !fs::exists(out / "mesh.stl"));
     // Usage errors (exit 2): an unknown format; an export without a mesh.
     QCOMPARE(runCli(base + QStringList{"--export", "vrml"}), 2);
-    QCOMPARE(runCli({"reconstruct", q(scans_), "--out", q(out), "--mesher", "none", "--export", "obj"}), 2);
+    QCOMPARE(
+        runCli({"reconstruct", q(scans_), "--out", q(out), "--mesher", "none", "--export", "obj"}),
+        2);
     QVERIFY(noTempFiles(out));
   }
 
@@ -375,7 +402,8 @@ class TestOccupancyMesh : public QObject {
     ViewDirections d;
     d.emplace(packVoxelKey(1, 2, 3), Eigen::Vector3f(0, 0, 1));
     writeViewDirections(dir / "v.bin", d);
-    QVERIFY(readViewDirections(dir / "v.bin").at(packVoxelKey(1, 2, 3)) == Eigen::Vector3f(0, 0, 1));
+    QVERIFY(readViewDirections(dir / "v.bin").at(packVoxelKey(1, 2, 3)) ==
+            Eigen::Vector3f(0, 0, 1));
     fs::resize_file(dir / "v.bin", fs::file_size(dir / "v.bin") - 1);
     QVERIFY_THROWS_EXCEPTION(InputError, readViewDirections(dir / "v.bin"));
   }
@@ -401,8 +429,12 @@ class TestOccupancyMesh : public QObject {
         cancelled = true;
       }
       QVERIFY2(asked && cancelled, when.c_str());
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cancel).count();
-      QVERIFY2(s < 1.0, qPrintable(QString("%1: stopped %2 s after cancel").arg(QString::fromStdString(when)).arg(s)));
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cancel).count();
+      QVERIFY2(
+          s < 1.0,
+          qPrintable(
+              QString("%1: stopped %2 s after cancel").arg(QString::fromStdString(when)).arg(s)));
       QVERIFY(noTempFiles(o.out_dir));
       QVERIFY(!fs::exists(o.out_dir / "report.json") && !fs::exists(o.out_dir / "mesh.ply"));
       if (when == "occupancy") QVERIFY(!fs::exists(o.out_dir / "occupancy.ply"));

@@ -1,7 +1,6 @@
 // The one parameter table and ParameterSet: defaults, validation errors that name the
 // parameter and its range, JSON round trip, stage hashes.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <fstream>
 
@@ -38,9 +37,11 @@ class TestParameters : public QObject {
     QCOMPARE(aliases("dt_s"), Names{"--dt"});
     QCOMPARE(QString::fromStdString(parameterSpec("voxel_m").flag()), QString("--voxel-m"));
     QCOMPARE(aliases("voxel_m"), Names{"--voxel"});
-    QCOMPARE(QString::fromStdString(parameterSpec("trajectory_file").flag()), QString("--trajectory-file"));
+    QCOMPARE(QString::fromStdString(parameterSpec("trajectory_file").flag()),
+             QString("--trajectory-file"));
     QCOMPARE(aliases("trajectory_file"), Names{"--trajectory"});
-    QCOMPARE(QString::fromStdString(parameterSpec("occupancy_threshold").flag()), QString("--occupancy-threshold"));
+    QCOMPARE(QString::fromStdString(parameterSpec("occupancy_threshold").flag()),
+             QString("--occupancy-threshold"));
     QCOMPARE(QString::fromStdString(parameterSpec("mesher").flag()), QString("--mesher"));
     QCOMPARE(QString::fromStdString(parameterSpec("threads").flag()), QString("--threads"));
     std::set<std::string> keys, flags;
@@ -53,21 +54,25 @@ class TestParameters : public QObject {
       for (const auto& a : s.aliases) QVERIFY2(flags.insert(a).second, a.c_str());
       QVERIFY2(!s.help.empty(), s.key.c_str());
       // Every default passes its own validation.
-      QVERIFY2(validateParameter(s, s.default_value) == s.default_value || s.type == ParamType::Double,
-               s.key.c_str());
+      QVERIFY2(
+          validateParameter(s, s.default_value) == s.default_value || s.type == ParamType::Double,
+          s.key.c_str());
     }
     QCOMPARE(ParameterSet().getDouble("cell_size_m"), 0.18);
     QCOMPARE(ParameterSet().getDouble("dt_s"), 1.0);
     QCOMPARE(ParameterSet().getDouble("voxel_m"), 0.08);
     const std::string md = parameterTableMarkdown();
-    QVERIFY(md.find("| `cell_size_m` | `--cell-size-m` (alias `--cell-size`) | double | m | `0.18` |") !=
-            std::string::npos);
+    QVERIFY(
+        md.find(
+            "| `cell_size_m` | `--cell-size-m` (alias `--cell-size`) | double | m | `0.18` |") !=
+        std::string::npos);
   }
 
   void validationNamesParameterAndRange() {
     ParameterSet p;
     QString m = usageMessage([&] { p.setFromText("cell_size_m", "-1"); });
-    QVERIFY2(m.contains("cell_size_m") && m.contains("--cell-size") && m.contains("[0.02, 5] m"), qPrintable(m));
+    QVERIFY2(m.contains("cell_size_m") && m.contains("--cell-size") && m.contains("[0.02, 5] m"),
+             qPrintable(m));
     m = usageMessage([&] { p.setFromText("dt_s", "abc"); });
     QVERIFY2(m.contains("dt_s") && m.contains("not a number"), qPrintable(m));
     m = usageMessage([&] { p.setFromText("icp_max_iterations", "2.5"); });
@@ -121,7 +126,8 @@ class TestParameters : public QObject {
     QCOMPARE(a.hashOfStages({kStageOccupancy}), b.hashOfStages({kStageOccupancy}));
     QVERIFY(a.hashOfStages({kStageOccupancyExport}) != b.hashOfStages({kStageOccupancyExport}));
     b.set("threads", 1);  // affects no result
-    QCOMPARE(a.hashOfStages({kStageRegistration, kStageDense}), b.hashOfStages({kStageRegistration, kStageDense}));
+    QCOMPARE(a.hashOfStages({kStageRegistration, kStageDense}),
+             b.hashOfStages({kStageRegistration, kStageDense}));
     b.set("cell_size_m", 0.3);
     QVERIFY(a.hashOfStages({kStageRegistration}) != b.hashOfStages({kStageRegistration}));
   }

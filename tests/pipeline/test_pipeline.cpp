@@ -3,7 +3,6 @@
 // registration; a changed occupancy threshold re-runs only what depends on it),
 // cancellation within a second without half-written outputs, and sweep.json.
 #include <QtTest/QtTest>
-
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -11,12 +10,12 @@
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "core/eval/trajectory_difference.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/sweep.hpp"
-#include "core/eval/trajectory_difference.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/mapping/synthetic_scene.hpp"
 
@@ -90,11 +89,13 @@ class TestPipeline : public QObject {
     QCOMPARE(est.size(), std::size_t{25});
     for (const auto& p : est) {
       const Pose t = test::truePose(0).inverse() * test::truePose(p.t);
-      QVERIFY2((p.pose.translation() - t.translation()).norm() < 0.1, qPrintable(QString::number(p.t)));
+      QVERIFY2((p.pose.translation() - t.translation()).norm() < 0.1,
+               qPrintable(QString::number(p.t)));
     }
     // dense.ply: every raw return of the used scans (all within dense_max_range_m).
     const PointCloud dense = readPlyCloud(out / "dense.ply");
-    QCOMPARE(static_cast<std::uint64_t>(dense.size()), rep["stages"]["dense"]["points"].get<std::uint64_t>());
+    QCOMPARE(static_cast<std::uint64_t>(dense.size()),
+             rep["stages"]["dense"]["points"].get<std::uint64_t>());
     const ScanSequence seq = ScanSequence::open(scans_);
     std::size_t expected = 0;
     for (const auto& d : rep["scans_detail"])
@@ -121,7 +122,8 @@ class TestPipeline : public QObject {
     // follows: occupancy.bt and occupancy.ply now hold the voxels at or above 0.65.
     o.params.set("occupancy_threshold", 0.65);
     const ReconstructResult c = pl.run(o, Progress::null());
-    for (const char* s : {"registration", "refinement", "dense", "occupancy"}) QVERIFY2(stageOf(c, s).cached, s);
+    for (const char* s : {"registration", "refinement", "dense", "occupancy"})
+      QVERIFY2(stageOf(c, s).cached, s);
     QVERIFY(!stageOf(c, "occupancy_export").cached);
     QCOMPARE(c.report["stages"]["occupancy_export"]["threshold"].get<double>(), 0.65);
     QVERIFY(c.report["stages"]["occupancy_export"]["occupied_voxels"].get<std::size_t>() <=
@@ -158,7 +160,7 @@ class TestPipeline : public QObject {
       ReconstructOptions o;
       o.input = scans_;
       o.out_dir = out;
-      o.params.set("dt_s", 0.0);  // every scan: long enough to cancel in the middle
+      o.params.set("dt_s", 0.0);                 // every scan: long enough to cancel in the middle
       o.params.set("refine_trajectory", false);  // not what is tested: 3 passes over 151 map scans
       Progress progress;
       std::atomic<bool> asked{false};
@@ -177,13 +179,16 @@ class TestPipeline : public QObject {
         cancelled = true;
       }
       QVERIFY2(cancelled, when.c_str());
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cancel).count();
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cancel).count();
       QVERIFY2(s < 1.0, qPrintable(QString("stopped %1 s after cancel").arg(s)));
       QVERIFY(noTempFiles(out));
       QVERIFY(!fs::exists(out / "report.json"));
       QVERIFY(!fs::exists(out / "dense.ply"));
-      if (when == "registration") QVERIFY(!fs::exists(out / "trajectory.tum"));
-      else QVERIFY(readTum(out / "trajectory.tum").size() > 100);  // registration finished whole
+      if (when == "registration")
+        QVERIFY(!fs::exists(out / "trajectory.tum"));
+      else
+        QVERIFY(readTum(out / "trajectory.tum").size() > 100);  // registration finished whole
     }
   }
 
@@ -199,14 +204,18 @@ class TestPipeline : public QObject {
     QCOMPARE(j["runs"].size(), std::size_t{3});
     // A finer dt uses more scans (15 s at dt 1, 0.5, 0.2: ~16, ~31, ~76 with the bootstrap).
     std::map<double, std::size_t> used;
-    for (const auto& r : j["runs"]) used[r["dt_s"].get<double>()] = r["scans_used"].get<std::size_t>();
+    for (const auto& r : j["runs"])
+      used[r["dt_s"].get<double>()] = r["scans_used"].get<std::size_t>();
     QVERIFY2(used[0.2] > used[0.5] && used[0.5] > used[1.0], j.dump().c_str());
     QVERIFY(used[1.0] >= 14);
     for (const auto& r : j["runs"]) {
       QVERIFY(r["wall_s"].get<double>() > 0);
       const double diff = r["diff_to_finest_dt"]["rms_m"].get<double>();
-      if (r["dt_s"].get<double>() == 0.2) QCOMPARE(diff, 0.0);
-      else QVERIFY2(diff < 0.1 && r["diff_to_finest_dt"]["common_poses"].get<int>() > 10, qPrintable(QString::number(diff)));
+      if (r["dt_s"].get<double>() == 0.2)
+        QCOMPARE(diff, 0.0);
+      else
+        QVERIFY2(diff < 0.1 && r["diff_to_finest_dt"]["common_poses"].get<int>() > 10,
+                 qPrintable(QString::number(diff)));
       QVERIFY(fs::exists(out / r["trajectory"].get<std::string>()));
     }
     // The comparison itself: a copy moved by a known offset differs by exactly it.

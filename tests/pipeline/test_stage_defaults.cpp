@@ -7,7 +7,6 @@
 // check moves each of the stage's parameters off its default and expects the struct to
 // change, so a row the stage forgets to read is caught too.
 #include <QtTest/QtTest>
-
 #include <functional>
 #include <set>
 #include <string>
@@ -158,7 +157,8 @@ QStringList diff(const MeshParams& a, const MeshParams& b) {
 nlohmann::json otherValue(const ParamSpec& s) {
   const nlohmann::json& d = s.default_value;
   switch (s.type) {
-    case ParamType::Bool: return !d.get<bool>();
+    case ParamType::Bool:
+      return !d.get<bool>();
     case ParamType::Int: {
       const int v = d.get<int>();
       return v < s.max ? v + 1 : v - 1;
@@ -171,8 +171,10 @@ nlohmann::json otherValue(const ParamSpec& s) {
       for (const auto& c : s.choices)
         if (c != d.get<std::string>() && c != "none") return c;
       break;
-    case ParamType::DoubleList: return nlohmann::json::array({0.2, 0.3});
-    default: break;
+    case ParamType::DoubleList:
+      return nlohmann::json::array({0.2, 0.3});
+    default:
+      break;
   }
   return d;
 }

@@ -31,11 +31,11 @@ struct Scene {
 // and a mooring dolphin, so every direction is constrained.
 inline Scene jettyScene() {
   Scene s;
-  s.boxes.push_back({{-30, -3, 2.5}, {30, 3, 3.0}});    // deck
-  s.boxes.push_back({{30, -25, 0}, {34, 25, 4}});       // quay wall
-  s.boxes.push_back({{36, -10, 4}, {48, 6, 12}});       // building on the quay
-  s.boxes.push_back({{-10, -2, 3.0}, {-4, 2, 5.5}});    // shed
-  s.boxes.push_back({{8, -2.5, 3.0}, {10, -1, 4.0}});   // crates
+  s.boxes.push_back({{-30, -3, 2.5}, {30, 3, 3.0}});   // deck
+  s.boxes.push_back({{30, -25, 0}, {34, 25, 4}});      // quay wall
+  s.boxes.push_back({{36, -10, 4}, {48, 6, 12}});      // building on the quay
+  s.boxes.push_back({{-10, -2, 3.0}, {-4, 2, 5.5}});   // shed
+  s.boxes.push_back({{8, -2.5, 3.0}, {10, -1, 4.0}});  // crates
   s.boxes.push_back({{14, 1, 3.0}, {15, 2.5, 4.5}});
   s.boxes.push_back({{-25, 10, 0}, {-12, 14, 1.8}});    // moored barge
   s.boxes.push_back({{-20, 11, 1.8}, {-17, 13, 4.0}});  // its wheelhouse
@@ -104,9 +104,11 @@ inline PointCloud scan(const Scene& scene, const Pose& sensor_to_world, const Li
   for (int a = 0; a < m.azimuth_steps; ++a) {
     const double az = 2 * M_PI * a / m.azimuth_steps;
     for (int b = 0; b < m.beams; ++b) {
-      const double el = (m.elevation_lo_deg + (m.elevation_hi_deg - m.elevation_lo_deg) * b /
-                                                  std::max(1, m.beams - 1)) * M_PI / 180.0;
-      const Eigen::Vector3d ds(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const double el = (m.elevation_lo_deg +
+                         (m.elevation_hi_deg - m.elevation_lo_deg) * b / std::max(1, m.beams - 1)) *
+                        M_PI / 180.0;
+      const Eigen::Vector3d ds(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                               std::sin(el));
       const Eigen::Vector3d dw = R * ds;
       double best = m.max_range_m;
       for (const Box& bx : scene.boxes) {

@@ -42,8 +42,12 @@ const Pair& jettyPair(double cell_m) {
   return it->second;
 }
 
-double rotErrDeg(const Pose& a, const Pose& b) { return rotationAngleDeg((a.inverse() * b).linear()); }
-double transErrM(const Pose& a, const Pose& b) { return (a.translation() - b.translation()).norm(); }
+double rotErrDeg(const Pose& a, const Pose& b) {
+  return rotationAngleDeg((a.inverse() * b).linear());
+}
+double transErrM(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm();
+}
 
 IcpParams defaultParams() {
   IcpParams p;
@@ -76,12 +80,14 @@ class TestIcp : public QObject {
     const Pair& pr = jettyPair(0.30);
     const Pose truth = poseFromXyzRpyDeg({0.3, -0.1, 0.05}, {yaw_deg / 10, -yaw_deg / 5, yaw_deg});
     PointCloud moved;
-    for (const auto& q : pr.target.points) moved.points.push_back((truth.inverse() * q.cast<double>()).cast<float>());
+    for (const auto& q : pr.target.points)
+      moved.points.push_back((truth.inverse() * q.cast<double>()).cast<float>());
     IcpParams p = defaultParams();
     p.metric = static_cast<IcpMetric>(metric);
     const IcpResult r = icp(pr.target, moved, Pose::Identity(), p);
-    qInfo("%d iterations, translation error %.2e m, rotation error %.2e deg, rmse %.2e", r.iterations,
-          transErrM(r.transform, truth), rotErrDeg(r.transform, truth), r.residual_rmse_m);
+    qInfo("%d iterations, translation error %.2e m, rotation error %.2e deg, rmse %.2e",
+          r.iterations, transErrM(r.transform, truth), rotErrDeg(r.transform, truth),
+          r.residual_rmse_m);
     QVERIFY(r.converged);
     QVERIFY(transErrM(r.transform, truth) < 1e-4);
     QVERIFY(rotErrDeg(r.transform, truth) < 1e-3);
@@ -105,8 +111,13 @@ class TestIcp : public QObject {
         for (int m : {0, 1})
           for (int k : {0, 1, 2}) {
             if (m == 0 && k == 2) continue;  // Cauchy needs the small residuals of point-to-plane
-            QTest::newRow(qPrintable(QString("s=%1 %2 %3 %4").arg(cell).arg(map ? "map" : "kdtree")
-                                         .arg(m ? "p2plane" : "p2point").arg(k == 0 ? "L2" : k == 1 ? "Huber" : "Cauchy")))
+            QTest::newRow(qPrintable(QString("s=%1 %2 %3 %4")
+                                         .arg(cell)
+                                         .arg(map ? "map" : "kdtree")
+                                         .arg(m ? "p2plane" : "p2point")
+                                         .arg(k == 0   ? "L2"
+                                              : k == 1 ? "Huber"
+                                                       : "Cauchy")))
                 << cell << m << k << map;
           }
   }
@@ -133,8 +144,10 @@ class TestIcp : public QObject {
       r = icp(pr.target, pr.source, Pose::Identity(), p);
     }
     const double te = transErrM(r.transform, pr.truth), re = rotErrDeg(r.transform, pr.truth);
-    qInfo("translation error %.4f m, rotation error %.4f deg, %d iterations, rmse %.4f m, goodness %.3f, overlap %.3f, degeneracy %.4f",
-          te, re, r.iterations, r.residual_rmse_m, r.goodness, r.overlap, r.degeneracy);
+    qInfo(
+        "translation error %.4f m, rotation error %.4f deg, %d iterations, rmse %.4f m, goodness "
+        "%.3f, overlap %.3f, degeneracy %.4f",
+        te, re, r.iterations, r.residual_rmse_m, r.goodness, r.overlap, r.degeneracy);
     QVERIFY(r.converged);
     QVERIFY(te < (metric == 0 ? 0.05 : 0.03));
     QVERIFY(re < (metric == 0 ? 0.25 : 0.2));
@@ -149,7 +162,8 @@ class TestIcp : public QObject {
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> off(0.3f, 0.9f);
     const std::size_t n = pr.source.size();
-    for (std::size_t i = 0; i < n; i += 7) pr.source.points.push_back(pr.source.points[i] + Eigen::Vector3f(0, 0, off(rng)));
+    for (std::size_t i = 0; i < n; i += 7)
+      pr.source.points.push_back(pr.source.points[i] + Eigen::Vector3f(0, 0, off(rng)));
     double err_l2 = 0;
     for (RobustKernel k : {RobustKernel::None, RobustKernel::Huber, RobustKernel::Cauchy}) {
       IcpParams p = defaultParams();
@@ -207,8 +221,8 @@ class TestIcp : public QObject {
     VoxelMap map(1.0, 20);
     map.insert(a, Pose::Identity());
     const IcpResult rm = icp(map, b, Pose::Identity(), p);
-    qInfo("degeneracy corridor %.2e (map %.2e), jetty %.2e; 6-DoF: corridor %.2e, jetty %.2e", rc.degeneracy,
-          rm.degeneracy, rj.degeneracy, rc.degeneracy_6dof, rj.degeneracy_6dof);
+    qInfo("degeneracy corridor %.2e (map %.2e), jetty %.2e; 6-DoF: corridor %.2e, jetty %.2e",
+          rc.degeneracy, rm.degeneracy, rj.degeneracy, rc.degeneracy_6dof, rj.degeneracy_6dof);
     QVERIFY(rc.degeneracy < 0.03);
     QVERIFY(rm.degeneracy < 0.03);
     QVERIFY(rj.degeneracy > 0.05);

@@ -14,8 +14,12 @@ using namespace wl;
 
 namespace {
 
-double rotErrDeg(const Pose& a, const Pose& b) { return rotationAngleDeg((a.inverse() * b).linear()); }
-double transErrM(const Pose& a, const Pose& b) { return (a.translation() - b.translation()).norm(); }
+double rotErrDeg(const Pose& a, const Pose& b) {
+  return rotationAngleDeg((a.inverse() * b).linear());
+}
+double transErrM(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm();
+}
 
 }  // namespace
 
@@ -30,12 +34,15 @@ class TestIcpRealData : public QObject {
     QTest::addColumn<QString>("target");
     QTest::addColumn<QString>("source");
     QTest::addColumn<int>("metric");
-    const char* pairs[][2] = {{"bun000.ply", "bun045.ply"}, {"bun045.ply", "bun090.ply"},
-                              {"bun180.ply", "bun270.ply"}, {"bun270.ply", "bun315.ply"},
+    const char* pairs[][2] = {{"bun000.ply", "bun045.ply"},
+                              {"bun045.ply", "bun090.ply"},
+                              {"bun180.ply", "bun270.ply"},
+                              {"bun270.ply", "bun315.ply"},
                               {"bun315.ply", "bun000.ply"}};
     for (const auto& pr : pairs)
       for (int m : {0, 1})
-        QTest::newRow(qPrintable(QString("%1 -> %2 %3").arg(pr[1], pr[0], m ? "p2plane" : "p2point")))
+        QTest::newRow(
+            qPrintable(QString("%1 -> %2 %3").arg(pr[1], pr[0], m ? "p2plane" : "p2point")))
             << QString(pr[0]) << QString(pr[1]) << m;
   }
   void bunnyPairsMatchPublishedPoses() {
@@ -59,9 +66,11 @@ class TestIcpRealData : public QObject {
     p.overlap_distance_m = 0.001;
     const IcpResult r = icp(t, s, start, p);
     const double re = rotErrDeg(r.transform, truth), te = transErrM(r.transform, truth);
-    qInfo("start %.2f deg %.2f mm -> %.3f deg %.3f mm, %d iterations, rmse %.3f mm, goodness %.3f, overlap %.3f",
-          rotErrDeg(start, truth), transErrM(start, truth) * 1e3, re, te * 1e3, r.iterations,
-          r.residual_rmse_m * 1e3, r.goodness, r.overlap);
+    qInfo(
+        "start %.2f deg %.2f mm -> %.3f deg %.3f mm, %d iterations, rmse %.3f mm, goodness %.3f, "
+        "overlap %.3f",
+        rotErrDeg(start, truth), transErrM(start, truth) * 1e3, re, te * 1e3, r.iterations,
+        r.residual_rmse_m * 1e3, r.goodness, r.overlap);
     QVERIFY(r.converged);
     QVERIFY(re < 0.5);
     QVERIFY(te < 0.002);
@@ -89,10 +98,12 @@ class TestIcpRealData : public QObject {
       return icp(t, s, Pose::Identity(), q);
     }();
     const IcpResult r = icp(t, s, Pose::Identity(), p);
-    qInfo("bun4 -> bun0: %zu / %zu points, rmse %.3f mm (%.3f mm after one step), goodness %.3f, "
-          "overlap %.3f, %d iterations, rotation %.2f deg, translation %.1f mm",
-          s.size(), t.size(), r.residual_rmse_m * 1e3, before.residual_rmse_m * 1e3, r.goodness, r.overlap,
-          r.iterations, rotationAngleDeg(r.transform.linear()), r.transform.translation().norm() * 1e3);
+    qInfo(
+        "bun4 -> bun0: %zu / %zu points, rmse %.3f mm (%.3f mm after one step), goodness %.3f, "
+        "overlap %.3f, %d iterations, rotation %.2f deg, translation %.1f mm",
+        s.size(), t.size(), r.residual_rmse_m * 1e3, before.residual_rmse_m * 1e3, r.goodness,
+        r.overlap, r.iterations, rotationAngleDeg(r.transform.linear()),
+        r.transform.translation().norm() * 1e3);
     KdTree3f tree(t.points);
     double spacing = 0;
     for (const auto& q : t.points) {

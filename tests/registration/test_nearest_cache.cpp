@@ -69,7 +69,8 @@ class TestNearestCache : public QObject {
           std::uint32_t id = 0;
           struct MapAdaptor {
             const VoxelMap& m;
-            bool nearest(const Eigen::Vector3f& x, float r, Eigen::Vector3f* p, std::uint32_t* v) const {
+            bool nearest(const Eigen::Vector3f& x, float r, Eigen::Vector3f* p,
+                         std::uint32_t* v) const {
               VoxelMap::Neighbour n;
               if (!m.nearest(x, r, &n)) return false;
               *p = n.point;

@@ -1,5 +1,5 @@
-// voxelDownsample against pcl::VoxelGrid (the reference named in docs/architecture.md habit 7): same
-// number of points and the same centroids, on PCL's own test clouds and random clouds.
+// voxelDownsample against pcl::VoxelGrid (the reference named in docs/architecture.md habit 7):
+// same number of points and the same centroids, on PCL's own test clouds and random clouds.
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -39,7 +39,8 @@ void compareWithPcl(const PointCloud& cloud, double cell_m, double tol_m) {
   const PointCloud ours = voxelDownsample(cloud, cell_m);
   pcl::VoxelGrid<pcl::PointXYZI> vg;
   vg.setInputCloud(toPcl(cloud));
-  vg.setLeafSize(static_cast<float>(cell_m), static_cast<float>(cell_m), static_cast<float>(cell_m));
+  vg.setLeafSize(static_cast<float>(cell_m), static_cast<float>(cell_m),
+                 static_cast<float>(cell_m));
   pcl::PointCloud<pcl::PointXYZI> ref;
   vg.filter(ref);
   QCOMPARE(ours.size(), ref.size());
@@ -55,7 +56,8 @@ void compareWithPcl(const PointCloud& cloud, double cell_m, double tol_m) {
     QVERIFY2(!used[idx], "two pcl::VoxelGrid centroids matched the same point of ours");
     used[idx] = 1;
     worst = std::max(worst, std::sqrt(double(d2)));
-    if (cloud.hasIntensity()) worst_i = std::max(worst_i, double(std::abs(ours.intensity[idx] - r.intensity)));
+    if (cloud.hasIntensity())
+      worst_i = std::max(worst_i, double(std::abs(ours.intensity[idx] - r.intensity)));
   }
   QVERIFY(worst <= tol_m);
   // PCL averages intensity in float like the coordinates; 1e-4 of a 0..1 intensity.
@@ -86,7 +88,8 @@ class TestVoxelGrid : public QObject {
   void realPclTestClouds_data() {
     QTest::addColumn<QString>("file");
     QTest::addColumn<double>("cell");
-    for (const char* f : {"bun0.pcd", "bun4.pcd", "bunny.pcd", "milk.pcd", "car6.pcd", "lamppost.pcd"})
+    for (const char* f :
+         {"bun0.pcd", "bun4.pcd", "bunny.pcd", "milk.pcd", "car6.pcd", "lamppost.pcd"})
       for (double cell : {0.005, 0.02, 0.1})
         QTest::newRow(qPrintable(QString("%1@%2").arg(f).arg(cell))) << QString(f) << cell;
   }
@@ -122,7 +125,9 @@ class TestVoxelGrid : public QObject {
 
   void keepsChannelsAndStats() {
     PointCloud c;
-    c.points = {{0.01f, 0.01f, 0.01f}, {0.03f, 0.05f, 0.07f}, {1.5f, 0.f, 0.f},
+    c.points = {{0.01f, 0.01f, 0.01f},
+                {0.03f, 0.05f, 0.07f},
+                {1.5f, 0.f, 0.f},
                 {std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f}};
     c.intensity = {0.2f, 0.4f, 1.f, 0.5f};
     c.normals = {{0, 0, 1}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}};

@@ -45,7 +45,10 @@ class TestVoxelMap : public QObject {
       bool any = false;
       for (const Eigen::Vector3f& p : stored.points) {
         const float d2 = (p - q).squaredNorm();
-        if (d2 <= best) { best = d2; any = true; }
+        if (d2 <= best) {
+          best = d2;
+          any = true;
+        }
       }
       VoxelMap::Neighbour nb;
       const bool found = map.nearest(q, radius, &nb);
@@ -83,7 +86,8 @@ class TestVoxelMap : public QObject {
     // Re-inserting after a removal still finds everything (the hash was rebuilt).
     map.insert(randomCloud(3000, 4.f, 9u), Pose::Identity());
     const PointCloud all = map.pointCloud();
-    for (std::size_t i = 0; i < all.size(); i += 37) QVERIFY(map.nearest(all.points[i], 1e-3f, &nb));
+    for (std::size_t i = 0; i < all.size(); i += 37)
+      QVERIFY(map.nearest(all.points[i], 1e-3f, &nb));
     map.clear();
     QVERIFY(map.empty());
     QVERIFY(!map.nearest({0, 0, 0}, 1.f, &nb));

@@ -56,8 +56,10 @@ Hues hues(const QImage& img) {
     for (int x = 0; x < img.width(); ++x) {
       const QRgb p = img.pixel(x, y);
       const int r = qRed(p), g = qGreen(p), b = qBlue(p);
-      if (b > r + 40 && b > g + 40) ++h.blue, h.blue_x += x;
-      else if (r > b + 40 && r > g + 40) ++h.red, h.red_x += x;
+      if (b > r + 40 && b > g + 40)
+        ++h.blue, h.blue_x += x;
+      else if (r > b + 40 && r > g + 40)
+        ++h.red, h.red_x += x;
     }
   if (h.blue) h.blue_x /= static_cast<double>(h.blue);
   if (h.red) h.red_x /= static_cast<double>(h.red);
@@ -75,8 +77,10 @@ QStringList checkedKeys(MainWindow& w) {
   auto* panel = w.layersPanel();
   for (const QString& k : panel->layerKeys()) {
     QListWidgetItem* item = panel->layerList()->item(panel->layerForKey(k));
-    if (!item) qWarning() << "no row for layer" << k << panel->layerKeys();
-    else if (item->checkState() == Qt::Checked) out << k;
+    if (!item)
+      qWarning() << "no row for layer" << k << panel->layerKeys();
+    else if (item->checkState() == Qt::Checked)
+      out << k;
   }
   return out;
 }
@@ -135,7 +139,8 @@ class TestResultView : public QObject {
     QVERIFY2(w.openResult(block_, &error), qPrintable(error));
     auto* occ = w.reconstructionLayers()->occupancyLayer();
     QCOMPARE(occ->voxelCount(), std::size_t{960});
-    occ->setScalarBarVisible(false);  // its legend holds both ends of the map: count the voxels only
+    occ->setScalarBarVisible(
+        false);  // its legend holds both ends of the map: count the voxels only
     // The colour map spans the voxels' own range, so the least likely is blue.
     QCOMPARE(occ->colourRange().first, 0.5);
     QVERIFY(std::abs(occ->colourRange().second - 0.97) < 1e-6);
@@ -147,8 +152,8 @@ class TestResultView : public QObject {
       QVERIFY2(st.exit_code == 0, qPrintable(st.error));
       QCOMPARE(checkedKeys(w), QStringList{"occupancy"});
       const Hues h = hues(grab(w));
-      qInfo() << (view == ViewPreset::Top ? "top" : "side") << "blue" << h.blue << "at x" << h.blue_x << "red" << h.red
-              << "at x" << h.red_x;
+      qInfo() << (view == ViewPreset::Top ? "top" : "side") << "blue" << h.blue << "at x"
+              << h.blue_x << "red" << h.red << "at x" << h.red_x;
       // The 4 x 0.8 m block fills most of the view's width in both views (x across):
       // thousands of pixels of each end of the map, blue on the low-x (left) side.
       QVERIFY(h.blue > 2000);
@@ -175,7 +180,8 @@ class TestResultView : public QObject {
     QString error;
     QVERIFY2(w.openResult(out_, &error), qPrintable(error));
     auto* panel = w.layersPanel();
-    QCOMPARE(panel->layerKeys(), (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh"}));
+    QCOMPARE(panel->layerKeys(),
+             (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh"}));
     ResultViewOptions o;
     o.view = ViewPreset::Iso;
     o.layers = QStringList{"occupancy"};
@@ -231,7 +237,9 @@ class TestResultView : public QObject {
     for (int y = 0; y < 100; ++y) {
       const double t = (99 - y) / 99.0;
       for (int x = 0; x < 200; ++x)
-        img.setPixel(x, y, qRgb(18 + static_cast<int>(t * 40 + 0.5), 22 + static_cast<int>(t * 46 + 0.5), 30 + static_cast<int>(t * 58 + 0.5)));
+        img.setPixel(x, y,
+                     qRgb(18 + static_cast<int>(t * 40 + 0.5), 22 + static_cast<int>(t * 46 + 0.5),
+                          30 + static_cast<int>(t * 58 + 0.5)));
     }
     QCOMPARE(wl::gui::contentRect(img, bottom, top), QRect());
     for (int y = 30; y < 41; ++y) img.setPixel(120, y, qRgb(200, 20, 20));
@@ -244,7 +252,8 @@ class TestResultView : public QObject {
     auto run = [&](const QStringList& args) {
       QProcess proc;
       QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-      env.insert("XDG_CONFIG_HOME", QString::fromStdString((dir / "config").string()));  // no saved layout
+      env.insert("XDG_CONFIG_HOME",
+                 QString::fromStdString((dir / "config").string()));  // no saved layout
       proc.setProcessEnvironment(env);
       proc.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"), args);
       if (!proc.waitForFinished(60000)) return -1;
@@ -256,10 +265,11 @@ class TestResultView : public QObject {
     QCOMPARE(run({out, "--layers", "occupancy,nonsense", "--screenshot", png}), 2);
     QCOMPARE(run({out, "--view", "diagonal", "--screenshot", png}), 2);
     QCOMPARE(run({out, "--occupancy-threshold", "1.5", "--screenshot", png}), 2);
-    QCOMPARE(run({QString::fromStdString(block_.string()), "--layers", "mesh", "--screenshot", png}), 3);
+    QCOMPARE(
+        run({QString::fromStdString(block_.string()), "--layers", "mesh", "--screenshot", png}), 3);
     QVERIFY(!std::filesystem::exists(dir / "occ.png"));
-    QCOMPARE(run({out, "--layers", "occupancy", "--occupancy-threshold", "0.5", "--view", "top", "--screenshot-viewport",
-                  "--window-size", "900x700", "--screenshot", png}),
+    QCOMPARE(run({out, "--layers", "occupancy", "--occupancy-threshold", "0.5", "--view", "top",
+                  "--screenshot-viewport", "--window-size", "900x700", "--screenshot", png}),
              0);
     const QImage img(png);
     QVERIFY(!img.isNull());

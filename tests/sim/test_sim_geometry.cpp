@@ -3,15 +3,14 @@
 // inverted field of view, the water surface, the sonar's echo / noise floor, and the
 // exact hit points behind truth/observed.ply with their 5 cm thinning.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numeric>
 #include <sstream>
 
-#include "core/sim/lidar_model.hpp"
 #include "core/io/ply.hpp"
+#include "core/sim/lidar_model.hpp"
 #include "core/sim/mesh_builder.hpp"
 #include "core/sim/observed_surface.hpp"
 #include "core/sim/ray_caster.hpp"
@@ -134,7 +133,8 @@ class TestSimGeometry : public QObject {
     WaterPlane water;
     water.offset = 50;  // surface 50 m below the sensor
     LidarScanStats st;
-    const PointCloud c = simulateLidarScan(rc, b.reflectivity(), spec, Pose::Identity(), water, 7, 0, &st);
+    const PointCloud c =
+        simulateLidarScan(rc, b.reflectivity(), spec, Pose::Identity(), water, 7, 0, &st);
     QVERIFY(c.size() > 1000);
     QCOMPARE(st.rays, std::size_t(720 * 64));
     std::vector<double> r;
@@ -168,7 +168,8 @@ class TestSimGeometry : public QObject {
     water.offset = 50;
     std::vector<Eigen::Vector3f> exact;
     const Pose T = poseFromXyzRpyDeg({1.5, 0.5, 0.2}, {0, 0, 10});
-    const PointCloud c = simulateLidarScan(rc, b.reflectivity(), spec, T, water, 7, 0, nullptr, &exact);
+    const PointCloud c =
+        simulateLidarScan(rc, b.reflectivity(), spec, T, water, 7, 0, nullptr, &exact);
     QVERIFY(c.size() > 500);
     QCOMPARE(exact.size(), c.size());  // no water within reach: every return is structure
     double worst_exact = 0, worst_noisy = 0;
@@ -190,7 +191,8 @@ class TestSimGeometry : public QObject {
     QVERIFY(o.add({0.01f, 0.06f, 0.01f}, PointSource::Lidar));
     QVERIFY(!o.add({0.02f, 0.07f, 0.03f}, PointSource::Sonar));
     for (int i = 0; i < 200000; ++i)  // cube centres; grows the table, earlier cells stay known
-      o.add({0.05f * (float(i % 400) + 0.5f) + 10, 0.05f * (float(i / 400) + 0.5f), 3.01f}, PointSource::Lidar);
+      o.add({0.05f * (float(i % 400) + 0.5f) + 10, 0.05f * (float(i / 400) + 0.5f), 3.01f},
+            PointSource::Lidar);
     QVERIFY(!o.add({0.03f, 0.03f, 0.03f}, PointSource::Lidar));
     QCOMPARE(o.size(), std::size_t(3 + 200000));
     const fs::path file = test::scratchDir("sim_observed_thinning") / "observed.ply";
@@ -216,7 +218,8 @@ class TestSimGeometry : public QObject {
     spec.range_noise_m = 0;
     WaterPlane water;
     water.offset = 100;
-    const PointCloud c = simulateLidarScan(rc, b.reflectivity(), spec, Pose::Identity(), water, 1, 0);
+    const PointCloud c =
+        simulateLidarScan(rc, b.reflectivity(), spec, Pose::Identity(), water, 1, 0);
     QCOMPARE(c.size(), std::size_t(360 * 64));
     const Eigen::Matrix3d R_vl = Rig::standard().T_vehicle_lidar.linear();
     double s_min = 90, s_max = -90, v_min = 90, v_max = -90;
@@ -239,7 +242,7 @@ class TestSimGeometry : public QObject {
     RayCaster rc(b.mesh());
     LidarSpec spec;
     spec.azimuth_steps = 2000;
-    WaterPlane water;   // sensor 1.1 m above the surface z = 0
+    WaterPlane water;  // sensor 1.1 m above the surface z = 0
     const Pose T = poseFromXyzRpyDeg({0, 0, 1.1}, {180, 0, 0});
     LidarScanStats st;
     const PointCloud c = simulateLidarScan(rc, b.reflectivity(), spec, T, water, 3, 0, &st);
@@ -249,8 +252,8 @@ class TestSimGeometry : public QObject {
     QVERIFY(st.returns < 0.001 * st.rays);
     // Upright, the downward lasers meet the water within 30 m: spurious rate ~0.2 %.
     LidarScanStats st2;
-    simulateLidarScan(rc, b.reflectivity(), spec, poseFromXyzRpyDeg({0, 0, 1.1}, {0, 0, 0}), water, 3,
-                      0, &st2);
+    simulateLidarScan(rc, b.reflectivity(), spec, poseFromXyzRpyDeg({0, 0, 1.1}, {0, 0, 0}), water,
+                      3, 0, &st2);
     QCOMPARE(st2.returns, st2.spurious);
     QVERIFY(st2.returns > 0.0005 * st2.rays && st2.returns < 0.003 * st2.rays);
   }
@@ -273,7 +276,8 @@ class TestSimGeometry : public QObject {
     int n = 0;
     for (int beam = 100; beam < 156; ++beam) {
       const double r = 5.0 / std::cos(m.beamAngleDeg(beam) * M_PI / 180);
-      const int bin = static_cast<int>((r - m.range_min_m) / (m.range_max_m - m.range_min_m) * m.range_bins);
+      const int bin =
+          static_cast<int>((r - m.range_min_m) / (m.range_max_m - m.range_min_m) * m.range_bins);
       echo += ping.at(bin, beam);
       floor_bg += bg.at(bin, beam);
       ++n;

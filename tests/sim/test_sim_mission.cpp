@@ -4,9 +4,9 @@
 // structure above the noise floor, and truth/observed.ply holds exact hits on the
 // structure in its own frame; naming no sea state is naming the rough one. Short
 // missions with fewer azimuth steps keep each case to a few seconds.
-#include <QtTest/QtTest>
 #include <tbb/global_control.h>
 
+#include <QtTest/QtTest>
 #include <algorithm>
 #include <array>
 #include <fstream>
@@ -241,7 +241,8 @@ class TestSimMission : public QObject {
       // Thinned to one point per 5 cm cube.
       std::vector<std::array<long, 3>> cells;
       for (const auto& p : obs.points)
-        cells.push_back({std::lround(std::floor(p.x() / 0.05)), std::lround(std::floor(p.y() / 0.05)),
+        cells.push_back({std::lround(std::floor(p.x() / 0.05)),
+                         std::lround(std::floor(p.y() / 0.05)),
                          std::lround(std::floor(p.z() / 0.05))});
       std::sort(cells.begin(), cells.end());
       QVERIFY(std::adjacent_find(cells.begin(), cells.end()) == cells.end());
@@ -251,9 +252,10 @@ class TestSimMission : public QObject {
       TriangleMesh deck_top_faces, other_faces;
       deck_top_faces.vertices = other_faces.vertices = mesh.vertices;
       for (const auto& f : mesh.faces) {
-        const Eigen::Vector3f a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
-        const bool flat = std::abs(a.z() - deck_top) < 1e-4f && std::abs(b.z() - deck_top) < 1e-4f &&
-                          std::abs(c.z() - deck_top) < 1e-4f;
+        const Eigen::Vector3f a = mesh.vertices[f[0]], b = mesh.vertices[f[1]],
+                              c = mesh.vertices[f[2]];
+        const bool flat = std::abs(a.z() - deck_top) < 1e-4f &&
+                          std::abs(b.z() - deck_top) < 1e-4f && std::abs(c.z() - deck_top) < 1e-4f;
         (flat && (b - a).cross(c - a).z() > 0 ? deck_top_faces : other_faces).faces.push_back(f);
       }
       QVERIFY(!deck_top_faces.faces.empty());  // the deck slab's top (upward normal)
@@ -308,21 +310,21 @@ class TestSimMission : public QObject {
     };
     const std::size_t upright = count(0), tilted = count(-18);
     const std::size_t rays = 64 * 1000;
-    QVERIFY2(upright > 10 * SimSummary::emptyThreshold(rays),
-             qPrintable(QString::number(upright)));
+    QVERIFY2(upright > 10 * SimSummary::emptyThreshold(rays), qPrintable(QString::number(upright)));
     QVERIFY2(tilted < SimSummary::emptyThreshold(rays), qPrintable(QString::number(tilted)));
   }
 
   void sonarSeesTheSubmergedStructure() {
     const fs::path dir = test::scratchDir("sim_sonar");
     SimOptions o = quick("jetty", dir, 2);
-    o.duration_s = 7;       // the first pillar passes come after ~5 s (the vehicle crabs
-    o.azimuth_steps = 64;   // against the current, so its fan sweeps obliquely)
+    o.duration_s = 7;      // the first pillar passes come after ~5 s (the vehicle crabs
+    o.azimuth_steps = 64;  // against the current, so its fan sweeps obliquely)
     simulateMission(o, Progress::null());
     const Mission m = readMission(dir);
     const SonarPing bg = readSonarPgm(dir / m.sonar->background);
     auto bright = [](const SonarPing& p) {
-      return std::count_if(p.intensity.begin(), p.intensity.end(), [](std::uint8_t v) { return v > 150; });
+      return std::count_if(p.intensity.begin(), p.intensity.end(),
+                           [](std::uint8_t v) { return v > 150; });
     };
     // Background: noise only; Rayleigh tails above 150 are very rare (< 0.05 %).
     QVERIFY(bright(bg) < static_cast<long>(bg.intensity.size() / 2000));

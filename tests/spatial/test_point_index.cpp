@@ -97,7 +97,7 @@ class TestPointIndex : public QObject {
         QCOMPARE(ki[j], all.by_distance[j].second);
       }
     }
-    QVERIFY(found > 1000);     // the found branch was exercised
+    QVERIFY(found > 1000);      // the found branch was exercised
     QVERIFY(overflowed > 100);  // and the overflow report
   }
 

@@ -11,7 +11,8 @@
 namespace wl::test {
 
 // Fibonacci lattice on a sphere: near-uniform spacing sqrt(4 pi r^2 / n), outward normals.
-inline PointCloud fibonacciSphere(std::size_t n, double radius, const Eigen::Vector3d& centre = {0, 0, 0}) {
+inline PointCloud fibonacciSphere(std::size_t n, double radius,
+                                  const Eigen::Vector3d& centre = {0, 0, 0}) {
   PointCloud c;
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (std::size_t i = 0; i < n; ++i) {
@@ -47,7 +48,8 @@ inline PointCloud jitteredPlane(double side, double spacing, double jitter, unsi
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) {
       const bool edge = i == 0 || j == 0 || i == n || j == n;  // keep the outline exact
-      c.points.emplace_back(float(i * spacing + (edge ? 0 : u(rng))), float(j * spacing + (edge ? 0 : u(rng))), 0.f);
+      c.points.emplace_back(float(i * spacing + (edge ? 0 : u(rng))),
+                            float(j * spacing + (edge ? 0 : u(rng))), 0.f);
       c.normals.emplace_back(0.f, 0.f, 1.f);
     }
   return c;
@@ -61,7 +63,8 @@ inline PointCloud boxSurface(const Eigen::Vector3d& size, double spacing) {
   for (int x = 0; x <= n.x(); ++x)
     for (int y = 0; y <= n.y(); ++y)
       for (int z = 0; z <= n.z(); ++z) {
-        const bool bx0 = x == 0, bx1 = x == n.x(), by0 = y == 0, by1 = y == n.y(), bz0 = z == 0, bz1 = z == n.z();
+        const bool bx0 = x == 0, bx1 = x == n.x(), by0 = y == 0, by1 = y == n.y(), bz0 = z == 0,
+                   bz1 = z == n.z();
         if (!(bx0 || bx1 || by0 || by1 || bz0 || bz1)) continue;
         Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
         nrm.x() = bx0 ? -1 : (bx1 ? 1 : 0);

@@ -1,10 +1,9 @@
 // Ball pivoting on surfaces with known area and topology, and on the Stanford bunny.
 #include <QtTest/QtTest>
-
 #include <algorithm>
+#include <numbers>
 #include <numeric>
 #include <random>
-#include <numbers>
 
 #include "core/common/error.hpp"
 #include "core/io/ply.hpp"
@@ -19,8 +18,9 @@ using namespace wl;
 
 namespace {
 
-TriangleMesh bpaClean(const PointCloud& c, std::vector<double> radii, BallPivotingResult* out = nullptr,
-                      int block_cells = 0, bool parallel = true) {
+TriangleMesh bpaClean(const PointCloud& c, std::vector<double> radii,
+                      BallPivotingResult* out = nullptr, int block_cells = 0,
+                      bool parallel = true) {
   BallPivotingParams p;
   p.radii_m = std::move(radii);
   p.block_cells = block_cells;
@@ -35,7 +35,8 @@ TriangleMesh bpaClean(const PointCloud& c, std::vector<double> radii, BallPivoti
 double signedVolume(const TriangleMesh& m) {
   double v = 0;
   for (const auto& f : m.faces)
-    v += m.vertices[f[0]].cast<double>().dot(m.vertices[f[1]].cast<double>().cross(m.vertices[f[2]].cast<double>()));
+    v += m.vertices[f[0]].cast<double>().dot(
+        m.vertices[f[1]].cast<double>().cross(m.vertices[f[2]].cast<double>()));
   return v / 6.0;
 }
 
@@ -67,10 +68,11 @@ class TestBallPivoting : public QObject {
     QCOMPARE(t.inconsistent_edges, std::size_t(0));
     QCOMPARE(t.boundary_edges, std::size_t(0));  // closed
     QCOMPARE(t.components, std::size_t(1));
-    QCOMPARE(m.vertexCount(), n);                  // every point used
-    QVERIFY(signedVolume(m) > 0);                  // oriented outward
+    QCOMPARE(m.vertexCount(), n);  // every point used
+    QVERIFY(signedVolume(m) > 0);  // oriented outward
     // Inscribed polyhedron: area deficit ~ (edge / R)^2 / 6 ~ 1e-4; 0.5 % is generous.
-    QVERIFY2(std::abs(m.area() / (4 * std::numbers::pi) - 1) < 5e-3, qPrintable(QString::number(m.area())));
+    QVERIFY2(std::abs(m.area() / (4 * std::numbers::pi) - 1) < 5e-3,
+             qPrintable(QString::number(m.area())));
     QCOMPARE(shareWithin(c.points, m, spacing), 1.0);
   }
 
@@ -88,7 +90,8 @@ class TestBallPivoting : public QObject {
     QCOMPARE(t.inconsistent_edges, std::size_t(0));
     // Random sampling leaves a few gaps wider than 3 spacings: 1 % of the area at most.
     const double area = 4 * std::numbers::pi * 4.0;
-    QVERIFY2(m.area() > 0.99 * area && m.area() < 1.001 * area, qPrintable(QString::number(m.area() / area)));
+    QVERIFY2(m.area() > 0.99 * area && m.area() < 1.001 * area,
+             qPrintable(QString::number(m.area() / area)));
     QVERIFY(signedVolume(m) > 0);
     QVERIFY(shareWithin(c.points, m, radii.back()) > 0.999);
   }
@@ -105,7 +108,8 @@ class TestBallPivoting : public QObject {
     QCOMPARE(t.boundary_edges, std::size_t(200));
     QVERIFY2(std::abs(m.area() - 1.0) < 1e-3, qPrintable(QString::number(m.area())));
     for (const auto& f : m.faces) {  // every triangle faces +z like the normals
-      const Eigen::Vector3f nrm = (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
+      const Eigen::Vector3f nrm =
+          (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
       QVERIFY(nrm.z() > 0);
     }
   }
@@ -121,7 +125,8 @@ class TestBallPivoting : public QObject {
     QCOMPARE(m.vertexCount(), c.size());
     const double area = 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
     QVERIFY2(std::abs(m.area() / area - 1) < 1e-3, qPrintable(QString::number(m.area() / area)));
-    QVERIFY2(std::abs(signedVolume(m) / size.prod() - 1) < 1e-3, qPrintable(QString::number(signedVolume(m))));
+    QVERIFY2(std::abs(signedVolume(m) / size.prod() - 1) < 1e-3,
+             qPrintable(QString::number(signedVolume(m))));
   }
 
   // The block partition changes nothing but the schedule: parallel and serial runs, and
@@ -161,7 +166,9 @@ class TestBallPivoting : public QObject {
     const BallPivotingResult rb = ballPivoting(shuffled, p, Progress::null());
     QCOMPARE(rb.mesh.vertices, shuffled.points);
     TriangleMesh mapped;
-    for (const auto& f : rb.mesh.faces) mapped.faces.emplace_back(perm[std::size_t(f[0])], perm[std::size_t(f[1])], perm[std::size_t(f[2])]);
+    for (const auto& f : rb.mesh.faces)
+      mapped.faces.emplace_back(perm[std::size_t(f[0])], perm[std::size_t(f[1])],
+                                perm[std::size_t(f[2])]);
     QCOMPARE(ra.mesh.faceCount(), 2 * n - 4);  // closed genus-0 surface on all points
     QCOMPARE(canonicalFaces(mapped), canonicalFaces(ra.mesh));
   }
@@ -190,7 +197,8 @@ class TestBallPivoting : public QObject {
   // with the original mesh.
   void stanfordBunny() {
     WL_REQUIRE_DATA("stanford_bunny/reconstruction/bun_zipper.ply");
-    TriangleMesh truth = readPlyMesh(test::dataDir() / "stanford_bunny/reconstruction/bun_zipper.ply");
+    TriangleMesh truth =
+        readPlyMesh(test::dataDir() / "stanford_bunny/reconstruction/bun_zipper.ply");
     computeVertexNormals(truth);  // orientation reference for the points (the file has none)
     PointCloud c;
     c.points = truth.vertices;
@@ -208,18 +216,22 @@ class TestBallPivoting : public QObject {
     const double completeness = shareWithin(truth.vertices, m, mp.radii_m.front());
     // Accuracy: face centroids of the new mesh against the original surface.
     std::vector<Eigen::Vector3f> centroids;
-    for (const auto& f : m.faces) centroids.push_back((m.vertices[f[0]] + m.vertices[f[1]] + m.vertices[f[2]]) / 3.f);
+    for (const auto& f : m.faces)
+      centroids.push_back((m.vertices[f[0]] + m.vertices[f[1]] + m.vertices[f[2]]) / 3.f);
     auto d = MeshDistance(truth).distances(centroids);
     std::sort(d.begin(), d.end());
     const double p95 = d[d.size() * 95 / 100];
     const double area_ratio = m.area() / truth.area();
     const MeshTopology tt = meshTopology(truth);
-    qInfo("bunny: original %zu boundary edges, ours %zu in %zu components", tt.boundary_edges, t.boundary_edges,
-          t.components);
-    qInfo("bunny: spacing %.5f m, %zu faces, completeness %.4f, accuracy p95 %.6f m, area ratio %.4f, %.2f s",
-          r, m.faceCount(), completeness, p95, area_ratio, res.wall_s);
-    QVERIFY(completeness > 0.995);   // the scan's own holes (base) are not filled by balls of 4 spacings
-    QVERIFY(p95 < 0.25 * r);         // the same points: triangles stay within a quarter spacing
+    qInfo("bunny: original %zu boundary edges, ours %zu in %zu components", tt.boundary_edges,
+          t.boundary_edges, t.components);
+    qInfo(
+        "bunny: spacing %.5f m, %zu faces, completeness %.4f, accuracy p95 %.6f m, area ratio "
+        "%.4f, %.2f s",
+        r, m.faceCount(), completeness, p95, area_ratio, res.wall_s);
+    QVERIFY(completeness >
+            0.995);           // the scan's own holes (base) are not filled by balls of 4 spacings
+    QVERIFY(p95 < 0.25 * r);  // the same points: triangles stay within a quarter spacing
     // Balls of up to 4 spacings cannot enter the scan's small concave dips (a sample sits
     // inside every ball touching the dip's rim: measured 0.2-0.9 mm above the rim plane),
     // so BPA leaves ~300 small holes there, about 2 % of the area.

@@ -2,7 +2,6 @@
 // reference: every cell's centroid, point count and summed view direction, in cell-key
 // order whatever the insertion order; non-finite and out-of-range points skipped.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,9 +30,11 @@ class TestCellThinning : public QObject {
     // lexicographic order of the cell indices (offset to unsigned), i.e. of the tuple.
     std::map<std::tuple<long, long, long>, std::tuple<Eigen::Vector3d, Eigen::Vector3d, int>> ref;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto k = std::make_tuple(long(std::floor(pts[i].x() / cell)), long(std::floor(pts[i].y() / cell)),
-                                     long(std::floor(pts[i].z() / cell)));
-      auto& [sum, dir, n] = ref.try_emplace(k, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0).first->second;
+      const auto k =
+          std::make_tuple(long(std::floor(pts[i].x() / cell)), long(std::floor(pts[i].y() / cell)),
+                          long(std::floor(pts[i].z() / cell)));
+      auto& [sum, dir, n] =
+          ref.try_emplace(k, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0).first->second;
       sum += pts[i].cast<double>();
       dir += dirs[i].cast<double>();
       ++n;

@@ -1,6 +1,5 @@
 // `waterline-cli mesh` end to end: exit codes (docs/contract.md) and the files it writes.
 #include <QtTest/QtTest>
-
 #include <fstream>
 
 #include "core/io/ply.hpp"
@@ -29,8 +28,8 @@ class TestCliMesh : public QObject {
     c.normals.clear();  // the command estimates them
     writePlyCloud(dir / "sphere.ply", c);
     QString err;
-    QCOMPARE(runCli({"mesh", q(dir / "sphere.ply"), "--out", q(dir / "out/mesh.ply"), "--radius", "0.06", "--export",
-                     "obj,stl"},
+    QCOMPARE(runCli({"mesh", q(dir / "sphere.ply"), "--out", q(dir / "out/mesh.ply"), "--radius",
+                     "0.06", "--export", "obj,stl"},
                     &err),
              0);
     const TriangleMesh m = readPlyMesh(dir / "out/mesh.ply");
@@ -46,8 +45,9 @@ class TestCliMesh : public QObject {
       std::ofstream bad(dir / "bad.ply");
       bad << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n";
     }
-    QCOMPARE(runCli({"mesh", q(dir / "bad.ply"), "--out", q(dir / "m.ply")}), 3);    // bad input
-    QCOMPARE(runCli({"mesh", q(dir / "bad.ply"), "--out", q(dir / "m.ply"), "--mesher", "alpha"}), 2);  // usage
+    QCOMPARE(runCli({"mesh", q(dir / "bad.ply"), "--out", q(dir / "m.ply")}), 3);  // bad input
+    QCOMPARE(runCli({"mesh", q(dir / "bad.ply"), "--out", q(dir / "m.ply"), "--mesher", "alpha"}),
+             2);  // usage
     QVERIFY(!std::filesystem::exists(dir / "m.ply"));
   }
 };

@@ -14,7 +14,6 @@
 // the worker threads are descheduled. A regression (a loop without checks) shows up as
 // seconds or minutes.
 #include <QtTest/QtTest>
-
 #include <chrono>
 #include <condition_variable>
 #include <future>
@@ -44,17 +43,17 @@ PointCloud noisySphere(std::size_t n, double radius_m, double sigma_m, unsigned 
 }
 
 struct CancelOutcome {
-  bool cancelled = false;     // meshCloud threw CancelledError
-  bool finished = false;      // meshCloud returned (the input was too small for the test)
-  bool stage_seen = false;    // the stage to cancel in was reached
-  double latency_s = -1;      // cancel() to the end of the call
+  bool cancelled = false;   // meshCloud threw CancelledError
+  bool finished = false;    // meshCloud returned (the input was too small for the test)
+  bool stage_seen = false;  // the stage to cancel in was reached
+  double latency_s = -1;    // cancel() to the end of the call
   std::string other_error;
 };
 
 // Runs meshCloud on a worker thread; once the progress stage `stage` is reported, the
 // test thread waits `delay` and calls cancel().
-CancelOutcome cancelDuring(const PointCloud& cloud, const MeshParams& params, const std::string& stage,
-                           std::chrono::milliseconds delay) {
+CancelOutcome cancelDuring(const PointCloud& cloud, const MeshParams& params,
+                           const std::string& stage, std::chrono::milliseconds delay) {
   Progress progress;
   std::mutex m;
   std::condition_variable cv;
@@ -96,10 +95,12 @@ CancelOutcome cancelDuring(const PointCloud& cloud, const MeshParams& params, co
 void checkCancelled(const CancelOutcome& o, const char* what) {
   QVERIFY2(o.other_error.empty(), o.other_error.c_str());
   QVERIFY2(o.stage_seen, what);
-  QVERIFY2(!o.finished, qPrintable(QString("%1: finished before the cancel (input too small)").arg(what)));
+  QVERIFY2(!o.finished,
+           qPrintable(QString("%1: finished before the cancel (input too small)").arg(what)));
   QVERIFY(o.cancelled);
   qInfo("%s: CancelledError %.3f s after cancel()", what, o.latency_s);
-  QVERIFY2(o.latency_s < 1.0, qPrintable(QString("%1: %2 s after cancel()").arg(what).arg(o.latency_s)));
+  QVERIFY2(o.latency_s < 1.0,
+           qPrintable(QString("%1: %2 s after cancel()").arg(what).arg(o.latency_s)));
 }
 
 }  // namespace
@@ -139,7 +140,8 @@ class TestMeshCancel : public QObject {
     p.mesher = Mesher::Poisson;
     p.poisson.depth = 9;
     p.poisson.density_trim_quantile = 0;  // as before MeshParams{} took the table's 0.05
-    checkCancelled(cancelDuring(cloud_, p, "poisson", std::chrono::milliseconds(300)), "poisson solve");
+    checkCancelled(cancelDuring(cloud_, p, "poisson", std::chrono::milliseconds(300)),
+                   "poisson solve");
     // The abandoned solve ends on its own (depth 9 on 300k points: ~5-20 s here).
     const auto t0 = Clock::now();
     while (poissonSolvesRunning() > 0 && Clock::now() - t0 < std::chrono::seconds(240))
@@ -154,7 +156,8 @@ class TestMeshCancel : public QObject {
     big.mesher = Mesher::Poisson;
     big.poisson.depth = 9;
     big.poisson.density_trim_quantile = 0;
-    checkCancelled(cancelDuring(cloud_, big, "poisson", std::chrono::milliseconds(300)), "poisson solve");
+    checkCancelled(cancelDuring(cloud_, big, "poisson", std::chrono::milliseconds(300)),
+                   "poisson solve");
     QVERIFY(poissonSolvesRunning() > 0);
     MeshParams p;
     p.mesher = Mesher::Poisson;
@@ -162,7 +165,8 @@ class TestMeshCancel : public QObject {
     p.poisson.density_trim_quantile = 0;
     bool waited = false;
     Progress progress([&](const std::string&, double f, const std::string& msg) {
-      if (f < 0 && msg.find("waiting for a cancelled Poisson solve") != std::string::npos) waited = true;
+      if (f < 0 && msg.find("waiting for a cancelled Poisson solve") != std::string::npos)
+        waited = true;
     });
     const MeshResult r = meshCloud(small, p, progress);
     QVERIFY(waited);

@@ -1,7 +1,6 @@
 // Mesh clean-up on crafted meshes whose defects are known by construction.
-#include <QtTest/QtTest>
-
 #include <Eigen/Geometry>
+#include <QtTest/QtTest>
 
 #include "core/surface/mesh_cleanup.hpp"
 
@@ -59,11 +58,11 @@ class TestMeshCleanup : public QObject {
 
   void removesDegenerateAndDuplicateFaces() {
     TriangleMesh m = square();
-    m.vertices.push_back({2, 0, 0});        // 4: collinear with 0 and 1
-    m.faces.push_back({0, 1, 1});           // repeated index
-    m.faces.push_back({0, 1, 4});           // zero area
-    m.faces.push_back({0, 2, 1});           // duplicate of face 0, flipped
-    m.faces.push_back({1, 2, 0});           // duplicate of face 0, rotated
+    m.vertices.push_back({2, 0, 0});  // 4: collinear with 0 and 1
+    m.faces.push_back({0, 1, 1});     // repeated index
+    m.faces.push_back({0, 1, 4});     // zero area
+    m.faces.push_back({0, 2, 1});     // duplicate of face 0, flipped
+    m.faces.push_back({1, 2, 0});     // duplicate of face 0, rotated
     const CleanupResult r = cleanMesh(m);
     QCOMPARE(r.degenerate_faces, std::size_t(2));
     QCOMPARE(r.duplicate_faces, std::size_t(2));

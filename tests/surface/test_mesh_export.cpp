@@ -3,7 +3,6 @@
 // and, when installed, Open3D (/usr/bin/python3) as an outside reader.
 #include <QProcess>
 #include <QtTest/QtTest>
-
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -29,7 +28,8 @@ TriangleMesh sphereMesh(int rings = 24, int sectors = 48) {
     const double th = M_PI * i / rings;
     for (int j = 0; j < sectors; ++j) {
       const double ph = 2 * M_PI * j / sectors;
-      m.vertices.emplace_back(float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)), float(std::cos(th)));
+      m.vertices.emplace_back(float(std::sin(th) * std::cos(ph)),
+                              float(std::sin(th) * std::sin(ph)), float(std::cos(th)));
     }
   }
   m.vertices.emplace_back(0.f, 0.f, -1.f);
@@ -41,7 +41,8 @@ TriangleMesh sphereMesh(int rings = 24, int sectors = 48) {
       m.faces.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
       m.faces.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
     }
-  for (int j = 0; j < sectors; ++j) m.faces.emplace_back(south, id(rings - 1, j + 1), id(rings - 1, j));
+  for (int j = 0; j < sectors; ++j)
+    m.faces.emplace_back(south, id(rings - 1, j + 1), id(rings - 1, j));
   computeVertexNormals(m);
   return m;
 }
@@ -102,7 +103,8 @@ std::vector<StlTriangle> parseStl(const std::filesystem::path& file) {
     tri.b = {f[6], f[7], f[8]};
     tri.c = {f[9], f[10], f[11]};
   }
-  if (!in || in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("STL size mismatch");
+  if (!in || in.peek() != std::char_traits<char>::eof())
+    throw std::runtime_error("STL size mismatch");
   return t;
 }
 
@@ -171,7 +173,8 @@ class TestMeshExport : public QObject {
   void open3dReadsAllThree() {
     QProcess probe;
     probe.start("/usr/bin/python3", {"-c", "import open3d"});
-    if (!probe.waitForFinished(60000) || probe.exitCode() != 0) QSKIP("python3-open3d is not installed");
+    if (!probe.waitForFinished(60000) || probe.exitCode() != 0)
+      QSKIP("python3-open3d is not installed");
     const TriangleMesh m = sphereMesh();
     const auto dir = test::scratchDir("export_open3d");
     writePlyMesh(dir / "mesh.ply", m);
@@ -187,8 +190,8 @@ for f in sys.argv[1:]:
 )";
     QProcess py;
     py.start("/usr/bin/python3", {"-c", script, QString::fromStdString((dir / "mesh.ply").string()),
-                                   QString::fromStdString((dir / "mesh.obj").string()),
-                                   QString::fromStdString((dir / "mesh.stl").string())});
+                                  QString::fromStdString((dir / "mesh.obj").string()),
+                                  QString::fromStdString((dir / "mesh.stl").string())});
     QVERIFY(py.waitForFinished(120000));
     QCOMPARE(py.exitCode(), 0);
     const QStringList lines = QString::fromUtf8(py.readAllStandardOutput()).trimmed().split('\n');

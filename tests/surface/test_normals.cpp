@@ -1,9 +1,9 @@
 // PCA normals against PCL's NormalEstimation (same k), orientation rules, real data.
-#include <QtTest/QtTest>
-
 #include <pcl/features/normal_3d.h>  // pcl::computePointNormal (header template)
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
+
+#include <QtTest/QtTest>
 
 #include "core/common/error.hpp"
 #include "core/io/ply.hpp"
@@ -56,8 +56,10 @@ class TestNormals : public QObject {
     std::vector<std::uint32_t> idx(c.size());
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i < idx.size() / 2 ? 0 : 1;
     orientNormalsToward(c, std::vector<Eigen::Vector3d>{{0, 0, -1}, {0, 0, 1}}, idx);
-    for (std::size_t i = 0; i < c.size(); ++i) QVERIFY((i < c.size() / 2) == (c.normals[i].z() < 0));
-    QVERIFY_THROWS_EXCEPTION(UsageError, orientNormalsToward(c, std::vector<Eigen::Vector3d>{{0, 0, 1}}, idx));
+    for (std::size_t i = 0; i < c.size(); ++i)
+      QVERIFY((i < c.size() / 2) == (c.normals[i].z() < 0));
+    QVERIFY_THROWS_EXCEPTION(UsageError,
+                             orientNormalsToward(c, std::vector<Eigen::Vector3d>{{0, 0, 1}}, idx));
     QVERIFY_THROWS_EXCEPTION(UsageError, estimateNormals(c, NormalParams{2}, Progress::null()));
   }
 
@@ -70,13 +72,14 @@ class TestNormals : public QObject {
     c.points = m.vertices;
     estimateNormals(c, NormalParams{16}, Progress::null());
     std::vector<float> dev;
-    for (std::size_t i = 0; i < c.size(); ++i) dev.push_back(std::abs(c.normals[i].dot(m.vertex_normals[i])));
+    for (std::size_t i = 0; i < c.size(); ++i)
+      dev.push_back(std::abs(c.normals[i].dot(m.vertex_normals[i])));
     std::sort(dev.begin(), dev.end());
     const double median_deg = std::acos(double(dev[dev.size() / 2])) * 180 / M_PI;
     const double p10_deg = std::acos(double(dev[dev.size() / 10])) * 180 / M_PI;
     qInfo("bunny normals vs mesh: median %.2f deg, 90 %% within %.2f deg", median_deg, p10_deg);
-    QVERIFY(median_deg < 5);   // smooth scanned surface, 16 neighbours ~ 2 mm patch
-    QVERIFY(p10_deg < 20);     // ears and creases
+    QVERIFY(median_deg < 5);  // smooth scanned surface, 16 neighbours ~ 2 mm patch
+    QVERIFY(p10_deg < 20);    // ears and creases
   }
 };
 

@@ -3,7 +3,6 @@
 // sizes (cells on block faces, blocks of one cell), query points in empty cells and far
 // outside the cloud; renumbering keeps the blocks.
 #include <QtTest/QtTest>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -29,8 +28,8 @@ std::vector<Eigen::Vector3f> clusteredPoints(std::size_t n, unsigned seed) {
 }
 
 // The points whose cell (same origin and size as the grid) is within one cell of q's.
-std::vector<int> bruteNear(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& origin, float cell,
-                           const Eigen::Vector3f& q) {
+std::vector<int> bruteNear(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& origin,
+                           float cell, const Eigen::Vector3f& q) {
   auto cellOf = [&](const Eigen::Vector3f& p) {
     const Eigen::Vector3f c = (p - origin) / cell;
     return Eigen::Vector3i(int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())));
@@ -53,7 +52,8 @@ class TestPointGrid : public QObject {
     Eigen::Vector3f lo = pts[0];
     for (const auto& p : pts) lo = lo.cwiseMin(p);
     const float cell = 0.21f;
-    const Eigen::Vector3f origin = lo - Eigen::Vector3f::Constant(cell);  // the grid's one-cell margin
+    const Eigen::Vector3f origin =
+        lo - Eigen::Vector3f::Constant(cell);  // the grid's one-cell margin
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-5.f, 5.f);
     for (int block_cells : {1, 3, 8, 64}) {
@@ -84,7 +84,12 @@ class TestPointGrid : public QObject {
         const std::vector<int> want = bruteNear(pts, origin, cell, q);
         if (got != want)
           QFAIL(qPrintable(QString("block %1: query (%2 %3 %4): %5 points, brute force %6")
-                               .arg(block_cells).arg(q.x()).arg(q.y()).arg(q.z()).arg(got.size()).arg(want.size())));
+                               .arg(block_cells)
+                               .arg(q.x())
+                               .arg(q.y())
+                               .arg(q.z())
+                               .arg(got.size())
+                               .arg(want.size())));
       }
     }
   }

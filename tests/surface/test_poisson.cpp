@@ -1,6 +1,5 @@
 // Screened Poisson through PCL on surfaces with known geometry, and its trimming.
 #include <QtTest/QtTest>
-
 #include <limits>
 #include <numbers>
 
@@ -80,7 +79,8 @@ class TestPoisson : public QObject {
     for (int i = 0; i < 10; ++i) m.vertices.emplace_back(float(i), 0.f, 0.f);
     for (int i = 0; i + 2 < 10; ++i) m.faces.emplace_back(i, i + 1, i + 2);
     for (int i = 0; i < 5; ++i)
-      for (int k = 0; k < 20; ++k) samples.points.emplace_back(float(i) + 0.01f * float(k), 0.f, 0.f);
+      for (int k = 0; k < 20; ++k)
+        samples.points.emplace_back(float(i) + 0.01f * float(k), 0.f, 0.f);
     for (int i = 5; i < 10; ++i) samples.points.emplace_back(float(i), 0.f, 0.f);
     const std::size_t removed = trimBySamples(m, samples, 0, 0.3, 0.5);
     QCOMPARE(removed, std::size_t(5));  // the sparse half

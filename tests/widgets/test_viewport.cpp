@@ -2,6 +2,9 @@
 // on the pixels the camera puts it on, colours follow the colour map, the image matches a
 // baseline, input reaches VTK's interactor, two viewports share a window, and closing a
 // viewport leaks nothing. Also: no Qt5 library in the process.
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+
 #include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QMouseEvent>
@@ -10,8 +13,6 @@
 #include <cmath>
 #include <memory>
 #include <vector>
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 
 #include "tests/common/test_support.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
@@ -95,15 +96,21 @@ class TestViewport : public QObject {
       // 6 px squares: the centre +-1 px must be white (rounding of the projection).
       const QColor c = wl::test::brightestNear(img, px, 1);
       QVERIFY2(c.red() > 200 && c.green() > 200 && c.blue() > 200,
-               qPrintable(QString("no point at %1,%2 for (%3,%4)").arg(px.x()).arg(px.y()).arg(p.x()).arg(p.y())));
+               qPrintable(QString("no point at %1,%2 for (%3,%4)")
+                              .arg(px.x())
+                              .arg(px.y())
+                              .arg(p.x())
+                              .arg(p.y())));
     }
     // Point size is in logical pixels: the square at the origin is 6 * dpr device pixels
     // wide (+-1 for rasterisation at pixel centres).
     {
       const QPoint c = wl::test::projectTopDown(img, kHalfHeight, 0.0, 0.0);
       int lit = 0;
-      for (int x = c.x() - 20; x <= c.x() + 20; ++x) lit += img.pixelColor(x, c.y()).red() > 200 ? 1 : 0;
-      QVERIFY2(std::abs(lit - 6 * dpr) <= 1, qPrintable(QString("point %1 px wide at dpr %2").arg(lit).arg(dpr)));
+      for (int x = c.x() - 20; x <= c.x() + 20; ++x)
+        lit += img.pixelColor(x, c.y()).red() > 200 ? 1 : 0;
+      QVERIFY2(std::abs(lit - 6 * dpr) <= 1,
+               qPrintable(QString("point %1 px wide at dpr %2").arg(lit).arg(dpr)));
     }
     // Background elsewhere: every pixel farther than 8 px (device) from all points is black.
     long long lit_far = 0;
@@ -138,9 +145,11 @@ class TestViewport : public QObject {
     // #fde725; lighting is off, so colours are exact up to 8-bit rounding (tolerance 6).
     const auto check = [&](double x, double y, QColor want) {
       const QColor got = img.pixelColor(wl::test::projectTopDown(img, kHalfHeight, x, y));
-      QVERIFY2(std::abs(got.red() - want.red()) <= 6 && std::abs(got.green() - want.green()) <= 6 &&
-                   std::abs(got.blue() - want.blue()) <= 6,
-               qPrintable(QString("at (%1,%2): got %3 want %4").arg(x).arg(y).arg(got.name(), want.name())));
+      QVERIFY2(
+          std::abs(got.red() - want.red()) <= 6 && std::abs(got.green() - want.green()) <= 6 &&
+              std::abs(got.blue() - want.blue()) <= 6,
+          qPrintable(
+              QString("at (%1,%2): got %3 want %4").arg(x).arg(y).arg(got.name(), want.name())));
     };
     check(0.0, 0.0, QColor(0x44, 0x01, 0x54));
     check(1.0, -0.8, QColor(0xfd, 0xe7, 0x25));
@@ -163,7 +172,8 @@ class TestViewport : public QObject {
     if (v.devicePixelRatioF() != 1.0) QSKIP("the baseline is for device pixel ratio 1");
     v.resetCamera();
     const QImage img = render(v);
-    const QString baseline = QStringLiteral(WATERLINE_SOURCE_DIR "/tests/widgets/baselines/viewport_helix.png");
+    const QString baseline =
+        QStringLiteral(WATERLINE_SOURCE_DIR "/tests/widgets/baselines/viewport_helix.png");
     if (qEnvironmentVariableIsSet("WATERLINE_UPDATE_BASELINES")) {
       QVERIFY(img.save(baseline));
       QSKIP("baseline written");
@@ -177,8 +187,11 @@ class TestViewport : public QObject {
     if (d.share_different > 0.01 || d.mean_abs > 2.0) {
       const auto out = wl::test::scratchDir("viewport_baseline") / "viewport_helix_actual.png";
       img.save(QString::fromStdString(out.string()));
-      QFAIL(qPrintable(QString("image differs from baseline: %1 % pixels, mean %2; actual saved to %3")
-                           .arg(100 * d.share_different).arg(d.mean_abs).arg(QString::fromStdString(out.string()))));
+      QFAIL(qPrintable(
+          QString("image differs from baseline: %1 % pixels, mean %2; actual saved to %3")
+              .arg(100 * d.share_different)
+              .arg(d.mean_abs)
+              .arg(QString::fromStdString(out.string()))));
     }
   }
 
@@ -190,7 +203,8 @@ class TestViewport : public QObject {
     layout->addWidget(left);
     layout->addWidget(right);
     window.resize(640, 300);
-    for (auto [v, colour] : {std::pair{left, QColor(Qt::red)}, std::pair{right, QColor(Qt::green)}}) {
+    for (auto [v, colour] :
+         {std::pair{left, QColor(Qt::red)}, std::pair{right, QColor(Qt::green)}}) {
       v->setBackground(Qt::black, Qt::black);
       auto* layer = new CloudLayer("c");
       layer->setCloud(knownCloud());
@@ -266,7 +280,8 @@ class TestViewport : public QObject {
     // Direct pick: the point at world (0.5, 0.5, 1) is at logical pixel (275, 75).
     auto hit = v.pickPoint(QPoint(275, 75));
     QVERIFY(hit.has_value());
-    QVERIFY2((*hit - QVector3D(0.5f, 0.5f, 1.0f)).length() < 1e-4, qPrintable(QString::number(hit->x())));
+    QVERIFY2((*hit - QVector3D(0.5f, 0.5f, 1.0f)).length() < 1e-4,
+             qPrintable(QString::number(hit->x())));
     QVERIFY(!v.pickPoint(QPoint(20, 280)).has_value());  // nothing there
     // Through the interactor: move the mouse there and press p.
     QSignalSpy spy(&v, &Viewport::pointPicked);
@@ -279,7 +294,8 @@ class TestViewport : public QObject {
     QTest::keyClick(&v, Qt::Key_P);
     QCOMPARE(spy.count(), 1);
     const auto p = spy.first().first().value<QVector3D>();
-    QVERIFY2((p - QVector3D(-0.8f, -0.6f, 2.0f)).length() < 1e-4, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
+    QVERIFY2((p - QVector3D(-0.8f, -0.6f, 2.0f)).length() < 1e-4,
+             qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
   }
 
   void resizeFollowsTheWidgetInDevicePixels() {
@@ -315,10 +331,13 @@ class TestViewport : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&v));
     wl::test::setTopDownCamera(v, kHalfHeight);
     const QImage img = render(v);
-    const QColor line = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, -0.6, 0.0), 2);
-    QVERIFY2(line.red() > 200 && line.green() > 80 && line.blue() < 80, qPrintable(line.name()));  // orange
+    const QColor line =
+        wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, -0.6, 0.0), 2);
+    QVERIFY2(line.red() > 200 && line.green() > 80 && line.blue() < 80,
+             qPrintable(line.name()));  // orange
     const QColor mark = img.pixelColor(wl::test::projectTopDown(img, kHalfHeight, 0.0, 0.0));
-    QVERIFY2(mark.red() > 120 && mark.green() < 60, qPrintable(mark.name()));  // red marker at pose 2
+    QVERIFY2(mark.red() > 120 && mark.green() < 60,
+             qPrintable(mark.name()));  // red marker at pose 2
   }
 
   void trajectoryLayerMarksLostIntervals() {
@@ -353,7 +372,8 @@ class TestViewport : public QObject {
     QVERIFY2(lost.red() > 200 && lost.green() < 60 && lost.blue() < 60, qPrintable(lost.name()));
     // Not across the measured part: between poses 0 and 1 the path stays orange.
     const QImage img = render(v);
-    const QColor measured = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, -0.6, 0.0), 2);
+    const QColor measured =
+        wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, -0.6, 0.0), 2);
     QVERIFY2(measured.green() > 80, qPrintable(measured.name()));
     // An interval at the trajectory's end has no pose after it: counted, nothing drawn.
     traj->setLostIntervals({{7.5, 9.0}});
@@ -382,7 +402,8 @@ class TestViewport : public QObject {
     wl::test::setTopDownCamera(*v, kHalfHeight);
     const auto white_at_origin = [&] {
       const QImage img = render(*v);
-      const QColor c = wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, 0, 0), 1);
+      const QColor c =
+          wl::test::brightestNear(img, wl::test::projectTopDown(img, kHalfHeight, 0, 0), 1);
       return c.red() > 200 && c.green() > 200 && c.blue() > 200;
     };
     QVERIFY(white_at_origin());
@@ -445,11 +466,13 @@ class TestViewport : public QObject {
     for (int i = 0; i < 20; ++i) cycle(nullptr, nullptr);
     QCoreApplication::processEvents();
     const double growth = wl::test::residentMiB() - before_cycles_mib;
-    qInfo("one live viewport: %.2f MiB (upper bound from 10 alive); growth over 20 cycles: %.2f MiB",
-          per_viewport_mib, growth);
+    qInfo(
+        "one live viewport: %.2f MiB (upper bound from 10 alive); growth over 20 cycles: %.2f MiB",
+        per_viewport_mib, growth);
     // At least 2 MiB slack for allocator caching and heap fragmentation.
     const double limit = std::max(2.0, 20 * per_viewport_mib / 4);
-    QVERIFY2(growth < limit, qPrintable(QString("grew %1 MiB, limit %2 MiB").arg(growth).arg(limit)));
+    QVERIFY2(growth < limit,
+             qPrintable(QString("grew %1 MiB, limit %2 MiB").arg(growth).arg(limit)));
   }
 };
 

@@ -1,14 +1,15 @@
 #pragma once
 // Helpers shared by the viewport tests: a fixed orthographic camera whose pixel mapping is
 // known, pixel probes, image comparison and the process's resident memory.
+#include <unistd.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include <QImage>
 #include <QString>
 #include <QtTest/QtTest>
 #include <fstream>
 #include <string>
-#include <unistd.h>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include "widgets/viewport.hpp"
 
