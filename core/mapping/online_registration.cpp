@@ -32,7 +32,7 @@ PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const Registr
   const bool inten = raw.hasIntensity();
   if (inten) cropped.intensity.reserve(raw.size());
   const float r2min = static_cast<float>(p.scan.min_range_m * p.scan.min_range_m);
-  const float r2max = static_cast<float>(p.scan.max_range_m * p.scan.max_range_m);
+  const float r2max = static_cast<float>(p.scan.max_scan_range_m * p.scan.max_scan_range_m);
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const Eigen::Vector3f& q = raw.points[i];
     if (!q.allFinite()) continue;

@@ -46,7 +46,7 @@ struct PreparedScan {
   PointCloud sampled;  // at cell_size_m: the fine stage and the map
   PointCloud coarse;   // at the coarse cell: the attitude search and the coarse stage
 };
-// Range crop [min_range_m, max_range_m] of the finite points, then voxelDownsample at s
+// Range crop [min_range_m, max_scan_range_m] of the finite points, then voxelDownsample at s
 // (and at the coarse cell when that is coarser).
 PreparedScan prepareScan(const PointCloud& raw, std::size_t index, const RegistrationParams& p);
 // A record of the scan before registration: index, time and point counts.

@@ -12,7 +12,8 @@ namespace wl {
 
 // Range crop and sub-sampling of each scan (Algorithm 1 line 3).
 struct ScanFilterParams {
-  double min_range_m = 0.5, max_range_m = 120.0;
+  // The table's min_range_m and max_scan_range_m (max_range_m is occupancy's ray limit).
+  double min_range_m = 0.5, max_scan_range_m = 120.0;
   std::size_t min_points_per_scan = 1000;  // fewer returns: a sky-looking scan (Sec. 6)
 };
 

@@ -181,7 +181,7 @@ std::vector<ParamSpec> makeTable() {
                .stage = reg, .group = "Registration",
                .help = "LiDAR returns closer than this are ignored (own vehicle)"});
   t.push_back({.key = "max_scan_range_m", .type = T::Double, .unit = "m",
-               .default_value = R.scan.max_range_m, .min = 1.0, .max = 1000.0, .step = 1.0,
+               .default_value = R.scan.max_scan_range_m, .min = 1.0, .max = 1000.0, .step = 1.0,
                .stage = reg, .group = "Registration",
                .help = "LiDAR returns farther than this are ignored for registration"});
   t.push_back({.key = "min_points_per_scan", .type = T::Int,

@@ -27,7 +27,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.dt_s = p.getDouble("dt_s");
   // Scan filter.
   r.scan.min_range_m = p.getDouble("min_range_m");
-  r.scan.max_range_m = p.getDouble("max_scan_range_m");  // not max_range_m: occupancy rays
+  r.scan.max_scan_range_m = p.getDouble("max_scan_range_m");
   r.scan.min_points_per_scan = static_cast<std::size_t>(p.getInt("min_points_per_scan"));
   // Prediction and the motion bound.
   r.prediction.constant_velocity = p.getBool("constant_velocity");
@@ -75,10 +75,10 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.tracking.min_tracked_pct = p.getDouble("min_tracked_pct");
   r.recovery.failures_before_relocalise = p.getInt("relocalise_after_failures");
   r.recovery.segment_after_s = p.getDouble("segment_after_s");
-  if (r.scan.min_range_m >= r.scan.max_range_m)
+  if (r.scan.min_range_m >= r.scan.max_scan_range_m)
     throw UsageError("parameter min_range_m (" + std::to_string(r.scan.min_range_m) +
                      ") must be smaller than max_scan_range_m (" +
-                     std::to_string(r.scan.max_range_m) + ")");
+                     std::to_string(r.scan.max_scan_range_m) + ")");
   return r;
 }
 

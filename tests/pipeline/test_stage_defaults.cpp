@@ -54,7 +54,7 @@ QStringList diff(const RegistrationParams& a, const RegistrationParams& b) {
   WL_FIELD(cell_size_m);
   WL_FIELD(dt_s);
   WL_FIELD(scan.min_range_m);
-  WL_FIELD(scan.max_range_m);
+  WL_FIELD(scan.max_scan_range_m);
   WL_FIELD(scan.min_points_per_scan);
   WL_FIELD(prediction.constant_velocity);
   WL_FIELD(prediction.predict_rotation);
