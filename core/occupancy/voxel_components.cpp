@@ -46,8 +46,9 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
   const int r = reach;
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 0x1FFF) == 0) progress.checkCancelled();  // 8192 voxels: ~1-30 ms (reach 1-3)
-    const int x = int(keys[i] & 0xFFFF), y = int((keys[i] >> 16) & 0xFFFF),
-              z = int((keys[i] >> 32) & 0xFFFF);
+    std::uint16_t kx, ky, kz;
+    unpackOcTreeKey(keys[i], kx, ky, kz);
+    const int x = kx, y = ky, z = kz;
     for (int dx = 0; dx <= r; ++dx)
       for (int dy = -r; dy <= r; ++dy)
         for (int dz = -r; dz <= r; ++dz) {
@@ -55,7 +56,7 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
           const int nx = x + dx, ny = y + dy, nz = z + dz;
           if (nx > 0xFFFF || ny < 0 || ny > 0xFFFF || nz < 0 || nz > 0xFFFF) continue;
           const auto it =
-              index.find(packVoxel(std::uint16_t(nx), std::uint16_t(ny), std::uint16_t(nz)));
+              index.find(packOcTreeKey(std::uint16_t(nx), std::uint16_t(ny), std::uint16_t(nz)));
           if (it != index.end()) uf.unite(static_cast<std::uint32_t>(i), it->second);
         }
   }

@@ -12,14 +12,11 @@
 #include <vector>
 
 #include "core/common/progress.hpp"
+#include "core/occupancy/octree_key.hpp"
 
 namespace wl {
 
-// Voxel key packed as x | y << 16 | z << 32 (OctoMap's 16-bit key per axis; the layout
-// of packVoxelKey in core/pipeline/occupancy_stage.hpp).
-inline std::uint64_t packVoxel(std::uint16_t x, std::uint16_t y, std::uint16_t z) {
-  return std::uint64_t{x} | (std::uint64_t{y} << 16) | (std::uint64_t{z} << 32);
-}
+// Keys: OctoMap voxel keys packed by packOcTreeKey (octree_key.hpp).
 
 struct VoxelComponents {
   std::vector<std::uint32_t> label;           // per input voxel, 0 .. size.size()-1

@@ -34,7 +34,7 @@ class VoxelKeys {
   bool key(const Eigen::Vector3f& p, std::uint64_t& out) const {
     octomap::OcTreeKey k;
     if (!tree_.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), k)) return false;
-    out = packVoxelKey(k[0], k[1], k[2]);
+    out = packOcTreeKey(k[0], k[1], k[2]);
     return true;
   }
 

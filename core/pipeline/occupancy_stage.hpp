@@ -22,6 +22,7 @@
 #include <unordered_map>
 
 #include "core/occupancy/occupancy_params.hpp"
+#include "core/occupancy/view_directions.hpp"
 #include "core/pipeline/stage.hpp"
 
 namespace octomap {
@@ -35,17 +36,9 @@ OccupancyParams occupancyParamsFrom(const ParameterSet& p);
 // occupancy_threshold, checked to be a probability in (0, 1) (UsageError naming the flag).
 double occupancyThresholdFrom(const ParameterSet& p);
 
-// The fused tree of an occupancy stage folder (tree.ot). InputError when unreadable.
+// The fused tree of an occupancy stage folder (tree.ot, core/occupancy/octree_io.hpp).
+// InputError when unreadable.
 std::unique_ptr<octomap::OcTree> loadOccupancyTree(const std::filesystem::path& stage_dir);
-
-// Per voxel hit (OctoMap key packed as x | y << 16 | z << 32): the sum of the unit
-// vectors from each hit point toward the origin of the scan that saw it.
-using ViewDirections = std::unordered_map<std::uint64_t, Eigen::Vector3f>;
-std::uint64_t packVoxelKey(std::uint16_t x, std::uint16_t y, std::uint16_t z);
-void writeViewDirections(const std::filesystem::path& file, const ViewDirections& dirs);
-// InputError when bad; CancelledError when progress is cancelled (checked while reading).
-ViewDirections readViewDirections(const std::filesystem::path& file,
-                                  const Progress& progress = Progress::null());
 
 class OccupancyStage : public Stage {
  public:

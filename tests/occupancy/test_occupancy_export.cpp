@@ -17,6 +17,7 @@
 #include "core/io/ply.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
+#include "core/occupancy/octree_io.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/occupancy/synthetic_scans.hpp"
 #include "tests/occupancy/tree_compare.hpp"
@@ -228,6 +229,43 @@ class TestOccupancyExport : public QObject {
       QCOMPARE(*e.record(), std::uint64_t{3});
       QVERIFY(e.byteOffset().has_value());
     }
+  }
+
+  // tree.ot round trip (writeOcTreeFile / readOcTreeFile) is the same tree node for node,
+  // and countOcTree counts what OctoMap's own iteration gives, pruned cubes expanded.
+  void treeFileRoundTripAndCounts() {
+    octomap::OcTree tree(0.1);
+    // An 8 x 8 x 8 block of occupied voxels aligned to an octant (prunes into one leaf)
+    // and 10 free voxels on a line; coordinates at voxel centres.
+    auto centre = [](int i) { return 0.1f * float(i) + 0.05f; };
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j)
+        for (int k = 0; k < 8; ++k)
+          tree.updateNode(octomap::point3d(centre(i), centre(j), centre(k)), true);
+    for (int i = 0; i < 10; ++i)
+      tree.updateNode(octomap::point3d(centre(i), centre(50), centre(10)), false);
+    tree.updateInnerOccupancy();
+    tree.prune();
+    const auto file = test::scratchDir("octree_io") / "tree.ot";
+    writeOcTreeFile(file, tree);
+    const std::unique_ptr<octomap::OcTree> back = readOcTreeFile(file);
+    QVERIFY(*back == tree);
+    const OcTreeCounts c = countOcTree(tree);
+    QCOMPARE(c.leaves, std::uint64_t(tree.getNumLeafNodes()));
+    std::uint64_t known = 0, occupied = 0;
+    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+      const std::uint64_t n = std::uint64_t{1} << (3 * (tree.getTreeDepth() - it.getDepth()));
+      known += n;
+      if (tree.isNodeOccupied(*it)) occupied += n;
+    }
+    QCOMPARE(c.known_voxels, known);
+    QCOMPARE(c.occupied_voxels, occupied);
+    QVERIFY(c.known_voxels > c.leaves);  // the block was pruned into a larger cube
+    QCOMPARE(c.known_voxels, std::uint64_t(8 * 8 * 8 + 10));
+    QCOMPARE(c.occupied_voxels, std::uint64_t(8 * 8 * 8));
+    // Not a tree file: refused with the file named.
+    std::ofstream(file.parent_path() / "bad.ot") << "# not octomap\n";
+    QVERIFY_THROWS_EXCEPTION(InputError, readOcTreeFile(file.parent_path() / "bad.ot"));
   }
 };
 

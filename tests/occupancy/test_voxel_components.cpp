@@ -22,7 +22,7 @@ struct V {
 std::vector<std::uint64_t> pack(const std::vector<V>& vs) {
   std::vector<std::uint64_t> k;
   for (const V& v : vs)
-    k.push_back(packVoxel(std::uint16_t(v.x), std::uint16_t(v.y), std::uint16_t(v.z)));
+    k.push_back(packOcTreeKey(std::uint16_t(v.x), std::uint16_t(v.y), std::uint16_t(v.z)));
   return k;
 }
 

@@ -22,6 +22,7 @@
 #include "core/common/error.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/tum.hpp"
+#include "core/occupancy/octree_key.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "tests/common/cli_runner.hpp"
@@ -400,9 +401,9 @@ class TestOccupancyMesh : public QObject {
     }
     QVERIFY(input_error);
     ViewDirections d;
-    d.emplace(packVoxelKey(1, 2, 3), Eigen::Vector3f(0, 0, 1));
+    d.emplace(packOcTreeKey(1, 2, 3), Eigen::Vector3f(0, 0, 1));
     writeViewDirections(dir / "v.bin", d);
-    QVERIFY(readViewDirections(dir / "v.bin").at(packVoxelKey(1, 2, 3)) ==
+    QVERIFY(readViewDirections(dir / "v.bin").at(packOcTreeKey(1, 2, 3)) ==
             Eigen::Vector3f(0, 0, 1));
     fs::resize_file(dir / "v.bin", fs::file_size(dir / "v.bin") - 1);
     QVERIFY_THROWS_EXCEPTION(InputError, readViewDirections(dir / "v.bin"));

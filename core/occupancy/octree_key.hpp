@@ -1,0 +1,24 @@
+#pragma once
+// OctoMap's voxel key (OcTreeKey: an unsigned 16-bit index per axis, the tree's centre at
+// 32768) packed into one integer as x | y << 16 | z << 32. The one packing of OctoMap
+// keys: view_dirs.bin stores it, the mesh stage and voxelComponents look voxels up by it.
+// It is not core/geometry/voxel_key.hpp's packing (signed 21-bit cells of any grid):
+// these keys come from the tree itself (coordToKeyChecked), so they match the fused
+// tree's voxels exactly, without re-deriving its rounding.
+#include <cstdint>
+
+namespace wl {
+
+inline std::uint64_t packOcTreeKey(std::uint16_t x, std::uint16_t y, std::uint16_t z) {
+  return std::uint64_t{x} | (std::uint64_t{y} << 16) | (std::uint64_t{z} << 32);
+}
+
+// The three 16-bit indices of a packed key.
+inline void unpackOcTreeKey(std::uint64_t packed, std::uint16_t& x, std::uint16_t& y,
+                            std::uint16_t& z) {
+  x = static_cast<std::uint16_t>(packed & 0xFFFF);
+  y = static_cast<std::uint16_t>((packed >> 16) & 0xFFFF);
+  z = static_cast<std::uint16_t>((packed >> 32) & 0xFFFF);
+}
+
+}  // namespace wl
