@@ -158,6 +158,193 @@ Adjacency manifoldAdjacency(const TriangleMesh& m) {
 
 void flipFace(Eigen::Vector3i& f) { std::swap(f[1], f[2]); }
 
+// Faces with a repeated vertex or (numerically) zero area. Returns how many went.
+std::size_t removeDegenerateFaces(TriangleMesh& m) {
+  std::vector<char> keep(m.faces.size(), 1);
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    const auto& t = m.faces[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      keep[f] = 0;
+      continue;
+    }
+    const double e = std::max({(m.vertices[t[0]] - m.vertices[t[1]]).squaredNorm(),
+                               (m.vertices[t[1]] - m.vertices[t[2]]).squaredNorm(),
+                               (m.vertices[t[2]] - m.vertices[t[0]]).squaredNorm()});
+    if (faceCross(m, t).norm() <= 1e-12 * double(e)) keep[f] = 0;
+  }
+  return filterFaces(m, keep);
+}
+
+// Duplicate faces (same vertex set, either orientation): the first one stays.
+std::size_t removeDuplicateFaces(TriangleMesh& m) {
+  std::vector<std::pair<std::array<int, 3>, int>> sorted(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    std::array<int, 3> k{m.faces[f][0], m.faces[f][1], m.faces[f][2]};
+    std::sort(k.begin(), k.end());
+    sorted[f] = {k, int(f)};
+  }
+  tbb::parallel_sort(sorted.begin(), sorted.end());
+  std::vector<char> keep(m.faces.size(), 1);
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i].first == sorted[i - 1].first) keep[std::size_t(sorted[i].second)] = 0;
+  return filterFaces(m, keep);
+}
+
+// Non-manifold edges: an edge keeps its first two faces.
+std::size_t removeNonManifoldEdgeFaces(TriangleMesh& m) {
+  const auto uses = edgeUses(m);
+  std::vector<char> keep(m.faces.size(), 1);
+  forEachEdgeGroup(uses, [&](std::size_t i, std::size_t j) {
+    for (std::size_t k = i + 2; k < j; ++k) keep[std::size_t(uses[k].face)] = 0;
+  });
+  return filterFaces(m, keep);
+}
+
+// Components over manifold edges, each oriented by breadth-first search (outward by the
+// vertex normals' vote, else by signed volume) when p.orient; components below
+// p.min_component_faces or p.min_component_area_m2 removed.
+void orientAndFilterComponents(TriangleMesh& m, const CleanupParams& p, CleanupResult& r) {
+  const Adjacency adj = manifoldAdjacency(m);
+  const std::size_t nf = m.faces.size();
+  std::vector<int> comp(nf, -1);
+  std::vector<char> flip(nf, 0);
+  std::vector<int> queue;
+  std::vector<char> keep(nf, 1);
+  const bool normals = m.vertex_normals.size() == m.vertices.size();
+  int ncomp = 0;
+  for (std::size_t seed = 0; seed < nf; ++seed) {
+    if (comp[seed] >= 0) continue;
+    queue.assign(1, int(seed));
+    comp[seed] = ncomp;
+    bool orientable = true;
+    for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+      const int f = queue[qi];
+      for (int e = 0; e < 3; ++e) {
+        const int g = adj.nbr[std::size_t(f) * 3 + std::size_t(e)];
+        if (g < 0) continue;
+        // Consistent neighbours traverse the shared edge in opposite directions.
+        const char want =
+            char(flip[std::size_t(f)] ^ adj.same_dir[std::size_t(f) * 3 + std::size_t(e)]);
+        if (comp[std::size_t(g)] < 0) {
+          comp[std::size_t(g)] = ncomp;
+          flip[std::size_t(g)] = want;
+          queue.push_back(g);
+        } else if (flip[std::size_t(g)] != want) {
+          orientable = false;
+        }
+      }
+    }
+    double area = 0, vote = 0, volume = 0;
+    for (int f : queue) {
+      Eigen::Vector3d c = faceCross(m, m.faces[std::size_t(f)]);
+      if (flip[std::size_t(f)]) c = -c;
+      area += 0.5 * c.norm();
+      const auto& t = m.faces[std::size_t(f)];
+      if (normals)
+        vote += c.dot((m.vertex_normals[t[0]] + m.vertex_normals[t[1]] + m.vertex_normals[t[2]])
+                          .cast<double>());
+      volume += c.dot(m.vertices[t[0]].cast<double>());  // 6 x signed volume
+    }
+    if (!orientable) ++r.non_orientable_components;
+    const bool outward = normals ? vote >= 0 : volume >= 0;
+    if (!p.orient) {
+      for (int f : queue) flip[std::size_t(f)] = 0;
+    } else if (!outward) {
+      for (int f : queue) flip[std::size_t(f)] ^= 1;
+    }
+    const bool small = queue.size() < p.min_component_faces || area < p.min_component_area_m2;
+    if (small) {
+      ++r.removed_components;
+      r.removed_component_faces += queue.size();
+      for (int f : queue) keep[std::size_t(f)] = 0;
+    }
+    ++ncomp;
+  }
+  for (std::size_t f = 0; f < nf; ++f)
+    if (flip[f] && keep[f]) {
+      flipFace(m.faces[f]);
+      ++r.flipped_faces;
+    }
+  filterFaces(m, keep);
+  r.components = std::size_t(ncomp) - r.removed_components;
+}
+
+// Non-manifold vertices: the faces around a vertex, grouped by shared edges through it;
+// every group beyond the first gets its own copy of the vertex. Returns the copies made.
+std::size_t splitNonManifoldVertices(TriangleMesh& m) {
+  std::size_t split = 0;
+  const std::size_t nv = m.vertices.size();
+  std::vector<std::vector<int>> around(nv);
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) around[std::size_t(m.faces[f][i])].push_back(int(f));
+  std::vector<int> group;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto& fs = around[v];
+    if (fs.size() < 2) continue;
+    // Union-find over the fan: faces sharing another vertex besides v share an edge.
+    std::vector<int> parent(fs.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto findRoot = [&](int x) {
+      while (parent[std::size_t(x)] != x)
+        x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+      return x;
+    };
+    for (std::size_t a = 0; a < fs.size(); ++a)
+      for (std::size_t b = a + 1; b < fs.size(); ++b) {
+        int shared = 0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            shared += m.faces[std::size_t(fs[a])][i] == m.faces[std::size_t(fs[b])][j];
+        if (shared >= 2) parent[std::size_t(findRoot(int(a)))] = findRoot(int(b));
+      }
+    group.assign(fs.size(), -1);
+    std::vector<int> roots;
+    for (std::size_t a = 0; a < fs.size(); ++a) {
+      const int root = findRoot(int(a));
+      auto it = std::find(roots.begin(), roots.end(), root);
+      if (it == roots.end()) {
+        roots.push_back(root);
+        it = roots.end() - 1;
+      }
+      group[a] = int(it - roots.begin());
+    }
+    for (std::size_t g = 1; g < roots.size(); ++g) {
+      const int copy = int(m.vertices.size());
+      m.vertices.push_back(m.vertices[v]);
+      if (m.vertex_normals.size() + 1 == m.vertices.size())
+        m.vertex_normals.push_back(m.vertex_normals[v]);
+      ++split;
+      for (std::size_t a = 0; a < fs.size(); ++a)
+        if (group[a] == int(g))
+          for (int i = 0; i < 3; ++i)
+            if (m.faces[std::size_t(fs[a])][i] == int(v)) m.faces[std::size_t(fs[a])][i] = copy;
+    }
+  }
+  return split;
+}
+
+// Vertices no face uses, removed (faces renumbered). Returns how many went.
+std::size_t removeUnreferencedVertices(TriangleMesh& m) {
+  std::vector<int> remap(m.vertices.size(), -1);
+  for (const auto& f : m.faces)
+    for (int i = 0; i < 3; ++i) remap[std::size_t(f[i])] = 0;
+  int next = 0;
+  const bool normals = m.vertex_normals.size() == m.vertices.size();
+  for (std::size_t v = 0; v < remap.size(); ++v) {
+    if (remap[v] < 0) continue;
+    remap[v] = next;
+    m.vertices[std::size_t(next)] = m.vertices[v];
+    if (normals) m.vertex_normals[std::size_t(next)] = m.vertex_normals[v];
+    ++next;
+  }
+  const std::size_t removed = m.vertices.size() - std::size_t(next);
+  m.vertices.resize(std::size_t(next));
+  if (normals) m.vertex_normals.resize(std::size_t(next));
+  for (auto& f : m.faces)
+    for (int i = 0; i < 3; ++i) f[i] = remap[std::size_t(f[i])];
+  return removed;
+}
+
 }  // namespace
 
 void computeVertexNormals(TriangleMesh& m) {
@@ -178,182 +365,12 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
   m.checkConsistent();
   CleanupResult r;
   r.merged_vertices = mergeVertices(m, p.merge_distance_m);
-
-  // Degenerate faces: a repeated vertex or (numerically) zero area.
-  {
-    std::vector<char> keep(m.faces.size(), 1);
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-      const auto& t = m.faces[f];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-        keep[f] = 0;
-        continue;
-      }
-      const double e = std::max({(m.vertices[t[0]] - m.vertices[t[1]]).squaredNorm(),
-                                 (m.vertices[t[1]] - m.vertices[t[2]]).squaredNorm(),
-                                 (m.vertices[t[2]] - m.vertices[t[0]]).squaredNorm()});
-      if (faceCross(m, t).norm() <= 1e-12 * double(e)) keep[f] = 0;
-    }
-    r.degenerate_faces = filterFaces(m, keep);
-  }
-  // Duplicate faces (same vertex set, either orientation): the first one stays.
-  {
-    std::vector<std::pair<std::array<int, 3>, int>> sorted(m.faces.size());
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-      std::array<int, 3> k{m.faces[f][0], m.faces[f][1], m.faces[f][2]};
-      std::sort(k.begin(), k.end());
-      sorted[f] = {k, int(f)};
-    }
-    tbb::parallel_sort(sorted.begin(), sorted.end());
-    std::vector<char> keep(m.faces.size(), 1);
-    for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].first == sorted[i - 1].first) keep[std::size_t(sorted[i].second)] = 0;
-    r.duplicate_faces = filterFaces(m, keep);
-  }
-  // Non-manifold edges: an edge keeps its first two faces.
-  if (p.fix_non_manifold_edges) {
-    const auto uses = edgeUses(m);
-    std::vector<char> keep(m.faces.size(), 1);
-    forEachEdgeGroup(uses, [&](std::size_t i, std::size_t j) {
-      for (std::size_t k = i + 2; k < j; ++k) keep[std::size_t(uses[k].face)] = 0;
-    });
-    r.non_manifold_faces = filterFaces(m, keep);
-  }
-  // Components over manifold edges; orientation propagated by breadth-first search.
-  {
-    const Adjacency adj = manifoldAdjacency(m);
-    const std::size_t nf = m.faces.size();
-    std::vector<int> comp(nf, -1);
-    std::vector<char> flip(nf, 0);
-    std::vector<int> queue;
-    std::vector<char> keep(nf, 1);
-    const bool normals = m.vertex_normals.size() == m.vertices.size();
-    int ncomp = 0;
-    for (std::size_t seed = 0; seed < nf; ++seed) {
-      if (comp[seed] >= 0) continue;
-      queue.assign(1, int(seed));
-      comp[seed] = ncomp;
-      bool orientable = true;
-      for (std::size_t qi = 0; qi < queue.size(); ++qi) {
-        const int f = queue[qi];
-        for (int e = 0; e < 3; ++e) {
-          const int g = adj.nbr[std::size_t(f) * 3 + std::size_t(e)];
-          if (g < 0) continue;
-          // Consistent neighbours traverse the shared edge in opposite directions.
-          const char want =
-              char(flip[std::size_t(f)] ^ adj.same_dir[std::size_t(f) * 3 + std::size_t(e)]);
-          if (comp[std::size_t(g)] < 0) {
-            comp[std::size_t(g)] = ncomp;
-            flip[std::size_t(g)] = want;
-            queue.push_back(g);
-          } else if (flip[std::size_t(g)] != want) {
-            orientable = false;
-          }
-        }
-      }
-      double area = 0, vote = 0, volume = 0;
-      for (int f : queue) {
-        Eigen::Vector3d c = faceCross(m, m.faces[std::size_t(f)]);
-        if (flip[std::size_t(f)]) c = -c;
-        area += 0.5 * c.norm();
-        const auto& t = m.faces[std::size_t(f)];
-        if (normals)
-          vote += c.dot((m.vertex_normals[t[0]] + m.vertex_normals[t[1]] + m.vertex_normals[t[2]])
-                            .cast<double>());
-        volume += c.dot(m.vertices[t[0]].cast<double>());  // 6 x signed volume
-      }
-      if (!orientable) ++r.non_orientable_components;
-      const bool outward = normals ? vote >= 0 : volume >= 0;
-      if (!p.orient) {
-        for (int f : queue) flip[std::size_t(f)] = 0;
-      } else if (!outward) {
-        for (int f : queue) flip[std::size_t(f)] ^= 1;
-      }
-      const bool small = queue.size() < p.min_component_faces || area < p.min_component_area_m2;
-      if (small) {
-        ++r.removed_components;
-        r.removed_component_faces += queue.size();
-        for (int f : queue) keep[std::size_t(f)] = 0;
-      }
-      ++ncomp;
-    }
-    for (std::size_t f = 0; f < nf; ++f)
-      if (flip[f] && keep[f]) {
-        flipFace(m.faces[f]);
-        ++r.flipped_faces;
-      }
-    filterFaces(m, keep);
-    r.components = std::size_t(ncomp) - r.removed_components;
-  }
-  // Non-manifold vertices: the faces around a vertex, grouped by shared edges through it;
-  // every group beyond the first gets its own copy of the vertex.
-  if (p.split_non_manifold_vertices) {
-    const std::size_t nv = m.vertices.size();
-    std::vector<std::vector<int>> around(nv);
-    for (std::size_t f = 0; f < m.faces.size(); ++f)
-      for (int i = 0; i < 3; ++i) around[std::size_t(m.faces[f][i])].push_back(int(f));
-    std::vector<int> group;
-    for (std::size_t v = 0; v < nv; ++v) {
-      const auto& fs = around[v];
-      if (fs.size() < 2) continue;
-      // Union-find over the fan: faces sharing another vertex besides v share an edge.
-      std::vector<int> parent(fs.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      auto findRoot = [&](int x) {
-        while (parent[std::size_t(x)] != x)
-          x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
-        return x;
-      };
-      for (std::size_t a = 0; a < fs.size(); ++a)
-        for (std::size_t b = a + 1; b < fs.size(); ++b) {
-          int shared = 0;
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-              shared += m.faces[std::size_t(fs[a])][i] == m.faces[std::size_t(fs[b])][j];
-          if (shared >= 2) parent[std::size_t(findRoot(int(a)))] = findRoot(int(b));
-        }
-      group.assign(fs.size(), -1);
-      std::vector<int> roots;
-      for (std::size_t a = 0; a < fs.size(); ++a) {
-        const int root = findRoot(int(a));
-        auto it = std::find(roots.begin(), roots.end(), root);
-        if (it == roots.end()) {
-          roots.push_back(root);
-          it = roots.end() - 1;
-        }
-        group[a] = int(it - roots.begin());
-      }
-      for (std::size_t g = 1; g < roots.size(); ++g) {
-        const int copy = int(m.vertices.size());
-        m.vertices.push_back(m.vertices[v]);
-        if (m.vertex_normals.size() + 1 == m.vertices.size())
-          m.vertex_normals.push_back(m.vertex_normals[v]);
-        ++r.split_vertices;
-        for (std::size_t a = 0; a < fs.size(); ++a)
-          if (group[a] == int(g))
-            for (int i = 0; i < 3; ++i)
-              if (m.faces[std::size_t(fs[a])][i] == int(v)) m.faces[std::size_t(fs[a])][i] = copy;
-      }
-    }
-  }
-  if (p.remove_unreferenced_vertices) {
-    std::vector<int> remap(m.vertices.size(), -1);
-    for (const auto& f : m.faces)
-      for (int i = 0; i < 3; ++i) remap[std::size_t(f[i])] = 0;
-    int next = 0;
-    const bool normals = m.vertex_normals.size() == m.vertices.size();
-    for (std::size_t v = 0; v < remap.size(); ++v) {
-      if (remap[v] < 0) continue;
-      remap[v] = next;
-      m.vertices[std::size_t(next)] = m.vertices[v];
-      if (normals) m.vertex_normals[std::size_t(next)] = m.vertex_normals[v];
-      ++next;
-    }
-    r.unreferenced_vertices = m.vertices.size() - std::size_t(next);
-    m.vertices.resize(std::size_t(next));
-    if (normals) m.vertex_normals.resize(std::size_t(next));
-    for (auto& f : m.faces)
-      for (int i = 0; i < 3; ++i) f[i] = remap[std::size_t(f[i])];
-  }
+  r.degenerate_faces = removeDegenerateFaces(m);
+  r.duplicate_faces = removeDuplicateFaces(m);
+  if (p.fix_non_manifold_edges) r.non_manifold_faces = removeNonManifoldEdgeFaces(m);
+  orientAndFilterComponents(m, p, r);
+  if (p.split_non_manifold_vertices) r.split_vertices = splitNonManifoldVertices(m);
+  if (p.remove_unreferenced_vertices) r.unreferenced_vertices = removeUnreferencedVertices(m);
   return r;
 }
 
