@@ -1,5 +1,5 @@
 # waterline: the GUI. Everything but main.cpp is the library waterline_gui, which the GUI
-# tests (tests/app) drive directly.
+# tests (tests/gui) drive directly.
 set(_gui_sources
   change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
   main_window.cpp main_window.hpp

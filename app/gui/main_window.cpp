@@ -52,6 +52,9 @@ MainWindow::MainWindow(QWidget* parent)
   setCentralWidget(viewport_);
   viewport_->addLayer(cloud_);
   recon_layers_ = new ReconstructionLayers(viewport_, this);
+  recon_layers_->setObjectName(QStringLiteral("reconstructionLayers"));
+  doc_->setObjectName(QStringLiteral("projectDocument"));
+  scan_panel_->setObjectName(QStringLiteral("scanPanel"));
   recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
   layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
 

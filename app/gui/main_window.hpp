@@ -55,20 +55,16 @@ class MainWindow : public QMainWindow {
   bool openResult(const std::filesystem::path& dir, QString* error = nullptr);
   void showReconstruction(std::shared_ptr<const ReconstructionResult> result);
 
+  // The parts the application itself reaches (result view, screenshots, --demo). Tests
+  // find widgets and layers by object name (docs/architecture.md, "Testing the GUI").
   ProjectDocument* document() const { return doc_; }
-  ReconstructPanel* reconstructPanel() const { return recon_panel_; }
   LayersPanel* layersPanel() const { return layers_panel_; }
   ReconstructionLayers* reconstructionLayers() const { return recon_layers_; }
   QDockWidget* reconstructDock() const { return recon_dock_; }
   QDockWidget* layersDock() const { return layers_dock_; }
+  widgets::Viewport* viewport() const { return viewport_; }
   // Why the last reconstruction failed (empty after a success or before any run).
   const QString& lastReconstructError() const { return recon_error_; }
-  widgets::Viewport* viewport() const { return viewport_; }
-  widgets::CloudLayer* cloudLayer() const { return cloud_; }
-  ScanPanel* scanPanel() const { return scan_panel_; }
-  QComboBox* colouringBox() const { return colouring_box_; }
-  QDoubleSpinBox* pointSizeBox() const { return point_size_box_; }
-  QCheckBox* accumulateBox() const { return accumulate_box_; }
   // Why the last scan could not be shown (empty when it was).
   const QString& lastLoadError() const { return load_error_; }
 

@@ -22,6 +22,7 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
       progress_(new QProgressBar(this)),
       status_(new QLabel(this)) {
   setObjectName(QStringLiteral("reconstructPanel"));
+  job_->setObjectName(QStringLiteral("reconstructJob"));
   params_->setObjectName(QStringLiteral("parameterPanel"));
   reconstruct_action_->setObjectName(QStringLiteral("reconstructAction"));
   reconstruct_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));

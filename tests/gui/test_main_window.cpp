@@ -14,15 +14,16 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/project_document.hpp"
-#include "app/gui/scan_panel.hpp"
 #include "core/io/pcd.hpp"
 #include "tests/common/test_support.hpp"
+#include "tests/gui/gui_fixture.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
 #include "widgets/cloud_layer.hpp"
-#include "widgets/surface_format.hpp"
-#include "widgets/viewport.hpp"
 
 using wl::gui::MainWindow;
+using wl::test::gui::child;
+using wl::test::gui::grabViewport;
+using wl::test::gui::showExposed;
 
 namespace {
 
@@ -56,9 +57,9 @@ std::filesystem::path writeScanFolder(const std::string& name, int scans) {
   return dir;
 }
 
-QImage grabViewport(MainWindow& w) {
-  w.viewport()->update();
-  return w.viewport()->grabFramebuffer();
+// The layer that draws the current scan.
+wl::widgets::CloudLayer* scanLayer(const MainWindow& w) {
+  return child<wl::widgets::CloudLayer>(w, "scanLayer");
 }
 
 }  // namespace
@@ -66,107 +67,98 @@ QImage grabViewport(MainWindow& w) {
 class TestMainWindow : public QObject {
   Q_OBJECT
  public:
-  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+  static void initMain() { wl::test::gui::prepareApplication(); }
 
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void initTestCase() { wl::test::gui::isolateSettings(); }
 
   void opensAScanFolder() {
     const auto dir = writeScanFolder("gui_open", 3);
     MainWindow w;
-    w.resize(900, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w, QSize(900, 600)));
     QString error;
     QVERIFY2(w.openInput(dir, &error), qPrintable(error));
     QCOMPARE(w.document()->scanCount(), std::size_t{3});
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0));
-    QCOMPARE(w.scanPanel()->slider()->maximum(), 2);
-    auto* count = w.findChild<QLabel*>("pointCount");
-    QVERIFY(count);
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(0));
+    QCOMPARE(child<QSlider>(w, "scanSlider")->maximum(), 2);
+    auto* count = child<QLabel>(w, "pointCount");
     QVERIFY2(count->text().contains("400"), qPrintable(count->text()));
-    QVERIFY2(w.scanPanel()->timestampLabel()->text().contains("100.000"),
-             qPrintable(w.scanPanel()->timestampLabel()->text()));
+    QVERIFY2(child<QLabel>(w, "scanTime")->text().contains("100.000"),
+             qPrintable(child<QLabel>(w, "scanTime")->text()));
   }
 
   void sliderAndSpinBoxMoveTheScan() {
     const auto dir = writeScanFolder("gui_slider", 3);
     MainWindow w;
-    w.resize(900, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w, QSize(900, 600)));
     QVERIFY(w.openInput(dir));
-    QSlider* slider = w.scanPanel()->slider();
+    QSlider* slider = child<QSlider>(w, "scanSlider");
     slider->setFocus();
     QTest::keyClick(slider, Qt::Key_Right);
     QCOMPARE(w.document()->view().current_scan, 1);
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(1));
-    QVERIFY(w.scanPanel()->timestampLabel()->text().contains("100.100"));
-    QCOMPARE(w.scanPanel()->spinBox()->value(), 2);
-    QTest::keyClick(w.scanPanel()->spinBox(), Qt::Key_Up);  // spin box counts from 1
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(1));
+    QVERIFY(child<QLabel>(w, "scanTime")->text().contains("100.100"));
+    QCOMPARE(child<QSpinBox>(w, "scanSpin")->value(), 2);
+    QTest::keyClick(child<QSpinBox>(w, "scanSpin"), Qt::Key_Up);  // spin box counts from 1
     QCOMPARE(w.document()->view().current_scan, 2);
     QCOMPARE(slider->value(), 2);
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(2));
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(2));
     QVERIFY(!w.document()->isModified());  // navigation is not an edit
   }
 
   void colouringChangesTheRenderedImage() {
     const auto dir = writeScanFolder("gui_colour", 1);
     MainWindow w;
-    w.resize(900, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w, QSize(900, 600)));
     QVERIFY(w.openInput(dir));
     w.document()->setPointSize(6);
     const QImage by_height = grabViewport(w);
-    QComboBox* box = w.colouringBox();
+    QComboBox* box = child<QComboBox>(w, "colouring");
     box->setFocus();
     QTest::keyClick(box, Qt::Key_Down);  // Height -> Intensity (activated)
-    QCOMPARE(w.cloudLayer()->colouring(), wl::widgets::CloudColouring::Intensity);
+    QCOMPARE(scanLayer(w)->colouring(), wl::widgets::CloudColouring::Intensity);
     const QImage by_intensity = grabViewport(w);
     const auto d = wl::test::compareImages(by_height, by_intensity);
     // The 400 grid points cover a few % of the view at 6 px; their colours flip end to end.
     QVERIFY2(d.share_different > 0.005, qPrintable(QString::number(d.share_different)));
     w.document()->undoStack()->undo();
     QCOMPARE(box->currentIndex(), 0);
-    QCOMPARE(w.cloudLayer()->colouring(), wl::widgets::CloudColouring::Height);
+    QCOMPARE(scanLayer(w)->colouring(), wl::widgets::CloudColouring::Height);
   }
 
   void pointSizeEditsMergeAndUndo() {
     const auto dir = writeScanFolder("gui_undo", 1);
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QVERIFY(w.openInput(dir));
-    QDoubleSpinBox* spin = w.pointSizeBox();
+    QDoubleSpinBox* spin = child<QDoubleSpinBox>(w, "pointSize");
     const double start = spin->value();
-    QCOMPARE(w.cloudLayer()->pointSize(), start);
+    QCOMPARE(scanLayer(w)->pointSize(), start);
     spin->setFocus();
     for (int i = 0; i < 3; ++i) QTest::keyClick(spin, Qt::Key_Up);  // 3 x 0.5 px
-    QCOMPARE(w.cloudLayer()->pointSize(), start + 1.5);
+    QCOMPARE(scanLayer(w)->pointSize(), start + 1.5);
     QCOMPARE(w.document()->undoStack()->count(), 1);  // merged into one step
     QVERIFY(w.document()->isModified());
     QVERIFY(w.isWindowModified());
     w.document()->undoStack()->undo();
-    QCOMPARE(w.cloudLayer()->pointSize(), start);
+    QCOMPARE(scanLayer(w)->pointSize(), start);
     QCOMPARE(spin->value(), start);
     QVERIFY(!w.document()->isModified());
     w.document()->undoStack()->redo();
-    QCOMPARE(w.cloudLayer()->pointSize(), start + 1.5);
+    QCOMPARE(scanLayer(w)->pointSize(), start + 1.5);
   }
 
   void accumulateMergesScansSoFar() {
     const auto dir = writeScanFolder("gui_accumulate", 3);
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QVERIFY(w.openInput(dir, nullptr, 2));
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(2));
-    QTest::mouseClick(w.accumulateBox(), Qt::LeftButton);
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(2));
+    QTest::mouseClick(child<QCheckBox>(w, "accumulate"), Qt::LeftButton);
     QVERIFY(w.document()->view().accumulate);
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0) + syntheticSize(1) + syntheticSize(2));
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(0) + syntheticSize(1) + syntheticSize(2));
     w.document()->setCurrentScan(1);
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0) + syntheticSize(1));
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(0) + syntheticSize(1));
   }
 
   void badScanFileIsReportedNotFatal() {
@@ -176,8 +168,7 @@ class TestMainWindow : public QObject {
       bad << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\n";
     }
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QString error;
     const bool opened = w.openInput(dir, &error);
     if (!opened && w.document()->scanCount() == 0) {
@@ -187,10 +178,10 @@ class TestMainWindow : public QObject {
     }
     w.document()->setCurrentScan(1);
     QVERIFY2(w.lastLoadError().contains("scan_001.pcd"), qPrintable(w.lastLoadError()));
-    QCOMPARE(w.cloudLayer()->pointCount(), std::size_t{0});
+    QCOMPARE(scanLayer(w)->pointCount(), std::size_t{0});
     w.document()->setCurrentScan(0);  // the good scan shows again
     QVERIFY(w.lastLoadError().isEmpty());
-    QCOMPARE(w.cloudLayer()->pointCount(), syntheticSize(0));
+    QCOMPARE(scanLayer(w)->pointCount(), syntheticSize(0));
   }
 
   void screenshotProcessWritesAPng_data() {
@@ -238,7 +229,7 @@ class TestMainWindow : public QObject {
       for (QAction* a : w.menuBar()->actions()) menus << a->text();
       QVERIFY2(menus.contains("&Datei") && menus.contains("&Bearbeiten"),
                qPrintable(menus.join(",")));
-      QCOMPARE(w.colouringBox()->itemText(0), QStringLiteral("Höhe"));
+      QCOMPARE(child<QComboBox>(w, "colouring")->itemText(0), QStringLiteral("Höhe"));
     }
     QCoreApplication::removeTranslator(&de);
   }

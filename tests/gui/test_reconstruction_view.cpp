@@ -17,10 +17,9 @@
 #include "core/io/tum.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/pipeline/pipeline.hpp"
-#include "core/sim/simulator.hpp"
 #include "tests/common/test_support.hpp"
+#include "tests/gui/gui_fixture.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
-#include "widgets/surface_format.hpp"
 #include "widgets/trajectory_layer.hpp"
 #include "widgets/viewport.hpp"
 
@@ -63,21 +62,14 @@ std::size_t countAtLeast(const std::vector<float>& p, double t) {
 class TestReconstructionView : public QObject {
   Q_OBJECT
  public:
-  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+  static void initMain() { wl::test::gui::prepareApplication(); }
 
  private slots:
   void initTestCase() {
     qRegisterMetaType<ResultPtr>();
-    QStandardPaths::setTestModeEnabled(true);
-    mission_ = wl::test::scratchDir("gui2_mission") / "jetty3";
-    wl::sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 3;
-    o.seed = 7;
-    o.sonar = false;
-    o.out = mission_;
-    wl::sim::simulateMission(o, wl::Progress::null());
-    out_ = wl::test::scratchDir("gui2_out");
+    wl::test::gui::isolateSettings();
+    mission_ = wl::test::gui::tinyJettyMission("gui_job_mission", 7);
+    out_ = wl::test::scratchDir("gui_job_out");
   }
 
   void jobLoadsTheOutputFilesAndReusesFreshStages() {
@@ -152,7 +144,7 @@ class TestReconstructionView : public QObject {
     ReconstructJob job;
     ReconstructRequest r;
     r.input = mission_;
-    r.out_dir = wl::test::scratchDir("gui2_cancel");
+    r.out_dir = wl::test::scratchDir("gui_job_cancel");
     r.params.set("dt_s", 0.0);  // every scan: a longer job
     r.params.set("voxel_m", 0.03);
     QSignalSpy progress(&job, &ReconstructJob::progressChanged);
@@ -175,7 +167,7 @@ class TestReconstructionView : public QObject {
 
   void rejectedScansAreRedAtTheirInterpolatedPose() {
     // A result folder by hand: 4 poses along x at t = 0..3 s, scan at t = 2.5 s rejected.
-    const auto dir = wl::test::scratchDir("gui2_rejected");
+    const auto dir = wl::test::scratchDir("gui_job_rejected");
     wl::Trajectory traj;
     for (int i = 0; i < 4; ++i) {
       wl::Pose p = wl::Pose::Identity();
@@ -202,9 +194,7 @@ class TestReconstructionView : public QObject {
     QVERIFY((r.rejected_poses[0].pose.translation() - Eigen::Vector3d(1.0, 0, 0)).norm() < 1e-9);
 
     wl::widgets::Viewport v;
-    v.resize(480, 360);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(wl::test::gui::showExposed(v, QSize(480, 360)));
     wl::gui::ReconstructionLayers layers(&v);
     layers.show(std::make_shared<ReconstructionResult>(r));
     QCOMPARE(layers.trajectoryLayer()->rejectedCount(), std::size_t{1});

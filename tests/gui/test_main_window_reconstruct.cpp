@@ -25,32 +25,46 @@
 #include "core/sim/simulator.hpp"
 #include "tests/common/occupancy_ramp.hpp"
 #include "tests/common/test_support.hpp"
+#include "tests/gui/gui_fixture.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
 #include "widgets/cloud_layer.hpp"
 #include "widgets/layer_list.hpp"
 #include "widgets/mesh_layer.hpp"
 #include "widgets/occupancy_layer.hpp"
 #include "widgets/parameter_panel.hpp"
-#include "widgets/surface_format.hpp"
 #include "widgets/trajectory_layer.hpp"
 #include "widgets/viewport.hpp"
 
 using wl::gui::MainWindow;
+using wl::gui::ReconstructionLayers;
+using wl::gui::ReconstructPanel;
+using wl::test::gui::child;
+using wl::test::gui::showExposed;
 
 namespace {
 
-QImage grab(MainWindow& w) {
-  w.viewport()->update();
-  QTest::qWait(30);
-  return w.viewport()->grabFramebuffer();
-}
+QImage grab(const MainWindow& w) { return wl::test::gui::grabViewport(w); }
 
 // Waits for MainWindow::reconstructionEnded; returns its ok flag (false on timeout too).
 bool waitForEnd(QSignalSpy& ended, int timeout_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (ended.isEmpty() && t.elapsed() < timeout_ms) QTest::qWait(20);
-  return !ended.isEmpty() && ended.last().first().toBool();
+  return wl::test::gui::waitForSignal(ended, timeout_ms) && ended.last().first().toBool();
+}
+
+ReconstructPanel* reconstructPanel(const MainWindow& w) {
+  return child<ReconstructPanel>(w, "reconstructPanel");
+}
+ReconstructionLayers* reconstructionLayers(const MainWindow& w) {
+  return child<ReconstructionLayers>(w, "reconstructionLayers");
+}
+wl::widgets::ParameterPanel* parameterPanel(const MainWindow& w) {
+  return child<wl::widgets::ParameterPanel>(w, "parameterPanel");
+}
+QPushButton* reconstructButton(const MainWindow& w) {
+  return child<QPushButton>(w, "reconstructButton");
+}
+QPushButton* cancelButton(const MainWindow& w) { return child<QPushButton>(w, "cancelButton"); }
+wl::widgets::LayerList* layerList(const MainWindow& w) {
+  return child<wl::widgets::LayerList>(w, "layerList");
 }
 
 void setDouble(wl::widgets::ParameterPanel* panel, const char* key, double v) {
@@ -64,48 +78,41 @@ void setDouble(wl::widgets::ParameterPanel* panel, const char* key, double v) {
 class TestMainWindowReconstruct : public QObject {
   Q_OBJECT
  public:
-  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+  static void initMain() { wl::test::gui::prepareApplication(); }
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    mission_ = wl::test::scratchDir("gui2_mw_mission") / "jetty3";
-    wl::sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 3;
-    o.seed = 11;
-    o.sonar = false;
-    o.out = mission_;
-    wl::sim::simulateMission(o, wl::Progress::null());
-    out_ = wl::test::scratchDir("gui2_mw_out");
+    wl::test::gui::isolateSettings();
+    mission_ = wl::test::gui::tinyJettyMission("gui_mw_mission", 11);
+    out_ = wl::test::scratchDir("gui_mw_out");
   }
 
   void parameterEditThenReconstructShowsTheLayers() {
     MainWindow w;
-    w.resize(1100, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QVERIFY(w.openInput(mission_));
-    auto* panel = w.reconstructPanel();
+    auto* panel = reconstructPanel(w);
+    auto* params = parameterPanel(w);
     panel->setOutputDir(out_);
-    setDouble(panel->parameterPanel(), "dt_s", 0.1);  // every scan of the 3 s mission
-    auto* depth = qobject_cast<QSpinBox*>(panel->parameterPanel()->editor("poisson_depth"));
+    setDouble(params, "dt_s", 0.1);  // every scan of the 3 s mission
+    auto* depth = qobject_cast<QSpinBox*>(params->editor("poisson_depth"));
     QVERIFY(depth);
     depth->setValue(7);
-    QCOMPARE(panel->parameterPanel()->parameters().getDouble("dt_s"), 0.1);
+    QCOMPARE(params->parameters().getDouble("dt_s"), 0.1);
     const QImage before = grab(w);
 
     QSignalSpy ended(&w, &MainWindow::reconstructionEnded);
-    QVERIFY(panel->reconstructButton()->isEnabled());
-    QVERIFY(!panel->cancelButton()->isEnabled());
-    QTest::mouseClick(panel->reconstructButton(), Qt::LeftButton);
+    QVERIFY(reconstructButton(w)->isEnabled());
+    QVERIFY(!cancelButton(w)->isEnabled());
+    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
     QVERIFY(w.isReconstructing());
-    QVERIFY(panel->cancelButton()->isEnabled());
-    QVERIFY(!panel->reconstructButton()->isEnabled());
+    QVERIFY(cancelButton(w)->isEnabled());
+    QVERIFY(!reconstructButton(w)->isEnabled());
     QVERIFY2(waitForEnd(ended, 90000), qPrintable(w.lastReconstructError()));
-    QCOMPARE(panel->progressBar()->value(), panel->progressBar()->maximum());
+    QCOMPARE(child<QProgressBar>(w, "reconstructProgress")->value(),
+             child<QProgressBar>(w, "reconstructProgress")->maximum());
 
-    const auto* layers = w.reconstructionLayers();
+    const auto* layers = reconstructionLayers(w);
     const auto& r = layers->result();
     QVERIFY(r);
     qInfo() << wl::gui::summaryText(*r);
@@ -123,7 +130,7 @@ class TestMainWindowReconstruct : public QObject {
       QCOMPARE(layers->occupancyLayer()->voxelCount(), r->occupancy_probability.size());
     if (std::filesystem::exists(out_ / "mesh.ply")) QVERIFY(layers->meshLayer()->faceCount() > 100);
     // The list shows each filled layer enabled and checked (the map starts hidden).
-    auto* list = w.layersPanel()->layerList();
+    auto* list = layerList(w);
     for (auto* l : layers->layers()) {
       QListWidgetItem* item = list->item(l);
       QVERIFY(item);
@@ -131,7 +138,8 @@ class TestMainWindowReconstruct : public QObject {
       QVERIFY2(item->flags() & Qt::ItemIsEnabled, qPrintable(l->name()));
       QCOMPARE(item->checkState() == Qt::Checked, l->isVisible());
     }
-    QVERIFY(!w.cloudLayer()->isVisible());  // the raw scan (sensor frame) is hidden
+    QVERIFY(!child<wl::widgets::CloudLayer>(w, "scanLayer")
+                 ->isVisible());  // the raw scan (sensor frame) is hidden
     const auto d = wl::test::compareImages(before, grab(w));
     qInfo() << "the reconstruction changed" << d.share_different * 100 << "% of the pixels";
     QVERIFY(d.share_different > 0.05);
@@ -139,23 +147,23 @@ class TestMainWindowReconstruct : public QObject {
 
   void cancelStopsWithinASecondAndTheWindowStaysUsable() {
     MainWindow w;
-    w.resize(1100, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QVERIFY(w.openInput(mission_));
-    auto* panel = w.reconstructPanel();
-    panel->setOutputDir(wl::test::scratchDir("gui2_mw_cancel"));  // nothing cached
-    setDouble(panel->parameterPanel(), "dt_s", 0.0);  // every scan, fine voxels: a long run
-    setDouble(panel->parameterPanel(), "voxel_m", 0.03);
+    auto* panel = reconstructPanel(w);
+    auto* params = parameterPanel(w);
+    panel->setOutputDir(wl::test::scratchDir("gui_mw_cancel"));  // nothing cached
+    setDouble(params, "dt_s", 0.0);  // every scan, fine voxels: a long run
+    setDouble(params, "voxel_m", 0.03);
     QSignalSpy ended(&w, &MainWindow::reconstructionEnded);
-    QSignalSpy progress(panel->job(), &wl::gui::ReconstructJob::progressChanged);
-    QTest::mouseClick(panel->reconstructButton(), Qt::LeftButton);
+    QSignalSpy progress(child<wl::gui::ReconstructJob>(w, "reconstructJob"),
+                        &wl::gui::ReconstructJob::progressChanged);
+    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty(), 30000);
     QTest::qWait(300);
     QVERIFY(w.isReconstructing());
     QElapsedTimer t;
     t.start();
-    QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
+    QTest::mouseClick(cancelButton(w), Qt::LeftButton);
     QVERIFY(!waitForEnd(ended, 5000));
     const qint64 ms = t.elapsed();
     qInfo() << "cancel took" << ms << "ms";
@@ -163,38 +171,36 @@ class TestMainWindowReconstruct : public QObject {
     QCOMPARE(w.lastReconstructError(), MainWindow::tr("cancelled"));  // ... by the cancel
     QVERIFY2(ms < 1000, qPrintable(QString("cancel took %1 ms").arg(ms)));
     QVERIFY(!w.isReconstructing());
-    QVERIFY(panel->reconstructButton()->isEnabled());
-    QVERIFY(!panel->cancelButton()->isEnabled());
+    QVERIFY(reconstructButton(w)->isEnabled());
+    QVERIFY(!cancelButton(w)->isEnabled());
 
     // Usable: the view still answers and a cheap run (cached in out_) completes.
-    w.viewport()->resetCamera();
+    child<wl::widgets::Viewport>(w, "viewport")->resetCamera();
     panel->setOutputDir(out_);
-    setDouble(panel->parameterPanel(), "dt_s", 0.1);
-    setDouble(panel->parameterPanel(), "voxel_m", 0.08);
-    qobject_cast<QSpinBox*>(panel->parameterPanel()->editor("poisson_depth"))->setValue(7);
+    setDouble(params, "dt_s", 0.1);
+    setDouble(params, "voxel_m", 0.08);
+    qobject_cast<QSpinBox*>(params->editor("poisson_depth"))->setValue(7);
     ended.clear();
-    QTest::mouseClick(panel->reconstructButton(), Qt::LeftButton);
+    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
     QVERIFY2(waitForEnd(ended, 90000), qPrintable(w.lastReconstructError()));
-    QVERIFY(w.reconstructionLayers()->result());
-    QVERIFY(w.reconstructionLayers()->result()->cached(
-        "registration"));  // same folder, same parameters
+    QVERIFY(reconstructionLayers(w)->result());
+    QVERIFY(
+        reconstructionLayers(w)->result()->cached("registration"));  // same folder, same parameters
   }
 
   void thresholdSliderChangesTheVisibleVoxelCount() {
     // A result folder with a known occupancy grid written by core/occupancy's writer:
     // a 20 x 20 x 5 block of 0.1 m voxels with P rising from 0.5 to 0.97 along x.
-    const auto dir = wl::test::scratchDir("gui2_mw_occ");
+    const auto dir = wl::test::scratchDir("gui_mw_occ");
     const wl::OccupiedVoxels v = wl::test::writeOccupancyRampResult(dir, 20, 20, 5);
 
     MainWindow w;
-    w.resize(1100, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QString error;
     QVERIFY2(w.openResult(dir, &error), qPrintable(error));
-    auto* occ = w.reconstructionLayers()->occupancyLayer();
+    auto* occ = reconstructionLayers(w)->occupancyLayer();
     QCOMPARE(occ->voxelCount(), std::size_t{2000});
-    QSlider* slider = w.layersPanel()->thresholdSlider();
+    QSlider* slider = child<QSlider>(w, "occupancyThreshold");
     QVERIFY(slider->isEnabled());
     QCOMPARE(slider->value(), 50);  // the exported threshold
     QCOMPARE(occ->shownVoxelCount(), std::size_t{2000});
@@ -222,23 +228,21 @@ class TestMainWindowReconstruct : public QObject {
     // Below the exported threshold nothing more can show, and the panel says why.
     slider->setValue(30);
     QCOMPARE(occ->shownVoxelCount(), std::size_t{2000});
-    QVERIFY(w.findChild<QLabel*>("occupancyNote")->text().contains("occupancy_threshold"));
+    QVERIFY(child<QLabel>(w, "occupancyNote")->text().contains("occupancy_threshold"));
   }
 
   void layerCheckBoxesChangeTheRenderedImage() {
     MainWindow w;
-    w.resize(1100, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showExposed(w));
     QString error;
     QVERIFY2(w.openResult(out_, &error), qPrintable(error));  // the first test's result
-    auto* list = w.layersPanel()->layerList();
-    const auto* layers = w.reconstructionLayers();
+    auto* list = layerList(w);
+    const auto* layers = reconstructionLayers(w);
     // Show every filled layer, one at a time against the empty view.
     for (auto* l : layers->layers()) list->item(l)->setCheckState(Qt::Unchecked);
-    list->item(w.cloudLayer())->setCheckState(Qt::Unchecked);
+    list->item(child<wl::widgets::CloudLayer>(w, "scanLayer"))->setCheckState(Qt::Unchecked);
     for (auto* l : layers->layers()) QVERIFY(!l->isVisible());
-    w.viewport()->resetCamera();
+    child<wl::widgets::Viewport>(w, "viewport")->resetCamera();
     const QImage empty = grab(w);
     int shown = 0;
     for (auto* l : layers->layers()) {
@@ -265,8 +269,8 @@ class TestMainWindowReconstruct : public QObject {
   // `waterline INPUT --reconstruct --screenshot` (the path of `--demo --screenshot`): the
   // picture is taken after the reconstruction was written and shows it, not the raw scan.
   void reconstructFlagScreenshotShowsTheResult() {
-    const auto cache = wl::test::scratchDir("gui2_mw_cache");
-    const auto shots = wl::test::scratchDir("gui2_mw_shots");
+    const auto cache = wl::test::scratchDir("gui_mw_cache");
+    const auto shots = wl::test::scratchDir("gui_mw_shots");
     auto run = [&](const QStringList& extra, const std::filesystem::path& png) {
       QProcess proc;
       QProcessEnvironment env = QProcessEnvironment::systemEnvironment();

@@ -21,25 +21,27 @@
 #include "app/gui/screenshot.hpp"
 #include "core/common/progress.hpp"
 #include "core/pipeline/pipeline.hpp"
-#include "core/sim/simulator.hpp"
 #include "tests/common/occupancy_ramp.hpp"
 #include "tests/common/test_support.hpp"
+#include "tests/gui/gui_fixture.hpp"
 #include "tests/widgets/viewport_test_support.hpp"
 #include "widgets/layer_list.hpp"
 #include "widgets/mesh_layer.hpp"
 #include "widgets/occupancy_layer.hpp"
-#include "widgets/surface_format.hpp"
 
+using wl::gui::LayersPanel;
 using wl::gui::MainWindow;
+using wl::gui::ReconstructionLayers;
 using wl::gui::ResultViewOptions;
+using wl::test::gui::child;
 using wl::widgets::ViewPreset;
 
 namespace {
 
-QImage grab(MainWindow& w) {
-  w.viewport()->update();
-  QTest::qWait(30);
-  return w.viewport()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+QImage grab(const MainWindow& w) { return wl::test::gui::grabViewport(w); }
+
+ReconstructionLayers* reconstructionLayers(const MainWindow& w) {
+  return child<ReconstructionLayers>(w, "reconstructionLayers");
 }
 
 // Pixels of the CoolWarm map's two ends. Its low end is 0x3b4cc0 and its high end
@@ -66,15 +68,9 @@ Hues hues(const QImage& img) {
   return h;
 }
 
-void show(MainWindow& w) {
-  w.resize(1000, 700);
-  w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
-}
-
 QStringList checkedKeys(MainWindow& w) {
   QStringList out;
-  auto* panel = w.layersPanel();
+  auto* panel = child<LayersPanel>(w, "layersPanel");
   for (const QString& k : panel->layerKeys()) {
     QListWidgetItem* item = panel->layerList()->item(panel->layerForKey(k));
     if (!item)
@@ -90,26 +86,19 @@ QStringList checkedKeys(MainWindow& w) {
 class TestResultView : public QObject {
   Q_OBJECT
  public:
-  static void initMain() { wl::widgets::setDefaultSurfaceFormat(); }
+  static void initMain() { wl::test::gui::prepareApplication(); }
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
+    wl::test::gui::isolateSettings();
     // A 40 x 8 x 3 block of 0.1 m voxels, P rising from 0.5 to 0.97 along x (the range of
     // an export at threshold 0.5 with OctoMap's clamp_max 0.971).
     block_ = wl::test::scratchDir("result_view_block");
     wl::test::writeOccupancyRampResult(block_, 40, 8, 3);
 
     // The real pipeline on a 3 s simulated jetty (every other scan, small Poisson depth).
-    mission_ = wl::test::scratchDir("result_view_mission") / "jetty3";
-    wl::sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 3;
-    o.seed = 11;
-    o.sonar = false;
-    o.azimuth_steps = 2000;  // half the LiDAR's firings: still ~50k returns per scan
-    o.out = mission_;
-    wl::sim::simulateMission(o, wl::Progress::null());
+    // Half the LiDAR's firings: still ~50k returns per scan.
+    mission_ = wl::test::gui::tinyJettyMission("result_view_mission", 11, 2000);
     out_ = wl::test::scratchDir("result_view_out");
     wl::ReconstructOptions r;
     r.input = mission_;
@@ -134,10 +123,10 @@ class TestResultView : public QObject {
 
   void occupancyIsBlueLowRedHigh() {
     MainWindow w;
-    show(w);
+    QVERIFY(wl::test::gui::showExposed(w, QSize(1000, 700)));
     QString error;
     QVERIFY2(w.openResult(block_, &error), qPrintable(error));
-    auto* occ = w.reconstructionLayers()->occupancyLayer();
+    auto* occ = reconstructionLayers(w)->occupancyLayer();
     QCOMPARE(occ->voxelCount(), std::size_t{960});
     occ->setScalarBarVisible(
         false);  // its legend holds both ends of the map: count the voxels only
@@ -166,7 +155,7 @@ class TestResultView : public QObject {
     ResultViewOptions o;
     o.occupancy_threshold = 0.85;
     QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
-    QCOMPARE(w.layersPanel()->thresholdSlider()->value(), 85);
+    QCOMPARE(child<QSlider>(w, "occupancyThreshold")->value(), 85);
     QCOMPARE(occ->threshold(), 0.85);
     const Hues high = hues(grab(w));
     qInfo() << "threshold 0.85: blue" << high.blue << "red" << high.red;
@@ -176,10 +165,10 @@ class TestResultView : public QObject {
 
   void pipelineResultShowsTheNamedLayers() {
     MainWindow w;
-    show(w);
+    QVERIFY(wl::test::gui::showExposed(w, QSize(1000, 700)));
     QString error;
     QVERIFY2(w.openResult(out_, &error), qPrintable(error));
-    auto* panel = w.layersPanel();
+    auto* panel = child<LayersPanel>(w, "layersPanel");
     QCOMPARE(panel->layerKeys(),
              (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh"}));
     ResultViewOptions o;
@@ -187,9 +176,9 @@ class TestResultView : public QObject {
     o.layers = QStringList{"occupancy"};
     QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
     QCOMPARE(checkedKeys(w), QStringList{"occupancy"});
-    for (auto* l : w.reconstructionLayers()->layers())
-      QCOMPARE(l->isVisible(), l == w.reconstructionLayers()->occupancyLayer());
-    w.reconstructionLayers()->occupancyLayer()->setScalarBarVisible(false);  // voxels only
+    for (auto* l : reconstructionLayers(w)->layers())
+      QCOMPARE(l->isVisible(), l == reconstructionLayers(w)->occupancyLayer());
+    reconstructionLayers(w)->occupancyLayer()->setScalarBarVisible(false);  // voxels only
     const QImage occupancy = grab(w);
     const Hues h = hues(occupancy);
     qInfo() << "fused voxels: blue" << h.blue << "red" << h.red << "pixels";
@@ -222,7 +211,7 @@ class TestResultView : public QObject {
 
   void layersTheResultLacksAreErrors() {
     MainWindow w;
-    show(w);
+    QVERIFY(wl::test::gui::showExposed(w, QSize(1000, 700)));
     QVERIFY(w.openResult(block_));
     ResultViewOptions o;
     o.layers = QStringList{"mesh"};

@@ -1,0 +1,30 @@
+# GUI tests: the real widgets under a real X server (Xvfb + Mesa), driven with QTest; they
+# share tests/gui/gui_fixture.hpp and find widgets by object name.
+# - test_parameter_panel: the panel generated from the parameter table and its undo;
+# - test_main_window: opening a scan folder, the scan slider, colouring, undo, a bad file,
+#   the translation, the icon and the `waterline --screenshot` process;
+# - test_reconstruction_view: the background ReconstructJob running core/pipeline on a
+#   tiny simulated mission (stage re-use, cancel), the output files read back, the
+#   rejected scans on the trajectory;
+# - test_main_window_reconstruct: the Reconstruct and Layers docks (parameter edit ->
+#   Reconstruct -> layers, Cancel, threshold slider, layer check boxes), and
+#   `waterline INPUT --reconstruct --screenshot`;
+# - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
+#   --screenshot-viewport` (the docs figures), in-process and through the binary.
+set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
+  wl_sim wl_io)
+waterline_test(test_parameter_panel SOURCES test_parameter_panel.cpp
+  LIBS waterline::widgets wl_pipeline LABELS gui GUI TIMEOUT 120)
+waterline_test(test_main_window SOURCES test_main_window.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
+waterline_test(test_reconstruction_view SOURCES test_reconstruction_view.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
+waterline_test(test_main_window_reconstruct SOURCES test_main_window_reconstruct.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
+waterline_test(test_result_view SOURCES test_result_view.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 120)
+# The tests that run the waterline binary, and the .qm the translation test loads.
+foreach(_t test_main_window test_main_window_reconstruct test_result_view)
+  add_dependencies(${_t} waterline)
+endforeach()
+add_dependencies(test_main_window waterline_lrelease)
