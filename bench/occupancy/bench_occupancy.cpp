@@ -23,7 +23,7 @@
 
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
-#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 namespace {
 

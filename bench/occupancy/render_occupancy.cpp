@@ -29,7 +29,7 @@
 
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
-#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 // The OpenGL back-end and fonts are registered here (no vtk_module_autoinit in CMake).
 VTK_MODULE_INIT(vtkRenderingOpenGL2);

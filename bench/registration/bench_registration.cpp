@@ -27,7 +27,7 @@
 #include "core/registration/voxel_grid.hpp"
 #include "core/registration/voxel_map.hpp"
 #include "tests/registration/bunny_poses.hpp"
-#include "tests/registration/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;
@@ -181,8 +181,8 @@ std::vector<Case> pclPairCase(const fs::path& data) {
 
 std::vector<Case> lidarCases() {
   std::vector<Case> out;
-  const synth::Scene scene = synth::jettyScene();
-  const synth::LidarModel lidar;
+  const test::Scene scene = test::jettyScene();
+  const test::SpinningLidar lidar;
   const Pose p1 = poseFromXyzRpyDeg({-3, 7, 3.5}, {1.0, -0.5, 20});
   const std::pair<const char*, Pose> motions[] = {
       {"0.3 m 5 deg", poseFromXyzRpyDeg({0.25, 0.15, 0.08}, {0.8, 0.6, 5})},
@@ -192,8 +192,8 @@ std::vector<Case> lidarCases() {
     for (const auto& [label, delta] : motions) {
       Case c;
       c.name = "jetty lidar s=" + std::to_string(cell).substr(0, 4) + " m, " + label;
-      c.target = voxelDownsample(synth::scan(scene, p1, lidar, seed++), cell);
-      c.source = voxelDownsample(synth::scan(scene, p1 * delta, lidar, seed++), cell);
+      c.target = voxelDownsample(test::spinningScan(scene, p1, lidar, seed++), cell);
+      c.source = voxelDownsample(test::spinningScan(scene, p1 * delta, lidar, seed++), cell);
       c.truth = delta;
       c.bound_m = 1.5;
       c.max_iterations = 50;
@@ -209,15 +209,15 @@ std::vector<Case> lidarCases() {
 // 1 degree/s, wave roll/pitch), each sub-sampled at cell_m, registered to the bounded
 // voxel map (point-to-plane, Cauchy), inserted, far voxels dropped. Times the ICP only.
 nlohmann::json sequenceRun(int n, double cell_m) {
-  const synth::Scene scene = synth::jettyScene();
-  const synth::LidarModel lidar;
+  const test::Scene scene = test::jettyScene();
+  const test::SpinningLidar lidar;
   std::vector<Pose> truth;
   std::vector<PointCloud> scans;
   for (int i = 0; i < n; ++i) {
     const double t = i;
     truth.push_back(poseFromXyzRpyDeg({-20 + 0.5 * t, 8 - 0.05 * t, 3.5 + 0.05 * std::sin(t)},
                                       {1.5 * std::sin(0.7 * t), 1.0 * std::cos(0.5 * t), 10 + t}));
-    scans.push_back(voxelDownsample(synth::scan(scene, truth.back(), lidar, 100u + i), cell_m));
+    scans.push_back(voxelDownsample(test::spinningScan(scene, truth.back(), lidar, 100u + i), cell_m));
   }
   VoxelMap map(0.6, 20);
   IcpParams p;

@@ -13,7 +13,7 @@
 #include "core/mapping/rejection_policy.hpp"
 #include "core/mapping/streaming_ply_writer.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/mapping/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 
@@ -34,7 +34,7 @@ class TestMapping : public QObject {
   Q_OBJECT
  private slots:
   void recoversTrueMotion() {
-    const auto scene = test::SyntheticScene::quay();
+    const auto scene = test::quayScene();
     OnlineRegistration reg(defaults());
     double max_err = 0, max_rot = 0;
     for (int k = 0; k <= 20; ++k) {  // 20 s at dt = 1 s, 24 m of path
@@ -65,7 +65,7 @@ class TestMapping : public QObject {
     // changed, the old level no longer applies), and the recent level restarts from it (a
     // level kept from before would reject the next ones five at a time and starve the map
     // of the new view). With the rule off it is used at once.
-    const auto scene = test::SyntheticScene::quay();
+    const auto scene = test::quayScene();
     auto noisy = [&](double t, unsigned seed) {
       PointCloud c = test::syntheticScan(scene, t, seed, 20.0f);
       std::mt19937 rng(seed);
@@ -139,7 +139,7 @@ class TestMapping : public QObject {
   }
 
   void rejectsSkyAndFailedRegistrations() {
-    const auto scene = test::SyntheticScene::quay();
+    const auto scene = test::quayScene();
     OnlineRegistration reg(defaults());
     QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 0, 1, 20.0f), 0).status), "used");
     QCOMPARE(scanStatusName(reg.add(test::syntheticScan(scene, 1, 2, 20.0f), 1).status), "used");
@@ -165,7 +165,7 @@ class TestMapping : public QObject {
   }
 
   void implausibleJumpRejected() {
-    const auto scene = test::SyntheticScene::quay();
+    const auto scene = test::quayScene();
     RegistrationParams p = defaults();
     p.rejection.max_jump_m = 0.05;  // any real correction of the prediction exceeds this
     p.prediction.constant_velocity = false;

@@ -9,7 +9,7 @@
 #include "core/common/error.hpp"
 #include "core/occupancy/grid_union.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
-#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 

@@ -19,7 +19,7 @@
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "core/occupancy/octree_io.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/common/synthetic_scene.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

@@ -12,7 +12,7 @@
 #include "core/io/pcd.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/occupancy/synthetic_scans.hpp"
+#include "tests/common/synthetic_scene.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

@@ -24,7 +24,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/surface/poisson.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/mapping/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;

@@ -27,7 +27,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/mapping/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

@@ -17,7 +17,7 @@
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/sweep.hpp"
 #include "tests/common/test_support.hpp"
-#include "tests/mapping/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include "core/registration/icp.hpp"
 #include "core/registration/voxel_grid.hpp"
 #include "core/registration/voxel_map.hpp"
-#include "tests/registration/synthetic_scene.hpp"
+#include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
 
@@ -22,14 +22,14 @@ struct Pair {
 // Two scans of the jetty, the second after moving 0.3 m and turning 5 degrees (plus wave
 // roll/pitch), both sub-sampled at cell_m.
 Pair jettyPairUncached(double cell_m) {
-  const synth::Scene scene = synth::jettyScene();
-  synth::LidarModel lidar;
+  const test::Scene scene = test::jettyScene();
+  test::SpinningLidar lidar;
   const Pose p1 = poseFromXyzRpyDeg({-3, 7, 3.5}, {1.0, -0.5, 20});
   const Pose delta = poseFromXyzRpyDeg({0.25, 0.15, 0.08}, {0.8, 0.6, 5});
   const Pose p2 = p1 * delta;
   Pair out;
-  out.target = voxelDownsample(synth::scan(scene, p1, lidar, 1u), cell_m);
-  out.source = voxelDownsample(synth::scan(scene, p2, lidar, 2u), cell_m);
+  out.target = voxelDownsample(test::spinningScan(scene, p1, lidar, 1u), cell_m);
+  out.source = voxelDownsample(test::spinningScan(scene, p2, lidar, 2u), cell_m);
   out.truth = delta;
   return out;
 }
@@ -208,12 +208,12 @@ class TestIcp : public QObject {
   // the axis, and must not for the jetty. Measured: corridor 0.003-0.014 (what remains
   // comes from PCA normal errors of ~5 degrees on ring-sampled walls), jetty 0.09.
   void degeneracyFlagsCorridor() {
-    synth::LidarModel lidar;
-    const synth::Scene corridor = synth::corridorScene();
+    test::SpinningLidar lidar;
+    const test::Scene corridor = test::corridorScene();
     const Pose p1 = poseFromXyzRpyDeg({0, 0, 1}, {0, 0, 0});
     const Pose delta = poseFromXyzRpyDeg({0.1, 0.02, 0}, {0, 0, 1});
-    const PointCloud a = voxelDownsample(synth::scan(corridor, p1, lidar, 3u), 0.18);
-    const PointCloud b = voxelDownsample(synth::scan(corridor, p1 * delta, lidar, 4u), 0.18);
+    const PointCloud a = voxelDownsample(test::spinningScan(corridor, p1, lidar, 3u), 0.18);
+    const PointCloud b = voxelDownsample(test::spinningScan(corridor, p1 * delta, lidar, 4u), 0.18);
     IcpParams p = defaultParams();
     const IcpResult rc = icp(a, b, Pose::Identity(), p);
     const Pair& pr = jettyPair(0.18);
