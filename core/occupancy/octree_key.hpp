@@ -5,6 +5,9 @@
 // It is not core/geometry/voxel_key.hpp's packing (signed 21-bit cells of any grid):
 // these keys come from the tree itself (coordToKeyChecked), so they match the fused
 // tree's voxels exactly, without re-deriving its rounding.
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
 #include <cstdint>
 
 namespace wl {
@@ -20,5 +23,22 @@ inline void unpackOcTreeKey(std::uint64_t packed, std::uint16_t& x, std::uint16_
   y = static_cast<std::uint16_t>((packed >> 16) & 0xFFFF);
   z = static_cast<std::uint16_t>((packed >> 32) & 0xFFFF);
 }
+
+// The packed key of the voxel of a tree of resolution voxel_m that holds a point: an empty
+// tree of the fusion's resolution computes exactly the fused tree's keys.
+class OcTreeKeys {
+ public:
+  explicit OcTreeKeys(double voxel_m) : tree_(voxel_m) {}
+  // False when p lies outside the tree's key range.
+  bool key(const Eigen::Vector3f& p, std::uint64_t& out) const {
+    octomap::OcTreeKey k;
+    if (!tree_.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), k)) return false;
+    out = packOcTreeKey(k[0], k[1], k[2]);
+    return true;
+  }
+
+ private:
+  octomap::OcTree tree_;
+};
 
 }  // namespace wl
