@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/common/error.hpp"
+#include "core/common/stopwatch.hpp"
 #include "core/common/version.hpp"
 #include "core/io/mission.hpp"
 #include "core/io/pcd.hpp"
@@ -71,9 +72,7 @@ WaterPlane waterInStructure(const Pose& T_ws, double water_level_m) {
   return w;
 }
 
-}  // namespace
-
-SimSummary simulateMission(const SimOptions& o, Progress& progress) {
+void checkOptions(const SimOptions& o) {
   if (!(o.duration_s > 0) || o.duration_s > 3600)
     throw UsageError("simulate: --duration must be in (0, 3600] seconds");
   if (!(o.lidar_rate_hz > 0) || o.lidar_rate_hz > 50)
@@ -84,6 +83,149 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
     throw UsageError("simulate: sonar rate must be in (0, 60] Hz");
   if (std::find(sceneNames().begin(), sceneNames().end(), o.scene) == sceneNames().end())
     throw UsageError("simulate: unknown scene '" + o.scene + "' (jetty, platform or boat)");
+}
+
+// The simulated world, fixed for the whole mission: the sea, the structure and its
+// motion, the vehicle's track, the rig and the ray casters of the structure and seabed.
+struct World {
+  const SimOptions& o;
+  const SeaState& sea;
+  const Scene& scene;
+  const VehicleTrack& track;
+  const Rig& rig;
+  const RayCaster& structure;
+  const RayCaster& seabed;
+};
+
+// What the mission's sensors produced so far: the mission file's entries, the ground
+// truth, the observed truth surface (truth/observed.ply, docs/formats.md) and the counts.
+struct Record {
+  Mission mission;
+  MissionTruth truth;
+  ObservedSurface observed;
+  SimSummary sum;
+  std::vector<std::size_t> points;  // returns per LiDAR scan
+  double cast_s = 0, observed_s = 0;
+  std::vector<Eigen::Vector3f> exact_hits;  // of the last scan or ping
+};
+
+// Work units of the progress bar: one per scan, one per 8 pings, one for the truth.
+struct Work {
+  std::size_t scans = 0, pings = 0;
+  std::uint64_t total() const { return scans + pings / 8 + 1; }
+};
+
+// LiDAR scans 0..work.scans-1 at the LiDAR rate: lidar/NNNNNN.pcd, their truth poses.
+void simulateLidar(const World& w, const LidarSpec& lidar, const Work& work, Record& r,
+                   Progress& progress) {
+  for (std::size_t k = 0; k < work.scans; ++k) {
+    progress.update(k, work.total(),
+                    "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(work.scans));
+    const double t = static_cast<double>(k) / lidar.rate_hz;
+    const double level = w.sea.waterLevel(t);
+    const Pose T_ws = w.scene.motion.at(t, level);
+    const Pose T_wv = w.track.at(t);
+    const Pose T_sl = T_ws.inverse() * T_wv * w.rig.T_vehicle_lidar;
+    const auto c0 = std::chrono::steady_clock::now();
+    LidarScanStats st;
+    PointCloud cloud =
+        simulateLidarScan(w.structure, w.scene.reflectivity, lidar, T_sl,
+                          waterInStructure(T_ws, level), w.o.seed, k, &st, &r.exact_hits);
+    r.cast_s += secondsSince(c0);
+    // The observed truth surface: exact hits of the returns written below, structure
+    // frame (the scene is ray cast in it), first hit per cube in scan and ray order.
+    const auto c1 = std::chrono::steady_clock::now();
+    r.observed.add(r.exact_hits, PointSource::Lidar);
+    r.observed_s += secondsSince(c1);
+    cloud.timestamp_s = t;
+    const std::string rel = "lidar/" + numbered(static_cast<int>(k), "pcd");
+    writePcd(w.o.out / rel, cloud, PcdEncoding::Binary);
+    r.mission.scans.push_back({rel, t});
+    r.truth.lidar.push_back({t, T_sl});
+    r.truth.structure_world.push_back({t, T_ws});
+    r.truth.vehicle_world.push_back({t, T_wv});
+    r.points.push_back(st.returns);
+    r.sum.lidar_rays += st.rays;
+    r.sum.spurious_points += st.spurious;
+  }
+}
+
+// Sonar pings on the sonar's own clock (first_s, rate error ppm): sonar/NNNNNN.pgm, the
+// background image, their truth poses and hit counts.
+void simulateSonar(const World& w, const SonarModel& sonar, double first_s, double ppm,
+                   const Work& work, Record& r, Progress& progress) {
+  SonarSpec spec;
+  spec.model = sonar.model;
+  spec.beams = sonar.beams;
+  spec.fan_deg = sonar.fan_deg;
+  spec.beam_width_deg = sonar.beam_width_deg;
+  spec.range_min_m = sonar.range_min_m;
+  spec.range_max_m = sonar.range_max_m;
+  spec.range_bins = sonar.range_bins;
+  spec.background = "sonar/background.pgm";
+  writeSonarPgm(w.o.out / spec.background, sonarBackground(sonar, w.o.seed));
+  for (std::size_t k = 0; k < work.pings; ++k) {
+    if (k % 8 == 0)
+      progress.update(work.scans + k / 8, work.total(), "sonar ping " + std::to_string(k + 1));
+    const double t = first_s + static_cast<double>(k) / (sonar.rate_hz * (1 + ppm * 1e-6));
+    const double level = w.sea.waterLevel(t);
+    SonarTargets tg;
+    tg.structure = &w.structure;
+    tg.seabed = &w.seabed;
+    tg.T_world_sonar = w.track.at(t) * w.rig.T_vehicle_sonar;
+    tg.T_structure_sonar = w.scene.motion.at(t, level).inverse() * tg.T_world_sonar;
+    tg.water_level_m = level;
+    SonarPingStats st;
+    SonarPing ping = simulateSonarPing(sonar, tg, w.o.seed, k, &st, &r.exact_hits);
+    const auto c1 = std::chrono::steady_clock::now();
+    r.observed.add(r.exact_hits, PointSource::Sonar);
+    r.observed_s += secondsSince(c1);
+    ping.t = t;
+    const std::string rel = "sonar/" + numbered(static_cast<int>(k), "pgm");
+    writeSonarPgm(w.o.out / rel, ping);
+    spec.pings.push_back({rel, t});
+    r.truth.sonar.push_back({t, tg.T_structure_sonar});
+    r.sum.sonar_rays += st.rays;
+    r.truth.sonar_structure_hits += st.structure_hits;
+    r.truth.sonar_seabed_hits += st.seabed_hits;
+  }
+  r.mission.sonar = spec;
+  r.sum.pings = work.pings;
+}
+
+// The summary's scan statistics (points per scan, empty scans, ray rate) and the
+// vehicle's motion and the sea's.
+void summarise(const World& w, const LidarSpec& lidar, const SeaStateProfile& sea_state,
+               double current_mean_mps, Record& r) {
+  SimSummary& sum = r.sum;
+  if (!r.points.empty()) {
+    std::vector<std::size_t> sorted = r.points;
+    std::sort(sorted.begin(), sorted.end());
+    sum.points_min = sorted.front();
+    sum.points_max = sorted.back();
+    sum.points_median = sorted[sorted.size() / 2];
+    const std::size_t rays_per_scan = static_cast<std::size_t>(lidar.azimuth_steps) * lidar.lasers;
+    const std::size_t empty_below = SimSummary::emptyThreshold(rays_per_scan);
+    sum.empty_scans = static_cast<std::size_t>(std::count_if(
+        r.points.begin(), r.points.end(), [&](std::size_t p) { return p < empty_below; }));
+  }
+  sum.lidar_seconds = r.cast_s;
+  sum.rays_per_second = r.cast_s > 0 ? static_cast<double>(sum.lidar_rays) / r.cast_s : 0;
+  sum.path_length_m = w.track.pathLengthM();
+  sum.max_cross_track_m = w.track.maxCrossTrackM();
+  sum.max_roll_deg = w.track.maxRollDeg();
+  sum.max_tilt_deg = w.track.maxTiltDeg();
+  sum.sea_state = sea_state.name;
+  sum.current_mean_mps = current_mean_mps;
+  sum.wakes = static_cast<std::size_t>(
+      std::count_if(w.sea.wakes().begin(), w.sea.wakes().end(),
+                    [&](const Wake& wake) { return wake.t0_s < w.o.duration_s; }));
+}
+
+}  // namespace
+
+SimSummary simulateMission(const SimOptions& o, Progress& progress) {
+  checkOptions(o);
   const SeaStateProfile& sea_state = seaStateProfile(o.sea);  // UsageError for unknown names
   const auto t_start = std::chrono::steady_clock::now();
   prepareOutput(o.out);
@@ -104,6 +246,7 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   const Rig rig = Rig::standard();
   const RayCaster structure(scene.mesh);
   const RayCaster seabed(scene.seabed);
+  const World world{o, sea, scene, track, rig, structure, seabed};
 
   LidarSpec lidar;
   lidar.rate_hz = o.lidar_rate_hz;
@@ -115,143 +258,41 @@ SimSummary simulateMission(const SimOptions& o, Progress& progress) {
   const double sonar_first_s = clock_rng.uniform(0.0, 1.0 / sonar.rate_hz);
   const double sonar_ppm = clock_rng.uniform(-80.0, 80.0);
 
-  Mission m;
-  m.root = o.out;
-  m.name = o.scene + "-seed" + std::to_string(o.seed);
-  if (sea_state.name != kDefaultSeaState) m.name += "-" + sea_state.name;
-  m.created_by = std::string("waterline-cli simulate ") + kVersion;
-  m.lidar_model = lidar.model;
-  m.lidar_rate_hz = lidar.rate_hz;
-  m.sonar_to_lidar = rig.sonarToLidar();
+  Record r;
+  r.mission.root = o.out;
+  r.mission.name = o.scene + "-seed" + std::to_string(o.seed);
+  if (sea_state.name != kDefaultSeaState) r.mission.name += "-" + sea_state.name;
+  r.mission.created_by = std::string("waterline-cli simulate ") + kVersion;
+  r.mission.lidar_model = lidar.model;
+  r.mission.lidar_rate_hz = lidar.rate_hz;
+  r.mission.sonar_to_lidar = rig.sonarToLidar();
 
-  const auto n_scans = static_cast<std::size_t>(std::ceil(o.duration_s * lidar.rate_hz - 1e-9));
-  std::size_t n_pings = 0;
+  Work work;
+  work.scans = static_cast<std::size_t>(std::ceil(o.duration_s * lidar.rate_hz - 1e-9));
   if (o.sonar)
-    n_pings = static_cast<std::size_t>(std::max(
+    work.pings = static_cast<std::size_t>(std::max(
         0.0,
         std::ceil((o.duration_s - sonar_first_s) * sonar.rate_hz * (1 + sonar_ppm * 1e-6) - 1e-9)));
-  const std::uint64_t total_work = n_scans + n_pings / 8 + 1;
   progress.setStage("simulate");
 
-  SimSummary sum;
-  MissionTruth truth;
-  ObservedSurface observed;  // truth/observed.ply (docs/formats.md)
-  std::vector<std::size_t> points;
-  double cast_s = 0, observed_s = 0;
-  std::vector<Eigen::Vector3f> exact_hits;
-  const auto since = [](std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  for (std::size_t k = 0; k < n_scans; ++k) {
-    progress.update(k, total_work,
-                    "LiDAR scan " + std::to_string(k + 1) + "/" + std::to_string(n_scans));
-    const double t = static_cast<double>(k) / lidar.rate_hz;
-    const double level = sea.waterLevel(t);
-    const Pose T_ws = scene.motion.at(t, level);
-    const Pose T_wv = track.at(t);
-    const Pose T_sl = T_ws.inverse() * T_wv * rig.T_vehicle_lidar;
-    const auto c0 = std::chrono::steady_clock::now();
-    LidarScanStats st;
-    PointCloud cloud =
-        simulateLidarScan(structure, scene.reflectivity, lidar, T_sl, waterInStructure(T_ws, level),
-                          o.seed, k, &st, &exact_hits);
-    cast_s += since(c0);
-    // The observed truth surface: exact hits of the returns written below, structure
-    // frame (the scene is ray cast in it), first hit per cube in scan and ray order.
-    const auto c1 = std::chrono::steady_clock::now();
-    observed.add(exact_hits, PointSource::Lidar);
-    observed_s += since(c1);
-    cloud.timestamp_s = t;
-    const std::string rel = "lidar/" + numbered(static_cast<int>(k), "pcd");
-    writePcd(o.out / rel, cloud, PcdEncoding::Binary);
-    m.scans.push_back({rel, t});
-    truth.lidar.push_back({t, T_sl});
-    truth.structure_world.push_back({t, T_ws});
-    truth.vehicle_world.push_back({t, T_wv});
-    points.push_back(st.returns);
-    sum.lidar_rays += st.rays;
-    sum.spurious_points += st.spurious;
-  }
+  simulateLidar(world, lidar, work, r, progress);
+  if (o.sonar) simulateSonar(world, sonar, sonar_first_s, sonar_ppm, work, r, progress);
 
-  if (o.sonar) {
-    SonarSpec spec;
-    spec.model = sonar.model;
-    spec.beams = sonar.beams;
-    spec.fan_deg = sonar.fan_deg;
-    spec.beam_width_deg = sonar.beam_width_deg;
-    spec.range_min_m = sonar.range_min_m;
-    spec.range_max_m = sonar.range_max_m;
-    spec.range_bins = sonar.range_bins;
-    spec.background = "sonar/background.pgm";
-    writeSonarPgm(o.out / spec.background, sonarBackground(sonar, o.seed));
-    for (std::size_t k = 0; k < n_pings; ++k) {
-      if (k % 8 == 0)
-        progress.update(n_scans + k / 8, total_work, "sonar ping " + std::to_string(k + 1));
-      const double t =
-          sonar_first_s + static_cast<double>(k) / (sonar.rate_hz * (1 + sonar_ppm * 1e-6));
-      const double level = sea.waterLevel(t);
-      SonarTargets tg;
-      tg.structure = &structure;
-      tg.seabed = &seabed;
-      tg.T_world_sonar = track.at(t) * rig.T_vehicle_sonar;
-      tg.T_structure_sonar = scene.motion.at(t, level).inverse() * tg.T_world_sonar;
-      tg.water_level_m = level;
-      SonarPingStats st;
-      SonarPing ping = simulateSonarPing(sonar, tg, o.seed, k, &st, &exact_hits);
-      const auto c1 = std::chrono::steady_clock::now();
-      observed.add(exact_hits, PointSource::Sonar);
-      observed_s += since(c1);
-      ping.t = t;
-      const std::string rel = "sonar/" + numbered(static_cast<int>(k), "pgm");
-      writeSonarPgm(o.out / rel, ping);
-      spec.pings.push_back({rel, t});
-      truth.sonar.push_back({t, tg.T_structure_sonar});
-      sum.sonar_rays += st.rays;
-      truth.sonar_structure_hits += st.structure_hits;
-      truth.sonar_seabed_hits += st.seabed_hits;
-    }
-    m.sonar = spec;
-    sum.pings = n_pings;
-  }
-
-  progress.update(total_work - 1, total_work, "ground truth");
-  sum.scans = n_scans;
-  if (!points.empty()) {
-    std::vector<std::size_t> sorted = points;
-    std::sort(sorted.begin(), sorted.end());
-    sum.points_min = sorted.front();
-    sum.points_max = sorted.back();
-    sum.points_median = sorted[sorted.size() / 2];
-    const std::size_t rays_per_scan = static_cast<std::size_t>(lidar.azimuth_steps) * lidar.lasers;
-    const std::size_t empty_below = SimSummary::emptyThreshold(rays_per_scan);
-    sum.empty_scans = static_cast<std::size_t>(std::count_if(
-        points.begin(), points.end(), [&](std::size_t p) { return p < empty_below; }));
-  }
-  sum.lidar_seconds = cast_s;
-  sum.rays_per_second = cast_s > 0 ? static_cast<double>(sum.lidar_rays) / cast_s : 0;
-  sum.path_length_m = track.pathLengthM();
-  sum.max_cross_track_m = track.maxCrossTrackM();
-  sum.max_roll_deg = track.maxRollDeg();
-  sum.max_tilt_deg = track.maxTiltDeg();
-  sum.sea_state = sea_state.name;
-  sum.current_mean_mps = sea_params.current_mean_mps;
-  sum.wakes =
-      static_cast<std::size_t>(std::count_if(sea.wakes().begin(), sea.wakes().end(),
-                                             [&](const Wake& w) { return w.t0_s < o.duration_s; }));
-
-  truth.points_per_scan = points;
+  progress.update(work.total() - 1, work.total(), "ground truth");
+  r.sum.scans = work.scans;
+  summarise(world, lidar, sea_state, sea_params.current_mean_mps, r);
+  r.truth.points_per_scan = r.points;
   const auto c_truth = std::chrono::steady_clock::now();
-  observed.write(o.out / "truth/observed.ply");
-  observed_s += since(c_truth);
-  sum.observed_points = observed.size();
-  sum.observed_seconds = observed_s;
-  writeTruth(o.out, o, scene, sea, rig, lidar, sonar, sonar_first_s, sonar_ppm, sum, truth);
+  r.observed.write(o.out / "truth/observed.ply");
+  r.observed_s += secondsSince(c_truth);
+  r.sum.observed_points = r.observed.size();
+  r.sum.observed_seconds = r.observed_s;
+  writeTruth(o.out, o, scene, sea, rig, lidar, sonar, sonar_first_s, sonar_ppm, r.sum, r.truth);
   // mission.json last: a mission is complete only once it exists.
-  writeMissionJson(m);
-  sum.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  progress.update(total_work, total_work, "done");
-  return sum;
+  writeMissionJson(r.mission);
+  r.sum.wall_seconds = secondsSince(t_start);
+  progress.update(work.total(), work.total(), "done");
+  return r.sum;
 }
 
 }  // namespace wl::sim
