@@ -116,6 +116,122 @@ void pruneCache(const fs::path& cache, const std::string& stage, int keep) {
     fs::remove_all(dirs[i].second, ec);
 }
 
+// The stage's cache key: its name, the input, its own parameters, its revision, an
+// external input (a given trajectory file) and the hashes of the stages it reads.
+std::string stageKey(const Stage& stage, std::uint64_t input_hash, const ParameterSet& params,
+                     const std::map<std::string, std::uint64_t>& hashes) {
+  const std::string name = stage.name();
+  std::string key = name + "|" + hex64(input_hash) + "|" +
+                    hex64(params.hashOfStages(stage.parameterStages())) +
+                    "|rev=" + stage.revision();
+  if (const std::string ext = stage.externalInputKey(params); !ext.empty()) key += "|ext=" + ext;
+  for (const auto& in : stage.inputs()) {
+    const auto it = hashes.find(in);
+    if (it == hashes.end())
+      throw Error("stage " + name + " needs stage " + in + ", which did not run");
+    key += "|" + in + "=" + hex64(it->second);
+  }
+  return key;
+}
+
+void writeJsonAtomically(const fs::path& file, const json& j) {
+  AtomicFile f(file);
+  f.stream() << j.dump(1) << "\n";
+  f.commit();
+}
+
+// Fills rec.summary from the stage's cache folder when it holds a finished run
+// (stage.json with a summary); otherwise runs the stage in a temporary folder, writes its
+// stage.json and renames the folder into place, so a cancelled or failed run leaves no
+// entry that looks finished.
+void runOrReuse(Stage& stage, const std::string& key, StageRecord& rec, bool use_cache,
+                const ParameterSet& params, const ScanSequence& seq, ReconstructMode mode,
+                const std::map<std::string, StageRecord>& done, Progress& progress,
+                std::chrono::steady_clock::time_point t0) {
+  const fs::path cache = rec.dir.parent_path();
+  const json cached =
+      use_cache && fs::exists(rec.dir / "stage.json") ? readJson(rec.dir / "stage.json") : json();
+  if (cached.is_object() && cached.contains("summary")) {
+    rec.cached = true;
+    rec.summary = cached["summary"];
+    std::error_code ec;
+    fs::last_write_time(rec.dir, fs::file_time_type::clock::now(), ec);  // most recently used
+    progress.message("cached (" + rec.hash + ")");
+    return;
+  }
+  TempDir tmp{cache / (rec.name + "-" + rec.hash + ".tmp-" + randomSuffix())};
+  fs::create_directories(tmp.path);
+  StageContext ctx{params, seq, mode, tmp.path, done, progress};
+  rec.summary = stage.run(ctx);
+  writeJsonAtomically(tmp.path / "stage.json", {{"stage", rec.name},
+                                                {"hash", rec.hash},
+                                                {"key", key},
+                                                {"wall_s", secondsSince(t0)},
+                                                {"summary", rec.summary}});
+  std::error_code ec;
+  fs::remove_all(rec.dir, ec);  // a stale folder without stage.json
+  fs::rename(tmp.path, rec.dir);
+  tmp.keep = true;
+}
+
+// Outputs of stages that did not run belong to another run: removed, so the folder
+// never mixes results of different parameters.
+void removeUnpublished(const std::vector<std::unique_ptr<Stage>>& stages, const fs::path& out_dir,
+                       const std::set<std::string>& published) {
+  for (const auto& stage : stages)
+    for (const auto& file : stage->outputs())
+      if (!published.count(file)) {
+        std::error_code ec;
+        fs::remove(out_dir / file, ec);
+      }
+}
+
+// report.json's registration keys (docs/contract.md): scans, icp, scans_detail, the
+// honest track outcome and the published trajectory (the refined one when refinement ran).
+void addRegistrationReport(json& report, const std::map<std::string, StageRecord>& done,
+                           const ScanSequence& seq, const ParameterSet& params) {
+  const auto reg_it = done.find(kStageRegistration);
+  if (reg_it == done.end()) return;
+  const RegistrationFiles reg = loadRegistrationFiles(reg_it->second.dir);
+  report["scans"] = scanSummaryJson(reg.scans, reg.scans_available);
+  report["icp"] = icpSummaryJson(reg.scans);
+  json detail = json::array();
+  for (const auto& r : reg.scans) detail.push_back(toJson(r));
+  report["scans_detail"] = detail;
+  report["track"] = toJson(summariseTrack(
+      reg.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), params.getDouble("dt_s"),
+      scanPeriod(seq), reg.recovery, params.getDouble("min_tracked_pct")));
+  const auto ref_it = done.find(kStageRefinement);
+  const bool refined = ref_it != done.end();
+  const Trajectory& published_traj =
+      refined ? loadRegistrationFiles(ref_it->second.dir).trajectory : reg.trajectory;
+  report["trajectory"] = {{"poses", published_traj.size()},
+                          {"refined", refined},
+                          {"path_length_m", pathLength(published_traj)},
+                          {"frame", "sensor frame of the first used scan"}};
+}
+
+// report.json (docs/contract.md keys) without the run's totals.
+json stageReport(const ReconstructOptions& o, const ParameterSet& params,
+                 const std::vector<StageRecord>& records) {
+  json report;
+  report["waterline_version"] = kVersion;
+  report["input"] = fs::absolute(o.input).string();
+  report["mode"] = modeName(o.mode);
+  report["parameters"] = params.toJson();
+  json stages = json::object();
+  for (const auto& r : records) {
+    json s = r.summary;
+    s["wall_s"] = r.wall_s;
+    s["cached"] = r.cached;
+    s["hash"] = r.hash;
+    s["peak_rss_mb"] = r.peak_rss_mb;
+    stages[r.name] = s;
+  }
+  report["stages"] = stages;
+  return report;
+}
+
 }  // namespace
 
 ParameterSet effectiveParameters(const ParameterSet& p, const ScanSequence& seq) {
@@ -184,56 +300,18 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   std::set<std::string> published;
   double peak_mb = rss_before;
   for (const auto& stage : stages_) {
-    const std::string name = stage->name();
     if (!stage->runsIn(o.mode, params)) continue;
-    // Hash: stage name, input, own parameters, upstream hashes.
-    std::string key = name + "|" + hex64(input_hash) + "|" +
-                      hex64(params.hashOfStages(stage->parameterStages())) +
-                      "|rev=" + stage->revision();
-    if (const std::string ext = stage->externalInputKey(params); !ext.empty()) key += "|ext=" + ext;
-    for (const auto& in : stage->inputs()) {
-      if (!hashes.count(in))
-        throw Error("stage " + name + " needs stage " + in + ", which did not run");
-      key += "|" + in + "=" + hex64(hashes[in]);
-    }
+    const std::string key = stageKey(*stage, input_hash, params, hashes);
     const std::uint64_t h = fnv1a64(key);
-    hashes[name] = h;
     StageRecord rec;
-    rec.name = name;
+    rec.name = stage->name();
     rec.hash = hex64(h);
-    rec.dir = cache / (name + "-" + rec.hash);
-    progress.setStage(name);
+    rec.dir = cache / (rec.name + "-" + rec.hash);
+    hashes[rec.name] = h;
+    progress.setStage(rec.name);
     const bool reset = resetPeakRss();
     const auto t0 = std::chrono::steady_clock::now();
-    const json cached = o.use_cache && fs::exists(rec.dir / "stage.json")
-                            ? readJson(rec.dir / "stage.json")
-                            : json();
-    if (cached.is_object() && cached.contains("summary")) {
-      rec.cached = true;
-      rec.summary = cached["summary"];
-      std::error_code ec;
-      fs::last_write_time(rec.dir, fs::file_time_type::clock::now(), ec);  // most recently used
-      progress.message("cached (" + rec.hash + ")");
-    } else {
-      TempDir tmp{cache / (name + "-" + rec.hash + ".tmp-" + randomSuffix())};
-      fs::create_directories(tmp.path);
-      StageContext ctx{params, seq, o.mode, tmp.path, done, progress};
-      rec.summary = stage->run(ctx);
-      const json stage_json = {{"stage", name},
-                               {"hash", rec.hash},
-                               {"key", key},
-                               {"wall_s", secondsSince(t0)},
-                               {"summary", rec.summary}};
-      {
-        AtomicFile f(tmp.path / "stage.json");
-        f.stream() << stage_json.dump(1) << "\n";
-        f.commit();
-      }
-      std::error_code ec;
-      fs::remove_all(rec.dir, ec);  // a stale folder without stage.json
-      fs::rename(tmp.path, rec.dir);
-      tmp.keep = true;
-    }
+    runOrReuse(*stage, key, rec, o.use_cache, params, seq, o.mode, done, progress, t0);
     for (const auto& file : stage->outputs()) {
       if (!fs::exists(rec.dir / file)) continue;
       publish(rec.dir / file, o.out_dir / file);
@@ -242,64 +320,19 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     rec.wall_s = secondsSince(t0);
     rec.peak_rss_mb = reset ? peakRssMb() : 0;
     peak_mb = std::max(peak_mb, peakRssMb());
-    pruneCache(cache, name, o.keep_cache_per_stage);
-    done[name] = rec;
+    pruneCache(cache, rec.name, o.keep_cache_per_stage);
+    done[rec.name] = rec;
     result.stages.push_back(rec);
   }
-  // Outputs of stages that did not run now belong to another run: remove them so the
-  // folder never mixes results of different parameters.
-  for (const auto& stage : stages_)
-    for (const auto& file : stage->outputs())
-      if (!published.count(file)) {
-        std::error_code ec;
-        fs::remove(o.out_dir / file, ec);
-      }
+  removeUnpublished(stages_, o.out_dir, published);
 
-  // report.json (docs/contract.md keys).
-  json report;
-  report["waterline_version"] = kVersion;
-  report["input"] = fs::absolute(o.input).string();
-  report["mode"] = modeName(o.mode);
-  report["parameters"] = params.toJson();
-  json stages = json::object();
-  for (const auto& r : result.stages) {
-    json s = r.summary;
-    s["wall_s"] = r.wall_s;
-    s["cached"] = r.cached;
-    s["hash"] = r.hash;
-    s["peak_rss_mb"] = r.peak_rss_mb;
-    stages[r.name] = s;
-  }
-  report["stages"] = stages;
-  if (done.count(kStageRegistration)) {
-    const RegistrationFiles reg = loadRegistrationFiles(done[kStageRegistration].dir);
-    report["scans"] = scanSummaryJson(reg.scans, reg.scans_available);
-    report["icp"] = icpSummaryJson(reg.scans);
-    json detail = json::array();
-    for (const auto& r : reg.scans) detail.push_back(toJson(r));
-    report["scans_detail"] = detail;
-    // The honest outcome: the tracked share of the mission and the intervals lost.
-    report["track"] = toJson(summariseTrack(
-        reg.scans, seq.timestamp(0), seq.timestamp(seq.size() - 1), params.getDouble("dt_s"),
-        scanPeriod(seq), reg.recovery, params.getDouble("min_tracked_pct")));
-    // The published trajectory: the refined one when the refinement ran.
-    const Trajectory& published_traj =
-        done.count(kStageRefinement) ? loadRegistrationFiles(done[kStageRefinement].dir).trajectory
-                                     : reg.trajectory;
-    report["trajectory"] = {{"poses", published_traj.size()},
-                            {"refined", done.count(kStageRefinement) > 0},
-                            {"path_length_m", pathLength(published_traj)},
-                            {"frame", "sensor frame of the first used scan"}};
-  }
+  json report = stageReport(o, params, result.stages);
+  addRegistrationReport(report, done, seq, params);
   report["outputs"] = json(std::vector<std::string>(published.begin(), published.end()));
   report["peak_rss_mb"] = std::max(peak_mb, peakRssMb());
   report["wall_s"] = secondsSince(t_run);
   result.report_file = o.out_dir / "report.json";
-  {
-    AtomicFile f(result.report_file);
-    f.stream() << report.dump(1) << "\n";
-    f.commit();
-  }
+  writeJsonAtomically(result.report_file, report);
   result.report = std::move(report);
   return result;
 }
