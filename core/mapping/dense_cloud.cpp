@@ -38,4 +38,8 @@ DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& traj
   return out;
 }
 
+nlohmann::json toJson(const DenseCloudResult& r) {
+  return {{"points", r.points}, {"scans", r.scans}, {"compute_wall_s", r.wall_s}};
+}
+
 }  // namespace wl

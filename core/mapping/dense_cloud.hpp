@@ -4,6 +4,7 @@
 // scan by scan (never the whole dense cloud in memory).
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/common/progress.hpp"
@@ -17,6 +18,8 @@ struct DenseCloudResult {
   std::size_t scans = 0;
   double wall_s = 0;
 };
+// The dense stage's summary: points, scans, compute_wall_s.
+nlohmann::json toJson(const DenseCloudResult& r);
 
 // trajectory[k] is the pose of scan seq[scan_indices[k]]. Vertex property `scan` = k,
 // `source` = 0 (LiDAR). Returns after the file is committed (atomic rename).

@@ -215,4 +215,20 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
   return finishRefinement(out, g, nodes, node_of, trajectory, scans, rp, t0);
 }
 
+nlohmann::json toJson(const RefinementResult& r) {
+  return {{"refined", r.nodes >= 3},
+          {"nodes", r.nodes},
+          {"edges", r.edges},
+          {"sequential_edges", r.sequential_edges},
+          {"loop_edges", r.loop_edges},
+          {"rejected_pairs", r.rejected_pairs},
+          {"outlier_edges", r.outlier_edges},
+          {"iterations", r.iterations},
+          {"initial_cost", r.initial_cost},
+          {"final_cost", r.final_cost},
+          {"mean_change_m", r.mean_change_m},
+          {"max_change_m", r.max_change_m},
+          {"compute_wall_s", r.wall_s}};
+}
+
 }  // namespace wl

@@ -10,6 +10,7 @@
 //    weighted by its own information matrix (registration_information.hpp), optimised
 //    with node 0 fixed (the map frame).
 // Tracking scans keep their pose relative to the map scan before them.
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/common/progress.hpp"
@@ -44,6 +45,9 @@ struct RefinementResult {
   double mean_change_m = 0, max_change_m = 0;  // refined vs online positions of map scans
   double wall_s = 0;
 };
+// The refinement stage's summary: refined (a pose graph of at least 3 nodes was solved),
+// the graph's counts, its cost before and after, the position changes, compute_wall_s.
+nlohmann::json toJson(const RefinementResult& r);
 
 // trajectory[k] is the pose of scan seq[indices[k]]; in_map[k]: a map scan (a node).
 RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& trajectory,

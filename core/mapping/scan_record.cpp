@@ -1,5 +1,7 @@
 #include "core/mapping/scan_record.hpp"
 
+#include <map>
+
 #include "core/common/error.hpp"
 
 namespace wl {
@@ -107,6 +109,51 @@ ScanRecord scanRecordFromJson(const nlohmann::json& j) {
   r.relocalised = j.value("relocalised", false);
   r.segment = j.value("segment", 0);
   return r;
+}
+
+nlohmann::json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available) {
+  std::map<std::string, int> reasons;
+  int used = 0, tracked = 0;
+  for (const auto& r : scans) {
+    if (r.status == ScanStatus::Used)
+      ++used;
+    else if (r.status == ScanStatus::Tracked)
+      ++tracked;
+    else
+      ++reasons[scanStatusName(r.status)];
+  }
+  nlohmann::json by_reason = nlohmann::json::object();
+  for (const char* n :
+       {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
+        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
+    by_reason[n] = reasons[n];
+  // used: merged into the map (Algorithm 1's dt grid); tracked: registered between them
+  // for their pose only.
+  return {{"available", available},
+          {"read", scans.size()},
+          {"used", used},
+          {"tracked", tracked},
+          {"rejected", static_cast<int>(scans.size()) - used - tracked},
+          {"rejected_by_reason", by_reason}};
+}
+
+nlohmann::json icpSummaryJson(const std::vector<ScanRecord>& scans) {
+  double g = 0, it = 0, res = 0, conv = 0;
+  int n = 0;
+  for (const auto& r : scans) {
+    if (!r.registered) continue;
+    g += r.goodness;
+    it += r.iterations;
+    res += r.residual_m;
+    conv += r.converged ? 1 : 0;
+    ++n;
+  }
+  const double d = n ? n : 1;
+  return {{"registrations", n},
+          {"goodness_mean", g / d},
+          {"iterations_mean", it / d},
+          {"residual_mean_m", res / d},
+          {"converged_share", conv / d}};
 }
 
 }  // namespace wl

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace wl {
 
@@ -56,5 +57,13 @@ struct ScanRecord {
 
 nlohmann::json toJson(const ScanRecord& r);
 ScanRecord scanRecordFromJson(const nlohmann::json& j);
+
+// report.json `scans`: available, read, used (merged into the map: Algorithm 1's dt
+// grid), tracked (registered between them for their pose only), rejected and
+// rejected_by_reason (every reason, zeros included).
+nlohmann::json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available);
+// report.json `icp`: registrations, and the means of goodness, iterations, residual and
+// the converged share over them.
+nlohmann::json icpSummaryJson(const std::vector<ScanRecord>& scans);
 
 }  // namespace wl

@@ -77,17 +77,31 @@ nlohmann::json toJson(const TrackSummary& s) {
                     {"end_s", l.end_s},
                     {"reason", l.reason},
                     {"recovered_by", l.recovered_by}});
-  return {{"tracked_pct", s.tracked_pct},
-          {"min_tracked_pct", s.min_tracked_pct},
-          {"ok", s.ok()},
-          {"mission_start_s", s.mission_start_s},
-          {"mission_end_s", s.mission_end_s},
-          {"lost_intervals", lost},
-          {"recoveries", s.recoveries},
-          {"relocalisations", s.recovery.relocalisations},
-          {"relocalisation_attempts", s.recovery.relocalisation_attempts},
-          {"segments_started", s.recovery.segments_started},
-          {"segments_joined", s.recovery.segments_joined}};
+  nlohmann::json j = {{"tracked_pct", s.tracked_pct},
+                      {"min_tracked_pct", s.min_tracked_pct},
+                      {"ok", s.ok()},
+                      {"mission_start_s", s.mission_start_s},
+                      {"mission_end_s", s.mission_end_s},
+                      {"lost_intervals", lost},
+                      {"recoveries", s.recoveries}};
+  j.update(toJson(s.recovery));
+  return j;
+}
+
+nlohmann::json toJson(const RecoveryCounts& r) {
+  return {{"relocalisations", r.relocalisations},
+          {"relocalisation_attempts", r.relocalisation_attempts},
+          {"segments_started", r.segments_started},
+          {"segments_joined", r.segments_joined}};
+}
+
+RecoveryCounts recoveryCountsFromJson(const nlohmann::json& j) {
+  RecoveryCounts r;
+  r.relocalisations = j.value("relocalisations", 0);
+  r.relocalisation_attempts = j.value("relocalisation_attempts", 0);
+  r.segments_started = j.value("segments_started", 0);
+  r.segments_joined = j.value("segments_joined", 0);
+  return r;
 }
 
 TrackSummary trackSummaryFromJson(const nlohmann::json& j) {
@@ -101,10 +115,7 @@ TrackSummary trackSummaryFromJson(const nlohmann::json& j) {
                                 l.value("reason", std::string()),
                                 l.value("recovered_by", std::string())});
   s.recoveries = j.value("recoveries", 0);
-  s.recovery.relocalisations = j.value("relocalisations", 0);
-  s.recovery.relocalisation_attempts = j.value("relocalisation_attempts", 0);
-  s.recovery.segments_started = j.value("segments_started", 0);
-  s.recovery.segments_joined = j.value("segments_joined", 0);
+  s.recovery = recoveryCountsFromJson(j);
   return s;
 }
 

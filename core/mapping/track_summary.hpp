@@ -41,6 +41,9 @@ TrackSummary summariseTrack(const std::vector<ScanRecord>& scans, double first_t
                             double min_tracked_pct);
 
 nlohmann::json toJson(const TrackSummary& s);
+nlohmann::json toJson(const RecoveryCounts& r);
+// Missing keys read as 0 (results written before a count existed).
+RecoveryCounts recoveryCountsFromJson(const nlohmann::json& j);
 TrackSummary trackSummaryFromJson(const nlohmann::json& j);
 
 }  // namespace wl

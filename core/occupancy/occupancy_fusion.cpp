@@ -119,4 +119,16 @@ std::unique_ptr<octomap::OcTree> fuseOccupancyWithOctomap(const PointCloud& dens
   return tree;
 }
 
+nlohmann::json toJson(const OccupancyFusionStats& s) {
+  return {{"scans", s.scans},
+          {"rays", s.rays},
+          {"clipped_rays", s.clipped_rays},
+          {"out_of_map", s.out_of_map},
+          {"ray_voxels", s.ray_voxels},
+          {"free_updates", s.free_updates},
+          {"occupied_updates", s.occupied_updates},
+          {"keys_s", s.keys_s},
+          {"update_s", s.update_s}};
+}
+
 }  // namespace wl

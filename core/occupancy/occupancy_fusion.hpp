@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <vector>
 
@@ -45,6 +46,8 @@ struct OccupancyFusionStats {
   double keys_s = 0;    // wall time of the ray/key phase
   double update_s = 0;  // wall time of the tree update phase
 };
+// The occupancy stage's fusion counts and phase times (report.json, docs/contract.md).
+nlohmann::json toJson(const OccupancyFusionStats& s);
 
 class OccupancyFusion {
  public:

@@ -56,4 +56,12 @@ OcTreeCounts countOcTree(const octomap::OcTree& tree, const Progress& progress) 
   return c;
 }
 
+nlohmann::json toJson(const OcTreeCounts& c, double voxel_m) {
+  const double voxel_m3 = voxel_m * voxel_m * voxel_m;
+  return {{"leaf_nodes", c.leaves},
+          {"known_voxels", c.known_voxels},
+          {"known_volume_m3", double(c.known_voxels) * voxel_m3},
+          {"occupied_voxels_at_0_5", c.occupied_voxels}};
+}
+
 }  // namespace wl

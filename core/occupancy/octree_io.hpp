@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "core/common/progress.hpp"
 
@@ -26,5 +27,8 @@ struct OcTreeCounts {
 };
 // Counts at the tree's own occupancy threshold; progress checked for cancellation.
 OcTreeCounts countOcTree(const octomap::OcTree& tree, const Progress& progress = Progress::null());
+// leaf_nodes, known_voxels, occupied_voxels_at_0_5 (the tree's own threshold, 0.5 by
+// default), and known_volume_m3 for voxels of voxel_m.
+nlohmann::json toJson(const OcTreeCounts& c, double voxel_m);
 
 }  // namespace wl

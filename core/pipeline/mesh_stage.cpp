@@ -170,7 +170,7 @@ json MeshStage::run(StageContext& ctx) {
                   {"cleanup_s", r.cleanup_s},
                   {"write_s", write_s},
                   {"compute_wall_s", secondsSince(t0)}};
-  summary.update(json(in.stats));
+  summary.update(toJson(in.stats));
   return summary;
 }
 

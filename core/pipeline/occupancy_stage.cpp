@@ -84,29 +84,18 @@ json OccupancyStage::run(StageContext& ctx) {
   writeViewDirections(ctx.dir / "view_dirs.bin", dirs);
   const double write_s = secondsSince(tw);
   const OcTreeCounts c = countOcTree(*tree, ctx.progress);
-  const double voxel_m3 = op.voxel_size_m * op.voxel_size_m * op.voxel_size_m;
-  return {{"voxel_m", op.voxel_size_m},
-          {"max_range_m", op.max_range_m},
-          {"scans", st.scans},
-          {"points", points},
-          {"rays", st.rays},
-          {"clipped_rays", st.clipped_rays},
-          {"out_of_map", st.out_of_map},
-          {"ray_voxels", st.ray_voxels},
-          {"free_updates", st.free_updates},
-          {"occupied_updates", st.occupied_updates},
-          {"tree_nodes", tree->size()},
-          {"leaf_nodes", c.leaves},
-          {"known_voxels", c.known_voxels},
-          {"known_volume_m3", double(c.known_voxels) * voxel_m3},
-          {"occupied_voxels_at_0_5", c.occupied_voxels},
-          {"hit_voxels", dirs.size()},
-          {"tree_memory_mb", double(tree->memoryUsage()) / (1024.0 * 1024.0)},
-          {"keys_s", st.keys_s},
-          {"update_s", st.update_s},
-          {"view_directions_s", view_s},
-          {"write_s", write_s},
-          {"compute_wall_s", secondsSince(t0)}};
+  json summary = {{"voxel_m", op.voxel_size_m},
+                  {"max_range_m", op.max_range_m},
+                  {"points", points},
+                  {"tree_nodes", tree->size()},
+                  {"hit_voxels", dirs.size()},
+                  {"tree_memory_mb", double(tree->memoryUsage()) / (1024.0 * 1024.0)},
+                  {"view_directions_s", view_s},
+                  {"write_s", write_s},
+                  {"compute_wall_s", secondsSince(t0)}};
+  summary.update(toJson(st));
+  summary.update(toJson(c, op.voxel_size_m));
+  return summary;
 }
 
 json OccupancyExportStage::run(StageContext& ctx) {

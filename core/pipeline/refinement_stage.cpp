@@ -44,19 +44,7 @@ json RefinementStage::run(StageContext& ctx) {
     fs::copy_file(from / "map.ply", ctx.dir / "map.ply");
   else
     writePlyCloud(ctx.dir / "map.ply", r.map);
-  return {{"refined", r.nodes >= 3},
-          {"nodes", r.nodes},
-          {"edges", r.edges},
-          {"sequential_edges", r.sequential_edges},
-          {"loop_edges", r.loop_edges},
-          {"rejected_pairs", r.rejected_pairs},
-          {"outlier_edges", r.outlier_edges},
-          {"iterations", r.iterations},
-          {"initial_cost", r.initial_cost},
-          {"final_cost", r.final_cost},
-          {"mean_change_m", r.mean_change_m},
-          {"max_change_m", r.max_change_m},
-          {"compute_wall_s", r.wall_s}};
+  return toJson(r);
 }
 
 }  // namespace wl

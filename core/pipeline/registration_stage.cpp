@@ -82,51 +82,6 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   return r;
 }
 
-json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available) {
-  std::map<std::string, int> reasons;
-  int used = 0, tracked = 0;
-  for (const auto& r : scans) {
-    if (r.status == ScanStatus::Used)
-      ++used;
-    else if (r.status == ScanStatus::Tracked)
-      ++tracked;
-    else
-      ++reasons[scanStatusName(r.status)];
-  }
-  json by_reason = json::object();
-  for (const char* n :
-       {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
-        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
-    by_reason[n] = reasons[n];
-  // used: merged into the map (Algorithm 1's dt grid); tracked: registered between them
-  // for their pose only.
-  return {{"available", available},
-          {"read", scans.size()},
-          {"used", used},
-          {"tracked", tracked},
-          {"rejected", static_cast<int>(scans.size()) - used - tracked},
-          {"rejected_by_reason", by_reason}};
-}
-
-json icpSummaryJson(const std::vector<ScanRecord>& scans) {
-  double g = 0, it = 0, res = 0, conv = 0;
-  int n = 0;
-  for (const auto& r : scans) {
-    if (!r.registered) continue;
-    g += r.goodness;
-    it += r.iterations;
-    res += r.residual_m;
-    conv += r.converged ? 1 : 0;
-    ++n;
-  }
-  const double d = n ? n : 1;
-  return {{"registrations", n},
-          {"goodness_mean", g / d},
-          {"iterations_mean", it / d},
-          {"residual_mean_m", res / d},
-          {"converged_share", conv / d}};
-}
-
 RegistrationFiles loadRegistrationFiles(const std::filesystem::path& dir) {
   RegistrationFiles f;
   f.trajectory = readTum(dir / "trajectory.tum");
@@ -140,13 +95,7 @@ RegistrationFiles loadRegistrationFiles(const std::filesystem::path& dir) {
   }
   if (f.used_indices.size() != f.trajectory.size())
     throw InputError(dir / "registration.json", "used_indices and trajectory.tum differ in length");
-  if (j.contains("recovery")) {
-    const json& r = j["recovery"];
-    f.recovery.relocalisations = r.value("relocalisations", 0);
-    f.recovery.relocalisation_attempts = r.value("relocalisation_attempts", 0);
-    f.recovery.segments_started = r.value("segments_started", 0);
-    f.recovery.segments_joined = r.value("segments_joined", 0);
-  }
+  if (j.contains("recovery")) f.recovery = recoveryCountsFromJson(j["recovery"]);
   std::map<std::size_t, ScanStatus> status;
   for (const auto& r : f.scans) status[r.index] = r.status;
   for (std::size_t k = 0; k < f.trajectory.size(); ++k) {
@@ -177,10 +126,7 @@ json RegistrationStage::run(StageContext& ctx) {
   writePlyCloud(ctx.dir / "map.ply", reg.map);
   json detail = json::array();
   for (const auto& r : reg.scans) detail.push_back(toJson(r));
-  const json recovery = {{"relocalisations", reg.recovery.relocalisations},
-                         {"relocalisation_attempts", reg.recovery.relocalisation_attempts},
-                         {"segments_started", reg.recovery.segments_started},
-                         {"segments_joined", reg.recovery.segments_joined}};
+  const json recovery = toJson(reg.recovery);
   writeJsonFile(ctx.dir / "registration.json", {{"scans_available", reg.scans_available},
                                                 {"used_indices", reg.used_indices},
                                                 {"recovery", recovery},
@@ -200,7 +146,7 @@ json DenseStage::run(StageContext& ctx) {
   const DenseCloudResult d =
       writeDenseCloud(ctx.scans, reg.map_trajectory, reg.map_indices, ctx.dir / "dense.ply",
                       ctx.params.getDouble("dense_max_range_m"), ctx.progress);
-  return {{"points", d.points}, {"scans", d.scans}, {"compute_wall_s", d.wall_s}};
+  return toJson(d);
 }
 
 }  // namespace wl

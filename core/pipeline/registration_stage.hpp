@@ -52,8 +52,4 @@ class DenseStage : public Stage {
   nlohmann::json run(StageContext& ctx) override;
 };
 
-// Summary figures of a registration (report.json `scans` and `icp`).
-nlohmann::json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t available);
-nlohmann::json icpSummaryJson(const std::vector<ScanRecord>& scans);
-
 }  // namespace wl

@@ -25,14 +25,14 @@ Eigen::Vector3d nearestOrigin(const Trajectory& trajectory, const Eigen::Vector3
 
 }  // namespace
 
-void to_json(nlohmann::json& j, const MesherInputStats& s) {
-  j = {{"degenerate_normals", s.degenerate_normals},
-       {"orientation_fallbacks", s.orientation_fallbacks},
-       {"occupied_voxels", s.occupied_voxels},
-       {"unhit_voxels_dropped", s.unhit_voxels},
-       {"small_cluster_voxels_dropped", s.small_cluster_voxels},
-       {"filtered_dense_points", s.filtered_points},
-       {"thinning_cell_m", s.thinning_cell_m}};
+nlohmann::json toJson(const MesherInputStats& s) {
+  return {{"degenerate_normals", s.degenerate_normals},
+          {"orientation_fallbacks", s.orientation_fallbacks},
+          {"occupied_voxels", s.occupied_voxels},
+          {"unhit_voxels_dropped", s.unhit_voxels},
+          {"small_cluster_voxels_dropped", s.small_cluster_voxels},
+          {"filtered_dense_points", s.filtered_points},
+          {"thinning_cell_m", s.thinning_cell_m}};
 }
 
 SurfaceVoxels surfaceVoxels(std::span<const Eigen::Vector3f> occupied_centres,

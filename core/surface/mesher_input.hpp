@@ -52,7 +52,7 @@ struct MesherInputStats {
   std::size_t orientation_fallbacks = 0;  // oriented toward the nearest pose instead
 };
 // The report's keys for the stats (occupied_voxels, unhit_voxels_dropped, ...).
-void to_json(nlohmann::json& j, const MesherInputStats& s);
+nlohmann::json toJson(const MesherInputStats& s);
 
 struct MesherInput {
   PointCloud cloud;  // with oriented normals
