@@ -15,6 +15,8 @@
 #include <QTranslator>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "app/gui/demo_source.hpp"
@@ -136,6 +138,180 @@ bool wantsHelpOrVersion(int argc, char** argv) {
   return false;
 }
 
+// A usage or input error: its message and the exit code (docs/cli.md, "waterline").
+struct Failure {
+  QString message;
+  int code = 2;
+};
+
+// What a result shows (--layers, --occupancy-threshold, --view, --frame, --z-down):
+// parsed before any window, so bad usage exits 2 at once.
+std::optional<Failure> parseViewOptions(const QCommandLineParser& parser, const Options& opt,
+                                        wl::gui::ResultViewOptions& out) {
+  if (parser.isSet(opt.layers)) {
+    QStringList keys;
+    if (const QString e = wl::gui::parseLayerList(parser.value(opt.layers), &keys); !e.isEmpty())
+      return Failure{e, 2};
+    out.layers = keys;
+  }
+  if (parser.isSet(opt.threshold)) {
+    double p = 0;
+    if (const QString e = wl::gui::parseThreshold(parser.value(opt.threshold), &p); !e.isEmpty())
+      return Failure{e, 2};
+    out.occupancy_threshold = p;
+  }
+  if (parser.isSet(opt.view)) {
+    wl::widgets::ViewPreset preset{};
+    if (const QString e = wl::gui::parseViewPreset(parser.value(opt.view), &preset); !e.isEmpty())
+      return Failure{e, 2};
+    out.view = preset;
+  }
+  if (parser.isSet(opt.frame)) {
+    QStringList keys;
+    if (const QString e = wl::gui::parseLayerList(parser.value(opt.frame), &keys); !e.isEmpty())
+      return Failure{QString(e).replace(QStringLiteral("--layers"), QStringLiteral("--frame")), 2};
+    out.frame = keys;
+  }
+  out.z_down = parser.isSet(opt.z_down);
+  if (parser.isSet(opt.shot_view) && !parser.isSet(opt.shot))
+    return Failure{QStringLiteral("--screenshot-viewport needs --screenshot FILE.png"), 2};
+  return std::nullopt;
+}
+
+bool any(const wl::gui::ResultViewOptions& v) {
+  return v.layers || v.occupancy_threshold || v.view || v.frame || v.z_down;
+}
+
+// The input named on the command line: the demo mission, the first positional argument,
+// or none.
+std::optional<Failure> resolveInput(const QCommandLineParser& parser, const Options& opt,
+                                    std::filesystem::path& input) {
+  if (parser.isSet(opt.demo)) {
+    try {
+      input = wl::gui::demoInput();
+    } catch (const std::exception& e) {
+      return Failure{QString::fromStdString(e.what()), 3};
+    }
+  } else if (!parser.positionalArguments().isEmpty()) {
+    input = parser.positionalArguments().first().toStdString();
+  }
+  return std::nullopt;
+}
+
+// The window size of a screenshot, the docks it leaves out, and the scan display
+// (--colour-by, --point-size, --accumulate) as the document's starting point, not edits.
+std::optional<Failure> applyDisplayOptions(const QCommandLineParser& parser, const Options& opt,
+                                           wl::gui::MainWindow& window) {
+  if (parser.isSet(opt.shot_view)) {
+    // Not in the picture: the view gets the whole window.
+    window.layersDock()->hide();
+    window.reconstructDock()->hide();
+  }
+  if (parser.isSet(opt.shot)) {
+    const QStringList wh = parser.value(opt.size).split(QLatin1Char('x'));
+    if (wh.size() != 2 || wh[0].toInt() < 64 || wh[1].toInt() < 64)
+      return Failure{QStringLiteral("--window-size wants WxH, e.g. 1280x800"), 2};
+    window.resize(wh[0].toInt(), wh[1].toInt());
+  }
+  wl::gui::ProjectDocument* doc = window.document();
+  if (parser.isSet(opt.point_size)) doc->setPointSize(parser.value(opt.point_size).toDouble());
+  if (parser.isSet(opt.colour)) {
+    const QString c = parser.value(opt.colour);
+    if (c == QLatin1String("height"))
+      doc->setColouring(wl::widgets::CloudColouring::Height);
+    else if (c == QLatin1String("intensity"))
+      doc->setColouring(wl::widgets::CloudColouring::Intensity);
+    else if (c == QLatin1String("uniform"))
+      doc->setColouring(wl::widgets::CloudColouring::Uniform);
+    else
+      return Failure{
+          QStringLiteral("--colour-by wants height, intensity or uniform, not %1").arg(c), 2};
+  }
+  if (parser.isSet(opt.accumulate)) doc->setAccumulate(true);
+  doc->undoStack()->setClean();
+  return std::nullopt;
+}
+
+// Opens the input: a result folder into the Layers dock, a mission or scan folder at
+// --scan, reconstructing it in the background with --demo or --reconstruct. A failed
+// open is fatal (exit 3) only for a screenshot; the window then shows the error.
+// reconstructing: whether a reconstruction was started.
+std::optional<Failure> openInput(const QCommandLineParser& parser, const Options& opt,
+                                 const std::filesystem::path& input, bool result_input,
+                                 wl::gui::MainWindow& window, bool& reconstructing) {
+  reconstructing = false;
+  if (input.empty()) return std::nullopt;
+  QString error;
+  bool opened = false;
+  if (result_input) {
+    opened = window.openResult(input, &error);
+  } else {
+    const int first_scan = parser.isSet(opt.scan) ? parser.value(opt.scan).toInt() - 1 : 0;
+    opened = window.openInput(input, &error, first_scan);
+    if (opened && (parser.isSet(opt.demo) || parser.isSet(opt.reconstruct))) {
+      window.setDemoInput(parser.isSet(opt.demo));
+      reconstructing = window.startReconstruction();
+    }
+  }
+  if (!opened) {
+    if (parser.isSet(opt.shot)) return Failure{error, 3};
+    std::fprintf(stderr, "waterline: %s\n", qPrintable(error));
+  }
+  return std::nullopt;
+}
+
+// Applies the view options to the result shown; 0, or the exit code of what was wrong
+// (printed).
+int applyView(wl::gui::MainWindow& window, const wl::gui::ResultViewOptions& view_options) {
+  const wl::gui::ResultViewStatus st = wl::gui::applyResultView(window, view_options);
+  if (st.exit_code == 0) return 0;
+  std::fprintf(stderr, "waterline: %s\n", qPrintable(st.error));
+  return st.exit_code;
+}
+
+// --screenshot: waits for a reconstruction that was started (the stage cache makes a
+// second run take seconds), applies the view options, saves the window or the cropped
+// viewport. Returns the exit code.
+int takeScreenshot(const QCommandLineParser& parser, const Options& opt,
+                   wl::gui::MainWindow& window, const wl::gui::ResultViewOptions& view_options,
+                   bool reconstructing) {
+  if (reconstructing) {
+    constexpr qint64 kReconstructTimeoutMs = 30 * 60 * 1000;
+    QElapsedTimer timer;
+    timer.start();
+    while (window.isReconstructing() && timer.elapsed() < kReconstructTimeoutMs)
+      QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 100);
+    QApplication::processEvents();
+    if (window.isReconstructing())
+      return fail(QStringLiteral("the reconstruction did not finish within 30 minutes"), 4);
+    if (!window.lastReconstructError().isEmpty())
+      return fail(QStringLiteral("reconstruction failed: %1").arg(window.lastReconstructError()),
+                  4);
+    if (any(view_options))
+      if (const int code = applyView(window, view_options); code != 0) return code;
+  }
+  const QString err =
+      parser.isSet(opt.shot_view)
+          ? wl::gui::saveViewportScreenshot(&window, window.viewport(), parser.value(opt.shot))
+          : wl::gui::saveWindowScreenshot(&window, window.viewport(), parser.value(opt.shot));
+  if (!err.isEmpty()) return fail(err, 4);
+  if (!window.lastLoadError().isEmpty()) return fail(window.lastLoadError(), 3);
+  return 0;
+}
+
+// The event loop until the window closes. A cancelled Poisson solve cannot be
+// interrupted and may still run on its own thread (core/surface/poisson.hpp); running
+// static destructors under it crashes, so leave without them, as waterline-cli does
+// after a cancel.
+int runUntilClosed() {
+  const int code = QApplication::exec();
+  if (wl::poissonSolvesRunning() > 0) {
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -158,161 +334,40 @@ int main(int argc, char** argv) {
   const Options opt;
   opt.addTo(parser);
   parser.process(app);
-  const auto& [demo, shot, scan, colour, size, accumulate, point_size, reconstruct, layers,
-               threshold, view, frame, z_down, shot_view] = opt;
 
-  // What a result shows: parsed before any window so bad usage exits 2 at once.
   wl::gui::ResultViewOptions view_options;
-  if (parser.isSet(layers)) {
-    QStringList keys;
-    if (const QString e = wl::gui::parseLayerList(parser.value(layers), &keys); !e.isEmpty())
-      return fail(e, 2);
-    view_options.layers = keys;
-  }
-  if (parser.isSet(threshold)) {
-    double p = 0;
-    if (const QString e = wl::gui::parseThreshold(parser.value(threshold), &p); !e.isEmpty())
-      return fail(e, 2);
-    view_options.occupancy_threshold = p;
-  }
-  if (parser.isSet(view)) {
-    wl::widgets::ViewPreset preset{};
-    if (const QString e = wl::gui::parseViewPreset(parser.value(view), &preset); !e.isEmpty())
-      return fail(e, 2);
-    view_options.view = preset;
-  }
-  if (parser.isSet(frame)) {
-    QStringList keys;
-    if (const QString e = wl::gui::parseLayerList(parser.value(frame), &keys); !e.isEmpty())
-      return fail(QString(e).replace(QStringLiteral("--layers"), QStringLiteral("--frame")), 2);
-    view_options.frame = keys;
-  }
-  view_options.z_down = parser.isSet(z_down);
-  if (parser.isSet(shot_view) && !parser.isSet(shot))
-    return fail(QStringLiteral("--screenshot-viewport needs --screenshot FILE.png"), 2);
-
+  if (const auto f = parseViewOptions(parser, opt, view_options)) return fail(f->message, f->code);
   std::filesystem::path input;
-  if (parser.isSet(demo)) {
-    try {
-      input = wl::gui::demoInput();
-    } catch (const std::exception& e) {
-      return fail(QString::fromStdString(e.what()), 3);
-    }
-  } else if (!parser.positionalArguments().isEmpty()) {
-    input = parser.positionalArguments().first().toStdString();
-  }
-
-  const bool result_input = !parser.isSet(demo) && wl::gui::isResultFolder(input);
-  if (result_input && (parser.isSet(reconstruct) || parser.isSet(scan) || parser.isSet(accumulate)))
+  if (const auto f = resolveInput(parser, opt, input)) return fail(f->message, f->code);
+  const bool result_input = !parser.isSet(opt.demo) && wl::gui::isResultFolder(input);
+  if (result_input &&
+      (parser.isSet(opt.reconstruct) || parser.isSet(opt.scan) || parser.isSet(opt.accumulate)))
     return fail(QStringLiteral("%1 is a reconstruction result folder: --reconstruct, --scan and "
                                "--accumulate want a mission or scan folder")
                     .arg(QString::fromStdString(input.string())),
                 2);
 
   wl::gui::MainWindow window;
-  if (parser.isSet(shot_view)) {
-    // Not in the picture: the view gets the whole window.
-    window.layersDock()->hide();
-    window.reconstructDock()->hide();
-  }
-  if (parser.isSet(shot)) {
-    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
-    if (wh.size() != 2 || wh[0].toInt() < 64 || wh[1].toInt() < 64)
-      return fail(QStringLiteral("--window-size wants WxH, e.g. 1280x800"), 2);
-    window.resize(wh[0].toInt(), wh[1].toInt());
-  }
-  wl::gui::ProjectDocument* doc = window.document();
-  if (parser.isSet(point_size)) doc->setPointSize(parser.value(point_size).toDouble());
-  if (parser.isSet(colour)) {
-    const QString c = parser.value(colour);
-    if (c == QLatin1String("height"))
-      doc->setColouring(wl::widgets::CloudColouring::Height);
-    else if (c == QLatin1String("intensity"))
-      doc->setColouring(wl::widgets::CloudColouring::Intensity);
-    else if (c == QLatin1String("uniform"))
-      doc->setColouring(wl::widgets::CloudColouring::Uniform);
-    else
-      return fail(QStringLiteral("--colour-by wants height, intensity or uniform, not %1").arg(c),
-                  2);
-  }
-  if (parser.isSet(accumulate)) doc->setAccumulate(true);
-  doc->undoStack()->setClean();  // command-line choices are the starting point, not edits
-
+  if (const auto f = applyDisplayOptions(parser, opt, window)) return fail(f->message, f->code);
   bool reconstructing = false;
-  if (result_input) {
-    QString error;
-    if (!window.openResult(input, &error)) {
-      if (parser.isSet(shot)) return fail(error, 3);
-      std::fprintf(stderr, "waterline: %s\n", qPrintable(error));
-    }
-  } else if (!input.empty()) {
-    QString error;
-    const int first_scan = parser.isSet(scan) ? parser.value(scan).toInt() - 1 : 0;
-    if (!window.openInput(input, &error, first_scan)) {
-      if (parser.isSet(shot)) return fail(error, 3);
-      std::fprintf(stderr, "waterline: %s\n", qPrintable(error));
-    } else if (parser.isSet(demo) || parser.isSet(reconstruct)) {
-      window.setDemoInput(parser.isSet(demo));
-      reconstructing = window.startReconstruction();
-    }
-  }
+  if (const auto f = openInput(parser, opt, input, result_input, window, reconstructing))
+    return fail(f->message, f->code);
   window.show();
   QApplication::processEvents();  // laid out: the camera frames the view's real aspect
 
   // The view options apply to the result shown: now, or when the reconstruction ends.
-  const bool has_view_options = view_options.layers || view_options.occupancy_threshold ||
-                                view_options.view || view_options.frame || view_options.z_down;
-  auto applyView = [&]() -> int {
-    const wl::gui::ResultViewStatus st = wl::gui::applyResultView(window, view_options);
-    if (st.exit_code == 0) return 0;
-    std::fprintf(stderr, "waterline: %s\n", qPrintable(st.error));
-    return st.exit_code;
-  };
-  if (has_view_options && !reconstructing) {
-    const int code = applyView();
-    if (code == 2 || (code != 0 && parser.isSet(shot))) return code;
+  if (any(view_options) && !reconstructing) {
+    const int code = applyView(window, view_options);
+    if (code == 2 || (code != 0 && parser.isSet(opt.shot))) return code;
   }
-  if (has_view_options && reconstructing && !parser.isSet(shot))
+  if (any(view_options) && reconstructing && !parser.isSet(opt.shot))
     QObject::connect(
         &window, &wl::gui::MainWindow::reconstructionEnded, &window,
         [&](bool ok) {
-          if (ok) applyView();
+          if (ok) applyView(window, view_options);
         },
         Qt::SingleShotConnection);
-
-  if (parser.isSet(shot)) {
-    if (reconstructing) {
-      // The screenshot shows the reconstruction: wait for it (the stage cache makes a
-      // second run take seconds).
-      constexpr qint64 kReconstructTimeoutMs = 30 * 60 * 1000;
-      QElapsedTimer timer;
-      timer.start();
-      while (window.isReconstructing() && timer.elapsed() < kReconstructTimeoutMs)
-        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 100);
-      QApplication::processEvents();
-      if (window.isReconstructing())
-        return fail(QStringLiteral("the reconstruction did not finish within 30 minutes"), 4);
-      if (!window.lastReconstructError().isEmpty())
-        return fail(QStringLiteral("reconstruction failed: %1").arg(window.lastReconstructError()),
-                    4);
-      if (has_view_options)
-        if (const int code = applyView(); code != 0) return code;
-    }
-    const QString err =
-        parser.isSet(shot_view)
-            ? wl::gui::saveViewportScreenshot(&window, window.viewport(), parser.value(shot))
-            : wl::gui::saveWindowScreenshot(&window, window.viewport(), parser.value(shot));
-    if (!err.isEmpty()) return fail(err, 4);
-    if (!window.lastLoadError().isEmpty()) return fail(window.lastLoadError(), 3);
-    return 0;
-  }
-  const int code = QApplication::exec();
-  // A cancelled Poisson solve cannot be interrupted and may still run on its own thread
-  // (core/surface/poisson.hpp); running static destructors under it crashes, so leave
-  // without them, as waterline-cli does after a cancel.
-  if (wl::poissonSolvesRunning() > 0) {
-    std::fflush(nullptr);
-    std::_Exit(code);
-  }
-  return code;
+  if (parser.isSet(opt.shot))
+    return takeScreenshot(parser, opt, window, view_options, reconstructing);
+  return runUntilClosed();
 }
