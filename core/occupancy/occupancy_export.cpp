@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -93,6 +94,21 @@ void writeOccupancyBt(const std::filesystem::path& file, octomap::OcTree& tree, 
   if (!tree.writeBinaryConst(out.stream()))
     throw Error("occupancy: OctoMap could not write " + file.string());
   out.commit();
+}
+
+nlohmann::json toJson(const OccupiedVoxels& v) {
+  double pmin = 1, pmax = 0, psum = 0;
+  for (float p : v.probability) {
+    pmin = std::min<double>(pmin, p);
+    pmax = std::max<double>(pmax, p);
+    psum += p;
+  }
+  const double s = v.voxel_size_m;
+  return {{"occupied_voxels", v.centres.size()},
+          {"occupied_volume_m3", double(v.centres.size()) * s * s * s},
+          {"probability_min", v.probability.empty() ? 0.0 : pmin},
+          {"probability_mean", v.probability.empty() ? 0.0 : psum / double(v.probability.size())},
+          {"probability_max", pmax}};
 }
 
 }  // namespace wl

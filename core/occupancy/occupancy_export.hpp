@@ -4,6 +4,7 @@
 // The occupied-probability threshold is applied here, on the fused tree, so changing it
 // never re-runs fusion (docs/architecture.md, "Data flow").
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/geometry/point_cloud.hpp"
@@ -24,6 +25,8 @@ struct OccupiedVoxels {
 // log-odds). Pruned leaves (uniform 2^k-voxel cubes) are expanded into their voxels.
 // threshold in (0, 1); throws UsageError otherwise.
 OccupiedVoxels occupiedCentres(const octomap::OcTree& tree, double threshold);
+// occupied_voxels, occupied_volume_m3 and the probabilities' min, mean and max (0 for none).
+nlohmann::json toJson(const OccupiedVoxels& v);
 
 // occupancy.ply: binary little-endian PLY, vertex x y z probability (float). Atomic.
 void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& voxels);

@@ -27,14 +27,6 @@ struct BuiltInput {
   double read_s = 0, normals_s = 0;
 };
 
-SurfaceVoxelParams surfaceVoxelParamsFrom(const ParameterSet& p) {
-  SurfaceVoxelParams v;
-  v.voxel_m = p.getDouble("voxel_m");
-  v.min_cluster_voxels = static_cast<std::size_t>(p.getInt("mesh_min_cluster_voxels"));
-  v.cluster_reach_voxels = p.getInt("mesh_cluster_reach_voxels");
-  return v;
-}
-
 // The surface voxels of occupancy_export's occupancy.ply, with the occupancy stage's
 // view directions (view_dirs.bin).
 SurfaceVoxels readSurfaceVoxels(StageContext& ctx, const ViewDirections& dirs,
@@ -99,6 +91,14 @@ BuiltInput filteredDense(StageContext& ctx, const RegistrationFiles& reg, const 
 
 }  // namespace
 
+SurfaceVoxelParams surfaceVoxelParamsFrom(const ParameterSet& p) {
+  SurfaceVoxelParams v;
+  v.voxel_m = p.getDouble("voxel_m");
+  v.min_cluster_voxels = static_cast<std::size_t>(p.getInt("mesh_min_cluster_voxels"));
+  v.cluster_reach_voxels = p.getInt("mesh_cluster_reach_voxels");
+  return v;
+}
+
 MeshParams meshParamsFrom(const ParameterSet& p) {
   MeshParams m;
   m.mesher = mesherFromString(p.getString("mesher"));  // "none" is a UsageError here
@@ -144,7 +144,6 @@ json MeshStage::run(StageContext& ctx) {
   const double write_s = secondsSince(tw);
   ctx.progress.update(1000, 1000);
   const MeshTopology topo = meshTopology(r.mesh);
-  const CleanupResult& c = r.cleanup;
   json summary = {{"mesher", mesherName(mp.mesher)},
                   {"mesh_input", input},
                   {"input_points", r.input_points},
@@ -156,14 +155,7 @@ json MeshStage::run(StageContext& ctx) {
                   {"boundary_edges", topo.boundary_edges},
                   {"non_manifold_edges", topo.non_manifold_edges},
                   {"radii_m", r.radii_m},
-                  {"cleanup",
-                   {{"merged_vertices", c.merged_vertices},
-                    {"degenerate_faces", c.degenerate_faces},
-                    {"duplicate_faces", c.duplicate_faces},
-                    {"non_manifold_faces", c.non_manifold_faces},
-                    {"removed_components", c.removed_components},
-                    {"removed_component_faces", c.removed_component_faces},
-                    {"split_vertices", c.split_vertices}}},
+                  {"cleanup", toJson(r.cleanup)},
                   {"read_s", built.read_s},
                   {"normals_s", built.normals_s},
                   {"mesh_s", r.mesh_s},

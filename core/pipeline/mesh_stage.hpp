@@ -19,11 +19,14 @@
 #include "core/common/progress.hpp"
 #include "core/pipeline/stage.hpp"
 #include "core/surface/mesher.hpp"
+#include "core/surface/mesher_input.hpp"
 
 namespace wl {
 
 // mesher (bpa|poisson; UsageError for none), bpa_radii_m, poisson_*, normal_neighbours.
 MeshParams meshParamsFrom(const ParameterSet& p);
+// voxel_m, mesh_min_cluster_voxels, mesh_cluster_reach_voxels.
+SurfaceVoxelParams surfaceVoxelParamsFrom(const ParameterSet& p);
 
 class MeshStage : public Stage {
  public:

@@ -110,24 +110,13 @@ json OccupancyExportStage::run(StageContext& ctx) {
   writeOccupancyPly(ctx.dir / "occupancy.ply", occ);
   writeOccupancyBt(ctx.dir / "occupancy.bt", *tree, threshold);
   ctx.progress.update(3, 3);
-  double pmin = 1, pmax = 0, psum = 0;
-  for (float p : occ.probability) {
-    pmin = std::min<double>(pmin, p);
-    pmax = std::max<double>(pmax, p);
-    psum += p;
-  }
-  const double v = occ.voxel_size_m;
   std::error_code ec;
-  return {
-      {"threshold", threshold},
-      {"occupied_voxels", occ.centres.size()},
-      {"occupied_volume_m3", double(occ.centres.size()) * v * v * v},
-      {"probability_min", occ.probability.empty() ? 0.0 : pmin},
-      {"probability_mean", occ.probability.empty() ? 0.0 : psum / double(occ.probability.size())},
-      {"probability_max", pmax},
-      {"bt_bytes", fs::file_size(ctx.dir / "occupancy.bt", ec)},
-      {"load_s", load_s},
-      {"compute_wall_s", secondsSince(t0)}};
+  json summary = {{"threshold", threshold},
+                  {"bt_bytes", fs::file_size(ctx.dir / "occupancy.bt", ec)},
+                  {"load_s", load_s},
+                  {"compute_wall_s", secondsSince(t0)}};
+  summary.update(toJson(occ));
+  return summary;
 }
 
 }  // namespace wl

@@ -8,6 +8,7 @@
 #include "core/occupancy/occupancy_params.hpp"
 #include "core/pipeline/choice_names.hpp"
 #include "core/surface/mesher.hpp"
+#include "core/surface/mesher_input.hpp"
 
 namespace wl {
 namespace {
@@ -29,6 +30,7 @@ std::vector<ParamSpec> makeTable() {
   const RefinementParams RF;
   const OccupancyParams O;
   const MeshParams M;
+  const SurfaceVoxelParams SV;
   const char* reg = kStageRegistration;
   std::vector<ParamSpec> t;
   // --- Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2) ---
@@ -323,11 +325,11 @@ std::vector<ParamSpec> makeTable() {
                .choices = {"occupied_voxels", "filtered_dense"}, .stage = mesh, .group = "Mesh",
                .help = "mesher input: occupied voxel centres (paper) or the occupancy-filtered "
                        "dense cloud"});
-  t.push_back({.key = "mesh_min_cluster_voxels", .type = T::Int, .default_value = 10, .min = 0,
+  t.push_back({.key = "mesh_min_cluster_voxels", .type = T::Int, .default_value = static_cast<int>(SV.min_cluster_voxels), .min = 0,
                .max = 1000000, .step = 1, .stage = mesh, .group = "Mesh",
                .help = "occupied voxels in clusters of fewer voxels are left out of the mesher "
                        "input (sparse spurious returns, e.g. glints on the water); 0 = keep all"});
-  t.push_back({.key = "mesh_cluster_reach_voxels", .type = T::Int, .default_value = 2, .min = 1,
+  t.push_back({.key = "mesh_cluster_reach_voxels", .type = T::Int, .default_value = SV.cluster_reach_voxels, .min = 1,
                .max = 5, .step = 1, .stage = mesh, .group = "Mesh",
                .help = "two occupied voxels belong to one cluster when at most this many voxels "
                        "apart on every axis (1 = touching; 2-3 bridge the gaps of surfaces seen "

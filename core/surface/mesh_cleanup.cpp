@@ -398,4 +398,14 @@ MeshTopology meshTopology(const TriangleMesh& m) {
   return t;
 }
 
+nlohmann::json toJson(const CleanupResult& c) {
+  return {{"merged_vertices", c.merged_vertices},
+          {"degenerate_faces", c.degenerate_faces},
+          {"duplicate_faces", c.duplicate_faces},
+          {"non_manifold_faces", c.non_manifold_faces},
+          {"removed_components", c.removed_components},
+          {"removed_component_faces", c.removed_component_faces},
+          {"split_vertices", c.split_vertices}};
+}
+
 }  // namespace wl

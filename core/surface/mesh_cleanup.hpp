@@ -5,6 +5,7 @@
 // drop tiny components, split vertices where several fans meet at one point, and drop
 // unreferenced vertices. Channels (vertex_normals, face_submerged) follow the edits.
 #include <cstddef>
+#include <nlohmann/json.hpp>
 
 #include "core/geometry/mesh.hpp"
 
@@ -36,6 +37,8 @@ struct CleanupResult {
 };
 
 CleanupResult cleanMesh(TriangleMesh& mesh, const CleanupParams& params = {});
+// The mesh stage's `cleanup` summary: what was merged, removed and split.
+nlohmann::json toJson(const CleanupResult& c);
 
 // Area-weighted vertex normals from the faces (replaces mesh.vertex_normals).
 void computeVertexNormals(TriangleMesh& mesh);

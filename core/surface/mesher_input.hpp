@@ -36,9 +36,9 @@
 namespace wl {
 
 struct SurfaceVoxelParams {
-  double voxel_m = 0;                  // the fused tree's resolution (voxel_m)
-  std::size_t min_cluster_voxels = 0;  // mesh_min_cluster_voxels (<= 1: keep every cluster)
-  int cluster_reach_voxels = 1;        // mesh_cluster_reach_voxels
+  double voxel_m = 0;                   // the fused tree's resolution (occupancy's voxel_m)
+  std::size_t min_cluster_voxels = 10;  // mesh_min_cluster_voxels (<= 1: keep every cluster)
+  int cluster_reach_voxels = 2;         // mesh_cluster_reach_voxels
 };
 
 // How the input was built: the mesh stage's summary (docs/contract.md, report.json).

@@ -241,6 +241,21 @@ class TestStageDefaults : public QObject {
     p.set("threads", 2);
     QCOMPARE(meshParamsFrom(p).poisson.threads, 2);
   }
+
+  void surfaceVoxelDefaults() {
+    const SurfaceVoxelParams d = surfaceVoxelParamsFrom(ParameterSet()), s{};
+    QCOMPARE(d.min_cluster_voxels, s.min_cluster_voxels);
+    QCOMPARE(d.cluster_reach_voxels, s.cluster_reach_voxels);
+    QCOMPARE(d.voxel_m, OccupancyParams{}.voxel_size_m);  // the fused tree's, not a mesh default
+    for (const char* key : {"mesh_min_cluster_voxels", "mesh_cluster_reach_voxels", "voxel_m"}) {
+      ParameterSet p;
+      p.set(key, otherValue(parameterSpec(key)));
+      const SurfaceVoxelParams o = surfaceVoxelParamsFrom(p);
+      QVERIFY2(o.min_cluster_voxels != d.min_cluster_voxels ||
+                   o.cluster_reach_voxels != d.cluster_reach_voxels || o.voxel_m != d.voxel_m,
+               key);
+    }
+  }
 };
 
 QTEST_APPLESS_MAIN(TestStageDefaults)
