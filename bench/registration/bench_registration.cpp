@@ -26,8 +26,8 @@
 #include "core/registration/icp.hpp"
 #include "core/registration/voxel_grid.hpp"
 #include "core/registration/voxel_map.hpp"
-#include "tests/registration/bunny_poses.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/registration/bunny_poses.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;
@@ -217,7 +217,8 @@ nlohmann::json sequenceRun(int n, double cell_m) {
     const double t = i;
     truth.push_back(poseFromXyzRpyDeg({-20 + 0.5 * t, 8 - 0.05 * t, 3.5 + 0.05 * std::sin(t)},
                                       {1.5 * std::sin(0.7 * t), 1.0 * std::cos(0.5 * t), 10 + t}));
-    scans.push_back(voxelDownsample(test::spinningScan(scene, truth.back(), lidar, 100u + i), cell_m));
+    scans.push_back(
+        voxelDownsample(test::spinningScan(scene, truth.back(), lidar, 100u + i), cell_m));
   }
   VoxelMap map(0.6, 20);
   IcpParams p;

@@ -12,8 +12,8 @@
 #include "core/mapping/register_sequence.hpp"
 #include "core/mapping/rejection_policy.hpp"
 #include "core/mapping/streaming_ply_writer.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 
 using namespace wl;
 

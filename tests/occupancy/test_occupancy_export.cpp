@@ -18,8 +18,8 @@
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "core/occupancy/octree_io.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

@@ -11,8 +11,8 @@
 #include "core/common/error.hpp"
 #include "core/io/pcd.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

@@ -23,8 +23,8 @@
 #include "core/common/error.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/surface/poisson.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;

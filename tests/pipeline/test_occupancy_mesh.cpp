@@ -26,8 +26,8 @@
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "tests/common/cli_runner.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 #include "tests/occupancy/tree_compare.hpp"
 
 using namespace wl;

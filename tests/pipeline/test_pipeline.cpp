@@ -16,8 +16,8 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/pipeline/sweep.hpp"
-#include "tests/common/test_support.hpp"
 #include "tests/common/synthetic_scene.hpp"
+#include "tests/common/test_support.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;
