@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "core/common/error.hpp"
@@ -50,7 +51,10 @@ void OccupancyFusion::insertScan(std::span<const Eigen::Vector3f> points,
   // OctoMap's point3d is float: the origin is rounded exactly as insertPointCloud's
   // caller would round it.
   const occupancy_detail::ScanKeys keys =
-      keys_->compute(points, origin_m.cast<float>(), params_.octomapMaxRange(), progress);
+      keys_->compute(points, origin_m.cast<float>(), params_.octomapMaxRange(), progress,
+                     {.guard = params_.grazing_clearance_voxels > 0 ? guard_ : nullptr,
+                      .clearance_m = params_.grazing_clearance_voxels * params_.voxel_size_m,
+                      .max_cos = std::sin(params_.grazing_angle_deg * M_PI / 180.0)});
   stats_.keys_s += secondsSince(t0);
   progress.checkCancelled();  // last chance: nothing of this scan is in the tree yet
 
@@ -67,6 +71,7 @@ void OccupancyFusion::insertScan(std::span<const Eigen::Vector3f> points,
   stats_.ray_voxels += keys.ray_voxels;
   stats_.free_updates += keys.free_codes.size();
   stats_.occupied_updates += keys.occupied_codes.size();
+  stats_.spared_voxels += keys.spared_voxels;
 }
 
 std::unique_ptr<octomap::OcTree> OccupancyFusion::releaseTree() {
@@ -127,6 +132,7 @@ nlohmann::json toJson(const OccupancyFusionStats& s) {
           {"ray_voxels", s.ray_voxels},
           {"free_updates", s.free_updates},
           {"occupied_updates", s.occupied_updates},
+          {"spared_voxels", s.spared_voxels},
           {"keys_s", s.keys_s},
           {"update_s", s.update_s}};
 }

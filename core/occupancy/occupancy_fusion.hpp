@@ -7,7 +7,9 @@
 // one octomap::OcTree::insertPointCloud(cloud, origin, max_range, lazy_eval = false,
 // discretize = false) builds (same leaves, depths, log-odds and node count): per scan
 // the same free and occupied key sets (scan_keys.hpp) and the same per-key update
-// (batch_update.hpp), computed on all cores instead of one.
+// (batch_update.hpp), computed on all cores instead of one. The one deliberate
+// difference, only when surface normals are given (useGrazingGuard), is the grazing-ray
+// rule of docs/occupancy.md.
 #include <octomap/OcTree.h>
 
 #include <Eigen/Core>
@@ -25,7 +27,8 @@ namespace wl {
 
 namespace occupancy_detail {
 class ScanKeyComputer;
-}
+class GrazingGuard;
+}  // namespace occupancy_detail
 
 // One scan of the dense cloud: points [begin, begin + count) of the cloud, all in the map
 // frame, seen from origin_m (the scan pose's translation).
@@ -43,8 +46,9 @@ struct OccupancyFusionStats {
   std::uint64_t ray_voxels = 0;    // voxels traversed, repeats included
   std::uint64_t free_updates = 0;  // miss updates applied (one per voxel per scan)
   std::uint64_t occupied_updates = 0;
-  double keys_s = 0;    // wall time of the ray/key phase
-  double update_s = 0;  // wall time of the tree update phase
+  std::uint64_t spared_voxels = 0;  // free updates withheld by the grazing rule
+  double keys_s = 0;                // wall time of the ray/key phase
+  double update_s = 0;              // wall time of the tree update phase
 };
 // The occupancy stage's fusion counts and phase times (report.json, docs/contract.md).
 nlohmann::json toJson(const OccupancyFusionStats& s);
@@ -65,6 +69,12 @@ class OccupancyFusion {
   void insertScan(const PointCloud& points_in_map, const Eigen::Vector3d& origin_m,
                   Progress& progress = Progress::null());
 
+  // The voxels the grazing rule protects, built over the whole dense cloud with this
+  // fusion's tree (not owned; must outlive the fusion): from now on the rule of params()
+  // applies. Without them (the default), every scan updates the tree as insertPointCloud
+  // would.
+  void useGrazingGuard(const occupancy_detail::GrazingGuard* guard) { guard_ = guard; }
+
   const octomap::OcTree& tree() const { return *tree_; }
   octomap::OcTree& tree() { return *tree_; }
   // Hands the tree over; this object is then empty and must not be used again.
@@ -77,6 +87,7 @@ class OccupancyFusion {
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<occupancy_detail::ScanKeyComputer> keys_;
   OccupancyFusionStats stats_;
+  const occupancy_detail::GrazingGuard* guard_ = nullptr;
 };
 
 struct OccupancyResult {

@@ -28,6 +28,13 @@ void OccupancyParams::validate() const {
   if (!std::isfinite(max_range_m) || max_range_m < 0)
     throw UsageError("occupancy: max_range_m must be finite and >= 0 (0 = no limit), got " +
                      std::to_string(max_range_m));
+  if (!std::isfinite(grazing_clearance_voxels) || grazing_clearance_voxels < 0 ||
+      grazing_clearance_voxels > 100)
+    throw UsageError("occupancy: grazing_clearance_voxels must be in [0, 100], got " +
+                     std::to_string(grazing_clearance_voxels));
+  if (!std::isfinite(grazing_angle_deg) || grazing_angle_deg < 0 || grazing_angle_deg > 90)
+    throw UsageError("occupancy: grazing_angle_deg must be in [0, 90], got " +
+                     std::to_string(grazing_angle_deg));
   requireProbability(prob_hit, "prob_hit", true);
   requireProbability(prob_miss, "prob_miss", true);
   requireProbability(clamp_min, "clamp_min", true);

@@ -20,6 +20,12 @@ struct OccupancyParams {
   double clamp_min = 0.1192;   // log-odds clamping (OctoMap defaults)
   double clamp_max = 0.971;
   double occupied_threshold = 0.5;  // the tree's own isNodeOccupied() threshold
+  // The grazing rule (docs/occupancy.md "Grazing rays"), with the dense cloud's surface
+  // planes given to the fusion: a ray meeting a plane at less than grazing_angle_deg does
+  // not free the voxels within grazing_clearance_voxels of it. 0, or no planes: OctoMap's
+  // update.
+  double grazing_clearance_voxels = 1.0;
+  double grazing_angle_deg = 20.0;
 
   // Throws wl::UsageError naming the first impossible value.
   void validate() const;

@@ -6,11 +6,14 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_scan.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "core/common/error.hpp"
+#include "core/occupancy/grazing_guard.hpp"
 #include "core/occupancy/morton.hpp"
 
 namespace wl::occupancy_detail {
@@ -21,7 +24,7 @@ constexpr std::size_t kPointsPerChunk = 1 << 15;  // progress/cancel granularity
 constexpr std::size_t kPointsPerTask = 512;
 
 struct Counters {
-  std::uint64_t rays = 0, clipped = 0, out_of_map = 0, voxels = 0;
+  std::uint64_t rays = 0, clipped = 0, out_of_map = 0, voxels = 0, spared = 0;
 };
 
 // Set bits of the free block minus the occupied one (or of the occupied block alone),
@@ -73,12 +76,14 @@ std::vector<std::uint64_t> extract(const VoxelBitmap& set, const VoxelBitmap* mi
 
 ScanKeys ScanKeyComputer::compute(std::span<const Eigen::Vector3f> points,
                                   const Eigen::Vector3f& origin_f, double max_range_m,
-                                  Progress& progress) {
+                                  Progress& progress, const GrazingRule& grazing) {
   free_.clear();
   occupied_.clear();
   const octomap::point3d origin(origin_f.x(), origin_f.y(), origin_f.z());
   const double maxrange = max_range_m;
   tbb::enumerable_thread_specific<octomap::KeyRay> rays;
+  tbb::enumerable_thread_specific<GrazingGuard::Reader> guards(
+      [&] { return GrazingGuard::Reader(*grazing.guard); });
   tbb::combinable<Counters> counters;
 
   // OctoMap's KeyRay holds at most sizeMax() keys and overruns silently beyond (an
@@ -111,7 +116,26 @@ ScanKeys ScanKeyComputer::compute(std::span<const Eigen::Vector3f> points,
                            " voxels exceeds OctoMap's KeyRay limit; set max_range_m");
         if (tree_.computeRayKeys(origin, end, keyray)) {
           c.voxels += keyray.size();
-          for (const octomap::OcTreeKey& k : keyray) free_writer.insert(mortonFromKey(k));
+          if (grazing.guard == nullptr) {
+            for (const octomap::OcTreeKey& k : keyray) free_writer.insert(mortonFromKey(k));
+          } else {
+            GrazingGuard::Reader& guard = guards.local();
+            const octomap::point3d ray = (end - origin).normalized();
+            const Eigen::Vector3f dir(ray.x(), ray.y(), ray.z());
+            for (const octomap::OcTreeKey& k : keyray) {
+              const std::uint64_t code = mortonFromKey(k);
+              if (const SurfacePlane* plane = guard.find(code);
+                  plane != nullptr && std::abs(dir.dot(plane->normal)) < grazing.max_cos) {
+                const octomap::point3d v = tree_.keyToCoord(k);
+                const Eigen::Vector3f centre(v.x(), v.y(), v.z());
+                if (std::abs(plane->normal.dot(centre - plane->centroid)) < grazing.clearance_m) {
+                  ++c.spared;
+                  continue;
+                }
+              }
+              free_writer.insert(code);
+            }
+          }
         }
       } else {
         ++c.out_of_map;  // computeRayKeys would refuse it (and print a warning)
@@ -138,6 +162,7 @@ ScanKeys ScanKeyComputer::compute(std::span<const Eigen::Vector3f> points,
     out.clipped_rays += c.clipped;
     out.out_of_map += c.out_of_map;
     out.ray_voxels += c.voxels;
+    out.spared_voxels += c.spared;
   });
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
+#include "core/occupancy/grazing_guard.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "core/occupancy/octree_io.hpp"
@@ -32,6 +33,8 @@ OccupancyParams occupancyParamsFrom(const ParameterSet& p) {
   o.prob_miss = p.getDouble("prob_miss");
   o.clamp_min = p.getDouble("clamp_min");
   o.clamp_max = p.getDouble("clamp_max");
+  o.grazing_clearance_voxels = p.getDouble("grazing_clearance_voxels");
+  o.grazing_angle_deg = p.getDouble("grazing_angle_deg");
   o.validate();
   return o;
 }
@@ -53,9 +56,27 @@ json OccupancyStage::run(StageContext& ctx) {
   const auto t0 = Clock::now();
   const OccupancyParams op = occupancyParamsFrom(ctx.params);
   const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRefinement).dir);
-  DenseScanStream stream(ctx.scans, reg.map_trajectory, reg.map_indices,
-                         ctx.params.getDouble("dense_max_range_m"));
+  const double dense_max_range_m = ctx.params.getDouble("dense_max_range_m");
   OccupancyFusion fusion(op);
+  // The voxels the grazing rule protects, from every scan of the dense cloud (a first
+  // pass over the scans; docs/occupancy.md "Grazing rays").
+  occupancy_detail::GrazingGuard guard(
+      fusion.tree(), {.fine_cell_m = 3 * op.voxel_size_m, .coarse_cell_m = 12 * op.voxel_size_m});
+  double guard_s = 0;
+  if (op.grazing_clearance_voxels > 0) {
+    const auto tn = Clock::now();
+    DenseScanStream first(ctx.scans, reg.map_trajectory, reg.map_indices, dense_max_range_m);
+    DenseScan scan;
+    for (std::size_t k = 0; first.next(scan); ++k) {
+      guard.add(scan.points);
+      ctx.progress.update(k + 1, first.size(), "surface planes");
+      ctx.progress.checkCancelled();
+    }
+    guard.finish();
+    fusion.useGrazingGuard(&guard);
+    guard_s = secondsSince(tn);
+  }
+  DenseScanStream stream(ctx.scans, reg.map_trajectory, reg.map_indices, dense_max_range_m);
   ViewDirections dirs;
   const std::size_t n = stream.size();
   std::uint64_t points = 0;
@@ -91,6 +112,12 @@ json OccupancyStage::run(StageContext& ctx) {
                   {"hit_voxels", dirs.size()},
                   {"tree_memory_mb", double(tree->memoryUsage()) / (1024.0 * 1024.0)},
                   {"view_directions_s", view_s},
+                  {"grazing_clearance_voxels", op.grazing_clearance_voxels},
+                  {"grazing_angle_deg", op.grazing_angle_deg},
+                  {"plane_cells_fine", guard.field().fineCells()},
+                  {"plane_cells_coarse", guard.field().coarseCells()},
+                  {"guarded_voxels", guard.guardedVoxels()},
+                  {"grazing_guard_s", guard_s},
                   {"write_s", write_s},
                   {"compute_wall_s", secondsSince(t0)}};
   summary.update(toJson(st));

@@ -307,6 +307,18 @@ std::vector<ParamSpec> makeTable() {
                        "grazing angles, e.g. a deck's underside: 0.47 keeps a voxel occupied "
                        "until 7 rays passed through it per ray that ended in it; "
                        "docs/occupancy.md)"});
+  t.push_back({.key = "grazing_clearance_voxels", .type = T::Double, .unit = "voxels",
+               .default_value = O.grazing_clearance_voxels, .min = 0.0, .max = 10.0, .step = 0.25,
+               .stage = occ, .group = "Occupancy",
+               .help = "a ray meeting a surface at a grazing angle does not free the voxels "
+                       "this close to it (the plane fitted to the dense cloud there): such rays "
+                       "otherwise erase what they graze, e.g. a deck's underside seen from low "
+                       "on the water; 0 = OctoMap's update (docs/occupancy.md)"});
+  t.push_back({.key = "grazing_angle_deg", .type = T::Double, .unit = "deg",
+               .default_value = O.grazing_angle_deg, .min = 0.0, .max = 90.0, .step = 1.0,
+               .stage = occ, .group = "Occupancy",
+               .help = "rays meeting a surface plane at less than this angle are grazing "
+                       "(grazing_clearance_voxels)"});
   t.push_back({.key = "clamp_min", .type = T::Double, .default_value = O.clamp_min, .min = 0.0,
                .max = 0.5, .step = 0.01, .stage = occ, .group = "Occupancy",
                .help = "OctoMap lower clamping probability"});

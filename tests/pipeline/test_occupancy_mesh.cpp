@@ -192,8 +192,60 @@ class TestOccupancyMesh : public QObject {
     test::writeSyntheticFolder(scans_, 41, {}, 15.0f);  // 4 s at 10 Hz: 5 scans at dt = 1 s
   }
 
+  void grazingRuleOnlyKeepsHits() {
+    // With the default grazing rule (docs/occupancy.md "Grazing rays") the fused tree
+    // differs from OctoMap's update of the same dense cloud only at voxels that hold a
+    // dense point (air is freed as before), and keeps at least as many of them occupied.
+    const ReconstructOptions o = options("occupancy_mesh_grazing");
+    const ReconstructResult r = reconstruct(o, Progress::null());
+    const auto dense = readPlyVertices(o.out_dir / "dense.ply");
+    const Trajectory traj = readTum(o.out_dir / "trajectory.tum");
+    const std::vector<double>&x = dense.at("x"), &y = dense.at("y"), &z = dense.at("z");
+    const std::vector<double>& scan = dense.at("scan");
+    octomap::OcTree ref(0.1);
+    const ParameterSet defaults;
+    ref.setProbHit(defaults.getDouble("prob_hit"));
+    ref.setProbMiss(defaults.getDouble("prob_miss"));
+    ref.setClampingThresMin(defaults.getDouble("clamp_min"));
+    ref.setClampingThresMax(defaults.getDouble("clamp_max"));
+    octomap::KeySet hits;
+    for (std::size_t i = 0; i < x.size();) {
+      const std::size_t row = std::size_t(scan[i]);
+      octomap::Pointcloud cloud;
+      for (; i < x.size() && std::size_t(scan[i]) == row; ++i) {
+        cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
+        hits.insert(ref.coordToKey(float(x[i]), float(y[i]), float(z[i])));
+      }
+      const Eigen::Vector3f org = traj[row].pose.translation().cast<float>();
+      ref.insertPointCloud(cloud, octomap::point3d(org.x(), org.y(), org.z()), 12.0, false, false);
+    }
+    const auto fused = loadOccupancyTree(stageOf(r, kStageOccupancy).dir);
+    QVERIFY(r.report["stages"]["occupancy"]["guarded_voxels"].get<std::size_t>() > 0);
+    std::size_t air = 0, hit_occ_ref = 0, hit_occ = 0;
+    for (auto it = ref.begin_leafs(); it != ref.end_leafs(); ++it) {
+      if (it.getDepth() != ref.getTreeDepth()) continue;
+      const octomap::OcTreeKey k = it.getKey();
+      const octomap::OcTreeNode* n = fused->search(k);
+      QVERIFY(n != nullptr);
+      if (hits.count(k)) {
+        hit_occ_ref += ref.isNodeOccupied(&*it);
+        hit_occ += fused->isNodeOccupied(n);
+        continue;
+      }
+      ++air;
+      QVERIFY2(std::abs(n->getLogOdds() - it->getLogOdds()) < 1e-6f, "an air voxel differs");
+    }
+    qInfo("%zu air voxels as OctoMap's; hit voxels occupied %zu (OctoMap's update) -> %zu", air,
+          hit_occ_ref, hit_occ);
+    QVERIFY(air > 10000);
+    QVERIFY(hit_occ >= hit_occ_ref);
+  }
+
   void occupancyAndMeshOutputs() {
-    const ReconstructOptions o = options("occupancy_mesh_outputs");
+    // The stage with the grazing rule off is OctoMap's update exactly (checked in 1.);
+    // grazingRuleOnlyKeepsHits checks the default, with the rule.
+    ReconstructOptions o = options("occupancy_mesh_outputs");
+    o.params.set("grazing_clearance_voxels", 0.0);
     const fs::path& out = o.out_dir;
     const ReconstructResult r = reconstruct(o, Progress::null());
     for (const char* f : {"dense.ply", "occupancy.bt", "occupancy.ply", "mesh.ply", "report.json"})

@@ -123,6 +123,8 @@ QStringList diff(const OccupancyParams& a, const OccupancyParams& b) {
   WL_FIELD(clamp_min);
   WL_FIELD(clamp_max);
   WL_FIELD(occupied_threshold);
+  WL_FIELD(grazing_clearance_voxels);
+  WL_FIELD(grazing_angle_deg);
   return out;
 }
 
