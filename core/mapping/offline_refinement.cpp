@@ -131,7 +131,10 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
       for (std::size_t a = 0; a < n; ++a) half[a % 2].insert(scans[a], cur[a]);
       std::vector<Pose> next = cur;
       for (std::size_t a = 0; a < n; ++a) {
-        const IcpResult r = icp(half[1 - a % 2], scans[a], cur[a], ip);
+        IcpParams at = ip;
+        at.prior_sigma_m = p.map_prior_sigma_m;
+        at.prior_translation = cur[a].translation();
+        const IcpResult r = icp(half[1 - a % 2], scans[a], cur[a], at);
         const bool failed = !r.converged && r.iterations < ip.max_iterations;
         const Pose change = cur[a].inverse() * r.transform;
         if (failed || r.overlap < p.min_overlap || change.translation().norm() > 0.5 ||

@@ -25,7 +25,12 @@ enum class RefinementMethod { PoseGraph, MapReRegistration };
 
 struct RefinementParams {
   RefinementMethod method = RefinementMethod::MapReRegistration;
-  int map_passes = 3;                  // MapReRegistration: passes over the scans
+  int map_passes = 3;  // MapReRegistration: passes over the scans
+  // MapReRegistration: a Gaussian prior of this sigma on each scan's position around its
+  // pose before the pass (0: none). Where the structure pins a direction the scan's points
+  // move it; along one it leaves free (height under a deck seen at grazing angles, the
+  // length of a row of pillars) the pose stays where the online pass put it.
+  double map_prior_sigma_m = 0.03;
   int sequential_neighbours = 2;       // edges to the next this many map scans
   double loop_radius_m = 10.0;         // loop closure candidates: sensor positions this close ...
   double loop_min_separation_s = 8.0;  // ... and this far apart in time

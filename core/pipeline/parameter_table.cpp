@@ -277,6 +277,12 @@ std::vector<ParamSpec> makeTable() {
                        "of the scans, 3 passes (the default); pose_graph: pairwise scan-to-scan "
                        "registrations with loop closures, optimised together (measured worse: "
                        "single scans are sparser targets than the map, docs/registration.md)"});
+  t.push_back({.key = "refine_prior_sigma_m", .type = T::Double, .unit = "m",
+               .default_value = RF.map_prior_sigma_m, .min = 0.0, .max = 10.0, .step = 0.01,
+               .stage = refine, .group = "Refinement",
+               .help = "map refinement: each pass keeps a scan's position within about this of "
+                       "where it was, except where the structure pins it (0 = no prior; "
+                       "docs/registration.md)"});
   t.push_back({.key = "refine_loop_radius_m", .type = T::Double, .unit = "m",
                .default_value = RF.loop_radius_m, .min = 0.5, .max = 200.0, .step = 0.5,
                .stage = refine, .group = "Refinement",

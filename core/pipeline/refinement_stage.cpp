@@ -17,6 +17,7 @@ RefinementParams refinementParamsFrom(const ParameterSet& params) {
   p.method = refinementMethodFromName(params.getString("refine_method"));
   p.loop_radius_m = params.getDouble("refine_loop_radius_m");
   p.loop_neighbours = params.getInt("refine_loop_neighbours");
+  p.map_prior_sigma_m = params.getDouble("refine_prior_sigma_m");
   return p;
 }
 

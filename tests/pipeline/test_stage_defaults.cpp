@@ -103,6 +103,7 @@ QStringList diff(const RefinementParams& a, const RefinementParams& b) {
   QStringList out;
   WL_FIELD(method);
   WL_FIELD(map_passes);
+  WL_FIELD(map_prior_sigma_m);
   WL_FIELD(sequential_neighbours);
   WL_FIELD(loop_radius_m);
   WL_FIELD(loop_min_separation_s);
