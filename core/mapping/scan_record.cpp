@@ -123,10 +123,9 @@ nlohmann::json scanSummaryJson(const std::vector<ScanRecord>& scans, std::size_t
       ++reasons[scanStatusName(r.status)];
   }
   nlohmann::json by_reason = nlohmann::json::object();
-  for (const char* n :
-       {"too_few_points", "not_converged", "low_goodness", "implausible_jump", "no_pose",
-        "high_residual", "beyond_motion_bound", "unjoined_segment", "low_overlap", "doubtful"})
-    by_reason[n] = reasons[n];
+  for (ScanStatus s : kAll)  // every reason, counted or not
+    if (s != ScanStatus::Used && s != ScanStatus::Tracked)
+      by_reason[scanStatusName(s)] = reasons[scanStatusName(s)];
   // used: merged into the map (Algorithm 1's dt grid); tracked: registered between them
   // for their pose only.
   return {{"available", available},

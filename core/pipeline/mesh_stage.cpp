@@ -71,9 +71,8 @@ BuiltInput filteredDense(StageContext& ctx, const RegistrationFiles& reg, const 
   const double smallest_ball_m = mp.mesher == Mesher::BallPivoting && !mp.radii_m.empty()
                                      ? *std::min_element(mp.radii_m.begin(), mp.radii_m.end())
                                      : 0.0;
-  FilteredDenseInput input(surface, ctx.params.getDouble("voxel_m"),
-                           denseThinningCell(ctx.params.getDouble("voxel_m"), smallest_ball_m),
-                           stats);
+  const double voxel_m = surfaceVoxelParamsFrom(ctx.params).voxel_m;
+  FilteredDenseInput input(surface, voxel_m, denseThinningCell(voxel_m, smallest_ball_m), stats);
   DenseScanStream stream(ctx.scans, reg.map_trajectory, reg.map_indices,
                          ctx.params.getDouble("dense_max_range_m"));
   DenseScan scan;
