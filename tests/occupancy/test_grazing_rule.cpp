@@ -140,12 +140,9 @@ class TestGrazingRule : public QObject {
     // The guard built but the rule off (clearance 0): OctoMap's insertPointCloud exactly.
     const std::vector<Scan> scans = grazingScans();
     const Fused ours = fuse(scans, params(0.0), /*with_guard=*/true);
-    octomap::OcTree ref(params(0.0).voxel_size_m);
     const OccupancyParams p = params(0.0);
-    ref.setProbHit(p.prob_hit);
-    ref.setProbMiss(p.prob_miss);
-    ref.setClampingThresMin(p.clamp_min);
-    ref.setClampingThresMax(p.clamp_max);
+    const std::unique_ptr<octomap::OcTree> tree = makeOcTree(p);  // the same sensor model
+    octomap::OcTree& ref = *tree;
     for (const Scan& s : scans) {
       octomap::Pointcloud cloud;
       for (const Eigen::Vector3f& q : s.points) cloud.push_back(q.x(), q.y(), q.z());
