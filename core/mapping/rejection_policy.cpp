@@ -77,9 +77,10 @@ Verdict RejectionPolicy::judge(const FineResult& fine, const Pose& correction,
     // Beyond what the vehicle can move since the last pose: kept only on a clearly better
     // fit than the best one within the bound (a small or one-sided view lets ICP slide
     // along the direction it does not constrain, and the fit barely changes as it does).
-    // Far beyond it (kBeyondBoundFactor times), no fit makes it plausible.
+    // Far beyond it (kBeyondBoundFactor times), no fit makes it plausible, and neither does
+    // one that has not converged: an ICP still moving when it stopped is sliding.
     v.beyond_bound = true;
-    if (moved_m > kBeyondBoundFactor * prediction.correspondence_m ||
+    if (moved_m > kBeyondBoundFactor * prediction.correspondence_m || !res.converged ||
         !(res.overlap > best_in_bound_overlap() + p_.beyond_bound_overlap_gain))
       v.status = ScanStatus::BeyondMotionBound;
   }

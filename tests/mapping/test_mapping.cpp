@@ -138,6 +138,50 @@ class TestMapping : public QObject {
     QVERIFY(fewer.doubtful);  // 0.6 < 0.75 x 0.9 and 300 < 0.75 x 450 points
   }
 
+  void beyondBoundNeedsAConvergedClearlyBetterFit() {
+    // A result beyond the motion bound is kept (doubtful) only on a converged fit clearly
+    // better than the best within the bound; an ICP that stopped while still moving is
+    // sliding, and one far beyond the bound is rejected whatever its fit. Never clipped.
+    RejectionParams rp;
+    rp.max_residual_ratio = 0;
+    RejectionPolicy policy(rp);
+    auto result = [](double overlap, bool converged) {
+      FineResult f;
+      f.icp.converged = converged;
+      f.icp.correspondences = 500;
+      f.icp.source_points = 500;
+      f.icp.goodness = 0.9;
+      f.icp.overlap = overlap;
+      f.icp.residual_rmse_m = 0.05;
+      return f;
+    };
+    MotionPrediction pred;
+    pred.correspondence_m = 0.4;
+    Pose moved = Pose::Identity();
+    moved.translation() = Eigen::Vector3d(0.8, 0, 0);  // twice the bound
+    int asked = 0;
+    const auto in_bound = [&] {
+      ++asked;
+      return 0.5;
+    };
+    const Verdict better = policy.judge(result(0.6, true), moved, pred, nullptr, in_bound);
+    QCOMPARE(scanStatusName(better.status), "used");
+    QVERIFY(better.beyond_bound && better.doubtful);
+    QCOMPARE(asked, 1);
+    const Verdict same = policy.judge(result(0.53, true), moved, pred, nullptr, in_bound);
+    QCOMPARE(scanStatusName(same.status), "beyond_motion_bound");  // 0.53 < 0.5 + 0.05
+    const Verdict sliding = policy.judge(result(0.9, false), moved, pred, nullptr, in_bound);
+    QCOMPARE(scanStatusName(sliding.status), "beyond_motion_bound");
+    Pose far = Pose::Identity();
+    far.translation() = Eigen::Vector3d(1.3, 0, 0);  // more than 3 x the bound
+    const Verdict too_far = policy.judge(result(0.9, true), far, pred, nullptr, in_bound);
+    QCOMPARE(scanStatusName(too_far.status), "beyond_motion_bound");
+    const Verdict within =
+        policy.judge(result(0.5, false), Pose::Identity(), pred, nullptr, in_bound);
+    QCOMPARE(scanStatusName(within.status), "used");  // the bound does not apply
+    QVERIFY(!within.beyond_bound);
+  }
+
   void rejectsSkyAndFailedRegistrations() {
     const auto scene = test::quayScene();
     OnlineRegistration reg(defaults());
