@@ -19,10 +19,11 @@ struct ScanFilterParams {
 
 // Prediction of the pose at the scan's time and the correspondence bound (Sec. 4.2).
 struct PredictionParams {
-  bool constant_velocity = true;         // last pose + last motion (else the last pose)
-  bool predict_rotation = false;         // also extrapolate the rotation (rolling seas: worse)
-  double max_speed_mps = 3.0;            // motion bound: max_speed_mps * gap ...
-  double max_accel_mps2 = 1.5;           // ... or, with a velocity, max_accel_mps2 * gap^2
+  bool constant_velocity = true;  // last pose + last motion (else the last pose)
+  bool predict_rotation = false;  // also extrapolate the rotation (rolling seas: worse)
+  bool predict_heave = false;   // also extrapolate the map-vertical motion (heave reverses: worse)
+  double max_speed_mps = 3.0;   // motion bound: max_speed_mps * gap ...
+  double max_accel_mps2 = 1.5;  // ... or, with a velocity, max_accel_mps2 * gap^2
   double correspondence_margin_m = 0.3;  // added to the motion bound (noise, lever arms)
 };
 

@@ -32,6 +32,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   // Prediction and the motion bound.
   r.prediction.constant_velocity = p.getBool("constant_velocity");
   r.prediction.predict_rotation = p.getBool("predict_rotation");
+  r.prediction.predict_heave = p.getBool("predict_heave");
   r.prediction.max_speed_mps = p.getDouble("max_speed_mps");
   r.prediction.max_accel_mps2 = p.getDouble("max_accel_mps2");
   r.prediction.correspondence_margin_m = p.getDouble("correspondence_margin_m");

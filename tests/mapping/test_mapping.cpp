@@ -138,6 +138,27 @@ class TestMapping : public QObject {
     QVERIFY(fewer.doubtful);  // 0.6 < 0.75 x 0.9 and 300 < 0.75 x 450 points
   }
 
+  void predictionKeepsTheHeightUnlessAsked() {
+    // Moving 1 m/s along x while rising 0.3 m/s: the prediction 0.5 s on extrapolates the
+    // horizontal motion and keeps the last height (the heave reverses within seconds);
+    // with predict_heave it extrapolates both. The bound is the same either way.
+    Trajectory poses;
+    for (int k = 0; k < 3; ++k) {
+      Pose q = Pose::Identity();
+      q.translation() = Eigen::Vector3d(0.1 * k, 0, 0.03 * k);
+      poses.push_back({0.1 * k, q});
+    }
+    PredictionParams p;
+    const MotionPrediction kept = predictMotion(poses, 0.7, p);
+    QVERIFY(std::abs(kept.predicted.translation().x() - 0.7) < 1e-9);
+    QVERIFY(std::abs(kept.predicted.translation().z() - 0.06) < 1e-9);
+    QVERIFY(std::abs(kept.along.z()) < 1e-9);  // the along-track hypotheses stay level
+    p.predict_heave = true;
+    const MotionPrediction both = predictMotion(poses, 0.7, p);
+    QVERIFY(std::abs(both.predicted.translation().z() - 0.21) < 1e-9);
+    QCOMPARE(both.correspondence_m, kept.correspondence_m);
+  }
+
   void beyondBoundNeedsAConvergedClearlyBetterFit() {
     // A result beyond the motion bound is kept (doubtful) only on a converged fit clearly
     // better than the best within the bound; an ICP that stopped while still moving is

@@ -58,6 +58,7 @@ QStringList diff(const RegistrationParams& a, const RegistrationParams& b) {
   WL_FIELD(scan.min_points_per_scan);
   WL_FIELD(prediction.constant_velocity);
   WL_FIELD(prediction.predict_rotation);
+  WL_FIELD(prediction.predict_heave);
   WL_FIELD(prediction.max_speed_mps);
   WL_FIELD(prediction.max_accel_mps2);
   WL_FIELD(prediction.correspondence_margin_m);
@@ -258,6 +259,23 @@ class TestStageDefaults : public QObject {
                    o.cluster_reach_voxels != d.cluster_reach_voxels || o.voxel_m != d.voxel_m,
                key);
     }
+  }
+
+  void docsListTheTable() {
+    // docs/pipeline.md pastes parameterTableMarkdown(): every row, default and help text a
+    // reader sees there is the table's, so a new or changed parameter fails here until the
+    // page is regenerated (waterline-cli reconstruct --help-params).
+    QFile f(QStringLiteral(WATERLINE_SOURCE_DIR "/docs/pipeline.md"));
+    QVERIFY2(f.open(QIODevice::ReadOnly), "docs/pipeline.md");
+    const QString page = QString::fromUtf8(f.readAll());
+    const QStringList rows = QString::fromStdString(parameterTableMarkdown()).split('\n');
+    int checked = 0;
+    for (const QString& row : rows) {
+      if (!row.startsWith('|')) continue;
+      QVERIFY2(page.contains(row), qPrintable("docs/pipeline.md lacks or differs: " + row));
+      ++checked;
+    }
+    QVERIFY(checked > 50);
   }
 };
 
