@@ -103,94 +103,89 @@ void readAscii(const std::filesystem::path& file, const MappedFile& map, const P
   stats.dropped_non_finite = h.points - kept;
 }
 
-}  // namespace
+// The fields read, by role: x, y, z (required) and intensity (-1 when absent).
+struct PickedFields {
+  int index[4];
+  bool withIntensity() const { return index[3] >= 0; }
+};
 
-PointCloud readPcd(const std::filesystem::path& file) {
-  ReadStats stats;
-  return readPcd(file, stats);
-}
-
-PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
-  MappedFile map(file);
-  const PcdHeader h = parsePcdHeader(file, map.data(), map.size());
-  stats = {};
-  stats.points_in_file = h.points;
+PickedFields pickFields(const std::filesystem::path& file, const PcdHeader& h) {
   const char* names[4] = {"x", "y", "z", "intensity"};
-  int pick[4];
-  for (int k = 0; k < 4; ++k) pick[k] = h.findField(names[k]);
+  PickedFields pick;
+  for (int k = 0; k < 4; ++k) pick.index[k] = h.findField(names[k]);
   for (int k = 0; k < 3; ++k)
-    if (pick[k] < 0)
+    if (pick.index[k] < 0)
       throw InputError(
           file, std::string("PCD has no field \"") + names[k] + "\" (FIELDS must include x y z)",
           0);
-  const bool with_i = pick[3] >= 0;
-  PointCloud cloud;
+  return pick;
+}
 
-  if (h.data == PcdHeader::Data::Ascii) {
-    stats.format = "pcd ascii";
-    const std::size_t guess =
-        std::min<std::uint64_t>(h.points, (map.size() - h.data_offset) / 2 + 1);
-    cloud.points.reserve(guess);
-    if (with_i) cloud.intensity.reserve(guess);
-    readAscii(file, map, h, pick, cloud, stats);
-    return cloud;
-  }
-
+// DATA binary: records of point_size bytes, each field at its offset within the record.
+void binaryChannels(const std::filesystem::path& file, const MappedFile& map, const PcdHeader& h,
+                    const PickedFields& pick, Channel* ch) {
   const std::size_t n = h.points;
   const std::size_t avail = map.size() - h.data_offset;
-  std::vector<std::uint8_t> unpacked;
-  Channel ch[4];
-  if (h.data == PcdHeader::Data::Binary) {
-    stats.format = "pcd binary";
-    if (h.point_size != 0 && avail / h.point_size < n) {
-      const std::uint64_t whole = avail / h.point_size;
-      throw InputError(file,
-                       "truncated: header says POINTS " + std::to_string(n) + " of " +
-                           std::to_string(h.point_size) + " bytes, the file holds " +
-                           std::to_string(whole) + " whole records",
-                       h.data_offset + whole * h.point_size, whole);
-    }
-    for (int k = 0; k < 4; ++k)
-      if (pick[k] >= 0) {
-        const PcdField& f = h.fields[static_cast<std::size_t>(pick[k])];
-        ch[k] = {map.data() + h.data_offset + f.offset, h.point_size, f.scalar};
-      }
-  } else {
-    stats.format = "pcd binary_compressed";
-    if (avail < 8)
-      throw InputError(file, "truncated: binary_compressed size words missing", map.size());
-    std::uint32_t sizes[2];
-    std::memcpy(sizes, map.data() + h.data_offset, 8);
-    const std::size_t packed = sizes[0], raw = sizes[1];
-    if (n > raw / h.point_size || raw != n * h.point_size)
-      throw InputError(file,
-                       "binary_compressed: uncompressed size " + std::to_string(raw) +
-                           " bytes but POINTS x point size = " + std::to_string(n * h.point_size),
-                       h.data_offset + 4);
-    if (raw > 0 && raw / 100 > packed)  // LZF expands at most ~88x (3 bytes -> 264)
-      throw InputError(file,
-                       "binary_compressed: declared sizes impossible for LZF (" +
-                           std::to_string(packed) + " -> " + std::to_string(raw) + " bytes)",
-                       h.data_offset);
-    if (packed > avail - 8)
-      throw InputError(file,
-                       "truncated: compressed block of " + std::to_string(packed) +
-                           " bytes, only " + std::to_string(avail - 8) + " present",
-                       map.size());
-    if (raw > 0) {
-      const auto* src = reinterpret_cast<const std::uint8_t*>(map.data() + h.data_offset + 8);
-      if (auto err = lzfDecompress(src, packed, unpacked, raw))
-        throw InputError(file, "binary_compressed: corrupt LZF data: " + err->what,
-                         h.data_offset + 8 + err->input_offset);
-    }
-    // Decompressed layout is per field: all points' values of field 0, then field 1, ...
-    for (int k = 0; k < 4; ++k)
-      if (pick[k] >= 0) {
-        const PcdField& f = h.fields[static_cast<std::size_t>(pick[k])];
-        ch[k] = {reinterpret_cast<const char*>(unpacked.data()) + n * f.offset,
-                 static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count), f.scalar};
-      }
+  if (h.point_size != 0 && avail / h.point_size < n) {
+    const std::uint64_t whole = avail / h.point_size;
+    throw InputError(file,
+                     "truncated: header says POINTS " + std::to_string(n) + " of " +
+                         std::to_string(h.point_size) + " bytes, the file holds " +
+                         std::to_string(whole) + " whole records",
+                     h.data_offset + whole * h.point_size, whole);
   }
+  for (int k = 0; k < 4; ++k)
+    if (pick.index[k] >= 0) {
+      const PcdField& f = h.fields[static_cast<std::size_t>(pick.index[k])];
+      ch[k] = {map.data() + h.data_offset + f.offset, h.point_size, f.scalar};
+    }
+}
+
+// DATA binary_compressed: two size words, then one LZF block that decompresses (into
+// `unpacked`) to the fields one after the other: all points' field 0, then field 1, ...
+// The declared sizes are checked before anything is allocated.
+void compressedChannels(const std::filesystem::path& file, const MappedFile& map,
+                        const PcdHeader& h, const PickedFields& pick, Channel* ch,
+                        std::vector<std::uint8_t>& unpacked) {
+  const std::size_t n = h.points;
+  const std::size_t avail = map.size() - h.data_offset;
+  if (avail < 8)
+    throw InputError(file, "truncated: binary_compressed size words missing", map.size());
+  std::uint32_t sizes[2];
+  std::memcpy(sizes, map.data() + h.data_offset, 8);
+  const std::size_t packed = sizes[0], raw = sizes[1];
+  if (n > raw / h.point_size || raw != n * h.point_size)
+    throw InputError(file,
+                     "binary_compressed: uncompressed size " + std::to_string(raw) +
+                         " bytes but POINTS x point size = " + std::to_string(n * h.point_size),
+                     h.data_offset + 4);
+  if (raw > 0 && raw / 100 > packed)  // LZF expands at most ~88x (3 bytes -> 264)
+    throw InputError(file,
+                     "binary_compressed: declared sizes impossible for LZF (" +
+                         std::to_string(packed) + " -> " + std::to_string(raw) + " bytes)",
+                     h.data_offset);
+  if (packed > avail - 8)
+    throw InputError(file,
+                     "truncated: compressed block of " + std::to_string(packed) + " bytes, only " +
+                         std::to_string(avail - 8) + " present",
+                     map.size());
+  if (raw > 0) {
+    const auto* src = reinterpret_cast<const std::uint8_t*>(map.data() + h.data_offset + 8);
+    if (auto err = lzfDecompress(src, packed, unpacked, raw))
+      throw InputError(file, "binary_compressed: corrupt LZF data: " + err->what,
+                       h.data_offset + 8 + err->input_offset);
+  }
+  for (int k = 0; k < 4; ++k)
+    if (pick.index[k] >= 0) {
+      const PcdField& f = h.fields[static_cast<std::size_t>(pick.index[k])];
+      ch[k] = {reinterpret_cast<const char*>(unpacked.data()) + n * f.offset,
+               static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count), f.scalar};
+    }
+}
+
+// The n records behind the channels into cloud, without the non-finite points.
+void decodeChannels(const Channel* ch, bool with_i, std::size_t n, PointCloud& cloud,
+                    ReadStats& stats) {
   cloud.points.resize(n);
   if (with_i) cloud.intensity.resize(n);
   bool all_f32 = true;
@@ -200,7 +195,50 @@ PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
   cloud.points.resize(kept);
   if (with_i) cloud.intensity.resize(kept);
   stats.dropped_non_finite = n - kept;
-  return cloud;
+}
+
+}  // namespace
+
+PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
+  MappedFile map(file);
+  const PcdHeader h = parsePcdHeader(file, map.data(), map.size());
+  stats = {};
+  stats.points_in_file = h.points;
+  const PickedFields pick = pickFields(file, h);
+  const bool with_i = pick.withIntensity();
+  PointCloud cloud;
+  switch (h.data) {
+    case PcdHeader::Data::Ascii: {
+      stats.format = "pcd ascii";
+      const std::size_t guess =
+          std::min<std::uint64_t>(h.points, (map.size() - h.data_offset) / 2 + 1);
+      cloud.points.reserve(guess);
+      if (with_i) cloud.intensity.reserve(guess);
+      readAscii(file, map, h, pick.index, cloud, stats);
+      return cloud;
+    }
+    case PcdHeader::Data::Binary: {
+      stats.format = "pcd binary";
+      Channel ch[4];
+      binaryChannels(file, map, h, pick, ch);
+      decodeChannels(ch, with_i, h.points, cloud, stats);
+      return cloud;
+    }
+    case PcdHeader::Data::BinaryCompressed: {
+      stats.format = "pcd binary_compressed";
+      Channel ch[4];
+      std::vector<std::uint8_t> unpacked;
+      compressedChannels(file, map, h, pick, ch, unpacked);
+      decodeChannels(ch, with_i, h.points, cloud, stats);
+      return cloud;
+    }
+  }
+  throw InputError(file, "unknown DATA encoding", 0);
+}
+
+PointCloud readPcd(const std::filesystem::path& file) {
+  ReadStats stats;
+  return readPcd(file, stats);
 }
 
 void writePcd(const std::filesystem::path& file, const PointCloud& c, PcdEncoding e) {
