@@ -152,29 +152,118 @@ struct VertexLayout {
   bool hasNormals() const { return normal[0] >= 0; }
 };
 
-// Reads the vertex element into `cloud` (all records, finite or not, in file order).
-void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
-                  const VertexLayout& lay, PointCloud& cloud) {
-  const std::size_t n = v.count;
+// What each vertex property is read as: 0-2 xyz, 3 intensity, 4-6 normal, 7 source, -1
+// skipped; and which optional channels the cloud gets.
+struct VertexRoles {
+  std::vector<int> role;
+  bool intensity = false, normals = false, source = false;
+};
+
+VertexRoles vertexRoles(const MappedFile& map, const PlyElement& v, const VertexLayout& lay) {
   for (int k = 0; k < 3; ++k) {
     if (lay.xyz[k] < 0)
       throw InputError(map.path(), "PLY element vertex has no property x, y or z", 0);
     if (v.properties[static_cast<std::size_t>(lay.xyz[k])].is_list)
       throw InputError(map.path(), "PLY vertex x/y/z must not be list properties", 0);
   }
-  // role per property: 0-2 xyz, 3 intensity, 4-6 normal, 7 source, -1 other
-  std::vector<int> role(v.properties.size(), -1);
-  for (int k = 0; k < 3; ++k) role[static_cast<std::size_t>(lay.xyz[k])] = k;
-  if (lay.intensity >= 0) role[static_cast<std::size_t>(lay.intensity)] = 3;
+  VertexRoles r;
+  r.role.assign(v.properties.size(), -1);
+  for (int k = 0; k < 3; ++k) r.role[static_cast<std::size_t>(lay.xyz[k])] = k;
+  if (lay.intensity >= 0) r.role[static_cast<std::size_t>(lay.intensity)] = 3;
   if (lay.hasNormals())
-    for (int k = 0; k < 3; ++k) role[static_cast<std::size_t>(lay.normal[k])] = 4 + k;
-  if (lay.source >= 0) role[static_cast<std::size_t>(lay.source)] = 7;
-  for (std::size_t p = 0; p < role.size(); ++p)
-    if (role[p] >= 0 && v.properties[p].is_list) role[p] = -1;  // list "intensity": ignore
-  const bool wi = lay.intensity >= 0 && role[static_cast<std::size_t>(lay.intensity)] == 3;
-  const bool wn = lay.hasNormals() && role[static_cast<std::size_t>(lay.normal[0])] == 4;
-  const bool ws = lay.source >= 0 && role[static_cast<std::size_t>(lay.source)] == 7;
+    for (int k = 0; k < 3; ++k) r.role[static_cast<std::size_t>(lay.normal[k])] = 4 + k;
+  if (lay.source >= 0) r.role[static_cast<std::size_t>(lay.source)] = 7;
+  for (std::size_t p = 0; p < r.role.size(); ++p)
+    if (r.role[p] >= 0 && v.properties[p].is_list) r.role[p] = -1;  // list "intensity": ignore
+  r.intensity = lay.intensity >= 0 && r.role[static_cast<std::size_t>(lay.intensity)] == 3;
+  r.normals = lay.hasNormals() && r.role[static_cast<std::size_t>(lay.normal[0])] == 4;
+  r.source = lay.source >= 0 && r.role[static_cast<std::size_t>(lay.source)] == 7;
+  return r;
+}
 
+// Fixed-size binary records (no list property): each channel decoded with its stride,
+// float32 xyz in the file's byte order copied directly.
+void readBinaryVertexRecords(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
+                             const VertexLayout& lay, const VertexRoles& roles, PointCloud& cloud) {
+  const std::size_t n = v.count, rec_size = v.fixedRecordSize();
+  std::vector<std::size_t> off(v.properties.size());
+  std::size_t o = 0;
+  for (std::size_t p = 0; p < v.properties.size(); ++p)
+    off[p] = o, o += scalarSize(v.properties[p].type);
+  const char* base = map.data() + cur.pos();
+  const bool swap = cur.swap();
+  auto chan = [&](int prop) { return base + off[static_cast<std::size_t>(prop)]; };
+  auto type = [&](int prop) { return v.properties[static_cast<std::size_t>(prop)].type; };
+  const char* px = chan(lay.xyz[0]);
+  const char* py = chan(lay.xyz[1]);
+  const char* pz = chan(lay.xyz[2]);
+  const bool f32 = !swap && type(lay.xyz[0]) == ScalarType::F32 &&
+                   type(lay.xyz[1]) == ScalarType::F32 && type(lay.xyz[2]) == ScalarType::F32;
+  Eigen::Vector3f* out = cloud.points.data();
+  if (f32) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i * rec_size;
+      float x, y, z;
+      std::memcpy(&x, px + a, 4);
+      std::memcpy(&y, py + a, 4);
+      std::memcpy(&z, pz + a, 4);
+      out[i] = Eigen::Vector3f(x, y, z);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = i * rec_size;
+      out[i] = Eigen::Vector3f(loadScalar(type(lay.xyz[0]), px + a, swap),
+                               loadScalar(type(lay.xyz[1]), py + a, swap),
+                               loadScalar(type(lay.xyz[2]), pz + a, swap));
+    }
+  }
+  if (roles.intensity) {
+    const char* p = chan(lay.intensity);
+    const ScalarType t = type(lay.intensity);
+    for (std::size_t i = 0; i < n; ++i) cloud.intensity[i] = loadScalar(t, p + i * rec_size, swap);
+  }
+  if (roles.normals) {
+    for (int k = 0; k < 3; ++k) {
+      const char* p = chan(lay.normal[k]);
+      const ScalarType t = type(lay.normal[k]);
+      for (std::size_t i = 0; i < n; ++i)
+        cloud.normals[i][k] = loadScalar(t, p + i * rec_size, swap);
+    }
+  }
+  if (roles.source) {
+    const char* p = chan(lay.source);
+    const ScalarType t = type(lay.source);
+    for (std::size_t i = 0; i < n; ++i)
+      cloud.source[i] = static_cast<std::uint8_t>(loadInteger(t, p + i * rec_size, swap));
+  }
+  cur.setPos(cur.pos() + n * rec_size);
+}
+
+// ascii records, or binary ones with list properties: property by property.
+void readVertexRecordsOneByOne(RecordCursor& cur, const PlyElement& v, const VertexRoles& roles,
+                               PointCloud& cloud) {
+  for (std::size_t i = 0; i < v.count; ++i) {
+    cur.setRecord(v, i);
+    float val[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (std::size_t p = 0; p < v.properties.size(); ++p) {
+      if (roles.role[p] < 0)
+        cur.skip(v.properties[p]);
+      else
+        val[roles.role[p]] = cur.scalar(v.properties[p].type);
+    }
+    cloud.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
+    if (roles.intensity) cloud.intensity[i] = val[3];
+    if (roles.normals) cloud.normals[i] = Eigen::Vector3f(val[4], val[5], val[6]);
+    if (roles.source) cloud.source[i] = static_cast<std::uint8_t>(val[7]);
+  }
+}
+
+// Reads the vertex element into `cloud` (all records, finite or not, in file order). The
+// record count is checked against the bytes left before anything is allocated.
+void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
+                  const VertexLayout& lay, PointCloud& cloud) {
+  const std::size_t n = v.count;
+  const VertexRoles roles = vertexRoles(map, v, lay);
   const std::size_t rec_size = v.fixedRecordSize();
   if (!cur.ascii() && rec_size > 0 && (map.size() - cur.pos()) / rec_size < n) {
     cur.setRecord(v, 0);
@@ -182,79 +271,13 @@ void readVertices(RecordCursor& cur, const MappedFile& map, const PlyElement& v,
   }
   cur.checkPlausible(v);
   cloud.points.resize(n);
-  if (wi) cloud.intensity.resize(n);
-  if (wn) cloud.normals.resize(n);
-  if (ws) cloud.source.resize(n);
-
-  if (!cur.ascii() && rec_size > 0) {  // fixed-size binary records: strided decode
-    std::vector<std::size_t> off(v.properties.size());
-    std::size_t o = 0;
-    for (std::size_t p = 0; p < v.properties.size(); ++p)
-      off[p] = o, o += scalarSize(v.properties[p].type);
-    const char* base = map.data() + cur.pos();
-    const bool swap = cur.swap();
-    auto chan = [&](int prop) { return base + off[static_cast<std::size_t>(prop)]; };
-    auto type = [&](int prop) { return v.properties[static_cast<std::size_t>(prop)].type; };
-    const char* px = chan(lay.xyz[0]);
-    const char* py = chan(lay.xyz[1]);
-    const char* pz = chan(lay.xyz[2]);
-    const bool f32 = !swap && type(lay.xyz[0]) == ScalarType::F32 &&
-                     type(lay.xyz[1]) == ScalarType::F32 && type(lay.xyz[2]) == ScalarType::F32;
-    Eigen::Vector3f* out = cloud.points.data();
-    if (f32) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t a = i * rec_size;
-        float x, y, z;
-        std::memcpy(&x, px + a, 4);
-        std::memcpy(&y, py + a, 4);
-        std::memcpy(&z, pz + a, 4);
-        out[i] = Eigen::Vector3f(x, y, z);
-      }
-    } else {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t a = i * rec_size;
-        out[i] = Eigen::Vector3f(loadScalar(type(lay.xyz[0]), px + a, swap),
-                                 loadScalar(type(lay.xyz[1]), py + a, swap),
-                                 loadScalar(type(lay.xyz[2]), pz + a, swap));
-      }
-    }
-    if (wi) {
-      const char* p = chan(lay.intensity);
-      const ScalarType t = type(lay.intensity);
-      for (std::size_t i = 0; i < n; ++i)
-        cloud.intensity[i] = loadScalar(t, p + i * rec_size, swap);
-    }
-    if (wn) {
-      for (int k = 0; k < 3; ++k) {
-        const char* p = chan(lay.normal[k]);
-        const ScalarType t = type(lay.normal[k]);
-        for (std::size_t i = 0; i < n; ++i)
-          cloud.normals[i][k] = loadScalar(t, p + i * rec_size, swap);
-      }
-    }
-    if (ws) {
-      const char* p = chan(lay.source);
-      const ScalarType t = type(lay.source);
-      for (std::size_t i = 0; i < n; ++i)
-        cloud.source[i] = static_cast<std::uint8_t>(loadInteger(t, p + i * rec_size, swap));
-    }
-    cur.setPos(cur.pos() + n * rec_size);
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) {  // ascii, or binary with list properties
-    cur.setRecord(v, i);
-    float val[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    for (std::size_t p = 0; p < v.properties.size(); ++p) {
-      if (role[p] < 0)
-        cur.skip(v.properties[p]);
-      else
-        val[role[p]] = cur.scalar(v.properties[p].type);
-    }
-    cloud.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
-    if (wi) cloud.intensity[i] = val[3];
-    if (wn) cloud.normals[i] = Eigen::Vector3f(val[4], val[5], val[6]);
-    if (ws) cloud.source[i] = static_cast<std::uint8_t>(val[7]);
-  }
+  if (roles.intensity) cloud.intensity.resize(n);
+  if (roles.normals) cloud.normals.resize(n);
+  if (roles.source) cloud.source.resize(n);
+  if (!cur.ascii() && rec_size > 0)
+    readBinaryVertexRecords(cur, map, v, lay, roles, cloud);
+  else
+    readVertexRecordsOneByOne(cur, v, roles, cloud);
 }
 
 // Removes points with a non-finite coordinate from every channel; returns how many.
