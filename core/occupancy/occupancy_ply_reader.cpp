@@ -1,6 +1,7 @@
 // readOccupancyPly (occupancy_export.hpp): core/io's cloud reader keeps only x y z,
 // intensity, normals and source, so the probability channel is read here, with core/io's
 // PLY header parser and the same scalar conversions. Any of PLY's three encodings.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -36,99 +37,114 @@ void checkVoxel(const std::filesystem::path& file, std::uint64_t record, std::ui
                      record);
 }
 
-}  // namespace
+// The vertex properties read: x, y, z and probability, by index.
+struct VoxelProperties {
+  int index[4];  // x, y, z, probability
+};
 
-OccupiedVoxels readOccupancyPly(const std::filesystem::path& file) {
-  const MappedFile map(file);
-  const PlyHeader header = parsePlyHeader(file, map.data(), map.size());
-  const PlyElement* vertex = header.find("vertex");
-  if (!vertex) throw InputError(file, "PLY has no element vertex", 0);
-  const int ix = vertex->find("x"), iy = vertex->find("y"), iz = vertex->find("z");
-  const int ip = vertex->find("probability");
-  if (ix < 0 || iy < 0 || iz < 0)
+VoxelProperties voxelProperties(const std::filesystem::path& file, const PlyElement& vertex) {
+  const VoxelProperties v{
+      {vertex.find("x"), vertex.find("y"), vertex.find("z"), vertex.find("probability")}};
+  if (v.index[0] < 0 || v.index[1] < 0 || v.index[2] < 0)
     throw InputError(file, "PLY element vertex has no property x, y or z", 0);
-  if (ip < 0)
+  if (v.index[3] < 0)
     throw InputError(file, "PLY element vertex has no property probability (not an occupancy.ply?)",
                      0);
-  for (int k : {ix, iy, iz, ip})
-    if (vertex->properties[static_cast<std::size_t>(k)].is_list)
+  for (int k : v.index)
+    if (vertex.properties[static_cast<std::size_t>(k)].is_list)
       throw InputError(file, "PLY vertex x/y/z/probability must not be list properties", 0);
+  return v;
+}
 
-  OccupiedVoxels out;
-  const std::size_t n = vertex->count;
+void allocate(OccupiedVoxels& out, std::size_t n) {
   out.centres.points.resize(n);
   out.probability.resize(n);
-  const char* begin = map.data() + header.data_offset;
+}
+
+// ASCII: one record per line; the lines of the elements before vertex are skipped. The
+// declared count is checked against the bytes left (a digit and a separator per value at
+// least) before anything is allocated.
+void readAsciiVoxels(const std::filesystem::path& file, const MappedFile& map,
+                     const PlyHeader& header, const PlyElement& vertex, const VoxelProperties& v,
+                     OccupiedVoxels& out) {
+  const char* p = map.data() + header.data_offset;
   const char* end = map.data() + map.size();
-
-  if (header.format == PlyHeader::Format::Ascii) {
-    // Skip the lines of the elements before vertex (one record per line).
-    const char* p = begin;
-    for (const auto& e : header.elements) {
-      if (&e == vertex) break;
-      for (std::uint64_t r = 0; r < e.count; ++r) {
-        while (p < end && *p != '\n') ++p;
-        if (p < end) ++p;
-      }
+  for (const auto& e : header.elements) {
+    if (&e == &vertex) break;
+    for (std::uint64_t r = 0; r < e.count; ++r) {
+      while (p < end && *p != '\n') ++p;
+      if (p < end) ++p;
     }
-    for (const auto& prop : vertex->properties)
-      if (prop.is_list)
-        throw InputError(file, "PLY vertex element has list properties (unsupported here)", 0);
-    // role of each property: 0-2 x y z, 3 probability, -1 other
-    std::vector<int> role(vertex->properties.size(), -1);
-    role[static_cast<std::size_t>(ix)] = 0;
-    role[static_cast<std::size_t>(iy)] = 1;
-    role[static_cast<std::size_t>(iz)] = 2;
-    role[static_cast<std::size_t>(ip)] = 3;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto offset = static_cast<std::uint64_t>(p - map.data());
-      float val[4] = {0, 0, 0, 0};
-      for (int r : role) {
-        float v = 0;
-        if (!nextToken(p, end, v))
-          throw InputError(file,
-                           "vertex record " + std::to_string(i) + " is truncated or not a number",
-                           offset, i);
-        if (r >= 0) val[r] = v;
-      }
-      out.centres.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
-      out.probability[i] = val[3];
-      checkVoxel(file, i, offset, out.centres.points[i], val[3]);
-    }
-    return out;
   }
+  for (const auto& prop : vertex.properties)
+    if (prop.is_list)
+      throw InputError(file, "PLY vertex element has list properties (unsupported here)", 0);
+  const std::size_t n = vertex.count;
+  const std::uint64_t min_record = 2 * vertex.properties.size();
+  if (static_cast<std::uint64_t>(end - p + 1) / min_record < n)
+    throw InputError(file,
+                     "file is truncated: " + std::to_string(n) + " vertices declared, room for " +
+                         std::to_string(static_cast<std::uint64_t>(end - p + 1) / min_record),
+                     static_cast<std::uint64_t>(map.size()));
+  // role of each property: 0-2 x y z, 3 probability, -1 other
+  std::vector<int> role(vertex.properties.size(), -1);
+  for (int r = 0; r < 4; ++r) role[static_cast<std::size_t>(v.index[r])] = r;
+  allocate(out, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto offset = static_cast<std::uint64_t>(p - map.data());
+    float val[4] = {0, 0, 0, 0};
+    for (int r : role) {
+      float x = 0;
+      if (!nextToken(p, end, x))
+        throw InputError(file,
+                         "vertex record " + std::to_string(i) + " is truncated or not a number",
+                         offset, i);
+      if (r >= 0) val[r] = x;
+    }
+    out.centres.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
+    out.probability[i] = val[3];
+    checkVoxel(file, i, offset, out.centres.points[i], val[3]);
+  }
+}
 
+// Binary (either byte order): fixed-size records after the elements before vertex; the
+// declared count is checked against the bytes left before anything is allocated.
+void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
+                      const PlyHeader& header, const PlyElement& vertex, const VoxelProperties& v,
+                      OccupiedVoxels& out) {
   const bool swap = header.format == PlyHeader::Format::BinaryBigEndian;
   std::uint64_t skip = 0;  // bytes of the elements before vertex
   for (const auto& e : header.elements) {
-    if (&e == vertex) break;
+    if (&e == &vertex) break;
     if (e.fixedRecordSize() == 0)
       throw InputError(
           file, "element " + e.name + " before vertex has list properties (unsupported here)", 0);
     skip += e.count * e.fixedRecordSize();
   }
-  const std::size_t rec = vertex->fixedRecordSize();
+  const std::size_t rec = vertex.fixedRecordSize();
   if (rec == 0)
     throw InputError(file, "PLY vertex element has list properties (unsupported here)", 0);
   std::size_t offs[4] = {0, 0, 0, 0};
   ScalarType types[4] = {};
-  const int idx[4] = {ix, iy, iz, ip};
   for (int role = 0; role < 4; ++role) {
     std::size_t o = 0;
-    for (int k = 0; k < idx[role]; ++k)
-      o += static_cast<std::size_t>(
-          scalarSize(vertex->properties[static_cast<std::size_t>(k)].type));
+    for (int k = 0; k < v.index[role]; ++k)
+      o +=
+          static_cast<std::size_t>(scalarSize(vertex.properties[static_cast<std::size_t>(k)].type));
     offs[role] = o;
-    types[role] = vertex->properties[static_cast<std::size_t>(idx[role])].type;
+    types[role] = vertex.properties[static_cast<std::size_t>(v.index[role])].type;
   }
-  const char* base = begin + skip;
-  if (base > end || static_cast<std::uint64_t>(end - base) < static_cast<std::uint64_t>(n) * rec) {
-    const std::uint64_t complete = base > end ? 0 : static_cast<std::uint64_t>(end - base) / rec;
+  const std::size_t n = vertex.count;
+  const std::uint64_t left = map.size() - header.data_offset;
+  const char* base = map.data() + header.data_offset + std::min(skip, left);
+  if (skip > left || (left - skip) / rec < n) {
+    const std::uint64_t complete = skip > left ? 0 : (left - skip) / rec;
     throw InputError(file,
                      "file is truncated: " + std::to_string(n) + " vertices declared, " +
                          std::to_string(complete) + " complete",
                      static_cast<std::uint64_t>(map.size()), complete);
   }
+  allocate(out, n);
   for (std::size_t i = 0; i < n; ++i) {
     const char* r = base + i * rec;
     const Eigen::Vector3f c(loadScalar(types[0], r + offs[0], swap),
@@ -139,6 +155,21 @@ OccupiedVoxels readOccupancyPly(const std::filesystem::path& file) {
     out.centres.points[i] = c;
     out.probability[i] = prob;
   }
+}
+
+}  // namespace
+
+OccupiedVoxels readOccupancyPly(const std::filesystem::path& file) {
+  const MappedFile map(file);
+  const PlyHeader header = parsePlyHeader(file, map.data(), map.size());
+  const PlyElement* vertex = header.find("vertex");
+  if (!vertex) throw InputError(file, "PLY has no element vertex", 0);
+  const VoxelProperties v = voxelProperties(file, *vertex);
+  OccupiedVoxels out;
+  if (header.format == PlyHeader::Format::Ascii)
+    readAsciiVoxels(file, map, header, *vertex, v, out);
+  else
+    readBinaryVoxels(file, map, header, *vertex, v, out);
   return out;
 }
 

@@ -229,6 +229,24 @@ class TestOccupancyExport : public QObject {
       QCOMPARE(*e.record(), std::uint64_t{3});
       QVERIFY(e.byteOffset().has_value());
     }
+    // A header claiming 10^12 voxels (16 TB of centres and probabilities) over a few
+    // bytes, in both encodings: refused from the sizes, before anything is allocated.
+    for (const char* format : {"ascii", "binary_little_endian"}) {
+      const auto file = dir / (std::string("huge_") + format + ".ply");
+      {
+        std::ofstream f(file, std::ios::binary);
+        f << "ply\nformat " << format << " 1.0\nelement vertex 1000000000000\n"
+          << "property float x\nproperty float y\nproperty float z\n"
+             "property float probability\nend_header\n0 0 0 0.5\n";
+      }
+      try {
+        wl::readOccupancyPly(file);
+        QFAIL("a header claiming 10^12 voxels was accepted");
+      } catch (const wl::InputError& e) {
+        QVERIFY(e.file() == file);
+        QVERIFY2(QString::fromStdString(e.reason()).contains("truncated"), e.what());
+      }
+    }
   }
 
   // tree.ot round trip (writeOcTreeFile / readOcTreeFile) is the same tree node for node,
