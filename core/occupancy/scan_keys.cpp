@@ -72,6 +72,34 @@ std::vector<std::uint64_t> extract(const VoxelBitmap& set, const VoxelBitmap* mi
   return codes;
 }
 
+// The voxels a ray passes, into the free set; with a grazing guard, except those it
+// meets at a grazing angle within the clearance of a surface plane (docs/occupancy.md,
+// "Grazing rays"). Counts the spared voxels.
+void insertFreeKeys(const octomap::KeyRay& keyray, const octomap::point3d& origin,
+                    const octomap::point3d& end, const octomap::OcTree& tree,
+                    const GrazingRule& grazing, GrazingGuard::Reader* guard,
+                    VoxelBitmap::Writer& free_writer, Counters& c) {
+  if (guard == nullptr) {
+    for (const octomap::OcTreeKey& k : keyray) free_writer.insert(mortonFromKey(k));
+    return;
+  }
+  const octomap::point3d ray = (end - origin).normalized();
+  const Eigen::Vector3f dir(ray.x(), ray.y(), ray.z());
+  for (const octomap::OcTreeKey& k : keyray) {
+    const std::uint64_t code = mortonFromKey(k);
+    if (const SurfacePlane* plane = guard->find(code);
+        plane != nullptr && std::abs(dir.dot(plane->normal)) < grazing.max_cos) {
+      const octomap::point3d v = tree.keyToCoord(k);
+      const Eigen::Vector3f centre(v.x(), v.y(), v.z());
+      if (std::abs(plane->normal.dot(centre - plane->centroid)) < grazing.clearance_m) {
+        ++c.spared;
+        continue;
+      }
+    }
+    free_writer.insert(code);
+  }
+}
+
 }  // namespace
 
 ScanKeys ScanKeyComputer::compute(std::span<const Eigen::Vector3f> points,
@@ -116,26 +144,8 @@ ScanKeys ScanKeyComputer::compute(std::span<const Eigen::Vector3f> points,
                            " voxels exceeds OctoMap's KeyRay limit; set max_range_m");
         if (tree_.computeRayKeys(origin, end, keyray)) {
           c.voxels += keyray.size();
-          if (grazing.guard == nullptr) {
-            for (const octomap::OcTreeKey& k : keyray) free_writer.insert(mortonFromKey(k));
-          } else {
-            GrazingGuard::Reader& guard = guards.local();
-            const octomap::point3d ray = (end - origin).normalized();
-            const Eigen::Vector3f dir(ray.x(), ray.y(), ray.z());
-            for (const octomap::OcTreeKey& k : keyray) {
-              const std::uint64_t code = mortonFromKey(k);
-              if (const SurfacePlane* plane = guard.find(code);
-                  plane != nullptr && std::abs(dir.dot(plane->normal)) < grazing.max_cos) {
-                const octomap::point3d v = tree_.keyToCoord(k);
-                const Eigen::Vector3f centre(v.x(), v.y(), v.z());
-                if (std::abs(plane->normal.dot(centre - plane->centroid)) < grazing.clearance_m) {
-                  ++c.spared;
-                  continue;
-                }
-              }
-              free_writer.insert(code);
-            }
-          }
+          insertFreeKeys(keyray, origin, end, tree_, grazing,
+                         grazing.guard ? &guards.local() : nullptr, free_writer, c);
         }
       } else {
         ++c.out_of_map;  // computeRayKeys would refuse it (and print a warning)
