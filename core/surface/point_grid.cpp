@@ -90,7 +90,12 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   if (!(cell_m > 0.f)) throw UsageError("PointGrid: cell size must be positive");
   if (!normals.empty() && normals.size() != points.size())
     throw UsageError("PointGrid: one normal per point is required");
-  const std::size_t n = points.size();
+  setExtent(points);
+  sortIntoCells(points, normals);
+  buildNeighbourRuns();
+}
+
+void PointGrid::setExtent(const std::vector<Eigen::Vector3f>& points) {
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
   Eigen::Vector3f hi = -lo;
   for (const auto& p : points) {
@@ -98,7 +103,7 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  if (n == 0) lo = hi = Eigen::Vector3f::Zero();
+  if (points.empty()) lo = hi = Eigen::Vector3f::Zero();
   // One empty cell of margin so neighbour coordinates stay non-negative.
   origin_ = lo - Eigen::Vector3f::Constant(cell_m_);
   const Eigen::Vector3f span = (hi - origin_) / cell_m_;
@@ -110,7 +115,11 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
   block_bits_ = bitsFor(std::uint64_t(limit_.maxCoeff() / block_cells_));
   if (3 * (local_bits_ + block_bits_) > 64)
     throw UsageError("PointGrid: cloud extent / radius too large for the block size");
+}
 
+void PointGrid::sortIntoCells(const std::vector<Eigen::Vector3f>& points,
+                              const std::vector<Eigen::Vector3f>& normals) {
+  const std::size_t n = points.size();
   std::vector<SortItem> items(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     items[i] = {packCell(cellOf(points[i])), std::uint32_t(i)};
@@ -149,7 +158,9 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3f>& points, float cell_m, i
     tbb::parallel_for(std::size_t(0), n,
                       [&](std::size_t i) { sorted_normals_[i] = normals[std::size_t(order_[i])]; });
   }
+}
 
+void PointGrid::buildNeighbourRuns() {
   // Runs of the 27 neighbour cells of every cell, block by block in parallel. z varies
   // fastest in the key, so the z-neighbours inside one block follow each other in the
   // order: their ranges touch and merge into one run.

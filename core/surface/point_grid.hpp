@@ -90,6 +90,12 @@ class PointGrid {
   // Index of the occupied cell c, or kNoCell; hint: an occupied cell of the same block
   // near c (galloping search from there), or kNoCell.
   std::uint32_t findCell(const Eigen::Vector3i& c, std::uint32_t hint = kNoCell) const;
+  // The constructor's steps: the grid's origin, extent and key layout from the points'
+  // bounds; the points sorted by cell into blocks and cells; the 27-cell neighbour runs.
+  void setExtent(const std::vector<Eigen::Vector3f>& points);
+  void sortIntoCells(const std::vector<Eigen::Vector3f>& points,
+                     const std::vector<Eigen::Vector3f>& normals);
+  void buildNeighbourRuns();
 
   const std::vector<Eigen::Vector3f>* points_;
   float cell_m_;
