@@ -63,6 +63,125 @@ struct Ticker {
   }
 };
 
+// The radii, checked, ascending and without repeats.
+std::vector<double> sortedRadii(const BallPivotingParams& params) {
+  std::vector<double> radii = params.radii_m;
+  if (radii.empty()) throw UsageError("ball pivoting needs at least one radius");
+  for (double r : radii)
+    if (!(r > 0) || !std::isfinite(r)) throw UsageError("ball pivoting radii must be positive");
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
+  return radii;
+}
+
+// The boundary edges of the mesh so far, split between the block that holds both of
+// their vertices and the seam (Bernardini Sec. 4.5: with a larger ball, every boundary
+// edge pivots again). Vertices of triangles spanning blocks are locked: they belong to
+// the seam pass only.
+struct Fronts {
+  std::vector<std::vector<surface::bpa::EdgeKey>> block;
+  std::vector<surface::bpa::EdgeKey> seam;
+};
+
+Fronts splitFronts(surface::bpa::MeshState& state, const surface::PointGrid& grid,
+                   const std::vector<Eigen::Vector3i>& faces) {
+  std::fill(state.locked.begin(), state.locked.end(), 0);
+  std::fill(state.seed_tried.begin(), state.seed_tried.end(), 0);
+  for (const auto& f : faces)
+    if (grid.blockOf(f[0]) != grid.blockOf(f[1]) || grid.blockOf(f[0]) != grid.blockOf(f[2]))
+      state.locked[f[0]] = state.locked[f[1]] = state.locked[f[2]] = 1;
+  Fronts fronts;
+  fronts.block.resize(grid.blockCount());
+  for (std::size_t v = 0; v < state.used.size(); ++v)
+    state.edges.forEach(int(v), [&](const surface::bpa::Edge& e) {
+      if (e.faces != 1) return;
+      const surface::bpa::EdgeKey key{int(v), e.other};
+      const int bv = grid.blockOf(int(v));
+      if (bv == grid.blockOf(e.other) && !state.locked[v] && !state.locked[e.other])
+        fronts.block[std::size_t(bv)].push_back(key);
+      else
+        fronts.seam.push_back(key);
+    });
+  return fronts;
+}
+
+// The parallel pass: one advancing front per block, restricted to it. Appends the faces
+// in block order (so the result does not depend on thread timing) and returns the edges
+// each block deferred to the seam.
+std::vector<std::vector<surface::bpa::EdgeKey>> blockPass(surface::bpa::MeshState& state,
+                                                          const surface::PointGrid& grid, double r,
+                                                          const Fronts& fronts, bool parallel,
+                                                          Ticker& ticker,
+                                                          std::vector<Eigen::Vector3i>& faces,
+                                                          BallPivotingResult& result) {
+  const auto tp = Clock::now();
+  const std::size_t nblocks = grid.blockCount();
+  std::vector<std::vector<Eigen::Vector3i>> block_faces(nblocks);
+  std::vector<std::vector<surface::bpa::EdgeKey>> block_deferred(nblocks);
+  std::vector<std::size_t> block_seeds(nblocks, 0);
+  auto run_block = [&](std::size_t b) {
+    surface::bpa::FrontEngine engine(state, grid, r, int(b), block_faces[b], std::ref(ticker));
+    for (const auto& key : fronts.block[b]) engine.activate(key);
+    engine.grow();
+    engine.seedAndGrow(grid.blockPoints(b));
+    block_deferred[b] = engine.deferred();
+    block_seeds[b] = engine.seeds();
+  };
+  if (parallel)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nblocks, 1),
+                      [&](const tbb::blocked_range<std::size_t>& br) {
+                        for (std::size_t b = br.begin(); b != br.end(); ++b) run_block(b);
+                      });
+  else
+    for (std::size_t b = 0; b < nblocks; ++b) run_block(b);
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    faces.insert(faces.end(), block_faces[b].begin(), block_faces[b].end());
+    result.seeds += block_seeds[b];
+  }
+  result.parallel_s += secondsSince(tp);
+  return block_deferred;
+}
+
+// The serial seam pass: the seam's front, the blocks' deferred edges and the seeds near
+// block faces, unrestricted.
+void seamPass(surface::bpa::MeshState& state, const surface::PointGrid& grid, double r,
+              const Fronts& fronts,
+              const std::vector<std::vector<surface::bpa::EdgeKey>>& block_deferred, Ticker& ticker,
+              std::vector<Eigen::Vector3i>& faces, BallPivotingResult& result) {
+  const auto ts = Clock::now();
+  std::fill(state.locked.begin(), state.locked.end(), 0);
+  const std::size_t before_seam = faces.size();
+  surface::bpa::FrontEngine seam(state, grid, r, -1, faces, std::ref(ticker));
+  for (const auto& key : fronts.seam) seam.activate(key);
+  for (const auto& list : block_deferred)
+    for (const auto& key : list) seam.activate(key);
+  seam.grow();
+  seam.seedAndGrow(grid.order());
+  result.seeds += seam.seeds();
+  result.seam_faces += faces.size() - before_seam;
+  result.seam_s += secondsSince(ts);
+}
+
+// The mesh on the input's vertices (faces mapped back from the grid's numbering), and
+// the counts of boundary edges and used points.
+void finishMesh(const PointCloud& cloud, const surface::bpa::MeshState& state,
+                const std::vector<Eigen::Vector3i>& faces, const std::vector<int>& input_index,
+                BallPivotingResult& result) {
+  for (std::size_t v = 0; v < cloud.size(); ++v) {
+    state.edges.forEach(
+        int(v), [&](const surface::bpa::Edge& e) { result.boundary_edges += e.faces == 1; });
+    result.used_points += state.used[v];
+  }
+  result.mesh.faces.resize(faces.size());
+  tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+    const Eigen::Vector3i& f = faces[i];
+    result.mesh.faces[i] = {input_index[std::size_t(f[0])], input_index[std::size_t(f[1])],
+                            input_index[std::size_t(f[2])]};
+  });
+  result.mesh.vertices = cloud.points;
+  result.mesh.vertex_normals = cloud.normals;
+}
+
 }  // namespace
 
 BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParams& params,
@@ -70,15 +189,8 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   const auto t0 = Clock::now();
   if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
     throw UsageError("ball pivoting needs oriented normals (estimate them first)");
-  std::vector<double> radii = params.radii_m;
-  if (radii.empty()) throw UsageError("ball pivoting needs at least one radius");
-  for (double r : radii)
-    if (!(r > 0) || !std::isfinite(r)) throw UsageError("ball pivoting radii must be positive");
-  std::sort(radii.begin(), radii.end());
-  radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
-
+  const std::vector<double> radii = sortedRadii(params);
   BallPivotingResult result;
-  const std::size_t n = cloud.size();
   auto cellFor = [](double r) { return float(2.0 * r * (1.0 + 1e-6)); };
   auto blockCellsFor = [&](float cell_m) {
     return params.block_cells > 0 ? params.block_cells : chooseBlockCells(cloud.points, cell_m);
@@ -93,8 +205,7 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
   const std::vector<int> input_index = grid->renumber(points);
   surface::bpa::MeshState state(points, normals);
   std::vector<Eigen::Vector3i> faces;
-  Ticker ticker{progress, std::uint64_t(2 * n), {}, {}, {}};
-
+  Ticker ticker{progress, std::uint64_t(2 * cloud.size()), {}, {}, {}};
   for (std::size_t ri = 0; ri < radii.size(); ++ri) {
     const double r = radii[ri];
     progress.checkCancelled();
@@ -103,90 +214,17 @@ BallPivotingResult ballPivoting(const PointCloud& cloud, const BallPivotingParam
       const float cell_m = cellFor(r);
       grid = std::make_unique<surface::PointGrid>(points, cell_m, blockCellsFor(cell_m), normals);
     }
-    const surface::PointGrid& grid_ref = *grid;
-    const std::size_t nblocks = grid_ref.blockCount();
-    if (ri == 0) result.blocks = nblocks;
+    if (ri == 0) result.blocks = grid->blockCount();
     ticker.message = "ball pivoting, r = " + std::to_string(r) + " m";
     const std::size_t faces_before = faces.size();
-
-    // Vertices of triangles spanning blocks belong to the seam pass only.
-    std::fill(state.locked.begin(), state.locked.end(), 0);
-    std::fill(state.seed_tried.begin(), state.seed_tried.end(), 0);
-    for (const auto& f : faces)
-      if (grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[1]) ||
-          grid_ref.blockOf(f[0]) != grid_ref.blockOf(f[2]))
-        state.locked[f[0]] = state.locked[f[1]] = state.locked[f[2]] = 1;
-    // Bernardini Sec. 4.5: with a larger ball, every boundary edge pivots again.
-    std::vector<std::vector<surface::bpa::EdgeKey>> block_front(nblocks);
-    std::vector<surface::bpa::EdgeKey> seam_front;
-    for (std::size_t v = 0; v < n; ++v)
-      state.edges.forEach(int(v), [&](const surface::bpa::Edge& e) {
-        if (e.faces != 1) return;
-        const surface::bpa::EdgeKey key{int(v), e.other};
-        const int bv = grid_ref.blockOf(int(v));
-        if (bv == grid_ref.blockOf(e.other) && !state.locked[v] && !state.locked[e.other])
-          block_front[std::size_t(bv)].push_back(key);
-        else
-          seam_front.push_back(key);
-      });
-
-    // Parallel pass: one advancing front per block.
-    const auto tp = Clock::now();
-    std::vector<std::vector<Eigen::Vector3i>> block_faces(nblocks);
-    std::vector<std::vector<surface::bpa::EdgeKey>> block_deferred(nblocks);
-    std::vector<std::size_t> block_seeds(nblocks, 0);
-    auto run_block = [&](std::size_t b) {
-      surface::bpa::FrontEngine engine(state, grid_ref, r, int(b), block_faces[b],
-                                       std::ref(ticker));
-      for (const auto& key : block_front[b]) engine.activate(key);
-      engine.grow();
-      engine.seedAndGrow(grid_ref.blockPoints(b));
-      block_deferred[b] = engine.deferred();
-      block_seeds[b] = engine.seeds();
-    };
-    if (params.parallel)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nblocks, 1),
-                        [&](const tbb::blocked_range<std::size_t>& br) {
-                          for (std::size_t b = br.begin(); b != br.end(); ++b) run_block(b);
-                        });
-    else
-      for (std::size_t b = 0; b < nblocks; ++b) run_block(b);
-    for (std::size_t b = 0; b < nblocks; ++b) {
-      faces.insert(faces.end(), block_faces[b].begin(), block_faces[b].end());
-      result.seeds += block_seeds[b];
-    }
-    result.parallel_s += secondsSince(tp);
-
-    // Serial seam pass: the deferred edges and the seeds near block faces, unrestricted.
+    const Fronts fronts = splitFronts(state, *grid, faces);
+    const auto deferred =
+        blockPass(state, *grid, r, fronts, params.parallel, ticker, faces, result);
     progress.checkCancelled();
-    const auto ts = Clock::now();
-    std::fill(state.locked.begin(), state.locked.end(), 0);
-    const std::size_t before_seam = faces.size();
-    surface::bpa::FrontEngine seam(state, grid_ref, r, -1, faces, std::ref(ticker));
-    for (const auto& key : seam_front) seam.activate(key);
-    for (const auto& list : block_deferred)
-      for (const auto& key : list) seam.activate(key);
-    seam.grow();
-    seam.seedAndGrow(grid_ref.order());
-    result.seeds += seam.seeds();
-    result.seam_faces += faces.size() - before_seam;
-    result.seam_s += secondsSince(ts);
+    seamPass(state, *grid, r, fronts, deferred, ticker, faces, result);
     result.faces_per_radius.push_back(faces.size() - faces_before);
   }
-
-  for (std::size_t v = 0; v < n; ++v) {
-    state.edges.forEach(
-        int(v), [&](const surface::bpa::Edge& e) { result.boundary_edges += e.faces == 1; });
-    result.used_points += state.used[v];
-  }
-  result.mesh.faces.resize(faces.size());
-  tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
-    const Eigen::Vector3i& f = faces[i];
-    result.mesh.faces[i] = {input_index[std::size_t(f[0])], input_index[std::size_t(f[1])],
-                            input_index[std::size_t(f[2])]};
-  });
-  result.mesh.vertices = cloud.points;
-  result.mesh.vertex_normals = cloud.normals;
+  finishMesh(cloud, state, faces, input_index, result);
   result.wall_s = secondsSince(t0);
   return result;
 }
