@@ -114,9 +114,9 @@ std::size_t trimBySamples(TriangleMesh& mesh, const PointCloud& samples, double 
 
 std::size_t poissonSolvesRunning() { return g_solves_running.load(); }
 
-PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params,
-                                 Progress& progress) {
-  const auto t0 = Clock::now();
+namespace {
+
+void checkPoissonInput(const PointCloud& cloud, const PoissonParams& params) {
   if (!cloud.hasNormals() || cloud.normals.size() != cloud.size())
     throw UsageError("Poisson reconstruction needs oriented normals (estimate them first)");
   if (params.depth < 1 || params.depth > 16) throw UsageError("Poisson depth must be within 1..16");
@@ -124,11 +124,9 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     throw UsageError(
         "Poisson trim_distance_m must be >= 0 (0 = automatic, infinity = no distance trimming)");
   if (cloud.size() < 4) throw UsageError("Poisson reconstruction needs at least 4 points");
-  PoissonResult result;
-  const Bounds3f b = cloud.bounds();
-  const double extent = double((b.max - b.min).maxCoeff());
-  result.leaf_size_m = extent * params.scale / double(1 << params.depth);
+}
 
+std::shared_ptr<pcl::PointCloud<pcl::PointNormal>> toPcl(const PointCloud& cloud) {
   auto input = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
   input->resize(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -140,7 +138,15 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     p.normal_y = cloud.normals[i].y();
     p.normal_z = cloud.normals[i].z();
   }
-  // Solve on a worker so that cancellation is honoured within ~100 ms.
+  return input;
+}
+
+// PCL's solve on a detached worker, so that a cancel is honoured within ~100 ms (the
+// solve is then abandoned and finishes on its own; the next call waits for it). Progress
+// is elapsed time against expect_s, as PCL reports none.
+std::shared_ptr<Solved> solveCancellable(std::shared_ptr<pcl::PointCloud<pcl::PointNormal>> input,
+                                         const PoissonParams& params, double expect_s,
+                                         Progress& progress) {
   auto state = std::make_shared<std::atomic<int>>(kRunning);
   auto task =
       std::make_shared<std::packaged_task<std::shared_ptr<Solved>()>>([input, params, state] {
@@ -174,8 +180,6 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     throw;
   }
   const auto ts = Clock::now();
-  // No progress from inside PCL: report elapsed time against a rough 40 s/million estimate.
-  const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
   try {
     while (future.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
       progress.update(std::uint64_t(std::min(0.95, secondsSince(ts) / expect_s) * 1000), 1000,
@@ -184,19 +188,41 @@ PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& p
     abandon(*state);
     throw;
   }
-  const std::shared_ptr<Solved> solved = future.get();  // rethrows a solver exception
-  result.solve_s = secondsSince(ts);
+  return future.get();  // rethrows a solver exception
+}
 
-  TriangleMesh& m = result.mesh;
-  m.vertices.resize(solved->vertices.size());
+TriangleMesh meshFromSolved(const Solved& solved) {
+  TriangleMesh m;
+  m.vertices.resize(solved.vertices.size());
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    m.vertices[i] = solved->vertices[i].getVector3fMap();
-  m.faces.reserve(solved->polygons.size());
-  for (const auto& poly : solved->polygons) {
+    m.vertices[i] = solved.vertices[i].getVector3fMap();
+  m.faces.reserve(solved.polygons.size());
+  for (const auto& poly : solved.polygons) {
     const auto& v = poly.vertices;
     for (std::size_t k = 1; k + 1 < v.size(); ++k)  // fan (PCL's output is triangles)
       m.faces.emplace_back(int(v[0]), int(v[k]), int(v[k + 1]));
   }
+  return m;
+}
+
+}  // namespace
+
+PoissonResult poissonReconstruct(const PointCloud& cloud, const PoissonParams& params,
+                                 Progress& progress) {
+  const auto t0 = Clock::now();
+  checkPoissonInput(cloud, params);
+  PoissonResult result;
+  const Bounds3f b = cloud.bounds();
+  const double extent = double((b.max - b.min).maxCoeff());
+  result.leaf_size_m = extent * params.scale / double(1 << params.depth);
+
+  const auto ts = Clock::now();
+  // A rough 40 s per million points for the progress bar.
+  const double expect_s = 4.0 + 40.0 * double(cloud.size()) / 1e6;
+  const std::shared_ptr<Solved> solved = solveCancellable(toPcl(cloud), params, expect_s, progress);
+  result.solve_s = secondsSince(ts);
+  result.mesh = meshFromSolved(*solved);
+  TriangleMesh& m = result.mesh;
   result.raw_vertices = m.vertices.size();
   result.raw_faces = m.faces.size();
   progress.update(960, 1000, "Poisson trimming");
