@@ -82,6 +82,110 @@ RefinementResult finishRefinement(RefinementResult out, const PoseGraphResult& g
   return out;
 }
 
+// Map re-registration: each map scan registered again, from its current pose, against
+// the map of the other half of the scans (even against odd and odd against even: never
+// against itself), both built from the current poses, with a position prior
+// (map_prior_sigma_m); then the poses move together so that the first scan stays the map
+// frame. Returns the refined poses.
+std::vector<Pose> reRegisterAgainstMap(const std::vector<StampedPose>& nodes,
+                                       const std::vector<PointCloud>& scans,
+                                       const RegistrationParams& rp, const RefinementParams& p,
+                                       Progress& progress, RefinementResult& out) {
+  const std::size_t n = nodes.size();
+  std::vector<Pose> cur;
+  for (const auto& x : nodes) cur.push_back(x.pose);
+  IcpParams ip = rp.fine.icp;
+  ip.max_correspondence_m = rp.fine.correspondence_m > 0 ? rp.fine.correspondence_m : 0.5;
+  for (int pass = 0; pass < p.map_passes; ++pass) {
+    progress.update(n + (static_cast<std::size_t>(pass) * n) / p.map_passes, 2 * n,
+                    "re-registration");
+    VoxelMap half[2] = {VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel),
+                        VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel)};
+    for (std::size_t a = 0; a < n; ++a) half[a % 2].insert(scans[a], cur[a]);
+    std::vector<Pose> next = cur;
+    for (std::size_t a = 0; a < n; ++a) {
+      IcpParams at = ip;
+      at.prior_sigma_m = p.map_prior_sigma_m;
+      at.prior_translation = cur[a].translation();
+      const IcpResult r = icp(half[1 - a % 2], scans[a], cur[a], at);
+      const bool failed = !r.converged && r.iterations < ip.max_iterations;
+      const Pose change = cur[a].inverse() * r.transform;
+      if (failed || r.overlap < p.min_overlap || change.translation().norm() > 0.5 ||
+          rotationAngleDeg(change.linear()) > 3.0) {
+        ++out.rejected_pairs;
+        continue;
+      }
+      next[a] = r.transform;
+    }
+    const Pose fix = cur[0] * next[0].inverse();
+    for (auto& x : next) x = fix * x;
+    cur = next;
+    ++out.iterations;
+  }
+  return cur;
+}
+
+// The pose graph's edges: each candidate pair registered from its online relative pose
+// (point-to-plane, in parallel chunks so that progress and cancel stay responsive), kept
+// with its information matrix when it converged close to that pose on enough matches.
+// A failed neighbour pair keeps the online relative pose with a weak information (1 m and
+// ~6 degrees), so that the chain stays connected.
+std::vector<PoseGraphEdge> pairwiseEdges(
+    const std::vector<StampedPose>& nodes, const std::vector<PointCloud>& scans,
+    const std::vector<std::unique_ptr<IcpCloudTarget>>& targets, const RegistrationParams& rp,
+    const RefinementParams& p, Progress& progress, RefinementResult& out) {
+  const std::size_t n = nodes.size();
+  const std::vector<Candidate> cand = candidatePairs(nodes, p);
+  std::vector<std::optional<PoseGraphEdge>> edge_of(cand.size());
+  IcpParams ip = rp.fine.icp;
+  ip.max_correspondence_m = p.pair_correspondence_m;
+  ip.metric = IcpMetric::PointToPlane;
+  constexpr std::size_t kChunk = 64;
+  for (std::size_t c0 = 0; c0 < cand.size(); c0 += kChunk) {
+    progress.update(n + (c0 * n) / std::max<std::size_t>(cand.size(), 1), 2 * n,
+                    "pairwise registrations");
+    const std::size_t c1 = std::min(cand.size(), c0 + kChunk);
+    tbb::parallel_for(c0, c1, [&](std::size_t c) {
+      const Candidate& k = cand[c];
+      const Pose z0 = nodes[k.i].pose.inverse() * nodes[k.j].pose;
+      const IcpResult r = icp(*targets[k.i], scans[k.j], z0, ip);
+      const bool failed = !r.converged && r.iterations < ip.max_iterations;
+      const Pose change = z0.inverse() * r.transform;
+      if (failed || r.overlap < p.min_overlap || change.translation().norm() > p.max_change_m ||
+          rotationAngleDeg(change.linear()) > p.max_change_deg)
+        return;
+      const RegistrationInformation info =
+          registrationInformation(*targets[k.i], scans[k.j], r.transform, ip.max_correspondence_m);
+      if (info.correspondences < 50) return;
+      PoseGraphEdge e;
+      e.i = k.i;
+      e.j = k.j;
+      e.measured = r.transform;
+      e.information = info.information;
+      edge_of[c] = e;
+    });
+  }
+  std::vector<PoseGraphEdge> edges;
+  for (std::size_t c = 0; c < cand.size(); ++c) {
+    if (!edge_of[c]) {
+      ++out.rejected_pairs;
+      if (cand[c].sequential && cand[c].j == cand[c].i + 1) {
+        PoseGraphEdge e;
+        e.i = cand[c].i;
+        e.j = cand[c].j;
+        e.measured = nodes[e.i].pose.inverse() * nodes[e.j].pose;
+        e.information = Matrix6d::Identity() * 1.0;
+        edges.push_back(e);
+      }
+      continue;
+    }
+    edges.push_back(*edge_of[c]);
+    (cand[c].sequential ? out.sequential_edges : out.loop_edges)++;
+  }
+  out.edges = edges.size();
+  return edges;
+}
+
 }  // namespace
 
 RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& trajectory,
@@ -115,97 +219,12 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
   });
 
   if (p.method == RefinementMethod::MapReRegistration) {
-    // Each map scan registered again, from its current pose, against the map of the other
-    // half of the scans (even against odd and odd against even: never against itself),
-    // both built from the current poses; then the poses move together so that the first
-    // scan stays the map frame.
-    std::vector<Pose> cur;
-    for (const auto& x : nodes) cur.push_back(x.pose);
-    IcpParams ip = rp.fine.icp;
-    ip.max_correspondence_m = rp.fine.correspondence_m > 0 ? rp.fine.correspondence_m : 0.5;
-    for (int pass = 0; pass < p.map_passes; ++pass) {
-      progress.update(n + (static_cast<std::size_t>(pass) * n) / p.map_passes, 2 * n,
-                      "re-registration");
-      VoxelMap half[2] = {VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel),
-                          VoxelMap(rp.map.voxel_m, rp.map.points_per_voxel)};
-      for (std::size_t a = 0; a < n; ++a) half[a % 2].insert(scans[a], cur[a]);
-      std::vector<Pose> next = cur;
-      for (std::size_t a = 0; a < n; ++a) {
-        IcpParams at = ip;
-        at.prior_sigma_m = p.map_prior_sigma_m;
-        at.prior_translation = cur[a].translation();
-        const IcpResult r = icp(half[1 - a % 2], scans[a], cur[a], at);
-        const bool failed = !r.converged && r.iterations < ip.max_iterations;
-        const Pose change = cur[a].inverse() * r.transform;
-        if (failed || r.overlap < p.min_overlap || change.translation().norm() > 0.5 ||
-            rotationAngleDeg(change.linear()) > 3.0) {
-          ++out.rejected_pairs;
-          continue;
-        }
-        next[a] = r.transform;
-      }
-      const Pose fix = cur[0] * next[0].inverse();
-      for (auto& x : next) x = fix * x;
-      cur = next;
-      ++out.iterations;
-    }
     PoseGraphResult g;
-    g.poses = cur;
+    g.poses = reRegisterAgainstMap(nodes, scans, rp, p, progress, out);
     return finishRefinement(out, g, nodes, node_of, trajectory, scans, rp, t0);
   }
-  // Pairwise registrations from the online relative poses.
-  const std::vector<Candidate> cand = candidatePairs(nodes, p);
-  std::vector<std::optional<PoseGraphEdge>> edge_of(cand.size());
-  IcpParams ip = rp.fine.icp;
-  ip.max_correspondence_m = p.pair_correspondence_m;
-  ip.metric = IcpMetric::PointToPlane;
-  std::size_t done = 0;
-  const std::size_t chunk = 64;
-  for (std::size_t c0 = 0; c0 < cand.size(); c0 += chunk) {
-    progress.update(n + (done * n) / std::max<std::size_t>(cand.size(), 1), 2 * n,
-                    "pairwise registrations");
-    const std::size_t c1 = std::min(cand.size(), c0 + chunk);
-    tbb::parallel_for(c0, c1, [&](std::size_t c) {
-      const Candidate& k = cand[c];
-      const Pose z0 = nodes[k.i].pose.inverse() * nodes[k.j].pose;
-      const IcpResult r = icp(*targets[k.i], scans[k.j], z0, ip);
-      const bool failed = !r.converged && r.iterations < ip.max_iterations;
-      const Pose change = z0.inverse() * r.transform;
-      if (failed || r.overlap < p.min_overlap || change.translation().norm() > p.max_change_m ||
-          rotationAngleDeg(change.linear()) > p.max_change_deg)
-        return;
-      const RegistrationInformation info =
-          registrationInformation(*targets[k.i], scans[k.j], r.transform, ip.max_correspondence_m);
-      if (info.correspondences < 50) return;
-      PoseGraphEdge e;
-      e.i = k.i;
-      e.j = k.j;
-      e.measured = r.transform;
-      e.information = info.information;
-      edge_of[c] = e;
-    });
-    done = c1;
-  }
-  std::vector<PoseGraphEdge> edges;
-  for (std::size_t c = 0; c < cand.size(); ++c) {
-    if (!edge_of[c]) {
-      ++out.rejected_pairs;
-      // The chain must stay connected: a failed neighbour pair keeps the online relative
-      // pose with a weak information (1 m and ~6 degrees).
-      if (cand[c].sequential && cand[c].j == cand[c].i + 1) {
-        PoseGraphEdge e;
-        e.i = cand[c].i;
-        e.j = cand[c].j;
-        e.measured = nodes[e.i].pose.inverse() * nodes[e.j].pose;
-        e.information = Matrix6d::Identity() * 1.0;
-        edges.push_back(e);
-      }
-      continue;
-    }
-    edges.push_back(*edge_of[c]);
-    (cand[c].sequential ? out.sequential_edges : out.loop_edges)++;
-  }
-  out.edges = edges.size();
+  const std::vector<PoseGraphEdge> edges =
+      pairwiseEdges(nodes, scans, targets, rp, p, progress, out);
   std::vector<Pose> initial;
   for (const auto& s : nodes) initial.push_back(s.pose);
   progress.update(2 * n - 1, 2 * n, "pose graph");
@@ -214,7 +233,6 @@ RefinementResult refineTrajectory(const ScanSequence& seq, const Trajectory& tra
   out.initial_cost = g.initial_cost;
   out.final_cost = g.final_cost;
   out.outlier_edges = g.outliers;
-
   return finishRefinement(out, g, nodes, node_of, trajectory, scans, rp, t0);
 }
 
