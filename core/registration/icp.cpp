@@ -96,6 +96,84 @@ Eigen::Matrix3d planeCovariance(const Eigen::Vector3d& n, double eps) {
   return Eigen::Matrix3d::Identity() - (1.0 - eps) * n * n.transpose();
 }
 
+// The rows each correspondence p (scan point in the map) -> q (its nearest map point)
+// adds to the normal equations, per pass. Increments exp(xi) T with xi = [w, v] rotate
+// about `centre`.
+
+// Point-to-point rows e = p - q, J = [-[p - c]x, I].
+inline Eigen::Matrix<double, 3, 6> pointJacobian(const Eigen::Vector3d& pd,
+                                                 const Eigen::Vector3d& centre) {
+  Eigen::Matrix<double, 3, 6> Jp;
+  const Eigen::Vector3d pc = pd - centre;
+  Jp.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;
+  Jp.rightCols<3>().setIdentity();
+  return Jp;
+}
+
+// Generalized ICP (plane-to-plane): d = p - q weighed by (C_q + R C_p R^T)^-1, each C the
+// covariance of a local plane (or the identity where a cloud has no plane there).
+inline void addPlaneToPlaneRows(Sums& s, const Eigen::Vector3d& pd, const Eigen::Vector3d& qd,
+                                bool plane, const Eigen::Vector3f& nf, const Eigen::Vector3f& ns,
+                                const Eigen::Matrix3f& R, const Eigen::Vector3d& centre,
+                                const IcpParams& p) {
+  const double eps = p.gicp_epsilon;
+  Eigen::Matrix3d C = plane ? planeCovariance(nf.cast<double>(), eps) : Eigen::Matrix3d::Identity();
+  C += ns.allFinite() && ns.squaredNorm() > 0.5f ? planeCovariance((R * ns).cast<double>(), eps)
+                                                 : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d M = C.inverse();
+  const Eigen::Vector3d e = pd - qd;
+  // The kernel acts on the Mahalanobis distance expressed in metres (for two agreeing
+  // planes: the distance along their normal).
+  const double r = std::sqrt(std::max(e.dot(M * e), 0.0) * 2.0 * eps);
+  const double w = kernelWeight(p.kernel, r, p.kernel_scale_m);
+  const Eigen::Matrix<double, 3, 6> Jp = pointJacobian(pd, centre);
+  const Eigen::Matrix<double, 6, 3> JtM = Jp.transpose() * M;
+  s.H.noalias() += w * JtM * Jp;
+  s.g.noalias() += w * JtM * e;
+  ++s.planes;
+}
+
+// The final pass: overlap, moments of the matched points, and the point-to-plane Hessian
+// at the returned pose (about the map origin) for the degeneracy figures.
+inline void addFinalRows(Sums& s, const Eigen::Vector3d& pd, double d2, double overlap_d2,
+                         bool plane, const Eigen::Vector3f& nf) {
+  if (d2 <= overlap_d2) ++s.overlapping;
+  s.psum += pd;
+  s.p2sum += pd.squaredNorm();
+  if (!plane) return;
+  ++s.planes;
+  Vec6 J;
+  const Eigen::Vector3d n = nf.cast<double>();
+  J << pd.cross(n), n;
+  s.H.noalias() += J * J.transpose();
+}
+
+// Point-to-plane: r = n.(p - q), J = [(p - c) x n; n]. A target point with no reliable
+// plane (a ring line, an edge) adds point-to-point rows with point_fallback (poles, posts
+// and edges keep constraining the directions the planes leave free), else none.
+inline void addPointToPlaneRows(Sums& s, const Eigen::Vector3d& pd, const Eigen::Vector3d& qd,
+                                bool plane, const Eigen::Vector3f& nf,
+                                const Eigen::Vector3d& centre, const IcpParams& p) {
+  if (!plane) {
+    if (!p.point_fallback) return;
+    const Eigen::Vector3d e = pd - qd;
+    const double w = kernelWeight(p.kernel, e.norm(), p.kernel_scale_m);
+    const Eigen::Matrix<double, 3, 6> Jp = pointJacobian(pd, centre);
+    s.H.noalias() += w * Jp.transpose() * Jp;
+    s.g.noalias() += w * Jp.transpose() * e;
+    ++s.planes;
+    return;
+  }
+  const Eigen::Vector3d n = nf.cast<double>();
+  const double res = n.dot(pd - qd);
+  const double w = kernelWeight(p.kernel, std::abs(res), p.kernel_scale_m);
+  Vec6 J;
+  J << (pd - centre).cross(n), n;
+  s.H.noalias() += w * J * J.transpose();
+  s.g.noalias() += w * res * J;
+  ++s.planes;
+}
+
 template <class Target>
 Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, const Pose& T,
                 const IcpParams& p, Pass pass, NearestCache& cache,
@@ -126,70 +204,12 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
           }
           Eigen::Vector3f nf;
           const bool plane = target.normal(id, &nf);
-          if (pass == Pass::PlaneToPlane) {
-            // d = p - q weighed by (C_q + R C_p R^T)^-1; J = [-[p - c]x, I].
-            const double eps = p.gicp_epsilon;
-            Eigen::Matrix3d C =
-                plane ? planeCovariance(nf.cast<double>(), eps) : Eigen::Matrix3d::Identity();
-            const Eigen::Vector3f& ns = (*src_normals)[i];
-            C += ns.allFinite() && ns.squaredNorm() > 0.5f
-                     ? planeCovariance((R * ns).cast<double>(), eps)
-                     : Eigen::Matrix3d::Identity();
-            const Eigen::Matrix3d M = C.inverse();
-            const Eigen::Vector3d e = pd - qd;
-            // The kernel acts on the Mahalanobis distance expressed in metres (for two
-            // agreeing planes: the distance along their normal).
-            const double r = std::sqrt(std::max(e.dot(M * e), 0.0) * 2.0 * eps);
-            const double w = kernelWeight(p.kernel, r, p.kernel_scale_m);
-            Eigen::Matrix<double, 3, 6> Jp;
-            const Eigen::Vector3d pc = pd - centre;
-            Jp.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;
-            Jp.rightCols<3>().setIdentity();
-            const Eigen::Matrix<double, 6, 3> JtM = Jp.transpose() * M;
-            s.H.noalias() += w * JtM * Jp;
-            s.g.noalias() += w * JtM * e;
-            ++s.planes;
-            continue;
-          }
-          if (pass == Pass::Final) {
-            if (d2 <= overlap_d2) ++s.overlapping;
-            s.psum += pd;
-            s.p2sum += pd.squaredNorm();
-            if (!plane) continue;
-            ++s.planes;
-            Vec6 J;
-            const Eigen::Vector3d n = nf.cast<double>();
-            J << pd.cross(n), n;
-            s.H.noalias() += J * J.transpose();
-            continue;
-          }
-          // r = n.(p - q), J = [p x n; n] for the increment exp(xi) T. A target point
-          // with no reliable plane (a ring line, an edge) is left out: falling back to
-          // point-to-point rows would bring back that metric's sampling bias.
-          if (!plane) {
-            if (!p.point_fallback) continue;
-            // Point-to-point rows e = p - q, J = [-[p]x, I]: poles, posts and edges keep
-            // constraining the directions the planes leave free (coarse stage only, where
-            // the sampling bias of this metric is removed by the fine stage).
-            const Eigen::Vector3d e = pd - qd;
-            const double w = kernelWeight(p.kernel, e.norm(), p.kernel_scale_m);
-            Eigen::Matrix<double, 3, 6> Jp;
-            const Eigen::Vector3d pc = pd - centre;
-            Jp.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;
-            Jp.rightCols<3>().setIdentity();
-            s.H.noalias() += w * Jp.transpose() * Jp;
-            s.g.noalias() += w * Jp.transpose() * e;
-            ++s.planes;
-            continue;
-          }
-          const Eigen::Vector3d n = nf.cast<double>();
-          const double res = n.dot(pd - qd);
-          const double w = kernelWeight(p.kernel, std::abs(res), p.kernel_scale_m);
-          Vec6 J;
-          J << (pd - centre).cross(n), n;
-          s.H.noalias() += w * J * J.transpose();
-          s.g.noalias() += w * res * J;
-          ++s.planes;
+          if (pass == Pass::PlaneToPlane)
+            addPlaneToPlaneRows(s, pd, qd, plane, nf, (*src_normals)[i], R, centre, p);
+          else if (pass == Pass::Final)
+            addFinalRows(s, pd, d2, overlap_d2, plane, nf);
+          else
+            addPointToPlaneRows(s, pd, qd, plane, nf, centre, p);
         }
         return s;
       },
