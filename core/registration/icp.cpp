@@ -219,6 +219,90 @@ Sums correspond(const Target& target, const std::vector<Eigen::Vector3f>& src, c
       });
 }
 
+// The source's own PCA normals (its frame) for plane-to-plane, zero where no plane.
+std::vector<Eigen::Vector3f> sourceNormals(const std::vector<Eigen::Vector3f>& src,
+                                           const IcpParams& p) {
+  std::vector<Eigen::Vector3f> src_normals(src.size(), Eigen::Vector3f::Zero());
+  const KdTree3f tree(src);
+  const int k = std::clamp(p.source_neighbours, 4, kMaxNormalNeighbours);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, src.size(), kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::uint32_t idx[kMaxNormalNeighbours];
+                      float d2[kMaxNormalNeighbours];
+                      Eigen::Vector3f pts[kMaxNormalNeighbours];
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const int found = tree.knn(src[i], k, idx, d2);
+                        for (int j = 0; j < found; ++j) pts[j] = src[idx[j]];
+                        Eigen::Vector3f n;
+                        if (planeNormalPca(pts, found, &n)) src_normals[i] = n;
+                      }
+                    });
+  return src_normals;
+}
+
+// One step of the plane metrics from their normal equations at T: the position prior,
+// damped Gauss-Newton, and the clamp to max_step_deg and half the bound. nullopt when the
+// system is singular.
+std::optional<Pose> planeMetricStep(const Sums& s, const Pose& T, const IcpParams& p) {
+  Mat6 H = s.H;
+  Vec6 g = s.g;
+  if (p.prior_sigma_m > 0) {
+    // Gaussian prior on the sensor position (the motion model's prediction): with the
+    // centred increment the position moves by v, so the prior adds w |d + v|^2, d the
+    // current offset from the prediction. Its weight is that of every row's kernel scale
+    // against the prior's sigma: it decides only the directions the structure leaves free
+    // or periodic (a jetty's pillar rows every 4 m).
+    const double w =
+        static_cast<double>(s.planes) * std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
+    H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
+    g.tail<3>() += w * (T.translation() - p.prior_translation);
+  }
+  // Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping): a structure of a few
+  // plane orientations leaves directions the normals barely constrain, and an undamped
+  // step along them is noise amplified without bound. The step is then clamped to
+  // max_step_deg / half the bound, so a wrong early match set cannot throw the scan out
+  // of the basin.
+  const double scale = std::max(H.diagonal().maxCoeff(), 1e-12);
+  for (int k = 0; k < 6; ++k) H(k, k) += p.damping * H(k, k) + 1e-6 * scale;
+  std::optional<Pose> step = gaussNewtonStep(H, g);
+  if (step) {
+    const double angle = Eigen::AngleAxisd(step->linear()).angle();
+    const double max_rot = p.max_step_deg * M_PI / 180.0;
+    const double max_tr = 0.5 * p.max_correspondence_m;
+    const double f =
+        std::min({1.0, angle > max_rot ? max_rot / angle : 1.0,
+                  step->translation().norm() > max_tr ? max_tr / step->translation().norm() : 1.0});
+    if (f < 1.0) step = scaleMotion(*step, f);
+  }
+  return step;
+}
+
+// The increment applied to T: point-to-point's about the map origin; the plane metrics'
+// about the sensor position c, p' = R (p - c) + c + v.
+Pose applyStep(const Pose& step, const Pose& T, bool about_sensor) {
+  if (!about_sensor) return step * T;
+  const Eigen::Vector3d c = T.translation();
+  Pose about = Pose::Identity();
+  about.linear() = step.linear();
+  about.translation() = c - step.linear() * c + step.translation();
+  return about * T;
+}
+
+// The result's figures from the final pass at the returned pose.
+void finalFigures(const Sums& f, std::size_t source_points, IcpResult& res) {
+  res.correspondences = f.matched;
+  res.goodness = static_cast<double>(f.matched) / static_cast<double>(source_points);
+  res.overlap = static_cast<double>(f.overlapping) / static_cast<double>(source_points);
+  if (f.matched == 0) return;
+  res.residual_rmse_m = std::sqrt(f.sq / static_cast<double>(f.matched));
+  const Eigen::Vector3d c = f.psum / static_cast<double>(f.matched);
+  const double L2 = f.p2sum / static_cast<double>(f.matched) - c.squaredNorm();
+  if (f.planes >= 6) {
+    res.degeneracy = translationDegeneracy(f.H, &res.degenerate_axis);
+    res.degeneracy_6dof = degeneracyRatio(f.H, c, std::sqrt(std::max(L2, 0.0)));
+  }
+}
+
 template <class Target>
 IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& initial,
                  const IcpParams& p) {
@@ -233,88 +317,28 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
   if (target.empty() || src.size() < min_corr || !initial.matrix().allFinite() ||
       !(p.max_correspondence_m > 0) || p.max_iterations < 0)
     return res;
-
-  // Plane-to-plane: the source's own PCA normals (its frame), zero where no plane.
-  std::vector<Eigen::Vector3f> src_normals;
-  if (p.metric == IcpMetric::PlaneToPlane) {
-    src_normals.assign(src.size(), Eigen::Vector3f::Zero());
-    const KdTree3f tree(src);
-    const int k = std::clamp(p.source_neighbours, 4, kMaxNormalNeighbours);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, src.size(), kGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        std::uint32_t idx[kMaxNormalNeighbours];
-                        float d2[kMaxNormalNeighbours];
-                        Eigen::Vector3f pts[kMaxNormalNeighbours];
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          const int found = tree.knn(src[i], k, idx, d2);
-                          for (int j = 0; j < found; ++j) pts[j] = src[idx[j]];
-                          Eigen::Vector3f n;
-                          if (planeNormalPca(pts, found, &n)) src_normals[i] = n;
-                        }
-                      });
-  }
+  const std::vector<Eigen::Vector3f> src_normals =
+      p.metric == IcpMetric::PlaneToPlane ? sourceNormals(src, p) : std::vector<Eigen::Vector3f>{};
+  const Pass pass = p.metric == IcpMetric::PointToPlane   ? Pass::PointToPlane
+                    : p.metric == IcpMetric::PlaneToPlane ? Pass::PlaneToPlane
+                                                          : Pass::PointToPoint;
   Pose T = initial;
   NearestCache cache(src.size());
   bool failed = false;
   const double conv_rot_rad = p.convergence_rotation_deg * M_PI / 180.0;
   for (int it = 1; it <= p.max_iterations; ++it) {
-    const Pass pass = p.metric == IcpMetric::PointToPlane   ? Pass::PointToPlane
-                      : p.metric == IcpMetric::PlaneToPlane ? Pass::PlaneToPlane
-                                                            : Pass::PointToPoint;
     const Sums s = correspond(target, src, T, p, pass, cache, &src_normals);
     if (s.matched < min_corr || (pass != Pass::PointToPoint && s.planes < min_corr)) {
       failed = true;
       break;
     }
-    std::optional<Pose> step;
-    if (pass == Pass::PointToPoint) {
-      step = umeyamaRigid(s.moments);
-    } else {
-      Mat6 H = s.H;
-      Vec6 g = s.g;
-      if (p.prior_sigma_m > 0) {
-        // Gaussian prior on the sensor position (the motion model's prediction): with the
-        // centred increment the position moves by v, so the prior adds w |d + v|^2, d the
-        // current offset from the prediction. Its weight is that of every row's kernel
-        // scale against the prior's sigma: it decides only the directions the structure
-        // leaves free or periodic (a jetty's pillar rows every 4 m).
-        const double w =
-            static_cast<double>(s.planes) * std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
-        H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
-        g.tail<3>() += w * (T.translation() - p.prior_translation);
-      }
-      // Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping): a structure of a
-      // few plane orientations leaves directions the normals barely constrain, and an
-      // undamped step along them is noise amplified without bound. The step is then
-      // clamped to max_step_deg / half the bound, so a wrong early match set cannot
-      // throw the scan out of the basin.
-      const double scale = std::max(H.diagonal().maxCoeff(), 1e-12);
-      for (int k = 0; k < 6; ++k) H(k, k) += p.damping * H(k, k) + 1e-6 * scale;
-      step = gaussNewtonStep(H, g);
-      if (step) {
-        const double angle = Eigen::AngleAxisd(step->linear()).angle();
-        const double max_rot = p.max_step_deg * M_PI / 180.0;
-        const double max_tr = 0.5 * p.max_correspondence_m;
-        const double f = std::min(
-            {1.0, angle > max_rot ? max_rot / angle : 1.0,
-             step->translation().norm() > max_tr ? max_tr / step->translation().norm() : 1.0});
-        if (f < 1.0) step = scaleMotion(*step, f);
-      }
-    }
+    const std::optional<Pose> step =
+        pass == Pass::PointToPoint ? umeyamaRigid(s.moments) : planeMetricStep(s, T, p);
     if (!step) {
       failed = true;
       break;
     }
-    if (pass == Pass::PointToPoint) {
-      T = *step * T;
-    } else {
-      // p' = R (p - c) + c + v with c the sensor position at this iteration.
-      const Eigen::Vector3d c = T.translation();
-      Pose about = Pose::Identity();
-      about.linear() = step->linear();
-      about.translation() = c - step->linear() * c + step->translation();
-      T = about * T;
-    }
+    T = applyStep(*step, T, pass != Pass::PointToPoint);
     res.iterations = it;
     const double dt = step->translation().norm();
     const double dr = Eigen::AngleAxisd(step->linear()).angle();
@@ -324,21 +348,8 @@ IcpResult runIcp(const Target& target, const PointCloud& source, const Pose& ini
     }
   }
   res.transform = T;
-
-  // Final figures at the returned pose.
   const Sums f = correspond(target, src, T, p, Pass::Final, cache);
-  res.correspondences = f.matched;
-  res.goodness = static_cast<double>(f.matched) / static_cast<double>(src.size());
-  res.overlap = static_cast<double>(f.overlapping) / static_cast<double>(src.size());
-  if (f.matched > 0) {
-    res.residual_rmse_m = std::sqrt(f.sq / static_cast<double>(f.matched));
-    const Eigen::Vector3d c = f.psum / static_cast<double>(f.matched);
-    const double L2 = f.p2sum / static_cast<double>(f.matched) - c.squaredNorm();
-    if (f.planes >= 6) {
-      res.degeneracy = translationDegeneracy(f.H, &res.degenerate_axis);
-      res.degeneracy_6dof = degeneracyRatio(f.H, c, std::sqrt(std::max(L2, 0.0)));
-    }
-  }
+  finalFigures(f, src.size(), res);
   if (failed || f.matched < min_corr) res.converged = false;
   return res;
 }
