@@ -59,6 +59,55 @@ std::string trajectoryFileFingerprint(const std::filesystem::path& file) {
   return hex64(fnv1a64(bytes)) + ":" + std::to_string(bytes.size());
 }
 
+namespace {
+
+// The next scan prepared on a worker while this one is used.
+class ScanPrefetcher {
+ public:
+  ScanPrefetcher(const ScanSequence& seq, const RegistrationParams& p) : seq_(seq), p_(p) {}
+  ~ScanPrefetcher() {
+    if (ahead_.valid()) ahead_.wait();
+  }
+  PreparedScan get(std::size_t i) {
+    if (ahead_.valid() && ahead_index_ == i) return ahead_.get();
+    if (ahead_.valid()) ahead_.wait();
+    ahead_ = {};
+    return prepareScan(seq_.load(i), i, p_);
+  }
+  void prefetch(std::size_t j) {
+    if (j >= seq_.size()) return;
+    ahead_ = std::async(std::launch::async, [this, j] { return prepareScan(seq_.load(j), j, p_); });
+    ahead_index_ = j;
+  }
+
+ private:
+  const ScanSequence& seq_;
+  const RegistrationParams& p_;
+  std::future<PreparedScan> ahead_;
+  std::size_t ahead_index_ = 0;
+};
+
+// The selection's next grid time after a scan used at t: the next multiple of dt (or t
+// itself without dt).
+double nextGridTime(double grid_t, double t, double tol, double dt_s) {
+  if (dt_s <= 0) return t;
+  while (grid_t <= t + tol) grid_t += dt_s;
+  return grid_t;
+}
+
+// No scan time stamp met a pose: the file and the two time spans, so the user sees a
+// clock or unit mismatch at once.
+[[noreturn]] void throwNoMatch(const std::filesystem::path& file, const Trajectory& poses,
+                               const ScanSequence& seq) {
+  throw InputError(
+      file, "no pose matches a scan time stamp within " + fixed(kPoseMatchTolerance_s * 1000) +
+                " ms: the file's poses span " + fixed(poses.front().t) + " .. " +
+                fixed(poses.back().t) + " s, the scans of " + seq.root().string() + " " +
+                fixed(seq.timestamp(0)) + " .. " + fixed(seq.timestamp(seq.size() - 1)) + " s");
+}
+
+}  // namespace
+
 SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
                                             const std::filesystem::path& file,
                                             const RegistrationParams& p, Progress& progress) {
@@ -70,14 +119,11 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
   out.scans_available = seq.size();
   MapAccumulator merged(p.cell_size_m);
   const double tol = 0.3 * scanPeriod(seq);
-
   // Scan selection of registerSequence (Algorithm 1 line 2 on time stamps): the next
   // multiple of dt after the last used scan; after a rejection, the very next scan.
   double grid_t = seq.empty() ? 0.0 : seq.timestamp(0);
   bool retry = false;
-  auto prepare = [&seq, &p](std::size_t i) { return prepareScan(seq.load(i), i, p); };
-  std::future<PreparedScan> ahead;
-  std::size_t ahead_index = seq.size();
+  ScanPrefetcher scans(seq, p);
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const double t = seq.timestamp(i);
     if (!retry && t < grid_t - tol) continue;
@@ -90,24 +136,12 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
     if (row == std::string::npos) {
       rec.status = ScanStatus::NoPose;
     } else {
-      PreparedScan scan;
-      if (ahead.valid() && ahead_index == i) {
-        scan = ahead.get();
-      } else {
-        if (ahead.valid()) ahead.wait();
-        ahead = {};
-        scan = prepare(i);
-      }
+      const PreparedScan scan = scans.get(i);
       // Prefetch the scan the selection takes next if this one is used.
-      double guess_t = grid_t;
-      if (p.dt_s > 0)
-        while (guess_t <= t + tol) guess_t += p.dt_s;
+      const double guess_t = nextGridTime(grid_t, t, tol, p.dt_s);
       std::size_t j = i + 1;
       while (p.dt_s > 0 && j < seq.size() && seq.timestamp(j) < guess_t - tol) ++j;
-      if (j < seq.size()) {
-        ahead = std::async(std::launch::async, prepare, j);
-        ahead_index = j;
-      }
+      scans.prefetch(j);
       rec.points_raw = scan.points_raw;
       rec.points_used = scan.points_used;
       rec.points_sampled = scan.sampled.size();
@@ -125,26 +159,13 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
     rec.wall_ms = msSince(t0);
     out.scans.push_back(rec);
     retry = rec.status != ScanStatus::Used;
-    if (!retry) {
-      if (p.dt_s <= 0)
-        grid_t = t;
-      else
-        while (grid_t <= t + tol) grid_t += p.dt_s;
-    }
+    if (!retry) grid_t = nextGridTime(grid_t, t, tol, p.dt_s);
   }
-  if (ahead.valid()) ahead.wait();
   progress.update(seq.size(), seq.size(), "poses from " + file.filename().string());
-  if (out.trajectory.empty()) {
-    const bool any_pose = std::any_of(out.scans.begin(), out.scans.end(), [](const ScanRecord& r) {
-      return r.status != ScanStatus::NoPose;
-    });
-    if (!any_pose && !seq.empty())
-      throw InputError(
-          file, "no pose matches a scan time stamp within " + fixed(kPoseMatchTolerance_s * 1000) +
-                    " ms: the file's poses span " + fixed(poses.front().t) + " .. " +
-                    fixed(poses.back().t) + " s, the scans of " + seq.root().string() + " " +
-                    fixed(seq.timestamp(0)) + " .. " + fixed(seq.timestamp(seq.size() - 1)) + " s");
-  }
+  if (out.trajectory.empty() && !seq.empty() &&
+      std::none_of(out.scans.begin(), out.scans.end(),
+                   [](const ScanRecord& r) { return r.status != ScanStatus::NoPose; }))
+    throwNoMatch(file, poses, seq);
   out.map = merged.cloud();
   out.wall_s = secondsSince(t_start);
   return out;
