@@ -6,6 +6,7 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "core/common/stopwatch.hpp"
 #include "core/registration/global_alignment.hpp"
@@ -95,6 +96,13 @@ class Tracker {
   ScanRecord relocalise(const PreparedScan& scan, ScanRole role);
   void startSegment(std::size_t i, const PreparedScan& scan);
   void tryJoin(double t);
+  // The steps of run(): the scan that defines the map frame; one registration of
+  // Algorithm 1 from scan i on (the first scan after the one it finished, or nullopt past
+  // the end); the bookkeeping of a kept scan; the result.
+  std::size_t defineFrame(std::size_t i);
+  std::optional<std::size_t> registerNext(std::size_t i);
+  void onKept(std::size_t c, const ScanRecord& rec, ScanRole role);
+  SequenceRegistration collect(std::chrono::steady_clock::time_point t_start);
 
   const ScanSequence& seq_;
   const RegistrationParams& p_;
@@ -320,75 +328,70 @@ std::size_t Tracker::recover(std::size_t i) {
   return i + 1;
 }
 
-SequenceRegistration Tracker::run() {
-  const auto t_start = std::chrono::steady_clock::now();
-  const std::size_t n = seq_.size();
-  const int k_fail = std::max(1, p_.recovery.failures_before_relocalise);
-  std::size_t i = 0;  // the first scan after the last one finished
-  while (i < n) {
-    progress_.update(i, n, "scan " + std::to_string(i));
-    if (reg().trajectory().empty()) {  // the first scan that defines the map frame
-      ScanRecord rec = reg().add(cache_.get(i), ScanRole::Map);
-      const bool kept = hasPose(rec.status);
-      finish(i, rec);
-      if (kept) advanceGrid(ts(i));
-      ++i;
-      continue;
-    }
-    if (failures_ >= k_fail) {
-      i = recover(i);
-      continue;
-    }
-    std::size_t c = failures_ > 0 ? i : chooseCandidate(i);
-    const double t_last = reg().trajectory().back().t;
-    // Past the last grid time: the last scan, so that the trajectory reaches the end of
-    // the mission (as a tracking scan).
-    if (c >= n && i < n && ts(n - 1) > t_last + period_ + tol_) c = n - 1;
-    if (c >= n) break;
-    const double t_c = ts(c);
-    const bool long_gap = t_c - t_last > period_ + tol_;
-    const bool may_shorten = p_.tracking.adaptive && long_gap && failures_ == 0;
-    const ScanRole role = isMapTime(t_c) ? ScanRole::Map : ScanRole::Track;
-    const PreparedScan& scan = cache_.get(c);
-    cache_.prefetch(guessNext(c));
-    // A doubtful map scan that cannot be retried from closer is kept for its pose only, at
-    // most kMaxDemotions times in a row (then the view has changed for good and the map
-    // must follow it).
-    const bool demote = role == ScanRole::Map && demotions_ < kMaxDemotions && !bootstrapping(t_c);
-    ScanRecord rec = reg().add(scan, role, /*keep_doubtful=*/!may_shorten, demote);
-    if (hasPose(rec.status)) {
-      finish(c, rec);
-      failures_ = 0;
-      if (role == ScanRole::Map && rec.status == ScanStatus::Used) {
-        advanceGrid(t_c);
-        demotions_ = 0;
-      } else if (role == ScanRole::Map) {
-        ++demotions_;
-      }
-      step_s_ = std::min(p_.dt_s > 0 ? p_.dt_s : period_, 2.0 * step_s_);
-      i = c + 1;
-      if (segment_) tryJoin(t_c);
-      continue;
-    }
-    if (rec.status == ScanStatus::TooFewPoints) {  // a sky-looking scan: the next one
-      finish(c, rec);
-      i = c + 1;
-      continue;
-    }
-    if (may_shorten) {
-      // Failed or doubtful over a long gap: register a scan in between first.
-      const double half = 0.5 * (t_c - t_last);
-      step_s_ = std::max(period_, half);
-      if (chooseCandidate(i) < c) {
-        ++attempts_[c];
-        continue;
-      }
-    }
-    finish(c, rec);
-    if (failures_++ == 0) lost_since_t_ = t_c;
-    i = c + 1;
+std::size_t Tracker::defineFrame(std::size_t i) {
+  ScanRecord rec = reg().add(cache_.get(i), ScanRole::Map);
+  const bool kept = hasPose(rec.status);
+  finish(i, rec);
+  if (kept) advanceGrid(ts(i));
+  return i + 1;
+}
+
+void Tracker::onKept(std::size_t c, const ScanRecord& rec, ScanRole role) {
+  const double t_c = ts(c);
+  finish(c, rec);
+  failures_ = 0;
+  if (role == ScanRole::Map && rec.status == ScanStatus::Used) {
+    advanceGrid(t_c);
+    demotions_ = 0;
+  } else if (role == ScanRole::Map) {
+    ++demotions_;
   }
-  progress_.update(n, n, "registered");
+  step_s_ = std::min(p_.dt_s > 0 ? p_.dt_s : period_, 2.0 * step_s_);
+  if (segment_) tryJoin(t_c);
+}
+
+std::optional<std::size_t> Tracker::registerNext(std::size_t i) {
+  const std::size_t n = seq_.size();
+  std::size_t c = failures_ > 0 ? i : chooseCandidate(i);
+  const double t_last = reg().trajectory().back().t;
+  // Past the last grid time: the last scan, so that the trajectory reaches the end of
+  // the mission (as a tracking scan).
+  if (c >= n && i < n && ts(n - 1) > t_last + period_ + tol_) c = n - 1;
+  if (c >= n) return std::nullopt;
+  const double t_c = ts(c);
+  const bool long_gap = t_c - t_last > period_ + tol_;
+  const bool may_shorten = p_.tracking.adaptive && long_gap && failures_ == 0;
+  const ScanRole role = isMapTime(t_c) ? ScanRole::Map : ScanRole::Track;
+  const PreparedScan& scan = cache_.get(c);
+  cache_.prefetch(guessNext(c));
+  // A doubtful map scan that cannot be retried from closer is kept for its pose only, at
+  // most kMaxDemotions times in a row (then the view has changed for good and the map
+  // must follow it).
+  const bool demote = role == ScanRole::Map && demotions_ < kMaxDemotions && !bootstrapping(t_c);
+  ScanRecord rec = reg().add(scan, role, /*keep_doubtful=*/!may_shorten, demote);
+  if (hasPose(rec.status)) {
+    onKept(c, rec, role);
+    return c + 1;
+  }
+  if (rec.status == ScanStatus::TooFewPoints) {  // a sky-looking scan: the next one
+    finish(c, rec);
+    return c + 1;
+  }
+  if (may_shorten) {
+    // Failed or doubtful over a long gap: register a scan in between first.
+    const double half = 0.5 * (t_c - t_last);
+    step_s_ = std::max(period_, half);
+    if (chooseCandidate(i) < c) {
+      ++attempts_[c];
+      return i;
+    }
+  }
+  finish(c, rec);
+  if (failures_++ == 0) lost_since_t_ = t_c;
+  return c + 1;
+}
+
+SequenceRegistration Tracker::collect(std::chrono::steady_clock::time_point t_start) {
   if (segment_) {
     for (auto& [k, rec] : records_)
       if (rec.segment == segment_id_ && hasPose(rec.status))
@@ -396,7 +399,7 @@ SequenceRegistration Tracker::run() {
     segment_.reset();
   }
   SequenceRegistration out;
-  out.scans_available = n;
+  out.scans_available = seq_.size();
   out.trajectory = main_->trajectory();
   out.used_indices = main_->usedIndices();
   for (auto& [k, rec] : records_) out.scans.push_back(rec);
@@ -404,6 +407,27 @@ SequenceRegistration Tracker::run() {
   out.recovery = recovery_;
   out.wall_s = secondsSince(t_start);
   return out;
+}
+
+SequenceRegistration Tracker::run() {
+  const auto t_start = std::chrono::steady_clock::now();
+  const std::size_t n = seq_.size();
+  const int k_fail = std::max(1, p_.recovery.failures_before_relocalise);
+  std::size_t i = 0;  // the first scan after the last one finished
+  while (i < n) {
+    progress_.update(i, n, "scan " + std::to_string(i));
+    if (reg().trajectory().empty()) {
+      i = defineFrame(i);
+    } else if (failures_ >= k_fail) {
+      i = recover(i);
+    } else if (const std::optional<std::size_t> next = registerNext(i)) {
+      i = *next;
+    } else {
+      break;
+    }
+  }
+  progress_.update(n, n, "registered");
+  return collect(t_start);
 }
 
 }  // namespace
