@@ -20,20 +20,11 @@ using nlohmann::json;
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 // clang-format off
-std::vector<ParamSpec> makeTable() {
+// Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2)
+void addRegistrationRows(std::vector<ParamSpec>& t) {
   using T = ParamType;
-  // A parameter that a core struct holds has its default written once, in that struct; its
-  // row reads it from there (R.fine.icp.max_iterations), so the table, the CLI, the GUI, the
-  // docs and a struct built without the table agree. tests/pipeline/test_stage_defaults.cpp
-  // checks that each stage's xxxParamsFrom(ParameterSet()) gives back the struct's defaults.
   const RegistrationParams R;
-  const RefinementParams RF;
-  const OccupancyParams O;
-  const MeshParams M;
-  const SurfaceVoxelParams SV;
   const char* reg = kStageRegistration;
-  std::vector<ParamSpec> t;
-  // --- Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2) ---
   t.push_back({.key = "trajectory_file", .type = T::String, .default_value = "", .stage = reg,
                .group = "Registration",
                .help = "TUM file of the scans' poses in the map frame (t tx ty tz qx qy qz qw): "
@@ -244,7 +235,13 @@ std::vector<ParamSpec> makeTable() {
                .default_value = R.map.radius_m, .min = 1.0, .max = 10000.0, .step = 5.0,
                .stage = reg, .group = "Merged map",
                .help = "map voxels farther than this from the vehicle are dropped"});
-  // --- Tracking and recovery ---
+}
+
+// Tracking and recovery
+void addTrackingRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "adaptive_tracking", .type = T::Bool, .default_value = R.tracking.adaptive,
                .stage = reg, .group = "Tracking",
                .help = "register scans between the dt grid's scans when the motion outruns one "
@@ -270,7 +267,12 @@ std::vector<ParamSpec> makeTable() {
                .stage = kStageNone, .group = "Tracking",
                .help = "below this share of the mission's time tracked, reconstruct warns and "
                        "exits 4"});
-  // --- Offline refinement (pose graph) ---
+}
+
+// Offline refinement (pose graph)
+void addRefinementRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RefinementParams RF;
   const char* refine = kStageRefinement;
   t.push_back({.key = "refine_trajectory", .type = T::Bool, .default_value = true, .stage = refine,
                .group = "Refinement",
@@ -297,11 +299,20 @@ std::vector<ParamSpec> makeTable() {
   t.push_back({.key = "refine_loop_neighbours", .type = T::Int, .default_value = RF.loop_neighbours,
                .min = 0, .max = 50, .step = 1, .stage = refine, .group = "Refinement",
                .help = "loop closures tried per map scan (the closest candidates)"});
-  // --- Dense cloud (Algorithm 2, line 6-7) ---
+}
+
+// Dense cloud (Algorithm 2, line 6-7)
+void addDenseRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
   t.push_back({.key = "dense_max_range_m", .type = T::Double, .unit = "m", .default_value = 100.0,
                .min = 1.0, .max = 1000.0, .step = 1.0, .stage = kStageDense, .group = "Dense cloud",
                .help = "raw returns farther than this are left out of dense.ply"});
-  // --- Occupancy (Algorithm 2 line 10, OctoMap) ---
+}
+
+// Occupancy (Algorithm 2 line 10, OctoMap)
+void addOccupancyRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const OccupancyParams O;
   const char* occ = kStageOccupancy;
   t.push_back({.key = "voxel_m", .type = T::Double, .unit = "m", .default_value = O.voxel_size_m,
                .min = 0.01, .max = 2.0, .step = 0.01, .stage = occ, .group = "Occupancy",
@@ -340,7 +351,13 @@ std::vector<ParamSpec> makeTable() {
   t.push_back({.key = "occupancy_threshold", .type = T::Double, .default_value = 0.5, .min = 0.0,
                .max = 1.0, .step = 0.01, .stage = kStageOccupancyExport, .group = "Occupancy",
                .help = "occupied-probability threshold (high: clean, low: dense; Figs. 13-14)"});
-  // --- Mesh ---
+}
+
+// Mesh
+void addMeshRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const MeshParams M;
+  const SurfaceVoxelParams SV;
   const char* mesh = kStageMesh;
   t.push_back({.key = "mesher", .type = T::Choice, .default_value = mesherName(M.mesher),
                .choices = {"bpa", "poisson", "none"}, .stage = mesh, .group = "Mesh",
@@ -380,7 +397,11 @@ std::vector<ParamSpec> makeTable() {
                .default_value = M.poisson.density_trim_quantile, .min = 0.0, .max = 0.5,
                .step = 0.01, .stage = mesh, .group = "Mesh",
                .help = "drop Poisson vertices in the lowest density quantile"});
-  // --- Sonar (Sec. 4.3, Algorithm 3) ---
+}
+
+// Sonar (Sec. 4.3, Algorithm 3)
+void addSonarRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
   const char* sonar = kStageSonar;
   t.push_back({.key = "sonar_to_lidar_translation_m", .type = T::Vec3, .unit = "m",
                .default_value = json::array({0.0, 0.0, 0.0}), .min = -100.0, .max = 100.0,
@@ -393,10 +414,30 @@ std::vector<ParamSpec> makeTable() {
   t.push_back({.key = "sonar_clusters", .type = T::Int, .default_value = 6, .min = 1, .max = 64,
                .step = 1, .stage = sonar, .group = "Sonar",
                .help = "background-filter clusters (Sec. 4.3: 6)"});
-  // --- Execution ---
+}
+
+// Execution
+void addExecutionRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
   t.push_back({.key = "threads", .type = T::Int, .default_value = 0, .min = 0, .max = 256,
                .step = 1, .stage = kStageNone, .group = "Execution",
                .help = "worker threads (0 = all cores); does not change results"});
+}
+
+std::vector<ParamSpec> makeTable() {
+  // A parameter that a core struct holds has its default written once, in that struct; its
+  // row reads it from there (R.fine.icp.max_iterations), so the table, the CLI, the GUI, the
+  // docs and a struct built without the table agree. tests/pipeline/test_stage_defaults.cpp
+  // checks that each stage's xxxParamsFrom(ParameterSet()) gives back the struct's defaults.
+  std::vector<ParamSpec> t;
+  addRegistrationRows(t);
+  addTrackingRows(t);
+  addRefinementRows(t);
+  addDenseRows(t);
+  addOccupancyRows(t);
+  addMeshRows(t);
+  addSonarRows(t);
+  addExecutionRows(t);
   return t;
 }
 // clang-format on
