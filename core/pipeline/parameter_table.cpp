@@ -20,8 +20,8 @@ using nlohmann::json;
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 // clang-format off
-// Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2)
-void addRegistrationRows(std::vector<ParamSpec>& t) {
+// Registration: the input and the map sampling (Algorithm 1 lines 1-3).
+void addRegistrationSequenceRows(std::vector<ParamSpec>& t) {
   using T = ParamType;
   const RegistrationParams R;
   const char* reg = kStageRegistration;
@@ -40,6 +40,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .max = 60.0, .step = 0.1, .stage = reg, .group = "Registration",
                .help = "temporal resolution: use one scan every dt seconds (0 = every scan)",
                .aliases = {"--dt"}});
+}
+
+// Registration: the ICP of the fine stage.
+void addRegistrationIcpRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "icp_max_iterations", .type = T::Int,
                .default_value = R.fine.icp.max_iterations, .min = 1, .max = 500, .step = 1,
                .stage = reg, .group = "Registration",
@@ -69,6 +76,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .default_value = R.fine.icp.convergence_rotation_deg, .min = 1e-6, .max = 1.0,
                .step = 1e-3, .stage = reg, .group = "Registration",
                .help = "... and rotates less than this"});
+}
+
+// Registration: the motion bound (Sec. 4.2).
+void addRegistrationMotionBoundRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "max_speed_mps", .type = T::Double, .unit = "m/s",
                .default_value = R.prediction.max_speed_mps, .min = 0.05, .max = 50.0, .step = 0.1,
                .stage = reg, .group = "Registration",
@@ -80,6 +94,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .help = "max change of that speed per second: with constant_velocity the "
                        "prediction error, hence the bound, is at most max_accel_mps2 * gap^2 "
                        "(whichever is smaller)"});
+}
+
+// Registration: the coarse stage.
+void addRegistrationCoarseRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "coarse_cell_m", .type = T::Double, .unit = "m",
                .default_value = R.coarse.cell_m, .min = 0.0, .max = 10.0, .step = 0.1, .stage = reg,
                .group = "Registration",
@@ -111,6 +132,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .help = "coarse stage: Gaussian prior of this sigma on the position the "
                        "constant-velocity model predicts; it decides the directions the "
                        "structure leaves free or periodic (pillar rows), 0 = off"});
+}
+
+// Registration: the attitude search.
+void addRegistrationAttitudeRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "attitude_search_deg", .type = T::Double, .unit = "deg",
                .default_value = R.attitude.roll_pitch_deg, .min = 0.0, .max = 45.0, .step = 1.0,
                .stage = reg, .group = "Registration",
@@ -130,6 +158,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .default_value = R.attitude.radius_m, .min = 0.05, .max = 20.0, .step = 0.1,
                .stage = reg, .group = "Registration",
                .help = "distances in the search's score are truncated at this"});
+}
+
+// Registration: the prediction, the bootstrap and the fine stage.
+void addRegistrationPredictionAndFineRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "icp_point_fallback", .type = T::Bool,
                .default_value = R.fine.icp.point_fallback, .stage = reg, .group = "Registration",
                .help = "point-to-plane: matches on targets with no reliable plane (pillars, "
@@ -175,6 +210,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .group = "Registration",
                .help = "initial guess = last pose + last motion (else the last pose, as "
                        "Algorithm 1)"});
+}
+
+// Registration: the scan filter.
+void addRegistrationScanFilterRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "min_range_m", .type = T::Double, .unit = "m",
                .default_value = R.scan.min_range_m, .min = 0.0, .max = 100.0, .step = 0.1,
                .stage = reg, .group = "Registration",
@@ -187,6 +229,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .default_value = R.scan.min_points_per_scan, .min = 0, .max = 10000000, .step = 100,
                .stage = reg, .group = "Rejection",
                .help = "scans with fewer returns are rejected as sky-looking (Sec. 6)"});
+}
+
+// Registration: the rejection policy.
+void addRegistrationRejectionRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "max_residual_ratio", .type = T::Double,
                .default_value = R.rejection.max_residual_ratio, .min = 0.0, .max = 100.0,
                .step = 0.1, .stage = reg, .group = "Rejection",
@@ -220,6 +269,13 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .default_value = R.rejection.max_rotation_deg, .min = 0.1, .max = 180.0, .step = 1.0,
                .stage = reg, .group = "Rejection",
                .help = "registrations rotating this far from the prediction are rejected"});
+}
+
+// Registration: the merged map.
+void addRegistrationMapRows(std::vector<ParamSpec>& t) {
+  using T = ParamType;
+  const RegistrationParams R;
+  const char* reg = kStageRegistration;
   t.push_back({.key = "map_voxel_m", .type = T::Double, .unit = "m", .default_value = R.map.voxel_m,
                .min = 0.02, .max = 10.0, .step = 0.05, .stage = reg, .group = "Merged map",
                .help = "voxel size of the merged map used as registration target; also the "
@@ -235,6 +291,19 @@ void addRegistrationRows(std::vector<ParamSpec>& t) {
                .default_value = R.map.radius_m, .min = 1.0, .max = 10000.0, .step = 5.0,
                .stage = reg, .group = "Merged map",
                .help = "map voxels farther than this from the vehicle are dropped"});
+}
+
+// Registration (seed paper Sec. 4.1-4.2, Algorithms 1 and 2), in the order the GUI lists them.
+void addRegistrationRows(std::vector<ParamSpec>& t) {
+  addRegistrationSequenceRows(t);
+  addRegistrationIcpRows(t);
+  addRegistrationMotionBoundRows(t);
+  addRegistrationCoarseRows(t);
+  addRegistrationAttitudeRows(t);
+  addRegistrationPredictionAndFineRows(t);
+  addRegistrationScanFilterRows(t);
+  addRegistrationRejectionRows(t);
+  addRegistrationMapRows(t);
 }
 
 // Tracking and recovery
