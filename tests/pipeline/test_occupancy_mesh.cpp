@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "core/common/error.hpp"
@@ -171,6 +172,47 @@ void setQuickParameters(ParameterSet& p) {
   p.set("poisson_depth", 8);
 }
 
+// OctoMap's own update of a result folder's dense.ply, scan by scan (insertPointCloud
+// from the origin of its trajectory row, rays cut at 12 m), with the table's prob_hit,
+// prob_miss and clamping (prob_miss is not OctoMap's default): the reference the fused
+// tree is compared with. hits: the voxels that hold a dense point.
+struct OctoMapReference {
+  octomap::OcTree tree{0.1};
+  octomap::KeySet hits;
+  std::size_t points = 0;
+  bool rows_in_trajectory = true;  // every dense point's scan row has a trajectory pose
+};
+
+std::unique_ptr<OctoMapReference> fuseWithOctoMap(const fs::path& out_dir) {
+  auto ref = std::make_unique<OctoMapReference>();
+  const auto dense = readPlyVertices(out_dir / "dense.ply");
+  const Trajectory traj = readTum(out_dir / "trajectory.tum");
+  const std::vector<double>&x = dense.at("x"), &y = dense.at("y"), &z = dense.at("z");
+  const std::vector<double>& scan = dense.at("scan");
+  const ParameterSet defaults;
+  ref->tree.setProbHit(defaults.getDouble("prob_hit"));
+  ref->tree.setProbMiss(defaults.getDouble("prob_miss"));
+  ref->tree.setClampingThresMin(defaults.getDouble("clamp_min"));
+  ref->tree.setClampingThresMax(defaults.getDouble("clamp_max"));
+  ref->points = x.size();
+  for (std::size_t i = 0; i < x.size();) {
+    const std::size_t row = std::size_t(scan[i]);
+    if (row >= traj.size()) {
+      ref->rows_in_trajectory = false;
+      return ref;
+    }
+    octomap::Pointcloud cloud;
+    for (; i < x.size() && std::size_t(scan[i]) == row; ++i) {
+      cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
+      ref->hits.insert(ref->tree.coordToKey(float(x[i]), float(y[i]), float(z[i])));
+    }
+    const Eigen::Vector3f org = traj[row].pose.translation().cast<float>();
+    ref->tree.insertPointCloud(cloud, octomap::point3d(org.x(), org.y(), org.z()), 12.0, false,
+                               false);
+  }
+  return ref;
+}
+
 }  // namespace
 
 class TestOccupancyMesh : public QObject {
@@ -198,27 +240,10 @@ class TestOccupancyMesh : public QObject {
     // dense point (air is freed as before), and keeps at least as many of them occupied.
     const ReconstructOptions o = options("occupancy_mesh_grazing");
     const ReconstructResult r = reconstruct(o, Progress::null());
-    const auto dense = readPlyVertices(o.out_dir / "dense.ply");
-    const Trajectory traj = readTum(o.out_dir / "trajectory.tum");
-    const std::vector<double>&x = dense.at("x"), &y = dense.at("y"), &z = dense.at("z");
-    const std::vector<double>& scan = dense.at("scan");
-    octomap::OcTree ref(0.1);
-    const ParameterSet defaults;
-    ref.setProbHit(defaults.getDouble("prob_hit"));
-    ref.setProbMiss(defaults.getDouble("prob_miss"));
-    ref.setClampingThresMin(defaults.getDouble("clamp_min"));
-    ref.setClampingThresMax(defaults.getDouble("clamp_max"));
-    octomap::KeySet hits;
-    for (std::size_t i = 0; i < x.size();) {
-      const std::size_t row = std::size_t(scan[i]);
-      octomap::Pointcloud cloud;
-      for (; i < x.size() && std::size_t(scan[i]) == row; ++i) {
-        cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
-        hits.insert(ref.coordToKey(float(x[i]), float(y[i]), float(z[i])));
-      }
-      const Eigen::Vector3f org = traj[row].pose.translation().cast<float>();
-      ref.insertPointCloud(cloud, octomap::point3d(org.x(), org.y(), org.z()), 12.0, false, false);
-    }
+    const auto reference = fuseWithOctoMap(o.out_dir);
+    QVERIFY(reference->rows_in_trajectory);
+    const octomap::OcTree& ref = reference->tree;
+    const octomap::KeySet& hits = reference->hits;
     const auto fused = loadOccupancyTree(stageOf(r, kStageOccupancy).dir);
     QVERIFY(r.report["stages"]["occupancy"]["guarded_voxels"].get<std::size_t>() > 0);
     std::size_t air = 0, hit_occ_ref = 0, hit_occ = 0;
@@ -254,31 +279,10 @@ class TestOccupancyMesh : public QObject {
 
     // 1. Fusion = OctoMap's insertPointCloud on dense.ply, scan by scan, each from the
     //    origin of its trajectory row. OcTree::operator== compares every node.
-    const auto dense = readPlyVertices(out / "dense.ply");
-    const Trajectory traj = readTum(out / "trajectory.tum");
-    const std::vector<double>& x = dense.at("x");
-    const std::vector<double>& y = dense.at("y");
-    const std::vector<double>& z = dense.at("z");
-    const std::vector<double>& scan = dense.at("scan");
-    QVERIFY(x.size() > 10000);
-    octomap::OcTree ref(
-        0.1);  // the table's prob_hit/miss/clamping (prob_miss is not OctoMap's default)
-    {
-      const ParameterSet defaults;
-      ref.setProbHit(defaults.getDouble("prob_hit"));
-      ref.setProbMiss(defaults.getDouble("prob_miss"));
-      ref.setClampingThresMin(defaults.getDouble("clamp_min"));
-      ref.setClampingThresMax(defaults.getDouble("clamp_max"));
-    }
-    for (std::size_t i = 0; i < x.size();) {
-      const std::size_t row = std::size_t(scan[i]);
-      QVERIFY(row < traj.size());
-      octomap::Pointcloud cloud;
-      for (; i < x.size() && std::size_t(scan[i]) == row; ++i)
-        cloud.push_back(float(x[i]), float(y[i]), float(z[i]));
-      const Eigen::Vector3f org = traj[row].pose.translation().cast<float>();
-      ref.insertPointCloud(cloud, octomap::point3d(org.x(), org.y(), org.z()), 12.0, false, false);
-    }
+    const auto reference = fuseWithOctoMap(out);
+    QVERIFY(reference->points > 10000);
+    QVERIFY(reference->rows_in_trajectory);
+    const octomap::OcTree& ref = reference->tree;
     const auto fused = loadOccupancyTree(stageOf(r, kStageOccupancy).dir);
     const test::TreeDiff diff = test::diffTrees(*fused, ref);
     QVERIFY2(*fused == ref, diff.first_problem.c_str());
