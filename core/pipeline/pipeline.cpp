@@ -140,28 +140,42 @@ void writeJsonAtomically(const fs::path& file, const json& j) {
   f.commit();
 }
 
-// Fills rec.summary from the stage's cache folder when it holds a finished run
-// (stage.json with a summary); otherwise runs the stage in a temporary folder, writes its
-// stage.json and renames the folder into place, so a cancelled or failed run leaves no
-// entry that looks finished.
+// What a stage reads besides its own folder: the run's parameters, the scans, the mode,
+// and the records of the stages before it.
+struct StageInputs {
+  const ParameterSet& params;
+  const ScanSequence& seq;
+  ReconstructMode mode;
+  const std::map<std::string, StageRecord>& done;
+  Progress& progress;
+};
+
+// The summary of a finished run in the stage's cache folder (stage.json with a summary),
+// or null.
+json cachedSummary(const StageRecord& rec) {
+  if (!fs::exists(rec.dir / "stage.json")) return json();
+  const json cached = readJson(rec.dir / "stage.json");
+  return cached.is_object() && cached.contains("summary") ? cached["summary"] : json();
+}
+
+// Fills rec.summary from the stage's cache folder when it holds a finished run;
+// otherwise runs the stage in a temporary folder, writes its stage.json and renames the
+// folder into place, so a cancelled or failed run leaves no entry that looks finished.
 void runOrReuse(Stage& stage, const std::string& key, StageRecord& rec, bool use_cache,
-                const ParameterSet& params, const ScanSequence& seq, ReconstructMode mode,
-                const std::map<std::string, StageRecord>& done, Progress& progress,
-                std::chrono::steady_clock::time_point t0) {
-  const fs::path cache = rec.dir.parent_path();
-  const json cached =
-      use_cache && fs::exists(rec.dir / "stage.json") ? readJson(rec.dir / "stage.json") : json();
-  if (cached.is_object() && cached.contains("summary")) {
+                const StageInputs& in) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (const json summary = use_cache ? cachedSummary(rec) : json(); !summary.is_null()) {
     rec.cached = true;
-    rec.summary = cached["summary"];
+    rec.summary = summary;
     std::error_code ec;
     fs::last_write_time(rec.dir, fs::file_time_type::clock::now(), ec);  // most recently used
-    progress.message("cached (" + rec.hash + ")");
+    in.progress.message("cached (" + rec.hash + ")");
     return;
   }
+  const fs::path cache = rec.dir.parent_path();
   TempDir tmp{cache / (rec.name + "-" + rec.hash + ".tmp-" + randomSuffix())};
   fs::create_directories(tmp.path);
-  StageContext ctx{params, seq, mode, tmp.path, done, progress};
+  StageContext ctx{in.params, in.seq, in.mode, tmp.path, in.done, in.progress};
   rec.summary = stage.run(ctx);
   writeJsonAtomically(tmp.path / "stage.json", {{"stage", rec.name},
                                                 {"hash", rec.hash},
@@ -311,7 +325,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
     progress.setStage(rec.name);
     const bool reset = resetPeakRss();
     const auto t0 = std::chrono::steady_clock::now();
-    runOrReuse(*stage, key, rec, o.use_cache, params, seq, o.mode, done, progress, t0);
+    runOrReuse(*stage, key, rec, o.use_cache, {params, seq, o.mode, done, progress});
     for (const auto& file : stage->outputs()) {
       if (!fs::exists(rec.dir / file)) continue;
       publish(rec.dir / file, o.out_dir / file);
