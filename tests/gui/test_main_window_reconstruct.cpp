@@ -50,23 +50,6 @@ bool waitForEnd(QSignalSpy& ended, int timeout_ms) {
   return wl::test::gui::waitForSignal(ended, timeout_ms) && ended.last().first().toBool();
 }
 
-ReconstructPanel* reconstructPanel(const MainWindow& w) {
-  return child<ReconstructPanel>(w, "reconstructPanel");
-}
-ReconstructionLayers* reconstructionLayers(const MainWindow& w) {
-  return child<ReconstructionLayers>(w, "reconstructionLayers");
-}
-wl::widgets::ParameterPanel* parameterPanel(const MainWindow& w) {
-  return child<wl::widgets::ParameterPanel>(w, "parameterPanel");
-}
-QPushButton* reconstructButton(const MainWindow& w) {
-  return child<QPushButton>(w, "reconstructButton");
-}
-QPushButton* cancelButton(const MainWindow& w) { return child<QPushButton>(w, "cancelButton"); }
-wl::widgets::LayerList* layerList(const MainWindow& w) {
-  return child<wl::widgets::LayerList>(w, "layerList");
-}
-
 void setDouble(wl::widgets::ParameterPanel* panel, const char* key, double v) {
   auto* box = qobject_cast<QDoubleSpinBox*>(panel->editor(key));
   QVERIFY2(box, key);
@@ -91,8 +74,8 @@ class TestMainWindowReconstruct : public QObject {
     MainWindow w;
     QVERIFY(showExposed(w));
     QVERIFY(w.openInput(mission_));
-    auto* panel = reconstructPanel(w);
-    auto* params = parameterPanel(w);
+    auto* panel = child<ReconstructPanel>(w, "reconstructPanel");
+    auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
     panel->setOutputDir(out_);
     setDouble(params, "dt_s", 0.1);  // every scan of the 3 s mission
     auto* depth = qobject_cast<QSpinBox*>(params->editor("poisson_depth"));
@@ -102,17 +85,17 @@ class TestMainWindowReconstruct : public QObject {
     const QImage before = grab(w);
 
     QSignalSpy ended(&w, &MainWindow::reconstructionEnded);
-    QVERIFY(reconstructButton(w)->isEnabled());
-    QVERIFY(!cancelButton(w)->isEnabled());
-    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
+    QVERIFY(child<QPushButton>(w, "reconstructButton")->isEnabled());
+    QVERIFY(!child<QPushButton>(w, "cancelButton")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(w, "reconstructButton"), Qt::LeftButton);
     QVERIFY(w.isReconstructing());
-    QVERIFY(cancelButton(w)->isEnabled());
-    QVERIFY(!reconstructButton(w)->isEnabled());
+    QVERIFY(child<QPushButton>(w, "cancelButton")->isEnabled());
+    QVERIFY(!child<QPushButton>(w, "reconstructButton")->isEnabled());
     QVERIFY2(waitForEnd(ended, 90000), qPrintable(w.lastReconstructError()));
     QCOMPARE(child<QProgressBar>(w, "reconstructProgress")->value(),
              child<QProgressBar>(w, "reconstructProgress")->maximum());
 
-    const auto* layers = reconstructionLayers(w);
+    const auto* layers = child<ReconstructionLayers>(w, "reconstructionLayers");
     const auto& r = layers->result();
     QVERIFY(r);
     qInfo() << wl::gui::summaryText(*r);
@@ -130,7 +113,7 @@ class TestMainWindowReconstruct : public QObject {
       QCOMPARE(layers->occupancyLayer()->voxelCount(), r->occupancy_probability.size());
     if (std::filesystem::exists(out_ / "mesh.ply")) QVERIFY(layers->meshLayer()->faceCount() > 100);
     // The list shows each filled layer enabled and checked (the map starts hidden).
-    auto* list = layerList(w);
+    auto* list = child<wl::widgets::LayerList>(w, "layerList");
     for (auto* l : layers->layers()) {
       QListWidgetItem* item = list->item(l);
       QVERIFY(item);
@@ -149,21 +132,21 @@ class TestMainWindowReconstruct : public QObject {
     MainWindow w;
     QVERIFY(showExposed(w));
     QVERIFY(w.openInput(mission_));
-    auto* panel = reconstructPanel(w);
-    auto* params = parameterPanel(w);
+    auto* panel = child<ReconstructPanel>(w, "reconstructPanel");
+    auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
     panel->setOutputDir(wl::test::scratchDir("gui_mw_cancel"));  // nothing cached
     setDouble(params, "dt_s", 0.0);  // every scan, fine voxels: a long run
     setDouble(params, "voxel_m", 0.03);
     QSignalSpy ended(&w, &MainWindow::reconstructionEnded);
     QSignalSpy progress(child<wl::gui::ReconstructJob>(w, "reconstructJob"),
                         &wl::gui::ReconstructJob::progressChanged);
-    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(w, "reconstructButton"), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty(), 30000);
     QTest::qWait(300);
     QVERIFY(w.isReconstructing());
     QElapsedTimer t;
     t.start();
-    QTest::mouseClick(cancelButton(w), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(w, "cancelButton"), Qt::LeftButton);
     QVERIFY(!waitForEnd(ended, 5000));
     const qint64 ms = t.elapsed();
     qInfo() << "cancel took" << ms << "ms";
@@ -171,8 +154,8 @@ class TestMainWindowReconstruct : public QObject {
     QCOMPARE(w.lastReconstructError(), MainWindow::tr("cancelled"));  // ... by the cancel
     QVERIFY2(ms < 1000, qPrintable(QString("cancel took %1 ms").arg(ms)));
     QVERIFY(!w.isReconstructing());
-    QVERIFY(reconstructButton(w)->isEnabled());
-    QVERIFY(!cancelButton(w)->isEnabled());
+    QVERIFY(child<QPushButton>(w, "reconstructButton")->isEnabled());
+    QVERIFY(!child<QPushButton>(w, "cancelButton")->isEnabled());
 
     // Usable: the view still answers and a cheap run (cached in out_) completes.
     child<wl::widgets::Viewport>(w, "viewport")->resetCamera();
@@ -181,11 +164,12 @@ class TestMainWindowReconstruct : public QObject {
     setDouble(params, "voxel_m", 0.08);
     qobject_cast<QSpinBox*>(params->editor("poisson_depth"))->setValue(7);
     ended.clear();
-    QTest::mouseClick(reconstructButton(w), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(w, "reconstructButton"), Qt::LeftButton);
     QVERIFY2(waitForEnd(ended, 90000), qPrintable(w.lastReconstructError()));
-    QVERIFY(reconstructionLayers(w)->result());
-    QVERIFY(
-        reconstructionLayers(w)->result()->cached("registration"));  // same folder, same parameters
+    QVERIFY(child<ReconstructionLayers>(w, "reconstructionLayers")->result());
+    QVERIFY(child<ReconstructionLayers>(w, "reconstructionLayers")
+                ->result()
+                ->cached("registration"));  // same folder, same parameters
   }
 
   void thresholdSliderChangesTheVisibleVoxelCount() {
@@ -198,7 +182,7 @@ class TestMainWindowReconstruct : public QObject {
     QVERIFY(showExposed(w));
     QString error;
     QVERIFY2(w.openResult(dir, &error), qPrintable(error));
-    auto* occ = reconstructionLayers(w)->occupancyLayer();
+    auto* occ = child<ReconstructionLayers>(w, "reconstructionLayers")->occupancyLayer();
     QCOMPARE(occ->voxelCount(), std::size_t{2000});
     QSlider* slider = child<QSlider>(w, "occupancyThreshold");
     QVERIFY(slider->isEnabled());
@@ -236,8 +220,8 @@ class TestMainWindowReconstruct : public QObject {
     QVERIFY(showExposed(w));
     QString error;
     QVERIFY2(w.openResult(out_, &error), qPrintable(error));  // the first test's result
-    auto* list = layerList(w);
-    const auto* layers = reconstructionLayers(w);
+    auto* list = child<wl::widgets::LayerList>(w, "layerList");
+    const auto* layers = child<ReconstructionLayers>(w, "reconstructionLayers");
     // Show every filled layer, one at a time against the empty view.
     for (auto* l : layers->layers()) list->item(l)->setCheckState(Qt::Unchecked);
     list->item(child<wl::widgets::CloudLayer>(w, "scanLayer"))->setCheckState(Qt::Unchecked);
