@@ -10,6 +10,13 @@
 
 namespace wl::sim {
 
+// A pose at (x, y, z) with the structure frame's axes: where scene builders place parts.
+inline Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
 class MeshBuilder {
  public:
   // Axis-aligned (in `pose`) box of full edge lengths size_m centred on pose's origin.

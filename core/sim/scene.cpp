@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/sim/mesh_builder.hpp"
 
 namespace wl::sim {
 
@@ -47,6 +48,15 @@ CharacteristicLengths characteristicLengths(const TriangleMesh& mesh) {
   c.W_def = "extent along the structure y axis of the above-water part";
   c.D_def = "height of the above-water part's highest point over the waterline split level";
   return c;
+}
+
+Scene sceneFromMesh(const std::string& name, const MeshBuilder& b, double waterline_split_m) {
+  Scene s;
+  s.name = name;
+  s.mesh = b.mesh();
+  s.reflectivity = b.reflectivity();
+  s.waterline_split_m = waterline_split_m;
+  return s;
 }
 
 Scene makeScene(const std::string& name, Rng& rng, double mean_water_level_m) {

@@ -50,6 +50,11 @@ struct Scene {
   nlohmann::json parameters;     // dimensions, for truth.json
 };
 
+class MeshBuilder;
+// A scene named `name` holding the builder's mesh (split at waterline_split_m) and face
+// reflectivities; the scene builders fill in the rest.
+Scene sceneFromMesh(const std::string& name, const MeshBuilder& b, double waterline_split_m);
+
 // Builds "jetty", "platform" or "boat" (throws UsageError otherwise). The mean water
 // level over the mission (structure frame) is where faces are split into above/below.
 Scene makeScene(const std::string& name, Rng& rng, double mean_water_level_m);

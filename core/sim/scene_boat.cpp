@@ -10,11 +10,6 @@
 namespace wl::sim {
 
 namespace {
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
-}
 
 // One closed hull cross section at station x: port side down from the sheer, a
 // rounded bottom (superellipse) to starboard, up the starboard side and across the deck.
@@ -66,11 +61,7 @@ Scene makeBoatScene(Rng& rng) {
                 true, kSteel);
   b.splitAtWaterline(0.0);
 
-  Scene s;
-  s.name = "boat";
-  s.mesh = b.mesh();
-  s.reflectivity = b.reflectivity();
-  s.waterline_split_m = 0.0;
+  Scene s = sceneFromMesh("boat", b, 0.0);
   StructureMotion& m = s.motion;
   m.floating = true;
   m.heading_deg = rng.uniform(0, 360);

@@ -9,14 +9,6 @@
 
 namespace wl::sim {
 
-namespace {
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
-}
-}  // namespace
-
 Scene makeJettyScene(Rng& rng, double wl_m) {
   // Dimensions (structure frame: x along the jetty, shore end at x = -20, z up,
   // z = 0 the mean tide level).
@@ -73,11 +65,7 @@ Scene makeJettyScene(Rng& rng, double wl_m) {
   }
   b.splitAtWaterline(wl_m);
 
-  Scene s;
-  s.name = "jetty";
-  s.mesh = b.mesh();
-  s.reflectivity = b.reflectivity();
-  s.waterline_split_m = wl_m;
+  Scene s = sceneFromMesh("jetty", b, wl_m);
   s.motion.floating = false;  // structure frame = world frame
   s.seabed = makeSeabed(-70, 80, -50, 50, depth_shore - (depth_sea - depth_shore) * 50 / length,
                         depth_sea + (depth_sea - depth_shore) * 60 / length, 2.0, rng);

@@ -9,14 +9,6 @@
 
 namespace wl::sim {
 
-namespace {
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
-}
-}  // namespace
-
 Scene makePlatformScene(Rng& rng) {
   const double length = 12, width = 7, deck_top = 0.7, pontoon_r = 0.55;
   const float kWood = 0.45f, kPlastic = 0.6f, kBuoy = 0.85f, kSteel = 0.7f, kPaint = 0.65f;
@@ -39,11 +31,7 @@ Scene makePlatformScene(Rng& rng) {
   b.addBox(at(0, -width / 2 + 0.05, deck_top + 1.0), {length - 0.6, 0.06, 0.06}, kSteel);
   b.splitAtWaterline(0.0);
 
-  Scene s;
-  s.name = "platform";
-  s.mesh = b.mesh();
-  s.reflectivity = b.reflectivity();
-  s.waterline_split_m = 0.0;
+  Scene s = sceneFromMesh("platform", b, 0.0);
   StructureMotion& m = s.motion;
   m.floating = true;
   m.heading_deg = rng.uniform(0, 360);
