@@ -18,6 +18,7 @@
 #include "core/pipeline/parameter_set.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/sim/simulator.hpp"
+#include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -66,14 +67,7 @@ class TestAlongTrack : public QObject {
     // end and part of the way back, where the false minima were found (bench_sim_
     // registration --oracle-profile). Full azimuth resolution: the minima depend on the
     // scan's sampling of the beams.
-    sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 70;
-    o.seed = 1;
-    o.sonar = false;
-    o.out = test::scratchDir("along_track_mission");
-    sim::simulateMission(o, Progress::null());
-    g_mission = o.out;
+    g_mission = test::simulatedMission("jetty", 70, 1, "along_track_mission");
   }
 
   void withoutHypothesesStretchesLockOffAlongTrack() {

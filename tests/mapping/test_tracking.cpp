@@ -22,6 +22,7 @@
 #include "core/registration/voxel_grid.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/cli_runner.hpp"
+#include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -64,19 +65,8 @@ class TestTracking : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 40;
-    o.seed = 3;
-    o.sonar = false;
-    o.out = test::scratchDir("tracking_jetty");
-    sim::simulateMission(o, Progress::null());
-    g_jetty = o.out;
-    o.scene = "platform";
-    o.duration_s = 20;
-    o.out = test::scratchDir("tracking_platform");
-    sim::simulateMission(o, Progress::null());
-    g_platform = o.out;
+    g_jetty = test::simulatedMission("jetty", 40, 3, "tracking_jetty");
+    g_platform = test::simulatedMission("platform", 20, 3, "tracking_platform");
   }
 
   void globalAlignmentFindsAScanWithoutAGuess() {

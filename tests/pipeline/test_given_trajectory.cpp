@@ -18,6 +18,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/cli_runner.hpp"
+#include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -72,15 +73,7 @@ class TestGivenTrajectory : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 20;
-    o.seed = 3;
-    o.sonar = false;
-    o.azimuth_steps = 1000;
-    o.out = test::scratchDir("given_traj_mission");
-    sim::simulateMission(o, Progress::null());
-    g_mission = o.out;
+    g_mission = test::simulatedMission("jetty", 20, 3, "given_traj_mission", 1000);
   }
 
   void truthTrajectoryGivesZeroAteAndAGoodMesh() {
