@@ -39,4 +39,10 @@ void GrazingGuard::finish() {
   hit_codes_.shrink_to_fit();
 }
 
+nlohmann::json GrazingGuard::summary() const {
+  return {{"plane_cells_fine", field_.fineCells()},
+          {"plane_cells_coarse", field_.coarseCells()},
+          {"guarded_voxels", guardedVoxels()}};
+}
+
 }  // namespace wl::occupancy_detail

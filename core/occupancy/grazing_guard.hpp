@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -28,6 +29,8 @@ class GrazingGuard {
   void finish();
 
   std::size_t guardedVoxels() const { return planes_.size(); }
+  // plane_cells_fine, plane_cells_coarse and guarded_voxels (the occupancy stage's summary).
+  nlohmann::json summary() const;
   const SurfacePlaneField& field() const { return field_; }
 
   // One reader per thread: caches the last bitmap block.

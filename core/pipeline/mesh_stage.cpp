@@ -142,26 +142,14 @@ json MeshStage::run(StageContext& ctx) {
   writePlyMesh(ctx.dir / "mesh.ply", r.mesh);
   const double write_s = secondsSince(tw);
   ctx.progress.update(1000, 1000);
-  const MeshTopology topo = meshTopology(r.mesh);
-  json summary = {{"mesher", mesherName(mp.mesher)},
+  json summary = toJson(r);
+  summary.update(toJson(in.stats));
+  summary.update({{"mesher", mesherName(mp.mesher)},
                   {"mesh_input", input},
-                  {"input_points", r.input_points},
-                  {"used_points", r.used_points},
-                  {"vertices", r.mesh.vertexCount()},
-                  {"faces", r.mesh.faceCount()},
-                  {"area_m2", r.mesh.area()},
-                  {"components", topo.components},
-                  {"boundary_edges", topo.boundary_edges},
-                  {"non_manifold_edges", topo.non_manifold_edges},
-                  {"radii_m", r.radii_m},
-                  {"cleanup", toJson(r.cleanup)},
                   {"read_s", built.read_s},
                   {"normals_s", built.normals_s},
-                  {"mesh_s", r.mesh_s},
-                  {"cleanup_s", r.cleanup_s},
                   {"write_s", write_s},
-                  {"compute_wall_s", secondsSince(t0)}};
-  summary.update(toJson(in.stats));
+                  {"compute_wall_s", secondsSince(t0)}});
   return summary;
 }
 

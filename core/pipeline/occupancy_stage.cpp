@@ -114,13 +114,11 @@ json OccupancyStage::run(StageContext& ctx) {
                   {"view_directions_s", view_s},
                   {"grazing_clearance_voxels", op.grazing_clearance_voxels},
                   {"grazing_angle_deg", op.grazing_angle_deg},
-                  {"plane_cells_fine", guard.field().fineCells()},
-                  {"plane_cells_coarse", guard.field().coarseCells()},
-                  {"guarded_voxels", guard.guardedVoxels()},
                   {"grazing_guard_s", guard_s},
                   {"write_s", write_s},
                   {"compute_wall_s", secondsSince(t0)}};
   summary.update(toJson(st));
+  summary.update(guard.summary());
   summary.update(toJson(c, op.voxel_size_m));
   return summary;
 }

@@ -78,4 +78,20 @@ MeshResult meshCloud(const PointCloud& input, const MeshParams& params, Progress
   return result;
 }
 
+nlohmann::json toJson(const MeshResult& r) {
+  const MeshTopology topo = meshTopology(r.mesh);
+  return {{"input_points", r.input_points},
+          {"used_points", r.used_points},
+          {"vertices", r.mesh.vertexCount()},
+          {"faces", r.mesh.faceCount()},
+          {"area_m2", r.mesh.area()},
+          {"components", topo.components},
+          {"boundary_edges", topo.boundary_edges},
+          {"non_manifold_edges", topo.non_manifold_edges},
+          {"radii_m", r.radii_m},
+          {"cleanup", toJson(r.cleanup)},
+          {"mesh_s", r.mesh_s},
+          {"cleanup_s", r.cleanup_s}};
+}
+
 }  // namespace wl

@@ -3,6 +3,7 @@
 // `waterline-cli mesh`: normals (estimated when absent), ball pivoting or screened
 // Poisson, then clean-up.
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,5 +50,10 @@ struct MeshResult {
 // Throws UsageError for impossible parameters or an empty cloud; CancelledError when
 // progress is cancelled.
 MeshResult meshCloud(const PointCloud& cloud, const MeshParams& params, Progress& progress);
+
+// The mesh stage's figures of a result (report.json, docs/contract.md): input_points,
+// used_points, vertices, faces, area_m2, the topology (components, boundary_edges,
+// non_manifold_edges), radii_m, cleanup, mesh_s and cleanup_s.
+nlohmann::json toJson(const MeshResult& r);
 
 }  // namespace wl
