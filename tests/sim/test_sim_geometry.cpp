@@ -29,11 +29,6 @@ double signedVolume(const TriangleMesh& m) {
         m.vertices[f[1]].cast<double>().cross(m.vertices[f[2]].cast<double>()));
   return v / 6.0;
 }
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
-}
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
