@@ -46,11 +46,9 @@ MotionPrediction predictMotion(const Trajectory& poses, double t, const Predicti
       m.predicted = cv->extrapolated;
     else
       m.predicted.translation() = cv->extrapolated.translation();
-    // Nor the heave, unless asked: the kayak floats, so its height along the map's vertical
-    // (the first scan's, within its tilt) swings with the waves and reverses within a
-    // period of 2-7 s. Where the view leaves that height free (walls and pontoons, no deck
-    // in sight) ICP keeps the predicted height, and an extrapolated heave velocity then
-    // carries the track off by tens of centimetres (docs/registration.md, "Prediction").
+    // Without predict_heave the height along the map's z (the first scan's axis, within
+    // its tilt) is kept: the heave reverses within 2-7 s, and where the view leaves the
+    // height free ICP keeps the predicted one (docs/registration.md, "Prediction").
     if (!p.predict_heave) m.predicted.translation().z() = m.last.translation().z();
     m.rotation_rate_deg_s = rotationAngleDeg(cv->delta.linear()) / cv->span_s;
     // The increment in the map frame, R_b R_a^T = R_last (R_a^T R_b) R_last^T.

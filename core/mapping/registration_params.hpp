@@ -21,9 +21,10 @@ struct ScanFilterParams {
 struct PredictionParams {
   bool constant_velocity = true;  // last pose + last motion (else the last pose)
   bool predict_rotation = false;  // also extrapolate the rotation (rolling seas: worse)
-  bool predict_heave = false;   // also extrapolate the map-vertical motion (heave reverses: worse)
-  double max_speed_mps = 3.0;   // motion bound: max_speed_mps * gap ...
-  double max_accel_mps2 = 1.5;  // ... or, with a velocity, max_accel_mps2 * gap^2
+  bool predict_heave =
+      true;  // also extrapolate the motion along the map's z (docs/registration.md)
+  double max_speed_mps = 3.0;            // motion bound: max_speed_mps * gap ...
+  double max_accel_mps2 = 1.5;           // ... or, with a velocity, max_accel_mps2 * gap^2
   double correspondence_margin_m = 0.3;  // added to the motion bound (noise, lever arms)
 };
 

@@ -186,9 +186,9 @@ void addRegistrationPredictionAndFineRows(std::vector<ParamSpec>& t) {
   t.push_back({.key = "predict_heave", .type = T::Bool,
                .default_value = R.prediction.predict_heave, .stage = reg,
                .group = "Registration",
-               .help = "constant_velocity also extrapolates the motion along the map's vertical "
-                       "(off: the waves' heave reverses within seconds, and where the view "
-                       "leaves the height free an extrapolated heave carries the track off)"});
+               .help = "constant_velocity also extrapolates the motion along the map's z (off "
+                       "keeps the last height: better on the floating platform, worse on three "
+                       "of 60 jetty missions; docs/registration.md, Prediction)"});
   t.push_back({.key = "correspondence_margin_m", .type = T::Double, .unit = "m",
                .default_value = R.prediction.correspondence_margin_m, .min = 0.0, .max = 20.0,
                .step = 0.05, .stage = reg, .group = "Registration",

@@ -138,10 +138,10 @@ class TestMapping : public QObject {
     QVERIFY(fewer.doubtful);  // 0.6 < 0.75 x 0.9 and 300 < 0.75 x 450 points
   }
 
-  void predictionKeepsTheHeightUnlessAsked() {
-    // Moving 1 m/s along x while rising 0.3 m/s: the prediction 0.5 s on extrapolates the
-    // horizontal motion and keeps the last height (the heave reverses within seconds);
-    // with predict_heave it extrapolates both. The bound is the same either way.
+  void predictHeaveChoosesWhetherTheHeightIsExtrapolated() {
+    // Moving 1 m/s along x while rising 0.3 m/s: the prediction 0.5 s on extrapolates both
+    // with predict_heave (the default); without it, the horizontal motion only, keeping the
+    // last height. The bound is the same either way.
     Trajectory poses;
     for (int k = 0; k < 3; ++k) {
       Pose q = Pose::Identity();
@@ -149,10 +149,12 @@ class TestMapping : public QObject {
       poses.push_back({0.1 * k, q});
     }
     PredictionParams p;
+    p.predict_heave = false;
     const MotionPrediction kept = predictMotion(poses, 0.7, p);
     QVERIFY(std::abs(kept.predicted.translation().x() - 0.7) < 1e-9);
     QVERIFY(std::abs(kept.predicted.translation().z() - 0.06) < 1e-9);
     QVERIFY(std::abs(kept.along.z()) < 1e-9);  // the along-track hypotheses stay level
+    QVERIFY(PredictionParams{}.predict_heave);
     p.predict_heave = true;
     const MotionPrediction both = predictMotion(poses, 0.7, p);
     QVERIFY(std::abs(both.predicted.translation().z() - 0.21) < 1e-9);
