@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include "core/common/stopwatch.hpp"
+#include "core/mapping/scan_cache.hpp"
 #include "core/registration/global_alignment.hpp"
 #include "core/registration/icp.hpp"
 #include "core/registration/voxel_grid.hpp"
@@ -29,43 +29,6 @@ std::size_t SequenceRegistration::rejected() const {
 }
 
 namespace {
-
-// Prepared scans by index, loaded on demand, with one asynchronous prefetch: tracking
-// revisits a scan after registering one before it, so the last few are kept.
-class ScanCache {
- public:
-  ScanCache(const ScanSequence& seq, const RegistrationParams& p) : seq_(seq), p_(p) {}
-  ~ScanCache() {
-    if (ahead_.valid()) ahead_.wait();  // never leave a task reading behind
-  }
-  const PreparedScan& get(std::size_t i) {
-    if (auto it = kept_.find(i); it != kept_.end()) return it->second;
-    PreparedScan s;
-    if (ahead_.valid() && ahead_index_ == i) {
-      s = ahead_.get();
-    } else {
-      if (ahead_.valid()) ahead_.wait();
-      ahead_ = {};
-      s = prepareScan(seq_.load(i), i, p_);
-    }
-    while (kept_.size() >= kKeep) kept_.erase(kept_.begin());
-    return kept_.emplace(i, std::move(s)).first->second;
-  }
-  void prefetch(std::size_t i) {
-    if (i >= seq_.size() || kept_.count(i) || (ahead_.valid() && ahead_index_ == i)) return;
-    if (ahead_.valid()) return;  // one at a time
-    ahead_index_ = i;
-    ahead_ = std::async(std::launch::async, [this, i] { return prepareScan(seq_.load(i), i, p_); });
-  }
-
- private:
-  static constexpr std::size_t kKeep = 24;
-  const ScanSequence& seq_;
-  const RegistrationParams& p_;
-  std::map<std::size_t, PreparedScan> kept_;
-  std::future<PreparedScan> ahead_;
-  std::size_t ahead_index_ = 0;
-};
 
 class Tracker {
  public:
@@ -96,6 +59,8 @@ class Tracker {
   ScanRecord relocalise(const PreparedScan& scan, ScanRole role);
   void startSegment(std::size_t i, const PreparedScan& scan);
   void tryJoin(double t);
+  // A segment still open is abandoned: its scans become unjoined_segment.
+  void abandonSegment();
   // The steps of run(): the scan that defines the map frame; one registration of
   // Algorithm 1 from scan i on (the first scan after the one it finished, or nullopt past
   // the end); the bookkeeping of a kept scan; the result.
@@ -224,13 +189,15 @@ ScanRecord Tracker::relocalise(const PreparedScan& scan, ScanRole role) {
   return r.addFrom(scan, ga.transform, role);
 }
 
+void Tracker::abandonSegment() {
+  if (!segment_) return;
+  for (auto& [k, rec] : records_)
+    if (rec.segment == segment_id_ && hasPose(rec.status)) rec.status = ScanStatus::UnjoinedSegment;
+  segment_.reset();
+}
+
 void Tracker::startSegment(std::size_t i, const PreparedScan& scan) {
-  // A segment still open is abandoned: its scans stay unjoined.
-  if (segment_) {
-    for (auto& [k, rec] : records_)
-      if (rec.segment == segment_id_ && hasPose(rec.status))
-        rec.status = ScanStatus::UnjoinedSegment;
-  }
+  abandonSegment();
   segment_ = std::make_unique<OnlineRegistration>(p_);
   ++segment_id_;
   ++recovery_.segments_started;
@@ -392,12 +359,7 @@ std::optional<std::size_t> Tracker::registerNext(std::size_t i) {
 }
 
 SequenceRegistration Tracker::collect(std::chrono::steady_clock::time_point t_start) {
-  if (segment_) {
-    for (auto& [k, rec] : records_)
-      if (rec.segment == segment_id_ && hasPose(rec.status))
-        rec.status = ScanStatus::UnjoinedSegment;
-    segment_.reset();
-  }
+  abandonSegment();
   SequenceRegistration out;
   out.scans_available = seq_.size();
   out.trajectory = main_->trajectory();

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <future>
 #include <sstream>
 
 #include "core/common/error.hpp"
@@ -12,6 +11,7 @@
 #include "core/io/tum.hpp"
 #include "core/mapping/map_accumulator.hpp"
 #include "core/mapping/register_sequence.hpp"
+#include "core/mapping/scan_cache.hpp"
 #include "core/pipeline/parameter_set.hpp"
 
 namespace wl {
@@ -61,32 +61,6 @@ std::string trajectoryFileFingerprint(const std::filesystem::path& file) {
 
 namespace {
 
-// The next scan prepared on a worker while this one is used.
-class ScanPrefetcher {
- public:
-  ScanPrefetcher(const ScanSequence& seq, const RegistrationParams& p) : seq_(seq), p_(p) {}
-  ~ScanPrefetcher() {
-    if (ahead_.valid()) ahead_.wait();
-  }
-  PreparedScan get(std::size_t i) {
-    if (ahead_.valid() && ahead_index_ == i) return ahead_.get();
-    if (ahead_.valid()) ahead_.wait();
-    ahead_ = {};
-    return prepareScan(seq_.load(i), i, p_);
-  }
-  void prefetch(std::size_t j) {
-    if (j >= seq_.size()) return;
-    ahead_ = std::async(std::launch::async, [this, j] { return prepareScan(seq_.load(j), j, p_); });
-    ahead_index_ = j;
-  }
-
- private:
-  const ScanSequence& seq_;
-  const RegistrationParams& p_;
-  std::future<PreparedScan> ahead_;
-  std::size_t ahead_index_ = 0;
-};
-
 // The selection's next grid time after a scan used at t: the next multiple of dt (or t
 // itself without dt).
 double nextGridTime(double grid_t, double t, double tol, double dt_s) {
@@ -123,7 +97,7 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
   // multiple of dt after the last used scan; after a rejection, the very next scan.
   double grid_t = seq.empty() ? 0.0 : seq.timestamp(0);
   bool retry = false;
-  ScanPrefetcher scans(seq, p);
+  ScanCache scans(seq, p);
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const double t = seq.timestamp(i);
     if (!retry && t < grid_t - tol) continue;
@@ -136,7 +110,7 @@ SequenceRegistration registerFromTrajectory(const ScanSequence& seq,
     if (row == std::string::npos) {
       rec.status = ScanStatus::NoPose;
     } else {
-      const PreparedScan scan = scans.get(i);
+      const PreparedScan& scan = scans.get(i);
       // Prefetch the scan the selection takes next if this one is used.
       const double guess_t = nextGridTime(grid_t, t, tol, p.dt_s);
       std::size_t j = i + 1;
