@@ -1,0 +1,35 @@
+#pragma once
+// (c) One detection per beam against a fixed threshold map (docs/sonar.md "Detection"):
+// the background's local noise floor, the box mean over (2 floor_half_bins + 1) bins x
+// (2 floor_half_beams + 1) beams around every cell (it follows the near-field ring-down
+// and the gain rising with range, and the noisier fan edges), times kappa, calibrated on
+// the background so that it gives at most pfa detections per cell. "edge" reports the
+// first echo of each beam (min_run cells above threshold, bridging no gap) at its
+// threshold crossing, interpolated between the two cells around it, plus
+// edge_offset_bins; "peak" reports the strongest
+// echo of each beam at its peak, parabolic or centroid sub-bin refinement.
+#include <vector>
+
+#include "core/sonar/detection.hpp"
+#include "core/sonar/detector_params.hpp"
+
+namespace wl::sonar {
+
+class BeamDetector final : public Detector {
+ public:
+  explicit BeamDetector(const BeamParams& p = {});
+  std::string name() const override { return p_.peak ? "peak" : "edge"; }
+  void calibrate(const Ping& background) override;
+  std::vector<Detection> detect(const Ping& ping) const override;
+  double kappa() const { return kappa_; }
+  const std::vector<float>& threshold() const { return thr_; }  // per cell, bins x beams
+
+ private:
+  std::vector<Detection> runs(const Ping& p, const std::vector<float>& thr) const;
+  BeamParams p_;
+  int bins_ = 0, beams_ = 0;
+  double kappa_ = 1;
+  std::vector<float> thr_;
+};
+
+}  // namespace wl::sonar

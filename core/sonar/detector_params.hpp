@@ -1,0 +1,68 @@
+#pragma once
+// Parameters of the sonar echo detectors (docs/sonar.md "Detection"). Each detector
+// family has its own struct, holding its defaults once; makeDetector() takes them all
+// and the detector's name picks the family and variant.
+namespace wl::sonar {
+
+// (a) The seed paper's background filter (Sec. 4.3, Fig. 9): the background ping is
+// split into `regions` clusters by (smoothed) intensity, each region's threshold is its
+// most frequent background intensity, and a cell is kept when it is above the threshold
+// of its region. The kept cells are reduced to one detection per beam.
+struct RegionFilterParams {
+  int regions = 6;  // Sec. 4.3: "6 clusters"
+  // Half-window (bins, beams) of the box mean that removes speckle from the background
+  // before clustering, so that regions are areas of one noise level, not speckle.
+  int smooth_half_bins = 4, smooth_half_beams = 4;
+  bool first_return = false;  // per beam: false = the strongest kept cell, true = the first
+  // 0: the paper's threshold (the region's mode). > 0: the mode times a factor calibrated
+  // on the background so that at most this many detections per cell are made on it.
+  double pfa = 0;
+};
+
+enum class CfarKind { CellAveraging, SmallestOf, GreatestOf, OrderedStatistic };
+enum class EchoReport { LeadingEdge, Peak };
+
+// (b) CFAR along range, per beam: the cell under test fires when it exceeds alpha times a
+// statistic of the training cells on both sides (past the guard cells); alpha is
+// calibrated on the background for the false-alarm rate pfa, in detections per cell
+// (8-bit pings are compressed, so the textbook alpha for exponential power does not
+// apply).
+struct CfarParams {
+  CfarKind kind = CfarKind::CellAveraging;
+  int guard = 2;          // guard cells on each side of the cell under test
+  int train = 16;         // training cells on each side
+  double os_rank = 0.75;  // OS: the k-th smallest training cell, k = os_rank x cells
+  // At most this many detections per background cell (97,280 cells: 9 detections).
+  // 1e-3 leaves about 97 false echoes per ping, a third of the detections
+  // (docs/sonar.md "Detection", the pfa sweep).
+  double pfa = 1e-4;
+  int merge_gap = 1;  // cells below threshold allowed inside one echo
+  int min_run = 1;    // cells above threshold an echo needs
+  EchoReport report = EchoReport::LeadingEdge;
+  // Leading edge: added to the threshold crossing. The sonar's range response rises
+  // before the echo's range (the simulator spreads an echo over 3 bins, energy 0.2, 0.6,
+  // 0.2: its rise starts a bin early), so the crossing is early by about this much.
+  float edge_offset_bins = 1;
+};
+
+enum class SubBin { None, Parabolic, Centroid };
+
+// (c) One detection per beam against a threshold map kappa x the background's local
+// noise floor (box mean per bin and beam: range-dependent ring-down and gain, noisier fan
+// edges); kappa is calibrated on the background for pfa (detections per cell).
+struct BeamParams {
+  bool peak = false;  // false: the leading edge (first echo), true: the strongest peak
+  int floor_half_bins = 4, floor_half_beams = 8;  // half-window of the noise-floor mean
+  double pfa = 1e-4;                              // as CfarParams::pfa
+  int min_run = 1;  // leading edge: cells above threshold in a row that make an echo
+  SubBin refine = SubBin::Parabolic;  // peak: parabolic or centroid; edge: interpolated crossing
+  float edge_offset_bins = 1;         // leading edge: as CfarParams::edge_offset_bins
+};
+
+struct DetectorParams {
+  RegionFilterParams regions;
+  CfarParams cfar;
+  BeamParams beam;
+};
+
+}  // namespace wl::sonar

@@ -1,0 +1,30 @@
+#pragma once
+// Grouping of above-threshold cells along one beam into echoes, and where to place an
+// echo (docs/sonar.md "Detection"): shared by the CFAR and the per-beam detectors.
+#include <vector>
+
+#include "core/sonar/detection.hpp"
+#include "core/sonar/detector_params.hpp"
+
+namespace wl::sonar::detail {
+
+enum class RunPick { All, First, Strongest };
+
+struct EchoRunOptions {
+  int merge_gap = 1;  // below-threshold cells bridged inside one echo
+  int min_run = 1;    // cells above threshold an echo needs
+  RunPick pick = RunPick::All;
+  bool peak = false;  // place at the peak (else at the leading edge)
+  SubBin refine = SubBin::Parabolic;
+  float edge_offset_bins = 0;  // added to the leading edge (no further than the peak)
+};
+
+// Appends the detections of beam b of p against the per-cell thresholds thr (bins x
+// beams; a cell is above when intensity > thr). The leading edge is the threshold
+// crossing interpolated between the last cell below and the first above; the peak is
+// the strongest cell, refined by a parabola through it and its neighbours or by the
+// centroid of the excess over threshold within 2 cells.
+void echoRuns(const Ping& p, const std::vector<float>& thr, int b, const EchoRunOptions& o,
+              std::vector<Detection>& out);
+
+}  // namespace wl::sonar::detail
