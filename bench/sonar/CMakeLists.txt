@@ -1,0 +1,6 @@
+# bench_sonar_detection: every sonar echo detector of core/sonar scored on simulated
+# missions against truth/sonar_echoes.bin and on a synthetic set with known echoes
+# (per-beam precision and recall, false alarms per cell, time per ping), JSON and a
+# markdown table (docs/sonar.md "Detection").
+waterline_bench(bench_sonar_detection SOURCES bench_sonar_detection.cpp synthetic_set.cpp
+  LIBS wl_sonar wl_io CLI11::CLI11)

@@ -1,0 +1,231 @@
+// bench_sonar_detection: every sonar echo detector (core/sonar/detector_factory.hpp)
+// scored per beam against the echo truth (core/sonar/detection_score.hpp), on simulated
+// missions and on a synthetic set with known echoes, in one run. docs/sonar.md
+// "Detection" quotes its results.
+//   bench_sonar_detection [--synthetic 300] [--seed 1] [--tolerance 2]
+//                         [--detectors a,b] [--pfa P] [--cfar-report edge|peak]
+//                         [--cfar-min-run N] [--edge-min-run N] [--edge-offset BINS]
+//                         [--out bench/results/sonar_detection.json] [MISSION...]
+// The detector options override the defaults of core/sonar/detector_params.hpp (for
+// sweeps); the result file records them.
+// A MISSION is a folder written by `waterline-cli simulate`; without
+// truth/sonar_echoes.bin only the false alarms on its background ping and the time per
+// ping are measured. The markdown table goes next to --out (same name, .md).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "bench/sonar/synthetic_set.hpp"
+#include "core/common/error.hpp"
+#include "core/io/mission.hpp"
+#include "core/io/sonar_ping.hpp"
+#include "core/sonar/detection_score.hpp"
+#include "core/sonar/detector_factory.hpp"
+
+namespace fs = std::filesystem;
+using namespace wl;
+using namespace wl::sonar;
+
+namespace {
+
+struct Set {
+  std::string name;
+  Ping background;
+  std::vector<Ping> pings;
+  std::optional<EchoTruth> truth;
+};
+
+// A mission PGM as a Ping: the geometry of mission.json (docs/formats.md "Sonar pings").
+Ping fromPgm(const SonarPing& s, const SonarSpec& spec, double t) {
+  Ping p;
+  p.t = t;
+  p.bins = s.bins;
+  p.beams = s.beams;
+  p.range_start_m = spec.range_min_m;
+  p.bin_size_m = (spec.range_max_m - spec.range_min_m) / s.bins;
+  p.beam_width_deg = spec.beam_width_deg;
+  p.bearing_rad.resize(static_cast<std::size_t>(s.beams));
+  for (int b = 0; b < s.beams; ++b)
+    p.bearing_rad[b] = (-spec.fan_deg / 2 + (b + 0.5) * spec.fan_deg / s.beams) * M_PI / 180;
+  p.intensity.assign(s.intensity.begin(), s.intensity.end());
+  p.source = "mission PGM";
+  return p;
+}
+
+Set loadMission(const fs::path& dir) {
+  const Mission m = readMission(dir);
+  if (!m.sonar || m.sonar->background.empty())
+    throw wl::Error(dir.string() + ": no sonar or no background ping");
+  Set set;
+  set.name = dir.filename().string();
+  set.background = fromPgm(readSonarPgm(dir / m.sonar->background), *m.sonar, 0);
+  for (const MissionPing& mp : m.sonar->pings)
+    set.pings.push_back(fromPgm(readSonarPgm(dir / mp.file), *m.sonar, mp.t));
+  const fs::path truth = dir / "truth" / "sonar_echoes.bin";
+  if (fs::exists(truth)) set.truth = readEchoTruth(truth);
+  return set;
+}
+
+nlohmann::json toJson(const DetectionScore& s) {
+  const auto num = [](double v) -> nlohmann::json {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"pings", s.pings},
+          {"detections", s.detections},
+          {"structure_echoes", s.structure_echoes},
+          {"structure_found", s.structure_found},
+          {"seabed_echoes", s.seabed_echoes},
+          {"seabed_found", s.seabed_found},
+          {"on_structure", s.on_structure},
+          {"on_seabed", s.on_seabed},
+          {"false_alarms", s.false_alarms},
+          {"duplicates", s.duplicates},
+          {"recall_structure", num(s.recallStructure())},
+          {"recall_seabed", num(s.recallSeabed())},
+          {"precision_echo", num(s.precisionEcho())},
+          {"precision_structure", num(s.precisionStructure())},
+          {"seabed_share", num(s.seabedShare())},
+          {"structure_bias_bins", num(s.structureBiasBins())},
+          {"structure_mae_bins", num(s.structureMaeBins())},
+          {"false_alarms_per_cell_background", num(s.falseAlarmsPerCellBackground())},
+          {"false_alarms_per_cell_quiet_beams", num(s.falseAlarmsPerCellQuiet())},
+          {"calibrate_s", s.calibrate_s},
+          {"ms_per_ping_mean", num(s.msPerPingMean())},
+          {"ms_per_ping_median", num(s.msPerPingMedian())},
+          {"ms_per_ping_max", num(s.msPerPingMax())}};
+}
+
+// v with printf format fmt, "n/a" where it cannot be measured (no truth, no echo).
+std::string cell(const char* fmt, double v) {
+  if (!std::isfinite(v)) return " n/a |";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return std::string(" ") + buf + " |";
+}
+
+std::string markdownRow(const std::string& set, const DetectionScore& s) {
+  return "| " + set + " | " + s.detector + " |" + cell("%.1f", 100 * s.recallStructure()) +
+         cell("%.1f", 100 * s.recallSeabed()) + cell("%.1f", 100 * s.precisionEcho()) +
+         cell("%.1f", 100 * s.precisionStructure()) +
+         cell("%.2g", s.falseAlarmsPerCellBackground()) +
+         cell("%.2g", s.falseAlarmsPerCellQuiet()) + cell("%+.2f", s.structureBiasBins()) +
+         cell("%.3f", s.msPerPingMedian()) + cell("%.3f", s.msPerPingMax()) + "\n";
+}
+
+struct Options {
+  int synthetic = 300;
+  unsigned seed = 1;
+  ScoreOptions score;
+  std::string out = "sonar_detection.json";
+  std::vector<std::string> missions, names;
+  DetectorParams dp;
+  std::string report = "edge";
+};
+
+// Returns the exit code when the command line says to stop (help, error).
+std::optional<int> parse(int argc, char** argv, Options& o) {
+  CLI::App app{"Score every sonar echo detector on missions and a synthetic set"};
+  std::string only;
+  float edge_offset = o.dp.cfar.edge_offset_bins;
+  double pfa = o.dp.cfar.pfa;
+  app.add_option("--synthetic", o.synthetic, "pings in the synthetic set (0: none)");
+  app.add_option("--seed", o.seed, "seed of the synthetic set");
+  app.add_option("--tolerance", o.score.tolerance_bins, "match tolerance, bins");
+  app.add_option("--out", o.out, "JSON result file (the markdown table next to it)");
+  app.add_option("--detectors", only, "detectors to score, comma-separated (default: all)");
+  app.add_option("--pfa", pfa, "false alarms per background cell the detectors calibrate to");
+  app.add_option("--cfar-report", o.report, "CFAR: where an echo is placed")
+      ->check(CLI::IsMember({"edge", "peak"}));
+  app.add_option("--cfar-min-run", o.dp.cfar.min_run, "CFAR: cells above threshold per echo");
+  app.add_option("--edge-min-run", o.dp.beam.min_run, "edge: cells above threshold per echo");
+  app.add_option("--edge-offset", edge_offset, "leading edge offset, bins (CFAR and edge)");
+  app.add_option("missions", o.missions, "mission folders (waterline-cli simulate)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (std::size_t a = 0; !only.empty() && a != std::string::npos;) {
+    const std::size_t e = only.find(',', a);
+    o.names.push_back(only.substr(a, e == std::string::npos ? e : e - a));
+    a = e == std::string::npos ? e : e + 1;
+  }
+  if (o.names.empty()) o.names = detectorNames();
+  o.dp.cfar.report = o.report == "peak" ? EchoReport::Peak : EchoReport::LeadingEdge;
+  o.dp.cfar.edge_offset_bins = o.dp.beam.edge_offset_bins = edge_offset;
+  o.dp.cfar.pfa = o.dp.beam.pfa = o.dp.regions.pfa = pfa;
+  return std::nullopt;
+}
+
+nlohmann::json paramsJson(const Options& o) {
+  const DetectorParams& dp = o.dp;
+  return {{"pfa", dp.cfar.pfa},
+          {"cfar_guard", dp.cfar.guard},
+          {"cfar_train", dp.cfar.train},
+          {"cfar_os_rank", dp.cfar.os_rank},
+          {"cfar_merge_gap", dp.cfar.merge_gap},
+          {"cfar_min_run", dp.cfar.min_run},
+          {"cfar_report", o.report},
+          {"edge_offset_bins", dp.cfar.edge_offset_bins},
+          {"edge_min_run", dp.beam.min_run},
+          {"beam_floor_half_bins", dp.beam.floor_half_bins},
+          {"beam_floor_half_beams", dp.beam.floor_half_beams},
+          {"regions", dp.regions.regions},
+          {"regions_smooth_half_bins", dp.regions.smooth_half_bins},
+          {"regions_smooth_half_beams", dp.regions.smooth_half_beams}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const auto code = parse(argc, argv, o)) return *code;
+  std::vector<std::function<Set()>> sets;
+  if (o.synthetic > 0)
+    sets.push_back([&] {
+      bench::SyntheticSet s = bench::makeSyntheticSet(o.synthetic, o.seed);
+      return Set{"synthetic", std::move(s.background), std::move(s.pings), std::move(s.truth)};
+    });
+  for (const std::string& m : o.missions) sets.push_back([m] { return loadMission(m); });
+
+  nlohmann::json result = {{"benchmark", "sonar_detection"},
+                           {"tolerance_bins", o.score.tolerance_bins},
+                           {"detectors", o.names},
+                           {"params", paramsJson(o)}};
+  std::map<std::string, DetectionScore> missions_total;
+  std::string md =
+      "| set | detector | recall structure % | recall sea bed % | precision echo % | "
+      "precision structure % | FA/cell background | FA/cell quiet beams | bias bins | "
+      "ms/ping median | ms/ping max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& load : sets) {
+    const Set set = load();  // one set in memory at a time
+    nlohmann::json js = {
+        {"name", set.name}, {"pings", set.pings.size()}, {"truth", set.truth.has_value()}};
+    for (const std::string& name : o.names) {
+      const auto d = makeDetector(name, o.dp);
+      const DetectionScore s =
+          scoreDetector(*d, set.background, set.pings, set.truth ? &*set.truth : nullptr, o.score);
+      js["scores"][name] = toJson(s);
+      if (set.name != "synthetic") accumulate(missions_total[name], s);
+      md += markdownRow(set.name, s);
+      std::fputs(markdownRow(set.name, s).c_str(), stdout);
+    }
+    result["sets"].push_back(js);
+  }
+  for (const std::string& name : o.names)
+    if (missions_total.count(name)) {
+      result["missions_total"][name] = toJson(missions_total[name]);
+      md += markdownRow("all missions", missions_total[name]);
+    }
+  std::ofstream(o.out) << result.dump(2) << "\n";
+  std::ofstream(fs::path(o.out).replace_extension(".md")) << md;
+  std::printf("written %s\n", o.out.c_str());
+  return 0;
+}
