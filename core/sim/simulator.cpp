@@ -18,6 +18,7 @@
 #include "core/sim/scene.hpp"
 #include "core/sim/sea_state.hpp"
 #include "core/sim/vehicle.hpp"
+#include "core/sonar/echo_truth.hpp"
 
 namespace fs = std::filesystem;
 
@@ -164,6 +165,10 @@ void simulateSonar(const World& w, const SonarModel& sonar, double first_s, doub
   spec.range_bins = sonar.range_bins;
   spec.background = "sonar/background.pgm";
   writeSonarPgm(w.o.out / spec.background, sonarBackground(sonar, w.o.seed));
+  wl::sonar::EchoTruth echoes;
+  echoes.pings = static_cast<int>(work.pings);
+  echoes.beams = sonar.beams;
+  SonarBeamTruth beam_truth;
   for (std::size_t k = 0; k < work.pings; ++k) {
     if (k % 8 == 0)
       progress.update(work.scans + k / 8, work.total(), "sonar ping " + std::to_string(k + 1));
@@ -176,7 +181,11 @@ void simulateSonar(const World& w, const SonarModel& sonar, double first_s, doub
     tg.T_structure_sonar = w.scene.motion.at(t, level).inverse() * tg.T_world_sonar;
     tg.water_level_m = level;
     SonarPingStats st;
-    SonarPing ping = simulateSonarPing(sonar, tg, w.o.seed, k, &st, &r.exact_hits);
+    SonarPing ping = simulateSonarPing(sonar, tg, w.o.seed, k, &st, &r.exact_hits, &beam_truth);
+    echoes.structure_m.insert(echoes.structure_m.end(), beam_truth.structure_m.begin(),
+                              beam_truth.structure_m.end());
+    echoes.seabed_m.insert(echoes.seabed_m.end(), beam_truth.seabed_m.begin(),
+                           beam_truth.seabed_m.end());
     const auto c1 = std::chrono::steady_clock::now();
     r.observed.add(r.exact_hits, PointSource::Sonar);
     r.observed_s += secondsSince(c1);
@@ -189,6 +198,7 @@ void simulateSonar(const World& w, const SonarModel& sonar, double first_s, doub
     r.truth.sonar_structure_hits += st.structure_hits;
     r.truth.sonar_seabed_hits += st.seabed_hits;
   }
+  wl::sonar::writeEchoTruth(w.o.out / "truth/sonar_echoes.bin", echoes);
   r.mission.sonar = spec;
   r.sum.pings = work.pings;
 }

@@ -302,6 +302,80 @@ class TestSimGeometry : public QObject {
     for (int beam = 100; beam < 156; ++beam) beyond += ping.at(330, beam);
     QVERIFY(beyond / 56 < 40);
   }
+
+  // The effects that make simulated pings as hard as real ones (docs/sim.md "Sonar"):
+  // the echo lasts the pulse length behind its leading edge, side lobes spread it over
+  // neighbouring beams, the water surface returns a ghost of the structure beyond the
+  // surface's range, and the per-beam truth holds direct echoes only.
+  void sonarPulseSidelobesGhostAndTruth() {
+    // Sonar 1 m deep looking along x with the fan vertical; a wall at x = 4 m that
+    // continues above the water. Beams steeper than atan(1/4) = 14 degrees reach the
+    // surface first and, bounced, the wall: a ghost at the unfolded range 4 / cos(phi).
+    MeshBuilder b;
+    b.addBox(at(4.25, 0, -2), {0.5, 20, 8}, 0.5f);
+    RayCaster rc(b.mesh());
+    SonarTargets tg;
+    tg.structure = &rc;
+    tg.T_world_sonar = at(0, 0, -1);
+    tg.T_structure_sonar = tg.T_world_sonar;
+    tg.water_level_m = 0;
+    SonarModel m;
+    SonarPingStats st;
+    SonarBeamTruth truth;
+    const SonarPing ping = simulateSonarPing(m, tg, 9, 0, &st, nullptr, &truth);
+    const double bin_m = (m.range_max_m - m.range_min_m) / m.range_bins;
+    auto binOf = [&](double r) { return static_cast<int>((r - m.range_min_m) / bin_m); };
+    int direct = 0, ghosts = 0;
+    double ghost_echo = 0, ghost_floor = 0;
+    for (int beam = 0; beam < m.beams; ++beam) {
+      const double phi = m.beamAngleDeg(beam) * M_PI / 180;
+      const double r = 4.0 / std::cos(phi);
+      if (phi < 0.2) {  // direct: truth is the leading edge within the beam's spread
+        QVERIFY2(std::abs(truth.structure_m[beam] - r) < 0.03,
+                 qPrintable(QString("%1 %2").arg(truth.structure_m[beam]).arg(r)));
+        ++direct;
+      } else if (phi > 0.3) {  // beyond the surface: no truth, a ghost in the image
+        QVERIFY(std::isnan(truth.structure_m[beam]));
+        const int g = binOf(r) + 1;
+        ghost_echo += ping.at(g, beam);
+        ghost_floor += ping.at(g - 40, beam);
+        ++ghosts;
+      }
+    }
+    QVERIFY(direct > 100 && ghosts > 20);
+    QVERIFY(st.ghost_hits > 0);
+    QVERIFY2(ghost_echo > 2 * ghost_floor,
+             qPrintable(QString("%1 %2").arg(ghost_echo).arg(ghost_floor)));
+    // The pulse: bins up to pulse_length behind the leading edge are bright, beyond are not.
+    const int beam = 128, lead = binOf(4.0 / std::cos(m.beamAngleDeg(beam) * M_PI / 180));
+    double inside = 0, behind = 0;
+    for (int bb = 118; bb < 138; ++bb) {
+      inside += ping.at(lead + 2, bb);
+      behind += ping.at(lead + 8, bb);
+    }
+    QVERIFY2(inside > 4 * behind, qPrintable(QString("%1 %2").arg(inside).arg(behind)));
+    // Without the surface bounce no ghost; without side lobes a narrow pillar stays narrow.
+    SonarModel quiet = m;
+    quiet.surface_reflection = 0;
+    SonarPingStats st0;
+    simulateSonarPing(quiet, tg, 9, 0, &st0);
+    QCOMPARE(st0.ghost_hits, std::size_t{0});
+    MeshBuilder pillar;
+    pillar.addBox(at(4.25, 0, -1), {0.5, 20, 0.04}, 0.5f);  // about 4 beams wide at phi = 0
+    RayCaster prc(pillar.mesh());
+    tg.structure = &prc;
+    const auto besideLevel = [&](const SonarModel& model) {
+      const SonarPing p = simulateSonarPing(model, tg, 9, 1);
+      const int lb = binOf(4.0) + 1;
+      double sum = 0;
+      for (int bb = 128 + 6; bb < 128 + 14; ++bb) sum += p.at(lb, bb) + p.at(lb, 255 - bb);
+      return sum / 16;
+    };
+    SonarModel no_lobes = m;
+    no_lobes.sidelobe_db = -100;
+    const double with_lobes = besideLevel(m), without = besideLevel(no_lobes);
+    QVERIFY2(with_lobes > 1.3 * without, qPrintable(QString("%1 %2").arg(with_lobes).arg(without)));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestSimGeometry)
