@@ -190,6 +190,18 @@ Mission readMission(const fs::path& dir) {
       c.fail("sonar.range_max_m", "must be greater than range_min_m");
     s.range_bins = c.integer(sonar, "sonar", "range_bins", false, 0);
     if (s.range_bins < 0) c.fail("sonar.range_bins", "must not be negative");
+    s.sound_speed_mps = c.positive(sonar, "sonar", "sound_speed_mps", false, s.sound_speed_mps);
+    if (s.sound_speed_mps < 1300 || s.sound_speed_mps > 1700)
+      c.fail("sonar.sound_speed_mps", "must be that of water (1300-1700 m/s)");
+    const json& surface = c.member(sonar, "sonar", "surface", false);
+    if (!surface.is_null()) {
+      s.surface_up_in_sonar = vec3From(c.member(surface, "sonar.surface", "up_in_sonar", true),
+                                       "sonar.surface.up_in_sonar", c);
+      if (std::abs(s.surface_up_in_sonar.norm() - 1) > 1e-3)
+        c.fail("sonar.surface.up_in_sonar", "must be a unit vector");
+      s.depth_m = c.num(surface, "sonar.surface", "depth_m", true, 0);
+      if (s.depth_m < 0) c.fail("sonar.surface.depth_m", "must not be negative");
+    }
     const json& bg = c.member(sonar, "sonar", "background", false);
     if (!bg.is_null()) s.background = c.relFile(bg, "sonar.background", dir);
     const json& pings = c.member(sonar, "sonar", "pings", false);
@@ -224,7 +236,10 @@ json missionToJson(const Mission& m) {
             {"range_min_m", s.range_min_m},
             {"range_max_m", s.range_max_m},
             {"range_bins", s.range_bins},
+            {"sound_speed_mps", s.sound_speed_mps},
             {"pings", std::move(pings)}};
+    if (s.depth_m >= 0)
+      js["surface"] = {{"up_in_sonar", vec3(s.surface_up_in_sonar)}, {"depth_m", s.depth_m}};
     if (!s.background.empty()) js["background"] = s.background.generic_string();
     j["sonar"] = std::move(js);
   }

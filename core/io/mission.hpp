@@ -25,6 +25,11 @@ struct SonarSpec {
   int beams = 256;
   double fan_deg = 45, beam_width_deg = 1, range_min_m = 0.5, range_max_m = 10;
   int range_bins = 0;
+  double sound_speed_mps = 1500;  // the speed of sound the sonar assumed for its ranges
+  // The water surface seen from the sonar at rest (the vehicle floats): its up direction
+  // in the sonar frame and the sonar's depth below it. depth_m < 0: not given.
+  Eigen::Vector3d surface_up_in_sonar = Eigen::Vector3d::Zero();
+  double depth_m = -1;
   std::filesystem::path background;  // relative to the root; may be empty
   std::vector<MissionPing> pings;
 };

@@ -163,6 +163,10 @@ void simulateSonar(const World& w, const SonarModel& sonar, double first_s, doub
   spec.range_min_m = sonar.range_min_m;
   spec.range_max_m = sonar.range_max_m;
   spec.range_bins = sonar.range_bins;
+  spec.sound_speed_mps = sonar.sound_speed_mps;
+  // The vehicle frame's origin is on the waterline with z up (Rig::standard).
+  spec.surface_up_in_sonar = w.rig.T_vehicle_sonar.linear().transpose() * Eigen::Vector3d::UnitZ();
+  spec.depth_m = -w.rig.T_vehicle_sonar.translation().z();
   spec.background = "sonar/background.pgm";
   writeSonarPgm(w.o.out / spec.background, sonarBackground(sonar, w.o.seed));
   wl::sonar::EchoTruth echoes;
