@@ -3,4 +3,5 @@
 # and ARIS data, detectors, polar-to-Cartesian geometry and placement through the
 # trajectory. Qt-free like the rest of core.
 waterline_core_module(sonar
-  DEPS wl_io wl_geometry wl_common)
+  DEPS wl_io wl_geometry wl_common
+  LIBS octomap octomath Eigen3::Eigen nlohmann_json::nlohmann_json)
