@@ -297,6 +297,10 @@ nlohmann::json sonarJson(const Options& opt, const sonar::SonarFileSummary& s) {
                       {"gain_sent", s.gain_sent},
                       {"geometry_varies", s.geometry_varies},
                       {"ping_ids", s.ping_ids}};
+  // The keys every info --json has (docs/contract.md): a sonar file has no points.
+  j["points_per_scan"] = {{"min", 0}, {"median", 0}, {"max", 0}};
+  j["duration_s"] = s.duration_s;
+  j["bounds_m"] = nullptr;
   if (s.oculus_version)
     j["oculus"] = {{"version", s.oculus_version},
                    {"frequency_hz", s.frequency_hz},

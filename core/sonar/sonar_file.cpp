@@ -74,6 +74,7 @@ SonarFileSummary summarizeOculusFile(const std::filesystem::path& file) {
     } else if (!sameGeometry(first.ping, p.ping)) {
       s.geometry_varies = true;
     }
+    s.duration_s = p.ping.t - first.ping.t;
     s.gain_sent = s.gain_sent || p.info.gain_sent;
     s.ping_ids.push_back(p.ping.id);
     ++s.pings;

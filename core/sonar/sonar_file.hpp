@@ -39,6 +39,7 @@ struct SonarFileSummary {
   bool gain_sent = false;        // any ping
   bool geometry_varies = false;  // a later ping differs in beams, bins or ranges
   std::vector<std::uint64_t> ping_ids;
+  double duration_s = 0;  // last ping's t - first ping's t (0 when the pings carry no time)
   // Oculus only
   int oculus_version = 0;
   double frequency_hz = 0;

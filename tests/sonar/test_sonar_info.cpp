@@ -43,6 +43,9 @@ class TestSonarInfo : public QObject {
     WL_REQUIRE_DATA("oculus_sonar_pings/three_pings_8bit.raw");
     const QJsonObject j = infoJson({q(oculus("three_pings_8bit.raw"))});
     QVERIFY(!j.isEmpty());
+    // The keys docs/contract.md promises for every input.
+    for (const char* k : {"sensor", "scans", "points_per_scan", "pings", "duration_s", "bounds_m"})
+      QVERIFY2(j.contains(k), k);
     QCOMPARE(j["format"].toString(), QString("Oculus SimplePingResult"));
     QCOMPARE(j["pings"].toInt(), 3);
     QCOMPARE(j["scans"].toInt(), 0);
