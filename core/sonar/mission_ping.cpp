@@ -36,7 +36,7 @@ Ping missionPing(const SonarSpec& spec, const SonarPing& pgm, double t,
   p.bearing_rad = uniformBearingsRad(spec.beams, spec.fan_deg);
   p.range_start_m = spec.range_min_m;
   p.bin_size_m = (spec.range_max_m - spec.range_min_m) / pgm.bins;
-  p.sound_speed_mps = kMissionSoundSpeedMps;
+  p.sound_speed_mps = spec.sound_speed_mps;  // mission.json, 1500 m/s when not given
   p.beam_width_deg = spec.beam_width_deg;
   p.bit_depth = 8;
   p.intensity.assign(pgm.intensity.begin(), pgm.intensity.end());

@@ -3,7 +3,8 @@
 // docs/formats.md "Sonar pings (PGM)") in the ping model (docs/sonar.md "Readers"). The
 // geometry comes from mission.json's `sonar` block, defined as the simulator defines it
 // (core/sim/sonar_model.hpp): beam b at -fan/2 + (b + 0.5) fan / beams, bin r centred at
-// range_min + (r + 0.5) (range_max - range_min) / bins, 1500 m/s assumed.
+// range_min + (r + 0.5) (range_max - range_min) / bins, the sound speed of
+// sonar.sound_speed_mps (1500 m/s, the simulated sonar's, when not given).
 #include <cstddef>
 #include <filesystem>
 #include <vector>
@@ -13,9 +14,6 @@
 #include "core/sonar/ping.hpp"
 
 namespace wl::sonar {
-
-// The speed of sound the simulated sonar assumes when it converts echo time to range.
-inline constexpr double kMissionSoundSpeedMps = 1500;
 
 // Bearings (radians, ascending) of `beams` beams spread uniformly over `fan_deg`.
 std::vector<double> uniformBearingsRad(int beams, double fan_deg);
