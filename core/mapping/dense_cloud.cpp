@@ -11,7 +11,7 @@ namespace wl {
 DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& trajectory,
                                  const std::vector<std::size_t>& scan_indices,
                                  const std::filesystem::path& file, double max_range_m,
-                                 Progress& progress) {
+                                 Progress& progress, const SonarPoints* sonar) {
   if (trajectory.size() != scan_indices.size())
     throw UsageError("writeDenseCloud: trajectory and scan indices differ in length");
   const auto t0 = std::chrono::steady_clock::now();
@@ -31,6 +31,21 @@ DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& traj
                   max_range_m);
     ++out.scans;
   }
+  if (sonar) {
+    // One point per detection; scan holds its ping (the cloud's own per-point field).
+    PointCloud one;
+    one.points.resize(1);
+    one.intensity.resize(1);
+    const PointCloud& c = sonar->cloud;
+    if (sonar->ping.size() != c.size())
+      throw UsageError("writeDenseCloud: sonar points and their pings differ in length");
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      one.points[0] = c.points[i];
+      one.intensity[0] = c.hasIntensity() ? c.intensity[i] : 0.0f;
+      writer.append(one, Pose::Identity(), sonar->ping[i], PointSource::Sonar);
+    }
+    out.sonar_points = c.size();
+  }
   writer.commit();
   out.points = writer.count();
   progress.update(scan_indices.size(), scan_indices.size(), "dense cloud written");
@@ -39,7 +54,9 @@ DenseCloudResult writeDenseCloud(const ScanSequence& seq, const Trajectory& traj
 }
 
 nlohmann::json toJson(const DenseCloudResult& r) {
-  return {{"points", r.points}, {"scans", r.scans}, {"compute_wall_s", r.wall_s}};
+  nlohmann::json j = {{"points", r.points}, {"scans", r.scans}, {"compute_wall_s", r.wall_s}};
+  if (r.sonar_points) j["sonar_points"] = r.sonar_points;
+  return j;
 }
 
 }  // namespace wl

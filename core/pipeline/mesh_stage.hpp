@@ -31,7 +31,7 @@ SurfaceVoxelParams surfaceVoxelParamsFrom(const ParameterSet& p);
 class MeshStage : public Stage {
  public:
   std::string name() const override { return kStageMesh; }
-  std::vector<std::string> inputs() const override {
+  std::vector<std::string> inputs(ReconstructMode) const override {
     return {kStageRefinement, kStageDense, kStageOccupancy, kStageOccupancyExport};
   }
   bool runsIn(ReconstructMode m, const ParameterSet& p) const override {

@@ -9,6 +9,7 @@
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/occupancy/grazing_guard.hpp"
+#include "core/occupancy/grid_union.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "core/occupancy/octree_io.hpp"
@@ -22,6 +23,29 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// Algorithm 3 line 13: SonarAndVelodyneGrid = OccupancyGrid U OccupancyGridSonar, by the
+// sum of log-odds (independent evidence; grid_union.hpp), with the sonar's view
+// directions added to the LiDAR's so the mesh stage orients normals below water too.
+json mergeSonarGrid(StageContext& ctx, octomap::OcTree& tree, ViewDirections& dirs) {
+  const auto t0 = Clock::now();
+  const fs::path dir = ctx.upstream(kStageSonar).dir;
+  ctx.progress.message("merging the sonar grid");
+  const std::unique_ptr<octomap::OcTree> sonar = readOcTreeFile(dir / "tree_sonar.ot");
+  const UnionStats u = mergeOccupancyInto(tree, *sonar, UnionRule::SumLogOdds);
+  const ViewDirections sonar_dirs = readViewDirections(dir / "view_dirs_sonar.bin", ctx.progress);
+  std::size_t shared = 0;
+  for (const auto& [key, v] : sonar_dirs) {
+    auto [it, inserted] = dirs.try_emplace(key, v);
+    if (!inserted) {
+      it->second += v;
+      ++shared;
+    }
+  }
+  return {{"sonar_tree_nodes", sonar->size()}, {"nodes_before", u.nodes_before},
+          {"nodes_after", u.nodes_after},      {"sonar_hit_voxels", sonar_dirs.size()},
+          {"hit_voxels_seen_by_both", shared}, {"wall_s", secondsSince(t0)}};
+}
 
 }  // namespace
 
@@ -100,6 +124,8 @@ json OccupancyStage::run(StageContext& ctx) {
   const OccupancyFusionStats st = fusion.stats();
   const auto tw = Clock::now();
   std::unique_ptr<octomap::OcTree> tree = fusion.releaseTree();
+  json sonar_union;
+  if (ctx.mode == ReconstructMode::Combined) sonar_union = mergeSonarGrid(ctx, *tree, dirs);
   ctx.progress.message("writing the tree");
   writeOcTreeFile(ctx.dir / "tree.ot", *tree);
   writeViewDirections(ctx.dir / "view_dirs.bin", dirs);
@@ -118,6 +144,7 @@ json OccupancyStage::run(StageContext& ctx) {
                   {"write_s", write_s},
                   {"compute_wall_s", secondsSince(t0)}};
   summary.update(toJson(st));
+  if (!sonar_union.is_null()) summary["sonar_union"] = sonar_union;
   summary.update(guard.summary());
   summary.update(toJson(c, op.voxel_size_m));
   return summary;

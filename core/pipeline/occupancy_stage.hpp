@@ -44,7 +44,11 @@ class OccupancyStage : public Stage {
  public:
   std::string name() const override { return kStageOccupancy; }
   // dense: its dense_max_range_m decides which points are fused (as in dense.ply).
-  std::vector<std::string> inputs() const override { return {kStageRefinement, kStageDense}; }
+  // combined: the sonar stage's grid is merged in (Algorithm 3 line 13).
+  std::vector<std::string> inputs(ReconstructMode m) const override {
+    if (m == ReconstructMode::Combined) return {kStageRefinement, kStageDense, kStageSonar};
+    return {kStageRefinement, kStageDense};
+  }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }
@@ -55,7 +59,7 @@ class OccupancyStage : public Stage {
 class OccupancyExportStage : public Stage {
  public:
   std::string name() const override { return kStageOccupancyExport; }
-  std::vector<std::string> inputs() const override { return {kStageOccupancy}; }
+  std::vector<std::string> inputs(ReconstructMode) const override { return {kStageOccupancy}; }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }

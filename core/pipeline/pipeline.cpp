@@ -118,14 +118,15 @@ void pruneCache(const fs::path& cache, const std::string& stage, int keep) {
 
 // The stage's cache key: its name, the input, its own parameters, its revision, an
 // external input (a given trajectory file) and the hashes of the stages it reads.
-std::string stageKey(const Stage& stage, std::uint64_t input_hash, const ParameterSet& params,
+std::string stageKey(const Stage& stage, ReconstructMode mode, std::uint64_t input_hash,
+                     const ParameterSet& params,
                      const std::map<std::string, std::uint64_t>& hashes) {
   const std::string name = stage.name();
   std::string key = name + "|" + hex64(input_hash) + "|" +
                     hex64(params.hashOfStages(stage.parameterStages())) +
                     "|rev=" + stage.revision();
   if (const std::string ext = stage.externalInputKey(params); !ext.empty()) key += "|ext=" + ext;
-  for (const auto& in : stage.inputs()) {
+  for (const auto& in : stage.inputs(mode)) {
     const auto it = hashes.find(in);
     if (it == hashes.end())
       throw Error("stage " + name + " needs stage " + in + ", which did not run");
@@ -315,7 +316,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   double peak_mb = rss_before;
   for (const auto& stage : stages_) {
     if (!stage->runsIn(o.mode, params)) continue;
-    const std::string key = stageKey(*stage, input_hash, params, hashes);
+    const std::string key = stageKey(*stage, o.mode, input_hash, params, hashes);
     const std::uint64_t h = fnv1a64(key);
     StageRecord rec;
     rec.name = stage->name();

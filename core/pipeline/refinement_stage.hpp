@@ -16,7 +16,7 @@ RefinementParams refinementParamsFrom(const ParameterSet& p);
 class RefinementStage : public Stage {
  public:
   std::string name() const override { return kStageRefinement; }
-  std::vector<std::string> inputs() const override { return {kStageRegistration}; }
+  std::vector<std::string> inputs(ReconstructMode) const override { return {kStageRegistration}; }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }

@@ -13,6 +13,7 @@
 #include "core/mapping/register_sequence.hpp"
 #include "core/pipeline/choice_names.hpp"
 #include "core/pipeline/given_trajectory.hpp"
+#include "core/pipeline/sonar_stage.hpp"
 
 namespace wl {
 namespace {
@@ -144,9 +145,13 @@ json RegistrationStage::run(StageContext& ctx) {
 
 json DenseStage::run(StageContext& ctx) {
   const RegistrationFiles reg = loadRegistrationFiles(ctx.upstream(kStageRefinement).dir);
+  // Combined mode: the sonar stage's points follow the LiDAR's, source 1, scan = ping.
+  SonarPoints sonar;
+  if (ctx.mode == ReconstructMode::Combined) sonar = loadSonarPoints(ctx.upstream(kStageSonar).dir);
   const DenseCloudResult d =
       writeDenseCloud(ctx.scans, reg.map_trajectory, reg.map_indices, ctx.dir / "dense.ply",
-                      ctx.params.getDouble("dense_max_range_m"), ctx.progress);
+                      ctx.params.getDouble("dense_max_range_m"), ctx.progress,
+                      sonar.cloud.empty() ? nullptr : &sonar);
   return toJson(d);
 }
 

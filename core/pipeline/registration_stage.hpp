@@ -30,7 +30,7 @@ RegistrationFiles loadRegistrationFiles(const std::filesystem::path& stage_dir);
 class RegistrationStage : public Stage {
  public:
   std::string name() const override { return kStageRegistration; }
-  std::vector<std::string> inputs() const override { return {}; }
+  std::vector<std::string> inputs(ReconstructMode) const override { return {}; }
   std::string revision() const override { return "8"; }
   bool runsIn(ReconstructMode, const ParameterSet&) const override { return true; }
   // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).
@@ -44,7 +44,11 @@ class RegistrationStage : public Stage {
 class DenseStage : public Stage {
  public:
   std::string name() const override { return kStageDense; }
-  std::vector<std::string> inputs() const override { return {kStageRefinement}; }
+  // combined: the sonar points follow the LiDAR points with source 1.
+  std::vector<std::string> inputs(ReconstructMode m) const override {
+    if (m == ReconstructMode::Combined) return {kStageRefinement, kStageSonar};
+    return {kStageRefinement};
+  }
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }

@@ -53,8 +53,9 @@ class Stage {
  public:
   virtual ~Stage() = default;
   virtual std::string name() const = 0;
-  // Upstream stages whose results this one reads (their hashes enter this one's hash).
-  virtual std::vector<std::string> inputs() const = 0;
+  // Upstream stages whose results this one reads in this mode (their hashes enter this
+  // one's hash): combined mode adds the sonar stage to the occupancy and dense stages.
+  virtual std::vector<std::string> inputs(ReconstructMode mode) const = 0;
   // Revision of the stage's algorithm; it enters the cache hash, so bump it whenever a
   // code change alters the stage's output for the same parameters (otherwise existing
   // result folders would keep serving the old output).

@@ -4,4 +4,4 @@
 # trajectory. Qt-free like the rest of core.
 waterline_core_module(sonar
   DEPS wl_io wl_geometry wl_common
-  LIBS octomap octomath Eigen3::Eigen nlohmann_json::nlohmann_json)
+  LIBS octomap octomath TBB::tbb Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -14,6 +14,9 @@ namespace wl::sonar {
 // regions, regions_first, regions_pfa (the seed paper's filter, Sec. 4.3); cfar_ca,
 // cfar_so, cfar_go, cfar_os; edge, peak. regions_pfa takes RegionFilterParams::pfa, 1e-4
 // when that is 0.
+// The pipeline's default (parameter sonar_detector): the best of the harness
+// (docs/sonar.md "Detection").
+inline constexpr const char* kDefaultDetector = "cfar_os";
 const std::vector<std::string>& detectorNames();
 // Throws UsageError listing the known names when `name` is not one of them.
 std::unique_ptr<Detector> makeDetector(const std::string& name, const DetectorParams& params = {});

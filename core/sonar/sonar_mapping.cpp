@@ -62,6 +62,8 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
     const double t = src.time(i);
     r.detections.ping_t.push_back(t);
     const std::optional<Pose> pose = poser.sonarInMap(t);
+    r.ping_origin.push_back(pose ? Eigen::Vector3f(pose->translation().cast<float>())
+                                 : Eigen::Vector3f::Constant(NAN));
     if (!pose) {
       ++st.pings_without_pose;  // counted, never extrapolated
       continue;

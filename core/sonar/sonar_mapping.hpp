@@ -31,7 +31,7 @@ struct SonarMappingParams {
   double sound_speed_mps = 0;              // true speed; 0: the sonar's own
   double clock_offset_s = 0;               // added to every ping time
   PingPoseRule pose_rule = PingPoseRule::Interpolate;
-  double max_pose_gap_s = 0.5;
+  double max_pose_gap_s = 2.0;  // above the default Δt (1 s) of the map scans
   WaterPlane water;
   SonarOccupancyParams occupancy;
   bool occupancy_on = true;
@@ -55,9 +55,10 @@ nlohmann::json toJson(const SonarMappingStats& s);
 struct SonarMappingResult {
   std::vector<Eigen::Vector3f> points;  // map frame, accepted detections
   std::vector<float> strength;
-  std::vector<std::uint32_t> ping;        // index of each point's ping
-  SonarDetections detections;             // the same detections in the sonar frame
-  std::unique_ptr<octomap::OcTree> tree;  // null when occupancy_on is false
+  std::vector<std::uint32_t> ping;           // index of each point's ping
+  std::vector<Eigen::Vector3f> ping_origin;  // per ping: the sonar in the map; NaN: no pose
+  SonarDetections detections;                // the same detections in the sonar frame
+  std::unique_ptr<octomap::OcTree> tree;     // null when occupancy_on is false
   SonarMappingStats stats;
   SonarOccupancyStats occupancy;
 };

@@ -17,3 +17,4 @@ waterline_test(test_stage_defaults SOURCES test_stage_defaults.cpp LIBS wl_pipel
 # CLI flags are the keys (--cell-size-m), the older short flags still work (--cell-size).
 waterline_test(test_cli_flags SOURCES test_cli_flags.cpp LIBS wl_pipeline Qt6::Core LABELS cli pipeline)
 add_dependencies(test_cli_flags waterline-cli)
+waterline_test(test_pipeline_combined SOURCES test_combined.cpp LIBS wl_pipeline LABELS core pipeline sonar TIMEOUT 600)

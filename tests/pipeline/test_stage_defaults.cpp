@@ -17,6 +17,7 @@
 #include "core/pipeline/parameter_table.hpp"
 #include "core/pipeline/refinement_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
+#include "core/pipeline/sonar_stage.hpp"
 
 using namespace wl;
 
@@ -155,6 +156,36 @@ QStringList diff(const MeshParams& a, const MeshParams& b) {
   WL_FIELD(cleanup.remove_unreferenced_vertices);
   return out;
 }
+QStringList diff(const sonar::SonarMappingParams& a, const sonar::SonarMappingParams& b) {
+  QStringList out;
+  if (!a.sonar_to_lidar.isApprox(b.sonar_to_lidar)) out << "sonar_to_lidar";
+  WL_FIELD(sound_speed_mps);
+  WL_FIELD(clock_offset_s);
+  WL_FIELD(pose_rule);
+  WL_FIELD(max_pose_gap_s);
+  WL_FIELD(water.up_sonar);
+  WL_FIELD(water.depth_m);
+  WL_FIELD(water.margin_m);
+  WL_FIELD(occupancy.voxel_m);
+  WL_FIELD(occupancy.prob_hit);
+  WL_FIELD(occupancy.prob_miss);
+  WL_FIELD(occupancy.clamp_min);
+  WL_FIELD(occupancy.clamp_max);
+  WL_FIELD(occupancy.interval_m);
+  WL_FIELD(occupancy.interval_deg);
+  WL_FIELD(occupancy.aperture_deg);
+  WL_FIELD(occupancy_on);
+  return out;
+}
+
+QStringList diff(const sonar::DetectorParams& a, const sonar::DetectorParams& b) {
+  QStringList out;
+  WL_FIELD(regions.regions);
+  WL_FIELD(cfar.pfa);
+  WL_FIELD(beam.pfa);
+  return out;
+}
+
 #undef WL_FIELD
 
 // A valid value other than the row's default.
@@ -177,6 +208,11 @@ nlohmann::json otherValue(const ParamSpec& s) {
       break;
     case ParamType::DoubleList:
       return nlohmann::json::array({0.2, 0.3});
+    case ParamType::Vec3: {
+      nlohmann::json v = d;
+      v[0] = v[0].get<double>() < s.max - 1 ? v[0].get<double>() + 1 : v[0].get<double>() - 1;
+      return v;
+    }
     default:
       break;
   }
@@ -259,6 +295,20 @@ class TestStageDefaults : public QObject {
                    o.cluster_reach_voxels != d.cluster_reach_voxels || o.voxel_m != d.voxel_m,
                key);
     }
+  }
+
+  void sonarDefaults() {
+    const auto from = [](const ParameterSet& p) { return sonarMappingParamsFrom(p, nullptr); };
+    const QStringList d = diff(from(ParameterSet()), sonar::SonarMappingParams{});
+    QVERIFY2(d.isEmpty(), qPrintable("differ from SonarMappingParams{}: " + d.join(", ")));
+    // The detector's rows, and sonar_depth_m (it needs a mission's surface), apart.
+    const std::set<std::string> detector = {"sonar_detector", "sonar_clusters", "sonar_pfa"};
+    std::set<std::string> skip = detector;
+    skip.insert("sonar_depth_m");
+    eachKeyIsRead<sonar::SonarMappingParams>(keysOf(kStageSonar, skip), from);
+    const QStringList dd = diff(detectorParamsFrom(ParameterSet()), sonar::DetectorParams{});
+    QVERIFY2(dd.isEmpty(), qPrintable("differ from DetectorParams{}: " + dd.join(", ")));
+    eachKeyIsRead<sonar::DetectorParams>({"sonar_clusters", "sonar_pfa"}, detectorParamsFrom);
   }
 
   void docsListTheTable() {

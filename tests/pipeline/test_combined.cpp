@@ -1,0 +1,181 @@
+// Combined mode (seed paper Algorithm 3; docs/sonar.md) on a short simulated jetty with
+// sonar, placed through the truth trajectory so the test is about the sonar half:
+// - combined differs from offline exactly where it should: registration and refinement
+//   are shared, the sonar stage runs, dense.ply gains source-1 points, the occupancy
+//   grid is the union, and report.json carries stages.sonar;
+// - each sonar parameter changes what it should and nothing else (extrinsics move the
+//   points by the change, sound speed scales ranges, the clock offset and the pose rule
+//   move points, the surface depth changes the rejections, the sonar's log-odds and pose
+//   interval change the grid but not the points, the detector and its clusters change
+//   the detections).
+#include <QtTest/QtTest>
+
+#include "core/io/ply.hpp"
+#include "core/io/scan_sequence.hpp"
+#include "core/io/tum.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/pipeline/sonar_stage.hpp"
+#include "core/sim/simulator.hpp"
+#include "core/sonar/detector_factory.hpp"
+#include "core/sonar/mission_ping.hpp"
+#include "tests/common/test_support.hpp"
+
+using namespace wl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path g_mission;
+
+const StageRecord* stage(const ReconstructResult& r, const std::string& name) {
+  for (const auto& s : r.stages)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+ReconstructResult run(ReconstructMode mode, const std::string& scratch) {
+  ReconstructOptions o;
+  o.input = g_mission;
+  o.out_dir = test::scratchDir(scratch);
+  o.mode = mode;
+  o.params.set("trajectory_file", (g_mission / "truth/trajectory.tum").string());
+  o.params.set("dt_s", 0.1);  // every scan a map scan: ping poses 0.1 s apart
+  return reconstruct(o, Progress::null());
+}
+
+// The sonar half on its own, as the sonar stage runs it, for one parameter set.
+sonar::SonarMappingResult mapWith(const ParameterSet& given) {
+  const ScanSequence seq = ScanSequence::open(g_mission);
+  const ParameterSet p = effectiveParameters(given, seq);
+  // The truth trajectory at every scan, as the pipeline test's registration gives it.
+  const Mission& m = *seq.mission();
+  auto detector = sonar::makeDetector(p.getString("sonar_detector"), detectorParamsFrom(p));
+  detector->calibrate(sonar::readMissionBackground(m));
+  sonar::PingSource src;
+  src.count = m.sonar->pings.size();
+  src.time = [&](std::size_t i) { return m.sonar->pings[i].t; };
+  src.load = [&](std::size_t i) { return sonar::readMissionPing(m, i); };
+  const Trajectory truth = readTum(g_mission / "truth/trajectory.tum");
+  return sonar::mapSonar(src, *detector, truth, sonarMappingParamsFrom(p, &m));
+}
+
+// Mean probability of the occupied leaves (many reach the clamp either way).
+double meanOccupied(const octomap::OcTree& t) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (auto it = t.begin_leafs(); it != t.end_leafs(); ++it)
+    if (it->getOccupancy() > 0.5) {
+      sum += it->getOccupancy();
+      ++n;
+    }
+  return n ? sum / n : 0;
+}
+
+}  // namespace
+
+class TestCombined : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    sim::SimOptions o;
+    o.scene = "jetty";
+    o.duration_s = 12;
+    o.seed = 5;
+    o.sea = "calm";
+    o.azimuth_steps = 1000;
+    o.out = test::scratchDir("combined_mission");
+    sim::simulateMission(o, Progress::null());
+    g_mission = o.out;
+  }
+
+  void combinedDiffersFromOffline() {
+    const ReconstructResult off = run(ReconstructMode::Offline, "combined_off");
+    const ReconstructResult comb = run(ReconstructMode::Combined, "combined_on");
+    QVERIFY(!stage(off, "sonar"));
+    QVERIFY(stage(comb, "sonar"));
+    for (const char* same : {"registration", "refinement"})
+      QCOMPARE(stage(comb, same)->hash, stage(off, same)->hash);
+    for (const char* differs : {"dense", "occupancy", "occupancy_export", "mesh"})
+      QVERIFY2(stage(comb, differs)->hash != stage(off, differs)->hash, differs);
+    const nlohmann::json& s = comb.report.at("stages").at("sonar");
+    const std::uint64_t accepted = s.at("accepted");
+    QVERIFY2(accepted > 1000, qPrintable(QString::fromStdString(s.dump())));
+    QVERIFY(s.at("pings_used").get<std::uint64_t>() > 100);
+    // dense.ply: the offline cloud plus exactly the accepted detections, source 1.
+    const PointCloud d_off = readPlyCloud(off.report_file.parent_path() / "dense.ply");
+    const PointCloud d_comb = readPlyCloud(comb.report_file.parent_path() / "dense.ply");
+    QCOMPARE(d_comb.size(), d_off.size() + accepted);
+    std::size_t sonar_points = 0;
+    for (std::uint8_t src : d_comb.source) sonar_points += src == 1;
+    QCOMPARE(sonar_points, std::size_t(accepted));
+    for (std::uint8_t src : d_off.source) QCOMPARE(int(src), 0);
+    // The sonar points are under water (the structure's submerged part and the bed).
+    QVERIFY(stage(comb, "occupancy")->summary.contains("sonar_union"));
+    QVERIFY(fs::exists(comb.report_file.parent_path() / "sonar.ply"));
+    QVERIFY(!fs::exists(off.report_file.parent_path() / "sonar.ply"));
+  }
+
+  void sonarParametersChangeWhatTheyShould() {
+    const ParameterSet base;
+    const sonar::SonarMappingResult r0 = mapWith(base);
+    QVERIFY(r0.points.size() > 1000);
+    // Extrinsic translation: every point moves by exactly the change's length.
+    ParameterSet moved = base;
+    const ScanSequence seq = ScanSequence::open(g_mission);
+    const Eigen::Vector3d b =
+        effectiveParameters(base, seq).getVec3("sonar_to_lidar_translation_m");
+    moved.set("sonar_to_lidar_translation_m", nlohmann::json::array({b.x() + 0.1, b.y(), b.z()}));
+    const sonar::SonarMappingResult r1 = mapWith(moved);
+    QCOMPARE(r1.points.size(), r0.points.size());
+    for (std::size_t i = 0; i < r0.points.size(); i += 97)
+      QVERIFY(std::abs((r1.points[i] - r0.points[i]).norm() - 0.1) < 1e-3);
+    // Sound speed: ranges scale by true / assumed.
+    ParameterSet slow = base;
+    slow.set("sonar_sound_speed_mps", 1450.0);
+    const sonar::SonarMappingResult r2 = mapWith(slow);
+    QCOMPARE(r2.detections.range_m.size(), r0.detections.range_m.size());
+    for (std::size_t i = 0; i < r0.detections.range_m.size(); i += 97)
+      QVERIFY(std::abs(r2.detections.range_m[i] - r0.detections.range_m[i] * 1450 / 1500) < 1e-4);
+    // Clock offset and pose rule: the same detections placed elsewhere.
+    for (auto [key, value] : {std::pair<const char*, nlohmann::json>{"sonar_clock_offset_s", 0.2},
+                              {"sonar_pose", "last_scan"}}) {
+      ParameterSet p = base;
+      p.set(key, value);
+      const sonar::SonarMappingResult r = mapWith(p);
+      double moved_m = 0;
+      const std::size_t n = std::min(r.points.size(), r0.points.size());
+      for (std::size_t i = 0; i < n; ++i) moved_m += (r.points[i] - r0.points[i]).norm();
+      QVERIFY2(moved_m / n > 0.005, key);
+    }
+    // Surface depth 0: every upward beam is at or beyond the surface: more rejections.
+    ParameterSet shallow = base;
+    shallow.set("sonar_depth_m", 0.0);
+    const sonar::SonarMappingResult r3 = mapWith(shallow);
+    QVERIFY(r3.stats.rejected_above_water + r3.stats.rejected_ghost >
+            r0.stats.rejected_above_water + r0.stats.rejected_ghost);
+    QVERIFY(r3.points.size() < r0.points.size());
+    // The sonar's log-odds and pose interval: the grid changes, the points do not.
+    ParameterSet sure = base;
+    sure.set("sonar_prob_hit", 0.9);
+    const sonar::SonarMappingResult r4 = mapWith(sure);
+    QCOMPARE(r4.points.size(), r0.points.size());
+    QVERIFY(meanOccupied(*r4.tree) > meanOccupied(*r0.tree) + 0.01);
+    ParameterSet every = base;
+    every.set("sonar_interval_m", 0.0);
+    every.set("sonar_interval_deg", 0.0);
+    const sonar::SonarMappingResult r5 = mapWith(every);
+    QCOMPARE(r5.points.size(), r0.points.size());
+    QVERIFY(r5.occupancy.occupied_updates > r0.occupancy.occupied_updates);
+    // The detector and the paper filter's clusters: other detections.
+    ParameterSet paper = base;
+    paper.set("sonar_detector", "regions");
+    const sonar::SonarMappingResult r6 = mapWith(paper);
+    QVERIFY(r6.detections.range_m != r0.detections.range_m);
+    paper.set("sonar_clusters", 2);
+    const sonar::SonarMappingResult r7 = mapWith(paper);
+    QVERIFY(r7.detections.range_m != r6.detections.range_m);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCombined)
+#include "test_combined.moc"
