@@ -75,6 +75,18 @@ nlohmann::json scansJson(const SimSummary& sum, const MissionTruth& truth) {
           {"points_per_scan", truth.points_per_scan}};
 }
 
+// The sea bed in the structure frame, so that evaluate leaves sonar returns from it out of
+// the structure's accuracy (docs/metrics.md "The sea bed"). Exact for a fixed structure;
+// a floating one moves over the bed, so this is the bed under it at mid-mission.
+void writeSeabedInStructure(const std::filesystem::path& file, const SimOptions& o,
+                            const Scene& scene, const SeaState& sea) {
+  const double t = 0.5 * o.duration_s;
+  const Pose T_sw = scene.motion.at(t, sea.waterLevel(t)).inverse();
+  Mesh bed = scene.seabed;
+  for (auto& v : bed.vertices) v = (T_sw * v.cast<double>()).cast<float>();
+  writePlyMesh(file, bed);
+}
+
 }  // namespace
 
 void writeTruth(const std::filesystem::path& out, const SimOptions& o, const Scene& scene,
@@ -86,6 +98,7 @@ void writeTruth(const std::filesystem::path& out, const SimOptions& o, const Sce
   writeTum(out / "truth/vehicle_in_world.tum", truth.vehicle_world);
   if (o.sonar) writeTum(out / "truth/sonar_trajectory.tum", truth.sonar);
   writePlyMesh(out / "truth/structure.ply", scene.mesh);
+  if (o.sonar) writeSeabedInStructure(out / "truth/seabed.ply", o, scene, sea);
 
   nlohmann::json j;
   j["format"] = "waterline-truth";
