@@ -82,7 +82,7 @@ void writeSeabedInStructure(const std::filesystem::path& file, const SimOptions&
                             const Scene& scene, const SeaState& sea) {
   const double t = 0.5 * o.duration_s;
   const Pose T_sw = scene.motion.at(t, sea.waterLevel(t)).inverse();
-  Mesh bed = scene.seabed;
+  TriangleMesh bed = scene.seabed;
   for (auto& v : bed.vertices) v = (T_sw * v.cast<double>()).cast<float>();
   writePlyMesh(file, bed);
 }
