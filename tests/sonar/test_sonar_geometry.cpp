@@ -3,14 +3,17 @@
 // surface's rejections, and the once-per-pose-interval occupancy rule.
 #include <QtTest>
 #include <cmath>
+#include <filesystem>
 
 #include "core/common/error.hpp"
 #include "core/sonar/geometry.hpp"
+#include "core/sonar/reprojection.hpp"
 #include "core/sonar/sonar_mapping.hpp"
 #include "core/sonar/sonar_occupancy.hpp"
 
 using namespace wl;
 using namespace wl::sonar;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -187,6 +190,26 @@ class TestSonarGeometry : public QObject {
     QVERIFY((r.points[k].cast<double>() - Eigen::Vector3d(t + 6.0, 0, -1)).norm() < 1e-4);
     QVERIFY(r.tree != nullptr);
     QCOMPARE(r.detections.range_m.size(), r.points.size());
+
+    // The tuning fast path: the kept detections, re-projected with the same extrinsics,
+    // are the stage's points; with new ones, they move as Eq. (5) says.
+    const fs::path file =
+        fs::path(std::getenv("WATERLINE_TEST_TMP") ? std::getenv("WATERLINE_TEST_TMP") : "/tmp") /
+        "detections.bin";
+    fs::create_directories(file.parent_path());
+    writeDetections(file, r.detections);
+    const SonarDetections back = readDetections(file);
+    QCOMPARE(back.range_m, r.detections.range_m);
+    QCOMPARE(back.ping_t, r.detections.ping_t);
+    const Reprojector rp(back, traj, PingPoseRule::Interpolate, p.max_pose_gap_s);
+    const std::vector<Eigen::Vector3f> same = rp.project(p.sonar_to_lidar, 0);
+    QCOMPARE(same.size(), r.points.size());
+    for (std::size_t i = 0; i < same.size(); ++i) QVERIFY((same[i] - r.points[i]).norm() < 1e-5);
+    const std::vector<Eigen::Vector3f> up = rp.project(at(0, 0, -0.8), 0);
+    for (std::size_t i = 0; i < up.size(); ++i)
+      QVERIFY((up[i] - r.points[i] - Eigen::Vector3f(0, 0, 0.2)).norm() < 1e-5);
+    fs::resize_file(file, fs::file_size(file) - 3);
+    QVERIFY_THROWS_EXCEPTION(InputError, readDetections(file));
   }
 };
 
