@@ -44,18 +44,23 @@ Ping syntheticPing(const SyntheticSonar& s, std::span<const SyntheticEcho> echoe
                    std::uint64_t seed) {
   Ping p = syntheticGeometry(s);
   std::mt19937_64 g(seed);
-  // Echo amplitude squared per cell (energies add), then noise in quadrature.
+  // Echo energy (amplitude squared) per cell: the covered part of each bin, times the
+  // beam pattern across beams.
   std::vector<double> e2(p.intensity.size(), 0.0);
+  const int K = std::max(0, s.sidelobe_beams);
+  const double first = std::pow(10.0, s.sidelobe_db / 10);
   for (const SyntheticEcho& e : echoes) {
-    if (e.beam < 0 || e.beam >= s.beams) continue;
-    const int r0 = static_cast<int>(std::lround(e.bin));
-    for (int dr = -1; dr <= 1 + s.tail_bins; ++dr) {
-      const int r = r0 + dr;
-      if (r < 0 || r >= s.bins) continue;
-      const double w =
-          dr == 0 ? 1.0 : (dr <= 1 ? 1.0 / 3 : std::exp(-(dr - 1.0) / s.tail_bins) / 3);
-      const double a = e.amplitude * std::sqrt(w) * (e.speckle ? rayleighUnitMean(g) : 1.0);
-      e2[p.index(r, e.beam)] += a * a;
+    const double a = e.bin + 0.5, z = a + std::max(s.pulse_bins, 1e-3);  // edge coordinates
+    for (int r = std::max(0, static_cast<int>(a)); r < std::min(s.bins, static_cast<int>(z) + 1);
+         ++r) {
+      const double cover = std::min<double>(z, r + 1) - std::max<double>(a, r);
+      if (cover <= 0) continue;
+      for (int k = -K; k <= K; ++k) {
+        const int b = e.beam + k;
+        if (b < 0 || b >= s.beams) continue;
+        const double w = k == 0 ? 1.0 : first / std::abs(k);
+        e2[p.index(r, b)] += e.amplitude * e.amplitude * cover * w;
+      }
     }
   }
   const double top = p.maxValue();
@@ -63,7 +68,8 @@ Ping syntheticPing(const SyntheticSonar& s, std::span<const SyntheticEcho> echoe
     for (int b = 0; b < s.beams; ++b) {
       const std::size_t i = p.index(r, b);
       const double noise = syntheticNoiseScale(s, r, b) * std::sqrt(-2.0 * std::log(uniform(g)));
-      const double v = std::sqrt(noise * noise + e2[i]) * s.level_scale;
+      const double amp = std::sqrt(e2[i]) * (s.speckle ? rayleighUnitMean(g) : 1.0);
+      const double v = std::sqrt(noise * noise + amp * amp) * s.level_scale;
       p.intensity[i] = static_cast<std::uint16_t>(std::clamp(std::round(v), 0.0, top));
     }
   return p;
