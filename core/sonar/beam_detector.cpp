@@ -8,10 +8,12 @@
 
 namespace wl::sonar {
 
-BeamDetector::BeamDetector(const BeamParams& p) : p_(p) {
+BeamDetector::BeamDetector(const BeamParams& p) : p_(p), sidelobes_(p.sidelobes) {
   if (p_.floor_half_bins < 0 || p_.floor_half_beams < 0)
     throw UsageError(name() + ": negative noise-floor window");
   if (p_.min_run < 1) throw UsageError(name() + ": min_run must be at least 1");
+  if (!(p_.rise_fraction >= 0 && p_.rise_fraction <= 1) || p_.rise_bins < 0)
+    throw UsageError(name() + ": rise_fraction in [0, 1], rise_bins >= 0");
   detail::requirePfa(p_.pfa, name());
 }
 
@@ -22,7 +24,11 @@ std::vector<Detection> BeamDetector::runs(const Ping& p, const std::vector<float
       .pick = p_.peak ? detail::RunPick::Strongest : detail::RunPick::First,
       .peak = p_.peak,
       .refine = p_.refine,
-      .edge_offset_bins = p_.edge_offset_bins};
+      .edge_offset_bins = p_.edge_offset_bins,
+      .rise_fraction = p_.rise_fraction,
+      .rise_bins = p_.rise_bins,
+      .peak_offset_bins = p_.peak_offset_bins,
+      .sidelobes = &sidelobes_};
   std::vector<Detection> out;
   for (int b = 0; b < p.beams; ++b) detail::echoRuns(p, thr, b, o, out);
   return out;
@@ -34,6 +40,7 @@ void BeamDetector::calibrate(const Ping& bg) {
   beams_ = bg.beams;
   kappa_ = 1;
   thr_.clear();
+  sidelobes_.calibrate(bg);
   if (detail::isEmpty(bg)) return;
   const std::vector<float> floor = detail::boxMean(bg, p_.floor_half_bins, p_.floor_half_beams);
   std::vector<float> ratio(floor.size());

@@ -12,6 +12,7 @@
 
 #include "core/sonar/detection.hpp"
 #include "core/sonar/detector_params.hpp"
+#include "core/sonar/sidelobe_test.hpp"
 
 namespace wl::sonar {
 
@@ -27,6 +28,7 @@ class BeamDetector final : public Detector {
  private:
   std::vector<Detection> runs(const Ping& p, const std::vector<float>& thr) const;
   BeamParams p_;
+  SidelobeTest sidelobes_;
   int bins_ = 0, beams_ = 0;
   double kappa_ = 1;
   std::vector<float> thr_;

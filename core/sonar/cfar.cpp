@@ -83,9 +83,10 @@ float osCell(const Ping& p, int G, int T, double rank, int r, int b, std::vector
 // OS thresholds for detection. A cell fires when x > alpha Z_k, i.e. when at least k of
 // its training cells are below x / alpha: that count is taken for a whole row of beams
 // at once (it vectorises); the exact threshold alpha Z_k is then computed only for the
-// cells that may fire and the cell before each (the leading edge reads it). Every other
-// cell gets its own intensity as threshold: below.
-void osThresholds(const Ping& p, int G, int T, double rank, float alpha, std::vector<float>& thr) {
+// cells that may fire and the `back` + 1 cells before each (the leading edge and its
+// hysteresis read them). Every other cell gets its own intensity as threshold: below.
+void osThresholds(const Ping& p, int G, int T, double rank, float alpha, int back,
+                  std::vector<float>& thr) {
   const int R = p.bins, B = p.beams;
   // Integers throughout: a training cell w below x / alpha has w < floor(x / alpha) + 1
   // (equality is let in too: a superset of the cells that fire).
@@ -115,7 +116,7 @@ void osThresholds(const Ping& p, int G, int T, double rank, float alpha, std::ve
     count(t.lo2, t.hi2);
     for (int b = 0; b < B; ++b)
       if (cnt[b] >= k)
-        for (int q = std::max(0, r - 1); q <= r; ++q) need[p.index(q, b)] = 1;
+        for (int q = std::max(0, r - 1 - back); q <= r; ++q) need[p.index(q, b)] = 1;
   }
   thr.assign(p.intensity.begin(), p.intensity.end());  // below where not computed
   std::vector<float> w;
@@ -125,10 +126,12 @@ void osThresholds(const Ping& p, int G, int T, double rank, float alpha, std::ve
 }
 }  // namespace
 
-CfarDetector::CfarDetector(const CfarParams& p) : p_(p) {
+CfarDetector::CfarDetector(const CfarParams& p) : p_(p), sidelobes_(p.sidelobes) {
   if (p_.guard < 0 || p_.train < 1) throw UsageError(name() + ": guard >= 0 and train >= 1 cells");
   if (!(p_.os_rank > 0 && p_.os_rank <= 1)) throw UsageError(name() + ": os_rank in (0, 1]");
   if (p_.merge_gap < 0) throw UsageError(name() + ": negative merge gap");
+  if (!(p_.rise_fraction >= 0 && p_.rise_fraction <= 1) || p_.rise_bins < 0)
+    throw UsageError(name() + ": rise_fraction in [0, 1], rise_bins >= 0");
   detail::requirePfa(p_.pfa, name());
 }
 
@@ -171,7 +174,8 @@ void CfarDetector::statistic(const Ping& p, std::vector<float>& z) const {
 void CfarDetector::thresholds(const Ping& p, double alpha, std::vector<float>& thr) const {
   const auto a = static_cast<float>(alpha);
   if (p_.kind == CfarKind::OrderedStatistic)
-    return osThresholds(p, p_.guard, p_.train, p_.os_rank, a, thr);
+    return osThresholds(p, p_.guard, p_.train, p_.os_rank, a,
+                        p_.rise_fraction > 0 ? p_.rise_bins : 0, thr);
   statistic(p, thr);
   for (float& t : thr) t *= a;
 }
@@ -182,7 +186,11 @@ std::vector<Detection> CfarDetector::runs(const Ping& p, const std::vector<float
                                  .pick = detail::RunPick::All,
                                  .peak = p_.report == EchoReport::Peak,
                                  .refine = SubBin::Parabolic,
-                                 .edge_offset_bins = p_.edge_offset_bins};
+                                 .edge_offset_bins = p_.edge_offset_bins,
+                                 .rise_fraction = p_.rise_fraction,
+                                 .rise_bins = p_.rise_bins,
+                                 .peak_offset_bins = p_.peak_offset_bins,
+                                 .sidelobes = &sidelobes_};
   std::vector<Detection> out;
   for (int b = 0; b < p.beams; ++b) detail::echoRuns(p, thr, b, o, out);
   return out;
@@ -193,6 +201,7 @@ void CfarDetector::calibrate(const Ping& bg) {
   bins_ = bg.bins;
   beams_ = bg.beams;
   alpha_ = 1;
+  sidelobes_.calibrate(bg);
   if (detail::isEmpty(bg)) return;
   std::vector<float> z, ratio(bg.intensity.size());
   statistic(bg, z);

@@ -15,6 +15,7 @@
 
 #include "core/sonar/detection.hpp"
 #include "core/sonar/detector_params.hpp"
+#include "core/sonar/sidelobe_test.hpp"
 
 namespace wl::sonar {
 
@@ -34,6 +35,7 @@ class CfarDetector final : public Detector {
   void thresholds(const Ping& p, double alpha, std::vector<float>& thr) const;
   std::vector<Detection> runs(const Ping& p, const std::vector<float>& thr) const;
   CfarParams p_;
+  SidelobeTest sidelobes_;
   int bins_ = 0, beams_ = 0;
   double alpha_ = 1;
 };

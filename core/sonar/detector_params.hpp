@@ -13,10 +13,21 @@ struct RegionFilterParams {
   // Half-window (bins, beams) of the box mean that removes speckle from the background
   // before clustering, so that regions are areas of one noise level, not speckle.
   int smooth_half_bins = 4, smooth_half_beams = 4;
-  bool first_return = false;  // per beam: false = the strongest kept cell, true = the first
+  bool first_return = false;       // per beam: false = the strongest kept cell, true = the first
+  float peak_offset_bins = -1.6f;  // added to the strongest kept cell: CfarParams's
   // 0: the paper's threshold (the region's mode). > 0: the mode times a factor calibrated
   // on the background so that at most this many detections per cell are made on it.
   double pfa = 0;
+};
+
+// Side-lobe rejection across beams (core/sonar/sidelobe_test.hpp), for the CFAR and the
+// per-beam detectors; the seed paper's filter has none.
+struct SidelobeParams {
+  bool enabled = false;   // off: no gain on the simulated missions (docs/sonar.md)
+  double first_db = -15;  // pattern power at the adjacent beam
+  int beams = 24;         // how far the side lobes reach
+  double margin = 2;      // own energy over predicted side-lobe energy an echo needs
+  int window_bins = 3;    // bins from the echo's start the energies are averaged over
 };
 
 enum class CfarKind { CellAveraging, SmallestOf, GreatestOf, OrderedStatistic };
@@ -29,20 +40,30 @@ enum class EchoReport { LeadingEdge, Peak };
 // apply).
 struct CfarParams {
   CfarKind kind = CfarKind::CellAveraging;
-  int guard = 2;          // guard cells on each side of the cell under test
-  int train = 16;         // training cells on each side
-  double os_rank = 0.75;  // OS: the k-th smallest training cell, k = os_rank x cells
+  int guard = 2;         // guard cells on each side of the cell under test
+  int train = 16;        // training cells on each side
+  double os_rank = 0.9;  // OS: the k-th smallest training cell, k = os_rank x cells (swept)
   // At most this many detections per background cell (97,280 cells: 9 detections).
   // 1e-3 leaves about 97 false echoes per ping, a third of the detections
   // (docs/sonar.md "Detection", the pfa sweep).
   double pfa = 1e-4;
   int merge_gap = 1;  // cells below threshold allowed inside one echo
-  int min_run = 1;    // cells above threshold an echo needs
+  // Cells above threshold an echo needs: an echo lasts the pulse (3.2 bins in the
+  // simulator), noise fires single cells (docs/sonar.md: precision 62 -> 71 %).
+  int min_run = 2;
   EchoReport report = EchoReport::LeadingEdge;
-  // Leading edge: added to the threshold crossing. The sonar's range response rises
-  // before the echo's range (the simulator spreads an echo over 3 bins, energy 0.2, 0.6,
-  // 0.2: its rise starts a bin early), so the crossing is early by about this much.
-  float edge_offset_bins = 1;
+  // Leading edge: the first cell above threshold is traced back while cells stay above
+  // rise_fraction x threshold, at most rise_bins cells (0: no hysteresis). The truth is
+  // the nearest of the beam's rays, whose energy is a small part of the echo's: the
+  // detecting threshold crosses the echo's rise late, the lower one near its start.
+  float rise_fraction = 0.5f;
+  int rise_bins = 4;
+  float edge_offset_bins = 0;  // leading edge: added to the crossing
+  // Peak: added to the peak. An echo lasts the pulse length behind its leading edge (the
+  // simulated sonar's 0.08 m, 3.2 bins), so its peak lies about half of that behind the
+  // leading edge, which the truth gives.
+  float peak_offset_bins = -1.6f;
+  SidelobeParams sidelobes;
 };
 
 enum class SubBin { None, Parabolic, Centroid };
@@ -56,7 +77,11 @@ struct BeamParams {
   double pfa = 1e-4;                              // as CfarParams::pfa
   int min_run = 1;  // leading edge: cells above threshold in a row that make an echo
   SubBin refine = SubBin::Parabolic;  // peak: parabolic or centroid; edge: interpolated crossing
-  float edge_offset_bins = 1;         // leading edge: as CfarParams::edge_offset_bins
+  float rise_fraction = 0.7f;         // edge: as CfarParams::rise_fraction (swept)
+  int rise_bins = 4;
+  float edge_offset_bins = 0;
+  float peak_offset_bins = -1.6f;  // peak: as CfarParams::peak_offset_bins
+  SidelobeParams sidelobes;
 };
 
 struct DetectorParams {

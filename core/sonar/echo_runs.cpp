@@ -12,10 +12,12 @@ struct Run {
   int first = -1, last = -1, peak = -1, above = 0;
 };
 
-float leadingEdge(const Ping& p, const std::vector<float>& thr, int b, int s, SubBin refine) {
+// The crossing of scale x thr between cells s - 1 (below) and s (above).
+float crossing(const Ping& p, const std::vector<float>& thr, float scale, int b, int s,
+               SubBin refine) {
   if (s == 0 || refine == SubBin::None) return static_cast<float>(s);
-  const float e0 = p.at(s - 1, b) - thr[p.index(s - 1, b)];
-  const float e1 = p.at(s, b) - thr[p.index(s, b)];
+  const float e0 = p.at(s - 1, b) - scale * thr[p.index(s - 1, b)];
+  const float e1 = p.at(s, b) - scale * thr[p.index(s, b)];
   const float f = -e0 / (e1 - e0);
   return std::isfinite(f) ? static_cast<float>(s - 1) + std::clamp(f, 0.0f, 1.0f)
                           : static_cast<float>(s);
@@ -39,14 +41,29 @@ float peakPosition(const Ping& p, const std::vector<float>& thr, int b, int k, S
   return static_cast<float>(k);
 }
 
-void emit(const Ping& p, const std::vector<float>& thr, int b, const Run& run,
+// The leading edge of a run: its first cell above threshold, traced back (hysteresis)
+// while the cells stay above rise_fraction x threshold, at most rise_bins cells and not
+// into the previous echo (which ended at cell `floor`), then the crossing interpolated.
+float leadingEdge(const Ping& p, const std::vector<float>& thr, int b, const Run& run, int floor,
+                  const EchoRunOptions& o) {
+  int s = run.first;
+  float scale = 1;
+  if (o.rise_fraction > 0) {
+    scale = o.rise_fraction;
+    const int stop = std::max({0, floor + 1, run.first - o.rise_bins});
+    while (s > stop && p.at(s - 1, b) > scale * thr[p.index(s - 1, b)]) --s;
+  }
+  return crossing(p, thr, scale, b, s, o.refine) + o.edge_offset_bins;
+}
+
+void emit(const Ping& p, const std::vector<float>& thr, int b, const Run& run, int floor,
           const EchoRunOptions& o, std::vector<Detection>& out) {
   if (o.peak) {
-    out.push_back(
-        {b, peakPosition(p, thr, b, run.peak, o.refine), static_cast<float>(p.at(run.peak, b))});
+    const float at = peakPosition(p, thr, b, run.peak, o.refine) + o.peak_offset_bins;
+    out.push_back({b, std::max(at, 0.0f), static_cast<float>(p.at(run.peak, b))});
   } else {
     // The offset never carries the edge past the echo's peak.
-    const float edge = leadingEdge(p, thr, b, run.first, o.refine) + o.edge_offset_bins;
+    const float edge = leadingEdge(p, thr, b, run, floor, o);
     out.push_back(
         {b, std::min(edge, static_cast<float>(run.peak)), static_cast<float>(p.at(run.first, b))});
   }
@@ -56,16 +73,22 @@ void emit(const Ping& p, const std::vector<float>& thr, int b, const Run& run,
 void echoRuns(const Ping& p, const std::vector<float>& thr, int b, const EchoRunOptions& o,
               std::vector<Detection>& out) {
   Run run, best;
-  int gap = 0;
+  int gap = 0, prev_last = -1, best_floor = -1;
   const auto close = [&]() -> bool {  // true: stop scanning the beam
     if (run.first < 0 || run.above < o.min_run) return false;
-    if (o.pick == RunPick::All) emit(p, thr, b, run, o, out);
+    if (o.sidelobes && o.sidelobes->isSidelobe(p, b, run.first)) return false;
+    const int floor = prev_last;
+    prev_last = run.last;
+    if (o.pick == RunPick::All) emit(p, thr, b, run, floor, o, out);
     if (o.pick == RunPick::First) {
-      emit(p, thr, b, run, o, out);
+      emit(p, thr, b, run, floor, o, out);
       return true;
     }
-    if (o.pick == RunPick::Strongest && (best.first < 0 || p.at(run.peak, b) > p.at(best.peak, b)))
+    if (o.pick == RunPick::Strongest &&
+        (best.first < 0 || p.at(run.peak, b) > p.at(best.peak, b))) {
       best = run;
+      best_floor = floor;
+    }
     return false;
   };
   for (int r = 0; r < p.bins; ++r) {
@@ -83,7 +106,7 @@ void echoRuns(const Ping& p, const std::vector<float>& thr, int b, const EchoRun
     }
   }
   if (close()) return;
-  if (o.pick == RunPick::Strongest && best.first >= 0) emit(p, thr, b, best, o, out);
+  if (o.pick == RunPick::Strongest && best.first >= 0) emit(p, thr, b, best, best_floor, o, out);
 }
 
 }  // namespace wl::sonar::detail

@@ -153,7 +153,10 @@ std::vector<Detection> RegionFilterDetector::detect(const Ping& ping) const {
   (p_.first_return ? firstKept : strongestKept)(ping, cell_thr_, bin, best);
   std::vector<Detection> out;
   for (int b = 0; b < beams_; ++b)
-    if (bin[b] >= 0) out.push_back({b, static_cast<float>(bin[b]), static_cast<float>(best[b])});
+    if (bin[b] >= 0) {
+      const float off = p_.first_return ? 0.0f : p_.peak_offset_bins;
+      out.push_back({b, std::max(0.0f, bin[b] + off), best[b]});
+    }
   return out;
 }
 

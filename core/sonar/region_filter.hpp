@@ -17,7 +17,8 @@
 // cells are reduced per beam to the strongest kept cell (default) or the first. The mode
 // of Rayleigh noise is its scale, which about 61 % of noise cells exceed, so the first
 // kept cell of a beam is almost always noise near the sonar; the strongest is the echo
-// when there is one. No sub-bin refinement (the paper has none).
+// when there is one, placed peak_offset_bins from that cell (half the pulse: the truth
+// is the echo's leading edge). No sub-bin refinement (the paper has none).
 #include <cstdint>
 #include <vector>
 
