@@ -52,6 +52,13 @@ double DetectionScore::msPerPingMedian() const {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return 1e3 * v[v.size() / 2];
 }
+double DetectionScore::msPerPingP95() const {
+  if (detect_s.empty()) return kNaN;
+  std::vector<double> v = detect_s;
+  const auto k = v.begin() + static_cast<std::ptrdiff_t>(0.95 * (v.size() - 1));
+  std::nth_element(v.begin(), k, v.end());
+  return 1e3 * *k;
+}
 double DetectionScore::msPerPingMax() const {
   if (detect_s.empty()) return kNaN;
   return 1e3 * *std::max_element(detect_s.begin(), detect_s.end());

@@ -49,7 +49,7 @@ struct DetectionScore {
   double structureMaeBins() const;
   double falseAlarmsPerCellBackground() const;
   double falseAlarmsPerCellQuiet() const;
-  double msPerPingMean() const, msPerPingMedian() const, msPerPingMax() const;
+  double msPerPingMean() const, msPerPingMedian() const, msPerPingP95() const, msPerPingMax() const;
 };
 
 // Adds one ping's detections against its truth row (structure_m and seabed_m: one range
