@@ -28,7 +28,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // seen near normal incidence in the simulator (230 for a full beam).
 std::vector<SyntheticEcho> wallEchoes(double amplitude = 200) {
   std::vector<SyntheticEcho> e;
-  for (int b = 8; b < 248; b += 3) e.push_back({b, 40.3 + (b * 7) % 320, amplitude, true});
+  for (int b = 8; b < 248; b += 3) e.push_back({b, 40.3 + (b * 7) % 320, amplitude});
   return e;
 }
 
@@ -161,11 +161,13 @@ class TestSonarDetectors : public QObject {
     };
     BeamParams bp;
     bp.peak = true;
+    bp.peak_offset_bins = 0;  // a peak, not a pulse: no half pulse to take off
     BeamDetector parabolic(bp);
     bp.refine = SubBin::Centroid;
     BeamDetector centroid(bp);
     CfarParams cp;
     cp.report = EchoReport::Peak;
+    cp.peak_offset_bins = 0;
     CfarDetector cfar(cp);
     for (Detector* d : {static_cast<Detector*>(&parabolic), static_cast<Detector*>(&cfar)}) {
       d->calibrate(bg);
@@ -240,9 +242,76 @@ class TestSonarDetectors : public QObject {
              describe("mode", thr[quiet]).toUtf8());
   }
 
+  void leadingEdgeTracesTheRiseBack();
+  void sidelobeTestRejectsArcsNotWalls();
   void harnessCountsEachKindOfMatch();
   void harnessScoresADetectorEndToEnd();
 };
+
+// The truth is the nearest ray of a beam, often a weak start before the echo's bulk: the
+// hysteresis finds it, the detecting threshold alone crosses at the bulk.
+void TestSonarDetectors::leadingEdgeTracesTheRiseBack() {
+  SyntheticSonar s;
+  s.speckle = false;
+  const Ping bg = syntheticPing(s, {}, 1);
+  std::vector<SyntheticEcho> echoes;
+  for (int b = 40; b < 220; b += 4) {
+    echoes.push_back({b, 150.0, 40});  // a weak start, under CFAR's threshold
+    echoes.push_back({b, 152.0, 200});
+  }
+  const Ping ping = syntheticPing(s, echoes, 2);
+  const auto meanError = [&](const Detector& d) {
+    double e = 0;
+    int n = 0;
+    for (const Detection& x : d.detect(ping))
+      if ((x.beam - 40) % 4 == 0 && std::abs(x.bin - 151) < 4) e += x.bin - 150.0, ++n;
+    return n >= 40 ? e / n : 99.0;
+  };
+  CfarParams with, without;
+  without.rise_fraction = 0;
+  CfarDetector a(with), b(without);
+  a.calibrate(bg);
+  b.calibrate(bg);
+  QVERIFY2(std::abs(meanError(a)) < 0.75, describe("with", meanError(a)).toUtf8());
+  QVERIFY2(meanError(b) > 1.25, describe("without", meanError(b)).toUtf8());
+}
+
+void TestSonarDetectors::sidelobeTestRejectsArcsNotWalls() {
+  SyntheticSonar s;
+  s.sidelobe_beams = 24;  // the simulator's pattern: -15 dB at the next beam, / k beyond
+  s.speckle = false;
+  const Ping bg = syntheticPing(s, {}, 1);
+  std::vector<SyntheticEcho> echoes = {{160, 100.0, 230}};          // a lone strong echo
+  for (int b = 20; b < 60; ++b) echoes.push_back({b, 200.0, 200});  // a wall
+  const Ping ping = syntheticPing(s, echoes, 2);
+  SidelobeParams sp;
+  sp.enabled = true;
+  SidelobeTest t(sp);
+  t.calibrate(bg);
+  QVERIFY(!t.isSidelobe(ping, 160, 100));
+  for (int k : {1, 2, 3}) {  // further out the arc is under the noise: no echo either
+    QVERIFY2(t.isSidelobe(ping, 160 + k, 100), describe("beam", 160 + k).toUtf8());
+    QVERIFY2(t.isSidelobe(ping, 160 - k, 100), describe("beam", 160 - k).toUtf8());
+  }
+  for (int b = 20; b < 60; ++b) QVERIFY2(!t.isSidelobe(ping, b, 200), describe("wall", b).toUtf8());
+  QVERIFY(t.isSidelobe(ping, 61, 200) && t.isSidelobe(ping, 18, 200));  // past its ends
+  // In a detector, at a threshold low enough for the arc to show (pfa 1e-2).
+  CfarParams p;
+  p.pfa = 1e-2;
+  CfarDetector plain(p);
+  p.sidelobes.enabled = true;
+  CfarDetector tested(p);
+  plain.calibrate(bg);
+  tested.calibrate(bg);
+  const auto arc = [&](const Detector& d) {
+    int n = 0;
+    for (const Detection& x : d.detect(ping))
+      n += x.beam >= 150 && x.beam <= 170 && x.beam != 160 && std::abs(x.bin - 100) <= 2;
+    return n;
+  };
+  QVERIFY2(arc(plain) >= 4, describe("plain", arc(plain)).toUtf8());
+  QVERIFY2(arc(tested) <= 1, describe("tested", arc(tested)).toUtf8());
+}
 
 void TestSonarDetectors::harnessCountsEachKindOfMatch() {
   SyntheticSonar s;
