@@ -25,9 +25,9 @@
 #include "bench/sonar/synthetic_set.hpp"
 #include "core/common/error.hpp"
 #include "core/io/mission.hpp"
-#include "core/io/sonar_ping.hpp"
 #include "core/sonar/detection_score.hpp"
 #include "core/sonar/detector_factory.hpp"
+#include "core/sonar/mission_ping.hpp"
 
 namespace fs = std::filesystem;
 using namespace wl;
@@ -42,32 +42,15 @@ struct Set {
   std::optional<EchoTruth> truth;
 };
 
-// A mission PGM as a Ping: the geometry of mission.json (docs/formats.md "Sonar pings").
-Ping fromPgm(const SonarPing& s, const SonarSpec& spec, double t) {
-  Ping p;
-  p.t = t;
-  p.bins = s.bins;
-  p.beams = s.beams;
-  p.range_start_m = spec.range_min_m;
-  p.bin_size_m = (spec.range_max_m - spec.range_min_m) / s.bins;
-  p.beam_width_deg = spec.beam_width_deg;
-  p.bearing_rad.resize(static_cast<std::size_t>(s.beams));
-  for (int b = 0; b < s.beams; ++b)
-    p.bearing_rad[b] = (-spec.fan_deg / 2 + (b + 0.5) * spec.fan_deg / s.beams) * M_PI / 180;
-  p.intensity.assign(s.intensity.begin(), s.intensity.end());
-  p.source = "mission PGM";
-  return p;
-}
-
 Set loadMission(const fs::path& dir) {
   const Mission m = readMission(dir);
   if (!m.sonar || m.sonar->background.empty())
     throw wl::Error(dir.string() + ": no sonar or no background ping");
   Set set;
   set.name = dir.filename().string();
-  set.background = fromPgm(readSonarPgm(dir / m.sonar->background), *m.sonar, 0);
-  for (const MissionPing& mp : m.sonar->pings)
-    set.pings.push_back(fromPgm(readSonarPgm(dir / mp.file), *m.sonar, mp.t));
+  set.background = readMissionBackground(m);
+  for (std::size_t i = 0; i < m.sonar->pings.size(); ++i)
+    set.pings.push_back(readMissionPing(m, i));
   const fs::path truth = dir / "truth" / "sonar_echoes.bin";
   if (fs::exists(truth)) set.truth = readEchoTruth(truth);
   return set;
@@ -99,6 +82,7 @@ nlohmann::json toJson(const DetectionScore& s) {
           {"calibrate_s", s.calibrate_s},
           {"ms_per_ping_mean", num(s.msPerPingMean())},
           {"ms_per_ping_median", num(s.msPerPingMedian())},
+          {"ms_per_ping_p95", num(s.msPerPingP95())},
           {"ms_per_ping_max", num(s.msPerPingMax())}};
 }
 
@@ -116,7 +100,7 @@ std::string markdownRow(const std::string& set, const DetectionScore& s) {
          cell("%.1f", 100 * s.precisionStructure()) +
          cell("%.2g", s.falseAlarmsPerCellBackground()) +
          cell("%.2g", s.falseAlarmsPerCellQuiet()) + cell("%+.2f", s.structureBiasBins()) +
-         cell("%.3f", s.msPerPingMedian()) + cell("%.3f", s.msPerPingMax()) + "\n";
+         cell("%.3f", s.msPerPingMedian()) + cell("%.3f", s.msPerPingP95()) + "\n";
 }
 
 struct Options {
@@ -133,8 +117,10 @@ struct Options {
 std::optional<int> parse(int argc, char** argv, Options& o) {
   CLI::App app{"Score every sonar echo detector on missions and a synthetic set"};
   std::string only;
-  float edge_offset = o.dp.cfar.edge_offset_bins;
-  double pfa = o.dp.cfar.pfa;
+  // Overrides of the defaults, applied to every family they concern, only when given.
+  std::optional<float> edge_offset, rise_fraction;
+  std::optional<int> rise_bins;
+  std::optional<double> pfa;
   app.add_option("--synthetic", o.synthetic, "pings in the synthetic set (0: none)");
   app.add_option("--seed", o.seed, "seed of the synthetic set");
   app.add_option("--tolerance", o.score.tolerance_bins, "match tolerance, bins");
@@ -144,8 +130,16 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   app.add_option("--cfar-report", o.report, "CFAR: where an echo is placed")
       ->check(CLI::IsMember({"edge", "peak"}));
   app.add_option("--cfar-min-run", o.dp.cfar.min_run, "CFAR: cells above threshold per echo");
+  app.add_option("--guard", o.dp.cfar.guard, "CFAR: guard cells per side");
+  app.add_option("--train", o.dp.cfar.train, "CFAR: training cells per side");
+  app.add_option("--os-rank", o.dp.cfar.os_rank, "CFAR OS: rank of the statistic, fraction");
   app.add_option("--edge-min-run", o.dp.beam.min_run, "edge: cells above threshold per echo");
   app.add_option("--edge-offset", edge_offset, "leading edge offset, bins (CFAR and edge)");
+  app.add_option("--rise-fraction", rise_fraction, "leading edge hysteresis (CFAR and edge)");
+  app.add_option("--rise-bins", rise_bins, "leading edge hysteresis reach, bins");
+  SidelobeParams sl = o.dp.cfar.sidelobes;
+  app.add_option("--sidelobe-margin", sl.margin, "side-lobe test margin (CFAR and edge/peak)");
+  app.add_flag("--sidelobe-test", sl.enabled, "turn the side-lobe test on (CFAR, edge, peak)");
   app.add_option("missions", o.missions, "mission folders (waterline-cli simulate)");
   try {
     app.parse(argc, argv);
@@ -159,8 +153,11 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   }
   if (o.names.empty()) o.names = detectorNames();
   o.dp.cfar.report = o.report == "peak" ? EchoReport::Peak : EchoReport::LeadingEdge;
-  o.dp.cfar.edge_offset_bins = o.dp.beam.edge_offset_bins = edge_offset;
-  o.dp.cfar.pfa = o.dp.beam.pfa = o.dp.regions.pfa = pfa;
+  if (edge_offset) o.dp.cfar.edge_offset_bins = o.dp.beam.edge_offset_bins = *edge_offset;
+  if (rise_fraction) o.dp.cfar.rise_fraction = o.dp.beam.rise_fraction = *rise_fraction;
+  if (rise_bins) o.dp.cfar.rise_bins = o.dp.beam.rise_bins = *rise_bins;
+  o.dp.cfar.sidelobes = o.dp.beam.sidelobes = sl;
+  if (pfa) o.dp.cfar.pfa = o.dp.beam.pfa = o.dp.regions.pfa = *pfa;
   return std::nullopt;
 }
 
@@ -174,12 +171,29 @@ nlohmann::json paramsJson(const Options& o) {
           {"cfar_min_run", dp.cfar.min_run},
           {"cfar_report", o.report},
           {"edge_offset_bins", dp.cfar.edge_offset_bins},
+          {"rise_fraction", dp.cfar.rise_fraction},
+          {"rise_bins", dp.cfar.rise_bins},
+          {"edge_rise_fraction", dp.beam.rise_fraction},
           {"edge_min_run", dp.beam.min_run},
+          {"peak_offset_bins", dp.cfar.peak_offset_bins},
+          {"sidelobe_test", dp.cfar.sidelobes.enabled},
+          {"sidelobe_first_db", dp.cfar.sidelobes.first_db},
+          {"sidelobe_beams", dp.cfar.sidelobes.beams},
+          {"sidelobe_margin", dp.cfar.sidelobes.margin},
+          {"sidelobe_window_bins", dp.cfar.sidelobes.window_bins},
           {"beam_floor_half_bins", dp.beam.floor_half_bins},
           {"beam_floor_half_beams", dp.beam.floor_half_beams},
           {"regions", dp.regions.regions},
           {"regions_smooth_half_bins", dp.regions.smooth_half_bins},
           {"regions_smooth_half_beams", dp.regions.smooth_half_beams}};
+}
+
+// The 1, 5 and 15 minute load averages: timings on a shared machine need them.
+std::vector<double> loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> v(3, 0.0);
+  in >> v[0] >> v[1] >> v[2];
+  return v;
 }
 
 }  // namespace
@@ -198,12 +212,13 @@ int main(int argc, char** argv) {
   nlohmann::json result = {{"benchmark", "sonar_detection"},
                            {"tolerance_bins", o.score.tolerance_bins},
                            {"detectors", o.names},
-                           {"params", paramsJson(o)}};
+                           {"params", paramsJson(o)},
+                           {"load_average_start", loadAverage()}};
   std::map<std::string, DetectionScore> missions_total;
   std::string md =
       "| set | detector | recall structure % | recall sea bed % | precision echo % | "
       "precision structure % | FA/cell background | FA/cell quiet beams | bias bins | "
-      "ms/ping median | ms/ping max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "ms/ping median | ms/ping p95 |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& load : sets) {
     const Set set = load();  // one set in memory at a time
     nlohmann::json js = {
@@ -224,6 +239,7 @@ int main(int argc, char** argv) {
       result["missions_total"][name] = toJson(missions_total[name]);
       md += markdownRow("all missions", missions_total[name]);
     }
+  result["load_average_end"] = loadAverage();
   std::ofstream(o.out) << result.dump(2) << "\n";
   std::ofstream(fs::path(o.out).replace_extension(".md")) << md;
   std::printf("written %s\n", o.out.c_str());

@@ -37,13 +37,17 @@ std::vector<sonar::SyntheticEcho> scene(const sonar::SyntheticSonar& s, int i, f
       continue;
     }
     const double bin = (range - s.range_min_m) / bin_m - 0.5;
-    echoes.push_back({b, bin, amp, true});
-    for (int db : {-2, -1, 1, 2})  // side lobes: energy 0.06 and 0.02 of the main lobe
-      echoes.push_back({b + db, bin, amp * std::sqrt(std::abs(db) == 1 ? 0.06 : 0.02), true});
+    echoes.push_back({b, bin, amp});
   }
   return echoes;
 }
 }  // namespace
+
+sonar::SyntheticSonar simulatorLikeSonar() {
+  sonar::SyntheticSonar s;
+  s.sidelobe_beams = 24;
+  return s;
+}
 
 SyntheticSet makeSyntheticSet(int pings, std::uint64_t seed, const sonar::SyntheticSonar& s) {
   SyntheticSet set;

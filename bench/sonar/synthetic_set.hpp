@@ -1,11 +1,11 @@
 #pragma once
 // A synthetic set of pings with known echoes, shaped like the simulator's side-looking
 // sonar (core/sim/sonar_model.cpp): a vertical fan under the surface, tilted 15 degrees
-// down, a wall at a
-// distance that drifts from ping to ping and is absent in some pings (gaps between
-// piles), the sea bed below, incidence-weighted speckled echoes and side-lobe leakage to
-// the two neighbouring beams on each side (not echoes: detections there are false
-// alarms).
+// down, a wall at a distance that drifts from ping to ping and is absent in some pings
+// (gaps between piles), the sea bed below, one ray per beam, incidence-weighted echoes
+// lasting the pulse length, side lobes over 24 beams (not echoes: detections there are
+// false alarms). No surface ghosts, shadows or gain error: the simulated missions have
+// those.
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +21,9 @@ struct SyntheticSet {
   sonar::EchoTruth truth;
 };
 
-SyntheticSet makeSyntheticSet(int pings, std::uint64_t seed, const sonar::SyntheticSonar& s = {});
+// The simulator's sonar as synthetic_ping renders it, side lobes on.
+sonar::SyntheticSonar simulatorLikeSonar();
+SyntheticSet makeSyntheticSet(int pings, std::uint64_t seed,
+                              const sonar::SyntheticSonar& s = simulatorLikeSonar());
 
 }  // namespace wl::bench
