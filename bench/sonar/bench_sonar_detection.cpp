@@ -4,10 +4,12 @@
 // "Detection" quotes its results.
 //   bench_sonar_detection [--synthetic 300] [--seed 1] [--tolerance 2]
 //                         [--detectors a,b] [--pfa P] [--cfar-report edge|peak]
-//                         [--cfar-min-run N] [--edge-min-run N] [--edge-offset BINS]
+//                         [--cfar-min-run N] [--edge-min-run N] [--guard N] [--train N]
+//                         [--os-rank Q] [--rise-fraction F] [--rise-bins N]
+//                         [--edge-offset BINS] [--sidelobe-test] [--sidelobe-margin M]
 //                         [--out bench/results/sonar_detection.json] [MISSION...]
-// The detector options override the defaults of core/sonar/detector_params.hpp (for
-// sweeps); the result file records them.
+// The detector options override the defaults of core/sonar/detector_params.hpp, only
+// when given (for sweeps); the result file records the parameters used.
 // A MISSION is a folder written by `waterline-cli simulate`; without
 // truth/sonar_echoes.bin only the false alarms on its background ping and the time per
 // ping are measured. The markdown table goes next to --out (same name, .md).

@@ -44,8 +44,8 @@ struct CfarParams {
   int train = 16;        // training cells on each side
   double os_rank = 0.9;  // OS: the k-th smallest training cell, k = os_rank x cells (swept)
   // At most this many detections per background cell (97,280 cells: 9 detections).
-  // 1e-3 leaves about 97 false echoes per ping, a third of the detections
-  // (docs/sonar.md "Detection", the pfa sweep).
+  // On the simulated missions 1e-3 leaves three false echoes in four detections, 1e-5
+  // loses a tenth of the structure echoes (docs/sonar.md "Detection", the pfa sweep).
   double pfa = 1e-4;
   int merge_gap = 1;  // cells below threshold allowed inside one echo
   // Cells above threshold an echo needs: an echo lasts the pulse (3.2 bins in the
@@ -74,7 +74,10 @@ enum class SubBin { None, Parabolic, Centroid };
 struct BeamParams {
   bool peak = false;  // false: the leading edge (first echo), true: the strongest peak
   int floor_half_bins = 4, floor_half_beams = 8;  // half-window of the noise-floor mean
-  double pfa = 1e-4;                              // as CfarParams::pfa
+  // As CfarParams::pfa. One echo per beam: a noise detection before the echo hides it,
+  // so a lower rate gains recall as well as precision (docs/sonar.md: edge 80.7 -> 82.7 %
+  // recall, 63.7 -> 81.2 % precision from 1e-4 to 1e-5).
+  double pfa = 1e-5;
   int min_run = 1;  // leading edge: cells above threshold in a row that make an echo
   SubBin refine = SubBin::Parabolic;  // peak: parabolic or centroid; edge: interpolated crossing
   float rise_fraction = 0.7f;         // edge: as CfarParams::rise_fraction (swept)
