@@ -166,6 +166,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
 nlohmann::json paramsJson(const Options& o) {
   const DetectorParams& dp = o.dp;
   return {{"pfa", dp.cfar.pfa},
+          {"edge_peak_pfa", dp.beam.pfa},
+          {"regions_pfa_pfa", dp.regions.pfa > 0 ? dp.regions.pfa : 1e-4},
           {"cfar_guard", dp.cfar.guard},
           {"cfar_train", dp.cfar.train},
           {"cfar_os_rank", dp.cfar.os_rank},
