@@ -7,6 +7,7 @@
 //                         [--cfar-min-run N] [--edge-min-run N] [--guard N] [--train N]
 //                         [--os-rank Q] [--rise-fraction F] [--rise-bins N]
 //                         [--edge-offset BINS] [--sidelobe-test] [--sidelobe-margin M]
+//                         [--support-beams N] [--support-bins N] [--support-min N]
 //                         [--out bench/results/sonar_detection.json] [MISSION...]
 // The detector options override the defaults of core/sonar/detector_params.hpp, only
 // when given (for sweeps); the result file records the parameters used.
@@ -142,6 +143,9 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
   SidelobeParams sl = o.dp.cfar.sidelobes;
   app.add_option("--sidelobe-margin", sl.margin, "side-lobe test margin (CFAR and edge/peak)");
   app.add_flag("--sidelobe-test", sl.enabled, "turn the side-lobe test on (CFAR, edge, peak)");
+  app.add_option("--support-beams", o.dp.support.beams, "support: beams looked at on each side");
+  app.add_option("--support-bins", o.dp.support.bins, "support: range difference, bins");
+  app.add_option("--support-min", o.dp.support.min_beams, "support: neighbours needed (0: off)");
   app.add_option("missions", o.missions, "mission folders (waterline-cli simulate)");
   try {
     app.parse(argc, argv);
@@ -168,6 +172,9 @@ nlohmann::json paramsJson(const Options& o) {
   return {{"pfa", dp.cfar.pfa},
           {"edge_peak_pfa", dp.beam.pfa},
           {"regions_pfa_pfa", dp.regions.pfa > 0 ? dp.regions.pfa : 1e-4},
+          {"support_beams", dp.support.beams},
+          {"support_bins", dp.support.bins},
+          {"support_min_beams", dp.support.min_beams},
           {"cfar_guard", dp.cfar.guard},
           {"cfar_train", dp.cfar.train},
           {"cfar_os_rank", dp.cfar.os_rank},

@@ -541,9 +541,21 @@ void addSonarRows(std::vector<ParamSpec>& t) {
   t.push_back({.key = "sonar_clusters", .type = T::Int, .default_value = D.regions.regions,
                .min = 1, .max = 64, .step = 1, .stage = sonar, .group = "Sonar",
                .help = "regions detector: background-filter clusters (Sec. 4.3: 6)"});
-  t.push_back({.key = "sonar_pfa", .type = T::Double, .default_value = D.cfar.pfa, .min = 1e-6,
-               .max = 0.1, .step = 1e-4, .stage = sonar, .group = "Sonar",
-               .help = "CFAR and beam detectors: false-alarm rate calibrated on the background"});
+  t.push_back({.key = "sonar_cfar_pfa", .type = T::Double, .default_value = D.cfar.pfa,
+               .min = 1e-7, .max = 0.1, .step = 1e-5, .stage = sonar, .group = "Sonar",
+               .help = "CFAR detectors: false alarms per cell, calibrated on the background"});
+  t.push_back({.key = "sonar_edge_pfa", .type = T::Double, .default_value = D.beam.pfa,
+               .min = 1e-7, .max = 0.1, .step = 1e-5, .stage = sonar, .group = "Sonar",
+               .help = "edge and peak detectors: false alarms per cell, calibrated likewise"});
+  t.push_back({.key = "sonar_support_beams", .type = T::Int, .default_value = D.support.beams,
+               .min = 1, .max = 32, .step = 1, .stage = sonar, .group = "Sonar",
+               .help = "neighbour support: beams looked at on each side of a detection"});
+  t.push_back({.key = "sonar_support_bins", .type = T::Int, .default_value = D.support.bins,
+               .min = 0, .max = 100, .step = 1, .stage = sonar, .group = "Sonar",
+               .help = "neighbour support: largest range difference, bins"});
+  t.push_back({.key = "sonar_support_min", .type = T::Int, .default_value = D.support.min_beams,
+               .min = 0, .max = 64, .step = 1, .stage = sonar, .group = "Sonar",
+               .help = "neighbour support: neighbouring beams that must also detect (0: off)"});
   addSonarPlacementRows(t);
 }
 

@@ -24,9 +24,11 @@ namespace fs = std::filesystem;
 sonar::DetectorParams detectorParamsFrom(const ParameterSet& p) {
   sonar::DetectorParams d;
   d.regions.regions = p.getInt("sonar_clusters");
-  const double pfa = p.getDouble("sonar_pfa");
-  d.cfar.pfa = pfa;
-  d.beam.pfa = pfa;
+  d.cfar.pfa = p.getDouble("sonar_cfar_pfa");
+  d.beam.pfa = p.getDouble("sonar_edge_pfa");
+  d.support.beams = p.getInt("sonar_support_beams");
+  d.support.bins = p.getInt("sonar_support_bins");
+  d.support.min_beams = p.getInt("sonar_support_min");
   return d;
 }
 

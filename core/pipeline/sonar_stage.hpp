@@ -17,7 +17,8 @@
 
 namespace wl {
 
-// The detector's parameters from the table (sonar_clusters, sonar_pfa).
+// The detector's parameters from the table (sonar_clusters, the false-alarm rates, the
+// neighbour support).
 sonar::DetectorParams detectorParamsFrom(const ParameterSet& p);
 // The sonar rows of the parameter table and the mission (extrinsics, surface).
 sonar::SonarMappingParams sonarMappingParamsFrom(const ParameterSet& p, const Mission* mission);

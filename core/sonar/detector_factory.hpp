@@ -16,7 +16,7 @@ namespace wl::sonar {
 // when that is 0.
 // The pipeline's default (parameter sonar_detector): the best of the harness
 // (docs/sonar.md "Detection").
-inline constexpr const char* kDefaultDetector = "cfar_os";
+inline constexpr const char* kDefaultDetector = "cfar_ca";
 const std::vector<std::string>& detectorNames();
 // Throws UsageError listing the known names when `name` is not one of them.
 std::unique_ptr<Detector> makeDetector(const std::string& name, const DetectorParams& params = {});

@@ -87,10 +87,23 @@ struct BeamParams {
   SidelobeParams sidelobes;
 };
 
+// Neighbour support, after any detector: a structure's surface spans many beams (256
+// beams over 45 degrees: one beam is 1.5 cm wide at 5 m), so its echo shows in the
+// neighbouring beams at nearly the same range, while a false alarm of noise stands alone
+// (the chance that a neighbour fires within a few bins by chance is pfa x cells, about
+// 1e-4). A detection is kept when at least min_beams of the `beams` beams on each side
+// have a detection within `bins` of it. min_beams 0: off.
+struct SupportParams {
+  int beams = 2;
+  int bins = 3;
+  int min_beams = 1;
+};
+
 struct DetectorParams {
   RegionFilterParams regions;
   CfarParams cfar;
   BeamParams beam;
+  SupportParams support;
 };
 
 }  // namespace wl::sonar

@@ -44,6 +44,20 @@ std::vector<BeamObservation> beamObservations(const Ping& ping, const WaterPlane
   return beams;
 }
 
+// The water's up direction in the map frame: the mission's at-rest up direction (sonar
+// frame) turned by every posed ping's attitude and averaged. The vehicle rolls and
+// pitches about the water's vertical, so the mean is the vertical and each ping sees the
+// surface tilted by its own roll and pitch (at 10 m, 10 degrees of roll is 1.7 m of
+// surface height the at-rest plane would miss). Zero when the surface is unknown.
+Eigen::Vector3d waterUpInMap(const PingSource& src, const PingPoser& poser, const WaterPlane& w) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  if (!w.known()) return sum;
+  for (std::size_t i = 0; i < src.count; ++i)
+    if (const std::optional<Pose> pose = poser.sonarInMap(src.time(i)))
+      sum += pose->linear() * w.up_sonar;
+  return sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : sum;
+}
+
 }  // namespace
 
 SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
@@ -56,6 +70,7 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
   std::unique_ptr<SonarOccupancy> occ;
   if (p.occupancy_on) occ = std::make_unique<SonarOccupancy>(p.occupancy);
   r.detections.ping_t.reserve(src.count);
+  const Eigen::Vector3d up_map = waterUpInMap(src, poser, p.water);
   for (std::size_t i = 0; i < src.count; ++i) {
     progress.update(i, src.count, "sonar ping " + std::to_string(i + 1));
     progress.checkCancelled();
@@ -68,6 +83,8 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
       ++st.pings_without_pose;  // counted, never extrapolated
       continue;
     }
+    WaterPlane water = p.water;  // this ping's surface, tilted by its roll and pitch
+    if (water.known()) water.up_sonar = pose->linear().transpose() * up_map;
     auto c = Clock::now();
     const Ping ping = src.load(i);
     ++st.pings_read;
@@ -88,7 +105,7 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
       const double bearing = ping.bearing_rad[static_cast<std::size_t>(d.beam)];
       const double range = detectionRange(ping, d.bin, p.sound_speed_mps);
       const Eigen::Vector3d u = polarToSonar(1.0, bearing);
-      const Rejection why = classifyDetection(p.water, u, range);
+      const Rejection why = classifyDetection(water, u, range);
       if (why != Rejection::None) {
         (why == Rejection::SurfaceGhost ? st.rejected_ghost : st.rejected_above_water)++;
         continue;
@@ -107,7 +124,7 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
     st.place_s += secondsSince(c);
     if (occ) {
       c = Clock::now();
-      occ->insertPing(*pose, beamObservations(ping, p.water, first_hit));
+      occ->insertPing(*pose, beamObservations(ping, water, first_hit));
       st.occupancy_s += secondsSince(c);
     }
   }

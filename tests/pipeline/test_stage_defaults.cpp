@@ -183,6 +183,9 @@ QStringList diff(const sonar::DetectorParams& a, const sonar::DetectorParams& b)
   WL_FIELD(regions.regions);
   WL_FIELD(cfar.pfa);
   WL_FIELD(beam.pfa);
+  WL_FIELD(support.beams);
+  WL_FIELD(support.bins);
+  WL_FIELD(support.min_beams);
   return out;
 }
 
@@ -302,13 +305,17 @@ class TestStageDefaults : public QObject {
     const QStringList d = diff(from(ParameterSet()), sonar::SonarMappingParams{});
     QVERIFY2(d.isEmpty(), qPrintable("differ from SonarMappingParams{}: " + d.join(", ")));
     // The detector's rows, and sonar_depth_m (it needs a mission's surface), apart.
-    const std::set<std::string> detector = {"sonar_detector", "sonar_clusters", "sonar_pfa"};
+    const std::set<std::string> detector = {
+        "sonar_detector",      "sonar_clusters",     "sonar_cfar_pfa",   "sonar_edge_pfa",
+        "sonar_support_beams", "sonar_support_bins", "sonar_support_min"};
     std::set<std::string> skip = detector;
     skip.insert("sonar_depth_m");
     eachKeyIsRead<sonar::SonarMappingParams>(keysOf(kStageSonar, skip), from);
     const QStringList dd = diff(detectorParamsFrom(ParameterSet()), sonar::DetectorParams{});
     QVERIFY2(dd.isEmpty(), qPrintable("differ from DetectorParams{}: " + dd.join(", ")));
-    eachKeyIsRead<sonar::DetectorParams>({"sonar_clusters", "sonar_pfa"}, detectorParamsFrom);
+    std::set<std::string> dkeys = detector;
+    dkeys.erase("sonar_detector");
+    eachKeyIsRead<sonar::DetectorParams>(dkeys, detectorParamsFrom);
   }
 
   void docsListTheTable() {

@@ -43,6 +43,14 @@ double foundFraction(const std::vector<Detection>& dets, const std::vector<Synth
   return static_cast<double>(found) / echoes.size();
 }
 
+// The detectors alone: the synthetic echoes below sit on every third beam at unrelated
+// ranges, so the neighbour support filter (tested on its own) is off.
+DetectorParams bare() {
+  DetectorParams p;
+  p.support.min_beams = 0;
+  return p;
+}
+
 bool ordered(const std::vector<Detection>& d) {
   return std::is_sorted(d.begin(), d.end(), [](const Detection& a, const Detection& b) {
     return a.beam != b.beam ? a.beam < b.beam : a.bin < b.bin;
@@ -83,7 +91,7 @@ class TestSonarDetectors : public QObject {
     const auto echoes = wallEchoes();
     const Ping ping = syntheticPing(s, echoes, 2);
     for (const std::string& n : detectorNames()) {
-      const auto d = makeDetector(n);
+      const auto d = makeDetector(n, bare());
       d->calibrate(bg);
       const std::vector<Detection> dets = d->detect(ping);
       QVERIFY2(ordered(dets), n.c_str());
@@ -104,7 +112,7 @@ class TestSonarDetectors : public QObject {
     const SyntheticSonar s;
     const Ping bg = syntheticPing(s, {}, 1);
     const double cells = static_cast<double>(bg.intensity.size());
-    DetectorParams p;
+    DetectorParams p = bare();
     p.cfar.pfa = p.beam.pfa = p.regions.pfa = 1e-3;  // 97 per ping: a tight estimate
     for (const std::string& n : detectorNames()) {
       const auto d = makeDetector(n, p);
@@ -186,7 +194,7 @@ class TestSonarDetectors : public QObject {
     empty.bins = empty.beams = 0;
     empty.intensity.clear();
     for (const std::string& n : detectorNames()) {
-      const auto d = makeDetector(n);
+      const auto d = makeDetector(n, bare());
       QVERIFY_THROWS_EXCEPTION(UsageError, d->detect(noise));  // not calibrated
       d->calibrate(empty);
       QVERIFY(d->detect(empty).empty());
@@ -215,7 +223,7 @@ class TestSonarDetectors : public QObject {
     QVERIFY(*std::max_element(ping.intensity.begin(), ping.intensity.end()) > 255);
     for (const std::string& n : detectorNames()) {
       if (n == "regions_first") continue;
-      const auto d = makeDetector(n);
+      const auto d = makeDetector(n, bare());
       d->calibrate(bg);
       const double f = foundFraction(d->detect(ping), echoes);
       QVERIFY2(f >= 0.95, describe(n, f).toUtf8());
@@ -246,6 +254,7 @@ class TestSonarDetectors : public QObject {
   void sidelobeTestRejectsArcsNotWalls();
   void harnessCountsEachKindOfMatch();
   void harnessScoresADetectorEndToEnd();
+  void neighbourSupportKeepsWallsDropsLoneEchoes();
 };
 
 // The truth is the nearest ray of a beam, often a weak start before the echo's bulk: the
@@ -366,7 +375,7 @@ void TestSonarDetectors::harnessScoresADetectorEndToEnd() {
     for (const SyntheticEcho& e : echoes)
       truth.structure_m[i * s.beams + e.beam] = static_cast<float>(pings.back().binRange(e.bin));
   }
-  const auto d = makeDetector("cfar_ca");
+  const auto d = makeDetector("cfar_ca", bare());
   const DetectionScore sc = scoreDetector(*d, bg, pings, &truth);
   QCOMPARE(sc.pings, 3);
   QCOMPARE(sc.detect_s.size(), std::size_t{3});
@@ -380,6 +389,31 @@ void TestSonarDetectors::harnessScoresADetectorEndToEnd() {
   const DetectionScore none = scoreDetector(*d, bg, pings, nullptr);
   QVERIFY(std::isnan(none.precisionEcho()));
   QCOMPARE(none.pings, 3);
+}
+
+// Neighbour support: a wall across beams keeps its echoes, a lone detection in a quiet
+// stretch of beams goes, and min_beams 0 leaves the detector's output alone.
+void TestSonarDetectors::neighbourSupportKeepsWallsDropsLoneEchoes() {
+  const SyntheticSonar s;
+  const Ping bg = syntheticPing(s, {}, 1);
+  std::vector<SyntheticEcho> echoes;
+  for (int b = 40; b < 120; ++b) echoes.push_back({b, 150.0 + 0.05 * b, 200});  // a wall
+  echoes.push_back({200, 90.0, 200});                                           // alone
+  const Ping ping = syntheticPing(s, echoes, 3);
+  const auto plain = makeDetector("cfar_ca", bare());
+  const auto supported = makeDetector("cfar_ca");
+  plain->calibrate(bg);
+  supported->calibrate(bg);
+  const std::vector<Detection> a = plain->detect(ping), b = supported->detect(ping);
+  const std::vector<SyntheticEcho> wall(echoes.begin(), echoes.end() - 1), lone = {echoes.back()};
+  QCOMPARE(foundFraction(a, lone), 1.0);
+  QCOMPARE(foundFraction(b, lone), 0.0);
+  QVERIFY(foundFraction(b, wall) >= 0.95);
+  QVERIFY(b.size() < a.size());
+  QVERIFY(ordered(b));
+  DetectorParams wrong;
+  wrong.support.min_beams = 5;  // more than the 2 x 2 neighbours looked at
+  QVERIFY_THROWS_EXCEPTION(UsageError, makeDetector("edge", wrong));
 }
 
 QTEST_GUILESS_MAIN(TestSonarDetectors)
