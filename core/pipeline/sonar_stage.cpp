@@ -12,6 +12,7 @@
 #include "core/occupancy/octree_io.hpp"
 #include "core/occupancy/view_directions.hpp"
 #include "core/pipeline/registration_stage.hpp"
+#include "core/sonar/consistency.hpp"
 #include "core/sonar/detector_factory.hpp"
 #include "core/sonar/mission_ping.hpp"
 #include "core/sonar/reprojection.hpp"
@@ -104,6 +105,30 @@ ViewDirections sonarViewDirections(const octomap::OcTree& tree,
   return dirs;
 }
 
+// The sonar's agreement with the LiDAR's vertical faces extended down (consistency.hpp),
+// and the time of the tuning fast path: re-projecting every detection and scoring it
+// again, as a hand-tuning step in the workbench does.
+json consistencySummary(StageContext& ctx, const RegistrationFiles& reg,
+                        const sonar::SonarMappingParams& sp, const sonar::SonarMappingResult& r) {
+  if (r.up_map.squaredNorm() < 0.5) return {{"note", "no water surface known: no vertical"}};
+  ctx.progress.message("sonar-to-LiDAR consistency");
+  const PointCloud map = readPlyCloud(ctx.upstream(kStageRefinement).dir / "map.ply");
+  const sonar::LidarSurfaceIndex index(map.points, r.up_map);
+  const sonar::ConsistencyScore s = index.score(r.points);
+  const sonar::Reprojector rp(r.detections, reg.trajectory, sp.pose_rule, sp.max_pose_gap_s);
+  const auto t0 = std::chrono::steady_clock::now();
+  const sonar::ConsistencyScore again =
+      index.score(rp.project(sp.sonar_to_lidar, sp.clock_offset_s));
+  const double fast_s = secondsSince(t0);
+  return {{"rms_m", s.rms_m},
+          {"inlier_fraction", s.inlier_fraction},
+          {"matched_points", s.matched},
+          {"points", s.points},
+          {"lidar_planes", index.planes()},
+          {"reprojection_and_score_s", fast_s},
+          {"reprojected_rms_m", again.rms_m}};
+}
+
 }  // namespace
 
 json SonarStage::run(StageContext& ctx) {
@@ -129,6 +154,7 @@ json SonarStage::run(StageContext& ctx) {
   writeViewDirections(ctx.dir / "view_dirs_sonar.bin", sonarViewDirections(*r.tree, r));
   sonar::writeDetections(ctx.dir / "detections.bin", r.detections);
   json summary = sonar::toJson(r.stats);
+  summary["consistency"] = consistencySummary(ctx, reg, sp, r);
   summary["detector"] = detector_name;
   summary["pose_rule"] = ctx.params.getString("sonar_pose");
   summary["surface_known"] = sp.water.known();

@@ -71,6 +71,7 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
   if (p.occupancy_on) occ = std::make_unique<SonarOccupancy>(p.occupancy);
   r.detections.ping_t.reserve(src.count);
   const Eigen::Vector3d up_map = waterUpInMap(src, poser, p.water);
+  r.up_map = up_map;
   for (std::size_t i = 0; i < src.count; ++i) {
     progress.update(i, src.count, "sonar ping " + std::to_string(i + 1));
     progress.checkCancelled();

@@ -55,10 +55,11 @@ nlohmann::json toJson(const SonarMappingStats& s);
 struct SonarMappingResult {
   std::vector<Eigen::Vector3f> points;  // map frame, accepted detections
   std::vector<float> strength;
-  std::vector<std::uint32_t> ping;           // index of each point's ping
-  std::vector<Eigen::Vector3f> ping_origin;  // per ping: the sonar in the map; NaN: no pose
-  SonarDetections detections;                // the same detections in the sonar frame
-  std::unique_ptr<octomap::OcTree> tree;     // null when occupancy_on is false
+  std::vector<std::uint32_t> ping;                   // index of each point's ping
+  std::vector<Eigen::Vector3f> ping_origin;          // per ping: the sonar in the map; NaN: no pose
+  SonarDetections detections;                        // the same detections in the sonar frame
+  Eigen::Vector3d up_map = Eigen::Vector3d::Zero();  // the water's vertical; zero: unknown
+  std::unique_ptr<octomap::OcTree> tree;             // null when occupancy_on is false
   SonarMappingStats stats;
   SonarOccupancyStats occupancy;
 };

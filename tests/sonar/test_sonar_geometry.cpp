@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/common/error.hpp"
+#include "core/sonar/consistency.hpp"
 #include "core/sonar/geometry.hpp"
 #include "core/sonar/reprojection.hpp"
 #include "core/sonar/sonar_mapping.hpp"
@@ -210,6 +211,31 @@ class TestSonarGeometry : public QObject {
       QVERIFY((up[i] - r.points[i] - Eigen::Vector3f(0, 0, 0.2)).norm() < 1e-5);
     fs::resize_file(file, fs::file_size(file) - 3);
     QVERIFY_THROWS_EXCEPTION(InputError, readDetections(file));
+  }
+
+  void consistencyFollowsTheWallDown() {
+    // LiDAR sees a wall (plane x = 5) above the water and a flat deck; the sonar sees the
+    // same wall below. Its residual is the sonar points' offset from the plane.
+    std::vector<Eigen::Vector3f> lidar;
+    for (double y = -3; y <= 3; y += 0.05)
+      for (double z = 0.1; z <= 1.5; z += 0.05) lidar.emplace_back(5.0f, float(y), float(z));
+    for (double x = 5.2; x <= 8; x += 0.05)
+      for (double y = -3; y <= 3; y += 0.05) lidar.emplace_back(float(x), float(y), 1.5f);
+    const LidarSurfaceIndex index(lidar, Eigen::Vector3d::UnitZ());
+    QVERIFY(index.planes() > 20);
+    std::vector<Eigen::Vector3f> sonar, shifted;
+    for (double y = -2.5; y <= 2.5; y += 0.1)
+      for (double z = -3; z <= -0.5; z += 0.1) {
+        sonar.emplace_back(5.0f, float(y), float(z));
+        shifted.emplace_back(5.08f, float(y), float(z));
+      }
+    const ConsistencyScore a = index.score(sonar), b = index.score(shifted);
+    QCOMPARE(a.points, std::uint64_t(sonar.size()));
+    QVERIFY(a.matched > 0.9 * a.points);
+    QVERIFY(a.rms_m < 0.005);
+    QVERIFY(std::abs(b.rms_m - 0.08) < 0.005);
+    // Points far from any vertical face (the sea bed under the deck) match nothing.
+    QCOMPARE(index.score({Eigen::Vector3f(20, 20, -5)}).matched, std::uint64_t{0});
   }
 };
 

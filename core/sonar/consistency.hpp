@@ -1,0 +1,54 @@
+#pragma once
+// How well the sonar agrees with the LiDAR (docs/sonar.md "Consistency score"): the
+// structure's vertical faces that the LiDAR sees above the water (pillars, hull sides,
+// pontoon walls) continue below it, where the sonar sees them. The LiDAR map is cut
+// into columns along the vertical; a column whose lowest points (those nearest the
+// water, where the face goes under) form a near-vertical plane keeps that plane,
+// extended down. A sonar point's residual is its distance to the
+// nearest such plane of its column or the eight around it, capped; the score is the RMS
+// of the capped residuals. Computed after every re-projection (reprojection.hpp), so
+// the extrinsics can be tuned by hand against it, and minimised by calibration.
+#include <Eigen/Core>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace wl::sonar {
+
+struct ConsistencyParams {
+  double column_m = 0.25;     // column width across the vertical
+  int min_points = 8;         // LiDAR points for a plane
+  double max_tilt_deg = 25;   // a plane's normal at most this far from horizontal
+  double max_flatness = 0.1;  // smallest / middle eigenvalue of the column's points
+  double cap_m = 0.5;         // residuals above this count as cap_m (outliers, sea bed)
+  double low_band_m = 1.0;    // a column's plane is fitted to its lowest points only
+};
+
+struct ConsistencyScore {
+  double rms_m = 0;                       // RMS of the capped residuals of the matched points
+  double inlier_fraction = 0;             // matched points with residual below cap_m
+  std::uint64_t points = 0, matched = 0;  // matched: a plane was near
+};
+
+class LidarSurfaceIndex {
+ public:
+  // lidar_points and up in the map frame (up: the water's vertical, unit).
+  LidarSurfaceIndex(const std::vector<Eigen::Vector3f>& lidar_points, const Eigen::Vector3d& up,
+                    const ConsistencyParams& p = {});
+  std::size_t planes() const { return planes_.size(); }
+  // Distance to the nearest plane of the point's column and its neighbours; < 0: none.
+  double residual(const Eigen::Vector3f& p) const;
+  ConsistencyScore score(const std::vector<Eigen::Vector3f>& sonar_points) const;
+
+ private:
+  struct Plane {
+    Eigen::Vector3f centre, normal;
+  };
+  std::uint64_t key(int a, int b) const;
+  Eigen::Vector2i column(const Eigen::Vector3f& p) const;
+  ConsistencyParams p_;
+  Eigen::Vector3f e1_, e2_;
+  std::unordered_map<std::uint64_t, Plane> planes_;
+};
+
+}  // namespace wl::sonar
