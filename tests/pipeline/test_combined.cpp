@@ -9,6 +9,7 @@
 //   interval change the grid but not the points, the detector and its clusters change
 //   the detections).
 #include <QtTest/QtTest>
+#include <map>
 
 #include "core/io/ply.hpp"
 #include "core/io/scan_sequence.hpp"
@@ -133,9 +134,23 @@ class TestCombined : public QObject {
     ParameterSet slow = base;
     slow.set("sonar_sound_speed_mps", 1450.0);
     const sonar::SonarMappingResult r2 = mapWith(slow);
-    QCOMPARE(r2.detections.range_m.size(), r0.detections.range_m.size());
-    for (std::size_t i = 0; i < r0.detections.range_m.size(); i += 97)
-      QVERIFY(std::abs(r2.detections.range_m[i] - r0.detections.range_m[i] * 1450 / 1500) < 1e-4);
+    // (The surface rejections see the shorter ranges too, so a few detections change
+    // side: compare those of beams with one accepted detection in both runs.)
+    const auto oneEach = [](const sonar::SonarDetections& d) {
+      std::map<std::pair<std::uint32_t, float>, std::vector<float>> m;
+      for (std::size_t i = 0; i < d.ping.size(); ++i)
+        m[{d.ping[i], d.bearing_rad[i]}].push_back(d.range_m[i]);
+      return m;
+    };
+    const auto m0 = oneEach(r0.detections), m2 = oneEach(r2.detections);
+    std::size_t compared = 0;
+    for (const auto& [key, ranges] : m0) {
+      const auto it = m2.find(key);
+      if (ranges.size() != 1 || it == m2.end() || it->second.size() != 1) continue;
+      QVERIFY(std::abs(it->second[0] - ranges[0] * 1450 / 1500) < 1e-4);
+      ++compared;
+    }
+    QVERIFY(compared > 0.9 * r0.detections.range_m.size() / 2);
     // Clock offset and pose rule: the same detections placed elsewhere.
     for (auto [key, value] : {std::pair<const char*, nlohmann::json>{"sonar_clock_offset_s", 0.2},
                               {"sonar_pose", "last_scan"}}) {
