@@ -309,6 +309,9 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   fs::create_directories(cache);
   const std::uint64_t input_hash = inputFingerprint(seq);
 
+  for (const auto& stage : stages_)
+    if (stage->runsIn(o.mode, params)) stage->checkInput(seq, params);
+
   ReconstructResult result;
   std::map<std::string, StageRecord> done;
   std::map<std::string, std::uint64_t> hashes;

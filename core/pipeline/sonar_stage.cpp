@@ -131,12 +131,17 @@ json consistencySummary(StageContext& ctx, const RegistrationFiles& reg,
 
 }  // namespace
 
+void SonarStage::checkInput(const ScanSequence& scans, const ParameterSet&) const {
+  const Mission* m = scans.mission() ? &*scans.mission() : nullptr;
+  if (!m || !m->sonar || m->sonar->pings.empty())
+    throw InputError(m ? m->root / "mission.json" : scans.root(),
+                     "combined mode needs sonar pings, and this input has none");
+}
+
 json SonarStage::run(StageContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Mission* m = ctx.scans.mission() ? &*ctx.scans.mission() : nullptr;
-  if (!m || !m->sonar || m->sonar->pings.empty())
-    throw InputError(m ? m->root / "mission.json" : ctx.scans.root(),
-                     "combined mode needs sonar pings, and this input has none");
+  checkInput(ctx.scans, ctx.params);
+  const Mission* m = &*ctx.scans.mission();
   const sonar::SonarMappingParams sp = sonarMappingParamsFrom(ctx.params, m);
   const std::string detector_name = ctx.params.getString("sonar_detector");
   std::unique_ptr<sonar::Detector> detector =

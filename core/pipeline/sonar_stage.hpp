@@ -35,6 +35,8 @@ class SonarStage : public Stage {
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m == ReconstructMode::Combined;
   }
+  // The input must have sonar pings (InputError naming mission.json otherwise).
+  void checkInput(const ScanSequence& scans, const ParameterSet& params) const override;
   std::vector<std::string> outputs() const override { return {"sonar.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

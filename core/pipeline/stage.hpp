@@ -65,6 +65,9 @@ class Stage {
   // Fingerprint of inputs outside the scan sequence that a parameter names (e.g. the
   // content of trajectory_file); enters the hash. Empty: none.
   virtual std::string externalInputKey(const ParameterSet&) const { return {}; }
+  // Checked for every stage that will run, before any runs: an input the stage cannot
+  // use is refused at once (InputError), not after the stages before it took minutes.
+  virtual void checkInput(const ScanSequence&, const ParameterSet&) const {}
   // Whether the stage runs in this mode with these parameters (e.g. mesher = none).
   virtual bool runsIn(ReconstructMode mode, const ParameterSet& params) const = 0;
   // File names in ctx.dir that the pipeline publishes into the output folder.

@@ -11,6 +11,7 @@
 #include <QtTest/QtTest>
 #include <map>
 
+#include "core/common/error.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/io/tum.hpp"
@@ -114,6 +115,27 @@ class TestCombined : public QObject {
     QVERIFY(stage(comb, "occupancy")->summary.contains("sonar_union"));
     QVERIFY(fs::exists(comb.report_file.parent_path() / "sonar.ply"));
     QVERIFY(!fs::exists(off.report_file.parent_path() / "sonar.ply"));
+  }
+
+  void noSonarIsRefusedBeforeAnyStageRuns() {
+    sim::SimOptions o;
+    o.scene = "boat";
+    o.duration_s = 2;
+    o.sonar = false;
+    o.azimuth_steps = 500;
+    o.out = test::scratchDir("combined_nosonar");
+    sim::simulateMission(o, Progress::null());
+    ReconstructOptions r;
+    r.input = o.out;
+    r.out_dir = test::scratchDir("combined_nosonar_out");
+    r.mode = ReconstructMode::Combined;
+    try {
+      reconstruct(r, Progress::null());
+      QFAIL("combined mode accepted a mission without sonar");
+    } catch (const InputError& e) {
+      QCOMPARE(e.file(), o.out / "mission.json");
+    }
+    QVERIFY(!fs::exists(r.out_dir / ".cache") || fs::is_empty(r.out_dir / ".cache"));
   }
 
   void sonarParametersChangeWhatTheyShould() {
