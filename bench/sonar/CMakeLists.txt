@@ -4,3 +4,9 @@
 # markdown table (docs/sonar.md "Detection").
 waterline_bench(bench_sonar_detection SOURCES bench_sonar_detection.cpp synthetic_set.cpp
   LIBS wl_sonar wl_io CLI11::CLI11)
+
+# bench_calibration: the sonar-to-LiDAR calibration from random starts 10 cm and 3 degrees
+# off the true extrinsics, on combined results of simulated missions (docs/sonar.md
+# "Calibration"): error, sigma, observability and 3-sigma coverage per parameter.
+waterline_bench(bench_calibration SOURCES bench_calibration.cpp
+  LIBS wl_pipeline CLI11::CLI11)

@@ -53,17 +53,23 @@ LidarSurfaceIndex::LidarSurfaceIndex(const std::vector<Eigen::Vector3f>& pts,
   }
 }
 
-double LidarSurfaceIndex::residual(const Eigen::Vector3f& q) const {
+const LidarSurfaceIndex::Plane* LidarSurfaceIndex::nearest(const Eigen::Vector3f& q) const {
   const Eigen::Vector2i c = column(q);
-  double best = -1;
+  const Plane* best = nullptr;
+  float best_d = 0;
   for (int da = -1; da <= 1; ++da)
     for (int db = -1; db <= 1; ++db) {
       const auto it = planes_.find(key(c.x() + da, c.y() + db));
       if (it == planes_.end()) continue;
-      const double d = std::abs(it->second.normal.dot(q - it->second.centre));
-      if (best < 0 || d < best) best = d;
+      const float d = std::abs(it->second.normal.dot(q - it->second.centre));
+      if (!best || d < best_d) best = &it->second, best_d = d;
     }
   return best;
+}
+
+double LidarSurfaceIndex::residual(const Eigen::Vector3f& q) const {
+  const Plane* p = nearest(q);
+  return p ? std::abs(p->normal.dot(q - p->centre)) : -1.0;
 }
 
 ConsistencyScore LidarSurfaceIndex::score(const std::vector<Eigen::Vector3f>& pts) const {

@@ -32,18 +32,21 @@ struct ConsistencyScore {
 
 class LidarSurfaceIndex {
  public:
+  struct Plane {
+    Eigen::Vector3f centre, normal;  // normal: unit, near horizontal
+  };
   // lidar_points and up in the map frame (up: the water's vertical, unit).
   LidarSurfaceIndex(const std::vector<Eigen::Vector3f>& lidar_points, const Eigen::Vector3d& up,
                     const ConsistencyParams& p = {});
   std::size_t planes() const { return planes_.size(); }
   // Distance to the nearest plane of the point's column and its neighbours; < 0: none.
   double residual(const Eigen::Vector3f& p) const;
+  // That nearest plane itself (nullptr: none), for point-to-plane fitting.
+  const Plane* nearest(const Eigen::Vector3f& p) const;
+  double capM() const { return p_.cap_m; }
   ConsistencyScore score(const std::vector<Eigen::Vector3f>& sonar_points) const;
 
  private:
-  struct Plane {
-    Eigen::Vector3f centre, normal;
-  };
   std::uint64_t key(int a, int b) const;
   Eigen::Vector2i column(const Eigen::Vector3f& p) const;
   ConsistencyParams p_;

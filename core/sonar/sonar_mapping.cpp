@@ -44,21 +44,16 @@ std::vector<BeamObservation> beamObservations(const Ping& ping, const WaterPlane
   return beams;
 }
 
-// The water's up direction in the map frame: the mission's at-rest up direction (sonar
-// frame) turned by every posed ping's attitude and averaged. The vehicle rolls and
-// pitches about the water's vertical, so the mean is the vertical and each ping sees the
-// surface tilted by its own roll and pitch (at 10 m, 10 degrees of roll is 1.7 m of
-// surface height the at-rest plane would miss). Zero when the surface is unknown.
-Eigen::Vector3d waterUpInMap(const PingSource& src, const PingPoser& poser, const WaterPlane& w) {
+}  // namespace
+
+Eigen::Vector3d waterUpInMap(const std::vector<double>& ping_t, const PingPoser& poser,
+                             const WaterPlane& w) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   if (!w.known()) return sum;
-  for (std::size_t i = 0; i < src.count; ++i)
-    if (const std::optional<Pose> pose = poser.sonarInMap(src.time(i)))
-      sum += pose->linear() * w.up_sonar;
+  for (const double t : ping_t)
+    if (const std::optional<Pose> pose = poser.sonarInMap(t)) sum += pose->linear() * w.up_sonar;
   return sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : sum;
 }
-
-}  // namespace
 
 SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
                             const Trajectory& lidar_in_map, const SonarMappingParams& p,
@@ -69,14 +64,13 @@ SonarMappingResult mapSonar(const PingSource& src, const Detector& detector,
                         p.max_pose_gap_s);
   std::unique_ptr<SonarOccupancy> occ;
   if (p.occupancy_on) occ = std::make_unique<SonarOccupancy>(p.occupancy);
-  r.detections.ping_t.reserve(src.count);
-  const Eigen::Vector3d up_map = waterUpInMap(src, poser, p.water);
+  for (std::size_t i = 0; i < src.count; ++i) r.detections.ping_t.push_back(src.time(i));
+  const Eigen::Vector3d up_map = waterUpInMap(r.detections.ping_t, poser, p.water);
   r.up_map = up_map;
   for (std::size_t i = 0; i < src.count; ++i) {
     progress.update(i, src.count, "sonar ping " + std::to_string(i + 1));
     progress.checkCancelled();
-    const double t = src.time(i);
-    r.detections.ping_t.push_back(t);
+    const double t = r.detections.ping_t[i];
     const std::optional<Pose> pose = poser.sonarInMap(t);
     r.ping_origin.push_back(pose ? Eigen::Vector3f(pose->translation().cast<float>())
                                  : Eigen::Vector3f::Constant(NAN));

@@ -64,6 +64,14 @@ struct SonarMappingResult {
   SonarOccupancyStats occupancy;
 };
 
+// The water's up direction in the map frame: the mission's at-rest up direction (sonar
+// frame) turned by every posed ping's attitude and averaged. The vehicle rolls and
+// pitches about the water's vertical, so the mean is the vertical and each ping sees the
+// surface tilted by its own roll and pitch (at 10 m, 10 degrees of roll is 1.7 m of
+// surface height the at-rest plane would miss). Zero when the surface is unknown.
+Eigen::Vector3d waterUpInMap(const std::vector<double>& ping_t, const PingPoser& poser,
+                             const WaterPlane& water);
+
 // lidar_in_map: the registered LiDAR trajectory (map frame). Progress is (ping, pings);
 // throws CancelledError when cancelled.
 SonarMappingResult mapSonar(const PingSource& pings, const Detector& detector,
