@@ -104,11 +104,20 @@ nlohmann::json toJson(const OccupiedVoxels& v) {
     psum += p;
   }
   const double s = v.voxel_size_m;
-  return {{"occupied_voxels", v.centres.size()},
-          {"occupied_volume_m3", double(v.centres.size()) * s * s * s},
-          {"probability_min", v.probability.empty() ? 0.0 : pmin},
-          {"probability_mean", v.probability.empty() ? 0.0 : psum / double(v.probability.size())},
-          {"probability_max", pmax}};
+  nlohmann::json j = {
+      {"occupied_voxels", v.centres.size()},
+      {"occupied_volume_m3", double(v.centres.size()) * s * s * s},
+      {"probability_min", v.probability.empty() ? 0.0 : pmin},
+      {"probability_mean", v.probability.empty() ? 0.0 : psum / double(v.probability.size())},
+      {"probability_max", pmax}};
+  if (v.centres.hasSource()) {
+    std::size_t count[3] = {0, 0, 0};
+    for (std::uint8_t src : v.centres.source) ++count[std::min<std::uint8_t>(src, 2)];
+    j["source_lidar_voxels"] = count[0];
+    j["source_sonar_voxels"] = count[1];
+    j["source_both_voxels"] = count[2];
+  }
+  return j;
 }
 
 }  // namespace wl

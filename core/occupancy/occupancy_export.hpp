@@ -16,7 +16,9 @@ class OcTree;
 namespace wl {
 
 struct OccupiedVoxels {
-  PointCloud centres;              // voxel centres, metres, map frame (DFS order of the tree)
+  // Voxel centres, metres, map frame (DFS order of the tree); centres.source, when set, is
+  // the VoxelSource of each (voxel_sources.hpp: 0 LiDAR, 1 sonar, 2 both).
+  PointCloud centres;
   std::vector<float> probability;  // P(occupied) per centre, in [clamp_min, clamp_max]
   double voxel_size_m = 0;
 };
@@ -25,17 +27,19 @@ struct OccupiedVoxels {
 // log-odds). Pruned leaves (uniform 2^k-voxel cubes) are expanded into their voxels.
 // threshold in (0, 1); throws UsageError otherwise.
 OccupiedVoxels occupiedCentres(const octomap::OcTree& tree, double threshold);
-// occupied_voxels, occupied_volume_m3 and the probabilities' min, mean and max (0 for none).
+// occupied_voxels, occupied_volume_m3 and the probabilities' min, mean and max (0 for none);
+// with sources, source_lidar_voxels, source_sonar_voxels and source_both_voxels.
 nlohmann::json toJson(const OccupiedVoxels& v);
 
-// occupancy.ply: binary little-endian PLY, vertex x y z probability (float). Atomic.
+// occupancy.ply: binary little-endian PLY, vertex x y z (float), source (uchar, when the
+// centres have sources), probability (float). Atomic.
 void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& voxels);
 
 // Reads occupancy.ply back (docs/contract.md: occupied voxel centres with vertex property
-// `probability`), in any of PLY's three encodings; voxel_size_m is 0 (the file does not
-// hold it). Throws InputError (file, byte offset or record, what is wrong) when the file
-// is not a PLY, lacks x / y / z / probability, is truncated, or holds a probability
-// outside [0, 1] or a non-finite coordinate.
+// `probability`, and `source` when present: then centres.source), in any of PLY's three
+// encodings; voxel_size_m is 0 (the file does not hold it). Throws InputError (file, byte offset or
+// record, what is wrong) when the file is not a PLY, lacks x / y / z / probability, is truncated,
+// or holds a probability outside [0, 1], a source above 2 or a non-finite coordinate.
 OccupiedVoxels readOccupancyPly(const std::filesystem::path& file);
 
 // occupancy.bt: OctoMap's binary format (octovis, octomap tools), which stores the

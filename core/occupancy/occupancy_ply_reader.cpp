@@ -1,5 +1,6 @@
 // readOccupancyPly (occupancy_export.hpp): core/io's cloud reader keeps only x y z,
-// intensity, normals and source, so the probability channel is read here, with core/io's
+// intensity, normals and source, so the probability channel (and the optional source) is
+// read here, with core/io's
 // PLY header parser and the same scalar conversions. Any of PLY's three encodings.
 #include <algorithm>
 #include <charconv>
@@ -30,35 +31,41 @@ bool nextToken(const char*& p, const char* end, float& out) {
 }
 
 void checkVoxel(const std::filesystem::path& file, std::uint64_t record, std::uint64_t offset,
-                const Eigen::Vector3f& c, float prob) {
+                const Eigen::Vector3f& c, float prob, float source) {
   if (!c.allFinite()) throw InputError(file, "voxel centre is not finite", offset, record);
   if (!(prob >= 0.0f && prob <= 1.0f))
     throw InputError(file, "probability " + std::to_string(prob) + " is outside [0, 1]", offset,
                      record);
+  if (!(source == 0.0f || source == 1.0f || source == 2.0f))
+    throw InputError(file, "source " + std::to_string(source) + " is not 0, 1 or 2", offset,
+                     record);
 }
 
-// The vertex properties read: x, y, z and probability, by index.
+// The vertex properties read: x, y, z, probability and (optional, -1 when absent) source,
+// by index.
 struct VoxelProperties {
-  int index[4];  // x, y, z, probability
+  int index[5];  // x, y, z, probability, source
+  int roles() const { return index[4] < 0 ? 4 : 5; }
 };
 
 VoxelProperties voxelProperties(const std::filesystem::path& file, const PlyElement& vertex) {
-  const VoxelProperties v{
-      {vertex.find("x"), vertex.find("y"), vertex.find("z"), vertex.find("probability")}};
+  const VoxelProperties v{{vertex.find("x"), vertex.find("y"), vertex.find("z"),
+                           vertex.find("probability"), vertex.find("source")}};
   if (v.index[0] < 0 || v.index[1] < 0 || v.index[2] < 0)
     throw InputError(file, "PLY element vertex has no property x, y or z", 0);
   if (v.index[3] < 0)
     throw InputError(file, "PLY element vertex has no property probability (not an occupancy.ply?)",
                      0);
-  for (int k : v.index)
-    if (vertex.properties[static_cast<std::size_t>(k)].is_list)
-      throw InputError(file, "PLY vertex x/y/z/probability must not be list properties", 0);
+  for (int r = 0; r < v.roles(); ++r)
+    if (vertex.properties[static_cast<std::size_t>(v.index[r])].is_list)
+      throw InputError(file, "PLY vertex x/y/z/probability/source must not be list properties", 0);
   return v;
 }
 
-void allocate(OccupiedVoxels& out, std::size_t n) {
+void allocate(OccupiedVoxels& out, std::size_t n, bool source) {
   out.centres.points.resize(n);
   out.probability.resize(n);
+  if (source) out.centres.source.resize(n);
 }
 
 // ASCII: one record per line; the lines of the elements before vertex are skipped. The
@@ -86,13 +93,13 @@ void readAsciiVoxels(const std::filesystem::path& file, const MappedFile& map,
                      "file is truncated: " + std::to_string(n) + " vertices declared, room for " +
                          std::to_string(static_cast<std::uint64_t>(end - p + 1) / min_record),
                      static_cast<std::uint64_t>(map.size()));
-  // role of each property: 0-2 x y z, 3 probability, -1 other
+  // role of each property: 0-2 x y z, 3 probability, 4 source, -1 other
   std::vector<int> role(vertex.properties.size(), -1);
-  for (int r = 0; r < 4; ++r) role[static_cast<std::size_t>(v.index[r])] = r;
-  allocate(out, n);
+  for (int r = 0; r < v.roles(); ++r) role[static_cast<std::size_t>(v.index[r])] = r;
+  allocate(out, n, v.roles() == 5);
   for (std::size_t i = 0; i < n; ++i) {
     const auto offset = static_cast<std::uint64_t>(p - map.data());
-    float val[4] = {0, 0, 0, 0};
+    float val[5] = {0, 0, 0, 0, 0};
     for (int r : role) {
       float x = 0;
       if (!nextToken(p, end, x))
@@ -103,7 +110,8 @@ void readAsciiVoxels(const std::filesystem::path& file, const MappedFile& map,
     }
     out.centres.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
     out.probability[i] = val[3];
-    checkVoxel(file, i, offset, out.centres.points[i], val[3]);
+    checkVoxel(file, i, offset, out.centres.points[i], val[3], val[4]);
+    if (v.roles() == 5) out.centres.source[i] = static_cast<std::uint8_t>(val[4]);
   }
 }
 
@@ -124,9 +132,9 @@ void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
   const std::size_t rec = vertex.fixedRecordSize();
   if (rec == 0)
     throw InputError(file, "PLY vertex element has list properties (unsupported here)", 0);
-  std::size_t offs[4] = {0, 0, 0, 0};
-  ScalarType types[4] = {};
-  for (int role = 0; role < 4; ++role) {
+  std::size_t offs[5] = {0, 0, 0, 0, 0};
+  ScalarType types[5] = {};
+  for (int role = 0; role < v.roles(); ++role) {
     std::size_t o = 0;
     for (int k = 0; k < v.index[role]; ++k)
       o +=
@@ -144,16 +152,18 @@ void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
                          std::to_string(complete) + " complete",
                      static_cast<std::uint64_t>(map.size()), complete);
   }
-  allocate(out, n);
+  allocate(out, n, v.roles() == 5);
   for (std::size_t i = 0; i < n; ++i) {
     const char* r = base + i * rec;
     const Eigen::Vector3f c(loadScalar(types[0], r + offs[0], swap),
                             loadScalar(types[1], r + offs[1], swap),
                             loadScalar(types[2], r + offs[2], swap));
     const float prob = loadScalar(types[3], r + offs[3], swap);
-    checkVoxel(file, i, static_cast<std::uint64_t>(r - map.data()), c, prob);
+    const float source = v.roles() == 5 ? loadScalar(types[4], r + offs[4], swap) : 0.0f;
+    checkVoxel(file, i, static_cast<std::uint64_t>(r - map.data()), c, prob, source);
     out.centres.points[i] = c;
     out.probability[i] = prob;
+    if (v.roles() == 5) out.centres.source[i] = static_cast<std::uint8_t>(source);
   }
 }
 

@@ -14,6 +14,7 @@
 #include "core/occupancy/occupancy_fusion.hpp"
 #include "core/occupancy/octree_io.hpp"
 #include "core/occupancy/view_directions.hpp"
+#include "core/occupancy/voxel_sources.hpp"
 #include "core/pipeline/dense_scans.hpp"
 #include "core/pipeline/registration_stage.hpp"
 
@@ -27,11 +28,15 @@ using Clock = std::chrono::steady_clock;
 // Algorithm 3 line 13: SonarAndVelodyneGrid = OccupancyGrid U OccupancyGridSonar, by the
 // sum of log-odds (independent evidence; grid_union.hpp), with the sonar's view
 // directions added to the LiDAR's so the mesh stage orients normals below water too.
-json mergeSonarGrid(StageContext& ctx, octomap::OcTree& tree, ViewDirections& dirs) {
+// sources: which grid's evidence each voxel of the union holds (voxel_sources.hpp),
+// decided from the grids before they are merged.
+json mergeSonarGrid(StageContext& ctx, octomap::OcTree& tree, ViewDirections& dirs,
+                    VoxelSources& sources) {
   const auto t0 = Clock::now();
   const fs::path dir = ctx.upstream(kStageSonar).dir;
   ctx.progress.message("merging the sonar grid");
   const std::unique_ptr<octomap::OcTree> sonar = readOcTreeFile(dir / "tree_sonar.ot");
+  sources = unionVoxelSources(tree, *sonar);
   const UnionStats u = mergeOccupancyInto(tree, *sonar, UnionRule::SumLogOdds);
   const ViewDirections sonar_dirs = readViewDirections(dir / "view_dirs_sonar.bin", ctx.progress);
   std::size_t shared = 0;
@@ -42,9 +47,11 @@ json mergeSonarGrid(StageContext& ctx, octomap::OcTree& tree, ViewDirections& di
       ++shared;
     }
   }
-  return {{"sonar_tree_nodes", sonar->size()}, {"nodes_before", u.nodes_before},
-          {"nodes_after", u.nodes_after},      {"sonar_hit_voxels", sonar_dirs.size()},
-          {"hit_voxels_seen_by_both", shared}, {"wall_s", secondsSince(t0)}};
+  json j = {{"sonar_tree_nodes", sonar->size()}, {"nodes_before", u.nodes_before},
+            {"nodes_after", u.nodes_after},      {"sonar_hit_voxels", sonar_dirs.size()},
+            {"hit_voxels_seen_by_both", shared}, {"wall_s", secondsSince(t0)}};
+  j.update(toJson(sources));
+  return j;
 }
 
 }  // namespace
@@ -125,10 +132,13 @@ json OccupancyStage::run(StageContext& ctx) {
   const auto tw = Clock::now();
   std::unique_ptr<octomap::OcTree> tree = fusion.releaseTree();
   json sonar_union;
-  if (ctx.mode == ReconstructMode::Combined) sonar_union = mergeSonarGrid(ctx, *tree, dirs);
+  VoxelSources sources;  // offline: none, every voxel is the LiDAR's
+  if (ctx.mode == ReconstructMode::Combined)
+    sonar_union = mergeSonarGrid(ctx, *tree, dirs, sources);
   ctx.progress.message("writing the tree");
   writeOcTreeFile(ctx.dir / "tree.ot", *tree);
   writeViewDirections(ctx.dir / "view_dirs.bin", dirs);
+  writeVoxelSources(ctx.dir / "voxel_sources.bin", sources);
   const double write_s = secondsSince(tw);
   const OcTreeCounts c = countOcTree(*tree, ctx.progress);
   json summary = {{"voxel_m", op.voxel_size_m},
@@ -157,7 +167,9 @@ json OccupancyExportStage::run(StageContext& ctx) {
   std::unique_ptr<octomap::OcTree> tree = loadOccupancyTree(ctx.upstream(kStageOccupancy).dir);
   const double load_s = secondsSince(t0);
   ctx.progress.update(1, 3, "occupied voxels");
-  const OccupiedVoxels occ = occupiedCentres(*tree, threshold);
+  OccupiedVoxels occ = occupiedCentres(*tree, threshold);
+  labelVoxelSources(occ, *tree,
+                    readVoxelSources(ctx.upstream(kStageOccupancy).dir / "voxel_sources.bin"));
   ctx.progress.update(2, 3, "writing occupancy.ply and occupancy.bt");
   writeOccupancyPly(ctx.dir / "occupancy.ply", occ);
   writeOccupancyBt(ctx.dir / "occupancy.bt", *tree, threshold);

@@ -7,12 +7,15 @@
 // dense.ply, regenerated from the scan files with the registered poses, never all in
 // memory) into core/occupancy's OccupancyFusion, each scan's rays cast from that scan's
 // sensor origin. Cache folder: tree.ot (OctoMap's full format: every node's log-odds,
-// so any threshold can be applied later) and view_dirs.bin (per voxel hit, the sum of
+// so any threshold can be applied later), view_dirs.bin (per voxel hit, the sum of
 // unit vectors from the hit toward the sensors that saw it: the mesh stage orients
-// normals with it). Nothing is published: both outputs depend on the threshold.
+// normals with it) and voxel_sources.bin (combined: the voxels whose occupied evidence is
+// the sonar's or both grids'; core/occupancy/voxel_sources.hpp; offline: empty). Nothing
+// is published: both outputs depend on the threshold.
 //
 // occupancy_export: reads tree.ot, applies occupancy_threshold, writes occupancy.ply
-// (occupied voxel centres with `probability`) and occupancy.bt (OctoMap binary, opens
+// (occupied voxel centres with `source` (0 LiDAR, 1 sonar, 2 both) and `probability`)
+// and occupancy.bt (a plain OcTree) (OctoMap binary, opens
 // in octovis). Its hash holds only the threshold and the fusion's hash, so changing the
 // threshold re-runs this stage and the mesh, never the fusion.
 #include <Eigen/Core>
@@ -52,6 +55,8 @@ class OccupancyStage : public Stage {
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }
+  // 2: voxel_sources.bin beside the tree (which grid's evidence each voxel holds).
+  std::string revision() const override { return "2"; }
   std::vector<std::string> outputs() const override { return {}; }
   nlohmann::json run(StageContext& ctx) override;
 };
@@ -63,6 +68,8 @@ class OccupancyExportStage : public Stage {
   bool runsIn(ReconstructMode m, const ParameterSet&) const override {
     return m != ReconstructMode::Online;
   }
+  // 2: occupancy.ply gains the vertex property `source`.
+  std::string revision() const override { return "2"; }
   std::vector<std::string> outputs() const override { return {"occupancy.bt", "occupancy.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

@@ -1,5 +1,6 @@
 // Grid union (Algorithm 3 line 13) against a voxel-by-voxel reference: every voxel known
-// to either grid gets max / clamped sum of the two log-odds, or the one known value.
+// to either grid gets max / clamped sum of the two log-odds, or the one known value; and
+// the source of every voxel of the union (voxel_sources.hpp) against the same reference.
 #include <octomap/OcTree.h>
 
 #include <QtTest/QtTest>
@@ -8,7 +9,9 @@
 
 #include "core/common/error.hpp"
 #include "core/occupancy/grid_union.hpp"
+#include "core/occupancy/occupancy_export.hpp"
 #include "core/occupancy/occupancy_fusion.hpp"
+#include "core/occupancy/voxel_sources.hpp"
 #include "tests/common/synthetic_scene.hpp"
 
 using namespace wl;
@@ -102,6 +105,37 @@ class TestGridUnion : public QObject {
     checkPrunedAndCounted(*u);
     // The inputs are unchanged.
     QVERIFY(voxels(*a) == va);
+  }
+
+  // Every exported voxel's source from the two grids' own log-odds before the union: sonar
+  // where only the sonar grid is net occupied, both where both are, LiDAR otherwise; the
+  // labels survive the round trip through occupancy.ply and voxel_sources.bin.
+  void sourcesMatchVoxelwiseReference() {
+    auto [a, b] = twoGrids();
+    const VoxelMap va = voxels(*a), vb = voxels(*b);
+    const VoxelSources sources = unionVoxelSources(*a, *b);
+    mergeOccupancyInto(*a, *b, UnionRule::SumLogOdds);
+    OccupiedVoxels occ = occupiedCentres(*a, 0.5);
+    labelVoxelSources(occ, *a, sources);
+    std::size_t count[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < occ.centres.size(); ++i) {
+      const Eigen::Vector3f& c = occ.centres.points[i];
+      const octomap::OcTreeKey k = a->coordToKey(c.x(), c.y(), c.z());
+      const auto ia = va.find({k[0], k[1], k[2]}), ib = vb.find({k[0], k[1], k[2]});
+      const bool lidar = ia != va.end() && ia->second > 0, sonar = ib != vb.end() && ib->second > 0;
+      const int expected = sonar ? (lidar ? 2 : 1) : 0;
+      QCOMPARE(int(occ.centres.source[i]), expected);
+      ++count[expected];
+    }
+    // The scene gives all three kinds (else the comparison above proves little).
+    QVERIFY2(count[0] > 50 && count[1] > 50 && count[2] > 10,
+             qPrintable(QString("%1 %2 %3").arg(count[0]).arg(count[1]).arg(count[2])));
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wl_union_sources";
+    std::filesystem::create_directories(dir);
+    writeVoxelSources(dir / "voxel_sources.bin", sources);
+    QCOMPARE(readVoxelSources(dir / "voxel_sources.bin"), sources);
+    writeOccupancyPly(dir / "occupancy.ply", occ);
+    QCOMPARE(readOccupancyPly(dir / "occupancy.ply").centres.source, occ.centres.source);
   }
 
   void unionWithEmptyIsIdentity() {
