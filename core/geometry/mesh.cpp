@@ -32,6 +32,8 @@ void TriangleMesh::checkConsistent() const {
     throw Error("TriangleMesh: vertex_normals size differs from vertices");
   if (!face_submerged.empty() && face_submerged.size() != faces.size())
     throw Error("TriangleMesh: face_submerged size differs from faces");
+  if (!vertex_source.empty() && vertex_source.size() != vertices.size())
+    throw Error("TriangleMesh: vertex_source size differs from vertices");
 }
 
 }  // namespace wl

@@ -14,6 +14,8 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> faces;           // counter-clockwise seen from outside
   std::vector<Eigen::Vector3f> vertex_normals;  // optional
   std::vector<std::uint8_t> face_submerged;     // optional per face: 1 below the waterline
+  // Optional per vertex: the PointSource (0 LiDAR, 1 sonar) of the nearest input point.
+  std::vector<std::uint8_t> vertex_source;
 
   std::size_t vertexCount() const { return vertices.size(); }
   std::size_t faceCount() const { return faces.size(); }

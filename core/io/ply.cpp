@@ -345,6 +345,7 @@ TriangleMesh readPlyMesh(const std::filesystem::path& file) {
                            std::nullopt, i);
       mesh.vertices = std::move(v.points);
       mesh.vertex_normals = std::move(v.normals);
+      mesh.vertex_source = std::move(v.source);
       have_vertices = true;
     } else if (e.name == "face") {
       int idx = e.find("vertex_indices");

@@ -29,9 +29,11 @@ void writePlyCloud(const std::filesystem::path& file, const PointCloud& c,
 void writePlyCloud(const std::filesystem::path& file, const PointCloud& c,
                    const PlyCloudExtras& extra, PlyEncoding encoding);
 
-// Reads vertices, faces, vertex normals (nx ny nz) and face property `submerged`.
+// Reads vertices, faces, vertex normals (nx ny nz), vertex property `source` and face
+// property `submerged`.
 TriangleMesh readPlyMesh(const std::filesystem::path& file);
-// Binary LE by default; writes vertex normals and face `submerged` when present. Atomic.
+// Binary LE by default; writes vertex normals, vertex `source` (uchar) and face `submerged`
+// when present. Atomic.
 void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m);
 void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m, PlyEncoding encoding);
 

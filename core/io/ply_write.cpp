@@ -113,12 +113,14 @@ void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m, PlyE
   m.checkConsistent();
   const bool wn = m.vertex_normals.size() == m.vertices.size() && !m.vertex_normals.empty();
   const bool ws = m.face_submerged.size() == m.faces.size() && !m.face_submerged.empty();
+  const bool wv = m.vertex_source.size() == m.vertices.size() && !m.vertex_source.empty();
   AtomicFile out(file);
   auto& os = out.stream();
   os << "ply\n"
      << formatLine(encoding) << "comment written by Waterline\nelement vertex " << m.vertices.size()
      << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (wn) os << "property float nx\nproperty float ny\nproperty float nz\n";
+  if (wv) os << "property uchar source\n";
   os << "element face " << m.faces.size() << "\nproperty list uchar int vertex_indices\n";
   if (ws) os << "property uchar submerged\n";
   os << "end_header\n";
@@ -127,6 +129,7 @@ void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m, PlyE
     for (int k = 0; k < 3; ++k) w.f32(m.vertices[i][k]);
     if (wn)
       for (int k = 0; k < 3; ++k) w.f32(m.vertex_normals[i][k]);
+    if (wv) w.u8(m.vertex_source[i]);
     w.endRecord();
     w.maybeFlush(os);
   }

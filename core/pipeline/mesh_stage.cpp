@@ -9,11 +9,13 @@
 #include "core/io/mesh_obj.hpp"
 #include "core/io/mesh_stl.hpp"
 #include "core/io/ply.hpp"
+#include "core/io/ply_vertex_stream.hpp"
 #include "core/occupancy/view_directions.hpp"
 #include "core/pipeline/dense_scans.hpp"
 #include "core/pipeline/occupancy_stage.hpp"
 #include "core/pipeline/registration_stage.hpp"
 #include "core/surface/mesher_input.hpp"
+#include "core/surface/vertex_sources.hpp"
 
 namespace wl {
 namespace {
@@ -88,6 +90,34 @@ BuiltInput filteredDense(StageContext& ctx, const RegistrationFiles& reg, const 
   return b;
 }
 
+// mesh.ply's vertex property `source`. Combined: the source of each vertex's nearest point
+// of dense.ply (streamed from the mapped file, never held whole; searched within one voxel
+// first, core/surface/vertex_sources.hpp). Offline: dense.ply holds LiDAR points only, so
+// every vertex is the LiDAR's without reading it.
+json labelVertexSources(StageContext& ctx, TriangleMesh& mesh, Progress& progress) {
+  const auto t0 = Clock::now();
+  VertexSourceStats st;
+  st.vertices = mesh.vertices.size();
+  if (ctx.mode != ReconstructMode::Combined) {
+    mesh.vertex_source.assign(mesh.vertices.size(), 0);
+  } else {
+    const fs::path dense = ctx.upstream(kStageDense).dir / "dense.ply";
+    const CloudPass pass = [&](const std::function<void(const PointCloud&)>& feed) {
+      PlyVertexStream stream(dense);
+      PointCloud chunk;
+      for (std::uint64_t done = 0; stream.next(chunk); done += chunk.size()) {
+        feed(chunk);
+        progress.update(done + chunk.size(), stream.size());
+      }
+    };
+    mesh.vertex_source =
+        nearestPointSources(mesh.vertices, pass, ctx.params.getDouble("voxel_m"), st, 4, progress);
+  }
+  json j = toJson(st);
+  j["vertex_source_s"] = secondsSince(t0);
+  return j;
+}
+
 }  // namespace
 
 SurfaceVoxelParams surfaceVoxelParamsFrom(const ParameterSet& p) {
@@ -132,11 +162,12 @@ json MeshStage::run(StageContext& ctx) {
                 std::to_string(ctx.params.getDouble("occupancy_threshold")) +
                 " (lower --occupancy-threshold, or --mesher none)");
   const double lo = input == "filtered_dense" ? 0.25 : 0.2;
-  MeshResult r = meshCloud(in.cloud, mp, phases.phase(lo, 0.95, mesherName(mp.mesher)));
+  MeshResult r = meshCloud(in.cloud, mp, phases.phase(lo, 0.9, mesherName(mp.mesher)));
   if (r.mesh.empty())
     throw Error(std::string("mesh: ") + mesherName(mp.mesher) + " produced no triangles from " +
                 std::to_string(in.cloud.size()) + " points" +
                 (mp.mesher == Mesher::BallPivoting ? " (try larger --bpa-radii-m)" : ""));
+  const json sources = labelVertexSources(ctx, r.mesh, phases.phase(0.9, 0.95, "vertex sources"));
   phases.phase(0.95, 1.0, "writing mesh.ply");
   const auto tw = Clock::now();
   writePlyMesh(ctx.dir / "mesh.ply", r.mesh);
@@ -144,6 +175,7 @@ json MeshStage::run(StageContext& ctx) {
   ctx.progress.update(1000, 1000);
   json summary = toJson(r);
   summary.update(toJson(in.stats));
+  summary.update(sources);
   summary.update({{"mesher", mesherName(mp.mesher)},
                   {"mesh_input", input},
                   {"read_s", built.read_s},

@@ -8,7 +8,9 @@
 // centre: the mean direction toward the sensors whose rays ended in it, recorded by the
 // occupancy stage; a thinned dense point: the mean direction toward the sensor origins
 // of its cell's points), then ball pivoting or
-// screened Poisson and clean-up (core/surface meshCloud). Writes mesh.ply (binary PLY).
+// screened Poisson and clean-up (core/surface meshCloud). Writes mesh.ply (binary PLY) with
+// the vertex property `source` (0 LiDAR, 1 sonar: combined, the source of the vertex's
+// nearest dense.ply point; offline, 0).
 //
 // --export obj,stl (waterline-cli reconstruct) is applied after the run by
 // writeMeshExports(): mesh.obj / mesh.stl are written from the published mesh.ply.
@@ -41,7 +43,8 @@ class MeshStage : public Stage {
   //    Poisson trimmed no closer than one voxel.
   // 3: filtered_dense thinned to one centroid per cell of half a voxel (and at most half
   //    the smallest BPA radius), normals facing the cell's mean view direction.
-  std::string revision() const override { return "3"; }
+  // 4: mesh.ply's vertex property `source` (combined: of the nearest dense.ply point).
+  std::string revision() const override { return "4"; }
   std::vector<std::string> outputs() const override { return {"mesh.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

@@ -16,3 +16,6 @@ waterline_test(test_surface_point_grid SOURCES test_point_grid.cpp LIBS ${_surfa
 waterline_test(test_surface_mesh_cancel SOURCES test_mesh_cancel.cpp LIBS ${_surface_libs} LABELS surface TIMEOUT 600)
 # The filtered_dense thinning (cell centroids) against brute force.
 waterline_test(test_surface_cell_thinning SOURCES test_cell_thinning.cpp LIBS ${_surface_libs} LABELS surface)
+# Per mesh vertex, the source of the nearest cloud point (the mesh stage's vertex `source`)
+# against brute force, the cloud streamed from a PLY file.
+waterline_test(test_surface_vertex_sources SOURCES test_vertex_sources.cpp LIBS ${_surface_libs} LABELS surface)

@@ -1,0 +1,92 @@
+#include "core/io/ply_vertex_stream.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/io/mapped_file.hpp"
+#include "core/io/ply_header.hpp"
+#include "core/io/scalar_type.hpp"
+
+namespace wl {
+
+struct PlyVertexStream::Impl {
+  MappedFile map;
+  const char* base = nullptr;  // first vertex record
+  std::size_t record = 0;      // bytes per vertex
+  std::uint64_t count = 0, read = 0;
+  bool swap = false;
+  std::size_t offset[4] = {0, 0, 0, 0};  // x, y, z, source
+  ScalarType type[4] = {};
+  bool source = false;
+
+  explicit Impl(const std::filesystem::path& file) : map(file) {
+    const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
+    if (h.format == PlyHeader::Format::Ascii)
+      throw InputError(file, "an ascii PLY cannot be streamed (binary wanted)", 0);
+    swap = h.format == PlyHeader::Format::BinaryBigEndian;
+    std::uint64_t skip = 0;  // bytes of the elements before vertex
+    const PlyElement* vertex = nullptr;
+    for (const auto& e : h.elements) {
+      if (e.name == "vertex") {
+        vertex = &e;
+        break;
+      }
+      if (e.fixedRecordSize() == 0)
+        throw InputError(file, "element " + e.name + " before vertex has list properties", 0);
+      skip += e.count * e.fixedRecordSize();
+    }
+    if (vertex == nullptr) throw InputError(file, "PLY has no element vertex", h.data_offset);
+    record = vertex->fixedRecordSize();
+    if (record == 0) throw InputError(file, "PLY vertex element has list properties", 0);
+    const char* names[4] = {"x", "y", "z", "source"};
+    for (int r = 0; r < 4; ++r) {
+      const int idx = vertex->find(names[r]);
+      if (idx < 0) {
+        if (r < 3) throw InputError(file, "PLY element vertex has no property x, y or z", 0);
+        continue;
+      }
+      for (int k = 0; k < idx; ++k)
+        offset[r] += static_cast<std::size_t>(
+            scalarSize(vertex->properties[static_cast<std::size_t>(k)].type));
+      type[r] = vertex->properties[static_cast<std::size_t>(idx)].type;
+      source = source || r == 3;
+    }
+    count = vertex->count;
+    const std::uint64_t left = map.size() - h.data_offset;
+    if (skip > left || (left - skip) / record < count)
+      throw InputError(file, "file is truncated: " + std::to_string(count) + " vertices declared",
+                       static_cast<std::uint64_t>(map.size()));
+    base = map.data() + h.data_offset + skip;
+  }
+};
+
+PlyVertexStream::PlyVertexStream(const std::filesystem::path& file)
+    : impl_(std::make_unique<Impl>(file)) {}
+
+PlyVertexStream::~PlyVertexStream() = default;
+
+std::uint64_t PlyVertexStream::size() const { return impl_->count; }
+
+bool PlyVertexStream::hasSource() const { return impl_->source; }
+
+bool PlyVertexStream::next(PointCloud& chunk, std::size_t max_points) {
+  Impl& m = *impl_;
+  chunk.clear();
+  if (m.read >= m.count) return false;
+  const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(max_points, m.count - m.read));
+  chunk.points.resize(n);
+  if (m.source) chunk.source.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* r = m.base + (m.read + i) * m.record;
+    chunk.points[i] = Eigen::Vector3f(loadScalar(m.type[0], r + m.offset[0], m.swap),
+                                      loadScalar(m.type[1], r + m.offset[1], m.swap),
+                                      loadScalar(m.type[2], r + m.offset[2], m.swap));
+    if (m.source)
+      chunk.source[i] = static_cast<std::uint8_t>(loadInteger(m.type[3], r + m.offset[3], m.swap));
+  }
+  m.read += n;
+  return true;
+}
+
+}  // namespace wl
