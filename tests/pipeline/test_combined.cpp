@@ -7,14 +7,20 @@
 //   points by the change, sound speed scales ranges, the clock offset and the pose rule
 //   move points, the surface depth changes the rejections, the sonar's log-odds and pose
 //   interval change the grid but not the points, the detector and its clusters change
-//   the detections).
+//   the detections);
+// - the source of every element reaches the outputs (issue 13, the seed paper's Fig. 18):
+//   occupancy.ply's and mesh.ply's vertex property `source` holds both sensors in combined
+//   mode, the sonar's below the water and the LiDAR's above, with both meshers; offline,
+//   every element is the LiDAR's.
 #include <QtTest/QtTest>
+#include <fstream>
 #include <map>
 
 #include "core/common/error.hpp"
 #include "core/io/ply.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/io/tum.hpp"
+#include "core/occupancy/occupancy_export.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/pipeline/sonar_stage.hpp"
 #include "core/sim/simulator.hpp"
@@ -35,14 +41,57 @@ const StageRecord* stage(const ReconstructResult& r, const std::string& name) {
   return nullptr;
 }
 
-ReconstructResult run(ReconstructMode mode, const std::string& scratch) {
+// fresh: an empty output folder; else the folder is kept (its stage cache re-used, so only
+// the stages a changed parameter invalidates run).
+ReconstructResult run(ReconstructMode mode, const std::string& scratch,
+                      const std::string& mesher = {}, bool fresh = true) {
   ReconstructOptions o;
   o.input = g_mission;
-  o.out_dir = test::scratchDir(scratch);
+  if (fresh) {
+    o.out_dir = test::scratchDir(scratch);
+  } else {
+    const char* env = std::getenv("WATERLINE_TEST_TMP");
+    o.out_dir = (env ? fs::path(env) : fs::temp_directory_path() / "waterline-tests") / scratch;
+    fs::create_directories(o.out_dir);
+  }
   o.mode = mode;
   o.params.set("trajectory_file", (g_mission / "truth/trajectory.tum").string());
   o.params.set("dt_s", 0.1);  // every scan a map scan: ping poses 0.1 s apart
+  if (!mesher.empty()) o.params.set("mesher", mesher);
   return reconstruct(o, Progress::null());
+}
+
+// The water level in the map frame: the truth trajectory's frame is the structure's (z up),
+// split at the mission's mean water level (truth.json structure.waterline_split_m).
+double waterLevel() {
+  std::ifstream in(g_mission / "truth/truth.json");
+  return nlohmann::json::parse(in).at("structure").at("waterline_split_m").get<double>();
+}
+
+// Per source (0, 1, 2): how many points, and how many of them lie below z.
+struct SourceSplit {
+  std::size_t count[3] = {0, 0, 0}, below[3] = {0, 0, 0};
+  double belowShare(int s) const { return count[s] ? double(below[s]) / double(count[s]) : 0.0; }
+  QString text() const {
+    return QString("lidar %1 (%2 below), sonar %3 (%4 below), both %5 (%6 below)")
+        .arg(count[0])
+        .arg(below[0])
+        .arg(count[1])
+        .arg(below[1])
+        .arg(count[2])
+        .arg(below[2]);
+  }
+};
+
+SourceSplit splitBySource(const std::vector<Eigen::Vector3f>& points,
+                          const std::vector<std::uint8_t>& source, double z) {
+  SourceSplit s;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int k = std::min<int>(source[i], 2);
+    ++s.count[k];
+    s.below[k] += points[i].z() < z;
+  }
+  return s;
 }
 
 // The sonar half on its own, as the sonar stage runs it, for one parameter set.
@@ -115,6 +164,50 @@ class TestCombined : public QObject {
     QVERIFY(stage(comb, "occupancy")->summary.contains("sonar_union"));
     QVERIFY(fs::exists(comb.report_file.parent_path() / "sonar.ply"));
     QVERIFY(!fs::exists(off.report_file.parent_path() / "sonar.ply"));
+  }
+
+  // occupancy.ply and mesh.ply carry the source of every voxel and vertex. Measured on
+  // this mission (12 s calm jetty, truth trajectory): see the shares printed on failure.
+  // The bounds leave room for the band where the sensors meet: sonar echoes from the
+  // piles just under the surface fill voxels that straddle it, and LiDAR returns off the
+  // water surface sit at the level itself.
+  void sourcesReachOccupancyAndMesh() {
+    const double z = waterLevel();
+    const ReconstructResult off = run(ReconstructMode::Offline, "combined_off", {}, false);
+    const ReconstructResult comb = run(ReconstructMode::Combined, "combined_on", {}, false);
+    const fs::path off_dir = off.report_file.parent_path(), dir = comb.report_file.parent_path();
+    // Offline: the property exists (one format) and every voxel and vertex is the LiDAR's.
+    const OccupiedVoxels occ_off = readOccupancyPly(off_dir / "occupancy.ply");
+    QCOMPARE(occ_off.centres.source.size(), occ_off.centres.size());
+    for (std::uint8_t v : occ_off.centres.source) QCOMPARE(int(v), 0);
+    const TriangleMesh mesh_off = readPlyMesh(off_dir / "mesh.ply");
+    QCOMPARE(mesh_off.vertex_source.size(), mesh_off.vertices.size());
+    for (std::uint8_t v : mesh_off.vertex_source) QCOMPARE(int(v), 0);
+    // Combined: both sensors in the grid, the sonar's below the water, the LiDAR's above.
+    const OccupiedVoxels occ = readOccupancyPly(dir / "occupancy.ply");
+    QCOMPARE(occ.centres.source.size(), occ.centres.size());
+    const SourceSplit v = splitBySource(occ.centres.points, occ.centres.source, z);
+    qInfo() << "water level" << z << "m; voxels:" << v.text();
+    QVERIFY2(v.count[0] > 100 && v.count[1] > 100, qPrintable(v.text()));
+    QVERIFY2(v.belowShare(1) > 0.9, qPrintable(v.text()));
+    QVERIFY2(v.belowShare(0) < 0.1, qPrintable(v.text()));
+    const nlohmann::json& ex = stage(comb, "occupancy_export")->summary;
+    QCOMPARE(ex.at("source_sonar_voxels").get<std::size_t>(), v.count[1]);
+    // Both meshers: the vertices take their nearest dense point's source.
+    for (const char* mesher : {"poisson", "bpa"}) {
+      const ReconstructResult r = run(ReconstructMode::Combined, "combined_on", mesher, false);
+      QCOMPARE(stage(r, "mesh")->summary.at("mesher").get<std::string>(), std::string(mesher));
+      const TriangleMesh mesh = readPlyMesh(dir / "mesh.ply");
+      QCOMPARE(mesh.vertex_source.size(), mesh.vertices.size());
+      const SourceSplit m = splitBySource(mesh.vertices, mesh.vertex_source, z);
+      const QString what = QString(mesher) + ": " + m.text();
+      qInfo() << "mesh vertices," << what << "in" << stage(r, "mesh")->wall_s << "s, sources in"
+              << stage(r, "mesh")->summary.at("vertex_source_s").get<double>() << "s";
+      QVERIFY2(m.count[0] > 100 && m.count[1] > 100 && m.count[2] == 0, qPrintable(what));
+      QVERIFY2(m.belowShare(1) > 0.9, qPrintable(what));
+      QVERIFY2(m.belowShare(0) < 0.1, qPrintable(what));
+      QCOMPARE(stage(r, "mesh")->summary.at("sonar_vertices").get<std::size_t>(), m.count[1]);
+    }
   }
 
   void noSonarIsRefusedBeforeAnyStageRuns() {
