@@ -12,6 +12,7 @@
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <utility>
@@ -23,6 +24,7 @@ namespace {
 
 constexpr const char* kHeightArray = "height_m";
 constexpr const char* kIntensityArray = "intensity";
+constexpr const char* kSourceArray = "source_rgb";
 
 // Value at quantile q (0..1) of v, by partial sort of a copy.
 double quantile(std::vector<float> v, double q) {
@@ -108,6 +110,16 @@ void CloudLayer::setCloud(const PointCloud& cloud) {
     fresh->GetPointData()->AddArray(intensity);
     intensity_range_ = {quantile(cloud.intensity, 0.01), quantile(cloud.intensity, 0.99)};
   }
+  has_source_ = cloud.hasSource();
+  if (has_source_) {
+    auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    rgb->SetName(kSourceArray);
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      rgb->SetTypedTuple(i, sourceRgb(cloud.source[static_cast<std::size_t>(i)]).data());
+    fresh->GetPointData()->AddArray(rgb);
+  }
   if (bounds_.valid()) height_range_ = {bounds_.min.z(), bounds_.max.z()};
   framing_ = robustBounds(cloud.points);
   poly_->ShallowCopy(fresh);
@@ -119,6 +131,7 @@ void CloudLayer::setCloud(const PointCloud& cloud) {
 
 CloudColouring CloudLayer::effectiveColouring() const {
   if (colouring_ == CloudColouring::Intensity && !has_intensity_) return CloudColouring::Uniform;
+  if (colouring_ == CloudColouring::Source && !has_source_) return CloudColouring::Uniform;
   return colouring_;
 }
 
@@ -176,8 +189,9 @@ std::optional<Bounds3f> CloudLayer::framingBounds() const {
 
 void CloudLayer::applyVisibility() {
   actor_->SetVisibility(isVisible());
-  scalar_bar_->SetVisibility(isVisible() && scalar_bar_wanted_ &&
-                             effectiveColouring() != CloudColouring::Uniform && point_count_ > 0);
+  const CloudColouring c = effectiveColouring();
+  scalar_bar_->SetVisibility(isVisible() && scalar_bar_wanted_ && c != CloudColouring::Uniform &&
+                             c != CloudColouring::Source && point_count_ > 0);
 }
 
 void CloudLayer::updateColouring() {
@@ -186,10 +200,15 @@ void CloudLayer::updateColouring() {
     mapper_->ScalarVisibilityOff();
     actor_->GetProperty()->SetColor(uniform_colour_.redF(), uniform_colour_.greenF(),
                                     uniform_colour_.blueF());
+  } else if (c == CloudColouring::Source) {
+    mapper_->ScalarVisibilityOn();
+    mapper_->SetColorModeToDirectScalars();  // the RGB of sourceRgb, no lookup table
+    mapper_->SelectColorArray(kSourceArray);
   } else {
     const auto [lo, hi] = scalarRange();
     auto lut = makeLookupTable(map_, lo, hi);
     mapper_->ScalarVisibilityOn();
+    mapper_->SetColorModeToMapScalars();
     mapper_->SelectColorArray(c == CloudColouring::Height ? kHeightArray : kIntensityArray);
     mapper_->SetLookupTable(lut);
     mapper_->UseLookupTableScalarRangeOn();

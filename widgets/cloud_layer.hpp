@@ -1,6 +1,7 @@
 #pragma once
-// A point cloud drawn as vertices, coloured by height (z), by intensity, or in one
-// colour, through a named colour map with a scalar bar. Point size in screen pixels.
+// A point cloud drawn as vertices, coloured by height (z), by intensity (through a named
+// colour map with a scalar bar), by source (LiDAR blue, sonar red: sourceRgb) or in one
+// colour. Point size in screen pixels.
 #include <vtkActor.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
@@ -16,7 +17,7 @@ class vtkPolyDataMapper;
 
 namespace wl::widgets {
 
-enum class CloudColouring { Height, Intensity, Uniform };
+enum class CloudColouring { Height, Intensity, Uniform, Source };
 
 class CloudLayer : public Layer {
   Q_OBJECT
@@ -24,14 +25,16 @@ class CloudLayer : public Layer {
   explicit CloudLayer(QString name, QObject* parent = nullptr);
   ~CloudLayer() override;
 
-  // Copies the points (and intensity, when present) into VTK arrays.
+  // Copies the points (and intensity and source, when present) into VTK arrays.
   void setCloud(const PointCloud& cloud);
   std::size_t pointCount() const { return point_count_; }
   bool hasIntensity() const { return has_intensity_; }
+  bool hasSource() const { return has_source_; }
 
   void setColouring(CloudColouring c);
   CloudColouring colouring() const { return colouring_; }
-  // The colouring actually drawn: Intensity falls back to Uniform for clouds without it.
+  // The colouring actually drawn: Intensity and Source fall back to Uniform for clouds
+  // without that channel.
   CloudColouring effectiveColouring() const;
   void setColourMap(ColourMap map);
   ColourMap colourMap() const { return map_; }
@@ -67,6 +70,7 @@ class CloudLayer : public Layer {
   double point_size_px_ = 2.0;
   bool scalar_bar_wanted_ = true;
   bool has_intensity_ = false;
+  bool has_source_ = false;
   std::size_t point_count_ = 0;
   Bounds3f bounds_;
   Bounds3f framing_;

@@ -69,4 +69,17 @@ QString colourMapName(ColourMap map) {
   return QStringLiteral("viridis");
 }
 
+std::array<unsigned char, 3> sourceRgb(std::uint8_t source) {
+  switch (source) {
+    case 0:
+      return {40, 110, 235};
+    case 1:
+      return {225, 40, 30};
+    case 2:
+      return {245, 185, 20};
+    default:
+      return {160, 160, 160};
+  }
+}
+
 }  // namespace wl::widgets

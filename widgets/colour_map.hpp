@@ -7,6 +7,8 @@
 
 #include <QString>
 #include <QStringList>
+#include <array>
+#include <cstdint>
 
 class vtkLookupTable;
 
@@ -16,5 +18,9 @@ enum class ColourMap { Viridis, Inferno, CoolWarm, Grey };
 
 vtkSmartPointer<vtkLookupTable> makeLookupTable(ColourMap map, double min, double max);
 QString colourMapName(ColourMap map);  // not translated: an identifier for settings
+
+// The colours of the "by source" colourings (issue 13): 0 LiDAR blue, 1 sonar red, 2 both
+// (occupancy voxels the two sensors' evidence made occupied) amber; anything else grey.
+std::array<unsigned char, 3> sourceRgb(std::uint8_t source);
 
 }  // namespace wl::widgets

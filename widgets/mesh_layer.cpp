@@ -14,12 +14,14 @@
 
 #include <utility>
 
+#include "widgets/colour_map.hpp"
 #include "widgets/robust_bounds.hpp"
 
 namespace wl::widgets {
 namespace {
 // Submerged faces: a sea blue, so the sonar part reads at a glance.
 constexpr unsigned char kSubmergedRgb[3] = {70, 120, 200};
+constexpr const char* kSourceArray = "source_rgb";
 }  // namespace
 
 MeshLayer::MeshLayer(QString name, QObject* parent)
@@ -91,6 +93,16 @@ void MeshLayer::setMesh(const TriangleMesh& mesh) {
                              mesh.face_submerged[i] ? kSubmergedRgb : above);
     fresh->GetCellData()->SetScalars(colours);
   }
+  has_source_ = mesh.vertex_source.size() == mesh.vertices.size() && !mesh.vertices.empty();
+  if (has_source_) {
+    auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    rgb->SetName(kSourceArray);
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(static_cast<vtkIdType>(mesh.vertices.size()));
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+      rgb->SetTypedTuple(static_cast<vtkIdType>(i), sourceRgb(mesh.vertex_source[i]).data());
+    fresh->GetPointData()->AddArray(rgb);
+  }
   if (!mesh_normals_ && !mesh.faces.empty()) {
     // Smooth vertex normals from the faces (no splitting: keeps the mesh's vertices).
     auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
@@ -105,9 +117,29 @@ void MeshLayer::setMesh(const TriangleMesh& mesh) {
     poly_->ShallowCopy(fresh);
   }
   poly_->Modified();
-  mapper_->SetScalarVisibility(tint);
+  tint_ = tint;
+  applyColouring();
   faces_ = mesh.faces.size();
   vertices_ = mesh.vertices.size();
+  emit changed();
+}
+
+void MeshLayer::applyColouring() {
+  if (colouredBySource()) {
+    mapper_->SetScalarModeToUsePointFieldData();
+    mapper_->SelectColorArray(kSourceArray);
+    mapper_->SetScalarVisibility(true);
+  } else {
+    mapper_->SetScalarModeToUseCellData();
+    mapper_->SetScalarVisibility(tint_);
+  }
+  mapper_->Modified();
+}
+
+void MeshLayer::setColourBySource(bool on) {
+  if (on == by_source_) return;
+  by_source_ = on;
+  applyColouring();
   emit changed();
 }
 

@@ -2,6 +2,9 @@
 // A triangle mesh (seed paper Figs. 13-16) drawn shaded: Gouraud shading with the mesh's
 // vertex normals, or normals computed here (vtkPolyDataNormals) when it has none. Faces
 // flagged submerged (Algorithm 3's sonar part) are tinted blue, the others one colour.
+// Coloured by source instead (setColourBySource), each vertex takes the colour of its
+// `source` (mesh.ply: the sensor of its nearest input point; sourceRgb: LiDAR blue, sonar
+// red), blended across the faces.
 #include <vtkSmartPointer.h>
 
 #include <QColor>
@@ -29,6 +32,10 @@ class MeshLayer : public Layer {
   bool usesMeshNormals() const { return mesh_normals_; }
 
   void setColour(const QColor& above_water);
+  // Falls back to the shading above for a mesh without vertex sources (colouredBySource).
+  void setColourBySource(bool on);
+  bool colourBySource() const { return by_source_; }
+  bool colouredBySource() const { return by_source_ && has_source_; }
   void setOpacity(double opacity);
 
   std::optional<Bounds3f> bounds() const override;
@@ -43,8 +50,12 @@ class MeshLayer : public Layer {
   QColor colour_{205, 200, 185};
   std::size_t faces_ = 0, vertices_ = 0;
   bool mesh_normals_ = false;
+  bool tint_ = false;        // per-face submerged colours present
+  bool has_source_ = false;  // per-vertex source colours present
+  bool by_source_ = false;
   Bounds3f bounds_;
   Bounds3f framing_;
+  void applyColouring();
 };
 
 }  // namespace wl::widgets

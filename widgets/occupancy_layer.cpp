@@ -11,6 +11,7 @@
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <utility>
@@ -22,6 +23,7 @@
 namespace wl::widgets {
 namespace {
 constexpr const char* kProbabilityArray = "probability";
+constexpr const char* kSourceArray = "source_rgb";
 }  // namespace
 
 OccupancyLayer::OccupancyLayer(QString name, QObject* parent)
@@ -75,6 +77,7 @@ void OccupancyLayer::setVoxels(const PointCloud& centres, const std::vector<floa
   if (!(voxel_size_m > 0)) throw Error("occupancy layer: voxel size must be positive");
   centres_ = centres.points;
   probability_ = probability;
+  source_ = centres.source;
   bounds_ = Bounds3f{};
   const float half = static_cast<float>(voxel_size_m / 2);
   for (const auto& c : centres_) {
@@ -114,19 +117,42 @@ void OccupancyLayer::refilter() {
   prob->SetName(kProbabilityArray);
   const auto t = static_cast<float>(threshold_);
   // OctoMap's isNodeOccupied: P >= threshold.
+  const bool by_source = effectiveColouring() == OccupancyColouring::Source;
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetName(kSourceArray);
+  rgb->SetNumberOfComponents(3);
   for (std::size_t i = 0; i < centres_.size(); ++i) {
     if (probability_[i] < t) continue;
     points->InsertNextPoint(centres_[i].x(), centres_[i].y(), centres_[i].z());
     prob->InsertNextValue(probability_[i]);
+    if (by_source) rgb->InsertNextTypedTuple(sourceRgb(source_[i]).data());
   }
   auto fresh = vtkSmartPointer<vtkPolyData>::New();
   fresh->SetPoints(points);
   fresh->GetPointData()->AddArray(prob);
+  if (by_source) fresh->GetPointData()->AddArray(rgb);
+  mapper_->SelectColorArray(by_source ? kSourceArray : kProbabilityArray);
+  if (by_source)
+    mapper_->SetColorModeToDirectScalars();
+  else
+    mapper_->SetColorModeToMapScalars();
   shown_points_->ShallowCopy(fresh);
   shown_points_->Modified();
   shown_ = static_cast<std::size_t>(points->GetNumberOfPoints());
   applyVisibility();
   emit changed();
+}
+
+OccupancyColouring OccupancyLayer::effectiveColouring() const {
+  if (colouring_ == OccupancyColouring::Source && source_.size() != centres_.size())
+    return OccupancyColouring::Probability;
+  return colouring_;
+}
+
+void OccupancyLayer::setColouring(OccupancyColouring c) {
+  if (c == colouring_) return;
+  colouring_ = c;
+  refilter();
 }
 
 void OccupancyLayer::setScalarBarVisible(bool visible) {
@@ -147,7 +173,8 @@ std::optional<Bounds3f> OccupancyLayer::framingBounds() const {
 
 void OccupancyLayer::applyVisibility() {
   actor_->SetVisibility(isVisible() && shown_ > 0);
-  scalar_bar_->SetVisibility(isVisible() && scalar_bar_wanted_ && shown_ > 0);
+  scalar_bar_->SetVisibility(isVisible() && scalar_bar_wanted_ && shown_ > 0 &&
+                             effectiveColouring() == OccupancyColouring::Probability);
 }
 
 }  // namespace wl::widgets

@@ -7,7 +7,10 @@
 // by setVoxels(), so a voxel keeps its colour while the threshold moves. The layer holds
 // every voxel it was given with its probability; the occupied threshold only re-filters
 // which of them are drawn, so moving the threshold never re-runs the fusion
-// (docs/occupancy_and_meshes.md, docs/architecture.md "Data flow").
+// (docs/occupancy_and_meshes.md, docs/architecture.md "Data flow"). Coloured by source
+// instead (setColouring), a voxel is blue when only the LiDAR's evidence made it occupied,
+// red for only the sonar's, amber for both (sourceRgb; occupancy.ply's `source`): the band
+// at the waterline where the two grids meet (Fig. 18 of the seed paper).
 #include <vtkSmartPointer.h>
 
 #include <utility>
@@ -25,13 +28,16 @@ class vtkScalarBarActor;
 
 namespace wl::widgets {
 
+enum class OccupancyColouring { Probability, Source };
+
 class OccupancyLayer : public Layer {
   Q_OBJECT
  public:
   explicit OccupancyLayer(QString name, QObject* parent = nullptr);
   ~OccupancyLayer() override;
 
-  // centres: voxel centres (metres); probability: P(occupied) per centre in [0, 1].
+  // centres: voxel centres (metres), with the VoxelSource of each in centres.source when
+  // known; probability: P(occupied) per centre in [0, 1].
   // Throws wl::Error when the sizes differ or voxel_size_m is not positive.
   void setVoxels(const PointCloud& centres, const std::vector<float>& probability,
                  double voxel_size_m);
@@ -43,6 +49,10 @@ class OccupancyLayer : public Layer {
   void setThreshold(double p);
   double threshold() const { return threshold_; }
   void setScalarBarVisible(bool visible);
+  // Source falls back to Probability for voxels without sources (effectiveColouring).
+  void setColouring(OccupancyColouring c);
+  OccupancyColouring colouring() const { return colouring_; }
+  OccupancyColouring effectiveColouring() const;
   // Probabilities mapped to the ends of the colour map (blue, red): min and max of the
   // voxels given ([0, 1] when empty; a one-value set spans [p, p + 0.01]).
   std::pair<double, double> colourRange() const { return colour_range_; }
@@ -59,6 +69,8 @@ class OccupancyLayer : public Layer {
 
   std::vector<Eigen::Vector3f> centres_;
   std::vector<float> probability_;
+  std::vector<std::uint8_t> source_;  // empty: unknown
+  OccupancyColouring colouring_ = OccupancyColouring::Probability;
   vtkSmartPointer<vtkPolyData> shown_points_;
   vtkSmartPointer<vtkCubeSource> cube_;
   vtkSmartPointer<vtkGlyph3DMapper> mapper_;

@@ -1,5 +1,6 @@
 #include "app/gui/layers_panel.hpp"
 
+#include <QCheckBox>
 #include <QGridLayout>
 #include <QLabel>
 #include <QListWidgetItem>
@@ -24,6 +25,7 @@ LayersPanel::LayersPanel(widgets::Layer* scan, ReconstructionLayers* layers, QWi
       layers_(layers),
       list_(new widgets::LayerList(this)),
       slider_(new QSlider(Qt::Horizontal, this)),
+      by_source_(new QCheckBox(tr("Colour by source (LiDAR blue, sonar red, both amber)"), this)),
       value_label_(new QLabel(this)),
       note_(new QLabel(this)) {
   setObjectName(QStringLiteral("layersPanel"));
@@ -39,6 +41,10 @@ LayersPanel::LayersPanel(widgets::Layer* scan, ReconstructionLayers* layers, QWi
       value_label_->fontMetrics().horizontalAdvance(QStringLiteral("0.00")) + 4);
   note_->setObjectName(QStringLiteral("occupancyNote"));
   note_->setWordWrap(true);
+  by_source_->setObjectName(QStringLiteral("colourBySource"));
+  by_source_->setToolTip(
+      tr("Dense cloud, occupancy and mesh by the sensor behind each point, voxel and vertex "
+         "(combined mode): above the water the LiDAR, below it the sonar."));
 
   auto* grid = new QGridLayout;
   grid->addWidget(new QLabel(tr("Occupied threshold"), this), 0, 0);
@@ -49,12 +55,14 @@ LayersPanel::LayersPanel(widgets::Layer* scan, ReconstructionLayers* layers, QWi
   layout->addWidget(list_, 1);
   layout->addLayout(grid);
   layout->addWidget(note_);
+  layout->addWidget(by_source_);
 
   QList<widgets::Layer*> all;
   if (scan_) all.append(scan_);
   all.append(layers_->layers());
   list_->setLayers(all);
   connect(slider_, &QSlider::valueChanged, this, &LayersPanel::onSlider);
+  connect(by_source_, &QCheckBox::toggled, layers_, &ReconstructionLayers::setColourBySource);
   connect(layers_, &ReconstructionLayers::shown, this, [this] {
     if (const auto& r = layers_->result(); r && r->hasOccupancy())
       setThreshold(r->occupancy_threshold);
@@ -77,6 +85,8 @@ void LayersPanel::setThreshold(double p) {
 }
 
 double LayersPanel::threshold() const { return layers_->threshold(); }
+
+void LayersPanel::setColourBySource(bool on) { by_source_->setChecked(on); }
 
 void LayersPanel::onSlider(int value) {
   const double p = static_cast<double>(value) / kSliderSteps;

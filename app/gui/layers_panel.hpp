@@ -4,10 +4,12 @@
 // as a live slider (a display filter over the voxels read from occupancy.ply: instant,
 // nothing re-runs). Voxels below the threshold the file was exported at are not in it;
 // the panel says so, and Reconstruct with a lower occupancy_threshold brings them in
-// (re-running only the cheap export stage).
+// (re-running only the cheap export stage). A check box colours the dense cloud, the voxels
+// and the mesh by source (LiDAR blue, sonar red, both amber) instead.
 #include <QStringList>
 #include <QWidget>
 
+class QCheckBox;
 class QLabel;
 class QSlider;
 
@@ -37,6 +39,8 @@ class LayersPanel : public QWidget {
   // name that is not listed.
   bool showOnly(const QStringList& keys, QString* unknown = nullptr);
   QSlider* thresholdSlider() const { return slider_; }
+  // The "colour by source" box, as a click would set it.
+  void setColourBySource(bool on);
   // Threshold in [0, 1] (slider steps of 0.01).
   void setThreshold(double p);
   double threshold() const;
@@ -49,6 +53,7 @@ class LayersPanel : public QWidget {
   ReconstructionLayers* layers_;
   widgets::LayerList* list_;
   QSlider* slider_;
+  QCheckBox* by_source_;
   QLabel* value_label_;
   QLabel* note_;
 };

@@ -100,6 +100,11 @@ struct Options {
       QCoreApplication::translate("main",
                                   "The map's z axis points down (LiDAR mounted upside down, as on "
                                   "the simulated kayak): views look from -z.")};
+  QCommandLineOption by_source{
+      QStringLiteral("colour-by-source"),
+      QCoreApplication::translate("main",
+                                  "Colour the dense cloud, occupancy and mesh layers by source: "
+                                  "LiDAR blue, sonar red, voxels of both amber.")};
   QCommandLineOption shot_view{
       QStringLiteral("screenshot-viewport"),
       QCoreApplication::translate(
@@ -116,8 +121,9 @@ struct Options {
                                     "Mission directory, folder of scans (PCD, PLY, KITTI .bin) or "
                                     "reconstruction result folder."),
         QStringLiteral("[INPUT]"));
-    for (const auto* o : {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size,
-                          &reconstruct, &layers, &threshold, &view, &frame, &z_down, &shot_view})
+    for (const auto* o :
+         {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size, &reconstruct, &layers,
+          &threshold, &view, &frame, &z_down, &by_source, &shot_view})
       parser.addOption(*o);
   }
 };
@@ -144,7 +150,8 @@ struct Failure {
   int code = 2;
 };
 
-// What a result shows (--layers, --occupancy-threshold, --view, --frame, --z-down):
+// What a result shows (--layers, --occupancy-threshold, --view, --frame, --z-down,
+// --colour-by-source):
 // parsed before any window, so bad usage exits 2 at once.
 std::optional<Failure> parseViewOptions(const QCommandLineParser& parser, const Options& opt,
                                         wl::gui::ResultViewOptions& out) {
@@ -173,13 +180,14 @@ std::optional<Failure> parseViewOptions(const QCommandLineParser& parser, const 
     out.frame = keys;
   }
   out.z_down = parser.isSet(opt.z_down);
+  out.colour_by_source = parser.isSet(opt.by_source);
   if (parser.isSet(opt.shot_view) && !parser.isSet(opt.shot))
     return Failure{QStringLiteral("--screenshot-viewport needs --screenshot FILE.png"), 2};
   return std::nullopt;
 }
 
 bool any(const wl::gui::ResultViewOptions& v) {
-  return v.layers || v.occupancy_threshold || v.view || v.frame || v.z_down;
+  return v.layers || v.occupancy_threshold || v.view || v.frame || v.z_down || v.colour_by_source;
 }
 
 // The input named on the command line: the demo mission, the first positional argument,

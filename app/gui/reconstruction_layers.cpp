@@ -90,6 +90,14 @@ void ReconstructionLayers::clear() {
   emit shown();
 }
 
+void ReconstructionLayers::setColourBySource(bool on) {
+  by_source_ = on;
+  dense_->setColouring(on ? widgets::CloudColouring::Source : widgets::CloudColouring::Height);
+  occupancy_->setColouring(on ? widgets::OccupancyColouring::Source
+                              : widgets::OccupancyColouring::Probability);
+  mesh_->setColourBySource(on);
+}
+
 void ReconstructionLayers::setThreshold(double p) { occupancy_->setThreshold(p); }
 
 double ReconstructionLayers::threshold() const { return occupancy_->threshold(); }

@@ -35,6 +35,12 @@ class ReconstructionLayers : public QObject {
   // Forgets the result; the next show() applies the default visibility again.
   void clear();
 
+  // The dense cloud, the voxels and the mesh coloured by source (LiDAR blue, sonar red,
+  // voxels of both amber: widgets::sourceRgb) instead of by height / probability / shading.
+  // A display choice; layers without sources keep their own colouring.
+  void setColourBySource(bool on);
+  bool colourBySource() const { return by_source_; }
+
   // Occupied-probability threshold of the voxel layer (a display filter: instant).
   void setThreshold(double p);
   double threshold() const;
@@ -61,6 +67,7 @@ class ReconstructionLayers : public QObject {
   widgets::MeshLayer* mesh_;
   std::shared_ptr<const ReconstructionResult> result_;
   bool defaults_applied_ = false;  // first result since clear(): default visibility set
+  bool by_source_ = false;
 };
 
 }  // namespace wl::gui

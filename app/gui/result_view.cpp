@@ -111,6 +111,7 @@ ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& o)
       return {QStringLiteral("--occupancy-threshold: no occupancy.ply in this result"), 3};
     panel->setThreshold(*o.occupancy_threshold);  // the slider, as a drag would
   }
+  if (o.colour_by_source) panel->setColourBySource(true);
   if (o.z_down) window.viewport()->setZDown(true);
   if (o.view)
     window.viewport()->setViewPreset(*o.view);

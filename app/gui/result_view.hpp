@@ -21,6 +21,7 @@ struct ResultViewOptions {
   std::optional<widgets::ViewPreset> view;    // --view iso|top|side
   std::optional<QStringList> frame;           // --frame: the camera frames these layers
   bool z_down = false;                        // --z-down: the map's z axis points down
+  bool colour_by_source = false;              // --colour-by-source: the Layers dock's box
 };
 
 // What went wrong applying the options; exit_code 0 = nothing.
@@ -42,10 +43,10 @@ QString parseViewPreset(const QString& text, widgets::ViewPreset* preset);
 // Applies the options to the window's current result: layers first (an unknown name is a
 // usage error naming the known ones; a named layer that this result leaves empty, e.g.
 // mesh without mesh.ply, is exit code 3), then the threshold slider (3 without
-// occupancy.ply), then the camera: the preset if given, else the current direction
-// re-framed when the layers changed (framing follows the visible layers); with frame,
-// the named layers are framed whether shown or not (the same camera for pictures of
-// different layers; same errors as for layers).
+// occupancy.ply), then colour by source (the Layers dock's box), then the camera: the preset if
+// given, else the current direction re-framed when the layers changed (framing follows the visible
+// layers); with frame, the named layers are framed whether shown or not (the same camera for
+// pictures of different layers; same errors as for layers).
 ResultViewStatus applyResultView(MainWindow& window, const ResultViewOptions& options);
 
 }  // namespace wl::gui

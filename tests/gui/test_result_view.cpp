@@ -7,7 +7,11 @@
 //   result, applyResultView() (the command line's code path) checks exactly the named
 //   boxes of the Layers dock, its voxels give blue and red pixels, hidden layers leave
 //   the image and the mesh replaces them;
+// - colour by source (the Layers dock's box, --colour-by-source): the same ramp with the
+//   sonar's voxels at low x and the LiDAR's at high x turns red on the left and blue on
+//   the right (by probability it is the other way round), a mesh's vertices likewise;
 // - the waterline binary: exit codes of bad --layers / --view, a cropped viewport PNG.
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QListWidgetItem>
 #include <QProcess>
@@ -20,6 +24,7 @@
 #include "app/gui/result_view.hpp"
 #include "app/gui/screenshot.hpp"
 #include "core/common/progress.hpp"
+#include "core/io/ply.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "tests/common/occupancy_ramp.hpp"
 #include "tests/common/test_support.hpp"
@@ -234,6 +239,53 @@ class TestResultView : public QObject {
     for (int y = 30; y < 41; ++y) img.setPixel(120, y, qRgb(200, 20, 20));
     img.setPixel(50, 35, qRgb(200, 200, 200));
     QCOMPARE(wl::gui::contentRect(img, bottom, top), QRect(QPoint(50, 30), QPoint(120, 40)));
+  }
+
+  void colouredBySource() {
+    const auto dir = wl::test::scratchDir("result_view_sources");
+    wl::OccupiedVoxels v = wl::test::writeOccupancyRampResult(dir, 40, 8, 3);
+    for (const auto& c : v.centres.points) v.centres.source.push_back(c.x() < 2.0f ? 1 : 0);
+    wl::writeOccupancyPly(dir / "occupancy.ply", v);
+    // A flat 4 x 0.8 m strip above the voxels, its vertices sonar at low x, LiDAR at high x.
+    wl::TriangleMesh mesh;
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 1; ++j) {
+        mesh.vertices.emplace_back(0.2f * i, 0.8f * j, 0.5f);
+        mesh.vertex_source.push_back(i < 10 ? 1 : 0);
+      }
+    for (int i = 0; i < 20; ++i) {
+      mesh.faces.emplace_back(2 * i, 2 * i + 2, 2 * i + 1);
+      mesh.faces.emplace_back(2 * i + 1, 2 * i + 2, 2 * i + 3);
+    }
+    wl::writePlyMesh(dir / "mesh.ply", mesh);
+    MainWindow w;
+    QVERIFY(wl::test::gui::showExposed(w, QSize(1000, 700)));
+    QString error;
+    QVERIFY2(w.openResult(dir, &error), qPrintable(error));
+    reconstructionLayers(w)->occupancyLayer()->setScalarBarVisible(false);
+    auto* box = child<QCheckBox>(w, "colourBySource");
+    for (const char* layer : {"occupancy", "mesh"}) {
+      box->setChecked(false);
+      ResultViewOptions o;
+      o.layers = QStringList{layer};
+      o.view = ViewPreset::Top;
+      QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+      const Hues plain = hues(grab(w));
+      o.colour_by_source = true;
+      QCOMPARE(wl::gui::applyResultView(w, o).exit_code, 0);
+      QVERIFY(box->isChecked());
+      const Hues by_source = hues(grab(w));
+      qInfo() << layer << "plain blue" << plain.blue << "at" << plain.blue_x << "red" << plain.red
+              << "at" << plain.red_x << "| by source blue" << by_source.blue << "at"
+              << by_source.blue_x << "red" << by_source.red << "at" << by_source.red_x;
+      // By source: thousands of pixels of each, the sonar's (red) on the low-x side.
+      QVERIFY(by_source.blue > 2000 && by_source.red > 2000);
+      QVERIFY(by_source.red_x + 100 < by_source.blue_x);
+      if (std::string(layer) == "occupancy")  // by probability: blue low x, red high x
+        QVERIFY(plain.blue_x + 100 < plain.red_x);
+      else  // shaded in one warm grey: neither
+        QVERIFY(plain.blue < 200 && plain.red < 200);
+    }
   }
 
   void commandLine() {
