@@ -167,7 +167,9 @@ class TestCombined : public QObject {
   }
 
   // occupancy.ply and mesh.ply carry the source of every voxel and vertex. Measured on
-  // this mission (12 s calm jetty, truth trajectory): see the shares printed on failure.
+  // this mission (12 s calm jetty, truth trajectory): sonar voxels 100 % below the water,
+  // LiDAR voxels 1.1 % below; mesh vertices sonar 99.8 % (Poisson) / 100 % (BPA) below,
+  // LiDAR 0.4 % / 0.5 % below (the shares are printed).
   // The bounds leave room for the band where the sensors meet: sonar echoes from the
   // piles just under the surface fill voxels that straddle it, and LiDAR returns off the
   // water surface sit at the level itself.
