@@ -96,7 +96,9 @@ json runStarts(const std::filesystem::path& dir, int starts, std::mt19937& rng,
                   r.observable[static_cast<std::size_t>(k)] ? "*" : "");
     std::printf("\n");
   }
-  return {{"result", dir.string()}, {"mission", in.mission.string()}, {"runs", runs}};
+  return {{"result", dir.filename().string()},
+          {"mission", in.mission.filename().string()},
+          {"runs", runs}};
 }
 
 // The robust cost (Cauchy, 5 cm) of the residuals along each parameter around the truth.
