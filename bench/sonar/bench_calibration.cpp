@@ -3,10 +3,13 @@
 // combined` of simulated missions (docs/sonar.md "Calibration"). For each result folder
 // and start: the error of every parameter against truth/truth.json, its reported sigma,
 // whether it was reported observable, within tolerance, and within 3 sigma. --profile
-// prints the residuals' robust cost along each parameter around the truth instead.
+// prints the residuals' robust cost along each parameter around the truth instead,
+// --score the consistency score with the translation 0-20 cm off and its time.
 //
 //   bench_calibration RESULT_DIR... --starts 8 --seed 1 --out FILE.json
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -15,6 +18,8 @@
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
 #include "core/pipeline/calibration_run.hpp"
+#include "core/sonar/consistency.hpp"
+#include "core/sonar/reprojection.hpp"
 
 namespace {
 
@@ -126,6 +131,43 @@ void profile(const std::filesystem::path& dir) {
   }
 }
 
+// The consistency score (consistency.hpp) at the truth and with the translation off
+// along x, and the time of one re-projection plus score (the tuning fast path).
+void scores(const std::filesystem::path& dir) {
+  const wl::CalibrationInputs in = wl::loadCalibrationInputs(dir);
+  const Extrinsics truth = truthOf(in.mission);
+  const auto t0 = std::chrono::steady_clock::now();
+  const wl::sonar::LidarSurfaceIndex index(in.lidar_map, in.upMap(truth));
+  const double build_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const wl::sonar::Reprojector rp(in.detections, in.trajectory, in.rule, in.max_gap_s);
+  {  // the path's vertical against the sonar's at the true extrinsics
+    const wl::sonar::PingPoser poser(in.trajectory, truth.pose(), in.rule, 0, in.max_gap_s);
+    const Eigen::Vector3d s = wl::sonar::waterUpInMap(in.detections.ping_t, poser, in.water);
+    std::printf("vertical: path plane vs the sonar's at the truth %.3f deg\n",
+                std::acos(std::min(1.0, s.dot(in.upMap(truth)))) * 180 / M_PI);
+  }
+  std::printf("%s: %zu faces (index built in %.3f s), %zu detections\n", dir.filename().c_str(),
+              index.planes(), build_s, in.detections.ping.size());
+  for (double off : {0.0, 0.05, 0.10, 0.20}) {
+    Extrinsics e = truth;
+    e.translation_m.x() += off;
+    std::vector<double> times;
+    wl::sonar::ConsistencyScore s;
+    for (int rep = 0; rep < 5; ++rep) {
+      const auto t = std::chrono::steady_clock::now();
+      s = index.score(rp.project(e.pose(), e.clock_offset_s));
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+    }
+    std::sort(times.begin(), times.end());
+    std::printf(
+        "  x %+.2f m: rms %.4f m, inliers %.3f, matched %llu of %llu; re-projection + score median "
+        "%.2f ms\n",
+        off, s.rms_m, s.inlier_fraction, static_cast<unsigned long long>(s.matched),
+        static_cast<unsigned long long>(s.points), 1e3 * times[2]);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,7 +175,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> dirs;
   int starts = 8, seed = 1;
   std::string out;
-  bool prof = false;
+  bool prof = false, score = false;
   wl::sonar::CalibrationParams cp;
   app.add_option("--self-weight", cp.self_weight, "weight of the between-pass residuals");
   app.add_option("--block-s", cp.block_s, "ping block of the sandwich covariance, seconds");
@@ -142,14 +184,16 @@ int main(int argc, char** argv) {
   app.add_option("--starts", starts, "random starts per result");
   app.add_option("--seed", seed, "random seed of the starts");
   app.add_option("--out", out, "JSON results");
+  app.add_flag("--score", score, "print the consistency score around the truth and its time");
   app.add_flag("--profile", prof, "print the cost along each parameter around the truth");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::mt19937 rng(static_cast<std::uint32_t>(seed));
   json all = {{"starts_per_result", starts}, {"seed", seed}, {"results", json::array()}};
   for (const auto& d : dirs) {
-    if (prof) {
-      profile(d);
+    if (prof || score) {
+      if (prof) profile(d);
+      if (score) scores(d);
       continue;
     }
     all["results"].push_back(runStarts(d, starts, rng, cp));

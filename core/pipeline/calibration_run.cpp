@@ -1,5 +1,6 @@
 #include "core/pipeline/calibration_run.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "core/common/error.hpp"
@@ -66,7 +67,26 @@ void reconstructMission(const CalibrationRequest& q, Progress& progress) {
 
 Eigen::Vector3d CalibrationInputs::upMap(const sonar::Extrinsics& e) const {
   const sonar::PingPoser poser(trajectory, e.pose(), rule, e.clock_offset_s, max_gap_s);
-  return sonar::waterUpInMap(detections.ping_t, poser, water);
+  const Eigen::Vector3d from_sonar = sonar::waterUpInMap(detections.ping_t, poser, water);
+  // The vehicle floats: its path lies in the water's plane, whose normal does not depend
+  // on the extrinsics being fitted (the sonar's own up does, by as much as they are off).
+  // Taken when the path spans the plane (not a straight line), oriented like the sonar's.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const StampedPose& p : trajectory) mean += p.pose.translation();
+  if (trajectory.size() < 10 || from_sonar.squaredNorm() < 0.5) return from_sonar;
+  mean /= static_cast<double>(trajectory.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const StampedPose& p : trajectory) {
+    const Eigen::Vector3d d = p.pose.translation() - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+  if (!(ev(1) > 25.0 * ev(0)) || ev(1) < static_cast<double>(trajectory.size()) * 4.0)
+    return from_sonar;  // a line, or under 2 m across: no plane
+  Eigen::Vector3d n = es.eigenvectors().col(0);
+  if (n.dot(from_sonar) < 0) n = -n;
+  return n;
 }
 
 CalibrationInputs loadCalibrationInputs(const fs::path& dir) {

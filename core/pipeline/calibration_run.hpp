@@ -43,7 +43,8 @@ struct CalibrationInputs {
   sonar::PingPoseRule rule = sonar::PingPoseRule::Interpolate;
   double max_gap_s = 0;
   sonar::Extrinsics run_extrinsics;  // the run's sonar_to_lidar_* and sonar_clock_offset_s
-  // The water's vertical in the map frame as the extrinsics e place the pings.
+  // The water's vertical in the map frame: the normal of the plane the vehicle's path
+  // lies in, or where the path is a line, the mission's surface as e places the pings.
   Eigen::Vector3d upMap(const sonar::Extrinsics& e) const;
 };
 CalibrationInputs loadCalibrationInputs(const std::filesystem::path& result_dir);

@@ -19,6 +19,29 @@ Eigen::Vector2i LidarSurfaceIndex::column(const Eigen::Vector3f& p) const {
           static_cast<int>(std::floor(p.dot(e2_) / p_.column_m))};
 }
 
+Eigen::Vector2i LidarSurfaceIndex::cell(const Eigen::Vector3f& p) const {
+  return {static_cast<int>(std::floor(p.dot(e1_) / p_.face_cell_m)),
+          static_cast<int>(std::floor(p.dot(e2_) / p_.face_cell_m))};
+}
+
+namespace {
+
+// The points of each column within low_band of its lowest: where the faces go under.
+std::vector<Eigen::Vector3f> lowBand(
+    const std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>>& columns,
+    const Eigen::Vector3f& up, double low_band_m) {
+  std::vector<Eigen::Vector3f> band;
+  for (const auto& [k, all] : columns) {
+    float low = std::numeric_limits<float>::infinity();
+    for (const auto& q : all) low = std::min(low, q.dot(up));
+    for (const auto& q : all)
+      if (q.dot(up) < low + static_cast<float>(low_band_m)) band.push_back(q);
+  }
+  return band;
+}
+
+}  // namespace
+
 LidarSurfaceIndex::LidarSurfaceIndex(const std::vector<Eigen::Vector3f>& pts,
                                      const Eigen::Vector3d& up_d, const ConsistencyParams& p)
     : p_(p) {
@@ -31,30 +54,49 @@ LidarSurfaceIndex::LidarSurfaceIndex(const std::vector<Eigen::Vector3f>& pts,
     const Eigen::Vector2i c = column(q);
     columns[key(c.x(), c.y())].push_back(q);
   }
-  const float max_up = static_cast<float>(std::sin(p_.max_tilt_deg * M_PI / 180));
-  for (auto& [k, all] : columns) {
-    float low = std::numeric_limits<float>::infinity();
-    for (const auto& q : all) low = std::min(low, q.dot(up));
+  // The low band seen from above, in fine cells; each cell's face is the line that the
+  // band's points within face_radius_m of the cell centre form across the vertical
+  // (the face extruded down), if they form one.
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> cells;
+  for (const Eigen::Vector3f& q : lowBand(columns, up, p_.low_band_m)) {
+    const Eigen::Vector2i c = cell(q);
+    cells[key(c.x(), c.y())].push_back(q);
+  }
+  const int reach = static_cast<int>(std::ceil(p_.face_radius_m / p_.face_cell_m));
+  const float r2 = static_cast<float>(p_.face_radius_m * p_.face_radius_m);
+  for (const auto& [k, own] : cells) {
+    const Eigen::Vector2i c = cell(own.front());
+    const Eigen::Vector2f centre((c.x() + 0.5f) * static_cast<float>(p_.face_cell_m),
+                                 (c.y() + 0.5f) * static_cast<float>(p_.face_cell_m));
     std::vector<Eigen::Vector3f> v;
-    for (const auto& q : all)
-      if (q.dot(up) < low + static_cast<float>(p_.low_band_m)) v.push_back(q);
+    for (int da = -reach; da <= reach; ++da)
+      for (int db = -reach; db <= reach; ++db) {
+        const auto it = cells.find(key(c.x() + da, c.y() + db));
+        if (it == cells.end()) continue;
+        for (const auto& q : it->second)
+          if ((Eigen::Vector2f(q.dot(e1_), q.dot(e2_)) - centre).squaredNorm() < r2) v.push_back(q);
+      }
     if (static_cast<int>(v.size()) < p_.min_points) continue;
-    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-    for (const auto& q : v) mean += q;
+    Eigen::Vector2f mean = Eigen::Vector2f::Zero();
+    Eigen::Vector3f mean3 = Eigen::Vector3f::Zero();
+    for (const auto& q : v) mean += Eigen::Vector2f(q.dot(e1_), q.dot(e2_)), mean3 += q;
     mean /= static_cast<float>(v.size());
-    Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
-    for (const auto& q : v) cov += (q - mean) * (q - mean).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(cov);
-    const Eigen::Vector3f ev = es.eigenvalues();                    // ascending
-    if (!(ev(1) > 0) || ev(0) > p_.max_flatness * ev(1)) continue;  // not a plane
-    const Eigen::Vector3f n = es.eigenvectors().col(0);
-    if (std::abs(n.dot(up)) > max_up) continue;  // not vertical: cannot continue down
-    planes_[k] = {mean, n};
+    mean3 /= static_cast<float>(v.size());
+    Eigen::Matrix2f cov = Eigen::Matrix2f::Zero();
+    for (const auto& q : v) {
+      const Eigen::Vector2f d = Eigen::Vector2f(q.dot(e1_), q.dot(e2_)) - mean;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f> es(cov);
+    const Eigen::Vector2f ev = es.eigenvalues();                    // ascending
+    if (!(ev(1) > 0) || ev(0) > p_.max_flatness * ev(1)) continue;  // not a line: no face
+    const Eigen::Vector2f n = es.eigenvectors().col(0);
+    planes_[k] = {mean3, (n.x() * e1_ + n.y() * e2_).normalized()};
   }
 }
 
 const LidarSurfaceIndex::Plane* LidarSurfaceIndex::nearest(const Eigen::Vector3f& q) const {
-  const Eigen::Vector2i c = column(q);
+  const Eigen::Vector2i c = cell(q);
   const Plane* best = nullptr;
   float best_d = 0;
   for (int da = -1; da <= 1; ++da)

@@ -2,12 +2,14 @@
 // How well the sonar agrees with the LiDAR (docs/sonar.md "Consistency score"): the
 // structure's vertical faces that the LiDAR sees above the water (pillars, hull sides,
 // pontoon walls) continue below it, where the sonar sees them. The LiDAR map is cut
-// into columns along the vertical; a column whose lowest points (those nearest the
-// water, where the face goes under) form a near-vertical plane keeps that plane,
-// extended down. A sonar point's residual is its distance to the
-// nearest such plane of its column or the eight around it, capped; the score is the RMS
-// of the capped residuals. Computed after every re-projection (reprojection.hpp), so
-// the extrinsics can be tuned by hand against it, and minimised by calibration.
+// into columns along the vertical and each column keeps its lowest points (those
+// nearest the water, where the face goes under): the low band. Seen from above, in
+// fine cells, the band's points near a cell's centre that lie along a line give that
+// cell a vertical face, extended down (a round pile gets the tangent of its arc). A
+// sonar point's residual is its distance to the nearest face of its cell or the eight
+// around it, capped; the score is the RMS of the capped residuals. Computed after every
+// re-projection (reprojection.hpp), so the extrinsics can be tuned by hand against it, and
+// minimised by calibration.
 #include <Eigen/Core>
 #include <cstdint>
 #include <unordered_map>
@@ -16,12 +18,13 @@
 namespace wl::sonar {
 
 struct ConsistencyParams {
-  double column_m = 0.25;     // column width across the vertical
-  int min_points = 8;         // LiDAR points for a plane
-  double max_tilt_deg = 25;   // a plane's normal at most this far from horizontal
-  double max_flatness = 0.1;  // smallest / middle eigenvalue of the column's points
-  double cap_m = 0.5;         // residuals above this count as cap_m (outliers, sea bed)
-  double low_band_m = 1.0;    // a column's plane is fitted to its lowest points only
+  double column_m = 0.25;       // columns across the vertical, for the low band
+  double face_cell_m = 0.1;     // cells of the faces, seen from above
+  double face_radius_m = 0.15;  // a cell's face: the band's points this near its centre
+  int min_points = 8;           // LiDAR points for a face
+  double max_flatness = 0.1;    // smallest / largest eigenvalue of those points seen from above
+  double cap_m = 0.5;           // residuals above this count as cap_m (outliers, sea bed)
+  double low_band_m = 1.0;      // a column's plane is fitted to its lowest points only
 };
 
 struct ConsistencyScore {
@@ -49,6 +52,7 @@ class LidarSurfaceIndex {
  private:
   std::uint64_t key(int a, int b) const;
   Eigen::Vector2i column(const Eigen::Vector3f& p) const;
+  Eigen::Vector2i cell(const Eigen::Vector3f& p) const;
   ConsistencyParams p_;
   Eigen::Vector3f e1_, e2_;
   std::unordered_map<std::uint64_t, Plane> planes_;
