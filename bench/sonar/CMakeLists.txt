@@ -10,3 +10,8 @@ waterline_bench(bench_sonar_detection SOURCES bench_sonar_detection.cpp syntheti
 # "Calibration"): error, sigma, observability and 3-sigma coverage per parameter.
 waterline_bench(bench_calibration SOURCES bench_calibration.cpp
   LIBS wl_pipeline CLI11::CLI11)
+
+# sonar_fan_figure: one Oculus ping as a fan with each detector's detections, one panel
+# per detector (docs/sonar.md "Real Oculus ping", docs/figures/oculus_ping_detections.png).
+waterline_bench(sonar_fan_figure SOURCES sonar_fan_figure.cpp sonar_fan.cpp
+  LIBS wl_sonar Qt6::Gui CLI11::CLI11)
