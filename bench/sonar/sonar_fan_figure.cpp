@@ -72,15 +72,17 @@ QColor markerColour(std::size_t k) {
   return kColours[k % std::size(kColours)];
 }
 
-// Count, median range and how many lie in the near field (< 0.1 m), as docs/sonar.md
+// Count, median and largest range, and how many lie in the near field (< 0.1 m), as docs/sonar.md
 // quotes them.
 void printSummary(const std::string& name, const Ping& ping, const std::vector<Detection>& d) {
   std::vector<double> r;
   for (const Detection& x : d) r.push_back(ping.binRange(x.bin));
   std::sort(r.begin(), r.end());
   const auto near = std::count_if(r.begin(), r.end(), [](double v) { return v < 0.1; });
-  std::printf("%-14s %4zu detections, median range %.2f m, %lld nearer than 0.1 m\n", name.c_str(),
-              d.size(), r.empty() ? 0.0 : r[r.size() / 2], static_cast<long long>(near));
+  std::printf(
+      "%-14s %4zu detections, median range %.2f m, %lld nearer than 0.1 m, farthest %.2f m\n",
+      name.c_str(), d.size(), r.empty() ? 0.0 : r[r.size() / 2], static_cast<long long>(near),
+      r.empty() ? 0.0 : r.back());
 }
 
 struct Options {
