@@ -19,7 +19,7 @@ enum class ColourMap { Viridis, Inferno, CoolWarm, Grey };
 vtkSmartPointer<vtkLookupTable> makeLookupTable(ColourMap map, double min, double max);
 QString colourMapName(ColourMap map);  // not translated: an identifier for settings
 
-// The colours of the "by source" colourings (issue 13): 0 LiDAR blue, 1 sonar red, 2 both
+// The colours of the "by source" colourings: 0 LiDAR blue, 1 sonar red, 2 both
 // (occupancy voxels the two sensors' evidence made occupied) amber; anything else grey.
 std::array<unsigned char, 3> sourceRgb(std::uint8_t source);
 

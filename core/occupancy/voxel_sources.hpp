@@ -1,5 +1,5 @@
 #pragma once
-// Which sensor's evidence made a voxel of the combined grid occupied (issue 13, the
+// Which sensor's evidence made a voxel of the combined grid occupied (the
 // seed paper's Fig. 18: the band at the waterline where LiDAR and sonar meet). Decided
 // at the union (grid_union.hpp), from the two grids as they were before it:
 //   Sonar (1): the sonar grid holds occupied evidence (log-odds > 0) and the LiDAR grid

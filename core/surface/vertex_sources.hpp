@@ -1,6 +1,6 @@
 #pragma once
 // Per mesh vertex, the source (PointSource: 0 LiDAR, 1 sonar) of the nearest input point:
-// mesh.ply's vertex property `source` in combined mode (issue 13), so a view colours the
+// mesh.ply's vertex property `source` in combined mode, so a view colours the
 // parts above and below the water apart. The cloud (dense.ply) is fed chunk by chunk and
 // never held whole: the vertices are hashed in cells of radius_m, and each point updates
 // the best candidate of the vertices in its cell and the 26 around it. A vertex whose best

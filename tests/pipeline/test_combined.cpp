@@ -8,7 +8,7 @@
 //   move points, the surface depth changes the rejections, the sonar's log-odds and pose
 //   interval change the grid but not the points, the detector and its clusters change
 //   the detections);
-// - the source of every element reaches the outputs (issue 13, the seed paper's Fig. 18):
+// - the source of every element reaches the outputs (the seed paper's Fig. 18):
 //   occupancy.ply's and mesh.ply's vertex property `source` holds both sensors in combined
 //   mode, the sonar's below the water and the LiDAR's above, with both meshers; offline,
 //   every element is the LiDAR's.
