@@ -339,8 +339,6 @@ CalibrationProblem::CalibrationProblem(const SonarDetections& d, const Trajector
                                        const Eigen::Vector3d& up_map, PingPoseRule rule,
                                        double max_gap_s, const CalibrationParams& cp)
     : cp_(cp),
-      trajectory_(trajectory),
-      up_map_(up_map),
       index_(std::make_unique<LidarSurfaceIndex>(lidar_map, up_map)),
       rp_(std::make_unique<Reprojector>(d, trajectory, rule, max_gap_s)),
       t_(d.ping.size()),

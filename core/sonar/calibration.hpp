@@ -115,12 +115,9 @@ class CalibrationProblem {
   ~CalibrationProblem();
   CalibrationResiduals residuals(const CalibVector& x) const;
   std::size_t lidarPlanes() const;
-  const Trajectory& trajectory() const { return trajectory_; }
 
  private:
   CalibrationParams cp_;
-  const Trajectory& trajectory_;
-  Eigen::Vector3d up_map_;
   std::unique_ptr<LidarSurfaceIndex> index_;
   std::unique_ptr<Reprojector> rp_;
   std::vector<double> t_;
