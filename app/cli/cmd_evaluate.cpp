@@ -80,8 +80,11 @@ void printTable(const wl::Evaluation& ev) {
   };
   line("reconstruction", ev.reconstruction_lengths);
   line("truth (measured)", ev.truth_lengths);
+  if (ev.truth_lengths_observed) line("truth (observed part)", *ev.truth_lengths_observed);
   if (ev.declared_lengths) line("truth.json (declared)", *ev.declared_lengths);
   std::printf("  ratio error                %s %%\n", fmt(ev.ratio_error_pct, "%.2f").c_str());
+  std::printf("  ratio error, observed part %s %%\n",
+              fmt(ev.ratio_error_observed_pct, "%.2f").c_str());
 }
 
 const bool registered = wl::cli::registerCommand(

@@ -90,6 +90,15 @@ TARGETS = [
     {"id": "ratio_worst", "what": "worst characteristic-ratio error (%)",
      "figure": "ratio_error_pct", "stat": "worst", "op": "<=", "modes": ["offline"],
      "limit": {"jetty": 3.0, "platform": 3.0, "boat": 3.0}},
+    # The same ratio against the truth the sensors observed (metrics.json
+    # ratio_error_observed_pct, docs/metrics.md): the model's shape error without the part
+    # of ratio_error_pct that comes from the surface no sensor saw (the jetty's deck top).
+    {"id": "ratio_observed_median", "what": "median characteristic-ratio error against the observed truth (%)",
+     "figure": "ratio_error_observed_pct", "stat": "median", "op": "<=", "modes": ["offline"],
+     "limit": {"jetty": 1.5, "platform": 1.5, "boat": 1.5}},
+    {"id": "ratio_observed_worst", "what": "worst characteristic-ratio error against the observed truth (%)",
+     "figure": "ratio_error_observed_pct", "stat": "worst", "op": "<=", "modes": ["offline"],
+     "limit": {"jetty": 3.0, "platform": 3.0, "boat": 3.0}},
     {"id": "offline_wall_worst", "what": "worst offline whole-run wall time (s, measured around the process)",
      "figure": "process_wall_s", "stat": "worst", "op": "<", "modes": ["offline"],
      "limit": {"jetty": 60.0, "platform": 60.0, "boat": 60.0}},
@@ -102,6 +111,7 @@ FIGURES = {
     "scans_used": "min", "scans_rejected": "max",
     "above_mesh_accuracy_p95_m": "max", "above_mesh_accuracy_mean_m": "max",
     "above_mesh_completeness_observed_pct": "min", "ratio_error_pct": "max",
+    "ratio_error_observed_pct": "max",
     "process_wall_s": "max", "report_wall_s": "max", "peak_rss_mb": "max",
     "evaluate_wall_s": "max", "simulate_wall_s": "max",
 }
@@ -332,6 +342,7 @@ def metric_fields(m):
         "above_observed_pct": above.get("observed_pct"),
         "above_mesh_completeness_observed_pct": above.get("mesh_completeness_observed_pct"),
         "ratio_error_pct": m.get("ratio_error_pct"),
+        "ratio_error_observed_pct": m.get("ratio_error_observed_pct"),
         "truth_path_length_m": det.get("truth_path_length_m"),
         "unmatched_poses": det.get("unmatched_poses"),
     }
@@ -368,7 +379,8 @@ def derive(rec):
         # (platform 15 s: L x W 42 x 41 m against 12 x 7 m, ratio error 151 %).
         if mf["mesh_source"] == "mesh.ply":
             for x in ("above_mesh_accuracy_p95_m", "above_mesh_accuracy_mean_m",
-                      "above_mesh_completeness_observed_pct", "ratio_error_pct"):
+                      "above_mesh_completeness_observed_pct", "ratio_error_pct",
+                      "ratio_error_observed_pct"):
                 fig[x] = mf[x]
         elif rec["mode"] == "offline":
             flags.append("no_mesh")
@@ -548,7 +560,8 @@ class Bench:
                 if mode == "offline":
                     line += (f"  p95 {fmt(f.get('above_mesh_accuracy_p95_m'))} m  compl.obs "
                              f"{fmt(f.get('above_mesh_completeness_observed_pct'), 1)} %  ratio "
-                             f"{fmt(f.get('ratio_error_pct'), 2)} %")
+                             f"{fmt(f.get('ratio_error_pct'), 2)} % (observed "
+                             f"{fmt(f.get('ratio_error_observed_pct'), 2)} %)")
                 line += f"  wall {fmt(f.get('process_wall_s'), 1)} s"
                 if f.get("simulate_wall_s") is not None:
                     line += f" (sim {f['simulate_wall_s']:.1f} s)"
@@ -758,8 +771,8 @@ def markdown(results):
     L.append("median / worst (worst = max of errors and times, min of tracked share and completeness)")
     L.append("")
     L.append("| scene | sea | mode | n | failed | <95% tracked | tracked % min | ATE % | ATE m | "
-             "rejected | p95 above m | compl. obs. % | ratio err % | wall s | RSS MB max |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+             "rejected | p95 above m | compl. obs. % | ratio err % | ratio err obs. % | wall s | RSS MB max |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def mw(g, name, nd):
         f = g["figures"][name]
@@ -774,7 +787,8 @@ def markdown(results):
                  f"| {g['below_95_tracked']} | {fmt(tp['worst'], 1) if tp['n'] else '-'} "
                  f"| {mw(g, 'ate_rmse_pct', 3)} | {mw(g, 'ate_rmse_m', 3)} | {mw(g, 'scans_rejected', 0)} "
                  f"| {mw(g, 'above_mesh_accuracy_p95_m', 3)} | {mw(g, 'above_mesh_completeness_observed_pct', 1)} "
-                 f"| {mw(g, 'ratio_error_pct', 2)} | {mw(g, 'process_wall_s', 1)} "
+                 f"| {mw(g, 'ratio_error_pct', 2)} | {mw(g, 'ratio_error_observed_pct', 2)} "
+                 f"| {mw(g, 'process_wall_s', 1)} "
                  f"| {fmt(g['figures']['peak_rss_mb']['worst'], 0)} |")
     L.append("")
     if results["scaled"]:

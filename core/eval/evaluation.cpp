@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/eval/surface_distance.hpp"
 #include "core/eval/surface_sampling.hpp"
 #include "core/geometry/voxel_key.hpp"
 #include "core/io/ply.hpp"
@@ -126,6 +127,19 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
   ev.reconstruction_lengths = measureLengths(rec_above, desc.waterline_z_m, p.lengths);
   if (!rec_above.empty())
     ev.ratio_error_pct = ratioErrorPct(ev.reconstruction_lengths, ev.truth_lengths);
+  if (observed && !observed->points.empty()) {
+    const PointNeighbours obs(observed->points);
+    const std::vector<float> d = obs.nearestDistance(truth_above.points, progress);
+    std::vector<Eigen::Vector3f> seen;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (d[i] <= p.surface.completeness_threshold_m) seen.push_back(truth_above.points[i]);
+    if (!seen.empty()) {
+      ev.truth_lengths_observed = measureLengths(seen, desc.waterline_z_m, p.lengths);
+      if (!rec_above.empty())
+        ev.ratio_error_observed_pct =
+            ratioErrorPct(ev.reconstruction_lengths, *ev.truth_lengths_observed);
+    }
+  }
   return ev;
 }
 

@@ -54,6 +54,12 @@ struct Evaluation {
   CharacteristicLengths truth_lengths;                    // same estimator on the truth surface
   std::optional<CharacteristicLengths> declared_lengths;  // truth.json, for reference
   std::optional<double> ratio_error_pct;
+  // The same estimator on the truth samples the sensors observed (within the completeness
+  // tolerance of an observed point): the reference a perfect reconstruction of what was
+  // seen would match, so the ratio error against it is the model's shape error without
+  // the coverage term (docs/metrics.md). Empty without the observed truth surface.
+  std::optional<CharacteristicLengths> truth_lengths_observed;
+  std::optional<double> ratio_error_observed_pct;
   // Observed truth surface (truth/observed.ply; docs/metrics.md): the file used, its
   // point counts, or (observed_file empty) why observed_pct and
   // mesh_completeness_observed_pct are null.

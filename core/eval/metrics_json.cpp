@@ -50,6 +50,7 @@ json metricsJson(const Evaluation& ev) {
   j["above"] = surfaceKeys(ev.surface.above);
   j["below"] = surfaceKeys(ev.surface.below);
   j["ratio_error_pct"] = opt(ev.ratio_error_pct);
+  j["ratio_error_observed_pct"] = opt(ev.ratio_error_observed_pct);
   j["mesh_source"] = ev.mesh_source;
 
   json d;
@@ -78,6 +79,8 @@ json metricsJson(const Evaluation& ev) {
                    {"note", ev.observed_note.empty() ? json(nullptr) : json(ev.observed_note)}};
   d["lengths_reconstruction"] = lengths(ev.reconstruction_lengths);
   d["lengths_truth_measured"] = lengths(ev.truth_lengths);
+  d["lengths_truth_observed"] =
+      ev.truth_lengths_observed ? lengths(*ev.truth_lengths_observed) : json(nullptr);
   d["lengths_truth_declared"] = ev.declared_lengths ? lengths(*ev.declared_lengths) : json(nullptr);
   j["details"] = d;
   return j;

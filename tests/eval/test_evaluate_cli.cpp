@@ -195,6 +195,32 @@ class TestEvaluateCli : public QObject {
              std::string("truth/observed.ply"));
     QCOMPARE(j["details"]["observed"]["points"].get<std::size_t>(), obs.size());
     QVERIFY(j["details"]["observed"]["note"].is_null());
+    // The ratio against the observed truth: that surface is the wall (y 0..10, z 0..5 above
+    // the water) and a 0.1 m strip of the deck (1 of its 51 m^2), so its robust x extent
+    // (1st-99th percentile) lies inside the strip while the reconstruction (the whole
+    // truth) spans the deck's 3 m: L/W and L/D are off by over 90 %.
+    const auto& lo = j["details"]["lengths_truth_observed"];
+    QVERIFY2(std::abs(lo["W_m"].get<double>() - 9.8) < 0.1,
+             qPrintable(QString::fromStdString(lo.dump())));
+    QVERIFY(std::abs(lo["D_m"].get<double>() - 4.95) < 0.05);
+    QVERIFY(lo["L_m"].get<double>() < 0.1);
+    QVERIFY(j["ratio_error_observed_pct"].get<double>() > 90.0);
+    QVERIFY(j["ratio_error_pct"].get<double>() < 2.0);
+    {  // observed everywhere above the water: the two references agree within sampling
+      PointCloud all = obs;
+      for (int i = 0; i <= 200; ++i)
+        for (int k = 0; k <= 60; ++k) {
+          all.points.emplace_back(-0.05f * float(k), 0.05f * float(i), 2.0f);
+          all.source.push_back(0);
+        }
+      writePlyCloud(obs_file, all);
+      QCOMPARE(cli(evalArgs(result, m.dir)).code, 0);
+      const nlohmann::json ja = readJson(result / "metrics.json");
+      QVERIFY2(std::abs(ja["ratio_error_observed_pct"].get<double>() -
+                        ja["ratio_error_pct"].get<double>()) < 0.5,
+               qPrintable(QString::fromStdString(ja.dump())));
+      writePlyCloud(obs_file, obs);
+    }
 
     fs::remove(obs_file);  // an older mission: keys present, null, and why
     r = cli(evalArgs(result, m.dir));
@@ -206,6 +232,8 @@ class TestEvaluateCli : public QObject {
               (*part)["mesh_completeness_observed_pct"].is_null());
       QCOMPARE((*part)["mesh_completeness_pct"].get<double>(), 100.0);
     }
+    QVERIFY(j["ratio_error_observed_pct"].is_null() &&
+            j["details"]["lengths_truth_observed"].is_null());
     QVERIFY(j["details"]["observed"]["file"].is_null());
     QVERIFY(j["details"]["observed"]["note"].get<std::string>().find("absent") !=
             std::string::npos);
