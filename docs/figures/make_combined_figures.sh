@@ -24,28 +24,9 @@
 # occupied voxels), and WORK_DIR/report.json (the run they show).
 set -euo pipefail
 
-if [[ $# -lt 1 || $# -gt 2 || "$1" == -h || "$1" == --help ]]; then
-  sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'
-  exit 2
-fi
-build=$(cd "$1" && pwd)
-cli=$build/bin/waterline-cli
-gui=$build/bin/waterline
-for b in "$cli" "$gui"; do
-  [[ -x $b ]] || { echo "make_combined_figures: $b not found; build waterline and waterline-cli" >&2; exit 2; }
-done
-here=$(cd "$(dirname "$0")" && pwd)
-work=${WORK_DIR:-$build/figures-combined}
-out=${OUT_DIR:-$here}
-window=${WINDOW:-1200x600}
+name=make_combined_figures default_work=figures-combined default_window=1200x600
+source "$(dirname "$0")/figure_common.sh"
 mesher=${MESHER:-poisson}
-mkdir -p "$work" "$out"
-work=$(cd "$work" && pwd)
-result=$work/result
-export XDG_CONFIG_HOME=$work/config  # no saved window layout changes the pictures
-
-start=$(date +%s)
-step() { printf '[make_combined_figures %4ds] %s\n' "$(( $(date +%s) - start ))" "$*"; }
 
 if [[ $# -eq 2 ]]; then
   mission=$(cd "$2" && pwd)
@@ -61,22 +42,8 @@ step "reconstruct --mode combined --mesher $mesher"
 "$cli" reconstruct "$mission" --out "$result" --mode combined --mesher "$mesher"
 cp "$result/report.json" "$work/report.json"
 
-render() {  # render PNG ARGS...: one side-view screenshot of the result's 3-D view
-  local png=$1
-  shift
-  # The simulated kayak's LiDAR is mounted upside down, so the map's z points down.
-  local cmd=("$gui" "$result" --view side --z-down --frame occupancy --window-size "$window"
-             --screenshot-viewport --screenshot "$out/$png" "$@")
-  if [[ ${NO_XVFB:-0} == 1 ]]; then
-    "${cmd[@]}"
-  else
-    xvfb-run -a -s "-screen 0 1920x1200x24 +extension GLX" "${cmd[@]}"
-  fi
-  local bytes
-  bytes=$(stat -c %s "$out/$png")
-  step "wrote $out/$png ($(( bytes / 1024 )) KiB)"
-  if (( bytes > 400 * 1024 )); then echo "make_combined_figures: $png is over 400 KiB; try a smaller WINDOW" >&2; fi
-}
+# The simulated kayak's LiDAR is mounted upside down, so the map's z points down.
+render() { shoot "$1" --view side --z-down "${@:2}"; }
 
 render combined_jetty_mesh_source.png --layers mesh --colour-by-source
 render combined_jetty_occupancy.png --layers occupancy

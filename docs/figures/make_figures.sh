@@ -42,33 +42,14 @@
 # are already in WORK_DIR; the last line prints the total.
 set -euo pipefail
 
-if [[ $# -lt 1 || $# -gt 2 || "$1" == -h || "$1" == --help ]]; then
-  sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'
-  exit 2
-fi
-build=$(cd "$1" && pwd)
-cli=$build/bin/waterline-cli
-gui=$build/bin/waterline
-for b in "$cli" "$gui"; do
-  [[ -x $b ]] || { echo "make_figures: $b not found; build the targets waterline and waterline-cli" >&2; exit 2; }
-done
-here=$(cd "$(dirname "$0")" && pwd)
-work=${WORK_DIR:-$build/figures-work}
-out=${OUT_DIR:-$here}
+name=make_figures default_work=figures-work default_window=1200x780
+source "$(dirname "$0")/figure_common.sh"
 high=${HIGH:-0.75}
 low=${LOW:-0.5}
-window=${WINDOW:-1200x780}
 view=${VIEW:-iso}
 up=()
 [[ ${Z_DOWN:-1} == 1 ]] && up=(--z-down)
-mkdir -p "$work/reports" "$out"
-work=$(cd "$work" && pwd)
-result=$work/result
-# A private settings folder: no saved window layout changes the pictures.
-export XDG_CONFIG_HOME=$work/config
-
-start=$(date +%s)
-step() { printf '[make_figures %4ds] %s\n' "$(( $(date +%s) - start ))" "$*"; }
+mkdir -p "$work/reports"
 
 if [[ $# -eq 2 ]]; then
   mission=$(cd "$2" && pwd)
@@ -80,21 +61,7 @@ else
   fi
 fi
 
-render() {  # render PNG ARGS...: one screenshot of the 3-D view of the result folder
-  local png=$1
-  shift
-  local cmd=("$gui" "$result" --view "$view" "${up[@]}" --frame occupancy --window-size "$window"
-             --screenshot-viewport --screenshot "$out/$png" "$@")
-  if [[ ${NO_XVFB:-0} == 1 ]]; then
-    "${cmd[@]}"
-  else
-    xvfb-run -a -s "-screen 0 1920x1200x24" "${cmd[@]}"
-  fi
-  local bytes
-  bytes=$(stat -c %s "$out/$png")
-  step "wrote $out/$png ($(( bytes / 1024 )) KiB)"
-  if (( bytes > 400 * 1024 )); then echo "make_figures: $png is over 400 KiB; try a smaller WINDOW" >&2; fi
-}
+render() { shoot "$1" --view "$view" "${up[@]}" "${@:2}"; }
 
 reconstruct() {  # reconstruct MESHER THRESHOLD FIGURE
   step "reconstruct --mesher $1 --occupancy-threshold $2"
