@@ -17,6 +17,7 @@
 #include "core/common/progress.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/cli_runner.hpp"
+#include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -99,15 +100,7 @@ class TestCalibrateCli : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 12;
-    o.seed = 5;
-    o.sea = "calm";
-    o.azimuth_steps = 1000;
-    o.out = test::scratchDir("calibrate_cli_mission");
-    sim::simulateMission(o, Progress::null());
-    g_mission = o.out;
+    g_mission = test::sonarJettyMission("calibrate_cli_mission");
     g_scratch = test::scratchDir("calibrate_cli");
     const json truth = readJson(g_mission / "truth/truth.json");
     json t = {{"sonar_to_lidar", truth.at("sonar_to_lidar")}, {"clock_offset_s", 0.0}};
@@ -176,14 +169,9 @@ class TestCalibrateCli : public QObject {
   }
 
   void badInputIsRefused() {
-    sim::SimOptions o;
-    o.scene = "boat";
-    o.duration_s = 2;
-    o.sonar = false;
-    o.azimuth_steps = 500;
-    o.out = test::scratchDir("calibrate_cli_nosonar");
-    sim::simulateMission(o, Progress::null());
-    const CliRun none = runCli({"calibrate", q(o.out), "--out", q(g_scratch / "none.json"),
+    const fs::path no_sonar =
+        test::simulatedMission("boat", 2, sim::SimOptions{}.seed, "calibrate_cli_nosonar", 500);
+    const CliRun none = runCli({"calibrate", q(no_sonar), "--out", q(g_scratch / "none.json"),
                                 "--work", q(g_scratch / "none.work")});
     QCOMPARE(none.code, 3);
     QVERIFY2(none.err.contains("mission.json"), qPrintable(none.err));

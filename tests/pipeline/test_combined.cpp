@@ -26,6 +26,7 @@
 #include "core/sim/simulator.hpp"
 #include "core/sonar/detector_factory.hpp"
 #include "core/sonar/mission_ping.hpp"
+#include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -127,17 +128,7 @@ double meanOccupied(const octomap::OcTree& t) {
 class TestCombined : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() {
-    sim::SimOptions o;
-    o.scene = "jetty";
-    o.duration_s = 12;
-    o.seed = 5;
-    o.sea = "calm";
-    o.azimuth_steps = 1000;
-    o.out = test::scratchDir("combined_mission");
-    sim::simulateMission(o, Progress::null());
-    g_mission = o.out;
-  }
+  void initTestCase() { g_mission = test::sonarJettyMission("combined_mission"); }
 
   void combinedDiffersFromOffline() {
     const ReconstructResult off = run(ReconstructMode::Offline, "combined_off");
@@ -213,22 +204,17 @@ class TestCombined : public QObject {
   }
 
   void noSonarIsRefusedBeforeAnyStageRuns() {
-    sim::SimOptions o;
-    o.scene = "boat";
-    o.duration_s = 2;
-    o.sonar = false;
-    o.azimuth_steps = 500;
-    o.out = test::scratchDir("combined_nosonar");
-    sim::simulateMission(o, Progress::null());
+    const fs::path no_sonar =
+        test::simulatedMission("boat", 2, sim::SimOptions{}.seed, "combined_nosonar", 500);
     ReconstructOptions r;
-    r.input = o.out;
+    r.input = no_sonar;
     r.out_dir = test::scratchDir("combined_nosonar_out");
     r.mode = ReconstructMode::Combined;
     try {
       reconstruct(r, Progress::null());
       QFAIL("combined mode accepted a mission without sonar");
     } catch (const InputError& e) {
-      QCOMPARE(e.file(), o.out / "mission.json");
+      QCOMPARE(e.file(), no_sonar / "mission.json");
     }
     QVERIFY(!fs::exists(r.out_dir / ".cache") || fs::is_empty(r.out_dir / ".cache"));
   }
