@@ -32,20 +32,17 @@ std::vector<Detection> BeamDetector::runs(const Ping& p, const std::vector<float
       .rise_bins = p_.rise_bins,
       .peak_offset_bins = p_.peak_offset_bins,
       .sidelobes = &sidelobes_,
-      .min_bin = static_cast<float>(first_bin_)};
+      .min_bin = static_cast<float>(shape_.first_bin)};
   std::vector<Detection> out;
   for (int b = 0; b < p.beams; ++b) detail::echoRuns(p, thr, b, o, out);
   return out;
 }
 
 void BeamDetector::calibrate(const Ping& bg) {
-  detail::requireSamples(bg, name());
-  bins_ = bg.bins;
-  beams_ = bg.beams;
+  shape_.reset(bg, near_, name());
   kappa_ = 1;
   thr_.clear();
   sidelobes_.calibrate(bg);
-  first_bin_ = detail::firstBin(bg, near_);
   if (detail::isEmpty(bg)) return;
   const std::vector<float> floor = detail::boxMean(bg, p_.floor_half_bins, p_.floor_half_beams);
   std::vector<float> ratio(floor.size());
@@ -54,12 +51,12 @@ void BeamDetector::calibrate(const Ping& bg) {
     ratio[i] =
         floor[i] > 0 ? x / floor[i] : (x > 0 ? std::numeric_limits<float>::infinity() : 0.0f);
   }
-  detail::maskNearRange(first_bin_, bg.beams, ratio, 0.0f);  // its cells cannot fire
+  detail::maskNearRange(shape_.first_bin, bg.beams, ratio, 0.0f);  // its cells cannot fire
   const double cell_kappa = detail::calibrateFactor(std::move(ratio), p_.pfa, 1.0);
   thr_.resize(floor.size());
   const auto apply = [&](double k) {
     for (std::size_t i = 0; i < floor.size(); ++i) thr_[i] = static_cast<float>(k) * floor[i];
-    detail::maskNearRange(first_bin_, bg.beams, thr_);
+    detail::maskNearRange(shape_.first_bin, bg.beams, thr_);
   };
   const auto count = [&](double k) {
     apply(k);
@@ -71,7 +68,7 @@ void BeamDetector::calibrate(const Ping& bg) {
 
 std::vector<Detection> BeamDetector::detect(const Ping& ping) const {
   if (detail::isEmpty(ping)) return {};
-  detail::requireShape(ping, bins_, beams_, name());
+  shape_.require(ping, name());
   return runs(ping, thr_);
 }
 
@@ -111,8 +108,8 @@ void EvidenceDetector::evidence(const Ping& p, std::vector<float>& q, std::vecto
       e[p.index(r, b)] = sum / static_cast<float>(L);
     }
   }
-  detail::maskNearRange(first_bin_, B, e, 0.0f);  // below kappa (>= 1): never an echo
-  detail::maskNearRange(first_bin_, B, q, 0.0f);  // below edge_ratio: never a leading edge
+  detail::maskNearRange(shape_.first_bin, B, e, 0.0f);  // below kappa (>= 1): never an echo
+  detail::maskNearRange(shape_.first_bin, B, q, 0.0f);  // below edge_ratio: never a leading edge
 }
 
 // The leading edge of the echo whose average is above kappa over [first, last]: its cells
@@ -155,7 +152,8 @@ std::vector<Detection> EvidenceDetector::runs(const Ping& p, const std::vector<f
         last = r;
         gap = 0;
       } else if (first >= 0 && (r == p.bins || ++gap > p_.merge_gap)) {
-        const float at = std::max(place(p, q, b, first, last), static_cast<float>(first_bin_));
+        const float at =
+            std::max(place(p, q, b, first, last), static_cast<float>(shape_.first_bin));
         const int cell = std::clamp(static_cast<int>(std::lround(at)), 0, p.bins - 1);
         if (!sidelobes_.isSidelobe(p, b, cell))
           out.push_back({b, at, static_cast<float>(p.at(cell, b))});
@@ -172,13 +170,10 @@ std::vector<Detection> EvidenceDetector::runs(const Ping& p, const std::vector<f
 }
 
 void EvidenceDetector::calibrate(const Ping& bg) {
-  detail::requireSamples(bg, name());
-  bins_ = bg.bins;
-  beams_ = bg.beams;
+  shape_.reset(bg, near_, name());
   kappa_ = 1;
   inv_floor_.clear();
   sidelobes_.calibrate(bg);
-  first_bin_ = detail::firstBin(bg, near_);
   if (detail::isEmpty(bg)) return;
   const std::vector<float> floor = detail::boxMean(bg, p_.floor_half_bins, p_.floor_half_beams);
   inv_floor_.resize(floor.size());
@@ -193,7 +188,7 @@ void EvidenceDetector::calibrate(const Ping& bg) {
 
 std::vector<Detection> EvidenceDetector::detect(const Ping& ping) const {
   if (detail::isEmpty(ping)) return {};
-  detail::requireShape(ping, bins_, beams_, name());
+  shape_.require(ping, name());
   thread_local std::vector<float> q, e;
   evidence(ping, q, e);
   return runs(ping, q, e, kappa_);

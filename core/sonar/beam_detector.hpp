@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/sonar/detection.hpp"
+#include "core/sonar/detector_common.hpp"
 #include "core/sonar/detector_params.hpp"
 #include "core/sonar/sidelobe_test.hpp"
 
@@ -31,7 +32,7 @@ class BeamDetector final : public Detector {
   BeamParams p_;
   NearRangeParams near_;
   SidelobeTest sidelobes_;
-  int bins_ = 0, beams_ = 0, first_bin_ = 0;
+  detail::CalibratedShape shape_;
   double kappa_ = 1;
   std::vector<float> thr_;
 };
@@ -58,7 +59,7 @@ class EvidenceDetector final : public Detector {
   EvidenceParams p_;
   NearRangeParams near_;
   SidelobeTest sidelobes_;
-  int bins_ = 0, beams_ = 0, first_bin_ = 0;
+  detail::CalibratedShape shape_;
   double kappa_ = 1;
   std::vector<float> inv_floor_;  // 1 / the background's local mean, per cell
 };

@@ -181,7 +181,7 @@ void CfarDetector::thresholds(const Ping& p, double alpha, std::vector<float>& t
     statistic(p, thr);
     for (float& t : thr) t *= a;
   }
-  detail::maskNearRange(first_bin_, p.beams, thr);
+  detail::maskNearRange(shape_.first_bin, p.beams, thr);
 }
 
 std::vector<Detection> CfarDetector::runs(const Ping& p, const std::vector<float>& thr) const {
@@ -195,19 +195,16 @@ std::vector<Detection> CfarDetector::runs(const Ping& p, const std::vector<float
                                  .rise_bins = p_.rise_bins,
                                  .peak_offset_bins = p_.peak_offset_bins,
                                  .sidelobes = &sidelobes_,
-                                 .min_bin = static_cast<float>(first_bin_)};
+                                 .min_bin = static_cast<float>(shape_.first_bin)};
   std::vector<Detection> out;
   for (int b = 0; b < p.beams; ++b) detail::echoRuns(p, thr, b, o, out);
   return out;
 }
 
 void CfarDetector::calibrate(const Ping& bg) {
-  detail::requireSamples(bg, name());
-  bins_ = bg.bins;
-  beams_ = bg.beams;
+  shape_.reset(bg, near_, name());
   alpha_ = 1;
   sidelobes_.calibrate(bg);
-  first_bin_ = detail::firstBin(bg, near_);
   if (detail::isEmpty(bg)) return;
   std::vector<float> z, ratio(bg.intensity.size());
   statistic(bg, z);
@@ -216,7 +213,7 @@ void CfarDetector::calibrate(const Ping& bg) {
     ratio[i] = z[i] > 0 ? x / z[i] : (x > 0 ? kInf : 0.0f);  // inf / inf: no training cells
     if (std::isnan(ratio[i])) ratio[i] = 0;
   }
-  detail::maskNearRange(first_bin_, bg.beams, ratio, 0.0f);  // its cells cannot fire
+  detail::maskNearRange(shape_.first_bin, bg.beams, ratio, 0.0f);  // its cells cannot fire
   const double cell_alpha = detail::calibrateFactor(std::move(ratio), p_.pfa, 1.0);
   std::vector<float> thr;
   const auto count = [&](double a) {
@@ -228,7 +225,7 @@ void CfarDetector::calibrate(const Ping& bg) {
 
 std::vector<Detection> CfarDetector::detect(const Ping& ping) const {
   if (detail::isEmpty(ping)) return {};
-  detail::requireShape(ping, bins_, beams_, name());
+  shape_.require(ping, name());
   thread_local std::vector<float> thr;
   thresholds(ping, alpha_, thr);
   return runs(ping, thr);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/sonar/detection.hpp"
+#include "core/sonar/detector_common.hpp"
 #include "core/sonar/detector_params.hpp"
 #include "core/sonar/sidelobe_test.hpp"
 
@@ -38,7 +39,7 @@ class CfarDetector final : public Detector {
   CfarParams p_;
   NearRangeParams near_;
   SidelobeTest sidelobes_;
-  int bins_ = 0, beams_ = 0, first_bin_ = 0;
+  detail::CalibratedShape shape_;
   double alpha_ = 1;
 };
 

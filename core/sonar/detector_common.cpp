@@ -16,7 +16,14 @@ void requireSamples(const Ping& p, const std::string& who) {
     throw UsageError(who + ": ping intensity does not hold bins x beams samples");
 }
 
-void requireShape(const Ping& p, int bins, int beams, const std::string& who) {
+void CalibratedShape::reset(const Ping& bg, const NearRangeParams& near, const std::string& who) {
+  requireSamples(bg, who);
+  bins = bg.bins;
+  beams = bg.beams;
+  first_bin = firstBin(bg, near);
+}
+
+void CalibratedShape::require(const Ping& p, const std::string& who) const {
   requireSamples(p, who);
   if (bins <= 0) throw UsageError(who + ": detect() before calibrate() on a background ping");
   if (p.bins != bins || p.beams != beams)

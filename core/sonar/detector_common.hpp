@@ -16,8 +16,18 @@ namespace wl::sonar::detail {
 
 // True when p holds no samples (no bins or no beams): detectors answer nothing.
 bool isEmpty(const Ping& p);
-// Throws UsageError naming `who` unless p is calibrated (bins > 0) and has its shape.
-void requireShape(const Ping& p, int bins, int beams, const std::string& who);
+// The geometry a detector was calibrated on: the background's bins x beams and the
+// first bin outside the near range (firstBin). Every detector's calibrate() starts with
+// reset() and its detect() with require(), so a ping of another sonar (or one detected
+// before any calibration) is refused the same way by all of them.
+struct CalibratedShape {
+  int bins = 0, beams = 0, first_bin = 0;
+  // Throws UsageError naming `who` unless bg holds bins x beams samples; then records
+  // its shape and first bin.
+  void reset(const Ping& bg, const NearRangeParams& near, const std::string& who);
+  // Throws UsageError naming `who` unless calibrated (bins > 0) and p has that shape.
+  void require(const Ping& p, const std::string& who) const;
+};
 // Throws UsageError unless p's intensity holds bins x beams samples.
 void requireSamples(const Ping& p, const std::string& who);
 // The smallest factor a such that at most floor(pfa x n) of the n ratios exceed a (the

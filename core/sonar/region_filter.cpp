@@ -100,10 +100,8 @@ std::string RegionFilterDetector::name() const {
 }
 
 void RegionFilterDetector::calibrate(const Ping& bg) {
-  detail::requireSamples(bg, name());
-  bins_ = bg.bins;
+  shape_.reset(bg, near_, name());
   factor_ = 1;
-  beams_ = bg.beams;
   label_.clear();
   region_thr_.assign(static_cast<std::size_t>(p_.regions), 0.0f);
   cell_thr_.clear();
@@ -118,10 +116,9 @@ void RegionFilterDetector::calibrate(const Ping& bg) {
     const auto it = std::max_element(first, first + 65536);
     region_thr_[j] = *it > 0 ? static_cast<float>(it - first) : static_cast<float>(bg.maxValue());
   }
-  first_bin_ = detail::firstBin(bg, near_);
   cell_thr_.resize(label_.size());
   for (std::size_t i = 0; i < label_.size(); ++i) cell_thr_[i] = region_thr_[label_[i]];
-  detail::maskNearRange(first_bin_, bg.beams, cell_thr_);
+  detail::maskNearRange(shape_.first_bin, bg.beams, cell_thr_);
   if (p_.pfa > 0) calibrateFactorOn(bg);
 }
 
@@ -138,7 +135,7 @@ void RegionFilterDetector::calibrateFactorOn(const Ping& bg) {
   const auto apply = [&](double f) {
     for (std::size_t j = 0; j < mode.size(); ++j) region_thr_[j] = static_cast<float>(f) * mode[j];
     for (std::size_t i = 0; i < label_.size(); ++i) cell_thr_[i] = region_thr_[label_[i]];
-    detail::maskNearRange(first_bin_, bg.beams, cell_thr_);
+    detail::maskNearRange(shape_.first_bin, bg.beams, cell_thr_);
   };
   const auto count = [&](double f) {
     apply(f);
@@ -151,15 +148,15 @@ void RegionFilterDetector::calibrateFactorOn(const Ping& bg) {
 
 std::vector<Detection> RegionFilterDetector::detect(const Ping& ping) const {
   if (detail::isEmpty(ping)) return {};
-  detail::requireShape(ping, bins_, beams_, name());
-  std::vector<int> bin(static_cast<std::size_t>(beams_), -1);
-  std::vector<float> best(static_cast<std::size_t>(beams_), 0.0f);
+  shape_.require(ping, name());
+  std::vector<int> bin(static_cast<std::size_t>(shape_.beams), -1);
+  std::vector<float> best(static_cast<std::size_t>(shape_.beams), 0.0f);
   (p_.first_return ? firstKept : strongestKept)(ping, cell_thr_, bin, best);
   std::vector<Detection> out;
-  for (int b = 0; b < beams_; ++b)
+  for (int b = 0; b < shape_.beams; ++b)
     if (bin[b] >= 0) {
       const float off = p_.first_return ? 0.0f : p_.peak_offset_bins;
-      out.push_back({b, std::max(static_cast<float>(first_bin_), bin[b] + off), best[b]});
+      out.push_back({b, std::max(static_cast<float>(shape_.first_bin), bin[b] + off), best[b]});
     }
   return out;
 }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/sonar/detection.hpp"
+#include "core/sonar/detector_common.hpp"
 #include "core/sonar/detector_params.hpp"
 
 namespace wl::sonar {
@@ -43,9 +44,8 @@ class RegionFilterDetector final : public Detector {
   void calibrateFactorOn(const Ping& background);
   RegionFilterParams p_;
   NearRangeParams near_;
-  int first_bin_ = 0;  // bins before it are near range: never kept
+  detail::CalibratedShape shape_;  // bins before shape_.first_bin are near range: never kept
   double factor_ = 1;
-  int bins_ = 0, beams_ = 0;
   std::vector<std::uint8_t> label_;
   std::vector<float> region_thr_;
   std::vector<float> cell_thr_;  // per cell: its region's threshold
