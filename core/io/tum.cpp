@@ -76,4 +76,20 @@ void writeTum(const std::filesystem::path& file, const Trajectory& t) {
   out.commit();
 }
 
+void writeTrajectoryCsv(const std::filesystem::path& file, const Trajectory& t) {
+  AtomicFile out(file);
+  auto& os = out.stream();
+  os << "t_s,x_m,y_m,z_m,qx,qy,qz,qw,roll_deg,pitch_deg,yaw_deg\n";
+  char buf[320];
+  for (const auto& sp : t) {
+    const Eigen::Quaterniond q(sp.pose.rotation());
+    const Eigen::Vector3d p = sp.pose.translation();
+    const Eigen::Vector3d rpy = rpyDegFromRotation(sp.pose.rotation());
+    std::snprintf(buf, sizeof buf, "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f\n", sp.t,
+                  p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), rpy.x(), rpy.y(), rpy.z());
+    os << buf;
+  }
+  out.commit();
+}
+
 }  // namespace wl

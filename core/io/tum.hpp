@@ -9,5 +9,9 @@ namespace wl {
 
 Trajectory readTum(const std::filesystem::path& file);
 void writeTum(const std::filesystem::path& file, const Trajectory& t);  // atomic, %.9g
+// The same poses as CSV for spreadsheets and GIS tools: a header row
+// "t_s,x_m,y_m,z_m,qx,qy,qz,qw,roll_deg,pitch_deg,yaw_deg" (R = Rz(yaw) Ry(pitch) Rx(roll)),
+// one row per pose. Atomic.
+void writeTrajectoryCsv(const std::filesystem::path& file, const Trajectory& t);
 
 }  // namespace wl

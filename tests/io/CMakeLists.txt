@@ -11,4 +11,9 @@ waterline_test(test_cli_info SOURCES test_cli_info.cpp LIBS wl_io ${PCL_IO_LIBRA
 target_include_directories(test_cli_info SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
 add_dependencies(test_cli_info waterline-cli)
 
-waterline_test(test_las SOURCES test_las.cpp LIBS wl_io LABELS io)
+waterline_test(test_las SOURCES test_las.cpp las_test_reader.hpp LIBS wl_io LABELS io)
+
+waterline_test(test_cli_export SOURCES test_cli_export.cpp las_test_reader.hpp
+  LIBS wl_io wl_occupancy ${PCL_IO_LIBRARY} pcl_common LABELS io cli)
+target_include_directories(test_cli_export SYSTEM PRIVATE ${WATERLINE_PCL_INCLUDE_DIRS})
+add_dependencies(test_cli_export waterline-cli)
