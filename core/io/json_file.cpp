@@ -14,10 +14,14 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
   if (!in) throw InputError(file, "cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
+  return parseJsonText(file, ss.str());
+}
+
+nlohmann::json parseJsonText(const std::filesystem::path& name, std::string_view text) {
   try {
-    return nlohmann::json::parse(ss.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what(), e.byte);
+    throw InputError(name, std::string("not valid JSON: ") + e.what(), e.byte);
   }
 }
 

@@ -15,8 +15,13 @@ PointCloud readKittiBin(const std::filesystem::path& file) {
 }
 
 PointCloud readKittiBin(const std::filesystem::path& file, ReadStats& stats) {
+  const MappedFile map(file);
+  return readKittiBin(map, stats);
+}
+
+PointCloud readKittiBin(const MappedFile& map, ReadStats& stats) {
   constexpr std::size_t kRecord = 16;  // float32 x y z intensity
-  MappedFile map(file);
+  const std::filesystem::path& file = map.path();
   stats = {};
   stats.format = "kitti bin";
   if (map.size() == 0) throw InputError(file, "empty file (a KITTI .bin holds 16-byte records)", 0);

@@ -8,8 +8,11 @@
 
 namespace wl {
 
+class MappedFile;
+
 PointCloud readKittiBin(const std::filesystem::path& file);
 PointCloud readKittiBin(const std::filesystem::path& file, ReadStats& stats);
+PointCloud readKittiBin(const MappedFile& bytes, ReadStats& stats);  // a file or bytes in memory
 // Intensity 0 when the cloud has none. Atomic.
 void writeKittiBin(const std::filesystem::path& file, const PointCloud& c);
 

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "core/common/error.hpp"
 
@@ -30,12 +31,16 @@ MappedFile::MappedFile(const std::filesystem::path& file) : path_(file) {
     }
     ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
     data_ = static_cast<const char*>(p);
+    mapped_ = true;
   }
   ::close(fd);
 }
 
+MappedFile::MappedFile(std::filesystem::path name, const char* data, std::size_t size)
+    : path_(std::move(name)), data_(size > 0 ? data : nullptr), size_(size) {}
+
 MappedFile::~MappedFile() {
-  if (data_) ::munmap(const_cast<char*>(data_), size_);
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
 }
 
 }  // namespace wl

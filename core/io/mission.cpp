@@ -147,7 +147,11 @@ Mission readMission(const fs::path& dir) {
   if (!in) throw InputError(file, "cannot open (is " + dir.string() + " a mission folder?)");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return readMission(dir, ss.str());
+}
+
+Mission readMission(const fs::path& dir, std::string_view text) {
+  const fs::path file = dir / "mission.json";
   json j;
   try {
     j = json::parse(text);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/geometry/pose.hpp"
@@ -51,6 +52,9 @@ inline constexpr int kMissionFormatVersion = 1;
 
 // Validates (docs/formats.md); throws InputError naming mission.json and the key.
 Mission readMission(const std::filesystem::path& dir);
+// The same checks on `mission_json` as the text of dir/mission.json (the listed files are
+// looked up under dir).
+Mission readMission(const std::filesystem::path& dir, std::string_view mission_json);
 // Writes m.root/mission.json atomically.
 void writeMissionJson(const Mission& m);
 nlohmann::json missionToJson(const Mission& m);

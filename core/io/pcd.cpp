@@ -200,7 +200,12 @@ void decodeChannels(const Channel* ch, bool with_i, std::size_t n, PointCloud& c
 }  // namespace
 
 PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readPcd(map, stats);
+}
+
+PointCloud readPcd(const MappedFile& map, ReadStats& stats) {
+  const std::filesystem::path& file = map.path();
   const PcdHeader h = parsePcdHeader(file, map.data(), map.size());
   stats = {};
   stats.points_in_file = h.points;

@@ -9,10 +9,13 @@
 
 namespace wl {
 
+class MappedFile;
+
 enum class PcdEncoding { Ascii, Binary, BinaryCompressed };
 
 PointCloud readPcd(const std::filesystem::path& file);  // x y z [intensity]
 PointCloud readPcd(const std::filesystem::path& file, ReadStats& stats);
+PointCloud readPcd(const MappedFile& bytes, ReadStats& stats);  // a file or bytes in memory
 // Writes x y z [intensity] [normal_x normal_y normal_z] as float32, atomically.
 void writePcd(const std::filesystem::path& file, const PointCloud& c,
               PcdEncoding e = PcdEncoding::Binary);

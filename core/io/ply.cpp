@@ -309,7 +309,12 @@ PointCloud readPlyCloud(const std::filesystem::path& file) {
 }
 
 PointCloud readPlyCloud(const std::filesystem::path& file, ReadStats& stats) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readPlyCloud(map, stats);
+}
+
+PointCloud readPlyCloud(const MappedFile& map, ReadStats& stats) {
+  const std::filesystem::path& file = map.path();
   const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
   stats = {};
   stats.format = std::string("ply ") + plyFormatName(h.format);
@@ -329,7 +334,12 @@ PointCloud readPlyCloud(const std::filesystem::path& file, ReadStats& stats) {
 }
 
 TriangleMesh readPlyMesh(const std::filesystem::path& file) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readPlyMesh(map);
+}
+
+TriangleMesh readPlyMesh(const MappedFile& map) {
+  const std::filesystem::path& file = map.path();
   const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
   RecordCursor cur(map, h);
   TriangleMesh mesh;

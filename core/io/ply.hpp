@@ -14,8 +14,11 @@
 
 namespace wl {
 
+class MappedFile;
+
 PointCloud readPlyCloud(const std::filesystem::path& file);
 PointCloud readPlyCloud(const std::filesystem::path& file, ReadStats& stats);
+PointCloud readPlyCloud(const MappedFile& bytes, ReadStats& stats);  // a file or bytes in memory
 
 // Extra per-vertex float properties (name, values; each vector has c.size() entries).
 struct PlyCloudExtras {
@@ -32,6 +35,7 @@ void writePlyCloud(const std::filesystem::path& file, const PointCloud& c,
 // Reads vertices, faces, vertex normals (nx ny nz), vertex property `source` and face
 // property `submerged`.
 TriangleMesh readPlyMesh(const std::filesystem::path& file);
+TriangleMesh readPlyMesh(const MappedFile& bytes);
 // Binary LE by default; writes vertex normals, vertex `source` (uchar) and face `submerged`
 // when present. Atomic.
 void writePlyMesh(const std::filesystem::path& file, const TriangleMesh& m);

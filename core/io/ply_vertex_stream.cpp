@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "core/io/mapped_file.hpp"
@@ -11,7 +12,7 @@
 namespace wl {
 
 struct PlyVertexStream::Impl {
-  MappedFile map;
+  std::unique_ptr<MappedFile> bytes;
   const char* base = nullptr;  // first vertex record
   std::size_t record = 0;      // bytes per vertex
   std::uint64_t count = 0, read = 0;
@@ -20,7 +21,9 @@ struct PlyVertexStream::Impl {
   ScalarType type[4] = {};
   bool source = false;
 
-  explicit Impl(const std::filesystem::path& file) : map(file) {
+  explicit Impl(std::unique_ptr<MappedFile> b) : bytes(std::move(b)) {
+    const MappedFile& map = *bytes;
+    const std::filesystem::path& file = map.path();
     const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
     if (h.format == PlyHeader::Format::Ascii)
       throw InputError(file, "an ascii PLY cannot be streamed (binary wanted)", 0);
@@ -62,7 +65,10 @@ struct PlyVertexStream::Impl {
 };
 
 PlyVertexStream::PlyVertexStream(const std::filesystem::path& file)
-    : impl_(std::make_unique<Impl>(file)) {}
+    : PlyVertexStream(std::make_unique<MappedFile>(file)) {}
+
+PlyVertexStream::PlyVertexStream(std::unique_ptr<MappedFile> bytes)
+    : impl_(std::make_unique<Impl>(std::move(bytes))) {}
 
 PlyVertexStream::~PlyVertexStream() = default;
 

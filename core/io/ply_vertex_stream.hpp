@@ -11,11 +11,14 @@
 
 namespace wl {
 
+class MappedFile;
+
 class PlyVertexStream {
  public:
   // Throws InputError (file, offset, what) when the file is not a binary PLY with an
   // element vertex of fixed-size records holding x, y and z, or is truncated.
   explicit PlyVertexStream(const std::filesystem::path& file);
+  explicit PlyVertexStream(std::unique_ptr<MappedFile> bytes);  // a file or bytes in memory
   ~PlyVertexStream();
   PlyVertexStream(const PlyVertexStream&) = delete;
   PlyVertexStream& operator=(const PlyVertexStream&) = delete;

@@ -36,7 +36,12 @@ long pgmHeaderInt(const MappedFile& map, std::size_t& pos, const char* what,
 }  // namespace
 
 SonarPing readSonarPgm(const std::filesystem::path& file) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readSonarPgm(map);
+}
+
+SonarPing readSonarPgm(const MappedFile& map) {
+  const std::filesystem::path& file = map.path();
   if (map.size() < 2 || map.data()[0] != 'P' || map.data()[1] != '5')
     throw InputError(file, "not a binary PGM (magic \"P5\" missing)", 0);
   std::size_t pos = 2;

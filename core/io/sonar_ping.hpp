@@ -17,7 +17,10 @@ struct SonarPing {
   }
 };
 
+class MappedFile;
+
 SonarPing readSonarPgm(const std::filesystem::path& file);
+SonarPing readSonarPgm(const MappedFile& bytes);  // a file or bytes in memory
 void writeSonarPgm(const std::filesystem::path& file, const SonarPing& p);  // atomic
 
 }  // namespace wl

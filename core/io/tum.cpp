@@ -2,25 +2,34 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "core/common/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/mapped_file.hpp"
 
 namespace wl {
 
 Trajectory readTum(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "cannot open TUM trajectory");
+  const MappedFile map(file);
+  return readTum(map);
+}
+
+Trajectory readTum(const MappedFile& map) {
+  const std::filesystem::path& file = map.path();
   Trajectory traj;
-  std::string line;
-  std::uint64_t line_no = 0, offset = 0;
-  while (std::getline(in, line)) {
+  std::uint64_t line_no = 0;
+  for (std::size_t offset = 0; offset < map.size();) {
     ++line_no;
     const std::uint64_t line_offset = offset;
-    offset += line.size() + 1;
+    const char* begin = map.data() + offset;
+    const auto* eol = static_cast<const char*>(std::memchr(begin, '\n', map.size() - offset));
+    const std::size_t len = eol ? static_cast<std::size_t>(eol - begin) : map.size() - offset;
+    const std::string line(begin, len);
+    offset += len + 1;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream ss(line);

@@ -7,7 +7,10 @@
 
 namespace wl {
 
+class MappedFile;
+
 Trajectory readTum(const std::filesystem::path& file);
+Trajectory readTum(const MappedFile& bytes);                            // a file or bytes in memory
 void writeTum(const std::filesystem::path& file, const Trajectory& t);  // atomic, %.9g
 
 }  // namespace wl

@@ -15,6 +15,8 @@ class OcTree;
 
 namespace wl {
 
+class MappedFile;
+
 struct OccupiedVoxels {
   // Voxel centres, metres, map frame (DFS order of the tree); centres.source, when set, is
   // the VoxelSource of each (voxel_sources.hpp: 0 LiDAR, 1 sonar, 2 both).
@@ -41,6 +43,7 @@ void writeOccupancyPly(const std::filesystem::path& file, const OccupiedVoxels& 
 // record, what is wrong) when the file is not a PLY, lacks x / y / z / probability, is truncated,
 // or holds a probability outside [0, 1], a source above 2 or a non-finite coordinate.
 OccupiedVoxels readOccupancyPly(const std::filesystem::path& file);
+OccupiedVoxels readOccupancyPly(const MappedFile& bytes);  // a file or bytes in memory
 
 // occupancy.bt: OctoMap's binary format (octovis, octomap tools), which stores the
 // maximum-likelihood state of every node: occupied means P >= threshold. The tree's own

@@ -171,6 +171,11 @@ void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
 
 OccupiedVoxels readOccupancyPly(const std::filesystem::path& file) {
   const MappedFile map(file);
+  return readOccupancyPly(map);
+}
+
+OccupiedVoxels readOccupancyPly(const MappedFile& map) {
+  const std::filesystem::path& file = map.path();
   const PlyHeader header = parsePlyHeader(file, map.data(), map.size());
   const PlyElement* vertex = header.find("vertex");
   if (!vertex) throw InputError(file, "PLY has no element vertex", 0);

@@ -194,7 +194,13 @@ double arisRoughness(std::span<const std::uint8_t> image, int beams) {
 
 ArisFrame readArisFrame(const std::filesystem::path& file, const ArisFrameOptions& opt) {
   checkWindow(opt);
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readArisFrame(map, opt);
+}
+
+ArisFrame readArisFrame(const MappedFile& map, const ArisFrameOptions& opt) {
+  checkWindow(opt);
+  const std::filesystem::path& file = map.path();
   if (map.size() == 0) throw InputError(file, "empty file (an ARIS frame holds its samples)", 0);
   const std::vector<int> modes = candidateModes(file, map.size(), opt.ping_mode);
   const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(map.data()),

@@ -14,6 +14,10 @@
 
 #include "core/sonar/ping.hpp"
 
+namespace wl {
+class MappedFile;
+}
+
 namespace wl::sonar {
 
 enum class ArisOrder { AsSent, Reordered };
@@ -78,6 +82,7 @@ struct ArisFrame {
 // size, when the given mode does not, or when the content cannot tell two readings
 // apart (the message says which option decides).
 ArisFrame readArisFrame(const std::filesystem::path& file, const ArisFrameOptions& opt = {});
+ArisFrame readArisFrame(const MappedFile& bytes, const ArisFrameOptions& opt = {});
 
 // The ping modes whose frames can be `bytes` long (beams x 200-4000 samples).
 std::vector<int> arisPingModesForSize(std::uint64_t bytes);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "core/io/mapped_file.hpp"
@@ -215,9 +216,11 @@ OculusPing decodePing(const Message& m) {
 }  // namespace
 
 OculusReader::OculusReader(const std::filesystem::path& file)
-    : map_(std::make_unique<MappedFile>(file)) {
+    : OculusReader(std::make_unique<MappedFile>(file)) {}
+
+OculusReader::OculusReader(std::unique_ptr<MappedFile> bytes) : map_(std::move(bytes)) {
   if (map_->size() == 0)
-    throw InputError(file, "empty file (an Oculus capture holds at least one message)", 0);
+    throw InputError(map_->path(), "empty file (an Oculus capture holds at least one message)", 0);
 }
 OculusReader::OculusReader(OculusReader&&) noexcept = default;
 OculusReader& OculusReader::operator=(OculusReader&&) noexcept = default;

@@ -50,6 +50,7 @@ struct OculusPing {
 class OculusReader {
  public:
   explicit OculusReader(const std::filesystem::path& file);  // InputError if unreadable
+  explicit OculusReader(std::unique_ptr<MappedFile> bytes);  // a file or bytes in memory
   OculusReader(OculusReader&&) noexcept;
   OculusReader& operator=(OculusReader&&) noexcept;
   ~OculusReader();

@@ -38,7 +38,11 @@ bool sameGeometry(const Ping& a, const Ping& b) {
 }  // namespace
 
 SonarFileKind detectSonarFile(const std::filesystem::path& file) {
-  MappedFile m(file);
+  const MappedFile m(file);
+  return detectSonarFile(m);
+}
+
+SonarFileKind detectSonarFile(const MappedFile& m) {
   if (looksLikeOculus(m.data(), m.size())) return SonarFileKind::Oculus;
   for (const char* magic : {"P5", "ply", "# .PCD", "VERSION", "FIELDS"})
     if (startsWith(m, magic)) return SonarFileKind::None;
@@ -62,8 +66,12 @@ BearingSpan bearingSpan(const Ping& p) {
 }
 
 SonarFileSummary summarizeOculusFile(const std::filesystem::path& file) {
-  SonarFileSummary s;
   OculusReader reader(file);
+  return summarizeOculus(reader);
+}
+
+SonarFileSummary summarizeOculus(OculusReader& reader) {
+  SonarFileSummary s;
   OculusPing first, p;
   while (reader.next(p)) {
     if (s.pings == 0) {

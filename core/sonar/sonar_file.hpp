@@ -12,12 +12,15 @@
 
 namespace wl::sonar {
 
+class OculusReader;
+
 enum class SonarFileKind { None, Oculus, ArisFrame };
 
 // Oculus: a whole 16-byte message header with the "SO" id at byte 0. ARIS frame: no
 // header of a format Waterline knows (Oculus, PGM, PCD, PLY) and a size that is the
 // samples of one frame of some ping mode. None otherwise. InputError if unreadable.
 SonarFileKind detectSonarFile(const std::filesystem::path& file);
+SonarFileKind detectSonarFile(const MappedFile& bytes);
 
 // The bearing table at a glance. Uniform: every step within 0.01 degree (one unit of
 // the Oculus table) of the mean step.
@@ -50,6 +53,7 @@ struct SonarFileSummary {
 
 // Reads every ping of an Oculus capture (InputError as readOculusFile).
 SonarFileSummary summarizeOculusFile(const std::filesystem::path& file);
+SonarFileSummary summarizeOculus(OculusReader& reader);  // the pings the reader has left
 // Reads one header-less ARIS frame (InputError as readArisFrame).
 SonarFileSummary summarizeArisFrame(const std::filesystem::path& file,
                                     const ArisFrameOptions& opt = {});
