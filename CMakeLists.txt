@@ -16,6 +16,7 @@ option(WATERLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 
 option(WATERLINE_BUILD_TESTS "Build the test suite" ON)
 option(WATERLINE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(WATERLINE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 set(WATERLINE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real sensor data used by tests and benchmarks (never copied into the project)")
 
@@ -34,6 +35,9 @@ add_subdirectory(core)
 add_subdirectory(resources)
 add_subdirectory(widgets)
 add_subdirectory(app)
+# The reader entry points always (tests/fuzz replays the saved inputs through them); the
+# fuzzers only with WATERLINE_FUZZ.
+add_subdirectory(fuzz)
 if(WATERLINE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
