@@ -5,8 +5,18 @@
 
 namespace wl {
 
+namespace {
+// The most output one input byte can give: a 3-byte back-reference copies 264 bytes.
+constexpr std::size_t kMaxExpansion = 264 / 3;
+}  // namespace
+
 std::optional<LzfError> lzfDecompress(const std::uint8_t* in, std::size_t in_size,
                                       std::vector<std::uint8_t>& out, std::size_t out_size) {
+  // A declared size the input cannot produce is refused before anything is allocated.
+  if (out_size / kMaxExpansion + (out_size % kMaxExpansion != 0) > in_size)
+    return LzfError{0, "declared size " + std::to_string(out_size) + " bytes cannot come from " +
+                           std::to_string(in_size) + " compressed bytes (LZF expands at most " +
+                           std::to_string(kMaxExpansion) + "x)"};
   out.resize(out_size);
   std::uint8_t* const o = out.data();
   std::size_t ip = 0, op = 0;

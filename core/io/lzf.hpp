@@ -17,7 +17,8 @@ struct LzfError {
 };
 
 // Decodes exactly `out_size` bytes into `out` (resized). Returns an error (never throws,
-// never reads or writes out of bounds) on corrupt input or a size mismatch.
+// never reads or writes out of bounds) on corrupt input or a size mismatch, and before
+// allocating anything when out_size is more than in_size can expand to (88x).
 std::optional<LzfError> lzfDecompress(const std::uint8_t* in, std::size_t in_size,
                                       std::vector<std::uint8_t>& out, std::size_t out_size);
 
