@@ -233,8 +233,16 @@ void readBinaryVertexRecords(RecordCursor& cur, const MappedFile& map, const Ply
   if (roles.source) {
     const char* p = chan(lay.source);
     const ScalarType t = type(lay.source);
-    for (std::size_t i = 0; i < n; ++i)
-      cloud.source[i] = static_cast<std::uint8_t>(loadInteger(t, p + i * rec_size, swap));
+    for (std::size_t i = 0; i < n; ++i) {
+      const float value = loadScalar(t, p + i * rec_size, swap);
+      const auto s = byteValue(value);
+      if (!s) {
+        cur.setRecord(v, i);
+        cur.fail(static_cast<std::size_t>(p + i * rec_size - map.data()),
+                 "source " + std::to_string(value) + " is not an integer 0-255");
+      }
+      cloud.source[i] = *s;
+    }
   }
   cur.setPos(cur.pos() + n * rec_size);
 }
@@ -245,7 +253,9 @@ void readVertexRecordsOneByOne(RecordCursor& cur, const PlyElement& v, const Ver
   for (std::size_t i = 0; i < v.count; ++i) {
     cur.setRecord(v, i);
     float val[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t source_at = 0;
     for (std::size_t p = 0; p < v.properties.size(); ++p) {
+      if (roles.role[p] == 7) source_at = cur.pos();
       if (roles.role[p] < 0)
         cur.skip(v.properties[p]);
       else
@@ -254,7 +264,11 @@ void readVertexRecordsOneByOne(RecordCursor& cur, const PlyElement& v, const Ver
     cloud.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
     if (roles.intensity) cloud.intensity[i] = val[3];
     if (roles.normals) cloud.normals[i] = Eigen::Vector3f(val[4], val[5], val[6]);
-    if (roles.source) cloud.source[i] = static_cast<std::uint8_t>(val[7]);
+    if (roles.source) {
+      const auto s = byteValue(val[7]);
+      if (!s) cur.fail(source_at, "source " + std::to_string(val[7]) + " is not an integer 0-255");
+      cloud.source[i] = *s;
+    }
   }
 }
 

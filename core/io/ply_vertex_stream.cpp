@@ -88,8 +88,15 @@ bool PlyVertexStream::next(PointCloud& chunk, std::size_t max_points) {
     chunk.points[i] = Eigen::Vector3f(loadScalar(m.type[0], r + m.offset[0], m.swap),
                                       loadScalar(m.type[1], r + m.offset[1], m.swap),
                                       loadScalar(m.type[2], r + m.offset[2], m.swap));
-    if (m.source)
-      chunk.source[i] = static_cast<std::uint8_t>(loadInteger(m.type[3], r + m.offset[3], m.swap));
+    if (m.source) {
+      const float v = loadScalar(m.type[3], r + m.offset[3], m.swap);
+      const auto s = byteValue(v);
+      if (!s)
+        throw InputError(m.bytes->path(),
+                         "source " + std::to_string(v) + " is not an integer 0-255",
+                         static_cast<std::uint64_t>(r + m.offset[3] - m.bytes->data()), m.read + i);
+      chunk.source[i] = *s;
+    }
   }
   m.read += n;
   return true;

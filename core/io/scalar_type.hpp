@@ -2,8 +2,10 @@
 // Scalar types of binary point records (PCD TYPE/SIZE, PLY property types) and a
 // loader that converts one stored value to float, swapping bytes for big-endian data.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 namespace wl {
 
@@ -72,6 +74,20 @@ inline float loadScalar(ScalarType t, const char* p, bool swap = false) {
   return 0.0f;
 }
 
+// A float as int64, truncated; INT64_MIN, which every caller's range check refuses, for a
+// NaN or a value beyond int64 (converting those is undefined behaviour).
+inline std::int64_t floatToInteger(double v) {
+  if (!(v > -9.2e18 && v < 9.2e18)) return INT64_MIN;
+  return static_cast<std::int64_t>(v);
+}
+
+// A per-vertex byte (PLY `source`: 0 LiDAR, 1 sonar) from its value; nullopt unless the
+// value is an integer 0-255.
+inline std::optional<std::uint8_t> byteValue(float v) {
+  if (!(v >= 0 && v <= 255 && v == std::floor(v))) return std::nullopt;
+  return static_cast<std::uint8_t>(v);
+}
+
 // The value at p as a 64-bit integer (for PLY list counts and vertex indices).
 inline std::int64_t loadInteger(ScalarType t, const char* p, bool swap = false) {
   switch (t) {
@@ -92,9 +108,9 @@ inline std::int64_t loadInteger(ScalarType t, const char* p, bool swap = false) 
     case ScalarType::U64:
       return static_cast<std::int64_t>(loadAs<std::uint64_t>(p, swap));
     case ScalarType::F32:
-      return static_cast<std::int64_t>(loadAs<float>(p, swap));
+      return floatToInteger(loadAs<float>(p, swap));
     case ScalarType::F64:
-      return static_cast<std::int64_t>(loadAs<double>(p, swap));
+      return floatToInteger(loadAs<double>(p, swap));
   }
   return 0;
 }
