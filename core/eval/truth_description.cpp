@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/json_file.hpp"
 
 namespace wl {
 namespace {
@@ -95,12 +97,9 @@ void structureFaces(const json& j, const TriangleMesh& mesh, const std::filesyst
 json readTruthJson(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot open the file (missing truth of a simulated mission?)");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what(), e.byte);
-  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const json j = parseJsonText(file, ss.str());
   if (!j.is_object()) throw InputError(file, "top level must be a JSON object");
   return j;
 }

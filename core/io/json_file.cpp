@@ -22,6 +22,8 @@ nlohmann::json parseJsonText(const std::filesystem::path& name, std::string_view
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(name, std::string("not valid JSON: ") + e.what(), e.byte);
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond double (1e400)
+    throw InputError(name, std::string("not valid JSON: ") + e.what());
   }
 }
 

@@ -157,6 +157,8 @@ Mission readMission(const fs::path& dir, std::string_view text) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(file, std::string("invalid JSON: ") + e.what(), e.byte > 0 ? e.byte - 1 : 0);
+  } catch (const json::exception& e) {  // e.g. a number beyond double (1e400)
+    throw InputError(file, std::string("invalid JSON: ") + e.what());
   }
   const Checker c(file);
   if (!j.is_object()) c.fail("(top level)", "must be a JSON object");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/io/json_file.hpp"
 
 namespace wl {
 namespace {
@@ -175,12 +176,7 @@ void ParameterSet::mergeConfigFile(const std::filesystem::path& file) {
   if (!in) throw InputError(file, "cannot open the config file");
   std::stringstream ss;
   ss << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what(), e.byte);
-  }
+  const json j = parseJsonText(file, ss.str());
   mergeJson(j, file.string());
 }
 
