@@ -23,7 +23,8 @@ void Ping::validate() const {
   }
   if (!(bin_size_m > 0) || !std::isfinite(bin_size_m)) fail("bin size is not positive");
   if (!(range_start_m >= 0) || !std::isfinite(range_start_m)) fail("negative range start");
-  if (!(sound_speed_mps > 1300 && sound_speed_mps < 1700))
+  // 1300-1700 m/s inclusive, the range every reader checks its input against first.
+  if (!(sound_speed_mps >= 1300 && sound_speed_mps <= 1700))
     fail("sound speed " + std::to_string(sound_speed_mps) + " m/s is not that of water");
   if (bit_depth != 8 && bit_depth != 16) fail("bit depth must be 8 or 16");
   if (!row_gain.empty() && row_gain.size() != static_cast<std::size_t>(bins))
