@@ -90,6 +90,9 @@ class RecordCursor {
     if (left / min_rec < e.count) truncated(e, left / min_rec);
   }
   void skipElement(const PlyElement& e) {
+    // Records without properties are empty: nothing to skip, however many are declared
+    // (looping over 10^14 of them is a hang).
+    if (e.properties.empty()) return;
     const std::size_t rec = e.fixedRecordSize();
     if (!ascii_ && rec > 0) {
       setRecord(e, 0);

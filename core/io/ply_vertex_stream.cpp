@@ -35,9 +35,17 @@ struct PlyVertexStream::Impl {
         vertex = &e;
         break;
       }
-      if (e.fixedRecordSize() == 0)
+      if (e.properties.empty()) continue;  // empty records
+      const std::uint64_t rec = e.fixedRecordSize();
+      if (rec == 0)
         throw InputError(file, "element " + e.name + " before vertex has list properties", 0);
-      skip += e.count * e.fixedRecordSize();
+      // Checked before multiplying: a wrapped product would point the reader anywhere.
+      if (e.count > (map.size() - h.data_offset - skip) / rec)
+        throw InputError(file,
+                         "file is truncated: element " + e.name + " declares " +
+                             std::to_string(e.count) + " records before the vertices",
+                         static_cast<std::uint64_t>(map.size()));
+      skip += e.count * rec;
     }
     if (vertex == nullptr) throw InputError(file, "PLY has no element vertex", h.data_offset);
     record = vertex->fixedRecordSize();

@@ -78,7 +78,9 @@ void readAsciiVoxels(const std::filesystem::path& file, const MappedFile& map,
   const char* end = map.data() + map.size();
   for (const auto& e : header.elements) {
     if (&e == &vertex) break;
-    for (std::uint64_t r = 0; r < e.count; ++r) {
+    if (e.properties.empty()) continue;  // empty records have no line
+    // Stops at the end of the data: a declared 10^14 records must not be looped over.
+    for (std::uint64_t r = 0; r < e.count && p < end; ++r) {
       while (p < end && *p != '\n') ++p;
       if (p < end) ++p;
     }
@@ -124,10 +126,18 @@ void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
   std::uint64_t skip = 0;  // bytes of the elements before vertex
   for (const auto& e : header.elements) {
     if (&e == &vertex) break;
-    if (e.fixedRecordSize() == 0)
+    if (e.properties.empty()) continue;  // empty records
+    const std::uint64_t rec = e.fixedRecordSize();
+    if (rec == 0)
       throw InputError(
           file, "element " + e.name + " before vertex has list properties (unsupported here)", 0);
-    skip += e.count * e.fixedRecordSize();
+    // Checked before multiplying: a wrapped product would point the reader anywhere.
+    if (e.count > (map.size() - header.data_offset - skip) / rec)
+      throw InputError(file,
+                       "file is truncated: element " + e.name + " declares " +
+                           std::to_string(e.count) + " records before the vertices",
+                       static_cast<std::uint64_t>(map.size()));
+    skip += e.count * rec;
   }
   const std::size_t rec = vertex.fixedRecordSize();
   if (rec == 0)
