@@ -1,6 +1,8 @@
 #include "core/io/mission.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -54,6 +56,11 @@ class Checker {
     const json& v = member(obj, parent, name, required);
     if (v.is_null()) return def;
     if (!v.is_number_integer()) fail(join(parent, name), "must be an integer");
+    // Checked before narrowing: 4294967297 must not become format_version 1.
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+                          : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+    if (!fits) fail(join(parent, name), v.dump() + " is out of range");
     return v.get<int>();
   }
   double positive(const json& obj, const std::string& parent, const char* name, bool required,
