@@ -32,8 +32,14 @@ std::vector<RejectedScan> rejectedScans(const json& report, const fs::path& file
   if (!report.contains("scans_detail") || !report["scans_detail"].is_array()) return out;
   std::uint64_t record = 0;
   for (const auto& s : report["scans_detail"]) {
-    if (!s.is_object() || !s.contains("status") || !s.contains("t") || !s["t"].is_number())
-      throw InputError(file, "scans_detail entry without status and t", std::nullopt, record);
+    // Every type checked before get<>(): a library type_error would not name the file.
+    if (!s.is_object() || !s.contains("status") || !s["status"].is_string() || !s.contains("t") ||
+        !s["t"].is_number())
+      throw InputError(file, "scans_detail entry without status (a string) and t (a number)",
+                       std::nullopt, record);
+    if (s.contains("index") && !s["index"].is_number_unsigned())
+      throw InputError(file, "scans_detail entry whose index is not a non-negative integer",
+                       std::nullopt, record);
     const std::string status = s["status"].get<std::string>();
     if (status != "used" && status != "tracked")
       out.push_back({s.value("index", std::size_t{0}), s["t"].get<double>(), status});
@@ -80,7 +86,8 @@ ReconstructionResult loadReconstructionResult(const fs::path& dir, std::size_t d
     r.rejected = rejectedScans(r.report, dir / "report.json");
     if (r.report.contains("track") && r.report["track"].is_object()) {
       const json& t = r.report["track"];
-      r.tracked_pct = t.value("tracked_pct", 100.0);
+      if (t.contains("tracked_pct") && t["tracked_pct"].is_number())
+        r.tracked_pct = t["tracked_pct"].get<double>();
       if (t.contains("lost_intervals") && t["lost_intervals"].is_array())
         for (const auto& l : t["lost_intervals"])
           if (l.is_object() && l.contains("start_s") && l.contains("end_s") &&
