@@ -80,9 +80,9 @@ std::vector<HandMade> handMade() {
   putU32(lzf_huge, 0, 0xFFFFFFF0u);  // 4 GB from a 3-byte block
   lzf_huge += std::string("\x00\x41\x20", 3);
   std::string pcd_lzf =
-      "VERSION 0.7\nFIELDS x\nSIZE 4\nTYPE F\nWIDTH 1000000000\nPOINTS 1000000000\n"
-      "DATA binary_compressed\n";
-  pcd_lzf += std::string("\x03\x00\x00\x00\x00\x28\x6b\xee", 8) + std::string("\x00\x41\x20", 3);
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 333333333\nPOINTS 333333333\n"
+      "DATA binary_compressed\n";  // 3,999,999,996 bytes from 3
+  pcd_lzf += std::string("\x03\x00\x00\x00\xfc\x27\x6b\xee", 8) + std::string("\x00\x41\x20", 3);
   std::string ply_list =
       "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
       "property float y\nproperty float z\nelement face 1\nproperty list uint int "
