@@ -1,6 +1,8 @@
 #include "core/io/mission.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -54,6 +56,11 @@ class Checker {
     const json& v = member(obj, parent, name, required);
     if (v.is_null()) return def;
     if (!v.is_number_integer()) fail(join(parent, name), "must be an integer");
+    // Checked before narrowing: 4294967297 must not become format_version 1.
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+                          : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+    if (!fits) fail(join(parent, name), v.dump() + " is out of range");
     return v.get<int>();
   }
   double positive(const json& obj, const std::string& parent, const char* name, bool required,
@@ -147,12 +154,18 @@ Mission readMission(const fs::path& dir) {
   if (!in) throw InputError(file, "cannot open (is " + dir.string() + " a mission folder?)");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return readMission(dir, ss.str());
+}
+
+Mission readMission(const fs::path& dir, std::string_view text) {
+  const fs::path file = dir / "mission.json";
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(file, std::string("invalid JSON: ") + e.what(), e.byte > 0 ? e.byte - 1 : 0);
+  } catch (const json::exception& e) {  // e.g. a number beyond double (1e400)
+    throw InputError(file, std::string("invalid JSON: ") + e.what());
   }
   const Checker c(file);
   if (!j.is_object()) c.fail("(top level)", "must be a JSON object");

@@ -90,6 +90,9 @@ class RecordCursor {
     if (left / min_rec < e.count) truncated(e, left / min_rec);
   }
   void skipElement(const PlyElement& e) {
+    // Records without properties are empty: nothing to skip, however many are declared
+    // (looping over 10^14 of them is a hang).
+    if (e.properties.empty()) return;
     const std::size_t rec = e.fixedRecordSize();
     if (!ascii_ && rec > 0) {
       setRecord(e, 0);
@@ -233,8 +236,16 @@ void readBinaryVertexRecords(RecordCursor& cur, const MappedFile& map, const Ply
   if (roles.source) {
     const char* p = chan(lay.source);
     const ScalarType t = type(lay.source);
-    for (std::size_t i = 0; i < n; ++i)
-      cloud.source[i] = static_cast<std::uint8_t>(loadInteger(t, p + i * rec_size, swap));
+    for (std::size_t i = 0; i < n; ++i) {
+      const float value = loadScalar(t, p + i * rec_size, swap);
+      const auto s = byteValue(value);
+      if (!s) {
+        cur.setRecord(v, i);
+        cur.fail(static_cast<std::size_t>(p + i * rec_size - map.data()),
+                 "source " + std::to_string(value) + " is not an integer 0-255");
+      }
+      cloud.source[i] = *s;
+    }
   }
   cur.setPos(cur.pos() + n * rec_size);
 }
@@ -245,7 +256,9 @@ void readVertexRecordsOneByOne(RecordCursor& cur, const PlyElement& v, const Ver
   for (std::size_t i = 0; i < v.count; ++i) {
     cur.setRecord(v, i);
     float val[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t source_at = 0;
     for (std::size_t p = 0; p < v.properties.size(); ++p) {
+      if (roles.role[p] == 7) source_at = cur.pos();
       if (roles.role[p] < 0)
         cur.skip(v.properties[p]);
       else
@@ -254,7 +267,11 @@ void readVertexRecordsOneByOne(RecordCursor& cur, const PlyElement& v, const Ver
     cloud.points[i] = Eigen::Vector3f(val[0], val[1], val[2]);
     if (roles.intensity) cloud.intensity[i] = val[3];
     if (roles.normals) cloud.normals[i] = Eigen::Vector3f(val[4], val[5], val[6]);
-    if (roles.source) cloud.source[i] = static_cast<std::uint8_t>(val[7]);
+    if (roles.source) {
+      const auto s = byteValue(val[7]);
+      if (!s) cur.fail(source_at, "source " + std::to_string(val[7]) + " is not an integer 0-255");
+      cloud.source[i] = *s;
+    }
   }
 }
 
@@ -309,7 +326,12 @@ PointCloud readPlyCloud(const std::filesystem::path& file) {
 }
 
 PointCloud readPlyCloud(const std::filesystem::path& file, ReadStats& stats) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readPlyCloud(map, stats);
+}
+
+PointCloud readPlyCloud(const MappedFile& map, ReadStats& stats) {
+  const std::filesystem::path& file = map.path();
   const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
   stats = {};
   stats.format = std::string("ply ") + plyFormatName(h.format);
@@ -329,7 +351,12 @@ PointCloud readPlyCloud(const std::filesystem::path& file, ReadStats& stats) {
 }
 
 TriangleMesh readPlyMesh(const std::filesystem::path& file) {
-  MappedFile map(file);
+  const MappedFile map(file);
+  return readPlyMesh(map);
+}
+
+TriangleMesh readPlyMesh(const MappedFile& map) {
+  const std::filesystem::path& file = map.path();
   const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
   RecordCursor cur(map, h);
   TriangleMesh mesh;

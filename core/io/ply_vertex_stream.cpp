@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "core/io/mapped_file.hpp"
@@ -11,7 +12,7 @@
 namespace wl {
 
 struct PlyVertexStream::Impl {
-  MappedFile map;
+  std::unique_ptr<MappedFile> bytes;
   const char* base = nullptr;  // first vertex record
   std::size_t record = 0;      // bytes per vertex
   std::uint64_t count = 0, read = 0;
@@ -20,7 +21,9 @@ struct PlyVertexStream::Impl {
   ScalarType type[4] = {};
   bool source = false;
 
-  explicit Impl(const std::filesystem::path& file) : map(file) {
+  explicit Impl(std::unique_ptr<MappedFile> b) : bytes(std::move(b)) {
+    const MappedFile& map = *bytes;
+    const std::filesystem::path& file = map.path();
     const PlyHeader h = parsePlyHeader(file, map.data(), map.size());
     if (h.format == PlyHeader::Format::Ascii)
       throw InputError(file, "an ascii PLY cannot be streamed (binary wanted)", 0);
@@ -32,9 +35,17 @@ struct PlyVertexStream::Impl {
         vertex = &e;
         break;
       }
-      if (e.fixedRecordSize() == 0)
+      if (e.properties.empty()) continue;  // empty records
+      const std::uint64_t rec = e.fixedRecordSize();
+      if (rec == 0)
         throw InputError(file, "element " + e.name + " before vertex has list properties", 0);
-      skip += e.count * e.fixedRecordSize();
+      // Checked before multiplying: a wrapped product would point the reader anywhere.
+      if (e.count > (map.size() - h.data_offset - skip) / rec)
+        throw InputError(file,
+                         "file is truncated: element " + e.name + " declares " +
+                             std::to_string(e.count) + " records before the vertices",
+                         static_cast<std::uint64_t>(map.size()));
+      skip += e.count * rec;
     }
     if (vertex == nullptr) throw InputError(file, "PLY has no element vertex", h.data_offset);
     record = vertex->fixedRecordSize();
@@ -62,7 +73,10 @@ struct PlyVertexStream::Impl {
 };
 
 PlyVertexStream::PlyVertexStream(const std::filesystem::path& file)
-    : impl_(std::make_unique<Impl>(file)) {}
+    : PlyVertexStream(std::make_unique<MappedFile>(file)) {}
+
+PlyVertexStream::PlyVertexStream(std::unique_ptr<MappedFile> bytes)
+    : impl_(std::make_unique<Impl>(std::move(bytes))) {}
 
 PlyVertexStream::~PlyVertexStream() = default;
 
@@ -82,8 +96,15 @@ bool PlyVertexStream::next(PointCloud& chunk, std::size_t max_points) {
     chunk.points[i] = Eigen::Vector3f(loadScalar(m.type[0], r + m.offset[0], m.swap),
                                       loadScalar(m.type[1], r + m.offset[1], m.swap),
                                       loadScalar(m.type[2], r + m.offset[2], m.swap));
-    if (m.source)
-      chunk.source[i] = static_cast<std::uint8_t>(loadInteger(m.type[3], r + m.offset[3], m.swap));
+    if (m.source) {
+      const float v = loadScalar(m.type[3], r + m.offset[3], m.swap);
+      const auto s = byteValue(v);
+      if (!s)
+        throw InputError(m.bytes->path(),
+                         "source " + std::to_string(v) + " is not an integer 0-255",
+                         static_cast<std::uint64_t>(r + m.offset[3] - m.bytes->data()), m.read + i);
+      chunk.source[i] = *s;
+    }
   }
   m.read += n;
   return true;
