@@ -13,11 +13,15 @@ struct LastMotion {
   double span_s = 0;
 };
 
-std::optional<LastMotion> lastMotion(const Trajectory& poses, double t, const PredictionParams& p) {
+// The motion from the latest pose at least max(half the gap, min_span_s) before the last
+// one to the last one.
+std::optional<LastMotion> lastMotion(const Trajectory& poses, double t, const PredictionParams& p,
+                                     double min_span_s) {
   if (!p.constant_velocity || poses.size() < 2) return std::nullopt;
   const StampedPose& b = poses.back();
   std::size_t ia = poses.size() - 2;
-  while (ia > 0 && b.t - poses[ia].t < 0.5 * (t - b.t)) --ia;
+  const double span_min = std::max(0.5 * (t - b.t), min_span_s);
+  while (ia > 0 && b.t - poses[ia].t < span_min) --ia;
   const StampedPose& a = poses[ia];
   const double span = b.t - a.t;
   if (!(span > 1e-9)) return std::nullopt;
@@ -36,7 +40,7 @@ MotionPrediction predictMotion(const Trajectory& poses, double t, const Predicti
   m.t = t;
   m.last = poses.back().pose;
   m.gap_s = std::max(t - poses.back().t, 0.0);
-  const std::optional<LastMotion> cv = lastMotion(poses, t, p);
+  const std::optional<LastMotion> cv = lastMotion(poses, t, p, 0.0);
   m.have_velocity = cv.has_value();
   m.predicted = m.last;
   if (cv) {
@@ -49,7 +53,18 @@ MotionPrediction predictMotion(const Trajectory& poses, double t, const Predicti
     // Without predict_heave the height along the map's z (the first scan's axis, within
     // its tilt) is kept: the heave reverses within 2-7 s, and where the view leaves the
     // height free ICP keeps the predicted one (docs/registration.md, "Prediction").
-    if (!p.predict_heave) m.predicted.translation().z() = m.last.translation().z();
+    if (!p.predict_heave) {
+      m.predicted.translation().z() = m.last.translation().z();
+    } else if (p.heave_span_s > cv->span_s) {
+      // The height from the motion over at least heave_span_s, kept while the poses span
+      // less: at the sensor's rate the height change between two poses is mostly their
+      // errors, and where the view leaves the height free ICP returns the predicted one, so
+      // a height error e_k extrapolated over one 0.1 s span predicts 2 e_k - e_{k-1}.
+      const std::optional<LastMotion> slow = lastMotion(poses, t, p, p.heave_span_s);
+      m.predicted.translation().z() = slow && slow->span_s >= p.heave_span_s - 1e-6
+                                          ? slow->extrapolated.translation().z()
+                                          : m.last.translation().z();
+    }
     m.rotation_rate_deg_s = rotationAngleDeg(cv->delta.linear()) / cv->span_s;
     // The increment in the map frame, R_b R_a^T = R_last (R_a^T R_b) R_last^T.
     const Eigen::AngleAxisd inc(

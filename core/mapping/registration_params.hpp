@@ -26,6 +26,11 @@ struct PredictionParams {
   double max_speed_mps = 3.0;            // motion bound: max_speed_mps * gap ...
   double max_accel_mps2 = 1.5;           // ... or, with a velocity, max_accel_mps2 * gap^2
   double correspondence_margin_m = 0.3;  // added to the motion bound (noise, lever arms)
+  // With predict_heave, the height is extrapolated from the motion over at least this
+  // span, and kept until the poses span that long (the rest of the motion: over half the
+  // gap). 0: half the gap, like the rest (docs/registration.md, "Prediction": no value
+  // helped over 20 seeds).
+  double heave_span_s = 0.0;
 };
 
 // Coarse alignment against the coarse map (one point per coarse_map_cell_m cell).

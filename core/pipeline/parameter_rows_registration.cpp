@@ -184,6 +184,14 @@ void addRegistrationPredictionAndFineRows(std::vector<ParamSpec>& t) {
                .help = "constant_velocity also extrapolates the motion along the map's z (off "
                        "keeps the last height: better on the floating platform, worse on three "
                        "of 60 jetty missions; docs/registration.md, Prediction)"});
+  t.push_back({.key = "heave_span_s", .type = T::Double, .unit = "s",
+               .default_value = R.prediction.heave_span_s, .min = 0.0, .max = 10.0,
+               .step = 0.1, .stage = reg, .group = "Registration",
+               .help = "predict_heave extrapolates the height from the motion over at least "
+                       "this span and keeps it until the poses span that long (the rest of the "
+                       "motion: over half the gap); between poses 0.1 s apart the height change "
+                       "is mostly their errors (0 = half the gap; docs/registration.md, "
+                       "Prediction)"});
   t.push_back({.key = "correspondence_margin_m", .type = T::Double, .unit = "m",
                .default_value = R.prediction.correspondence_margin_m, .min = 0.0, .max = 20.0,
                .step = 0.05, .stage = reg, .group = "Registration",

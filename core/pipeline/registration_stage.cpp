@@ -37,6 +37,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.prediction.max_speed_mps = p.getDouble("max_speed_mps");
   r.prediction.max_accel_mps2 = p.getDouble("max_accel_mps2");
   r.prediction.correspondence_margin_m = p.getDouble("correspondence_margin_m");
+  r.prediction.heave_span_s = p.getDouble("heave_span_s");
   // Attitude search.
   r.attitude.roll_pitch_deg = p.getDouble("attitude_search_deg");
   r.attitude.yaw_deg = p.getDouble("attitude_search_yaw_deg");

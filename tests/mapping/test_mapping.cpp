@@ -161,6 +161,30 @@ class TestMapping : public QObject {
     QCOMPARE(both.correspondence_m, kept.correspondence_m);
   }
 
+  void heaveSpanTakesTheHeightFromTheLongerSpan() {
+    // Level at 1 m/s along x for 1 s, then a last pose 0.1 m too high (an error, not a
+    // motion): over 0.1 s that is 1 m/s of heave, extrapolated 0.1 s on as another 0.1 m;
+    // from the motion over 1 s, 0.01 m. The horizontal motion is the same either way, and
+    // while the poses span less than heave_span_s the height is kept.
+    Trajectory poses;
+    for (int k = 0; k <= 10; ++k) {
+      Pose q = Pose::Identity();
+      q.translation() = Eigen::Vector3d(0.1 * k, 0, k == 10 ? 0.1 : 0.0);
+      poses.push_back({0.1 * k, q});
+    }
+    PredictionParams p;
+    QCOMPARE(p.heave_span_s, 0.0);
+    const MotionPrediction fast = predictMotion(poses, 1.1, p);
+    QVERIFY(std::abs(fast.predicted.translation().z() - 0.2) < 1e-9);
+    p.heave_span_s = 1.0;
+    const MotionPrediction slow = predictMotion(poses, 1.1, p);
+    QVERIFY(std::abs(slow.predicted.translation().z() - 0.11) < 1e-9);
+    QVERIFY(std::abs(slow.predicted.translation().x() - fast.predicted.translation().x()) < 1e-9);
+    Trajectory early(poses.begin() + 8, poses.end());  // 0.2 s of poses
+    const MotionPrediction kept = predictMotion(early, 1.1, p);
+    QVERIFY(std::abs(kept.predicted.translation().z() - 0.1) < 1e-9);
+  }
+
   void beyondBoundNeedsAConvergedClearlyBetterFit() {
     // A result beyond the motion bound is kept (doubtful) only on a converged fit clearly
     // better than the best within the bound; an ICP that stopped while still moving is

@@ -63,6 +63,7 @@ QStringList diff(const RegistrationParams& a, const RegistrationParams& b) {
   WL_FIELD(prediction.max_speed_mps);
   WL_FIELD(prediction.max_accel_mps2);
   WL_FIELD(prediction.correspondence_margin_m);
+  WL_FIELD(prediction.heave_span_s);
   WL_FIELD(attitude.roll_pitch_deg);
   WL_FIELD(attitude.yaw_deg);
   WL_FIELD(attitude.step_deg);
