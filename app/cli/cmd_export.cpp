@@ -5,7 +5,6 @@
 //   .las, the trajectory as .tum .csv. Coordinates stay in the result's map frame; every
 //   export writes FILE.frame.json beside it saying which frame that is (LAS files also
 //   carry it in their WKT record). Written atomically: a failed export leaves no file.
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,6 +24,7 @@
 #include "core/io/mesh_stl.hpp"
 #include "core/io/pcd.hpp"
 #include "core/io/ply.hpp"
+#include "core/io/read_cloud.hpp"
 #include "core/io/tum.hpp"
 #include "core/occupancy/occupancy_export.hpp"
 
@@ -92,8 +92,7 @@ int run(const Options& o) {
   if (!fs::is_directory(dir))
     throw wl::InputError(dir, "not a directory (expected a reconstruction's result folder)");
   const fs::path out = o.out;
-  std::string ext = out.extension().string();
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string ext = wl::lowercaseExtension(out);
   const auto& allowed = kFormats.at(o.what);
   if (!allowed.count(ext)) {
     std::string list;

@@ -2,7 +2,6 @@
 // file or sonar file (Oculus capture, ARIS frame) holds (docs/contract.md, docs/cli.md).
 // Reads every scan and every ping by default, with progress.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -220,11 +219,7 @@ void printText(const Options& opt, const wl::ScanSequence& seq, const InputSumma
 
 // ---- Sonar files (Oculus captures, header-less ARIS frames) ----
 
-bool isScanExtension(const fs::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e == ".pcd" || e == ".ply" || e == ".bin";
-}
+bool isScanExtension(const fs::path& p) { return wl::cloudFormatOf(p) != wl::CloudFormat::Unknown; }
 
 // Which sonar format the input is, if any: an Oculus capture by its message header, an
 // ARIS frame when ARIS options are given or when a file that is not a scan file has a

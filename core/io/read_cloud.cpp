@@ -10,10 +10,15 @@
 
 namespace wl {
 
-CloudFormat cloudFormatOf(const std::filesystem::path& file) {
+std::string lowercaseExtension(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return ext;
+}
+
+CloudFormat cloudFormatOf(const std::filesystem::path& file) {
+  const std::string ext = lowercaseExtension(file);
   if (ext == ".pcd") return CloudFormat::Pcd;
   if (ext == ".ply") return CloudFormat::Ply;
   if (ext == ".bin") return CloudFormat::KittiBin;

@@ -10,6 +10,8 @@ namespace wl {
 
 enum class CloudFormat { Unknown, Pcd, Ply, KittiBin };
 
+// The file's extension in lower case, with its dot (".pcd"); empty when it has none.
+std::string lowercaseExtension(const std::filesystem::path& file);
 // By extension, case-insensitive: .pcd, .ply, .bin.
 CloudFormat cloudFormatOf(const std::filesystem::path& file);
 const char* cloudFormatName(CloudFormat f);  // "pcd", "ply", "kitti bin", "unknown"
