@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/common/error.hpp"
 #include "core/eval/surface_distance.hpp"
@@ -106,9 +107,12 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
                  [&](const Eigen::Vector3f& q) { return align * q; });
   ev.reconstruction_samples = pts.size();
 
-  // Observed points are in the truth (structure) frame already: no alignment.
-  ev.surface = computeSurfaceMetrics(pts, truth_mesh, desc.structure_faces,
-                                     observed ? &observed->points : nullptr, p.surface, progress);
+  // Observed points are in the truth (structure) frame already: no alignment. Their search
+  // structure serves both the surface metrics and the observed characteristic lengths.
+  std::optional<PointNeighbours> obs;
+  if (observed) obs.emplace(observed->points);
+  ev.surface = computeSurfaceMetrics(pts, truth_mesh, desc.structure_faces, obs ? &*obs : nullptr,
+                                     p.surface, progress);
 
   // Characteristic lengths (truth.json's definitions, above the waterline): the truth
   // surface and the reconstruction samples nearest to above-water structure, measured by
@@ -127,9 +131,8 @@ Evaluation evaluate(const Trajectory& result, const Trajectory& truth,
   ev.reconstruction_lengths = measureLengths(rec_above, desc.waterline_z_m, p.lengths);
   if (!rec_above.empty())
     ev.ratio_error_pct = ratioErrorPct(ev.reconstruction_lengths, ev.truth_lengths);
-  if (observed && !observed->points.empty()) {
-    const PointNeighbours obs(observed->points);
-    const std::vector<float> d = obs.nearestDistance(truth_above.points, progress);
+  if (obs && !observed->points.empty()) {
+    const std::vector<float> d = obs->nearestDistance(truth_above.points, progress);
     std::vector<Eigen::Vector3f> seen;
     for (std::size_t i = 0; i < d.size(); ++i)
       if (d[i] <= p.surface.completeness_threshold_m) seen.push_back(truth_above.points[i]);

@@ -53,7 +53,7 @@ void accuracy(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec,
 
 void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec,
                   const TriangleMesh& truth, const std::vector<std::uint8_t>& structure,
-                  const std::vector<Eigen::Vector3f>* observed, const SurfaceMetricsParams& p,
+                  const PointNeighbours* observed, const SurfaceMetricsParams& p,
                   Progress& progress) {
   const SurfaceSamples samples = sampleSurface(truth, p.truth_spacing_m, structure);
   const PointNeighbours nn(rec);
@@ -63,8 +63,7 @@ void completeness(SurfaceMetrics& out, const std::vector<Eigen::Vector3f>& rec,
   std::vector<float> d_obs;
   if (observed) {
     progress.setStage("evaluate: observed surface");
-    const PointNeighbours obs(*observed);
-    d_obs = obs.nearestDistance(samples.points, progress);
+    d_obs = observed->nearestDistance(samples.points, progress);
   }
   std::size_t n[3] = {0, 0, 0}, hit[3] = {0, 0, 0}, seen[3] = {0, 0, 0}, seen_hit[3] = {0, 0, 0};
   for (std::size_t i = 0; i < d.size(); ++i) {
@@ -126,7 +125,8 @@ SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconst
                                      const TriangleMesh& truth,
                                      const std::vector<std::uint8_t>& structure_faces,
                                      const SurfaceMetricsParams& p, Progress& progress) {
-  return computeSurfaceMetrics(reconstruction, truth, structure_faces, nullptr, p, progress);
+  return computeSurfaceMetrics(reconstruction, truth, structure_faces,
+                               static_cast<const PointNeighbours*>(nullptr), p, progress);
 }
 
 SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
@@ -134,6 +134,18 @@ SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconst
                                      const std::vector<std::uint8_t>& structure_faces,
                                      const std::vector<Eigen::Vector3f>* observed,
                                      const SurfaceMetricsParams& p, Progress& progress) {
+  if (!observed)
+    return computeSurfaceMetrics(reconstruction, truth, structure_faces,
+                                 static_cast<const PointNeighbours*>(nullptr), p, progress);
+  const PointNeighbours obs(*observed);
+  return computeSurfaceMetrics(reconstruction, truth, structure_faces, &obs, p, progress);
+}
+
+SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
+                                     const TriangleMesh& truth,
+                                     const std::vector<std::uint8_t>& structure_faces,
+                                     const PointNeighbours* observed, const SurfaceMetricsParams& p,
+                                     Progress& progress) {
   truth.checkConsistent();
   if (!structure_faces.empty() && structure_faces.size() != truth.faces.size())
     throw UsageError("computeSurfaceMetrics: structure face mask size differs from the truth mesh");

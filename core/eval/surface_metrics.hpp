@@ -17,6 +17,8 @@
 
 namespace wl {
 
+class PointNeighbours;
+
 struct SurfaceMetricsParams {
   double completeness_threshold_m = 0.10;
   // Truth surface samples for completeness: one per truth_spacing_m^2. Only the
@@ -63,6 +65,13 @@ SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconst
                                      const std::vector<std::uint8_t>& structure_faces,
                                      const std::vector<Eigen::Vector3f>* observed,
                                      const SurfaceMetricsParams& p, Progress& progress);
+// The same with the observed points' search structure built by the caller (evaluate also
+// measures the observed share of the truth samples behind the characteristic lengths).
+SurfaceMetrics computeSurfaceMetrics(const std::vector<Eigen::Vector3f>& reconstruction,
+                                     const TriangleMesh& truth,
+                                     const std::vector<std::uint8_t>& structure_faces,
+                                     const PointNeighbours* observed, const SurfaceMetricsParams& p,
+                                     Progress& progress);
 
 // Linear-interpolation percentile (Hyndman & Fan type 7, numpy's default) of v, q in [0, 100].
 double percentile(std::vector<float> v, double q);

@@ -39,6 +39,30 @@ std::size_t PlyElement::fixedRecordSize() const {
   return s;
 }
 
+std::uint64_t bytesBeforeElement(const std::filesystem::path& file, const PlyHeader& h,
+                                 const PlyElement& element, std::uint64_t file_size) {
+  const std::uint64_t body = file_size > h.data_offset ? file_size - h.data_offset : 0;
+  std::uint64_t skip = 0;
+  for (const PlyElement& e : h.elements) {
+    if (&e == &element) break;
+    if (e.properties.empty()) continue;  // empty records
+    const std::uint64_t rec = e.fixedRecordSize();
+    if (rec == 0)
+      throw InputError(file,
+                       "element " + e.name + " before " + element.name +
+                           " has list properties (unsupported here)",
+                       0);
+    if (e.count > (body - skip) / rec)
+      throw InputError(file,
+                       "file is truncated: element " + e.name + " declares " +
+                           std::to_string(e.count) + " records before the " + element.name +
+                           " records",
+                       file_size);
+    skip += e.count * rec;
+  }
+  return skip;
+}
+
 const PlyElement* PlyHeader::find(const std::string& element) const {
   for (const auto& e : elements)
     if (e.name == element) return &e;

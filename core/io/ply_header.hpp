@@ -37,4 +37,12 @@ struct PlyHeader {
 PlyHeader parsePlyHeader(const std::filesystem::path& file, const char* data, std::size_t size);
 const char* plyFormatName(PlyHeader::Format f);  // "ascii", "binary_little_endian", ...
 
+// Bytes of a binary body taken by the elements declared before `element` (one of h's), each
+// a fixed-size record. Every count is checked against the bytes left before it is multiplied,
+// since a wrapped product would point a reader anywhere in memory. Throws InputError naming
+// the file for an element before it with list properties, or one whose records do not fit
+// in file_size.
+std::uint64_t bytesBeforeElement(const std::filesystem::path& file, const PlyHeader& h,
+                                 const PlyElement& element, std::uint64_t file_size);
+
 }  // namespace wl

@@ -28,26 +28,9 @@ struct PlyVertexStream::Impl {
     if (h.format == PlyHeader::Format::Ascii)
       throw InputError(file, "an ascii PLY cannot be streamed (binary wanted)", 0);
     swap = h.format == PlyHeader::Format::BinaryBigEndian;
-    std::uint64_t skip = 0;  // bytes of the elements before vertex
-    const PlyElement* vertex = nullptr;
-    for (const auto& e : h.elements) {
-      if (e.name == "vertex") {
-        vertex = &e;
-        break;
-      }
-      if (e.properties.empty()) continue;  // empty records
-      const std::uint64_t rec = e.fixedRecordSize();
-      if (rec == 0)
-        throw InputError(file, "element " + e.name + " before vertex has list properties", 0);
-      // Checked before multiplying: a wrapped product would point the reader anywhere.
-      if (e.count > (map.size() - h.data_offset - skip) / rec)
-        throw InputError(file,
-                         "file is truncated: element " + e.name + " declares " +
-                             std::to_string(e.count) + " records before the vertices",
-                         static_cast<std::uint64_t>(map.size()));
-      skip += e.count * rec;
-    }
+    const PlyElement* vertex = h.find("vertex");
     if (vertex == nullptr) throw InputError(file, "PLY has no element vertex", h.data_offset);
+    const std::uint64_t skip = bytesBeforeElement(file, h, *vertex, map.size());
     record = vertex->fixedRecordSize();
     if (record == 0) throw InputError(file, "PLY vertex element has list properties", 0);
     const char* names[4] = {"x", "y", "z", "source"};

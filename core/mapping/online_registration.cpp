@@ -169,6 +169,8 @@ ScanRecord OnlineRegistration::registerFrom(const PreparedScan& scan,
   const Pose correction = prediction.predicted.inverse() * res.transform;
   r.correction_m = correction.translation().norm();
   r.correction_deg = rotationAngleDeg(correction.linear());
+  r.correction_xyz_m = res.transform.translation() - prediction.predicted.translation();
+  r.free_axis = res.degenerate_axis;
   // Step 5: the rejection policy. The best fit within the motion bound (only asked for a
   // result beyond it): the fine stage from the predicted position with the searched
   // attitude when it stays within the bound, else the fit at that start itself.

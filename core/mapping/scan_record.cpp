@@ -76,6 +76,9 @@ nlohmann::json toJson(const ScanRecord& r) {
           {"bound_m", r.bound_m},
           {"correction_m", r.correction_m},
           {"correction_deg", r.correction_deg},
+          {"correction_xyz_m",
+           {r.correction_xyz_m.x(), r.correction_xyz_m.y(), r.correction_xyz_m.z()}},
+          {"free_axis", {r.free_axis.x(), r.free_axis.y(), r.free_axis.z()}},
           {"wall_ms", r.wall_ms},
           {"attempts", r.attempts},
           {"doubtful", r.doubtful},
@@ -108,6 +111,15 @@ ScanRecord scanRecordFromJson(const nlohmann::json& j) {
   r.doubtful = j.value("doubtful", false);
   r.relocalised = j.value("relocalised", false);
   r.segment = j.value("segment", 0);
+  auto vec3 = [&](const char* key, Eigen::Vector3d& v) {
+    if (!j.contains(key)) return;
+    const nlohmann::json& a = j.at(key);
+    if (!a.is_array() || a.size() != 3)
+      throw Error(std::string("scans_detail: ") + key + " is not a 3-vector");
+    v = {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+  };
+  vec3("correction_xyz_m", r.correction_xyz_m);
+  vec3("free_axis", r.free_axis);
   return r;
 }
 

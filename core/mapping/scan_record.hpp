@@ -1,6 +1,7 @@
 #pragma once
 // What happened to one scan the registration looked at: used, or rejected with a reason,
 // and the ICP figures of its registration (report.json `scans_detail[]`).
+#include <Eigen/Core>
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -47,12 +48,18 @@ struct ScanRecord {
   double bound_m = 0;         // correspondence bound of the first pass
   double correction_m = 0;    // |ICP result - prediction|, translation
   double correction_deg = 0;  // same, rotation angle
-  double wall_ms = 0;         // sub-sampling + ICP + map update
-  int attempts = 1;           // registrations of this scan (a doubtful one is retried
-                              // after a tracking scan shortened the gap)
-  bool doubtful = false;      // the last registration was doubtful (docs/registration.md)
-  bool relocalised = false;   // registered from a global relocalisation
-  int segment = 0;            // 0: the main map; k > 0: the k-th segment started after a loss
+  // The same translation in the map frame (result - prediction), and the direction of
+  // translation the final correspondences constrain least (map frame, unit; zero when the
+  // fine stage had too few planes to tell): a correction mostly along it is one no surface
+  // of the view supports.
+  Eigen::Vector3d correction_xyz_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d free_axis = Eigen::Vector3d::Zero();
+  double wall_ms = 0;        // sub-sampling + ICP + map update
+  int attempts = 1;          // registrations of this scan (a doubtful one is retried
+                             // after a tracking scan shortened the gap)
+  bool doubtful = false;     // the last registration was doubtful (docs/registration.md)
+  bool relocalised = false;  // registered from a global relocalisation
+  int segment = 0;           // 0: the main map; k > 0: the k-th segment started after a loss
 };
 
 nlohmann::json toJson(const ScanRecord& r);

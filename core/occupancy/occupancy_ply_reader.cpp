@@ -123,22 +123,7 @@ void readBinaryVoxels(const std::filesystem::path& file, const MappedFile& map,
                       const PlyHeader& header, const PlyElement& vertex, const VoxelProperties& v,
                       OccupiedVoxels& out) {
   const bool swap = header.format == PlyHeader::Format::BinaryBigEndian;
-  std::uint64_t skip = 0;  // bytes of the elements before vertex
-  for (const auto& e : header.elements) {
-    if (&e == &vertex) break;
-    if (e.properties.empty()) continue;  // empty records
-    const std::uint64_t rec = e.fixedRecordSize();
-    if (rec == 0)
-      throw InputError(
-          file, "element " + e.name + " before vertex has list properties (unsupported here)", 0);
-    // Checked before multiplying: a wrapped product would point the reader anywhere.
-    if (e.count > (map.size() - header.data_offset - skip) / rec)
-      throw InputError(file,
-                       "file is truncated: element " + e.name + " declares " +
-                           std::to_string(e.count) + " records before the vertices",
-                       static_cast<std::uint64_t>(map.size()));
-    skip += e.count * rec;
-  }
+  const std::uint64_t skip = bytesBeforeElement(file, header, vertex, map.size());
   const std::size_t rec = vertex.fixedRecordSize();
   if (rec == 0)
     throw InputError(file, "PLY vertex element has list properties (unsupported here)", 0);

@@ -5,6 +5,7 @@
 #include <QtTest/QtTest>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <thread>
@@ -83,6 +84,20 @@ class TestPipeline : public QObject {
     QVERIFY(rep["icp"]["iterations_mean"].get<double>() >= 1);
     QCOMPARE(rep["scans_detail"].size(), std::size_t{27});
     QCOMPARE(rep["scans_detail"][13]["status"].get<std::string>(), std::string("too_few_points"));
+    // A registered scan's map-frame correction has the length of correction_m, and its
+    // least constrained direction is a unit vector (this corridor constrains every one).
+    int registered = 0;
+    for (const auto& d : rep["scans_detail"]) {
+      if (!d["registered"].get<bool>()) continue;
+      ++registered;
+      const auto c = d["correction_xyz_m"].get<std::vector<double>>();
+      const auto a = d["free_axis"].get<std::vector<double>>();
+      QCOMPARE(c.size(), std::size_t{3});
+      QVERIFY(std::abs(std::hypot(c[0], c[1], c[2]) - d["correction_m"].get<double>()) < 1e-9);
+      if (d["degeneracy"].get<double>() > 0)
+        QVERIFY(std::abs(std::hypot(a[0], a[1], a[2]) - 1.0) < 1e-6);
+    }
+    QVERIFY(registered > 20);
     QCOMPARE(rep["parameters"]["cell_size_m"].get<double>(), 0.18);
     // Trajectory in the first scan's frame, within 0.1 m of the truth (18 m path).
     const Trajectory est = readTum(out / "trajectory.tum");
