@@ -40,6 +40,10 @@ FineResult fineAlignment(const VoxelMap& target, const PointCloud& scan, const P
   FineResult out;
   IcpParams fine = p.icp;
   fine.max_correspondence_m = fineBound(prediction, p);
+  if (p.prior_share > 0) {
+    fine.prior_share = p.prior_share;
+    fine.prior_translation = prediction.predicted.translation();
+  }
   out.bound_m = fine.max_correspondence_m;
   out.icp = icp(target, scan, start, fine);
   out.iterations = out.icp.iterations;

@@ -48,6 +48,9 @@ struct FineParams {
   IcpParams icp = defaultIcp();   // max_correspondence_m is set per scan
   double correspondence_m = 0.5;  // bound of the fine stage (0: the motion bound)
   double hypothesis_m = 0.4;      // also from +-this along the travel (0: off)
+  // Prior on the predicted position, as a share of the strongest translational constraint
+  // (IcpParams::prior_share; 0: off).
+  double prior_share = 0;
   static IcpParams defaultIcp() {
     IcpParams p;
     p.max_iterations = 60;

@@ -208,6 +208,12 @@ void addRegistrationPredictionAndFineRows(std::vector<ParamSpec>& t) {
                        "direction of travel and keeps the result with the most inliers (a "
                        "jetty's beams and pillars leave false minima ~0.36 m along the track); "
                        "0 = off"});
+  t.push_back({.key = "fine_prior_share", .type = T::Double,
+               .default_value = R.fine.prior_share, .min = 0.0, .max = 1.0, .step = 0.001,
+               .stage = reg, .group = "Registration",
+               .help = "the fine pass holds the predicted position along a direction the "
+                       "view constrains less than this share of its best one (a prior of "
+                       "that weight; 0 = off)"});
   t.push_back({.key = "constant_velocity", .type = T::Bool,
                .default_value = R.prediction.constant_velocity, .stage = reg,
                .group = "Registration",

@@ -60,6 +60,7 @@ RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   r.fine.icp.point_fallback = p.getBool("icp_point_fallback");
   r.fine.correspondence_m = p.getDouble("fine_correspondence_m");
   r.fine.hypothesis_m = p.getDouble("fine_hypothesis_m");
+  r.fine.prior_share = p.getDouble("fine_prior_share");
   // Rejection.
   r.rejection.min_goodness = p.getDouble("min_goodness");
   r.rejection.min_overlap_share = p.getDouble("min_overlap_share");

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -254,6 +255,13 @@ std::optional<Pose> planeMetricStep(const Sums& s, const Pose& T, const IcpParam
     // or periodic (a jetty's pillar rows every 4 m).
     const double w =
         static_cast<double>(s.planes) * std::pow(p.kernel_scale_m / p.prior_sigma_m, 2);
+    H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
+    g.tail<3>() += w * (T.translation() - p.prior_translation);
+  }
+  if (p.prior_share > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(s.H.bottomRightCorner<3, 3>(),
+                                                            Eigen::EigenvaluesOnly);
+    const double w = p.prior_share * std::max(es.eigenvalues()(2), 0.0);
     H.bottomRightCorner<3, 3>() += w * Eigen::Matrix3d::Identity();
     g.tail<3>() += w * (T.translation() - p.prior_translation);
   }

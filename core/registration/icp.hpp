@@ -52,6 +52,13 @@ struct IcpParams {
   // translation) around prior_translation (0: none).
   double prior_sigma_m = 0;
   Eigen::Vector3d prior_translation = Eigen::Vector3d::Zero();
+  // Point-to-plane and plane-to-plane: the same prior around prior_translation with a
+  // weight of this share of the strongest translational constraint of the iteration's
+  // matches (the largest eigenvalue of their Hessian's translation block; 0: none). It
+  // holds prior_translation along a direction the view constrains less than this share of
+  // its best one (Zhang, Kaess and Singh 2016: on a degenerate view ICP slides along the
+  // free direction on noise), and barely moves a constrained one.
+  double prior_share = 0;
   double max_step_deg = 3.0;
   // PlaneToPlane: the covariances' smallest eigenvalue (relative to the in-plane ones) and
   // the source neighbours of its PCA normals.

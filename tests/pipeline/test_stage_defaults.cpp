@@ -78,6 +78,7 @@ QStringList diff(const RegistrationParams& a, const RegistrationParams& b) {
   out << diff(a.fine.icp, b.fine.icp, "fine.icp.");
   WL_FIELD(fine.correspondence_m);
   WL_FIELD(fine.hypothesis_m);
+  WL_FIELD(fine.prior_share);
   WL_FIELD(rejection.min_goodness);
   WL_FIELD(rejection.min_overlap_share);
   WL_FIELD(rejection.max_residual_ratio);
