@@ -2,57 +2,211 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>demo</name>
+    <message>
+        <location filename="../app/gui/demo_source.cpp" line="+24"/>
+        <source>Simulating the demo mission...</source>
+        <translation>Demo-Mission wird simuliert ...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Waterline demo</source>
+        <translation>Waterline-Demo</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+46"/>
+        <location filename="../app/gui/main.cpp" line="+114"/>
         <source>Inspection workbench for partially submerged marine structures.</source>
         <translation>Inspektionswerkzeug für teilweise getauchte maritime Bauwerke.</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Mission directory or folder of scans (PCD, PLY, KITTI .bin).</source>
-        <translation>Missionsverzeichnis oder Ordner mit Scans (PCD, PLY, KITTI .bin).</translation>
-    </message>
-    <message>
-        <location line="-12"/>
+        <location line="-62"/>
         <source>Open the demo input.</source>
         <translation>Die Demo-Eingabe öffnen.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Render the window once the input is shown, save it as PNG and exit.</source>
         <translation>Das Fenster nach dem Laden zeichnen, als PNG speichern und beenden.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Show scan N (1-based) first.</source>
         <translation>Zuerst Scan N zeigen (ab 1 gezählt).</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Colour points by height, intensity or uniform.</source>
         <translation>Punkte nach height (Höhe), intensity (Intensität) oder uniform (einfarbig) färben.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Window size for the screenshot, e.g. 1280x800.</source>
         <translation>Fenstergröße für das Bildschirmfoto, z. B. 1280x800.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Show all scans up to the current one merged.</source>
         <translation>Alle Scans bis zum aktuellen zusammen zeigen.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Point size in pixels.</source>
         <translation>Punktgröße in Pixeln.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Reconstruct the input in the background once it is open (always on with --demo).</source>
+        <translation>Die Eingabe nach dem Öffnen im Hintergrund rekonstruieren (mit --demo immer).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Show only these layers of the Layers dock (comma list of scan, map, dense, trajectory, occupancy, mesh).</source>
+        <translation>Nur diese Ebenen des Ebenen-Docks zeigen (durch Komma getrennt: scan, map, dense, trajectory, occupancy, mesh).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Occupied threshold slider of the voxels, in [0, 1].</source>
+        <translation>Schwellenwert-Regler für belegte Voxel, in [0, 1].</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Camera preset: iso, top or side.</source>
+        <translation>Kameravorgabe: iso, top oder side.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Point the camera at these layers, shown or not (default: the visible ones).</source>
+        <translation>Die Kamera auf diese Ebenen richten, ob sichtbar oder nicht (Vorgabe: die sichtbaren).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The map&apos;s z axis points down (LiDAR mounted upside down, as on the simulated kayak): views look from -z.</source>
+        <translation>Die z-Achse der Karte zeigt nach unten (LiDAR kopfüber montiert wie auf dem simulierten Kajak): Ansichten blicken von -z.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Colour the dense cloud, occupancy and mesh layers by source: LiDAR blue, sonar red, voxels of both amber.</source>
+        <translation>Dichte Wolke, Belegung und Netz nach Quelle färben: LiDAR blau, Sonar rot, Voxel beider bernsteinfarben.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>With --screenshot: save only the 3-D view, cropped to what is drawn.</source>
+        <translation>Mit --screenshot: nur die 3-D-Ansicht speichern, auf das Gezeichnete zugeschnitten.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Mission directory, folder of scans (PCD, PLY, KITTI .bin) or reconstruction result folder.</source>
+        <translation>Missionsverzeichnis, Ordner mit Scans (PCD, PLY, KITTI .bin) oder Ergebnisordner einer Rekonstruktion.</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui</name>
+    <message>
+        <location filename="../app/gui/reconstruction_result.cpp" line="+170"/>
+        <source>%1 poses</source>
+        <translation>%1 Posen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 rejected</source>
+        <translation>%1 verworfen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>track lost %1 time(s), %2 % tracked</source>
+        <translation>Spur %1-mal verloren, %2 % verfolgt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>map %1 points</source>
+        <translation>Karte %1 Punkte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>dense %1 points</source>
+        <translation>dicht %1 Punkte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (%1 shown)</source>
+        <translation> (%1 gezeigt)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 voxels</source>
+        <translation>%1 Voxel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mesh %1 faces</source>
+        <translation>Netz %1 Dreiecke</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>ran: %1</source>
+        <translation>gelaufen: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cached: %1</source>
+        <translation>aus dem Cache: %1</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::LayersPanel</name>
+    <message>
+        <location filename="../app/gui/layers_panel.cpp" line="+28"/>
+        <source>Colour by source (LiDAR blue, sonar red, both amber)</source>
+        <translation>Nach Quelle färben (LiDAR blau, Sonar rot, beide bernsteinfarben)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Occupied-probability threshold: voxels with P(occupied) at or above it are drawn. A display filter; the occupancy_threshold parameter decides what is exported.</source>
+        <translation>Schwelle der Belegungswahrscheinlichkeit: Voxel mit P(belegt) auf oder über ihr werden gezeichnet. Ein Anzeigefilter; was exportiert wird, entscheidet der Parameter occupancy_threshold.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Dense cloud, occupancy and mesh by the sensor behind each point, voxel and vertex (combined mode): above the water the LiDAR, below it the sonar.</source>
+        <translation>Dichte Wolke, Belegung und Netz nach dem Sensor hinter jedem Punkt, Voxel und Eckpunkt (kombinierter Modus): über Wasser das LiDAR, darunter das Sonar.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Occupied threshold</source>
+        <translation>Belegt-Schwelle</translation>
+    </message>
+    <message>
+        <location line="+80"/>
+        <source>%L1 points, raw</source>
+        <translation>%L1 Punkte, roh</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No occupancy.ply in this result.</source>
+        <translation>Dieses Ergebnis enthält keine occupancy.ply.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>occupancy.ply holds the voxels with P &gt;= %1 only; lower the occupancy_threshold parameter and Reconstruct to see the others (only the export re-runs).</source>
+        <translation>occupancy.ply enthält nur die Voxel mit P &gt;= %1; für die übrigen den Parameter occupancy_threshold senken und Rekonstruieren (nur der Export läuft erneut).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%L1 of %L2 voxels at P &gt;= %3</source>
+        <translation>%L1 von %L2 Voxeln mit P &gt;= %3</translation>
     </message>
 </context>
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+38"/>
+        <location filename="../app/gui/main_window.cpp" line="+43"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -62,7 +216,7 @@
         <translation>Waterline[*]</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+16"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -77,9 +231,14 @@
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Open Mission or Scan Folder...</source>
         <translation>Mission oder Scan-Ordner &amp;öffnen ...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open Reconstruction &amp;Result Folder...</source>
+        <translation>&amp;Ergebnisordner einer Rekonstruktion öffnen ...</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -103,11 +262,12 @@
     </message>
     <message>
         <location line="+5"/>
+        <location line="+41"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-40"/>
         <source>&amp;Reset View</source>
         <translation>Ansicht &amp;zurücksetzen</translation>
     </message>
@@ -117,12 +277,22 @@
         <translation>&amp;Nächster Scan</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Previous Scan</source>
         <translation>&amp;Vorheriger Scan</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>&amp;Reconstruction</source>
+        <translation>&amp;Rekonstruktion</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>&amp;Cancel Reconstruction</source>
+        <translation>Rekonstruktion &amp;abbrechen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -143,6 +313,31 @@
     </message>
     <message>
         <location line="+9"/>
+        <source>Reconstruct</source>
+        <translation>Rekonstruieren</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Layers</source>
+        <translation>Ebenen</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Cannot open result %1: %2</source>
+        <translation>Ergebnis %1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Open Reconstruction Result Folder</source>
+        <translation>Ergebnisordner einer Rekonstruktion öffnen</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Display</source>
         <translation>Darstellung</translation>
     </message>
@@ -202,44 +397,46 @@
         <translation>Alle bisherigen Scans</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Show scans 1..current merged (raw, unregistered) instead of the current scan only</source>
         <translation>Scans 1 bis zum aktuellen zusammen zeigen (roh, nicht registriert) statt nur des aktuellen Scans</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>%1[*] - Waterline</source>
         <translation>%1[*] – Waterline</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>Open Mission or Scan Folder</source>
         <translation>Mission oder Scan-Ordner öffnen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-88"/>
+        <location line="+92"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-92"/>
+        <location line="+92"/>
         <source>Cannot open %1:
 %2</source>
         <translation>%1 kann nicht geöffnet werden:
 %2</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>%L1 points</source>
         <translation>%L1 Punkte</translation>
     </message>
     <message numerus="yes">
-        <location line="+1"/>
+        <location line="+2"/>
         <source> from %n scan(s)</source>
         <translation>
             <numerusform> aus %n Scan</numerusform>
@@ -247,7 +444,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+1"/>
+        <location line="+2"/>
         <source>, %n scan(s) over the memory budget not shown</source>
         <translation>
             <numerusform>, %n Scan über dem Speicherbudget nicht gezeigt</numerusform>
@@ -255,7 +452,7 @@
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> (no intensity in this scan)</source>
         <translation> (dieser Scan hat keine Intensität)</translation>
     </message>
@@ -265,7 +462,7 @@
         <translation>Scan %1 nicht angezeigt</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>picked (%1, %2, %3) m</source>
         <translation>gewählt (%1, %2, %3) m</translation>
     </message>
@@ -273,7 +470,7 @@
 <context>
     <name>wl::gui::ProjectDocument</name>
     <message>
-        <location filename="../app/gui/project_document.cpp" line="+38"/>
+        <location filename="../app/gui/project_document.cpp" line="+39"/>
         <source>Change point size</source>
         <translation>Punktgröße ändern</translation>
     </message>
@@ -283,12 +480,12 @@
         <translation>Färbung ändern</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Change colour map</source>
         <translation>Farbskala ändern</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Show all scans</source>
         <translation>Alle Scans zeigen</translation>
     </message>
@@ -296,6 +493,143 @@
         <location line="+0"/>
         <source>Show current scan</source>
         <translation>Aktuellen Scan zeigen</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ReconstructPanel</name>
+    <message>
+        <location filename="../app/gui/reconstruct_panel.cpp" line="+19"/>
+        <source>&amp;Reconstruct</source>
+        <translation>&amp;Rekonstruieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconstruct</source>
+        <translation>Rekonstruieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Run the reconstruction with these parameters in the background (only the stages a changed parameter made stale run again)</source>
+        <translation>Die Rekonstruktion mit diesen Parametern im Hintergrund ausführen (nur die Stufen, die ein geänderter Parameter veralten ließ, laufen erneut)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stop the running reconstruction (within a second)</source>
+        <translation>Die laufende Rekonstruktion anhalten (binnen einer Sekunde)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Open a mission, set the parameters and press Reconstruct.</source>
+        <translation>Eine Mission öffnen, die Parameter setzen und Rekonstruieren drücken.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Reconstruction done: %1</source>
+        <translation>Rekonstruktion fertig: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconstruction failed: %1</source>
+        <translation>Rekonstruktion fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cancelled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconstruction cancelled</source>
+        <translation>Rekonstruktion abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Starting...</source>
+        <translation>Wird gestartet ...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cancelling...</source>
+        <translation>Wird abgebrochen ...</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reconstructing: %1</source>
+        <translation>Rekonstruktion läuft: %1</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ReconstructionLayers</name>
+    <message>
+        <location filename="../app/gui/reconstruction_layers.cpp" line="+16"/>
+        <source>Merged map</source>
+        <translation>Zusammengeführte Karte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud</source>
+        <translation>Dichte Wolke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Occupancy</source>
+        <translation>Belegung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <location line="+87"/>
+        <location line="+4"/>
+        <source>%L1 points</source>
+        <translation>%L1 Punkte</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>%L1 of %L2 points</source>
+        <translation>%L1 von %L2 Punkten</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%L1 poses, %L2 rejected</source>
+        <translation>%L1 Posen, %L2 verworfen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%L1 poses, %L2 rejected, track lost %L3 time(s)</source>
+        <translation>%L1 Posen, %L2 verworfen, Spur %L3-mal verloren</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%L1 of %L2 voxels</source>
+        <translation>%L1 von %L2 Voxeln</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 faces</source>
+        <translation>%L1 Dreiecke</translation>
     </message>
 </context>
 <context>
@@ -324,7 +658,7 @@
 <context>
     <name>wl::widgets::CloudLayer</name>
     <message>
-        <location filename="../widgets/cloud_layer.cpp" line="+189"/>
+        <location filename="../widgets/cloud_layer.cpp" line="+216"/>
         <source>height [m]</source>
         <translation>Höhe [m]</translation>
     </message>
@@ -335,9 +669,37 @@
     </message>
 </context>
 <context>
+    <name>wl::widgets::LayerList</name>
+    <message>
+        <location filename="../widgets/layer_list.cpp" line="+15"/>
+        <source>Check a layer to show it in the 3-D view, uncheck it to hide it</source>
+        <translation>Eine Ebene anhaken, um sie in der 3-D-Ansicht zu zeigen, abhaken, um sie zu verbergen</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>(removed)</source>
+        <translation>(entfernt)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Show or hide %1</source>
+        <translation>%1 zeigen oder verbergen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: not in this result</source>
+        <translation>%1: nicht in diesem Ergebnis</translation>
+    </message>
+</context>
+<context>
     <name>wl::widgets::OccupancyLayer</name>
     <message>
-        <location filename="../widgets/occupancy_layer.cpp" line="+52"/>
+        <location filename="../widgets/occupancy_layer.cpp" line="+55"/>
         <source>P(occupied)</source>
         <translation>P(belegt)</translation>
     </message>
@@ -350,7 +712,7 @@
         <translation>%1 ändern</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+170"/>
         <source>comma-separated values</source>
         <translation>durch Kommas getrennte Werte</translation>
     </message>

@@ -122,7 +122,7 @@ int run(const Options& o) {
     if (ext == ".ply")
       wl::writePlyMesh(out, m);
     else if (ext == ".obj")
-      wl::writeObjMesh(out, m);
+      side["materials"] = wl::writeObjMesh(out, m).filename().string();
     else
       wl::writeStlMesh(out, m);
   } else if (o.what == "occupancy") {

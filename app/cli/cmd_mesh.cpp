@@ -99,8 +99,10 @@ int run(const Options& o) {
   std::vector<std::filesystem::path> written{out};
   if (obj) {
     progress.checkCancelled();
-    written.push_back(std::filesystem::path(out).replace_extension(".obj"));
-    wl::writeObjMesh(written.back(), r.mesh);
+    const std::filesystem::path obj_file = std::filesystem::path(out).replace_extension(".obj");
+    const std::filesystem::path mtl_file = wl::writeObjMesh(obj_file, r.mesh);
+    written.push_back(obj_file);
+    written.push_back(mtl_file);
   }
   if (stl) {
     progress.checkCancelled();

@@ -202,7 +202,10 @@ std::vector<fs::path> writeMeshExports(const fs::path& out_dir, const MeshExport
                                        Progress& progress) {
   const fs::path ply = out_dir / "mesh.ply", obj = out_dir / "mesh.obj", stl = out_dir / "mesh.stl";
   std::error_code ec;
-  if (!formats.obj) fs::remove(obj, ec);
+  if (!formats.obj) {
+    fs::remove(obj, ec);
+    fs::remove(out_dir / "mesh.mtl", ec);
+  }
   if (!formats.stl) fs::remove(stl, ec);
   std::vector<fs::path> written;
   if (!formats.any()) return written;
@@ -213,8 +216,9 @@ std::vector<fs::path> writeMeshExports(const fs::path& out_dir, const MeshExport
   const TriangleMesh mesh = readPlyMesh(ply);
   if (formats.obj) {
     progress.update(1, 3, "writing mesh.obj");
-    writeObjMesh(obj, mesh);
+    const fs::path mtl = writeObjMesh(obj, mesh);
     written.push_back(obj);
+    written.push_back(mtl);
   }
   if (formats.stl) {
     progress.update(2, 3, "writing mesh.stl");

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/io/mesh_obj.hpp"
@@ -137,8 +138,58 @@ class TestMeshExport : public QObject {
     const ObjData b = parseObj(file);
     QCOMPARE(b.vn.size(), std::size_t(0));
     QCOMPARE(b.fn[0][0], -1);
-    // Atomic: no temporary file is left behind.
-    QCOMPARE(std::distance(std::filesystem::directory_iterator(file.parent_path()), {}), 1L);
+    // Atomic: no temporary file is left behind; the OBJ and its MTL only.
+    QCOMPARE(std::distance(std::filesystem::directory_iterator(file.parent_path()), {}), 2L);
+  }
+
+  // The MTL beside the OBJ: every face under the material of its vertices' sources, each
+  // material the OBJ uses defined there, faces in their original order.
+  void objMaterials() {
+    TriangleMesh m = sphereMesh();
+    const auto dir = test::scratchDir("export_obj_mtl");
+    auto materialsOf = [&](const std::filesystem::path& obj) {
+      std::ifstream in(obj);
+      std::vector<std::string> per_face;
+      std::string line, current, mtllib;
+      while (std::getline(in, line)) {
+        std::istringstream s(line);
+        std::string tag;
+        s >> tag;
+        if (tag == "mtllib") s >> mtllib;
+        if (tag == "usemtl") s >> current;
+        if (tag == "f") per_face.push_back(current);
+      }
+      std::set<std::string> defined;
+      std::ifstream mtl(obj.parent_path() / mtllib);
+      while (std::getline(mtl, line))
+        if (line.rfind("newmtl ", 0) == 0) defined.insert(line.substr(7));
+      for (const std::string& f : per_face)
+        if (!defined.count(f)) throw std::runtime_error("material " + f + " not in " + mtllib);
+      return per_face;
+    };
+    // No vertex sources: one grey material.
+    writeObjMesh(dir / "plain.obj", m);
+    for (const std::string& f : materialsOf(dir / "plain.obj"))
+      QCOMPARE(f, std::string("structure"));
+    // Sources: the lower half sonar. A face is sonar or lidar when its three vertices
+    // agree, lidar_sonar across the boundary.
+    m.vertex_source.resize(m.vertexCount());
+    for (std::size_t i = 0; i < m.vertexCount(); ++i) m.vertex_source[i] = m.vertices[i].z() < 0;
+    const std::filesystem::path mtl = writeObjMesh(dir / "mesh.obj", m);
+    QCOMPARE(mtl, dir / "mesh.mtl");
+    const std::vector<std::string> faces = materialsOf(dir / "mesh.obj");
+    QCOMPARE(faces.size(), m.faceCount());
+    std::map<std::string, int> count;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      int sonar = 0;
+      for (int k = 0; k < 3; ++k) sonar += m.vertex_source[std::size_t(m.faces[i][k])];
+      const char* want = sonar == 0 ? "lidar" : (sonar == 3 ? "sonar" : "lidar_sonar");
+      QCOMPARE(faces[i], std::string(want));
+      ++count[faces[i]];
+    }
+    QVERIFY(count["lidar"] > 0 && count["sonar"] > 0 && count["lidar_sonar"] > 0);
+    // Geometry unchanged by the materials.
+    QCOMPARE(parseObj(dir / "mesh.obj").f.size(), m.faceCount());
   }
 
   void stlRoundTrip() {
