@@ -64,9 +64,9 @@ VoxelComponents voxelComponents(const std::vector<std::uint64_t>& keys, int reac
   c.label.resize(n);
   std::unordered_map<std::uint32_t, std::uint32_t> root_label;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t r = uf.find(static_cast<std::uint32_t>(i));
+    const std::uint32_t root = uf.find(static_cast<std::uint32_t>(i));
     auto [it, inserted] =
-        root_label.try_emplace(r, static_cast<std::uint32_t>(c.component_size.size()));
+        root_label.try_emplace(root, static_cast<std::uint32_t>(c.component_size.size()));
     if (inserted) c.component_size.push_back(0);
     c.label[i] = it->second;
     ++c.component_size[it->second];

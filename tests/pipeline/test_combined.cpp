@@ -15,6 +15,7 @@
 #include <QtTest/QtTest>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 
 #include "core/common/error.hpp"
 #include "core/io/ply.hpp"
@@ -36,10 +37,17 @@ namespace {
 
 fs::path g_mission;
 
-const StageRecord* stage(const ReconstructResult& r, const std::string& name) {
+bool hasStage(const ReconstructResult& r, const std::string& name) {
   for (const auto& s : r.stages)
-    if (s.name == name) return &s;
-  return nullptr;
+    if (s.name == name) return true;
+  return false;
+}
+
+// The stage's record; a missing stage is a test failure, not a null pointer.
+const StageRecord& stage(const ReconstructResult& r, const std::string& name) {
+  for (const auto& s : r.stages)
+    if (s.name == name) return s;
+  throw std::runtime_error("no stage " + name + " in the run");
 }
 
 // fresh: an empty output folder; else the folder is kept (its stage cache re-used, so only
@@ -133,12 +141,12 @@ class TestCombined : public QObject {
   void combinedDiffersFromOffline() {
     const ReconstructResult off = run(ReconstructMode::Offline, "combined_off");
     const ReconstructResult comb = run(ReconstructMode::Combined, "combined_on");
-    QVERIFY(!stage(off, "sonar"));
-    QVERIFY(stage(comb, "sonar"));
+    QVERIFY(!hasStage(off, "sonar"));
+    QVERIFY(hasStage(comb, "sonar"));
     for (const char* same : {"registration", "refinement"})
-      QCOMPARE(stage(comb, same)->hash, stage(off, same)->hash);
+      QCOMPARE(stage(comb, same).hash, stage(off, same).hash);
     for (const char* differs : {"dense", "occupancy", "occupancy_export", "mesh"})
-      QVERIFY2(stage(comb, differs)->hash != stage(off, differs)->hash, differs);
+      QVERIFY2(stage(comb, differs).hash != stage(off, differs).hash, differs);
     const nlohmann::json& s = comb.report.at("stages").at("sonar");
     const std::uint64_t accepted = s.at("accepted");
     QVERIFY2(accepted > 1000, qPrintable(QString::fromStdString(s.dump())));
@@ -152,7 +160,7 @@ class TestCombined : public QObject {
     QCOMPARE(sonar_points, std::size_t(accepted));
     for (std::uint8_t src : d_off.source) QCOMPARE(int(src), 0);
     // The sonar points are under water (the structure's submerged part and the bed).
-    QVERIFY(stage(comb, "occupancy")->summary.contains("sonar_union"));
+    QVERIFY(stage(comb, "occupancy").summary.contains("sonar_union"));
     QVERIFY(fs::exists(comb.report_file.parent_path() / "sonar.ply"));
     QVERIFY(!fs::exists(off.report_file.parent_path() / "sonar.ply"));
   }
@@ -184,22 +192,22 @@ class TestCombined : public QObject {
     QVERIFY2(v.count[0] > 100 && v.count[1] > 100, qPrintable(v.text()));
     QVERIFY2(v.belowShare(1) > 0.9, qPrintable(v.text()));
     QVERIFY2(v.belowShare(0) < 0.1, qPrintable(v.text()));
-    const nlohmann::json& ex = stage(comb, "occupancy_export")->summary;
+    const nlohmann::json& ex = stage(comb, "occupancy_export").summary;
     QCOMPARE(ex.at("source_sonar_voxels").get<std::size_t>(), v.count[1]);
     // Both meshers: the vertices take their nearest dense point's source.
     for (const char* mesher : {"poisson", "bpa"}) {
       const ReconstructResult r = run(ReconstructMode::Combined, "combined_on", mesher, false);
-      QCOMPARE(stage(r, "mesh")->summary.at("mesher").get<std::string>(), std::string(mesher));
+      QCOMPARE(stage(r, "mesh").summary.at("mesher").get<std::string>(), std::string(mesher));
       const TriangleMesh mesh = readPlyMesh(dir / "mesh.ply");
       QCOMPARE(mesh.vertex_source.size(), mesh.vertices.size());
       const SourceSplit m = splitBySource(mesh.vertices, mesh.vertex_source, z);
       const QString what = QString(mesher) + ": " + m.text();
-      qInfo() << "mesh vertices," << what << "in" << stage(r, "mesh")->wall_s << "s, sources in"
-              << stage(r, "mesh")->summary.at("vertex_source_s").get<double>() << "s";
+      qInfo() << "mesh vertices," << what << "in" << stage(r, "mesh").wall_s << "s, sources in"
+              << stage(r, "mesh").summary.at("vertex_source_s").get<double>() << "s";
       QVERIFY2(m.count[0] > 100 && m.count[1] > 100 && m.count[2] == 0, qPrintable(what));
       QVERIFY2(m.belowShare(1) > 0.9, qPrintable(what));
       QVERIFY2(m.belowShare(0) < 0.1, qPrintable(what));
-      QCOMPARE(stage(r, "mesh")->summary.at("sonar_vertices").get<std::size_t>(), m.count[1]);
+      QCOMPARE(stage(r, "mesh").summary.at("sonar_vertices").get<std::size_t>(), m.count[1]);
     }
   }
 
