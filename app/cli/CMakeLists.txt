@@ -6,7 +6,7 @@ target_include_directories(waterline_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(waterline_cli_support PUBLIC waterline::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 waterline_target_defaults(waterline_cli_support)
 
-add_executable(waterline-cli main.cpp ${WATERLINE_CLI_COMMANDS})
+add_executable(waterline-cli main.cpp info_capture.cpp ${WATERLINE_CLI_COMMANDS})
 target_link_libraries(waterline-cli PRIVATE waterline_cli_support)
 waterline_target_defaults(waterline-cli)
 set_target_properties(waterline-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

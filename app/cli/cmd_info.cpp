@@ -1,6 +1,7 @@
 // waterline-cli info INPUT [--json] [--sample N]: what a mission, scan folder, cloud
-// file or sonar file (Oculus capture, ARIS frame) holds (docs/contract.md, docs/cli.md).
-// Reads every scan and every ping by default, with progress.
+// file, sonar file (Oculus capture, ARIS frame) or LiDAR packet capture (pcap, pcapng;
+// app/cli/info_capture.cpp) holds (docs/contract.md, docs/cli.md). Reads every scan,
+// ping and packet by default, with progress.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include "app/cli/command_registry.hpp"
+#include "app/cli/info_capture.hpp"
+#include "core/capture/pcap.hpp"
 #include "core/common/error.hpp"
 #include "core/io/read_cloud.hpp"
 #include "core/io/scan_sequence.hpp"
@@ -33,7 +36,11 @@ struct Options {
   std::string aris_order;           // "", "sent" or "reordered"
   std::vector<double> aris_window;  // start, length (m)
   double aris_sound_speed = 1500;
+  // Packet captures: what the packets may not say.
+  std::string calibration, model;
+  std::vector<std::uint16_t> ports;
   bool arisGiven() const { return ping_mode != 0 || !aris_order.empty() || !aris_window.empty(); }
+  bool captureGiven() const { return !calibration.empty() || !model.empty() || !ports.empty(); }
 };
 
 const char* timeSourceName(wl::ScanSequence::TimeSource s) {
@@ -371,7 +378,19 @@ int runSonar(const Options& opt, sonar::SonarFileKind kind) {
   return wl::cli::kOk;
 }
 
+bool isCapture(const Options& opt) {
+  std::error_code ec;
+  return fs::is_regular_file(opt.input, ec) && wl::capture::looksLikeCaptureFile(opt.input);
+}
+
 int run(const Options& opt) {
+  if (isCapture(opt)) {
+    if (opt.arisGiven())
+      throw wl::UsageError("--ping-mode, --aris-order and --aris-window apply to ARIS frames only");
+    return wl::cli::runCaptureInfo({opt.input, opt.json, opt.calibration, opt.model, opt.ports});
+  }
+  if (opt.captureGiven())
+    throw wl::UsageError("--calibration, --model and --port apply to packet captures only");
   if (const sonar::SonarFileKind kind = sonarKind(opt); kind != sonar::SonarFileKind::None)
     return runSonar(opt, kind);
   if (opt.arisGiven())
@@ -393,13 +412,14 @@ int run(const Options& opt) {
 
 const bool registered = wl::cli::registerCommand(
     {"info",
-     "What a mission, scan folder, cloud file or sonar file holds (scans, points, pings, "
-     "duration, extent, sonar geometry)",
+     "What a mission, scan folder, cloud file, sonar file or LiDAR packet capture holds (scans, "
+     "points, pings, frames, duration, extent, sonar geometry, sensor model)",
      [](CLI::App& sub) -> wl::cli::Runner {
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input,
                       "Mission directory, folder of scans (.pcd .ply .bin), one cloud file, an "
-                      "Oculus capture or a header-less ARIS frame")
+                      "Oculus capture, a header-less ARIS frame or a Velodyne / Ouster packet "
+                      "capture (.pcap, .pcapng)")
            ->required();
        sub.add_flag("--json", opt->json, "Print one JSON object instead of text");
        sub.add_option("--sample", opt->sample,
@@ -418,6 +438,16 @@ const bool registered = wl::cli::registerCommand(
        sub.add_option("--aris-sound-speed", opt->aris_sound_speed,
                       "ARIS frame: sound speed of the window, m/s (default 1500)")
            ->check(CLI::Range(1300.0, 1700.0));
+       sub.add_option("--calibration", opt->calibration,
+                      "Packet capture: the Velodyne db.xml (needed for an HDL-64E) or the Ouster "
+                      "metadata JSON (default: a .json beside the capture whose name begins it)")
+           ->check(CLI::ExistingFile);
+       sub.add_option("--model", opt->model,
+                      "Packet capture: HDL-64E, HDL-32E, VLP-16 or Ouster (default: decided from "
+                      "the packets' layout, timing and content)");
+       sub.add_option("--port", opt->ports,
+                      "Packet capture: UDP port(s) of the LiDAR data (default 2368 Velodyne, "
+                      "7502 Ouster)");
        return [opt] { return run(*opt); };
      }});
 

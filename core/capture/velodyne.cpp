@@ -1,0 +1,277 @@
+#include "core/capture/velodyne.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string_view>
+
+#include "core/capture/bytes.hpp"
+#include "core/common/error.hpp"
+
+namespace wl::capture {
+namespace {
+
+constexpr std::uint16_t kUpperBlock = 0xEEFF, kLowerBlock = 0xDDFF;
+constexpr int kBlockBytes = 100, kChannels = 32;
+constexpr std::int64_t kHourUs = 3600000000LL;
+// Firing sequence timing, microseconds (user manuals).
+constexpr double kHdl32FiringUs = 46.08, kHdl32LaserUs = 1.152;
+constexpr double kVlp16SequenceUs = 55.296, kVlp16LaserUs = 2.304;
+// HDL-64E S2: about 20,833 firings of all 64 lasers a second (1.33 million points);
+// the manual gives no per-laser offsets, so a column's lasers share its time.
+constexpr double kHdl64FiringUs = 48.0;
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+}  // namespace
+
+const char* returnModeName(ReturnMode m) {
+  switch (m) {
+    case ReturnMode::Strongest:
+      return "strongest";
+    case ReturnMode::Last:
+      return "last";
+    case ReturnMode::Dual:
+      return "dual";
+  }
+  return "?";
+}
+
+double velodynePacketPeriodUs(VelodyneModel m, ReturnMode r) {
+  const double dual = r == ReturnMode::Dual ? 0.5 : 1.0;
+  switch (m) {
+    case VelodyneModel::Hdl32:
+      return 12 * kHdl32FiringUs * dual;
+    case VelodyneModel::Vlp16:
+      return 12 * 2 * kVlp16SequenceUs * dual;
+    case VelodyneModel::Hdl64:
+      return 6 * kHdl64FiringUs;  // the S2 has no dual mode
+    case VelodyneModel::Unknown:
+      break;
+  }
+  return 0;
+}
+
+double velodyneFiringOffsetUs(VelodyneModel m, ReturnMode r, int block, int channel) {
+  const int column = r == ReturnMode::Dual && m != VelodyneModel::Hdl64 ? block / 2 : block;
+  switch (m) {
+    case VelodyneModel::Hdl32:
+      return column * kHdl32FiringUs + channel * kHdl32LaserUs;
+    case VelodyneModel::Vlp16:
+      return column * 2 * kVlp16SequenceUs + (channel / 16) * kVlp16SequenceUs +
+             (channel % 16) * kVlp16LaserUs;
+    case VelodyneModel::Hdl64:
+      return (block / 2) * kHdl64FiringUs;
+    case VelodyneModel::Unknown:
+      break;
+  }
+  return 0;
+}
+
+bool parseVelodynePosition(const char* payload, std::size_t size, PositionRecord& out) {
+  if (size != kVelodynePositionBytes) return false;
+  out.sentence.clear();
+  out.valid_fix = false;
+  // The NMEA sentence sits at byte 206 (HDL-32E, VLP-16 manuals); the bytes before it
+  // hold gyroscope and temperature readings, where a '$' may appear, so the sentence is
+  // found by its "$G" talker prefix (GP, GN) from byte 198 on.
+  const std::string_view body(payload + 198, size - 198);
+  const std::size_t at = body.find("$G");
+  if (at == std::string_view::npos) return true;
+  const char* begin = payload + 198 + at;
+  const char* end = begin;
+  while (end < payload + size && *end != '\0' && *end != '\r' && *end != '\n') ++end;
+  out.sentence.assign(begin, end);
+  // $GPRMC,hhmmss,A|V,...: the status is the third field.
+  const std::size_t c1 = out.sentence.find(','), c2 = out.sentence.find(',', c1 + 1);
+  out.valid_fix = c1 != std::string::npos && c2 != std::string::npos &&
+                  c2 + 1 < out.sentence.size() && out.sentence[c2 + 1] == 'A';
+  return true;
+}
+
+VelodyneDecoder::VelodyneDecoder(VelodyneCalibration calibration, ReturnMode returns)
+    : cal_(std::move(calibration)), model_(cal_.model), returns_(returns) {
+  if (model_ == VelodyneModel::Unknown || velodyneLasers(model_) == 0)
+    throw UsageError("VelodyneDecoder: the sensor model is unknown");
+  if (static_cast<int>(cal_.lasers.size()) != velodyneLasers(model_))
+    throw UsageError("VelodyneDecoder: the calibration has " + std::to_string(cal_.lasers.size()) +
+                     " lasers, the " + velodyneModelName(model_) + " " +
+                     std::to_string(velodyneLasers(model_)));
+  for (const LaserCorrection& l : cal_.lasers) {
+    Laser p{};
+    p.cos_vert = static_cast<float>(std::cos(l.vert_deg * kDegToRad));
+    p.sin_vert = static_cast<float>(std::sin(l.vert_deg * kDegToRad));
+    p.cos_rot = static_cast<float>(std::cos(l.rot_deg * kDegToRad));
+    p.sin_rot = static_cast<float>(std::sin(l.rot_deg * kDegToRad));
+    p.dist = static_cast<float>(l.dist_m);
+    p.dist_x = static_cast<float>(l.dist_x_m);
+    p.dist_y = static_cast<float>(l.dist_y_m);
+    p.vert_off = static_cast<float>(l.vert_offset_m);
+    p.horiz_off = static_cast<float>(l.horiz_offset_m);
+    // HDL-64E S2 manual, intensity compensation: 256 (1 - focal distance / 13100)^2.
+    const double f = 1.0 - l.focal_distance_cm / 13100.0;
+    p.focal_offset = static_cast<float>(256.0 * f * f);
+    p.focal_slope = static_cast<float>(l.focal_slope);
+    p.min_i = static_cast<float>(l.min_intensity);
+    p.max_i = static_cast<float>(l.max_intensity);
+    p.two_point = l.two_point;
+    p.enabled = l.enabled;
+    lasers_.push_back(p);
+  }
+  cos_az_.resize(36000);
+  sin_az_.resize(36000);
+  for (int a = 0; a < 36000; ++a) {
+    cos_az_[a] = static_cast<float>(std::cos(a * 0.01 * kDegToRad));
+    sin_az_[a] = static_cast<float>(std::sin(a * 0.01 * kDegToRad));
+  }
+}
+
+void VelodyneDecoder::add(const char* payload, std::uint64_t packet, double capture_s,
+                          std::vector<LidarFrame>& done) {
+  const std::int64_t device_us = le32(payload + 1200);
+  const double period_us = velodynePacketPeriodUs(model_, returns_);
+  if (!have_time_) {
+    have_time_ = true;
+    anchor_s_ = capture_s;
+    device_us0_ = last_device_us_ = device_us;
+  } else {
+    std::int64_t d = device_us - last_device_us_;
+    if (d < -kHourUs / 2) {  // past the top of the hour
+      ++hours_;
+      d += kHourUs;
+    } else if (d < 0) {
+      ++counts_.out_of_order;
+      if (counts_.dropped > 0) --counts_.dropped;  // the gap it left was counted as lost
+      return;
+    }
+    if (d > 1.5 * period_us)
+      counts_.dropped += static_cast<std::uint64_t>(std::llround(d / period_us)) - 1;
+    last_device_us_ = device_us;
+  }
+  ++counts_.packets;
+  // Seconds since the first packet: small, so per-point times keep sub-microsecond
+  // precision (an absolute epoch in a double would not).
+  const double packet_s = static_cast<double>(hours_ * kHourUs + device_us - device_us0_) * 1e-6;
+  const int step = returns_ == ReturnMode::Dual && model_ != VelodyneModel::Hdl64 ? 2 : 1;
+  int last_delta = 0;
+  for (int b = 0; b < kVelodyneBlocks; ++b) {
+    const char* block = payload + b * kBlockBytes;
+    const std::uint16_t id = le16(block);
+    int base = 0;
+    if (id == kLowerBlock && model_ == VelodyneModel::Hdl64) {
+      base = 32;
+    } else if (id != kUpperBlock) {
+      ++counts_.bad_blocks;
+      continue;
+    }
+    // Azimuth advance to the next firing, for the VLP-16 / HDL-32E per-laser azimuths.
+    int delta = last_delta;
+    if (b + step < kVelodyneBlocks) {
+      delta = (le16(payload + (b + step) * kBlockBytes + 2) - le16(block + 2) + 36000) % 36000;
+      if (delta > 1000) delta = last_delta;  // a damaged or skipped block: keep the last step
+    }
+    last_delta = delta;
+    column(block, b, base, delta, packet_s, packet, done);
+  }
+}
+
+void VelodyneDecoder::column(const char* block, int b, int base, int delta, double packet_s,
+                             std::uint64_t packet, std::vector<LidarFrame>& done) {
+  const int azimuth = le16(block + 2);
+  if (azimuth >= 36000) {
+    ++counts_.bad_blocks;
+    return;
+  }
+  if (last_azimuth_ >= 0 && azimuth < last_azimuth_) closeFrame(true, done);
+  if (!frame_open_) {
+    frame_open_ = true;
+    frame_.index = frames_;
+    frame_.first_packet = packet;
+    frame_.start_s = packet_s + velodyneFiringOffsetUs(model_, returns_, b, 0) * 1e-6;
+  } else if (last_azimuth_ >= 0) {
+    frame_.azimuth_covered_deg += ((azimuth - last_azimuth_ + 36000) % 36000) * 0.01;
+  }
+  if (frame_.last_packet != packet || frame_.data_packets == 0) {
+    frame_.last_packet = packet;
+    ++frame_.data_packets;
+  }
+  last_azimuth_ = azimuth;
+  const bool interpolate = model_ != VelodyneModel::Hdl64;
+  const double column_us = model_ == VelodyneModel::Vlp16 ? 2 * kVlp16SequenceUs : kHdl32FiringUs;
+  const std::uint8_t ret = returns_ == ReturnMode::Dual && interpolate ? b % 2 : 0;
+  const char* prev_block = ret == 1 ? block - kBlockBytes : nullptr;
+  const float lsb = static_cast<float>(cal_.dist_lsb_m);
+  for (int j = 0; j < kChannels; ++j) {
+    const char* m = block + 4 + j * 3;
+    const std::uint16_t raw = le16(m);
+    ++counts_.measurements;
+    ++frame_.measurements;
+    const int laser_index = model_ == VelodyneModel::Vlp16 ? j % 16 : base + j;
+    const Laser& L = lasers_[laser_index];
+    if (raw == 0 || !L.enabled) continue;
+    // A dual-return block repeats the first return when there was only one: keep one.
+    if (prev_block && le16(prev_block + 4 + j * 3) == raw) continue;
+    const double offset_us = velodyneFiringOffsetUs(model_, returns_, b, j);
+    int az = azimuth;
+    if (interpolate) {
+      const int col = returns_ == ReturnMode::Dual ? b / 2 : b;
+      const double within = offset_us - col * column_us;  // since the column's azimuth
+      az = (azimuth + static_cast<int>(std::lround(delta * within / column_us))) % 36000;
+    }
+    // Angle of the laser: azimuth minus the rotational correction, by the difference formula.
+    const float ca = cos_az_[az], sa = sin_az_[az];
+    const float cos_a = ca * L.cos_rot + sa * L.sin_rot;
+    const float sin_a = sa * L.cos_rot - ca * L.sin_rot;
+    const float d = raw * lsb + L.dist;
+    // HDL-64E S2 manual / db.xml: the range is corrected along x and y separately
+    // (two-point correction, linear between 2.4 / 1.93 m and 25.04 m), then the laser's
+    // origin offsets are added.
+    float dx = d, dy = d;
+    if (L.two_point) {
+      const float xy0 = d * L.cos_vert - L.vert_off * L.sin_vert;
+      const float xx = std::abs(xy0 * sin_a - L.horiz_off * cos_a);
+      const float yy = std::abs(xy0 * cos_a + L.horiz_off * sin_a);
+      dx = d + (L.dist - L.dist_x) * (xx - 2.4f) / (25.04f - 2.4f) + L.dist_x - L.dist;
+      dy = d + (L.dist - L.dist_y) * (yy - 1.93f) / (25.04f - 1.93f) + L.dist_y - L.dist;
+    }
+    const float xy_x = dx * L.cos_vert - L.vert_off * L.sin_vert;
+    const float xy_y = dy * L.cos_vert - L.vert_off * L.sin_vert;
+    // Velodyne's frame: y along azimuth 0, x to the right; ours: x forward, y left.
+    const float vx = xy_x * sin_a - L.horiz_off * cos_a;
+    const float vy = xy_y * cos_a + L.horiz_off * sin_a;
+    const float vz = dy * L.sin_vert + L.vert_off * L.cos_vert;
+    float intensity = static_cast<std::uint8_t>(m[2]);
+    if (L.focal_slope != 0) {
+      const float r = 1.0f - raw / 65535.0f;
+      intensity += L.focal_slope * std::abs(L.focal_offset - 256.0f * r * r);
+      intensity = std::clamp(intensity, L.min_i, L.max_i);
+    }
+    frame_.points.emplace_back(vy, -vx, vz);
+    frame_.intensity.push_back(intensity);
+    frame_.time_s.push_back(static_cast<float>(packet_s + offset_us * 1e-6 - frame_.start_s));
+    frame_.laser.push_back(static_cast<std::uint16_t>(laser_index));
+    frame_.return_index.push_back(ret);
+    frame_.end_s = packet_s + offset_us * 1e-6;
+    ++counts_.returns;
+  }
+}
+
+void VelodyneDecoder::closeFrame(bool at_wrap, std::vector<LidarFrame>& done) {
+  if (!frame_open_) {
+    began_at_wrap_ = at_wrap;
+    return;
+  }
+  frame_.complete = began_at_wrap_ && at_wrap;
+  if (frame_.end_s < frame_.start_s) frame_.end_s = frame_.start_s;
+  frame_.start_s += anchor_s_;  // from the time since the first packet to the capture clock
+  frame_.end_s += anchor_s_;
+  done.push_back(std::move(frame_));
+  frame_.clear();
+  frame_open_ = false;
+  ++frames_;
+  began_at_wrap_ = at_wrap;
+}
+
+void VelodyneDecoder::finish(std::vector<LidarFrame>& done) { closeFrame(false, done); }
+
+}  // namespace wl::capture
