@@ -145,7 +145,113 @@ std::string shrinkOculusV1(const std::string& real, int bins) {
   return m;
 }
 
+// ---- Packet captures: little builders from the pcap / IPv4 / UDP layouts ----
+
+void putN(std::string& b, std::uint64_t v, int n, bool big) {
+  for (int i = 0; i < n; ++i) b.push_back(static_cast<char>(v >> (big ? 8 * (n - 1 - i) : 8 * i)));
+}
+
+// An Ethernet frame of one IPv4 UDP datagram to `port` (fragment fields given).
+std::string udpFrame(std::uint16_t port, const std::string& payload, std::uint16_t frag = 0,
+                     std::size_t ip_payload = 0, bool vlan = false) {
+  std::string f(12, '\x11');
+  if (vlan) putN(f, 0x81000064, 4, true);
+  putN(f, 0x0800, 2, true);
+  std::string udp;
+  putN(udp, 2368, 2, true);
+  putN(udp, port, 2, true);
+  putN(udp, 8 + payload.size(), 2, true);
+  putN(udp, 0, 2, true);
+  udp += payload;
+  const std::string body = frag ? payload : udp;
+  putN(f, 0x4500, 2, true);
+  putN(f, 20 + (ip_payload ? ip_payload : body.size()), 2, true);
+  putN(f, 7, 2, true);
+  putN(f, frag, 2, true);
+  putN(f, 0x4011, 2, true);
+  putN(f, 0, 2, true);
+  putN(f, 0xC0A801C8, 4, true);
+  putN(f, 0xFFFFFFFF, 4, true);
+  return f + body;
+}
+
+std::string classicPcap(const std::vector<std::string>& frames, bool big, bool nano) {
+  std::string b;
+  putN(b, nano ? 0xa1b23c4d : 0xa1b2c3d4, 4, big);
+  putN(b, 0x00020004, 4, big);
+  putN(b, 0, 8, big);
+  putN(b, 65535, 4, big);
+  putN(b, 1, 4, big);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    putN(b, 1000 + k / 1000, 4, big);
+    putN(b, (k % 1000) * (nano ? 553000 : 553), 4, big);
+    putN(b, frames[k].size(), 4, big);
+    putN(b, frames[k].size(), 4, big);
+    b += frames[k];
+  }
+  return b;
+}
+
+// A Velodyne data payload: 12 blocks at azimuth az0 + 40 b, upper (or alternating
+// lower) blocks, ranges of 10 m, then time stamp and factory bytes.
+std::string velodynePayload(int az0, bool lower, std::uint32_t us, std::uint8_t ret,
+                            std::uint8_t product) {
+  std::string p;
+  for (int b = 0; b < 12; ++b) {
+    putN(p, lower && b % 2 ? 0xDDFF : 0xEEFF, 2, false);
+    putN(p, static_cast<std::uint64_t>((az0 + 40 * (lower ? b / 2 : b)) % 36000), 2, false);
+    for (int j = 0; j < 32; ++j) {
+      putN(p, 5000 + 3 * j, 2, false);
+      p.push_back(static_cast<char>(j));
+    }
+  }
+  putN(p, us, 4, false);
+  p.push_back(static_cast<char>(ret));
+  p.push_back(static_cast<char>(product));
+  return p;
+}
+
+void captureSeeds() {
+  std::vector<std::string> vlp, hdl32, hdl64;
+  for (int k = 0; k < 30; ++k) {
+    vlp.push_back(udpFrame(2368, velodynePayload(35000 + 480 * k, false, 1327 * k, 0x37, 0x22)));
+    hdl32.push_back(udpFrame(2368, velodynePayload(35000 + 480 * k, false, 553 * k, 0x39, 0x21)));
+    hdl64.push_back(udpFrame(2368, velodynePayload(35500 + 240 * k, true, 288 * k, 0, 0)));
+  }
+  std::string position(512, '\0');
+  const std::string nmea =
+      "$GPRMC,220632,A,3707.8324,N,12139.2864,W,000.0,144.7,111212,013.8,E,D*09";
+  position.replace(206, nmea.size(), nmea);
+  vlp.insert(vlp.begin() + 3, udpFrame(8308, position, 0, 0, true));
+  seed("pcap", "hand_vlp16_le_us.pcap", classicPcap(vlp, false, false));
+  seed("pcap", "hand_hdl32_dual_be_ns.pcap", classicPcap(hdl32, true, true));
+  seed("pcap", "hand_hdl64_le_us.pcap", classicPcap(hdl64, false, false));
+  // One data packet in two IP fragments of 1000 and 214 bytes (UDP header included).
+  const std::string payload = velodynePayload(0, false, 0, 0x37, 0x22);
+  std::string udp;
+  putN(udp, 2368, 2, true);
+  putN(udp, 2368, 2, true);
+  putN(udp, 8 + payload.size(), 2, true);
+  putN(udp, 0, 2, true);
+  udp += payload;
+  std::vector<std::string> frags = {udpFrame(2368, udp.substr(0, 1000), 0x2000, 1000),
+                                    udpFrame(2368, udp.substr(1000), 1000 / 8, udp.size() - 1000)};
+  seed("pcap", "hand_fragmented.pcap", classicPcap(frags, false, false));
+  seed("velodyne_db_xml", "hand_two_lasers_of_32.xml", [] {
+    std::string x = "<DB><distLSB_>0.2</distLSB_><enabled_><item>1</item></enabled_><points_>";
+    for (int i = 0; i < 32; ++i)
+      x += "<item><px><id_>" + std::to_string(i) + "</id_><rotCorrection_>-1.5</rotCorrection_>" +
+           "<vertCorrection_>" + std::to_string(-30 + i) + "</vertCorrection_><distCorrection_>" +
+           "110.2</distCorrection_><distCorrectionX_>112</distCorrectionX_><distCorrectionY_>" +
+           "111</distCorrectionY_><vertOffsetCorrection_>20.1</vertOffsetCorrection_>" +
+           "<horizOffsetCorrection_>2.6</horizOffsetCorrection_><focalDistance_>1500" +
+           "</focalDistance_><focalSlope_>1.1</focalSlope_></px></item>";
+    return x + "</points_></DB>";
+  }());
+}
+
 void writerSeeds() {
+  captureSeeds();
   const PointCloud full = smallCloud(40, true, true, false);
   const PointCloud bare = smallCloud(25, false, false, false);
   for (auto [e, n] : {std::pair{PcdEncoding::Ascii, "ascii"},
@@ -345,6 +451,12 @@ void realSeeds(const fs::path& data) {
       if (auto m = shrinkOculusV1(bytes, bins); !m.empty())
         seed("oculus", "real_" + p.stem().string() + "_" + std::to_string(bins) + "rows.oculus", m);
   });
+  // The head of each real capture (its last record cut: a truncated end is read too).
+  for (const char* dir : {"velodyne_pcap_veloview", "ouster_pcap_with_poses"})
+    each(dir, [&](const fs::path& p) {
+      if (p.extension() == ".pcap")
+        seed("pcap", "real_" + p.stem().string() + "_head.pcap", slurp(p).substr(0, 60000));
+    });
   each("aris_sonar_sdk_raw_frames", [&](const fs::path& p) {
     if (p.extension() == ".dat") seed("aris", "real_" + p.filename().string(), slurp(p));
   });

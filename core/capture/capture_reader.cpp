@@ -99,7 +99,8 @@ void CaptureReader::start() {
   }
   std::unique_ptr<OusterMetadata> meta;
   auto loadOuster = [&] {
-    std::filesystem::path m = opt_.calibration.empty() ? metadataBeside(path()) : opt_.calibration;
+    std::filesystem::path m = opt_.calibration;
+    if (m.empty() && opt_.metadata_beside) m = metadataBeside(path());
     if (m.empty())
       throw InputError(path(),
                        "an Ouster capture needs its sensor metadata JSON (--calibration FILE.json; "
@@ -266,8 +267,13 @@ void CaptureReader::pump() {
 bool CaptureReader::next(LidarFrame& out) {
   if (ready_.empty() && !finished_) pump();
   if (ready_.empty()) return false;
+  LidarFrame used = std::move(out);
   out = std::move(ready_.front());
   ready_.pop_front();
+  if (velodyne_)
+    velodyne_->recycle(std::move(used));
+  else if (ouster_)
+    ouster_->recycle(std::move(used));
   return true;
 }
 

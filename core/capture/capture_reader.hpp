@@ -28,6 +28,7 @@ struct CaptureOptions {
       calibration;    // Velodyne db.xml or Ouster metadata .json ("" : none / beside)
   std::string model;  // "" decide; HDL-64E, HDL-32E, VLP-16, Ouster
   std::vector<std::uint16_t> ports;  // data ports; empty: 2368 (Velodyne), 7502 (Ouster)
+  bool metadata_beside = true;       // look for an Ouster .json beside the capture (not in memory)
 };
 
 struct CaptureStats {

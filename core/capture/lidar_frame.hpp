@@ -26,7 +26,9 @@ struct LidarFrame {
   bool complete = false;  // began and ended at the revolution's start (not cut by the capture)
 
   std::size_t size() const { return points.size(); }
-  void clear() { *this = LidarFrame{}; }
+  // Empties the frame, keeping the channels' memory.
+  void clear();
+  void reserve(std::size_t n);
   // A cloud with the points and intensities; timestamp_s = start_s.
   PointCloud toCloud() const;
 };

@@ -73,10 +73,13 @@ OusterMetadata parseOusterMetadata(const std::string& text, const std::filesyste
   m.pixels_per_column = positive(j, "pixels_per_column", name);
   m.column_first = 0;
   m.column_last = m.columns_per_frame - 1;
-  if (const json* w = find(j, "column_window"); w && w->is_array() && w->size() == 2) {
+  if (const json* w = find(j, "column_window"); w && w->is_array() && w->size() == 2 &&
+                                                (*w)[0].is_number_integer() &&
+                                                (*w)[1].is_number_integer()) {
     m.column_first = (*w)[0].get<int>();
     m.column_last = (*w)[1].get<int>();
-    if (m.column_first < 0 || m.column_last >= m.columns_per_frame)
+    if (m.column_first < 0 || m.column_last >= m.columns_per_frame ||
+        m.column_first > m.column_last)
       throw InputError(name, "key \"column_window\": outside 0 .. columns_per_frame - 1");
   }
   m.profile = "LEGACY";
@@ -146,14 +149,27 @@ OusterDecoder::OusterDecoder(OusterMetadata metadata) : meta_(std::move(metadata
   //   p = (r - n) [cos(enc + az) cos(alt), sin(enc + az) cos(alt), sin(alt)] + n [cos enc, sin enc,
   //   0]
   // so p = r d + o with d the unit direction and o = n ([cos enc, sin enc, 0] - d).
+  // Sines and cosines once per beam and per column; cos(enc + az) and sin(enc + az) by
+  // the sum formulas (the table has columns x beams entries: 131,072 for an OS-1-128).
+  std::vector<double> cos_az(static_cast<std::size_t>(h)), sin_az(cos_az.size()),
+      cos_alt(cos_az.size()), sin_alt(cos_az.size());
+  for (std::size_t b = 0; b < cos_az.size(); ++b) {
+    const double az = -meta_.beam_azimuth_deg[b] * M_PI / 180;
+    const double alt = meta_.beam_altitude_deg[b] * M_PI / 180;
+    cos_az[b] = std::cos(az);
+    sin_az[b] = std::sin(az);
+    cos_alt[b] = std::cos(alt);
+    sin_alt[b] = std::sin(alt);
+  }
   for (int c = 0; c < w; ++c) {
     const double enc = 2 * M_PI * (1.0 - static_cast<double>(c) / w);
+    const double ce = std::cos(enc), se = std::sin(enc);
     for (int b = 0; b < h; ++b) {
-      const double az = -meta_.beam_azimuth_deg[static_cast<std::size_t>(b)] * M_PI / 180;
-      const double alt = meta_.beam_altitude_deg[static_cast<std::size_t>(b)] * M_PI / 180;
-      const Eigen::Vector3d d(std::cos(enc + az) * std::cos(alt),
-                              std::sin(enc + az) * std::cos(alt), std::sin(alt));
-      const Eigen::Vector3d o = n_m * (Eigen::Vector3d(std::cos(enc), std::sin(enc), 0) - d);
+      const auto bi = static_cast<std::size_t>(b);
+      const double c_sum = ce * cos_az[bi] - se * sin_az[bi];
+      const double s_sum = se * cos_az[bi] + ce * sin_az[bi];
+      const Eigen::Vector3d d(c_sum * cos_alt[bi], s_sum * cos_alt[bi], sin_alt[bi]);
+      const Eigen::Vector3d o = n_m * (Eigen::Vector3d(ce, se, 0) - d);
       const std::size_t k = static_cast<std::size_t>(c * h + b);
       direction_[k] = (rot * d).cast<float>();
       offset_[k] = (rot * o + trans_m).cast<float>();
@@ -265,13 +281,21 @@ void OusterDecoder::closeFrame(std::vector<LidarFrame>& done) {
   // Columns missing inside the frame are lost packets; those before the first or after
   // the last are where the capture started or stopped.
   counts_.dropped += gaps / static_cast<std::size_t>(meta_.columns_per_packet);
+  const std::size_t n = frame_.size();
   done.push_back(std::move(frame_));
+  frame_ = std::move(spare_);  // a frame the caller is done with: its memory, not a new one
+  spare_ = LidarFrame{};
   frame_.clear();
+  frame_.reserve(n);
   open_ = false;
   last_column_ = -1;
   ++frames_;
 }
 
 void OusterDecoder::finish(std::vector<LidarFrame>& done) { closeFrame(done); }
+
+void OusterDecoder::recycle(LidarFrame&& used) {
+  if (used.points.capacity() > spare_.points.capacity()) spare_ = std::move(used);
+}
 
 }  // namespace wl::capture

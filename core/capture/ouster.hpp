@@ -58,6 +58,7 @@ class OusterDecoder {
   void finish(std::vector<LidarFrame>& done);
   const OusterCounts& counts() const { return counts_; }
   const OusterMetadata& metadata() const { return meta_; }
+  void recycle(LidarFrame&& used);  // its buffers hold the next frame
 
  private:
   void closeFrame(std::vector<LidarFrame>& done);
@@ -66,7 +67,7 @@ class OusterDecoder {
   std::size_t packet_bytes_ = 0;
   std::vector<Eigen::Vector3f> direction_, offset_;  // per column x beam, metres (sensor frame)
   OusterCounts counts_;
-  LidarFrame frame_;
+  LidarFrame frame_, spare_;
   bool open_ = false;
   int frame_id_ = -1, last_column_ = -1;
   std::vector<std::uint8_t> seen_;  // columns of the open frame

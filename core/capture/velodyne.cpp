@@ -107,6 +107,14 @@ VelodyneDecoder::VelodyneDecoder(VelodyneCalibration calibration, ReturnMode ret
     p.dist_x = static_cast<float>(l.dist_x_m);
     p.dist_y = static_cast<float>(l.dist_y_m);
     p.vert_off = static_cast<float>(l.vert_offset_m);
+    // The two-point correction as slope and base: (dist - dist_x) (|x| - 2.4) / (25.04 -
+    // 2.4) + dist_x - dist, the same for y from 1.93 m (HDL-64E S2 manual).
+    p.two_x_slope = static_cast<float>((l.dist_m - l.dist_x_m) / (25.04 - 2.4));
+    p.two_x_base =
+        static_cast<float>(l.dist_x_m - l.dist_m - 2.4 * (l.dist_m - l.dist_x_m) / (25.04 - 2.4));
+    p.two_y_slope = static_cast<float>((l.dist_m - l.dist_y_m) / (25.04 - 1.93));
+    p.two_y_base =
+        static_cast<float>(l.dist_y_m - l.dist_m - 1.93 * (l.dist_m - l.dist_y_m) / (25.04 - 1.93));
     p.horiz_off = static_cast<float>(l.horiz_offset_m);
     // HDL-64E S2 manual, intensity compensation: 256 (1 - focal distance / 13100)^2.
     const double f = 1.0 - l.focal_distance_cm / 13100.0;
@@ -118,6 +126,18 @@ VelodyneDecoder::VelodyneDecoder(VelodyneCalibration calibration, ReturnMode ret
     p.enabled = l.enabled;
     lasers_.push_back(p);
   }
+  // The firing sequence of a packet, once: each measurement's time after the packet's
+  // time stamp and its share of the way to the next firing's azimuth.
+  const double column_us = model_ == VelodyneModel::Vlp16 ? 2 * kVlp16SequenceUs : kHdl32FiringUs;
+  for (int b = 0; b < kVelodyneBlocks; ++b)
+    for (int j = 0; j < kChannels; ++j) {
+      const double offset_us = velodyneFiringOffsetUs(model_, returns_, b, j);
+      const int col = returns_ == ReturnMode::Dual ? b / 2 : b;
+      const double within_us = offset_us - col * column_us;  // since the column's azimuth
+      firing_.push_back(
+          {static_cast<float>(offset_us * 1e-6),
+           model_ == VelodyneModel::Hdl64 ? 0.0f : static_cast<float>(within_us / column_us)});
+    }
   cos_az_.resize(36000);
   sin_az_.resize(36000);
   for (int a = 0; a < 36000; ++a) {
@@ -197,29 +217,28 @@ void VelodyneDecoder::column(const char* block, int b, int base, int delta, doub
   }
   last_azimuth_ = azimuth;
   const bool interpolate = model_ != VelodyneModel::Hdl64;
-  const double column_us = model_ == VelodyneModel::Vlp16 ? 2 * kVlp16SequenceUs : kHdl32FiringUs;
   const std::uint8_t ret = returns_ == ReturnMode::Dual && interpolate ? b % 2 : 0;
   const char* prev_block = ret == 1 ? block - kBlockBytes : nullptr;
   const float lsb = static_cast<float>(cal_.dist_lsb_m);
+  const float packet_in_frame_s = static_cast<float>(packet_s - frame_.start_s);
+  const Firing* firing = &firing_[static_cast<std::size_t>(b * kChannels)];
+  counts_.measurements += kChannels;
+  frame_.measurements += kChannels;
   for (int j = 0; j < kChannels; ++j) {
     const char* m = block + 4 + j * 3;
     const std::uint16_t raw = le16(m);
-    ++counts_.measurements;
-    ++frame_.measurements;
     const int laser_index = model_ == VelodyneModel::Vlp16 ? j % 16 : base + j;
-    const Laser& L = lasers_[laser_index];
+    const Laser& L = lasers_[static_cast<std::size_t>(laser_index)];
     if (raw == 0 || !L.enabled) continue;
     // A dual-return block repeats the first return when there was only one: keep one.
     if (prev_block && le16(prev_block + 4 + j * 3) == raw) continue;
-    const double offset_us = velodyneFiringOffsetUs(model_, returns_, b, j);
-    int az = azimuth;
-    if (interpolate) {
-      const int col = returns_ == ReturnMode::Dual ? b / 2 : b;
-      const double within = offset_us - col * column_us;  // since the column's azimuth
-      az = (azimuth + static_cast<int>(std::lround(delta * within / column_us))) % 36000;
-    }
+    const Firing& F = firing[j];
+    const int az = interpolate
+                       ? (azimuth + static_cast<int>(delta * F.azimuth_share + 0.5f)) % 36000
+                       : azimuth;
     // Angle of the laser: azimuth minus the rotational correction, by the difference formula.
-    const float ca = cos_az_[az], sa = sin_az_[az];
+    const float ca = cos_az_[static_cast<std::size_t>(az)],
+                sa = sin_az_[static_cast<std::size_t>(az)];
     const float cos_a = ca * L.cos_rot + sa * L.sin_rot;
     const float sin_a = sa * L.cos_rot - ca * L.sin_rot;
     const float d = raw * lsb + L.dist;
@@ -231,8 +250,8 @@ void VelodyneDecoder::column(const char* block, int b, int base, int delta, doub
       const float xy0 = d * L.cos_vert - L.vert_off * L.sin_vert;
       const float xx = std::abs(xy0 * sin_a - L.horiz_off * cos_a);
       const float yy = std::abs(xy0 * cos_a + L.horiz_off * sin_a);
-      dx = d + (L.dist - L.dist_x) * (xx - 2.4f) / (25.04f - 2.4f) + L.dist_x - L.dist;
-      dy = d + (L.dist - L.dist_y) * (yy - 1.93f) / (25.04f - 1.93f) + L.dist_y - L.dist;
+      dx = d + xx * L.two_x_slope + L.two_x_base;
+      dy = d + yy * L.two_y_slope + L.two_y_base;
     }
     const float xy_x = dx * L.cos_vert - L.vert_off * L.sin_vert;
     const float xy_y = dy * L.cos_vert - L.vert_off * L.sin_vert;
@@ -242,18 +261,18 @@ void VelodyneDecoder::column(const char* block, int b, int base, int delta, doub
     const float vz = dy * L.sin_vert + L.vert_off * L.cos_vert;
     float intensity = static_cast<std::uint8_t>(m[2]);
     if (L.focal_slope != 0) {
-      const float r = 1.0f - raw / 65535.0f;
+      const float r = 1.0f - raw * (1.0f / 65535.0f);
       intensity += L.focal_slope * std::abs(L.focal_offset - 256.0f * r * r);
       intensity = std::clamp(intensity, L.min_i, L.max_i);
     }
     frame_.points.emplace_back(vy, -vx, vz);
     frame_.intensity.push_back(intensity);
-    frame_.time_s.push_back(static_cast<float>(packet_s + offset_us * 1e-6 - frame_.start_s));
+    frame_.time_s.push_back(packet_in_frame_s + F.offset_s);
     frame_.laser.push_back(static_cast<std::uint16_t>(laser_index));
     frame_.return_index.push_back(ret);
-    frame_.end_s = packet_s + offset_us * 1e-6;
     ++counts_.returns;
   }
+  frame_.end_s = packet_s + firing[kChannels - 1].offset_s;
 }
 
 void VelodyneDecoder::closeFrame(bool at_wrap, std::vector<LidarFrame>& done) {
@@ -265,13 +284,21 @@ void VelodyneDecoder::closeFrame(bool at_wrap, std::vector<LidarFrame>& done) {
   if (frame_.end_s < frame_.start_s) frame_.end_s = frame_.start_s;
   frame_.start_s += anchor_s_;  // from the time since the first packet to the capture clock
   frame_.end_s += anchor_s_;
+  const std::size_t n = frame_.size();
   done.push_back(std::move(frame_));
+  frame_ = std::move(spare_);  // a frame the caller is done with: its memory, not a new one
+  spare_ = LidarFrame{};
   frame_.clear();
+  frame_.reserve(n + n / 8);
   frame_open_ = false;
   ++frames_;
   began_at_wrap_ = at_wrap;
 }
 
 void VelodyneDecoder::finish(std::vector<LidarFrame>& done) { closeFrame(false, done); }
+
+void VelodyneDecoder::recycle(LidarFrame&& used) {
+  if (used.points.capacity() > spare_.points.capacity()) spare_ = std::move(used);
+}
 
 }  // namespace wl::capture

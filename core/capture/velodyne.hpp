@@ -62,10 +62,13 @@ class VelodyneDecoder {
   void finish(std::vector<LidarFrame>& done);
   const VelodyneCounts& counts() const { return counts_; }
   const VelodyneCalibration& calibration() const { return cal_; }
+  // A frame the caller no longer needs: its buffers hold the next frame (no page faults).
+  void recycle(LidarFrame&& used);
 
  private:
   struct Laser {  // the calibration, precomputed for the inner loop
     float cos_vert, sin_vert, cos_rot, sin_rot, dist, dist_x, dist_y, vert_off, horiz_off;
+    float two_x_slope, two_x_base, two_y_slope, two_y_base;
     float focal_offset, focal_slope;
     float min_i, max_i;
     bool two_point, enabled;
@@ -77,7 +80,13 @@ class VelodyneDecoder {
   VelodyneCalibration cal_;
   VelodyneModel model_;
   ReturnMode returns_;
+  struct Firing {
+    float offset_s;       // after the packet's time stamp
+    float azimuth_share;  // of the azimuth step to the next firing (VLP-16, HDL-32E)
+  };
   std::vector<Laser> lasers_;
+  std::vector<Firing> firing_;  // per block x channel
+  LidarFrame spare_;
   std::vector<float> cos_az_, sin_az_;  // per 0.01 degree
   VelodyneCounts counts_;
   LidarFrame frame_;

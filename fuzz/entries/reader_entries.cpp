@@ -13,6 +13,8 @@
 #include <typeinfo>
 #include <vector>
 
+#include "core/capture/capture_reader.hpp"
+#include "core/capture/velodyne_calibration.hpp"
 #include "core/common/error.hpp"
 #include "core/io/json_file.hpp"
 #include "core/io/kitti_bin.hpp"
@@ -228,6 +230,30 @@ Outcome aris(const std::uint8_t* d, std::size_t n) {
   return first;
 }
 
+// A packet capture read to the end through the whole path: pcap / pcapng records, the
+// link layers, IPv4 fragment reassembly, Velodyne model detection and decoding (an
+// Ouster capture is refused: no metadata beside bytes in memory).
+Outcome pcap(const std::uint8_t* d, std::size_t n) {
+  const fs::path name = "capture.pcap";
+  return refusedOr(name, [&] {
+    capture::CaptureOptions opt;
+    opt.metadata_beside = false;
+    capture::CaptureReader reader(
+        std::make_unique<MappedFile>(name, reinterpret_cast<const char*>(d), n), opt);
+    capture::LidarFrame f;
+    while (reader.next(f))
+      if (f.points.size() != f.time_s.size() || f.points.size() != f.laser.size())
+        throw std::logic_error("CaptureReader: frame channels of different sizes");
+  });
+}
+
+Outcome velodyneDbXml(const std::uint8_t* d, std::size_t n) {
+  const fs::path name = "db.xml";
+  return refusedOr(name, [&] {
+    (void)capture::parseVelodyneDbXml(std::string(reinterpret_cast<const char*>(d), n), name);
+  });
+}
+
 constexpr std::size_t kKiB = 1024;
 
 const Target kTargets[] = {
@@ -245,6 +271,10 @@ const Target kTargets[] = {
     {"sonar_pgm", "readSonarPgm and missionPing (sonar/NNNNNN.pgm)", 64 * kKiB, sonarPgm},
     {"oculus", "detectSonarFile, OculusReader (Oculus captures)", 64 * kKiB, oculus},
     {"aris", "detectSonarFile, readArisFrame (header-less ARIS frames)", 64 * kKiB, aris},
+    {"pcap", "CaptureReader: pcap / pcapng, UDP reassembly, Velodyne detection and decoding",
+     64 * kKiB, pcap},
+    {"velodyne_db_xml", "parseVelodyneDbXml (HDL-64E db.xml calibrations)", 32 * kKiB,
+     velodyneDbXml},
 };
 
 }  // namespace

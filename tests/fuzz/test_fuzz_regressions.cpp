@@ -64,6 +64,24 @@ std::string oculusHeader(std::uint16_t msg_id, std::uint32_t payload) {
   return h;
 }
 
+// A classic pcap file header (little-endian, microseconds, snap length 65535, Ethernet).
+std::string pcapHeader() {
+  std::string h(24, '\0');
+  putU32(h, 0, 0xa1b2c3d4);
+  putU16(h, 4, 2);
+  putU16(h, 6, 4);
+  putU32(h, 16, 65535);
+  putU32(h, 20, 1);
+  return h;
+}
+
+std::string pcapRecordHeader(std::uint32_t caplen) {
+  std::string h(16, '\0');
+  putU32(h, 8, caplen);
+  putU32(h, 12, caplen);
+  return h;
+}
+
 struct HandMade {
   const char* target;
   const char* name;
@@ -121,6 +139,16 @@ std::vector<HandMade> handMade() {
       {"oculus", "oculus_truncated_result", ping + std::string(60, '\0'), "payload of 300"},
       {"oculus", "oculus_result_shorter_than_v1", oculusHeader(35, 60) + std::string(60, '\0'),
        "the v1 result alone needs 122"},
+      {"pcap", "pcap_4gb_record",
+       pcapHeader() + pcapRecordHeader(0xFFFFFFF0u) + std::string(64, '\0'),
+       "more than the snap length"},
+      {"pcap", "pcapng_4gb_block",
+       std::string("\x0a\x0d\x0d\x0a\x1c\x00\x00\x00\x4d\x3c\x2b\x1a\x01\x00\x00\x00", 16) +
+           std::string(8, '\xff') + std::string("\x1c\x00\x00\x00", 4) +
+           std::string("\x06\x00\x00\x00\xf0\xff\xff\xff", 8) + std::string(64, '\0'),
+       "no LiDAR data packets"},
+      {"velodyne_db_xml", "db_xml_unclosed_points", "<points_><item><px><id_>0</id_>",
+       "is not closed"},
   };
 }
 
@@ -198,6 +226,12 @@ class TestFuzzRegressions : public QObject {
                                        << "oculus_sonar_pings/one_ping_8bit.raw";
     QTest::newRow("three_pings_8bit.raw") << "oculus"
                                           << "oculus_sonar_pings/three_pings_8bit.raw";
+    QTest::newRow("VLP-16 capture") << "pcap"
+                                    << "velodyne_pcap_veloview/"
+                                       "vlp-16-test-90deg-1-50-frames_VLP-16.pcap";
+    QTest::newRow("HDL-32E capture") << "pcap"
+                                     << "velodyne_pcap_veloview/"
+                                        "monterey-first-100-packets_HDL-32E.pcap";
     QTest::newRow("input_pingmode_3.dat") << "aris"
                                           << "aris_sonar_sdk_raw_frames/input_pingmode_3.dat";
   }
