@@ -131,9 +131,7 @@ void CaptureReader::start() {
     }
   }
   if (pending_.empty()) {
-    std::uint16_t port = 0;
-    for (std::size_t p = 0; p < other_port_counts_.size(); ++p)
-      if (other_port_counts_[p] > other_port_counts_[port]) port = static_cast<std::uint16_t>(p);
+    const std::uint16_t port = stats_.most_common_other_port;
     std::ostringstream os;
     os << "no LiDAR data packets (Velodyne: 1206 bytes to UDP port 2368; Ouster: port 7502";
     if (!opt_.ports.empty()) os << "; or to the ports given";
@@ -217,7 +215,8 @@ void CaptureReader::route(const UdpDatagram& d) {
     return;
   }
   ++stats_.other_ports;
-  ++other_port_counts_[d.dst_port];
+  if (++other_port_counts_[d.dst_port] > other_port_counts_[stats_.most_common_other_port])
+    stats_.most_common_other_port = d.dst_port;
 }
 
 void CaptureReader::pump() {
@@ -246,10 +245,6 @@ void CaptureReader::pump() {
   }
   for (auto& f : done_) ready_.push_back(std::move(f));
   done_.clear();
-  std::uint16_t port = 0;
-  for (std::size_t p = 0; p < other_port_counts_.size(); ++p)
-    if (other_port_counts_[p] > other_port_counts_[port]) port = static_cast<std::uint16_t>(p);
-  stats_.most_common_other_port = port;
   if (velodyne_) {
     const VelodyneCounts& c = velodyne_->counts();
     stats_.out_of_order = c.out_of_order;

@@ -22,6 +22,7 @@ constexpr double kVlp16SequenceUs = 55.296, kVlp16LaserUs = 2.304;
 constexpr double kHdl64FiringUs = 48.0;
 
 constexpr double kDegToRad = M_PI / 180.0;
+constexpr std::uint64_t kMaxFramePackets = 20000;
 
 }  // namespace
 
@@ -203,6 +204,10 @@ void VelodyneDecoder::column(const char* block, int b, int base, int delta, doub
     return;
   }
   if (last_azimuth_ >= 0 && azimuth < last_azimuth_) closeFrame(true, done);
+  // A head that does not turn never wraps: its frame is cut, incomplete, so that memory
+  // stays bounded (about 50 revolutions of an HDL-64E at 5 Hz, 7.7 million measurements).
+  if (frame_open_ && frame_.data_packets >= kMaxFramePackets && frame_.last_packet != packet)
+    closeFrame(false, done);
   if (!frame_open_) {
     frame_open_ = true;
     frame_.index = frames_;

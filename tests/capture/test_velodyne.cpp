@@ -408,6 +408,15 @@ class TestVelodyne : public QObject {
                      (3 * 110.592 + 55.296 + 2.304)) < 1e-9);
   }
 
+  void aHeadThatDoesNotTurnGivesBoundedIncompleteFrames() {
+    // 20,005 packets at one azimuth: cut after 20,000 packets (core/capture/velodyne.cpp).
+    const std::vector<std::string> p = spinning(20005, 9000, 0, 552.96, 0x37, 0x21);
+    const std::vector<LidarFrame> frames = decodeAll(captureOf(p, 552.96), {});
+    QCOMPARE(frames.size(), std::size_t(2));
+    QCOMPARE(frames[0].data_packets, std::uint64_t(20000));
+    QVERIFY(!frames[0].complete && !frames[1].complete);
+  }
+
   void otherPortsAreCountedAndNamed() {
     const std::vector<std::string> p = spinning(5, 0, 20, 552.96, 0x37, 0x21);
     const std::string bytes = captureOf(p, 552.96, 2370);
