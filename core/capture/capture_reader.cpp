@@ -159,7 +159,7 @@ void CaptureReader::start() {
     if (!opt_.calibration.empty()) {
       cal = readVelodyneDbXml(opt_.calibration);
       if (m == VelodyneModel::Unknown) m = cal.model;
-      if (cal.model != m && !(m == VelodyneModel::Hdl32 && cal.lasers.size() == 32))
+      if (static_cast<int>(cal.lasers.size()) != velodyneLasers(m))
         throw InputError(opt_.calibration, "a calibration of " + std::to_string(cal.lasers.size()) +
                                                " lasers for a capture of a " +
                                                velodyneModelName(m) + " (" + det.how + ")");

@@ -178,11 +178,11 @@ VelodyneCalibration parseVelodyneDbXml(const std::string& text, const std::files
     c.lasers.push_back(l);
   }
   const std::size_t n = c.lasers.size();
-  if (n != 64 && n != 32)
-    throw InputError(name,
-                     "<points_> holds " + std::to_string(n) + " laser entries (64 or 32 expected)",
-                     points->first);
-  c.model = n == 64 ? VelodyneModel::Hdl64 : VelodyneModel::Hdl32;
+  if (n != 64 && n != 32 && n != 16)
+    throw InputError(
+        name, "<points_> holds " + std::to_string(n) + " laser entries (64, 32 or 16 expected)",
+        points->first);
+  c.model = n == 64 ? VelodyneModel::Hdl64 : n == 32 ? VelodyneModel::Hdl32 : VelodyneModel::Vlp16;
   const std::vector<double> enabled = x.items("enabled_"), lo = x.items("minIntensity_"),
                             hi = x.items("maxIntensity_");
   for (std::size_t k = 0; k < n; ++k) {

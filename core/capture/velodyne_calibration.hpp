@@ -41,8 +41,8 @@ int velodyneLasers(VelodyneModel m);             // 64, 32, 16 (0 when unknown)
 // (each unit is calibrated): UsageError.
 VelodyneCalibration fixedVelodyneCalibration(VelodyneModel m);
 
-// A db.xml calibration: 64 (or 32) <px> entries under <points_> with the corrections
-// above in centimetres and degrees, plus enabled_, minIntensity_, maxIntensity_ and
+// A db.xml calibration: 64 (HDL-64E), 32 (HDL-32E) or 16 (VLP-16) <px> entries under <points_> with
+// the corrections above in centimetres and degrees, plus enabled_, minIntensity_, maxIntensity_ and
 // distLSB_ (cm) when present. InputError naming the file and byte offset when a value
 // is missing, not a number, or the entries are not numbered 0..N-1.
 VelodyneCalibration readVelodyneDbXml(const std::filesystem::path& file);

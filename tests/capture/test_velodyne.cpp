@@ -355,6 +355,13 @@ class TestVelodyne : public QObject {
     const std::size_t at = text.find("1.5deg");
     wl::test::expectInputError([&] { readVelodyneDbXml(bad_xml); }, bad_xml, at,
                                "not a finite number");
+    // A db.xml of another model's laser count is refused, naming the db.xml.
+    const fs::path xml32 = dir / "db32.xml";
+    wl::test::spit(xml32, dbXml(32));
+    CaptureOptions o;
+    o.calibration = xml32;
+    wl::test::expectInputError([&] { decodeAll(bytes, o); }, xml32, std::nullopt,
+                               "a calibration of 32 lasers for a capture of a HDL-64E S2", false);
     wl::test::expectInputError([&] { readVelodyneDbXml(dir / "missing.xml"); }, dir / "missing.xml",
                                std::nullopt, "cannot open", false);
   }
