@@ -98,34 +98,39 @@ VelodyneDecoder::VelodyneDecoder(VelodyneCalibration calibration, ReturnMode ret
     throw UsageError("VelodyneDecoder: the calibration has " + std::to_string(cal_.lasers.size()) +
                      " lasers, the " + velodyneModelName(model_) + " " +
                      std::to_string(velodyneLasers(model_)));
-  for (const LaserCorrection& l : cal_.lasers) {
-    Laser p{};
-    p.cos_vert = static_cast<float>(std::cos(l.vert_deg * kDegToRad));
-    p.sin_vert = static_cast<float>(std::sin(l.vert_deg * kDegToRad));
-    p.cos_rot = static_cast<float>(std::cos(l.rot_deg * kDegToRad));
-    p.sin_rot = static_cast<float>(std::sin(l.rot_deg * kDegToRad));
-    p.dist = static_cast<float>(l.dist_m);
-    p.dist_x = static_cast<float>(l.dist_x_m);
-    p.dist_y = static_cast<float>(l.dist_y_m);
-    p.vert_off = static_cast<float>(l.vert_offset_m);
-    // The two-point correction as slope and base: (dist - dist_x) (|x| - 2.4) / (25.04 -
-    // 2.4) + dist_x - dist, the same for y from 1.93 m (HDL-64E S2 manual).
-    p.two_x_slope = static_cast<float>((l.dist_m - l.dist_x_m) / (25.04 - 2.4));
-    p.two_x_base =
-        static_cast<float>(l.dist_x_m - l.dist_m - 2.4 * (l.dist_m - l.dist_x_m) / (25.04 - 2.4));
-    p.two_y_slope = static_cast<float>((l.dist_m - l.dist_y_m) / (25.04 - 1.93));
-    p.two_y_base =
-        static_cast<float>(l.dist_y_m - l.dist_m - 1.93 * (l.dist_m - l.dist_y_m) / (25.04 - 1.93));
-    p.horiz_off = static_cast<float>(l.horiz_offset_m);
-    // HDL-64E S2 manual, intensity compensation: 256 (1 - focal distance / 13100)^2.
-    const double f = 1.0 - l.focal_distance_cm / 13100.0;
-    p.focal_offset = static_cast<float>(256.0 * f * f);
-    p.focal_slope = static_cast<float>(l.focal_slope);
-    p.min_i = static_cast<float>(l.min_intensity);
-    p.max_i = static_cast<float>(l.max_intensity);
-    p.two_point = l.two_point;
-    p.enabled = l.enabled;
-    lasers_.push_back(p);
+  for (int kind = 0; kind < 2; ++kind) {
+    Channels& c = channels_[kind];
+    for (int j = 0; j < kChannels; ++j) {
+      const int laser = model_ == VelodyneModel::Vlp16   ? j % 16
+                        : model_ == VelodyneModel::Hdl64 ? 32 * kind + j
+                                                         : j;
+      const LaserCorrection& l = cal_.lasers[static_cast<std::size_t>(laser)];
+      const double cv = std::cos(l.vert_deg * kDegToRad), sv = std::sin(l.vert_deg * kDegToRad);
+      c.laser[j] = static_cast<std::uint16_t>(laser);
+      c.enabled[j] = l.enabled;
+      c.dist[j] = static_cast<float>(l.dist_m);
+      c.cos_vert[j] = static_cast<float>(cv);
+      c.sin_vert[j] = static_cast<float>(sv);
+      c.cos_rot[j] = static_cast<float>(std::cos(l.rot_deg * kDegToRad));
+      c.sin_rot[j] = static_cast<float>(std::sin(l.rot_deg * kDegToRad));
+      c.vert_sin[j] = static_cast<float>(l.vert_offset_m * sv);
+      c.vert_cos[j] = static_cast<float>(l.vert_offset_m * cv);
+      c.horiz[j] = static_cast<float>(l.horiz_offset_m);
+      // The two-point correction as slope and base: (dist - dist_x) (|x| - 2.4) / (25.04
+      // - 2.4) + dist_x - dist, the same for y from 1.93 m (HDL-64E S2 manual).
+      const double kx = l.two_point ? (l.dist_m - l.dist_x_m) / (25.04 - 2.4) : 0;
+      const double ky = l.two_point ? (l.dist_m - l.dist_y_m) / (25.04 - 1.93) : 0;
+      c.slope_x[j] = static_cast<float>(kx);
+      c.base_x[j] = static_cast<float>(l.two_point ? l.dist_x_m - l.dist_m - 2.4 * kx : 0);
+      c.slope_y[j] = static_cast<float>(ky);
+      c.base_y[j] = static_cast<float>(l.two_point ? l.dist_y_m - l.dist_m - 1.93 * ky : 0);
+      // HDL-64E S2 manual, intensity compensation: 256 (1 - focal distance / 13100)^2.
+      const double f = 1.0 - l.focal_distance_cm / 13100.0;
+      c.focal_offset[j] = static_cast<float>(256.0 * f * f);
+      c.focal_slope[j] = static_cast<float>(l.focal_slope);
+      c.min_i[j] = static_cast<float>(l.min_intensity);
+      c.max_i[j] = static_cast<float>(l.max_intensity);
+    }
   }
   // The firing sequence of a packet, once: each measurement's time after the packet's
   // time stamp and its share of the way to the next firing's azimuth.
@@ -227,56 +232,71 @@ void VelodyneDecoder::column(const char* block, int b, int base, int delta, doub
   const float lsb = static_cast<float>(cal_.dist_lsb_m);
   const float packet_in_frame_s = static_cast<float>(packet_s - frame_.start_s);
   const Firing* firing = &firing_[static_cast<std::size_t>(b * kChannels)];
+  const Channels& C = channels_[base == 32 ? 1 : 0];
   counts_.measurements += kChannels;
   frame_.measurements += kChannels;
+  // The block's bytes and azimuths first (table look-ups), then the arithmetic over all
+  // 32 channels without a branch, then the returns into the frame.
+  float raw[kChannels], ca[kChannels], sa[kChannels], inten[kChannels];
   for (int j = 0; j < kChannels; ++j) {
     const char* m = block + 4 + j * 3;
-    const std::uint16_t raw = le16(m);
-    const int laser_index = model_ == VelodyneModel::Vlp16 ? j % 16 : base + j;
-    const Laser& L = lasers_[static_cast<std::size_t>(laser_index)];
-    if (raw == 0 || !L.enabled) continue;
-    // A dual-return block repeats the first return when there was only one: keep one.
-    if (prev_block && le16(prev_block + 4 + j * 3) == raw) continue;
-    const Firing& F = firing[j];
-    const int az = interpolate
-                       ? (azimuth + static_cast<int>(delta * F.azimuth_share + 0.5f)) % 36000
-                       : azimuth;
-    // Angle of the laser: azimuth minus the rotational correction, by the difference formula.
-    const float ca = cos_az_[static_cast<std::size_t>(az)],
-                sa = sin_az_[static_cast<std::size_t>(az)];
-    const float cos_a = ca * L.cos_rot + sa * L.sin_rot;
-    const float sin_a = sa * L.cos_rot - ca * L.sin_rot;
-    const float d = raw * lsb + L.dist;
-    // HDL-64E S2 manual / db.xml: the range is corrected along x and y separately
-    // (two-point correction, linear between 2.4 / 1.93 m and 25.04 m), then the laser's
-    // origin offsets are added.
-    float dx = d, dy = d;
-    if (L.two_point) {
-      const float xy0 = d * L.cos_vert - L.vert_off * L.sin_vert;
-      const float xx = std::abs(xy0 * sin_a - L.horiz_off * cos_a);
-      const float yy = std::abs(xy0 * cos_a + L.horiz_off * sin_a);
-      dx = d + xx * L.two_x_slope + L.two_x_base;
-      dy = d + yy * L.two_y_slope + L.two_y_base;
-    }
-    const float xy_x = dx * L.cos_vert - L.vert_off * L.sin_vert;
-    const float xy_y = dy * L.cos_vert - L.vert_off * L.sin_vert;
-    // Velodyne's frame: y along azimuth 0, x to the right; ours: x forward, y left.
-    const float vx = xy_x * sin_a - L.horiz_off * cos_a;
-    const float vy = xy_y * cos_a + L.horiz_off * sin_a;
-    const float vz = dy * L.sin_vert + L.vert_off * L.cos_vert;
-    float intensity = static_cast<std::uint8_t>(m[2]);
-    if (L.focal_slope != 0) {
-      const float r = 1.0f - raw * (1.0f / 65535.0f);
-      intensity += L.focal_slope * std::abs(L.focal_offset - 256.0f * r * r);
-      intensity = std::clamp(intensity, L.min_i, L.max_i);
-    }
-    frame_.points.emplace_back(vy, -vx, vz);
-    frame_.intensity.push_back(intensity);
-    frame_.time_s.push_back(packet_in_frame_s + F.offset_s);
-    frame_.laser.push_back(static_cast<std::uint16_t>(laser_index));
-    frame_.return_index.push_back(ret);
-    ++counts_.returns;
+    raw[j] = le16(m);
+    inten[j] = static_cast<std::uint8_t>(m[2]);
+    const int az =
+        interpolate ? (azimuth + static_cast<int>(delta * firing[j].azimuth_share + 0.5f)) % 36000
+                    : azimuth;
+    ca[j] = cos_az_[static_cast<std::size_t>(az)];
+    sa[j] = sin_az_[static_cast<std::size_t>(az)];
   }
+  float px[kChannels], py[kChannels], pz[kChannels], pi[kChannels];
+  for (int j = 0; j < kChannels; ++j) {
+    // Angle of the laser: azimuth minus the rotational correction, by the difference formula.
+    const float cos_a = ca[j] * C.cos_rot[j] + sa[j] * C.sin_rot[j];
+    const float sin_a = sa[j] * C.cos_rot[j] - ca[j] * C.sin_rot[j];
+    const float d = raw[j] * lsb + C.dist[j];
+    // HDL-64E S2 manual / db.xml: the range is corrected along x and y separately
+    // (two-point correction, linear between 2.4 / 1.93 m and 25.04 m; slope and base 0
+    // without it), then the laser's origin offsets are added.
+    const float xy0 = d * C.cos_vert[j] - C.vert_sin[j];
+    const float xx = std::abs(xy0 * sin_a - C.horiz[j] * cos_a);
+    const float yy = std::abs(xy0 * cos_a + C.horiz[j] * sin_a);
+    const float dx = d + xx * C.slope_x[j] + C.base_x[j];
+    const float dy = d + yy * C.slope_y[j] + C.base_y[j];
+    const float xy_x = dx * C.cos_vert[j] - C.vert_sin[j];
+    const float xy_y = dy * C.cos_vert[j] - C.vert_sin[j];
+    // Velodyne's frame: y along azimuth 0, x to the right; ours: x forward, y left.
+    const float vx = xy_x * sin_a - C.horiz[j] * cos_a;
+    px[j] = xy_y * cos_a + C.horiz[j] * sin_a;
+    py[j] = -vx;
+    pz[j] = dy * C.sin_vert[j] + C.vert_cos[j];
+    const float r = 1.0f - raw[j] * (1.0f / 65535.0f);
+    const float focal = std::min(
+        std::max(inten[j] + C.focal_slope[j] * std::abs(C.focal_offset[j] - 256.0f * r * r),
+                 C.min_i[j]),
+        C.max_i[j]);
+    pi[j] = C.focal_slope[j] != 0 ? focal : inten[j];
+  }
+  // The returns, compacted, then appended to the frame's channels in one step each.
+  Eigen::Vector3f kept_p[kChannels];
+  float kept_i[kChannels], kept_t[kChannels];
+  std::uint16_t kept_l[kChannels];
+  std::size_t n = 0;
+  for (int j = 0; j < kChannels; ++j) {
+    if (raw[j] == 0 || !C.enabled[j]) continue;  // no return, or a disabled laser
+    // A dual-return block repeats the first return when there was only one: keep one.
+    if (prev_block && le16(prev_block + 4 + j * 3) == static_cast<std::uint16_t>(raw[j])) continue;
+    kept_p[n] = Eigen::Vector3f(px[j], py[j], pz[j]);
+    kept_i[n] = pi[j];
+    kept_t[n] = packet_in_frame_s + firing[j].offset_s;
+    kept_l[n] = C.laser[j];
+    ++n;
+  }
+  frame_.points.insert(frame_.points.end(), kept_p, kept_p + n);
+  frame_.intensity.insert(frame_.intensity.end(), kept_i, kept_i + n);
+  frame_.time_s.insert(frame_.time_s.end(), kept_t, kept_t + n);
+  frame_.laser.insert(frame_.laser.end(), kept_l, kept_l + n);
+  frame_.return_index.insert(frame_.return_index.end(), n, ret);
+  counts_.returns += n;
   frame_.end_s = packet_s + firing[kChannels - 1].offset_s;
 }
 

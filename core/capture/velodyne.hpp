@@ -66,12 +66,16 @@ class VelodyneDecoder {
   void recycle(LidarFrame&& used);
 
  private:
-  struct Laser {  // the calibration, precomputed for the inner loop
-    float cos_vert, sin_vert, cos_rot, sin_rot, dist, dist_x, dist_y, vert_off, horiz_off;
-    float two_x_slope, two_x_base, two_y_slope, two_y_base;
-    float focal_offset, focal_slope;
-    float min_i, max_i;
-    bool two_point, enabled;
+  // The calibration of the 32 channels of one kind of block (upper, lower; a VLP-16
+  // block's two firings), field by field, so that the arithmetic over a block's channels
+  // is one branch-free loop the compiler can vectorize.
+  struct Channels {
+    float dist[32], cos_vert[32], sin_vert[32], cos_rot[32], sin_rot[32];
+    float vert_sin[32], vert_cos[32], horiz[32];  // the offsets times the elevation's sine / cosine
+    float slope_x[32], base_x[32], slope_y[32], base_y[32];  // two-point correction (0: none)
+    float focal_offset[32], focal_slope[32], min_i[32], max_i[32];
+    std::uint16_t laser[32];
+    bool enabled[32];
   };
   void column(const char* block, int block_index, int laser_base, int next_azimuth_delta,
               double packet_s, std::uint64_t packet, std::vector<LidarFrame>& done);
@@ -84,7 +88,7 @@ class VelodyneDecoder {
     float offset_s;       // after the packet's time stamp
     float azimuth_share;  // of the azimuth step to the next firing (VLP-16, HDL-32E)
   };
-  std::vector<Laser> lasers_;
+  Channels channels_[2];        // [0] upper (and VLP-16 / HDL-32E) blocks, [1] lower
   std::vector<Firing> firing_;  // per block x channel
   LidarFrame spare_;
   std::vector<float> cos_az_, sin_az_;  // per 0.01 degree
