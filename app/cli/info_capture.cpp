@@ -28,6 +28,9 @@ nlohmann::json toJson(const CaptureInfoOptions& opt, const cap::CaptureSummary& 
   j["bounds_m"] = nullptr;
   j["pings"] = 0;
   j["capture"] = {
+      {"model", s.model},
+      {"return_mode", s.return_mode},
+      {"lasers", s.lasers},
       {"model_decided_by", s.how},
       {"calibration", s.calibration},
       {"frames",

@@ -142,6 +142,9 @@ void CaptureReader::start() {
     throw InputError(path(), os.str());
   }
   if (vendor_ == Vendor::Ouster) {
+    model_ = meta->product.empty() ? "Ouster" : meta->product;
+    return_mode_ = "strongest";
+    lasers_ = meta->pixels_per_column;
     model_name_ = "Ouster " + meta->product + " (" + meta->profile + ", " +
                   std::to_string(meta->columns_per_frame) + " x " +
                   std::to_string(meta->pixels_per_column) + ")";
@@ -174,6 +177,9 @@ void CaptureReader::start() {
                              ") needs the sensor's db.xml calibration (--calibration db.xml)");
       cal = fixedVelodyneCalibration(m);
     }
+    model_ = velodyneModelName(m);
+    return_mode_ = returnModeName(det.returns);
+    lasers_ = velodyneLasers(m);
     model_name_ = std::string("Velodyne ") + velodyneModelName(m) + " (" +
                   returnModeName(det.returns) + " return)";
     how_ = det.how;

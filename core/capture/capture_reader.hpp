@@ -58,7 +58,10 @@ class CaptureReader {
   bool next(LidarFrame& out);
 
   std::string sensor() const;  // "Velodyne VLP-16 (strongest return)", "Ouster OS-1-128 ..."
-  const std::string& how() const { return how_; }  // how the model was decided
+  const std::string& how() const { return how_; }      // how the model was decided
+  const std::string& model() const { return model_; }  // "VLP-16", "HDL-64E S2", "OS-1-128"
+  const std::string& returnMode() const { return return_mode_; }  // strongest, last, dual
+  int lasers() const { return lasers_; }  // lasers (Velodyne) or beams (Ouster)
   std::string calibrationSource() const;
   double packetRateHz() const { return nominal_rate_hz_; }  // the sensor's own, for its mode
   const CaptureStats& stats() const { return stats_; }
@@ -78,7 +81,8 @@ class CaptureReader {
   UdpExtractor udp_;
   CaptureOptions opt_;
   Vendor vendor_ = Vendor::Velodyne;
-  std::string how_, model_name_;
+  std::string how_, model_name_, model_, return_mode_;
+  int lasers_ = 0;
   double nominal_rate_hz_ = 0;
   std::optional<VelodyneDecoder> velodyne_;
   std::unique_ptr<OusterDecoder> ouster_;

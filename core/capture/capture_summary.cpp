@@ -33,6 +33,9 @@ CaptureSummary summarizeCapture(const std::filesystem::path& file, const Capture
   CaptureSummary s;
   s.sensor = reader.sensor();
   s.how = reader.how();
+  s.model = reader.model();
+  s.return_mode = reader.returnMode();
+  s.lasers = reader.lasers();
   s.calibration = reader.calibrationSource();
   s.nominal_packet_rate_hz = reader.packetRateHz();
   std::vector<double> complete_points, complete_meas, all_points, all_meas, ranges;

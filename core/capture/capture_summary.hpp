@@ -16,6 +16,8 @@ namespace wl::capture {
 struct CaptureSummary {
   std::string format;  // "pcap (little-endian, microsecond time stamps)", "pcapng ..."
   std::string sensor, how, calibration;
+  std::string model, return_mode;  // "VLP-16", "strongest"
+  int lasers = 0;
   CaptureStats stats;
   std::uint64_t frames = 0, complete_frames = 0, partial_frames = 0;
   // Over the complete frames (all frames when none is complete).

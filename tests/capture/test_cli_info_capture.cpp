@@ -49,6 +49,9 @@ class TestCliInfoCapture : public QObject {
     QCOMPARE(j["scans"].toInt(), 52);
     const QJsonObject c = j["capture"].toObject();
     QVERIFY(c["model_decided_by"].toString().contains("not trusted"));
+    QCOMPARE(c["model"].toString(), QString("VLP-16"));
+    QCOMPARE(c["return_mode"].toString(), QString("strongest"));
+    QCOMPARE(c["lasers"].toInt(), 16);
     QCOMPARE(c["frames"].toObject()["complete"].toInt(), 50);
     QCOMPARE(c["frames"].toObject()["partial"].toInt(), 2);
     QCOMPARE(c["points_per_frame"].toArray().size(), 52);
