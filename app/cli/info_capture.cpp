@@ -113,7 +113,10 @@ void printText(const CaptureInfoOptions& opt, const cap::CaptureSummary& s) {
      << "ranges           " << s.range_min_m << " to " << s.range_max_m << " m, median "
      << s.range_median_m << " m\n"
      << "duration         " << s.duration_s << " s\n";
-  if (st.position_packets > 0)
+  const bool ouster = s.sensor.rfind("Ouster", 0) == 0;
+  if (ouster && st.position_packets > 0)
+    os << "IMU packets      " << st.position_packets << " (port 7503; contents not read)\n";
+  else if (st.position_packets > 0)
     os << "positions        " << st.position_packets << " packets, " << s.position_fixes
        << " with a GPS fix" << (s.first_position.empty() ? "" : "; first: " + s.first_position)
        << "\n";
