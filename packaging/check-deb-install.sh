@@ -68,7 +68,7 @@ t0=$(date +%s.%N)
 in_root "apt-get update -q >/dev/null && apt-get install -y -q /tmp/$(basename "$deb")" >"$work/install.log" 2>&1 ||
   { tail -30 "$work/install.log"; echo "check-deb-install: the package did not install" >&2; exit 1; }
 install_s=$(elapsed "$t0")
-packages_pulled=$(grep -oP '^\d+(?= newly installed)' "$work/install.log" || echo 0)
+packages_pulled=$(grep -oP '\d+(?= newly installed)' "$work/install.log" || echo 0)
 # Xvfb only for this check (a desktop has its own X server), not a dependency of the package.
 in_root "apt-get install -y -q --no-install-recommends xvfb xauth >/dev/null" >"$work/xvfb.log" 2>&1 ||
   { tail -20 "$work/xvfb.log"; echo "check-deb-install: cannot install Xvfb in the root" >&2; exit 1; }
