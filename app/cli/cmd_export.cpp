@@ -5,6 +5,7 @@
 //   .las, the trajectory as .tum .csv. Coordinates stay in the result's map frame; every
 //   export writes FILE.frame.json beside it saying which frame that is (LAS files also
 //   carry it in their WKT record). Written atomically: a failed export leaves no file.
+//   RESULT_DIR may be a project file (.wlproj): its result folder is read.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,6 +28,7 @@
 #include "core/io/read_cloud.hpp"
 #include "core/io/tum.hpp"
 #include "core/occupancy/occupancy_export.hpp"
+#include "core/project/project_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -83,12 +85,19 @@ void writeCloud(const fs::path& out, const std::string& ext, const wl::PointClou
   }
 }
 
+// The result folder RESULT names: itself, or a project file's result folder.
+fs::path resultFolder(const fs::path& input, nlohmann::json& side) {
+  if (wl::lowercaseExtension(input) != wl::kProjectExtension) return input;
+  const wl::Project p = wl::readProjectFile(input);
+  if (p.result_dir.empty())
+    throw wl::InputError(input, "the project names no result folder (key \"result_dir\")");
+  side["project"] = fs::absolute(input).lexically_normal().string();
+  return p.result_dir;
+}
+
 int run(const Options& o) {
-  const fs::path dir = o.input;
-  if (dir.extension() == ".wlproj")
-    throw wl::UsageError(
-        "export reads a result folder; project files (.wlproj) are not "
-        "supported by this build");
+  nlohmann::json from_project = nlohmann::json::object();
+  const fs::path dir = resultFolder(o.input, from_project);
   if (!fs::is_directory(dir))
     throw wl::InputError(dir, "not a directory (expected a reconstruction's result folder)");
   const fs::path out = o.out;
@@ -107,6 +116,7 @@ int run(const Options& o) {
                          {"units", "m"},
                          {"result_dir", fs::absolute(dir).lexically_normal().string()},
                          {"written_by", std::string("waterline-cli ") + wl::kVersion}};
+  side.update(from_project);
   std::uint64_t count = 0;
   std::string unit = "points";
   if (o.what == "dense" || o.what == "map") {
@@ -167,7 +177,10 @@ const bool registered = wl::cli::registerCommand(
     {"export", "Export one output of a result folder in the format of --out's extension",
      [](CLI::App& sub) -> wl::cli::Runner {
        auto o = std::make_shared<Options>();
-       sub.add_option("result", o->input, "reconstruction output folder")->required();
+       sub.add_option(
+              "result", o->input,
+              "reconstruction output folder, or a project file (.wlproj): its result folder")
+           ->required();
        sub.add_option("--what", o->what, "dense, map, mesh, occupancy or trajectory")
            ->required()
            ->check(CLI::IsMember({"dense", "map", "mesh", "occupancy", "trajectory"}));

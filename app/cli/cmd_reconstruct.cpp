@@ -4,7 +4,9 @@
 // occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
 // mesh.obj / mesh.stl from mesh.ply. --trajectory FILE.tum skips ICP and uses the
 // given poses (given_trajectory.hpp). Every parameter of the table is a flag;
-// --help-params prints the table as markdown.
+// --help-params prints the table as markdown. INPUT may be a project file (.wlproj): its
+// input, mode and parameters (flags and --config still override), results into its
+// result folder unless --out says otherwise.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,9 +14,11 @@
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
 #include "core/common/error.hpp"
+#include "core/io/read_cloud.hpp"
 #include "core/mapping/track_summary.hpp"
 #include "core/pipeline/mesh_stage.hpp"
 #include "core/pipeline/pipeline.hpp"
+#include "core/project/project_file.hpp"
 
 namespace {
 
@@ -48,11 +52,14 @@ const bool registered = wl::cli::registerCommand(
      [](CLI::App& sub) -> wl::cli::Runner {
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input,
-                      "mission directory or folder of scans (PCD/PLY/KITTI .bin)");
-       sub.add_option("--out", opt->out, "output directory");
-       sub.add_option("--mode", opt->mode,
-                      "online (Algorithm 1) | offline (Algorithm 2) | combined (Algorithm 3)")
-           ->capture_default_str();
+                      "mission directory, folder of scans (PCD/PLY/KITTI .bin) or project file "
+                      "(.wlproj)");
+       sub.add_option("--out", opt->out, "output directory (a project: default its result folder)");
+       CLI::Option* mode =
+           sub.add_option("--mode", opt->mode,
+                          "online (Algorithm 1) | offline (Algorithm 2) | combined (Algorithm 3); "
+                          "a project: default its mode")
+               ->capture_default_str();
        sub.add_option("--export", opt->exports,
                       "also write mesh.obj and/or mesh.stl (obj,stl) next to mesh.ply")
            ->delimiter(',');
@@ -61,18 +68,30 @@ const bool registered = wl::cli::registerCommand(
        sub.add_flag("--help-params", opt->help_params,
                     "print the parameter table as markdown and exit");
        auto params = wl::cli::addParameterOptions(sub);
-       return [opt, params] {
+       return [opt, params, mode] {
          if (opt->help_params) {
            std::cout << wl::parameterTableMarkdown();
            return 0;
          }
          if (opt->input.empty()) throw wl::UsageError("reconstruct: INPUT is required");
-         if (opt->out.empty()) throw wl::UsageError("reconstruct: --out DIR is required");
          wl::ReconstructOptions ro;
          ro.input = opt->input;
          ro.out_dir = opt->out;
          ro.mode = wl::modeFromName(opt->mode);
-         ro.params = params->resolve();
+         if (wl::lowercaseExtension(opt->input) == wl::kProjectExtension) {
+           const wl::Project p = wl::readProjectFile(opt->input);
+           ro.input = p.input;
+           if (ro.out_dir.empty()) ro.out_dir = p.result_dir;
+           if (mode->count() == 0) ro.mode = p.mode;
+           ro.params = params->resolve(p.parameters);
+         } else {
+           ro.params = params->resolve();
+         }
+         if (ro.out_dir.empty())
+           throw wl::UsageError(ro.input == opt->input
+                                    ? "reconstruct: --out DIR is required"
+                                    : "reconstruct: --out DIR is required (the project names "
+                                      "no result folder)");
          // --trajectory FILE.tum: kept absolute, so report.json and the cache key do not
          // depend on the working directory.
          if (const std::string tf = ro.params.getString("trajectory_file"); !tf.empty())
@@ -100,7 +119,7 @@ const bool registered = wl::cli::registerCommand(
                rep["scans"]["rejected"].get<int>(), rep["icp"]["goodness_mean"].get<double>(),
                rep["icp"]["iterations_mean"].get<double>());
          std::printf("peak RSS %.0f MiB; outputs in %s\n", rep["peak_rss_mb"].get<double>(),
-                     std::filesystem::absolute(opt->out).c_str());
+                     std::filesystem::absolute(ro.out_dir).c_str());
          wl::cli::reportThirdPartyLog(ro.out_dir / wl::kThirdPartyLogFile);
          if (rep.contains("track")) {
            const wl::TrackSummary track = wl::trackSummaryFromJson(rep["track"]);

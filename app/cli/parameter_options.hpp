@@ -20,9 +20,8 @@ struct ParameterOptions {
   std::map<std::string, std::string> raw;  // key -> text given on the command line
   std::string config;                      // --config FILE.json
 
-  // Defaults, then the config file, then the flags.
-  ParameterSet resolve() const {
-    ParameterSet p;
+  // `base` (the defaults, or a project's parameters), then the config file, then the flags.
+  ParameterSet resolve(ParameterSet p = {}) const {
     if (!config.empty()) p.mergeConfigFile(config);
     for (const auto& [key, text] : raw) p.setFromText(key, text);
     return p;
