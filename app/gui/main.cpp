@@ -1,10 +1,12 @@
-// waterline: the GUI. waterline [MISSION_DIR | SCAN_DIR | RESULT_DIR] [--demo] [--screenshot
-// FILE.png]
+// waterline: the GUI. waterline [PROJECT.wlproj | MISSION_DIR | SCAN_DIR | RESULT_DIR] [--demo]
+// [--screenshot FILE.png]
 // --demo opens the demo mission and reconstructs it in the background (the README's main
 // command shows a reconstruction, not raw scans); with --screenshot the window is saved
 // once that reconstruction is shown. A RESULT_DIR (reconstruction outputs, e.g. of
 // `waterline-cli reconstruct --out DIR`) opens straight into the Layers dock; --layers,
-// --occupancy-threshold and --view choose what it shows (docs/cli.md, "waterline").
+// --occupancy-threshold and --view choose what it shows (docs/cli.md, "waterline"). A
+// project file opens with everything it holds. Started without an input after a session
+// that did not exit cleanly, it offers that session's autosave back.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
@@ -22,9 +24,12 @@
 #include "app/gui/demo_source.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/project_document.hpp"
+#include "app/gui/project_session.hpp"
 #include "app/gui/result_view.hpp"
 #include "app/gui/screenshot.hpp"
 #include "core/common/version.hpp"
+#include "core/io/read_cloud.hpp"
+#include "core/project/project_file.hpp"
 #include "core/surface/poisson.hpp"
 #include "widgets/surface_format.hpp"
 #include "widgets/viewport.hpp"
@@ -118,8 +123,8 @@ struct Options {
     parser.addPositionalArgument(
         QStringLiteral("input"),
         QCoreApplication::translate("main",
-                                    "Mission directory, folder of scans (PCD, PLY, KITTI .bin) or "
-                                    "reconstruction result folder."),
+                                    "Project file (.wlproj), mission directory, folder of scans "
+                                    "(PCD, PLY, KITTI .bin) or reconstruction result folder."),
         QStringLiteral("[INPUT]"));
     for (const auto* o :
          {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size, &reconstruct, &layers,
@@ -253,6 +258,9 @@ std::optional<Failure> openInput(const QCommandLineParser& parser, const Options
   bool opened = false;
   if (result_input) {
     opened = window.openResult(input, &error);
+  } else if (wl::lowercaseExtension(input) == wl::kProjectExtension) {
+    opened = window.session()->openProject(input, &error);
+    if (opened && parser.isSet(opt.reconstruct)) reconstructing = window.startReconstruction();
   } else {
     const int first_scan = parser.isSet(opt.scan) ? parser.value(opt.scan).toInt() - 1 : 0;
     opened = window.openInput(input, &error, first_scan);
@@ -356,6 +364,12 @@ int main(int argc, char** argv) {
                 2);
 
   wl::gui::MainWindow window;
+  // Every return from here is a clean exit (a crash never returns): the session marker
+  // and the autosave go with it.
+  struct EndSession {
+    wl::gui::MainWindow& w;
+    ~EndSession() { w.session()->endSession(); }
+  } end_session{window};
   if (const auto f = applyDisplayOptions(parser, opt, window)) return fail(f->message, f->code);
   bool reconstructing = false;
   if (const auto f = openInput(parser, opt, input, result_input, window, reconstructing))
@@ -377,5 +391,6 @@ int main(int argc, char** argv) {
         Qt::SingleShotConnection);
   if (parser.isSet(opt.shot))
     return takeScreenshot(parser, opt, window, view_options, reconstructing);
+  if (input.empty()) window.session()->offerRecovery();
   return runUntilClosed();
 }

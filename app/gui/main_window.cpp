@@ -20,6 +20,7 @@
 
 #include "app/gui/layers_panel.hpp"
 #include "app/gui/project_document.hpp"
+#include "app/gui/project_session.hpp"
 #include "app/gui/reconstruct_panel.hpp"
 #include "app/gui/reconstruction_layers.hpp"
 #include "app/gui/scan_panel.hpp"
@@ -57,6 +58,7 @@ MainWindow::MainWindow(QWidget* parent)
   scan_panel_->setObjectName(QStringLiteral("scanPanel"));
   recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
   layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
+  session_ = new ProjectSession(this);
 
   buildActions();
   buildDocks();
@@ -77,7 +79,6 @@ MainWindow::MainWindow(QWidget* parent)
     syncControls();
     showCurrentScan();
   });
-  connect(doc_, &ProjectDocument::modifiedChanged, this, &QWidget::setWindowModified);
   connect(viewport_, &widgets::Viewport::pointPicked, this, &MainWindow::showPicked);
 
   QSettings settings;
@@ -90,9 +91,8 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open =
-      file->addAction(tr("&Open Mission or Scan Folder..."), this, &MainWindow::openFromDialog);
-  open->setShortcut(QKeySequence::Open);
+  session_->addFileActions(file);
+  file->addSeparator();
   file->addAction(tr("Open Reconstruction &Result Folder..."), this,
                   &MainWindow::openResultFromDialog);
   file->addSeparator();
@@ -262,12 +262,24 @@ void MainWindow::buildToolBars() {
 }
 
 bool MainWindow::openInput(const std::filesystem::path& input, QString* error, int first_scan) {
+  return openWith(
+      input, [&] { doc_->open(input, first_scan); }, error);
+}
+
+bool MainWindow::openProjectInput(const Project& project, const std::filesystem::path& file,
+                                  QString* error) {
+  return openWith(
+      project.input, [&] { doc_->openProject(project, file); }, error);
+}
+
+bool MainWindow::openWith(const std::filesystem::path& input,
+                          const std::function<void()>& open_document, QString* error) {
   if (recon_panel_->isRunning()) recon_panel_->cancel();  // its result belongs to the old input
   cache_.reset();
   camera_framed_ = false;
   result_framed_ = false;
   try {
-    doc_->open(input, first_scan);
+    open_document();
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     statusBar()->showMessage(
@@ -279,21 +291,8 @@ bool MainWindow::openInput(const std::filesystem::path& input, QString* error, i
   cloud_->setVisible(true);
   recon_panel_->setInput(doc_->inputPath());
   QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));
-  setWindowTitle(tr("%1[*] - Waterline")
-                     .arg(toQString(input.filename().empty() ? input.parent_path().filename()
-                                                             : input.filename())));
   showCurrentScan();
   return load_error_.isEmpty();
-}
-
-void MainWindow::openFromDialog() {
-  const QString start = QSettings().value(QStringLiteral("paths/lastInput")).toString();
-  const QString dir =
-      QFileDialog::getExistingDirectory(this, tr("Open Mission or Scan Folder"), start);
-  if (dir.isEmpty()) return;
-  QString error;
-  if (!openInput(dir.toStdString(), &error))
-    QMessageBox::warning(this, tr("Cannot open"), tr("Cannot open %1:\n%2").arg(dir, error));
 }
 
 void MainWindow::showCurrentScan() {
@@ -349,6 +348,11 @@ void MainWindow::showPicked(const QVector3D& p) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!session_->maybeSave()) {  // Cancel: the window stays
+    e->ignore();
+    return;
+  }
+  session_->endSession();
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());

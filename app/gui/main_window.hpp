@@ -1,13 +1,15 @@
 #pragma once
 // Waterline's main window: the 3-D viewport with the current scan (or all scans so far),
 // the scan timeline, display controls (colour by height / intensity, colour map, point
-// size, accumulate), File > Open, Edit > Undo / Redo of the document's view edits, and a
+// size, accumulate), the File menu's project files (ProjectSession: New, Open, Open
+// Recent, Save, Save As, autosave), Edit > Undo / Redo of the document's edits, and a
 // status bar with the point count and the last picked point. The Reconstruct dock
 // (parameters, Reconstruct, progress, Cancel) runs the pipeline in the background and the
 // Layers dock shows its result as layers: merged map, dense cloud, trajectory with the
 // rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5).
 #include <QMainWindow>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "app/gui/scan_cloud_cache.hpp"
@@ -23,10 +25,15 @@ class CloudLayer;
 class Viewport;
 }  // namespace wl::widgets
 
+namespace wl {
+struct Project;
+}
+
 namespace wl::gui {
 
 class LayersPanel;
 class ProjectDocument;
+class ProjectSession;
 class ReconstructPanel;
 class ReconstructionLayers;
 struct ReconstructionResult;
@@ -42,6 +49,10 @@ class MainWindow : public QMainWindow {
   // *error (no dialog: callers decide how to show it). first_scan: 0-based index shown
   // first (the camera frames it).
   bool openInput(const std::filesystem::path& input, QString* error = nullptr, int first_scan = 0);
+  // Opens a project's input with its view (ProjectSession::openProject applies the rest);
+  // file: the project file it came from (empty: untitled). False with *error.
+  bool openProjectInput(const Project& project, const std::filesystem::path& file,
+                        QString* error = nullptr);
 
   // Marks the open input as the demo mission: its results go to demo::resultDir(), the
   // folder `waterline-cli demo` writes, so both share the stage cache.
@@ -58,6 +69,8 @@ class MainWindow : public QMainWindow {
   // The parts the application itself reaches (result view, screenshots, --demo). Tests
   // find widgets and layers by object name (docs/architecture.md, "Testing the GUI").
   ProjectDocument* document() const { return doc_; }
+  ProjectSession* session() const { return session_; }
+  ReconstructPanel* reconstructPanel() const { return recon_panel_; }
   LayersPanel* layersPanel() const { return layers_panel_; }
   ReconstructionLayers* reconstructionLayers() const { return recon_layers_; }
   QDockWidget* reconstructDock() const { return recon_dock_; }
@@ -74,7 +87,9 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildToolBars();
-  void openFromDialog();
+  // Shared by openInput and openProjectInput: open_document opens the document (throws).
+  bool openWith(const std::filesystem::path& input, const std::function<void()>& open_document,
+                QString* error);
   void showCurrentScan();
   void syncControls();
   void showPicked(const QVector3D& p);
@@ -87,6 +102,7 @@ class MainWindow : public QMainWindow {
 
  private:
   ProjectDocument* doc_;
+  ProjectSession* session_ = nullptr;
   widgets::Viewport* viewport_;
   widgets::CloudLayer* cloud_;
   ScanPanel* scan_panel_;

@@ -3,26 +3,73 @@
 #include <algorithm>
 
 #include "app/gui/change_value_command.hpp"
+#include "app/gui/project_view.hpp"
 
 namespace wl::gui {
 
 ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this,
-          [this](bool clean) { emit modifiedChanged(!clean); });
+          [this](bool clean) { emit modifiedChanged(forced_modified_ || !clean); });
 }
 
-ProjectDocument::~ProjectDocument() = default;
+ProjectDocument::~ProjectDocument() {
+  // The stack's destructor reports it clean; the members that signal reads are gone by then.
+  disconnect(&undo_, nullptr, this, nullptr);
+}
 
 void ProjectDocument::open(const std::filesystem::path& input, int first_scan) {
   ScanSequence seq = ScanSequence::open(input);  // throws before anything changes
+  Project project = newProject(input, ParameterSet{});
   sequence_ = std::move(seq);
   input_ = input;
+  project_ = std::move(project);
+  file_.clear();
+  forced_modified_ = false;
   view_.current_scan =
       sequence_->empty() ? 0 : std::clamp(first_scan, 0, static_cast<int>(sequence_->size()) - 1);
   undo_.clear();
   emit inputChanged();
+  emit projectFileChanged();
+  emit modifiedChanged(false);
   emit currentScanChanged(view_.current_scan);
   emit viewChanged();
+}
+
+void ProjectDocument::openProject(const Project& project, const std::filesystem::path& file) {
+  ScanSequence seq = ScanSequence::open(project.input);  // throws before anything changes
+  sequence_ = std::move(seq);
+  input_ = project.input;
+  project_ = project;
+  file_ = file;
+  view_ = viewFromProject(project.views.front());
+  view_.current_scan = sequence_->empty() ? 0
+                                          : std::clamp(view_.current_scan, 0,
+                                                       static_cast<int>(sequence_->size()) - 1);
+  forced_modified_ = false;
+  undo_.clear();
+  emit inputChanged();
+  emit projectFileChanged();
+  emit modifiedChanged(false);
+  emit currentScanChanged(view_.current_scan);
+  emit viewChanged();
+}
+
+void ProjectDocument::setProjectFile(const std::filesystem::path& file) {
+  if (file == file_) return;
+  file_ = file;
+  emit projectFileChanged();
+}
+
+void ProjectDocument::markSaved() {
+  const bool was = isModified();
+  forced_modified_ = false;
+  undo_.setClean();
+  if (was) emit modifiedChanged(false);
+}
+
+void ProjectDocument::markModified() {
+  forced_modified_ = true;
+  emit modifiedChanged(true);
 }
 
 template <typename T>

@@ -1,8 +1,12 @@
 #pragma once
-// The open project: its input (a mission or scan folder) and the view parameters, edited
+// The open project: its input (a mission or scan folder), the view parameters, edited
 // only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit
-// 10). The document is modified while the stack is away from its clean index. Results and pipeline
-// parameters join here as the reconstruction issues land.
+// 10), the project file it was read from or saved to (none: untitled) and the parts of the
+// project file the window does not edit itself (core/project/project_file.hpp: mode,
+// extrinsic history, result folder, measurements). The pipeline parameters live in the
+// Reconstruct dock's parameter panel, on the same undo stack. The document is modified
+// while the stack is away from its clean index, or after a restore or a migration until
+// it is saved.
 #include <QObject>
 #include <QUndoStack>
 #include <filesystem>
@@ -11,6 +15,7 @@
 
 #include "app/gui/view_parameters.hpp"
 #include "core/io/scan_sequence.hpp"
+#include "core/project/project_file.hpp"
 
 namespace wl::gui {
 
@@ -20,10 +25,27 @@ class ProjectDocument : public QObject {
   explicit ProjectDocument(QObject* parent = nullptr);
   ~ProjectDocument() override;
 
-  // Opens a mission or scan folder (throws wl::InputError / wl::Error on bad input).
+  // Opens a mission or scan folder (throws wl::InputError / wl::Error on bad input) as a
+  // new, untitled project (wl::newProject: the mission's extrinsics recorded).
   // Clears the undo history: a new input is a new document.
   // first_scan is clamped to the scan range.
   void open(const std::filesystem::path& input, int first_scan = 0);
+  // Opens a project's input (as open()) and takes its view and its other parts; `file`
+  // is where it was read from (empty: untitled, e.g. a restored autosave of a new project).
+  // The parameters are the panel's to apply.
+  void openProject(const Project& project, const std::filesystem::path& file);
+
+  // The project file (empty: untitled). Setting it does not save.
+  const std::filesystem::path& projectFile() const { return file_; }
+  void setProjectFile(const std::filesystem::path& file);
+  // The project's parts the window does not edit (its parameters and views are stale
+  // here: the window gathers those when it saves).
+  const Project& project() const { return project_; }
+  Project& project() { return project_; }
+  // Saved: the undo stack's clean point, no forced modification.
+  void markSaved();
+  // Modified without an undo step (a restored autosave, a migrated file).
+  void markModified();
   bool hasInput() const { return sequence_.has_value(); }
   const ScanSequence& sequence() const { return *sequence_; }
   const std::filesystem::path& inputPath() const { return input_; }
@@ -31,7 +53,7 @@ class ProjectDocument : public QObject {
 
   const ViewParameters& view() const { return view_; }
   QUndoStack* undoStack() { return &undo_; }
-  bool isModified() const { return !undo_.isClean(); }
+  bool isModified() const { return forced_modified_ || !undo_.isClean(); }
 
   // Undoable edits. Consecutive edits of the same value merge into one step.
   void setPointSize(double px);
@@ -43,6 +65,7 @@ class ProjectDocument : public QObject {
 
  signals:
   void inputChanged();
+  void projectFileChanged();
   void viewChanged();  // any view parameter
   void currentScanChanged(int index);
   void modifiedChanged(bool modified);
@@ -55,6 +78,9 @@ class ProjectDocument : public QObject {
   std::optional<ScanSequence> sequence_;
   ViewParameters view_;
   QUndoStack undo_;
+  std::filesystem::path file_;
+  Project project_;
+  bool forced_modified_ = false;
 };
 
 }  // namespace wl::gui

@@ -8,6 +8,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "core/pipeline/demo.hpp"
 #include "widgets/parameter_panel.hpp"
 
 namespace wl::gui {
@@ -92,7 +93,14 @@ void ReconstructPanel::setInput(const std::filesystem::path& input, bool demo) {
   input_ = input;
   demo_ = demo;
   out_dir_.clear();
+  mode_ = ReconstructMode::Offline;
   syncEnabled();
+}
+
+std::filesystem::path ReconstructPanel::outputDir() const {
+  if (!out_dir_.empty()) return out_dir_;
+  if (demo_) return demo::resultDir();
+  return input_.empty() ? std::filesystem::path() : ReconstructJob::defaultOutputDir(input_);
 }
 
 bool ReconstructPanel::startReconstruction() {
@@ -102,7 +110,7 @@ bool ReconstructPanel::startReconstruction() {
   r.out_dir = out_dir_;
   r.demo = demo_;
   r.params = params_->parameters();
-  r.mode = ReconstructMode::Offline;
+  r.mode = mode_;
   progress_->setValue(0);
   status_->setText(tr("Starting..."));
   return job_->start(std::move(r));

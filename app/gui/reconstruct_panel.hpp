@@ -35,6 +35,12 @@ class ReconstructPanel : public QWidget {
   const std::filesystem::path& input() const { return input_; }
   // Where results go; empty: the job's default for the input.
   void setOutputDir(const std::filesystem::path& dir) { out_dir_ = dir; }
+  // Where the next run writes: the folder set, else the job's default (the demo's result
+  // folder for the demo, ReconstructJob::defaultOutputDir otherwise); empty without input.
+  std::filesystem::path outputDir() const;
+  // The mode Reconstruct runs (a project's; offline by default).
+  void setMode(ReconstructMode mode) { mode_ = mode; }
+  ReconstructMode mode() const { return mode_; }
 
   // Starts a run with the panel's parameters; false when one is running or no input.
   bool startReconstruction();
@@ -68,6 +74,7 @@ class ReconstructPanel : public QWidget {
   QLabel* status_;
   std::filesystem::path input_, out_dir_;
   bool demo_ = false;
+  ReconstructMode mode_ = ReconstructMode::Offline;
 };
 
 }  // namespace wl::gui

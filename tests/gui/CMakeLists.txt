@@ -9,6 +9,8 @@
 # - test_main_window_reconstruct: the Reconstruct and Layers docks (parameter edit ->
 #   Reconstruct -> layers, Cancel, threshold slider, layer check boxes), and
 #   `waterline INPUT --reconstruct --screenshot`;
+# - test_project_gui: project files: Save As, Open Recent, the title, unsaved changes,
+#   autosave and recovery, damaged and version-0 files, `waterline PROJECT.wlproj`;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
 #   --screenshot-viewport` (the docs figures), in-process and through the binary.
 set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
@@ -23,8 +25,11 @@ waterline_test(test_main_window_reconstruct SOURCES test_main_window_reconstruct
   LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
 waterline_test(test_result_view SOURCES test_result_view.cpp
   LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 120)
+# Project files in the window: save, reopen, the modified state, autosave and recovery.
+waterline_test(test_project_gui SOURCES test_project_gui.cpp
+  LIBS ${_gui_libs} wl_project LABELS gui project GUI TIMEOUT 300)
 # The tests that run the waterline binary, and the .qm the translation test loads.
-foreach(_t test_main_window test_main_window_reconstruct test_result_view)
+foreach(_t test_main_window test_main_window_reconstruct test_result_view test_project_gui)
   add_dependencies(${_t} waterline)
 endforeach()
 add_dependencies(test_main_window waterline_lrelease)
