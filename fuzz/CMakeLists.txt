@@ -5,7 +5,7 @@
 # (the `fuzz` preset: clang-14, ASan + UBSan + coverage on every library).
 add_library(wl_fuzz_entries STATIC entries/reader_entries.cpp entries/reader_entries.hpp)
 target_include_directories(wl_fuzz_entries PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wl_fuzz_entries PUBLIC wl_io wl_sonar wl_occupancy)
+target_link_libraries(wl_fuzz_entries PUBLIC wl_io wl_sonar wl_occupancy wl_project)
 set_target_properties(wl_fuzz_entries PROPERTIES AUTOMOC OFF AUTORCC OFF AUTOUIC OFF)
 waterline_target_defaults(wl_fuzz_entries)
 
@@ -20,7 +20,7 @@ if(WATERLINE_FUZZ)
   add_custom_target(fuzzers)
   add_dependencies(fuzzers fuzz_make_seeds)
   foreach(_t pcd lzf ply_cloud ply_mesh ply_stream occupancy_ply kitti_bin tum json mission
-          sonar_pgm oculus aris)
+          project sonar_pgm oculus aris)
     add_executable(fuzz_${_t} fuzz_target.cpp)
     target_compile_definitions(fuzz_${_t} PRIVATE WL_FUZZ_TARGET="${_t}")
     target_link_libraries(fuzz_${_t} PRIVATE wl_fuzz_entries)

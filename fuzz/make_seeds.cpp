@@ -25,6 +25,7 @@
 #include "core/io/sonar_ping.hpp"
 #include "core/io/tum.hpp"
 #include "core/occupancy/occupancy_export.hpp"
+#include "core/project/project_file.hpp"
 #include "fuzz/entries/reader_entries.hpp"
 
 namespace fs = std::filesystem;
@@ -266,6 +267,24 @@ void writerSeeds() {
        R"( "status": "rejected"}], "track": {"tracked_pct": 97.5, "lost_intervals":)"
        R"( [{"start_s": 1.0, "end_s": 1.5}]}, "stages": {"mesh": {"vertices": 12, "s": 1e-3,)"
        R"( "ok": true, "note": null, "u": "\u00e9\ud83d\ude00"}}})");
+
+  // Project files: this build's writer (every parameter, a history, a camera, a
+  // measurement) and a version-0 file by hand.
+  Project proj;
+  proj.input = "/data/jetty";
+  proj.input_kind = "mission";
+  proj.result_dir = "/data/jetty-result";
+  proj.extrinsics_history.push_back({Eigen::Vector3d(0, -0.3, -1.2), Eigen::Vector3d(90, 0, 0),
+                                     "2026-12-25T06:00:00Z", "mission"});
+  proj.views.front().camera = CameraState{};
+  proj.measurements = nlohmann::json::array(
+      {{{"kind", "distance"}, {"points_m", {{0, 0, 0}, {1, 2, 3}}}, {"label", "pillar"}}});
+  seed("project", "writer.wlproj", projectToJson(proj, "/data").dump(1));
+  seed("project", "hand_version0.wlproj",
+       R"({"format": "waterline-project", "version": 0, "input": "jetty", "input_kind":)"
+       R"( "mission", "mode": "combined", "parameters": {"cell_size_m": 0.25},)"
+       R"( "sonar_to_lidar": {"translation_m": [0, -0.3, -1.2], "rpy_deg": [90, 0, 0]},)"
+       R"( "result_dir": "out"})");
 
   SonarPing pgm;
   pgm.beams = 16;

@@ -25,6 +25,7 @@
 #include "core/io/sonar_ping.hpp"
 #include "core/io/tum.hpp"
 #include "core/occupancy/occupancy_export.hpp"
+#include "core/project/project_file.hpp"
 #include "core/sonar/aris.hpp"
 #include "core/sonar/mission_ping.hpp"
 #include "core/sonar/oculus.hpp"
@@ -142,6 +143,15 @@ Outcome json(const std::uint8_t* d, std::size_t n) {
   });
 }
 
+// A project file (.wlproj): the schema's checks, version 0's migration, the parameters'
+// validation (parseProjectText, as readProjectFile reads it).
+Outcome project(const std::uint8_t* d, std::size_t n) {
+  const fs::path name = "fuzz.wlproj";
+  return refusedOr(name, [&] {
+    (void)parseProjectText(name, std::string_view(reinterpret_cast<const char*>(d), n));
+  });
+}
+
 // The fixture folder's path for the exit handler that removes it (plain storage, which
 // static destruction does not touch).
 char g_mission_folder[4096];
@@ -242,6 +252,8 @@ const Target kTargets[] = {
     {"tum", "readTum (trajectory.tum)", 16 * kKiB, tum},
     {"json", "readJsonFile's parser (report.json, stage records)", 16 * kKiB, json},
     {"mission", "readMission (mission.json) and the mission's pings", 16 * kKiB, mission},
+    {"project", "parseProjectText (project files, .wlproj; version 0 migrated)", 32 * kKiB,
+     project},
     {"sonar_pgm", "readSonarPgm and missionPing (sonar/NNNNNN.pgm)", 64 * kKiB, sonarPgm},
     {"oculus", "detectSonarFile, OculusReader (Oculus captures)", 64 * kKiB, oculus},
     {"aris", "detectSonarFile, readArisFrame (header-less ARIS frames)", 64 * kKiB, aris},
