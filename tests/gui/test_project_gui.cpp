@@ -4,7 +4,8 @@
 // Recent finds all of it (and the camera) as it was; the title names the file and shows
 // the modified state; closing or opening with unsaved changes asks (Cancel keeps the
 // window, Save saves); an autosave left by a session that did not exit (its marker left
-// behind) is offered and restored; damaged, unknown-version and version-0 files; and
+// behind) is offered and restored; a finished reconstruction autosaves; damaged,
+// unknown-version and version-0 files; and
 // `waterline PROJECT.wlproj --screenshot` through the binary.
 #include <QAction>
 #include <QApplication>
@@ -232,6 +233,28 @@ class TestProjectGui : public QObject {
     MainWindow next;
     QVERIFY(!next.session()->offerRecovery());
     QVERIFY(next.close());
+  }
+
+  void autosaveAfterAFinishedReconstruction() {
+    MainWindow w;
+    QVERIFY(showExposed(w));
+    QVERIFY(w.openInput(g_mission));  // untitled: all of it would be lost in a crash
+    const fs::path autosave = w.session()->autosaveFile();
+    std::error_code ec;
+    fs::remove(autosave, ec);
+    w.reconstructPanel()->setMode(wl::ReconstructMode::Online);  // the quick stages
+    const fs::path out = wl::test::scratchDir("project_gui_job");
+    w.reconstructPanel()->setOutputDir(out);
+    QSignalSpy ended(&w, &MainWindow::reconstructionEnded);
+    QVERIFY(w.startReconstruction());
+    QVERIFY(wl::test::gui::waitForSignal(ended, 120000));
+    QVERIFY2(ended.first().first().toBool(), qPrintable(w.lastReconstructError()));
+    QVERIFY(fs::exists(autosave));
+    const wl::Project saved = wl::readProjectFile(autosave);
+    QVERIFY(saved.mode == wl::ReconstructMode::Online);
+    QCOMPARE(saved.result_dir, out);
+    QVERIFY(w.close());
+    QVERIFY(!fs::exists(autosave));  // a clean exit removes it
   }
 
   void damagedUnknownAndVersionZeroFiles() {
