@@ -20,14 +20,22 @@
     </message>
 </context>
 <context>
+    <name>language</name>
+    <message>
+        <location filename="../app/gui/language.cpp" line="+15"/>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+114"/>
+        <location filename="../app/gui/main.cpp" line="+115"/>
         <source>Inspection workbench for partially submerged marine structures.</source>
         <translation>Inspektionswerkzeug für teilweise getauchte maritime Bauwerke.</translation>
     </message>
     <message>
-        <location line="-62"/>
+        <location line="-70"/>
         <source>Open the demo input.</source>
         <translation>Die Demo-Eingabe öffnen.</translation>
     </message>
@@ -102,9 +110,14 @@
         <translation>Mit --screenshot: nur die 3-D-Ansicht speichern, auf das Gezeichnete zugeschnitten.</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Mission directory, folder of scans (PCD, PLY, KITTI .bin) or reconstruction result folder.</source>
-        <translation>Missionsverzeichnis, Ordner mit Scans (PCD, PLY, KITTI .bin) oder Ergebnisordner einer Rekonstruktion.</translation>
+        <location line="+6"/>
+        <source>Language of this run: en, de or system (default: the choice of Edit &gt; Preferences, else the system&apos;s).</source>
+        <translation>Sprache dieses Laufs: en, de oder system (Vorgabe: die Wahl unter Bearbeiten &gt; Einstellungen, sonst die des Systems).</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Project file (.wlproj), mission directory, folder of scans (PCD, PLY, KITTI .bin) or reconstruction result folder.</source>
+        <translation>Projektdatei (.wlproj), Missionsverzeichnis, Ordner mit Scans (PCD, PLY, KITTI .bin) oder Ergebnisordner einer Rekonstruktion.</translation>
     </message>
 </context>
 <context>
@@ -206,7 +219,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+43"/>
+        <location filename="../app/gui/main_window.cpp" line="+45"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -216,7 +229,7 @@
         <translation>Waterline[*]</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -226,17 +239,12 @@
         <translation>Kein Scan geladen</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>&amp;Open Mission or Scan Folder...</source>
-        <translation>Mission oder Scan-Ordner &amp;öffnen ...</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Open Reconstruction &amp;Result Folder...</source>
         <translation>&amp;Ergebnisordner einer Rekonstruktion öffnen ...</translation>
     </message>
@@ -262,6 +270,11 @@
     </message>
     <message>
         <location line="+5"/>
+        <source>&amp;Preferences...</source>
+        <translation>&amp;Einstellungen ...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <location line="+41"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
@@ -402,36 +415,24 @@
         <translation>Scans 1 bis zum aktuellen zusammen zeigen (roh, nicht registriert) statt nur des aktuellen Scans</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+36"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1[*] - Waterline</source>
-        <translation>%1[*] – Waterline</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Open Mission or Scan Folder</source>
-        <translation>Mission oder Scan-Ordner öffnen</translation>
-    </message>
-    <message>
-        <location line="-88"/>
-        <location line="+92"/>
+        <location line="-82"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location line="-92"/>
-        <location line="+92"/>
+        <location line="+0"/>
         <source>Cannot open %1:
 %2</source>
         <translation>%1 kann nicht geöffnet werden:
 %2</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+108"/>
         <source>%L1 points</source>
         <translation>%L1 Punkte</translation>
     </message>
@@ -468,9 +469,27 @@
     </message>
 </context>
 <context>
+    <name>wl::gui::PreferencesDialog</name>
+    <message>
+        <location filename="../app/gui/preferences_dialog.cpp" line="+16"/>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The language changes at the next start of Waterline (waterline --lang CODE overrides it for one run).</source>
+        <translation>Die Sprache wechselt beim nächsten Start von Waterline (waterline --lang CODE setzt sie für einen Lauf).</translation>
+    </message>
+</context>
+<context>
     <name>wl::gui::ProjectDocument</name>
     <message>
-        <location filename="../app/gui/project_document.cpp" line="+39"/>
+        <location filename="../app/gui/project_document.cpp" line="+86"/>
         <source>Change point size</source>
         <translation>Punktgröße ändern</translation>
     </message>
@@ -496,9 +515,180 @@
     </message>
 </context>
 <context>
+    <name>wl::gui::ProjectSession</name>
+    <message>
+        <location filename="../app/gui/project_session.cpp" line="+69"/>
+        <source>&amp;New Project from Mission or Scan Folder...</source>
+        <translation>&amp;Neues Projekt aus Mission oder Scan-Ordner ...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Open Project...</source>
+        <translation>Projekt &amp;öffnen ...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Save Project</source>
+        <translation>Projekt &amp;speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Project &amp;As...</source>
+        <translation>Projekt speichern &amp;unter ...</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1 (unsaved project)</source>
+        <translation>%1 (ungespeichertes Projekt)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waterline[*]</source>
+        <translation>Waterline[*]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1[*] - Waterline</source>
+        <translation>%1[*] – Waterline</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>nothing to save: open a mission or scan folder first</source>
+        <translation>nichts zu speichern: zuerst eine Mission oder einen Scan-Ordner öffnen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+16"/>
+        <source>Cannot save</source>
+        <translation>Speichern nicht möglich</translation>
+    </message>
+    <message>
+        <location line="-16"/>
+        <location line="+16"/>
+        <source>Cannot save %1:
+%2</source>
+        <translation>%1 kann nicht gespeichert werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+80"/>
+        <source>Waterline projects (*.wlproj)</source>
+        <translation>Waterline-Projekte (*.wlproj)</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>Das Projekt hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Cannot open %1</source>
+        <translation>%1 kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is a version %2 project: it will be saved as version %3</source>
+        <translation>%1 ist ein Projekt der Version %2: es wird als Version %3 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>New Project from Mission or Scan Folder</source>
+        <translation>Neues Projekt aus Mission oder Scan-Ordner</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+12"/>
+        <location line="+7"/>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <location line="+12"/>
+        <location line="+7"/>
+        <source>Cannot open %1:
+%2</source>
+        <translation>%1 kann nicht geöffnet werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>Open Project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>(no recent projects)</source>
+        <translation>(keine zuletzt geöffneten Projekte)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Clear List</source>
+        <translation>Liste &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Restore autosaved project?</source>
+        <translation>Automatisch gespeichertes Projekt wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Waterline did not exit cleanly last time. Restore the autosaved state of %1?</source>
+        <translation>Waterline wurde beim letzten Mal nicht sauber beendet. Den automatisch gespeicherten Stand von %1 wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the unsaved project</source>
+        <translation>dem ungespeicherten Projekt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Restore</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Cannot restore</source>
+        <translation>Wiederherstellen nicht möglich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot restore the autosave:
+%1</source>
+        <translation>Die automatische Sicherung kann nicht wiederhergestellt werden:
+%1</translation>
+    </message>
+</context>
+<context>
     <name>wl::gui::ReconstructPanel</name>
     <message>
-        <location filename="../app/gui/reconstruct_panel.cpp" line="+19"/>
+        <location filename="../app/gui/reconstruct_panel.cpp" line="+20"/>
         <source>&amp;Reconstruct</source>
         <translation>&amp;Rekonstruieren</translation>
     </message>
@@ -553,7 +743,7 @@
         <translation>Rekonstruktion abgebrochen</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+30"/>
         <source>Starting...</source>
         <translation>Wird gestartet ...</translation>
     </message>

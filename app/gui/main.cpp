@@ -11,10 +11,8 @@
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QElapsedTimer>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QScreen>
-#include <QTranslator>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +20,7 @@
 #include <string>
 
 #include "app/gui/demo_source.hpp"
+#include "app/gui/language.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/project_document.hpp"
 #include "app/gui/project_session.hpp"
@@ -35,17 +34,6 @@
 #include "widgets/viewport.hpp"
 
 namespace {
-
-void installTranslators(QApplication& app) {
-  auto* qt = new QTranslator(&app);
-  if (qt->load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-               QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QApplication::installTranslator(qt);
-  auto* ours = new QTranslator(&app);
-  if (ours->load(QLocale(), QStringLiteral("waterline"), QStringLiteral("_"),
-                 QStringLiteral(":/i18n")))
-    QApplication::installTranslator(ours);
-}
 
 int fail(const QString& message, int code) {
   std::fprintf(stderr, "waterline: %s\n", qPrintable(message));
@@ -114,6 +102,14 @@ struct Options {
       QStringLiteral("screenshot-viewport"),
       QCoreApplication::translate(
           "main", "With --screenshot: save only the 3-D view, cropped to what is drawn.")};
+  // Read from argv before the parser exists (its help text is translated); declared here
+  // so that --help lists it and the parser accepts it.
+  QCommandLineOption lang{
+      QStringLiteral("lang"),
+      QCoreApplication::translate("main",
+                                  "Language of this run: en, de or system (default: the "
+                                  "choice of Edit > Preferences, else the system's)."),
+      QStringLiteral("CODE")};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QCoreApplication::translate(
@@ -128,7 +124,7 @@ struct Options {
         QStringLiteral("[INPUT]"));
     for (const auto* o :
          {&demo, &shot, &scan, &colour, &size, &accumulate, &point_size, &reconstruct, &layers,
-          &threshold, &view, &frame, &z_down, &by_source, &shot_view})
+          &threshold, &view, &frame, &z_down, &by_source, &shot_view, &lang})
       parser.addOption(*o);
   }
 };
@@ -328,12 +324,22 @@ int runUntilClosed() {
   return code;
 }
 
+// The language of this run: --lang, else the Preferences choice (docs/cli.md, "waterline").
+// An unknown code is bad usage.
+std::optional<Failure> chooseLanguage(QCoreApplication& app, int argc, char** argv) {
+  QString code = wl::gui::languageFromArguments(argc, argv);
+  if (code.isEmpty()) code = wl::gui::savedLanguage();
+  if (wl::gui::applyLanguage(app, code)) return std::nullopt;
+  return Failure{QStringLiteral("--lang: unknown language '%1' (en, de or system)").arg(code), 2};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (wantsHelpOrVersion(argc, argv)) {
     QCoreApplication core(argc, argv);
     setApplicationInfo();
+    if (const auto f = chooseLanguage(core, argc, argv)) return fail(f->message, f->code);
     QCommandLineParser parser;
     Options().addTo(parser);
     parser.process(core);  // prints and exits
@@ -344,7 +350,7 @@ int main(int argc, char** argv) {
   setApplicationInfo();
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/waterline.svg")));
   QApplication::setDesktopFileName(QStringLiteral("org.waterline.Waterline"));
-  installTranslators(app);
+  if (const auto f = chooseLanguage(app, argc, argv)) return fail(f->message, f->code);
 
   QCommandLineParser parser;
   const Options opt;

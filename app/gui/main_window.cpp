@@ -19,6 +19,7 @@
 #include <QUndoStack>
 
 #include "app/gui/layers_panel.hpp"
+#include "app/gui/preferences_dialog.hpp"
 #include "app/gui/project_document.hpp"
 #include "app/gui/project_session.hpp"
 #include "app/gui/reconstruct_panel.hpp"
@@ -106,6 +107,13 @@ void MainWindow::buildActions() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  QAction* prefs = edit->addAction(tr("&Preferences..."), this, [this] {
+    PreferencesDialog dialog(this);
+    dialog.exec();
+  });
+  prefs->setObjectName(QStringLiteral("actionPreferences"));
+  prefs->setMenuRole(QAction::PreferencesRole);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset View"), viewport_, &widgets::Viewport::resetCamera);

@@ -12,7 +12,9 @@
 #include <QTranslator>
 #include <fstream>
 
+#include "app/gui/language.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/preferences_dialog.hpp"
 #include "app/gui/project_document.hpp"
 #include "core/io/pcd.hpp"
 #include "tests/common/test_support.hpp"
@@ -21,6 +23,9 @@
 #include "widgets/cloud_layer.hpp"
 
 using wl::gui::MainWindow;
+using wl::gui::PreferencesDialog;
+using wl::gui::savedLanguage;
+using wl::gui::saveLanguage;
 using wl::test::gui::child;
 using wl::test::gui::grabViewport;
 using wl::test::gui::showExposed;
@@ -232,6 +237,43 @@ class TestMainWindow : public QObject {
       QCOMPARE(child<QComboBox>(w, "colouring")->itemText(0), QStringLiteral("Höhe"));
     }
     QCoreApplication::removeTranslator(&de);
+  }
+
+  // --lang chooses one run's language (its --help is translated), an unknown code is exit
+  // 2, and Edit > Preferences saves the choice for the next start.
+  void languageOptionAndPreferences() {
+    auto run = [](const QStringList& args, int* code) {
+      QProcess p;
+      p.start(QStringLiteral(WATERLINE_BINARY_DIR "/bin/waterline"), args);
+      if (!p.waitForFinished(60000)) return QStringLiteral("(timed out)");
+      *code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+      return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+    };
+    int code = -1;
+    const QString de = run({"--lang", "de", "--help"}, &code);
+    QCOMPARE(code, 0);
+    QVERIFY2(de.contains(QStringLiteral("Die Demo-Eingabe öffnen.")), qPrintable(de));
+    const QString en = run({"--lang=en", "--help"}, &code);
+    QCOMPARE(code, 0);
+    QVERIFY2(en.contains(QStringLiteral("Open the demo input.")), qPrintable(en));
+    const QString bad = run({"--lang", "xx", "--help"}, &code);
+    QCOMPARE(code, 2);
+    QVERIFY2(bad.contains(QStringLiteral("'xx'")), qPrintable(bad));
+
+    MainWindow w;
+    QVERIFY(w.findChild<QAction*>(QStringLiteral("actionPreferences")));
+    PreferencesDialog dialog;
+    auto* combo = dialog.findChild<QComboBox*>(QStringLiteral("languageCombo"));
+    QVERIFY(combo);
+    QCOMPARE(combo->count(), 3);
+    combo->setCurrentIndex(combo->findData(QStringLiteral("de")));
+    dialog.accept();
+    QCOMPARE(savedLanguage(), QStringLiteral("de"));
+    PreferencesDialog again;  // shows the saved choice
+    QCOMPARE(again.findChild<QComboBox*>(QStringLiteral("languageCombo"))->currentData().toString(),
+             QStringLiteral("de"));
+    saveLanguage(QStringLiteral("system"));
+    QCOMPARE(savedLanguage(), QStringLiteral("system"));
   }
 
   void applicationIconLoads() {
