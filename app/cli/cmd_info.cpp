@@ -53,6 +53,8 @@ const char* timeSourceName(wl::ScanSequence::TimeSource s) {
       return "file names";
     case wl::ScanSequence::TimeSource::Rate:
       return "index / 10 Hz";
+    case wl::ScanSequence::TimeSource::Capture:
+      return "the capture's packet times";
   }
   return "?";
 }

@@ -3,14 +3,17 @@
 // online = Algorithm 1 (trajectory.tum, map.ply); offline adds dense.ply, occupancy.bt,
 // occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
 // mesh.obj / mesh.stl from mesh.ply. --trajectory FILE.tum skips ICP and uses the
-// given poses (given_trajectory.hpp). Every parameter of the table is a flag;
-// --help-params prints the table as markdown.
+// given poses (given_trajectory.hpp). INPUT may be a packet capture (.pcap / .pcapng,
+// core/capture/capture_scans.hpp) read with --calibration, --model and --port as `info`
+// reads it. Every parameter of the table is a flag; --help-params prints the table as
+// markdown.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
+#include "core/capture/capture_scans.hpp"
 #include "core/common/error.hpp"
 #include "core/mapping/track_summary.hpp"
 #include "core/pipeline/mesh_stage.hpp"
@@ -22,6 +25,8 @@ struct Options {
   std::string input, out, mode = "offline";
   std::vector<std::string> exports;
   bool help_params = false, no_cache = false;
+  std::string calibration, model;  // packet captures
+  std::vector<std::uint16_t> ports;
 };
 
 // One line of the stage's own figures (report.json stages.<name> holds all of them).
@@ -48,7 +53,8 @@ const bool registered = wl::cli::registerCommand(
      [](CLI::App& sub) -> wl::cli::Runner {
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input,
-                      "mission directory or folder of scans (PCD/PLY/KITTI .bin)");
+                      "mission directory, folder of scans (PCD/PLY/KITTI .bin) or packet capture "
+                      "(.pcap/.pcapng of Velodyne or Ouster packets)");
        sub.add_option("--out", opt->out, "output directory");
        sub.add_option("--mode", opt->mode,
                       "online (Algorithm 1) | offline (Algorithm 2) | combined (Algorithm 3)")
@@ -60,6 +66,16 @@ const bool registered = wl::cli::registerCommand(
                     "run every stage even when its cached result is valid");
        sub.add_flag("--help-params", opt->help_params,
                     "print the parameter table as markdown and exit");
+       sub.add_option("--calibration", opt->calibration,
+                      "Packet capture: the Velodyne db.xml (needed for an HDL-64E) or the Ouster "
+                      "metadata JSON (default: a .json beside the capture whose name begins it)")
+           ->check(CLI::ExistingFile);
+       sub.add_option("--model", opt->model,
+                      "Packet capture: HDL-64E, HDL-32E, VLP-16 or Ouster (default: decided from "
+                      "the packets' layout, timing and content)");
+       sub.add_option("--port", opt->ports,
+                      "Packet capture: UDP port(s) of the LiDAR data (default 2368 Velodyne, "
+                      "7502 Ouster)");
        auto params = wl::cli::addParameterOptions(sub);
        return [opt, params] {
          if (opt->help_params) {
@@ -70,6 +86,13 @@ const bool registered = wl::cli::registerCommand(
          if (opt->out.empty()) throw wl::UsageError("reconstruct: --out DIR is required");
          wl::ReconstructOptions ro;
          ro.input = opt->input;
+         const bool capture_given =
+             !opt->calibration.empty() || !opt->model.empty() || !opt->ports.empty();
+         if (capture_given && !wl::capture::isCaptureInput(ro.input))
+           throw wl::UsageError("--calibration, --model and --port apply to packet captures only");
+         ro.capture.calibration = opt->calibration;
+         ro.capture.model = opt->model;
+         ro.capture.ports = opt->ports;
          ro.out_dir = opt->out;
          ro.mode = wl::modeFromName(opt->mode);
          ro.params = params->resolve();
@@ -92,6 +115,16 @@ const bool registered = wl::cli::registerCommand(
                        stageFigures(s.name, s.summary).c_str());
          for (const auto& f : exported) std::printf("wrote %s\n", f.c_str());
          const auto& rep = r.report;
+         if (rep.contains("capture")) {
+           const auto& fr = rep["capture"]["frames"];
+           const auto& sk = fr["skipped"];
+           std::printf(
+               "capture: %s; %d frames read, %d complete used as scans, skipped partial: %d at "
+               "the start, %d at the end, %d between (packets lost)\n",
+               rep["capture"]["sensor"].get<std::string>().c_str(), fr["read"].get<int>(),
+               fr["scans"].get<int>(), sk["partial_at_start"].get<int>(),
+               sk["partial_at_end"].get<int>(), sk["partial_between"].get<int>());
+         }
          if (rep.contains("scans"))
            std::printf(
                "scans: %d read, %d used, %d rejected; ICP goodness mean %.3f, iterations mean "

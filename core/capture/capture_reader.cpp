@@ -50,6 +50,7 @@ CaptureReader::CaptureReader(const std::filesystem::path& file, CaptureOptions o
 CaptureReader::CaptureReader(std::unique_ptr<MappedFile> bytes, CaptureOptions options)
     : pcap_(std::move(bytes)), opt_(std::move(options)) {
   other_port_counts_.assign(65536, 0);
+  if (opt_.resume_offset > 0) pcap_.seek(opt_.resume_offset, opt_.resume_packet);
   start();
 }
 
@@ -63,7 +64,10 @@ bool CaptureReader::nextDatagram(UdpDatagram& out) {
     if (stats_.capture_packets == 0) stats_.first_s = t;
     stats_.last_s = std::max(stats_.last_s, t);
     ++stats_.capture_packets;
-    if (udp_.extract(r, out)) return true;
+    if (udp_.extract(r, out)) {
+      last_record_offset_ = r.offset;
+      return true;
+    }
   }
   udp_.finish();
   stats_.udp = udp_.counts();
@@ -125,6 +129,7 @@ void CaptureReader::start() {
         (vendor_ == Vendor::Ouster ? d.size == ousterPacketBytes(*meta)
                                    : looksLikeVelodyneData(d))) {
       pending_.emplace_back(d.packet, std::string(d.data, d.size));
+      noteDataPacket(d.packet);
       pending_time_ns_.push_back(d.time_ns);
     } else {
       route(d);  // positions, other ports, wrong sizes: counted now
@@ -241,6 +246,7 @@ void CaptureReader::pump() {
       continue;
     }
     ++stats_.data_packets;
+    noteDataPacket(d.packet);
     const double t = static_cast<double>(d.time_ns) * 1e-9;
     if (velodyne_)
       velodyne_->add(d.data, d.packet, t, done_);
@@ -265,12 +271,37 @@ void CaptureReader::pump() {
   }
 }
 
+void CaptureReader::noteDataPacket(std::uint64_t packet) {
+  data_offsets_.emplace_back(packet, last_record_offset_);
+}
+
+// The frame's resume point: the last data packet before its first one. Frames come out in
+// the order of their first packets, so the entries before that one are dropped.
+void CaptureReader::setResume(LidarFrame& frame) {
+  frame.resume_offset = opt_.resume_offset;
+  frame.resume_packet = opt_.resume_packet;
+  while (!data_offsets_.empty() && data_offsets_.front().first < frame.first_packet) {
+    if (data_offsets_.size() >= 2 && data_offsets_[1].first >= frame.first_packet) {
+      frame.resume_packet = data_offsets_.front().first;
+      frame.resume_offset = data_offsets_.front().second;
+      break;
+    }
+    if (data_offsets_.size() == 1) {
+      frame.resume_packet = data_offsets_.front().first;
+      frame.resume_offset = data_offsets_.front().second;
+      break;
+    }
+    data_offsets_.pop_front();
+  }
+}
+
 bool CaptureReader::next(LidarFrame& out) {
   if (ready_.empty() && !finished_) pump();
   if (ready_.empty()) return false;
   LidarFrame used = std::move(out);
   out = std::move(ready_.front());
   ready_.pop_front();
+  setResume(out);
   if (velodyne_)
     velodyne_->recycle(std::move(used));
   else if (ouster_)

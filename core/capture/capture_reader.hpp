@@ -29,6 +29,10 @@ struct CaptureOptions {
   std::string model;  // "" decide; HDL-64E, HDL-32E, VLP-16, Ouster
   std::vector<std::uint16_t> ports;  // data ports; empty: 2368 (Velodyne), 7502 (Ouster)
   bool metadata_beside = true;       // look for an Ouster .json beside the capture (not in memory)
+  // Begin at this record (a LidarFrame's resume_offset / resume_packet) instead of the
+  // start: random access to a frame. Give the model and calibration the full read decided,
+  // so the probe of the first packets from there decides nothing differently.
+  std::uint64_t resume_offset = 0, resume_packet = 0;
 };
 
 struct CaptureStats {
@@ -88,7 +92,13 @@ class CaptureReader {
   std::unique_ptr<OusterDecoder> ouster_;
   std::vector<std::pair<std::uint64_t, std::string>> pending_;  // probed, not yet decoded
   std::vector<std::int64_t> pending_time_ns_;
+  void noteDataPacket(std::uint64_t packet);
+  void setResume(LidarFrame& frame);
+
   std::deque<LidarFrame> ready_;
+  // (packet, record offset) of the recent data packets, for the frames' resume points.
+  std::deque<std::pair<std::uint64_t, std::uint64_t>> data_offsets_;
+  std::uint64_t last_record_offset_ = 0;
   std::vector<LidarFrame> done_;
   std::vector<PositionRecord> positions_;
   std::vector<std::uint64_t> other_port_counts_;

@@ -9,6 +9,7 @@ void LidarFrame::clear() {
   laser.clear();
   return_index.clear();
   index = first_packet = last_packet = data_packets = measurements = 0;
+  resume_offset = resume_packet = 0;
   start_s = end_s = azimuth_covered_deg = 0;
   complete = false;
 }

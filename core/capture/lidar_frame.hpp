@@ -21,6 +21,9 @@ struct LidarFrame {
   double start_s = 0, end_s = 0;           // capture clock of the first and last firing
   std::uint64_t first_packet = 0, last_packet = 0;  // capture packet indices
   std::uint64_t data_packets = 0;
+  // Where a CaptureReader resumed at (CaptureOptions::resume_*) decodes this frame again
+  // whole: the record of the last data packet before first_packet (0, 0: the start).
+  std::uint64_t resume_offset = 0, resume_packet = 0;
   std::uint64_t measurements = 0;  // firing slots decoded, returns or not
   double azimuth_covered_deg = 0;  // span of the firings' azimuths
   bool complete = false;  // began and ended at the revolution's start (not cut by the capture)

@@ -98,6 +98,32 @@ bool PcapReader::next(CaptureRecord& out) {
   return true;
 }
 
+void PcapReader::seek(std::uint64_t offset, std::uint64_t index) {
+  const MappedFile& m = *map_;
+  if (offset > m.size())
+    throw InputError(m.path(), "seek to byte " + std::to_string(offset) + " beyond the end",
+                     offset);
+  if (format_ == CaptureFormat::Pcap) {
+    if (offset < 24) throw InputError(m.path(), "seek into the pcap file header", offset);
+    pos_ = offset;
+  } else {
+    if (offset < pos_) {
+      interfaces_.clear();
+      readSectionHeader(0);
+    }
+    done_ = false;
+    CaptureRecord skipped;
+    while (pos_ < offset && next(skipped)) {
+    }
+    if (pos_ != offset)
+      throw InputError(m.path(),
+                       "byte " + std::to_string(offset) + " does not begin a pcapng block", offset);
+  }
+  packets_ = index;
+  last_time_ns_ = 0;
+  done_ = false;
+}
+
 void PcapReader::finish(CaptureRecord& out) {
   out.index = packets_++;
   if (out.index > 0 && out.time_ns < last_time_ns_) ++backwards_;

@@ -52,6 +52,12 @@ class PcapReader {
   // file, the byte offset and the packet index.
   bool next(CaptureRecord& out);
 
+  // Goes on reading at the record or block at byte `offset` (a CaptureRecord::offset of
+  // this file) as packet `index`: random access into a capture without reading what comes
+  // before. Classic pcap jumps there; pcapng walks the block headers up to it (it must
+  // know the interfaces declared before it), reading no packet data.
+  void seek(std::uint64_t offset, std::uint64_t index);
+
   CaptureFormat format() const { return format_; }
   bool bigEndian() const { return big_; }             // of the last section read
   bool nanosecond() const;                            // classic pcap: the 0xa1b23c4d magic

@@ -172,6 +172,20 @@ ScanSequence ScanSequence::open(const fs::path& input) {
   return seq;
 }
 
+ScanSequence ScanSequence::fromSource(const fs::path& file, std::vector<double> times_s,
+                                      std::string sensor, TimeSource time_source,
+                                      std::shared_ptr<const ScanSource> source) {
+  ScanSequence seq;
+  std::error_code ec;
+  seq.root_ = fs::absolute(file, ec).lexically_normal();
+  seq.files_.assign(times_s.size(), seq.root_);
+  seq.times_s_ = std::move(times_s);
+  seq.sensor_ = std::move(sensor);
+  seq.time_source_ = time_source;
+  seq.source_ = std::move(source);
+  return seq;
+}
+
 double ScanSequence::timestamp(std::size_t i) const { return times_s_.at(i); }
 
 const fs::path& ScanSequence::file(std::size_t i) const { return files_.at(i); }
@@ -185,7 +199,7 @@ PointCloud ScanSequence::load(std::size_t i, ReadStats& stats) const {
   if (i >= files_.size())
     throw UsageError("ScanSequence::load: index " + std::to_string(i) + " out of range (" +
                      std::to_string(files_.size()) + " scans)");
-  PointCloud c = readCloud(files_[i], stats);
+  PointCloud c = source_ ? source_->load(i, stats) : readCloud(files_[i], stats);
   c.timestamp_s = times_s_[i];
   return c;
 }

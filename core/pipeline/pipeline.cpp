@@ -11,6 +11,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/capture/capture_scans.hpp"
 #include "core/common/error.hpp"
 #include "core/common/stopwatch.hpp"
 #include "core/common/third_party_output.hpp"
@@ -277,6 +278,7 @@ std::uint64_t inputFingerprint(const ScanSequence& seq) {
     s += std::to_string(seq.timestamp(i)) + '\n';
   }
   if (seq.mission()) stamp(seq.root() / "mission.json");
+  if (seq.source()) s += seq.source()->fingerprint() + '\n';
   return fnv1a64(s);
 }
 
@@ -293,7 +295,11 @@ Pipeline::Pipeline(std::vector<std::unique_ptr<Stage>> stages) : stages_(std::mo
 ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress) const {
   const auto t_run = std::chrono::steady_clock::now();
   const double rss_before = peakRssMb();
-  const ScanSequence seq = ScanSequence::open(o.input);
+  progress.setStage("input");
+  const ScanSequence seq =
+      capture::openScanInput(o.input, o.capture, [&](std::uint64_t done, std::uint64_t total) {
+        progress.update(done, total, "indexing the capture's frames");
+      });
   if (seq.empty()) throw InputError(o.input, "no LiDAR scans found");
   const ParameterSet params = effectiveParameters(o.params, seq);
   std::optional<tbb::global_control> threads;
@@ -345,6 +351,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   removeUnpublished(stages_, o.out_dir, published);
 
   json report = stageReport(o, params, result.stages);
+  if (seq.source()) report["capture"] = seq.source()->report();
   addRegistrationReport(report, done, seq, params);
   report["outputs"] = json(std::vector<std::string>(published.begin(), published.end()));
   report["peak_rss_mb"] = std::max(peak_mb, peakRssMb());

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/capture/capture_reader.hpp"
 #include "core/common/progress.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/pipeline/parameter_set.hpp"
@@ -22,7 +23,8 @@ namespace wl {
 inline constexpr const char* kThirdPartyLogFile = "third_party.log";
 
 struct ReconstructOptions {
-  std::filesystem::path input;  // mission directory or scan folder
+  std::filesystem::path input;      // mission directory, scan folder or packet capture
+  capture::CaptureOptions capture;  // how a packet capture is read (calibration, model, ports)
   std::filesystem::path out_dir;
   ReconstructMode mode = ReconstructMode::Offline;
   ParameterSet params;
@@ -55,7 +57,8 @@ ReconstructResult reconstruct(const ReconstructOptions& options, Progress& progr
 ParameterSet effectiveParameters(const ParameterSet& p, const ScanSequence& seq);
 
 // Hash of what the input holds: every scan's path, size, mtime and time stamp, and
-// mission.json. Any change makes every stage stale.
+// mission.json (a capture: its options and calibration files too). Any change makes
+// every stage stale.
 std::uint64_t inputFingerprint(const ScanSequence& seq);
 
 }  // namespace wl
