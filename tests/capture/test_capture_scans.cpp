@@ -1,0 +1,118 @@
+// A packet capture as a ScanSequence (core/capture/capture_scans.hpp) on the real
+// captures of ../shared/data, as pcap and rewritten as pcapng: one scan per complete
+// frame, time-stamped with its first firing; partial frames skipped and counted; load(i)
+// in any order gives exactly the points the streaming reader gives for that frame
+// (the resume point, fragmented Ouster datagrams and pcapng seeking included); a capture
+// shorter than one revolution is an InputError naming it.
+#include <QtTest>
+
+#include "core/capture/capture_scans.hpp"
+#include "core/capture/pcap.hpp"
+#include "core/common/error.hpp"
+#include "tests/capture/capture_test_util.hpp"
+
+namespace fs = std::filesystem;
+using namespace wl;
+using namespace wl::capture;
+namespace cap = wl::test::cap;
+
+namespace {
+
+const char* kHdl32 = "velodyne_pcap_veloview/monterey-first-100-packets_HDL-32E.pcap";
+const char* kVlp16 = "velodyne_pcap_veloview/vlp-16-test-90deg-1-50-frames_VLP-16.pcap";
+const char* kOuster = "ouster_pcap_with_poses/OS-1-128_v2.3.0_1024x10_lb_n3.pcap";
+const char* kOusterMeta = "ouster_pcap_with_poses/OS-1-128_v2.3.0_1024x10.json";
+
+// The same packets as a pcapng file (nanosecond time stamps, one interface).
+fs::path asPcapng(const fs::path& pcap, const std::string& name) {
+  PcapReader r(pcap);
+  std::vector<cap::Rec> recs;
+  std::uint32_t link = kLinkEthernet;
+  CaptureRecord c;
+  while (r.next(c)) {
+    recs.push_back({c.time_ns, std::string(c.data, c.size), c.original_length});
+    link = c.link_type;
+  }
+  return cap::writeCapture("test_capture_scans", name, cap::pcapng(recs, false, {link}, 9));
+}
+
+// Checks the sequence against the frames CaptureReader streams.
+void checkAgainstStream(const fs::path& file, const CaptureOptions& o, std::size_t complete,
+                        std::size_t partial) {
+  std::vector<LidarFrame> frames;
+  {
+    CaptureReader r(file, o);
+    LidarFrame f;
+    while (r.next(f))
+      if (f.complete) frames.push_back(std::move(f));
+  }
+  const ScanSequence seq = openCaptureSequence(file, o);
+  QCOMPARE(seq.size(), complete);
+  QCOMPARE(frames.size(), complete);
+  QCOMPARE(seq.timeSource(), ScanSequence::TimeSource::Capture);
+  const auto* scans = dynamic_cast<const CaptureScans*>(seq.source());
+  QVERIFY(scans != nullptr);
+  const CaptureIndex& x = scans->index();
+  QCOMPARE(x.frames_read, complete + partial);
+  QCOMPARE(x.skipped_first + x.skipped_last + x.skipped_between, partial);
+  for (std::size_t k = seq.size(); k-- > 0;) {  // backwards: random access, not a stream
+    const PointCloud c = seq.load(k);
+    QCOMPARE(seq.timestamp(k), frames[k].start_s);
+    QCOMPARE(c.timestamp_s, frames[k].start_s);
+    QCOMPARE(c.size(), frames[k].size());
+    QVERIFY2(c.points == frames[k].points, qPrintable(QString("scan %1 differs").arg(k)));
+    QVERIFY(scans->frame(k).time_s == frames[k].time_s);
+  }
+}
+
+}  // namespace
+
+class TestCaptureScans : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void hdl32() {
+    WL_REQUIRE_DATA(kHdl32);
+    checkAgainstStream(wl::test::dataDir() / kHdl32, {}, 17, 2);
+  }
+
+  void vlp16PcapAndPcapng() {
+    WL_REQUIRE_DATA(kVlp16);
+    checkAgainstStream(wl::test::dataDir() / kVlp16, {}, 50, 2);
+    checkAgainstStream(asPcapng(wl::test::dataDir() / kVlp16, "vlp16.pcapng"), {}, 50, 2);
+  }
+
+  void ousterPcapAndPcapng() {
+    WL_REQUIRE_DATA(kOuster);
+    CaptureOptions o;
+    o.calibration = wl::test::dataDir() / kOusterMeta;  // the pcapng copy has none beside it
+    checkAgainstStream(wl::test::dataDir() / kOuster, o, 3, 0);
+    checkAgainstStream(asPcapng(wl::test::dataDir() / kOuster, "ouster.pcapng"), o, 3, 0);
+  }
+
+  void lessThanARevolutionNamesTheFile() {
+    WL_REQUIRE_DATA(kHdl32);
+    const std::string bytes = wl::test::slurp(wl::test::dataDir() / kHdl32);
+    const fs::path cut =
+        cap::writeCapture("test_capture_scans", "cut.pcap", bytes.substr(0, 60000));
+    try {
+      (void)openCaptureSequence(cut, {});
+      QFAIL("no error");
+    } catch (const InputError& e) {
+      QCOMPARE(e.file(), cut);
+      QVERIFY2(std::string(e.what()).find("no complete frame") != std::string::npos, e.what());
+    }
+  }
+
+  void detection() {
+    WL_REQUIRE_DATA(kVlp16);
+    QVERIFY(isCaptureInput(wl::test::dataDir() / kVlp16));
+    QVERIFY(!isCaptureInput(wl::test::dataDir() / "velodyne_pcap_veloview"));
+    const fs::path renamed = cap::writeCapture("test_capture_scans", "capture.bin",
+                                               wl::test::slurp(wl::test::dataDir() / kVlp16));
+    QVERIFY(isCaptureInput(renamed));  // by content
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCaptureScans)
+#include "test_capture_scans.moc"
