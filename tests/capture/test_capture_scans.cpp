@@ -2,12 +2,14 @@
 // captures of ../shared/data, as pcap and rewritten as pcapng: one scan per complete
 // frame, time-stamped with its first firing; partial frames skipped and counted; load(i)
 // in any order gives exactly the points the streaming reader gives for that frame
-// (the resume point, fragmented Ouster datagrams and pcapng seeking included); a capture
-// shorter than one revolution is an InputError naming it.
+// (the resume point, pcapng seeking, and Ouster datagrams split into IP fragments, so
+// that a frame's first datagram begins records before the one that completes it); a
+// capture shorter than one revolution is an InputError naming it.
 #include <QtTest>
 
 #include "core/capture/capture_scans.hpp"
 #include "core/capture/pcap.hpp"
+#include "core/capture/udp.hpp"
 #include "core/common/error.hpp"
 #include "tests/capture/capture_test_util.hpp"
 
@@ -34,6 +36,27 @@ fs::path asPcapng(const fs::path& pcap, const std::string& name) {
     link = c.link_type;
   }
   return cap::writeCapture("test_capture_scans", name, cap::pcapng(recs, false, {link}, 9));
+}
+
+// The same datagrams, each longer than an Ethernet MTU split into IP fragments of 1480
+// bytes (nanosecond classic pcap).
+fs::path fragmented(const fs::path& pcap, const std::string& name) {
+  PcapReader r(pcap);
+  UdpExtractor udp;
+  std::vector<cap::Rec> recs;
+  CaptureRecord c;
+  UdpDatagram d;
+  std::uint16_t id = 1;
+  while (r.next(c)) {
+    if (!udp.extract(c, d)) continue;
+    const std::string payload(d.data, d.size);
+    if (payload.size() + 8 <= 1480)
+      recs.push_back({c.time_ns, cap::udpFrame(d.dst_port, payload)});
+    else
+      for (const std::string& f : cap::fragments(d.dst_port, payload, 1480, id++))
+        recs.push_back({c.time_ns, f});
+  }
+  return cap::writeCapture("test_capture_scans", name, cap::classicPcap(recs, false, true));
 }
 
 // Checks the sequence against the frames CaptureReader streams.
@@ -88,6 +111,13 @@ class TestCaptureScans : public QObject {
     o.calibration = wl::test::dataDir() / kOusterMeta;  // the pcapng copy has none beside it
     checkAgainstStream(wl::test::dataDir() / kOuster, o, 3, 0);
     checkAgainstStream(asPcapng(wl::test::dataDir() / kOuster, "ouster.pcapng"), o, 3, 0);
+    const fs::path split = fragmented(wl::test::dataDir() / kOuster, "ouster-fragments.pcap");
+    checkAgainstStream(split, o, 3, 0);
+    CaptureReader whole(split, o);
+    LidarFrame f;
+    while (whole.next(f)) {
+    }
+    QVERIFY(whole.stats().udp.reassembled > 100);
   }
 
   void lessThanARevolutionNamesTheFile() {
