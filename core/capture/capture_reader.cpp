@@ -278,21 +278,11 @@ void CaptureReader::noteDataPacket(std::uint64_t packet) {
 // The frame's resume point: the last data packet before its first one. Frames come out in
 // the order of their first packets, so the entries before that one are dropped.
 void CaptureReader::setResume(LidarFrame& frame) {
-  frame.resume_offset = opt_.resume_offset;
-  frame.resume_packet = opt_.resume_packet;
-  while (!data_offsets_.empty() && data_offsets_.front().first < frame.first_packet) {
-    if (data_offsets_.size() >= 2 && data_offsets_[1].first >= frame.first_packet) {
-      frame.resume_packet = data_offsets_.front().first;
-      frame.resume_offset = data_offsets_.front().second;
-      break;
-    }
-    if (data_offsets_.size() == 1) {
-      frame.resume_packet = data_offsets_.front().first;
-      frame.resume_offset = data_offsets_.front().second;
-      break;
-    }
+  while (data_offsets_.size() >= 2 && data_offsets_[1].first < frame.first_packet)
     data_offsets_.pop_front();
-  }
+  const bool before = !data_offsets_.empty() && data_offsets_.front().first < frame.first_packet;
+  frame.resume_packet = before ? data_offsets_.front().first : opt_.resume_packet;
+  frame.resume_offset = before ? data_offsets_.front().second : opt_.resume_offset;
 }
 
 bool CaptureReader::next(LidarFrame& out) {

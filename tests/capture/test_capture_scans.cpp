@@ -63,13 +63,18 @@ fs::path fragmented(const fs::path& pcap, const std::string& name) {
 void checkAgainstStream(const fs::path& file, const CaptureOptions& o, std::size_t complete,
                         std::size_t partial) {
   std::vector<LidarFrame> frames;
+  QElapsedTimer clock;
+  clock.start();
   {
     CaptureReader r(file, o);
     LidarFrame f;
     while (r.next(f))
       if (f.complete) frames.push_back(std::move(f));
   }
+  const double stream_ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+  clock.restart();
   const ScanSequence seq = openCaptureSequence(file, o);
+  const double open_ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
   QCOMPARE(seq.size(), complete);
   QCOMPARE(frames.size(), complete);
   QCOMPARE(seq.timeSource(), ScanSequence::TimeSource::Capture);
@@ -78,14 +83,19 @@ void checkAgainstStream(const fs::path& file, const CaptureOptions& o, std::size
   const CaptureIndex& x = scans->index();
   QCOMPARE(x.frames_read, complete + partial);
   QCOMPARE(x.skipped_first + x.skipped_last + x.skipped_between, partial);
+  double load_ms = 0;
   for (std::size_t k = seq.size(); k-- > 0;) {  // backwards: random access, not a stream
+    clock.restart();
     const PointCloud c = seq.load(k);
+    load_ms += static_cast<double>(clock.nsecsElapsed()) * 1e-6;
     QCOMPARE(seq.timestamp(k), frames[k].start_s);
     QCOMPARE(c.timestamp_s, frames[k].start_s);
     QCOMPARE(c.size(), frames[k].size());
     QVERIFY2(c.points == frames[k].points, qPrintable(QString("scan %1 differs").arg(k)));
     QVERIFY(scans->frame(k).time_s == frames[k].time_s);
   }
+  qInfo("%s: streamed in %.1f ms, opened (index) in %.1f ms, %.2f ms a scan loaded backwards",
+        file.filename().c_str(), stream_ms, open_ms, load_ms / static_cast<double>(seq.size()));
 }
 
 }  // namespace
