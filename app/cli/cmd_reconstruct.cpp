@@ -3,16 +3,18 @@
 // online = Algorithm 1 (trajectory.tum, map.ply); offline adds dense.ply, occupancy.bt,
 // occupancy.ply and mesh.ply (Algorithm 2); combined adds sonar. --export also writes
 // mesh.obj / mesh.stl from mesh.ply. --trajectory FILE.tum skips ICP and uses the
-// given poses (given_trajectory.hpp). Every parameter of the table is a flag;
-// --help-params prints the table as markdown. INPUT may be a project file (.wlproj): its
-// input, mode and parameters (flags and --config still override), results into its
-// result folder unless --out says otherwise.
+// given poses (given_trajectory.hpp). INPUT may be a packet capture (.pcap / .pcapng,
+// core/capture/capture_scans.hpp) read with --calibration, --model and --port as `info`
+// reads it, or a project file (.wlproj): its input, mode and parameters (flags and
+// --config still override), results into its result folder unless --out says otherwise.
+// Every parameter of the table is a flag; --help-params prints the table as markdown.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
+#include "core/capture/capture_scans.hpp"
 #include "core/common/error.hpp"
 #include "core/io/read_cloud.hpp"
 #include "core/mapping/track_summary.hpp"
@@ -26,6 +28,8 @@ struct Options {
   std::string input, out, mode = "offline";
   std::vector<std::string> exports;
   bool help_params = false, no_cache = false;
+  std::string calibration, model;  // packet captures
+  std::vector<std::uint16_t> ports;
 };
 
 // One line of the stage's own figures (report.json stages.<name> holds all of them).
@@ -52,8 +56,8 @@ const bool registered = wl::cli::registerCommand(
      [](CLI::App& sub) -> wl::cli::Runner {
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input,
-                      "mission directory, folder of scans (PCD/PLY/KITTI .bin) or project file "
-                      "(.wlproj)");
+                      "mission directory, folder of scans (PCD/PLY/KITTI .bin), packet capture "
+                      "(.pcap/.pcapng of Velodyne or Ouster packets) or project file (.wlproj)");
        sub.add_option("--out", opt->out, "output directory (a project: default its result folder)");
        CLI::Option* mode =
            sub.add_option("--mode", opt->mode,
@@ -67,6 +71,16 @@ const bool registered = wl::cli::registerCommand(
                     "run every stage even when its cached result is valid");
        sub.add_flag("--help-params", opt->help_params,
                     "print the parameter table as markdown and exit");
+       sub.add_option("--calibration", opt->calibration,
+                      "Packet capture: the Velodyne db.xml (needed for an HDL-64E) or the Ouster "
+                      "metadata JSON (default: a .json beside the capture whose name begins it)")
+           ->check(CLI::ExistingFile);
+       sub.add_option("--model", opt->model,
+                      "Packet capture: HDL-64E, HDL-32E, VLP-16 or Ouster (default: decided from "
+                      "the packets' layout, timing and content)");
+       sub.add_option("--port", opt->ports,
+                      "Packet capture: UDP port(s) of the LiDAR data (default 2368 Velodyne, "
+                      "7502 Ouster)");
        auto params = wl::cli::addParameterOptions(sub);
        return [opt, params, mode] {
          if (opt->help_params) {
@@ -87,6 +101,14 @@ const bool registered = wl::cli::registerCommand(
          } else {
            ro.params = params->resolve();
          }
+         // After the project: its input may be the capture.
+         const bool capture_given =
+             !opt->calibration.empty() || !opt->model.empty() || !opt->ports.empty();
+         if (capture_given && !wl::capture::isCaptureInput(ro.input))
+           throw wl::UsageError("--calibration, --model and --port apply to packet captures only");
+         ro.capture.calibration = opt->calibration;
+         ro.capture.model = opt->model;
+         ro.capture.ports = opt->ports;
          if (ro.out_dir.empty())
            throw wl::UsageError(ro.input == opt->input
                                     ? "reconstruct: --out DIR is required"
@@ -111,6 +133,16 @@ const bool registered = wl::cli::registerCommand(
                        stageFigures(s.name, s.summary).c_str());
          for (const auto& f : exported) std::printf("wrote %s\n", f.c_str());
          const auto& rep = r.report;
+         if (rep.contains("capture")) {
+           const auto& fr = rep["capture"]["frames"];
+           const auto& sk = fr["skipped"];
+           std::printf(
+               "capture: %s; %d frames read, %d complete used as scans, skipped partial: %d at "
+               "the start, %d at the end, %d between (packets lost)\n",
+               rep["capture"]["sensor"].get<std::string>().c_str(), fr["read"].get<int>(),
+               fr["scans"].get<int>(), sk["partial_at_start"].get<int>(),
+               sk["partial_at_end"].get<int>(), sk["partial_between"].get<int>());
+         }
          if (rep.contains("scans"))
            std::printf(
                "scans: %d read, %d used, %d rejected; ICP goodness mean %.3f, iterations mean "
