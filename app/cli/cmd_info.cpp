@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/cli/capture_options.hpp"
 #include "app/cli/command_registry.hpp"
 #include "app/cli/info_capture.hpp"
 #include "core/capture/pcap.hpp"
@@ -36,11 +37,8 @@ struct Options {
   std::string aris_order;           // "", "sent" or "reordered"
   std::vector<double> aris_window;  // start, length (m)
   double aris_sound_speed = 1500;
-  // Packet captures: what the packets may not say.
-  std::string calibration, model;
-  std::vector<std::uint16_t> ports;
+  wl::cli::CaptureOptions capture;  // packet captures: what the packets may not say
   bool arisGiven() const { return ping_mode != 0 || !aris_order.empty() || !aris_window.empty(); }
-  bool captureGiven() const { return !calibration.empty() || !model.empty() || !ports.empty(); }
 };
 
 const char* timeSourceName(wl::ScanSequence::TimeSource s) {
@@ -389,9 +387,10 @@ int run(const Options& opt) {
   if (isCapture(opt)) {
     if (opt.arisGiven())
       throw wl::UsageError("--ping-mode, --aris-order and --aris-window apply to ARIS frames only");
-    return wl::cli::runCaptureInfo({opt.input, opt.json, opt.calibration, opt.model, opt.ports});
+    return wl::cli::runCaptureInfo(
+        {opt.input, opt.json, opt.capture.calibration, opt.capture.model, opt.capture.ports});
   }
-  if (opt.captureGiven())
+  if (opt.capture.given())
     throw wl::UsageError("--calibration, --model and --port apply to packet captures only");
   if (const sonar::SonarFileKind kind = sonarKind(opt); kind != sonar::SonarFileKind::None)
     return runSonar(opt, kind);
@@ -440,16 +439,7 @@ const bool registered = wl::cli::registerCommand(
        sub.add_option("--aris-sound-speed", opt->aris_sound_speed,
                       "ARIS frame: sound speed of the window, m/s (default 1500)")
            ->check(CLI::Range(1300.0, 1700.0));
-       sub.add_option("--calibration", opt->calibration,
-                      "Packet capture: the Velodyne db.xml (needed for an HDL-64E) or the Ouster "
-                      "metadata JSON (default: a .json beside the capture whose name begins it)")
-           ->check(CLI::ExistingFile);
-       sub.add_option("--model", opt->model,
-                      "Packet capture: HDL-64E, HDL-32E, VLP-16 or Ouster (default: decided from "
-                      "the packets' layout, timing and content)");
-       sub.add_option("--port", opt->ports,
-                      "Packet capture: UDP port(s) of the LiDAR data (default 2368 Velodyne, "
-                      "7502 Ouster)");
+       wl::cli::addCaptureOptions(sub, opt->capture);
        return [opt] { return run(*opt); };
      }});
 

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/capture_options.hpp"
 #include "app/cli/command_registry.hpp"
 #include "app/cli/parameter_options.hpp"
 #include "core/capture/capture_scans.hpp"
@@ -28,8 +29,7 @@ struct Options {
   std::string input, out, mode = "offline";
   std::vector<std::string> exports;
   bool help_params = false, no_cache = false;
-  std::string calibration, model;  // packet captures
-  std::vector<std::uint16_t> ports;
+  wl::cli::CaptureOptions capture;
 };
 
 // One line of the stage's own figures (report.json stages.<name> holds all of them).
@@ -71,16 +71,7 @@ const bool registered = wl::cli::registerCommand(
                     "run every stage even when its cached result is valid");
        sub.add_flag("--help-params", opt->help_params,
                     "print the parameter table as markdown and exit");
-       sub.add_option("--calibration", opt->calibration,
-                      "Packet capture: the Velodyne db.xml (needed for an HDL-64E) or the Ouster "
-                      "metadata JSON (default: a .json beside the capture whose name begins it)")
-           ->check(CLI::ExistingFile);
-       sub.add_option("--model", opt->model,
-                      "Packet capture: HDL-64E, HDL-32E, VLP-16 or Ouster (default: decided from "
-                      "the packets' layout, timing and content)");
-       sub.add_option("--port", opt->ports,
-                      "Packet capture: UDP port(s) of the LiDAR data (default 2368 Velodyne, "
-                      "7502 Ouster)");
+       wl::cli::addCaptureOptions(sub, opt->capture);
        auto params = wl::cli::addParameterOptions(sub);
        return [opt, params, mode] {
          if (opt->help_params) {
@@ -102,13 +93,11 @@ const bool registered = wl::cli::registerCommand(
            ro.params = params->resolve();
          }
          // After the project: its input may be the capture.
-         const bool capture_given =
-             !opt->calibration.empty() || !opt->model.empty() || !opt->ports.empty();
-         if (capture_given && !wl::capture::isCaptureInput(ro.input))
+         if (opt->capture.given() && !wl::capture::isCaptureInput(ro.input))
            throw wl::UsageError("--calibration, --model and --port apply to packet captures only");
-         ro.capture.calibration = opt->calibration;
-         ro.capture.model = opt->model;
-         ro.capture.ports = opt->ports;
+         ro.capture.calibration = opt->capture.calibration;
+         ro.capture.model = opt->capture.model;
+         ro.capture.ports = opt->capture.ports;
          if (ro.out_dir.empty())
            throw wl::UsageError(ro.input == opt->input
                                     ? "reconstruct: --out DIR is required"

@@ -14,6 +14,7 @@
 #include "core/registration/icp.hpp"
 #include "core/registration/voxel_grid.hpp"
 #include "tests/capture/capture_test_util.hpp"
+#include "tests/capture/kitti_poses.hpp"
 
 namespace fs = std::filesystem;
 using namespace wl;
@@ -51,20 +52,6 @@ IcpResult align(const PointCloud& target, const PointCloud& source, const Pose& 
   p.kernel_scale_m = 0.05;
   p.convergence_translation_m = 1e-5;
   return icp(target, source, start, p);
-}
-
-std::vector<Pose> kittiPoses(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<Pose> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    Pose p = Pose::Identity();
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) ss >> p.matrix()(r, c);
-    if (ss) out.push_back(p);
-  }
-  return out;
 }
 
 }  // namespace
@@ -127,7 +114,7 @@ class TestCaptureRegistration : public QObject {
     WL_REQUIRE_DATA(kOuster);
     WL_REQUIRE_DATA(kPoses);
     const std::vector<LidarFrame> f = frames(kOuster, false);
-    const std::vector<Pose> poses = kittiPoses(wl::test::dataDir() / kPoses);
+    const std::vector<Pose> poses = wl::test::cap::kittiPoses(wl::test::dataDir() / kPoses);
     QCOMPARE(f.size(), std::size_t(3));
     QCOMPARE(poses.size(), std::size_t(3));
     const PointCloud target = cloudOf(f[0], 2, 80, 0.2);

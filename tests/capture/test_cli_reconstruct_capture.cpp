@@ -11,6 +11,7 @@
 
 #include "core/geometry/pose.hpp"
 #include "tests/capture/capture_test_util.hpp"
+#include "tests/capture/kitti_poses.hpp"
 #include "tests/common/cli_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -54,20 +55,6 @@ std::vector<Pose> tumPoses(const QString& file) {
     p.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
     p.translation() = Eigen::Vector3d(x, y, z);
     out.push_back(p);
-  }
-  return out;
-}
-
-std::vector<Pose> kittiPoses(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<Pose> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    Pose p = Pose::Identity();
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) ss >> p.matrix()(r, c);
-    if (ss) out.push_back(p);
   }
   return out;
 }
@@ -135,7 +122,7 @@ class TestCliReconstructCapture : public QObject {
     const QJsonObject rep = reconstructOk(data(kOuster), out, {"--mode", "online"});
     QVERIFY(!rep.isEmpty());
     const std::vector<Pose> t = tumPoses(out + "/trajectory.tum");
-    const std::vector<Pose> truth = kittiPoses(wl::test::dataDir() / kPoses);
+    const std::vector<Pose> truth = wl::test::cap::kittiPoses(wl::test::dataDir() / kPoses);
     QCOMPARE(t.size(), std::size_t(3));
     QCOMPARE(truth.size(), std::size_t(3));
     for (std::size_t k = 1; k < 3; ++k) {
