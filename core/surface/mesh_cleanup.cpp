@@ -377,10 +377,33 @@ CleanupResult cleanMesh(TriangleMesh& m, const CleanupParams& p) {
 MeshTopology meshTopology(const TriangleMesh& m) {
   MeshTopology t;
   const auto uses = edgeUses(m);
-  std::vector<char> nm_vertex(m.vertices.size(), 0);
+  std::vector<int> loop_of(m.vertices.size(), -1);  // union-find over boundary vertices
+  auto root = [&](int v) {
+    while (loop_of[std::size_t(v)] != v) {
+      const int up = loop_of[std::size_t(v)];
+      loop_of[std::size_t(v)] = loop_of[std::size_t(up)];  // path halving
+      v = up;
+    }
+    return v;
+  };
   forEachEdgeGroup(uses, [&](std::size_t i, std::size_t j) {
     ++t.edges;
-    if (j - i == 1) ++t.boundary_edges;
+    if (j - i == 1) {
+      ++t.boundary_edges;
+      const Eigen::Vector3i& f = m.faces[std::size_t(uses[i].face)];
+      int a = f[uses[i].local], b = f[(uses[i].local + 1) % 3];
+      for (int v : {a, b})
+        if (loop_of[std::size_t(v)] < 0) {
+          loop_of[std::size_t(v)] = v;
+          ++t.boundary_loops;
+        }
+      a = root(a);
+      b = root(b);
+      if (a != b) {
+        loop_of[std::size_t(a)] = b;
+        --t.boundary_loops;
+      }
+    }
     if (j - i > 2) ++t.non_manifold_edges;
     if (j - i == 2 && uses[i].forward == uses[i + 1].forward) ++t.inconsistent_edges;
   });

@@ -49,6 +49,9 @@ struct MeshTopology {
   std::size_t inconsistent_edges = 0;  // two faces traversing the edge the same way
   std::size_t non_manifold_vertices = 0;
   std::size_t components = 0;
+  // Holes: closed chains of boundary edges (connected sets of them: two holes meeting at
+  // one vertex count once). 0 for a watertight mesh.
+  std::size_t boundary_loops = 0;
   bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
 };
 MeshTopology meshTopology(const TriangleMesh& mesh);

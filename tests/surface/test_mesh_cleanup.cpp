@@ -157,6 +157,23 @@ class TestMeshCleanup : public QObject {
     computeVertexNormals(m);
     for (const auto& n : m.vertex_normals) QVERIFY((n - Eigen::Vector3f(0, 0, 1)).norm() < 1e-6f);
   }
+
+  // Holes as the report counts them: one per connected chain of boundary edges.
+  void countsBoundaryLoops() {
+    QCOMPARE(meshTopology(tetrahedron()).boundary_loops, std::size_t(0));
+    QCOMPARE(meshTopology(square()).boundary_loops, std::size_t(1));
+    TriangleMesh two = square();
+    TriangleMesh other = square();
+    for (auto& v : other.vertices) v.x() += 3;
+    append(two, other);
+    append(two, tetrahedron(Eigen::Vector3f(0, 5, 0)));
+    const MeshTopology t = meshTopology(two);
+    QCOMPARE(t.boundary_loops, std::size_t(2));
+    QCOMPARE(t.boundary_edges, std::size_t(8));
+    TriangleMesh open_tet = tetrahedron();
+    open_tet.faces.pop_back();  // one face missing: a triangular hole
+    QCOMPARE(meshTopology(open_tet).boundary_loops, std::size_t(1));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestMeshCleanup)
