@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "widgets/camera_framing.hpp"
 #include "widgets/layer.hpp"
 
 class vtkRenderer;
@@ -22,12 +23,6 @@ class vtkRenderWindowInteractor;
 class QSurface;
 
 namespace wl::widgets {
-
-// Camera directions that frame the visible layers: Iso from the south-west and above (the
-// default), Top straight down, Side level and square to the longer horizontal side of
-// the layers' bounds (a jetty seen along its length). Top and Side put that longer side
-// across the picture.
-enum class ViewPreset { Iso, Top, Side };
 
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
