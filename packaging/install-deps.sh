@@ -14,7 +14,7 @@ packages=(
   libeigen3-dev libtbb-dev libembree-dev libnanoflann-dev libpcap-dev
   nlohmann-json3-dev libcli11-dev
   xvfb xauth fonts-dejavu-core clang-format-14
-  help2man appstream desktop-file-utils man-db dpkg-dev
+  help2man appstream desktop-file-utils man-db dpkg-dev poppler-utils
 )
 bench_packages=(python3 python3-open3d python3-numpy colmap pcl-tools octomap-tools meshlab hyperfine time)
 

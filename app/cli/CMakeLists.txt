@@ -7,7 +7,8 @@ target_link_libraries(waterline_cli_support PUBLIC waterline::core CLI11::CLI11 
 waterline_target_defaults(waterline_cli_support)
 
 add_executable(waterline-cli main.cpp info_capture.cpp ${WATERLINE_CLI_COMMANDS})
-target_link_libraries(waterline-cli PRIVATE waterline_cli_support)
+# waterline_report (QtGui, VTK) for the report sub-command; the others use core only.
+target_link_libraries(waterline-cli PRIVATE waterline_cli_support waterline_report)
 waterline_target_defaults(waterline-cli)
 set_target_properties(waterline-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS waterline-cli RUNTIME DESTINATION bin)
