@@ -219,7 +219,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+45"/>
+        <location filename="../app/gui/main_window.cpp" line="+46"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -249,7 +249,7 @@
         <translation>&amp;Ergebnisordner einer Rekonstruktion öffnen ...</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -820,6 +820,59 @@
         <location line="+1"/>
         <source>%L1 faces</source>
         <translation>%L1 Dreiecke</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ReportExport</name>
+    <message>
+        <location filename="../app/gui/report_export.cpp" line="+29"/>
+        <source>Export &amp;Report...</source>
+        <translation>&amp;Bericht exportieren ...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Write the PDF inspection report of the result shown</source>
+        <translation>Den PDF-Inspektionsbericht des angezeigten Ergebnisses schreiben</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No reconstruction result is shown.</source>
+        <translation>Es wird kein Rekonstruktionsergebnis angezeigt.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+18"/>
+        <source>Report written: %1 (%n page(s))</source>
+        <translation>
+            <numerusform>Bericht geschrieben: %1 (%n Seite)</numerusform>
+            <numerusform>Bericht geschrieben: %1 (%n Seiten)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>; no model views: %1</source>
+        <translation>; ohne Modellansichten: %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Export Report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF-Dateien (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot export the report</source>
+        <translation>Bericht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
     </message>
 </context>
 <context>

@@ -6,12 +6,13 @@ set(_gui_sources
   project_document.cpp project_document.hpp project_session.cpp project_session.hpp
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
-  reconstruction_result.cpp reconstruction_result.hpp result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
+  reconstruction_result.cpp reconstruction_result.hpp report_export.cpp report_export.hpp
+  result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp session_lock.cpp session_lock.hpp
   view_parameters.hpp)
 add_library(waterline_gui STATIC ${_gui_sources})
 target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(waterline_gui PUBLIC waterline::widgets wl_io wl_pipeline wl_project Qt6::Widgets)
+target_link_libraries(waterline_gui PUBLIC waterline::widgets waterline_report wl_io wl_pipeline wl_project Qt6::Widgets)
 target_compile_definitions(waterline_gui PRIVATE WATERLINE_DATA_DIR="${WATERLINE_DATA_DIR}")
 waterline_target_defaults(waterline_gui)
 

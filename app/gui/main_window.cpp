@@ -24,6 +24,7 @@
 #include "app/gui/project_session.hpp"
 #include "app/gui/reconstruct_panel.hpp"
 #include "app/gui/reconstruction_layers.hpp"
+#include "app/gui/report_export.hpp"
 #include "app/gui/scan_panel.hpp"
 #include "core/common/error.hpp"
 #include "core/common/progress.hpp"
@@ -96,6 +97,7 @@ void MainWindow::buildActions() {
   file->addSeparator();
   file->addAction(tr("Open Reconstruction &Result Folder..."), this,
                   &MainWindow::openResultFromDialog);
+  new ReportExport(this, file);  // File > Export Report...
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

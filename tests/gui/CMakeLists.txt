@@ -11,6 +11,7 @@
 #   `waterline INPUT --reconstruct --screenshot`;
 # - test_project_gui: project files: Save As, Open Recent, the title, unsaved changes,
 #   autosave and recovery, damaged and version-0 files, `waterline PROJECT.wlproj`;
+# - test_export_report: File > Export Report through its file dialog;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
 #   --screenshot-viewport` (the docs figures), in-process and through the binary.
 set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
@@ -28,6 +29,9 @@ waterline_test(test_result_view SOURCES test_result_view.cpp
 # Project files in the window: save, reopen, the modified state, autosave and recovery.
 waterline_test(test_project_gui SOURCES test_project_gui.cpp
   LIBS ${_gui_libs} wl_project LABELS gui project GUI TIMEOUT 300)
+# File > Export Report: the PDF report of the result shown.
+waterline_test(test_export_report SOURCES test_export_report.cpp
+  LIBS ${_gui_libs} LABELS gui report GUI TIMEOUT 300)
 # The tests that run the waterline binary, and the .qm the translation test loads.
 foreach(_t test_main_window test_main_window_reconstruct test_result_view test_project_gui)
   add_dependencies(${_t} waterline)
