@@ -22,7 +22,7 @@ for page in waterline-cli waterline; do
 done
 # Every sub-command of waterline-cli has its section (read whole: grep -q would cut the pipe).
 cli_page=$(zcat "$man_dir/waterline-cli.1.gz" 2>/dev/null)
-for sub in calibrate demo evaluate export info mesh project reconstruct simulate sweep; do
+for sub in calibrate demo evaluate export info mesh project reconstruct report simulate sweep; do
   grep -q "^\.SS $sub\$" <<<"$cli_page" || { echo "FAIL: waterline-cli.1 lacks $sub"; fail=1; }
 done
 [ $fail = 0 ] && echo "packaging files: metainfo, desktop entry and both man pages valid"
