@@ -1,17 +1,20 @@
 #pragma once
 // What every GUI test of tests/gui shares: the application set-up, finding a window's
-// parts by object name, showing a window, grabbing the viewport, waiting for a signal and
-// a tiny simulated mission for the pipeline runs.
+// parts by object name, showing a window, grabbing the viewport, waiting for a signal,
+// answering a modal dialog and a tiny simulated mission for the pipeline runs.
 //
 // Tests reach the window's widgets and layers by their object names (the names the
 // application sets, listed in docs/architecture.md, "Testing the GUI"), so a test reads
 // like what a user does and the window needs no getters for tests.
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QWidget>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/common/progress.hpp"
@@ -63,6 +66,22 @@ inline bool waitForSignal(QSignalSpy& spy, int timeout_ms) {
   t.start();
   while (spy.isEmpty() && t.elapsed() < timeout_ms) QTest::qWait(20);
   return !spy.isEmpty();
+}
+
+// Answers the next modal dialog of type D the code under test opens (a QMessageBox's or
+// QFileDialog's own event loop runs the timer).
+template <class D>
+void whenModal(std::function<void(D*)> answer) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, answer] {
+    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
+      timer->stop();
+      timer->deleteLater();
+      answer(d);
+    }
+  });
+  timer->start();
 }
 
 // A 3 s simulated jetty (30 LiDAR scans at 10 Hz, sonar off) in a fresh scratch folder:

@@ -2,13 +2,10 @@
 // disabled until a result is shown, and writes the same PDF as `waterline-cli report`
 // through the real QFileDialog (answered by the test); a file name without .pdf gets it.
 #include <QAction>
-#include <QApplication>
 #include <QFileDialog>
 #include <QStatusBar>
-#include <QTimer>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 
 #include "app/gui/main_window.hpp"
@@ -23,20 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Answers the next QFileDialog the code under test opens (its own event loop runs the
-// timer) with file.
+// Answers the next QFileDialog the code under test opens with file.
 void answerFileDialog(const fs::path& file) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, file] {
-    if (auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
-      timer->stop();
-      timer->deleteLater();
-      d->selectFile(QString::fromStdString(file.string()));
-      static_cast<QDialog*>(d)->accept();
-    }
+  wl::test::gui::whenModal<QFileDialog>([file](QFileDialog* d) {
+    d->selectFile(QString::fromStdString(file.string()));
+    static_cast<QDialog*>(d)->accept();  // QFileDialog::accept, public through QDialog
   });
-  timer->start();
 }
 
 std::string head(const fs::path& f, std::size_t n) {
@@ -57,6 +46,7 @@ class TestExportReport : public QObject {
  private slots:
   void initTestCase() {
     wl::test::gui::isolateSettings();
+    QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
     const fs::path mission = wl::test::gui::tinyJettyMission("export_report_mission", 7, 2000);
     out_ = wl::test::scratchDir("export_report_result");
     wl::ReconstructOptions r;

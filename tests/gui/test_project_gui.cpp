@@ -39,6 +39,7 @@
 using wl::gui::MainWindow;
 using wl::test::gui::child;
 using wl::test::gui::showExposed;
+using wl::test::gui::whenModal;
 namespace fs = std::filesystem;
 
 namespace {
@@ -46,22 +47,6 @@ namespace {
 fs::path g_mission;
 
 QString q(const fs::path& p) { return QString::fromStdString(p.string()); }
-
-// Answers the next modal dialog of type D the code under test opens (a QMessageBox's or
-// QFileDialog's own event loop runs the timer).
-template <class D>
-void whenModal(std::function<void(D*)> answer) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, answer] {
-    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
-      timer->stop();
-      timer->deleteLater();
-      answer(d);
-    }
-  });
-  timer->start();
-}
 
 void clickButton(QMessageBox::StandardButton which, const char* box_name) {
   whenModal<QMessageBox>([which, box_name](QMessageBox* box) {
