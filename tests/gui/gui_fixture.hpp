@@ -1,7 +1,7 @@
 #pragma once
 // What every GUI test of tests/gui shares: the application set-up, finding a window's
 // parts by object name, showing a window, grabbing the viewport, waiting for a signal,
-// answering a modal dialog and a tiny simulated mission for the pipeline runs.
+// answering a modal dialog, a tiny simulated mission and the pipeline run on it.
 //
 // Tests reach the window's widgets and layers by their object names (the names the
 // application sets, listed in docs/architecture.md, "Testing the GUI"), so a test reads
@@ -18,6 +18,7 @@
 #include <string>
 
 #include "core/common/progress.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/test_support.hpp"
 #include "widgets/surface_format.hpp"
@@ -99,6 +100,20 @@ inline std::filesystem::path tinyJettyMission(const std::string& scratch, std::u
   o.out = mission;
   wl::sim::simulateMission(o, wl::Progress::null());
   return mission;
+}
+
+// The real pipeline on mission into a fresh scratch folder (returned), thinned for a GUI
+// test: dt_s between the map scans, a small Poisson depth.
+inline std::filesystem::path reconstructForTest(const std::filesystem::path& mission,
+                                                const std::string& scratch, double dt_s,
+                                                int poisson_depth) {
+  wl::ReconstructOptions r;
+  r.input = mission;
+  r.out_dir = wl::test::scratchDir(scratch);
+  r.params.set("dt_s", dt_s);
+  r.params.set("poisson_depth", poisson_depth);
+  wl::reconstruct(r, wl::Progress::null());
+  return r.out_dir;
 }
 
 }  // namespace wl::test::gui

@@ -9,8 +9,6 @@
 #include <string>
 
 #include "app/gui/main_window.hpp"
-#include "core/common/progress.hpp"
-#include "core/pipeline/pipeline.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/gui/gui_fixture.hpp"
 
@@ -48,13 +46,7 @@ class TestExportReport : public QObject {
     wl::test::gui::isolateSettings();
     QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
     const fs::path mission = wl::test::gui::tinyJettyMission("export_report_mission", 7, 2000);
-    out_ = wl::test::scratchDir("export_report_result");
-    wl::ReconstructOptions r;
-    r.input = mission;
-    r.out_dir = out_;
-    r.params.set("dt_s", 0.5);
-    r.params.set("poisson_depth", 7);
-    wl::reconstruct(r, wl::Progress::null());
+    out_ = wl::test::gui::reconstructForTest(mission, "export_report_result", 0.5, 7);
     QVERIFY(fs::exists(out_ / "report.json"));
   }
 

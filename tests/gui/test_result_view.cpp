@@ -104,15 +104,9 @@ class TestResultView : public QObject {
     // The real pipeline on a 3 s simulated jetty (every other scan, small Poisson depth).
     // Half the LiDAR's firings: still ~50k returns per scan.
     mission_ = wl::test::gui::tinyJettyMission("result_view_mission", 11, 2000);
-    out_ = wl::test::scratchDir("result_view_out");
-    wl::ReconstructOptions r;
-    r.input = mission_;
-    r.out_dir = out_;
-    r.params.set("dt_s", 0.2);
-    r.params.set("poisson_depth", 7);
     QElapsedTimer t;
     t.start();
-    wl::reconstruct(r, wl::Progress::null());
+    out_ = wl::test::gui::reconstructForTest(mission_, "result_view_out", 0.2, 7);
     qInfo() << "pipeline" << t.elapsed() << "ms";
     QVERIFY(std::filesystem::exists(out_ / "occupancy.ply"));
     QVERIFY(std::filesystem::exists(out_ / "mesh.ply"));
