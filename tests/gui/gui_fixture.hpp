@@ -1,20 +1,24 @@
 #pragma once
 // What every GUI test of tests/gui shares: the application set-up, finding a window's
-// parts by object name, showing a window, grabbing the viewport, waiting for a signal and
-// a tiny simulated mission for the pipeline runs.
+// parts by object name, showing a window, grabbing the viewport, waiting for a signal,
+// answering a modal dialog, a tiny simulated mission and the pipeline run on it.
 //
 // Tests reach the window's widgets and layers by their object names (the names the
 // application sets, listed in docs/architecture.md, "Testing the GUI"), so a test reads
 // like what a user does and the window needs no getters for tests.
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QWidget>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/common/progress.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/common/test_support.hpp"
 #include "widgets/surface_format.hpp"
@@ -65,6 +69,22 @@ inline bool waitForSignal(QSignalSpy& spy, int timeout_ms) {
   return !spy.isEmpty();
 }
 
+// Answers the next modal dialog of type D the code under test opens (a QMessageBox's or
+// QFileDialog's own event loop runs the timer).
+template <class D>
+void whenModal(std::function<void(D*)> answer) {
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, answer] {
+    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
+      timer->stop();
+      timer->deleteLater();
+      answer(d);
+    }
+  });
+  timer->start();
+}
+
 // A 3 s simulated jetty (30 LiDAR scans at 10 Hz, sonar off) in a fresh scratch folder:
 // small enough for a GUI test, and a real mission through the whole pipeline.
 // azimuth_steps below the simulator's 4000 thins each scan (2000: ~50k returns).
@@ -80,6 +100,20 @@ inline std::filesystem::path tinyJettyMission(const std::string& scratch, std::u
   o.out = mission;
   wl::sim::simulateMission(o, wl::Progress::null());
   return mission;
+}
+
+// The real pipeline on mission into a fresh scratch folder (returned), thinned for a GUI
+// test: dt_s between the map scans, a small Poisson depth.
+inline std::filesystem::path reconstructForTest(const std::filesystem::path& mission,
+                                                const std::string& scratch, double dt_s,
+                                                int poisson_depth) {
+  wl::ReconstructOptions r;
+  r.input = mission;
+  r.out_dir = wl::test::scratchDir(scratch);
+  r.params.set("dt_s", dt_s);
+  r.params.set("poisson_depth", poisson_depth);
+  wl::reconstruct(r, wl::Progress::null());
+  return r.out_dir;
 }
 
 }  // namespace wl::test::gui
