@@ -13,6 +13,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(WATERLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WATERLINE_TSAN "Build with ThreadSanitizer (the dev-tsan preset)" OFF)
+if(WATERLINE_SANITIZE AND WATERLINE_TSAN)
+  message(FATAL_ERROR "WATERLINE_SANITIZE and WATERLINE_TSAN cannot be combined")
+endif()
 
 option(WATERLINE_BUILD_TESTS "Build the test suite" ON)
 option(WATERLINE_BUILD_BENCH "Build the benchmarks in bench/" ON)
