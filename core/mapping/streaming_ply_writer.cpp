@@ -2,11 +2,12 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
-#include <random>
 #include <system_error>
 
 #include "core/common/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/mapping/project_scan.hpp"
 
 namespace wl {
@@ -16,10 +17,9 @@ constexpr int kCountWidth = 20;  // digits reserved for the vertex count (fits 2
 constexpr std::size_t kVertexBytes = 3 * 4 + 4 + 1 + 4;
 
 std::filesystem::path tempName(const std::filesystem::path& target) {
-  std::random_device rd;
-  char suffix[16];
-  std::snprintf(suffix, sizeof suffix, "%06x", static_cast<unsigned>(rd() & 0xffffff));
-  return target.string() + ".tmp-" + suffix;
+  const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  removeStaleTemps(dir, target.filename().string());  // what a killed run left
+  return target.string() + tempSuffix();
 }
 
 template <typename T>
@@ -42,7 +42,9 @@ std::string countField(std::uint64_t n) {
 StreamingPlyWriter::StreamingPlyWriter(std::filesystem::path target, std::string comment)
     : target_(std::move(target)), temp_(tempName(target_)) {
   f_ = std::fopen(temp_.c_str(), "wb");
-  if (!f_) throw Error("cannot create " + temp_.string() + ": " + std::strerror(errno));
+  if (!f_)
+    throw Error(target_.string() + ": cannot write: cannot create " + temp_.string() + ": " +
+                std::strerror(errno));
   std::string head = "ply\nformat binary_little_endian 1.0\ncomment written by Waterline\n";
   if (!comment.empty()) head += "comment " + comment + "\n";
   count_offset_ = static_cast<long>(head.size());
@@ -62,7 +64,18 @@ StreamingPlyWriter::~StreamingPlyWriter() {
 }
 
 void StreamingPlyWriter::fail(const std::string& what) {
-  throw Error("writing " + temp_.string() + " failed (" + what + "): " + std::strerror(errno));
+  const int err = errno;
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(temp_, ec);
+  std::string reason = std::strerror(err);
+  if (err == ENOSPC || err == EDQUOT)
+    reason += " (disk full)";
+  else if (err == EFBIG)
+    reason += " (over the file size limit)";
+  throw Error(target_.string() + ": " + what + " failed: " + reason +
+              "; the previous file, if any, is unchanged");
 }
 
 std::size_t StreamingPlyWriter::append(const PointCloud& cloud, const Pose& pose,
@@ -93,16 +106,14 @@ void StreamingPlyWriter::commit() {
   if (std::fwrite(field.data(), 1, field.size(), f_) != field.size()) fail("patch count");
   if (std::fflush(f_) != 0) fail("flush");
   if (::fsync(fileno(f_)) != 0) fail("fsync");
-  if (std::fclose(f_) != 0) {
-    f_ = nullptr;
-    fail("close");
-  }
+  std::FILE* f = f_;
   f_ = nullptr;
+  if (std::fclose(f) != 0) fail("close");
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
   if (ec)
-    throw Error("cannot rename " + temp_.string() + " to " + target_.string() + ": " +
-                ec.message());
+    throw Error(target_.string() + ": cannot rename the temporary file into place: " +
+                ec.message() + "; the previous file, if any, is unchanged");
   committed_ = true;
 }
 

@@ -78,8 +78,10 @@ void writeOccupancyBt(const std::filesystem::path& file, octomap::OcTree& tree, 
   ThresholdOverride override_threshold(tree, threshold);
   AtomicFile out(file);
   const ThirdPartyOutputScope third_party_output;  // OctoMap: "Writing N nodes ... done."
-  if (!tree.writeBinaryConst(out.stream()))
+  if (!tree.writeBinaryConst(out.stream())) {
+    out.throwIfWriteFailed();  // the reason when the disk refused
     throw Error("occupancy: OctoMap could not write " + file.string());
+  }
   out.commit();
 }
 

@@ -13,7 +13,10 @@ namespace wl {
 
 void writeOcTreeFile(const std::filesystem::path& file, const octomap::OcTree& tree) {
   AtomicFile f(file);
-  if (!tree.write(f.stream())) throw Error("occupancy: OctoMap could not write " + file.string());
+  if (!tree.write(f.stream())) {
+    f.throwIfWriteFailed();  // the reason when the disk refused
+    throw Error("occupancy: OctoMap could not write " + file.string());
+  }
   f.commit();
 }
 

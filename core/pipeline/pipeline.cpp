@@ -6,7 +6,6 @@
 #include <chrono>
 #include <fstream>
 #include <optional>
-#include <random>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -17,6 +16,7 @@
 #include "core/common/third_party_output.hpp"
 #include "core/common/version.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/file_checksum.hpp"
 #include "core/mapping/register_sequence.hpp"
 #include "core/mapping/track_summary.hpp"
 #include "core/pipeline/registration_stage.hpp"
@@ -53,13 +53,6 @@ const StageRecord& StageContext::upstream(const std::string& name) const {
 
 namespace {
 
-std::string randomSuffix() {
-  std::random_device rd;
-  char b[16];
-  std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(rd() & 0xffffff));
-  return b;
-}
-
 // A temporary stage folder that is deleted unless it was renamed into place.
 struct TempDir {
   fs::path path;
@@ -75,7 +68,8 @@ struct TempDir {
 void publish(const fs::path& from, const fs::path& to) {
   std::error_code eq;
   if (fs::exists(to, eq) && fs::equivalent(from, to, eq)) return;  // already this file
-  const fs::path tmp = to.string() + ".tmp-" + randomSuffix();
+  removeStaleTemps(to.parent_path(), to.filename().string());      // what a killed run left
+  const fs::path tmp = to.string() + tempSuffix();
   std::error_code ec;
   fs::create_hard_link(from, tmp, ec);
   if (ec) {
@@ -152,12 +146,66 @@ struct StageInputs {
   Progress& progress;
 };
 
-// The summary of a finished run in the stage's cache folder (stage.json with a summary),
-// or null.
-json cachedSummary(const StageRecord& rec) {
-  if (!fs::exists(rec.dir / "stage.json")) return json();
+// Every file a stage wrote into its folder (besides stage.json): its path in the folder,
+// size and checksum, recorded in stage.json and checked before the entry is reused.
+json folderManifest(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename() != "stage.json")
+      names.push_back(fs::relative(e.path(), dir).generic_string());
+  std::sort(names.begin(), names.end());
+  json files = json::array();
+  for (const auto& n : names)
+    files.push_back({{"name", n},
+                     {"bytes", fs::file_size(dir / n)},
+                     {"checksum", hex64(fileChecksum(dir / n))}});
+  return files;
+}
+
+// Why a cache folder cannot be served: a file missing, of another size or checksum than
+// recorded, or a file the record does not list. Empty: the entry is intact.
+std::string manifestMismatch(const fs::path& dir, const json& files) {
+  if (!files.is_array()) return "stage.json records no files";
+  std::set<std::string> listed;
+  for (const auto& f : files) {
+    if (!f.is_object() || !f.contains("name") || !f["name"].is_string() || !f.contains("bytes") ||
+        !f["bytes"].is_number_unsigned() || !f.contains("checksum") || !f["checksum"].is_string())
+      return "stage.json has a malformed file record";
+    const std::string name = f["name"].get<std::string>();
+    listed.insert(name);
+    std::error_code ec;
+    const auto bytes = fs::file_size(dir / name, ec);
+    if (ec) return name + " is missing";
+    if (bytes != f["bytes"].get<std::uintmax_t>())
+      return name + " has " + std::to_string(bytes) + " bytes, " +
+             std::to_string(f["bytes"].get<std::uintmax_t>()) + " recorded";
+    try {
+      if (hex64(fileChecksum(dir / name)) != f["checksum"].get<std::string>())
+        return name + " does not match its recorded checksum";
+    } catch (const Error& e) {
+      return name + " cannot be read: " + e.what();
+    }
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename() != "stage.json" &&
+        !listed.count(fs::relative(e.path(), dir).generic_string()))
+      return fs::relative(e.path(), dir).generic_string() + " is not in the record";
+  return {};
+}
+
+// The summary of a finished run in the stage's cache folder (stage.json with a summary
+// and the files it recorded, all intact), or null; `damage` says why a folder that has a
+// stage.json cannot be served.
+json cachedSummary(const StageRecord& rec, std::string& damage) {
+  std::error_code ec;
+  if (!fs::exists(rec.dir / "stage.json", ec)) return json();
   const json cached = readJson(rec.dir / "stage.json");
-  return cached.is_object() && cached.contains("summary") ? cached["summary"] : json();
+  if (!cached.is_object() || !cached.contains("summary")) {
+    damage = "stage.json is unreadable";
+    return json();
+  }
+  damage = manifestMismatch(rec.dir, cached.contains("files") ? cached["files"] : json());
+  return damage.empty() ? cached["summary"] : json();
 }
 
 // Fills rec.summary from the stage's cache folder when it holds a finished run;
@@ -166,7 +214,8 @@ json cachedSummary(const StageRecord& rec) {
 void runOrReuse(Stage& stage, const std::string& key, StageRecord& rec, bool use_cache,
                 const StageInputs& in) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (const json summary = use_cache ? cachedSummary(rec) : json(); !summary.is_null()) {
+  std::string damage;
+  if (const json summary = use_cache ? cachedSummary(rec, damage) : json(); !summary.is_null()) {
     rec.cached = true;
     rec.summary = summary;
     std::error_code ec;
@@ -174,8 +223,11 @@ void runOrReuse(Stage& stage, const std::string& key, StageRecord& rec, bool use
     in.progress.message("cached (" + rec.hash + ")");
     return;
   }
+  if (!damage.empty())
+    in.progress.message("cache entry " + rec.hash + " damaged (" + damage +
+                        "): running the stage again");
   const fs::path cache = rec.dir.parent_path();
-  TempDir tmp{cache / (rec.name + "-" + rec.hash + ".tmp-" + randomSuffix())};
+  TempDir tmp{cache / (rec.name + "-" + rec.hash + tempSuffix())};
   fs::create_directories(tmp.path);
   StageContext ctx{in.params, in.seq, in.mode, tmp.path, in.done, in.progress};
   rec.summary = stage.run(ctx);
@@ -183,7 +235,8 @@ void runOrReuse(Stage& stage, const std::string& key, StageRecord& rec, bool use
                                                 {"hash", rec.hash},
                                                 {"key", key},
                                                 {"wall_s", secondsSince(t0)},
-                                                {"summary", rec.summary}});
+                                                {"summary", rec.summary},
+                                                {"files", folderManifest(tmp.path)}});
   std::error_code ec;
   fs::remove_all(rec.dir, ec);  // a stale folder without stage.json
   fs::rename(tmp.path, rec.dir);
@@ -313,6 +366,7 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   const ThirdPartyLogScope third_party_log(o.out_dir / kThirdPartyLogFile);
   const fs::path cache = o.out_dir / ".cache";
   fs::create_directories(cache);
+  removeStaleTemps(cache, "");  // stage folders of a run that was killed
   const std::uint64_t input_hash = inputFingerprint(seq);
 
   for (const auto& stage : stages_)

@@ -417,7 +417,7 @@ std::string projectText(const Project& p, const fs::path& base_dir) {
 
 void writeProjectFile(const fs::path& file, const Project& p) {
   const fs::path abs = fs::absolute(file);
-  AtomicFile f(abs);
+  AtomicFile f(abs, AtomicFile::Sync::Yes);  // the user's work, not a recomputable result
   f.stream() << projectText(p, abs.parent_path());
   f.commit();
 }
