@@ -31,7 +31,7 @@ struct Options {
   std::vector<std::string> exports;
   // The rest at MeshParams' defaults (the pipeline's).
   int depth = wl::MeshParams{}.poisson.depth, k = wl::MeshParams{}.normals.k_neighbours;
-  int threads = wl::MeshParams{}.poisson.threads;
+  int threads = 0;  // ball pivoting's and the normals' workers (0: all cores)
   double point_weight = wl::MeshParams{}.poisson.point_weight;
   double trim_distance = wl::MeshParams{}.poisson.trim_distance_m;
   std::size_t min_component_faces = wl::MeshParams{}.cleanup.min_component_faces;

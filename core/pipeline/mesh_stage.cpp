@@ -139,7 +139,6 @@ MeshParams meshParamsFrom(const ParameterSet& p) {
   m.poisson.depth = p.getInt("poisson_depth");
   m.poisson.point_weight = p.getDouble("poisson_point_weight");
   m.poisson.density_trim_quantile = p.getDouble("poisson_trim_quantile");
-  m.poisson.threads = p.getInt("threads");
   // Both mesher inputs are no denser than one sample per occupied voxel on a surface.
   m.poisson.min_trim_distance_m = p.getDouble("voxel_m");
   m.poisson.trim_distance_m = p.getDouble("poisson_trim_distance_m");  // 0 = automatic

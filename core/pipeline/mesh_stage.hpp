@@ -44,7 +44,9 @@ class MeshStage : public Stage {
   // 3: filtered_dense thinned to one centroid per cell of half a voxel (and at most half
   //    the smallest BPA radius), normals facing the cell's mean view direction.
   // 4: mesh.ply's vertex property `source` (combined: of the nearest dense.ply point).
-  std::string revision() const override { return "4"; }
+  // 5: ball pivoting's automatic block size and Poisson's solver threads no longer follow
+  //    --threads (a mesh cached by a run of another --threads may differ).
+  std::string revision() const override { return "5"; }
   std::vector<std::string> outputs() const override { return {"mesh.ply"}; }
   nlohmann::json run(StageContext& ctx) override;
 };

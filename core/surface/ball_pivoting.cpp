@@ -1,7 +1,6 @@
 #include "core/surface/ball_pivoting.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -24,10 +23,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Block side in cells: as large as possible (small seams) while leaving at least
-// 8 blocks per worker thread to balance the load, never below 8 cells (seams of a 2-cell
-// ring around 8-cell blocks are still under half of the points).
+// kBlocksWanted blocks to balance the load, never below 8 cells (seams of a 2-cell ring
+// around 8-cell blocks are still under half of the points). The blocks decide which
+// triangles the seam pass makes, so their number must not follow the thread count:
+// 16 is the 8 blocks per worker of two workers, what the choice gave on the 2-core
+// reference machine before it was fixed (its results are unchanged there).
+constexpr std::size_t kBlocksWanted = 16;
+
 int chooseBlockCells(const std::vector<Eigen::Vector3f>& pts, float cell_m) {
-  const std::size_t want = 8 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t want = kBlocksWanted;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
   for (const auto& p : pts) lo = lo.cwiseMin(p);
   const std::size_t step = std::max<std::size_t>(1, pts.size() / 100000);

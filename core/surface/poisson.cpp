@@ -157,7 +157,6 @@ std::shared_ptr<Solved> solveCancellable(std::shared_ptr<pcl::PointCloud<pcl::Po
         poisson.setSamplesPerNode(float(params.samples_per_node));
         poisson.setScale(float(params.scale));
         poisson.setManifold(true);
-        if (params.threads > 0) poisson.setThreads(params.threads);
         poisson.setInputCloud(input);
         auto out = std::make_shared<Solved>();
         poisson.reconstruct(out->vertices, out->polygons);

@@ -28,7 +28,9 @@ struct PoissonParams {
   // the surface to shreds (a small structure at fixed depth has leaves of ~2 cm).
   double min_trim_distance_m = 0;
   double density_trim_quantile = 0.05;  // 0..1 share of lowest-density vertices removed (0: none)
-  int threads = 0;                      // 0: all cores
+  // No thread count: PCL's solver sums in an order that follows its number of threads, so
+  // a mesh made with two would differ from one made with one (docs/reliability.md
+  // "Determinism"); the solve always runs on one thread, as it did by default.
 };
 
 struct PoissonResult {

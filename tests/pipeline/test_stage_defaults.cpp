@@ -145,7 +145,6 @@ QStringList diff(const MeshParams& a, const MeshParams& b) {
   WL_FIELD(poisson.scale);
   WL_FIELD(poisson.trim_distance_m);
   WL_FIELD(poisson.density_trim_quantile);
-  WL_FIELD(poisson.threads);
   WL_FIELD(normals.k_neighbours);
   WL_FIELD(reestimate_normals);
   WL_FIELD(viewpoint);
@@ -284,9 +283,6 @@ class TestStageDefaults : public QObject {
     eachKeyIsRead<MeshParams>(
         keysOf(kStageMesh, {"mesh_input", "mesh_min_cluster_voxels", "mesh_cluster_reach_voxels"}),
         meshParamsFrom);
-    ParameterSet p;
-    p.set("threads", 2);
-    QCOMPARE(meshParamsFrom(p).poisson.threads, 2);
   }
 
   void surfaceVoxelDefaults() {

@@ -5,3 +5,6 @@ waterline_test(test_fault_injection SOURCES test_fault_injection.cpp
   LIBS wl_project wl_pipeline wl_occupancy wl_mapping wl_io LABELS core io reliability TIMEOUT 120)
 waterline_test(test_cache_faults SOURCES test_cache_faults.cpp
   LIBS wl_pipeline wl_io LABELS core pipeline reliability TIMEOUT 300)
+waterline_test(test_determinism SOURCES test_determinism.cpp
+  LIBS wl_sim Qt6::Core LABELS cli pipeline reliability TIMEOUT 300)
+add_dependencies(test_determinism waterline-cli)
