@@ -8,7 +8,9 @@
 # A sanitizer report fails its test: UBSan halts on the first error, ASan and TSan exit
 # non-zero. Leaks and races inside system libraries (Mesa, fontconfig, TBB's scheduler)
 # are suppressed by tests/sanitize/*.supp, which name those libraries only.
-# Environment: JOBS (build and ctest jobs, default 2), NICE (build niceness, default 10).
+# Environment: JOBS (build and ctest jobs, default 2), NICE (build niceness, default 10),
+# TARGETS (space-separated build targets instead of the default: everything for asan, the
+# tests below for tsan; pass the matching ctest -R to run only those).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-}
@@ -56,6 +58,9 @@ esac
 t0=$(date +%s)
 commit=$(git rev-parse --short HEAD)$(git diff --quiet HEAD || echo "+changes")
 cmake --preset "$preset" -DWATERLINE_BUILD_BENCH=OFF >/dev/null
+if [[ -n ${TARGETS:-} ]]; then
+  read -r -a targets <<<"$TARGETS"
+fi
 nice -n "$niceness" cmake --build "build/$preset" -j "$jobs" --target "${targets[@]}"
 t1=$(date +%s)
 log="build/$preset/sanitizer-ctest.log"
@@ -90,6 +95,8 @@ if [[ -n $out ]]; then
   "commit": "$commit",
   "compiler": "$(c++ --version | head -1)",
   "jobs": $jobs,
+  "targets": "${targets[*]}",
+  "ctest_arguments": "${ctest_select[*]} $*",
   "load_average_after": "$(cut -d' ' -f1-3 /proc/loadavg)",
   "build_s": $((t1 - t0)),
   "tests_s": $((t2 - t1)),
