@@ -90,7 +90,8 @@ class TestCacheFaults : public QObject {
     o.out_dir = out;
     o.mode = ReconstructMode::Offline;
     o.params.set("threads", 1);
-    o.params.set("voxel_m", 0.25);  // coarse and short: a run takes a second or two
+    o.params.set("bootstrap_s", 0.3);  // 6 scans registered: refinement stays cheap
+    o.params.set("voxel_m", 0.25);     // coarse and short: a run takes a second or two
     o.params.set("dense_max_range_m", 8.0);
     o.params.set("max_range_m", 8.0);
     o.params.set("mesher", "poisson");

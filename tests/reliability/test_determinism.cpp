@@ -1,7 +1,8 @@
 // `waterline-cli reconstruct` gives byte-identical outputs whatever the thread count and
 // from one run to the next (docs/reliability.md "Determinism"): a short simulated jetty
 // mission reconstructed offline with --threads 1, --threads 2 and --threads 2 again, each
-// into its own folder, with the ball-pivoting mesher and with Poisson. Every output file
+// into its own folder, with the ball-pivoting mesher and with Poisson (depth 7, which
+// takes a quarter of the default 8's time). Every output file
 // (trajectory.tum, map.ply, dense.ply, occupancy.bt, occupancy.ply, mesh.ply) must be the
 // same bytes; report.json differs only in times, memory and the input path.
 #include <QtTest/QtTest>
@@ -38,7 +39,7 @@ class TestDeterminism : public QObject {
     const auto r =
         wl::test::runCli({"reconstruct", QString::fromStdString(mission_.string()), "--out",
                           QString::fromStdString(out.string()), "--mode", "offline", "--mesher",
-                          mesher, "--threads", QString::number(threads)});
+                          mesher, "--poisson-depth", "7", "--threads", QString::number(threads)});
     if (r.code != 0) qWarning("%s", qPrintable(r.err));
     return r.code == 0 ? out : fs::path();
   }
