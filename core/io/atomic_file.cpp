@@ -52,6 +52,16 @@ bool processEnded(long pid) { return ::kill(static_cast<pid_t>(pid), 0) != 0 && 
 
 }  // namespace
 
+Error writeFailure(const fs::path& target, const std::string& what, int err) {
+  std::string reason = std::strerror(err);
+  if (err == ENOSPC || err == EDQUOT)
+    reason += " (disk full)";
+  else if (err == EFBIG)
+    reason += " (over the file size limit)";
+  return Error(target.string() + ": " + what + " failed: " + reason +
+               "; the previous file, if any, is unchanged");
+}
+
 std::string tempSuffix() { return ".tmp-" + std::to_string(::getpid()) + "-" + randomChars(); }
 
 int removeStaleTemps(const fs::path& dir, const std::string& prefix) {
@@ -146,13 +156,7 @@ void AtomicFile::fail(const std::string& what, int err) {
   fd_ = -1;
   std::error_code ec;
   fs::remove(temp_, ec);
-  std::string reason = std::strerror(err);
-  if (err == ENOSPC || err == EDQUOT)
-    reason += " (disk full)";
-  else if (err == EFBIG)
-    reason += " (over the file size limit)";
-  throw Error(target_.string() + ": " + what + " failed: " + reason +
-              "; the previous file, if any, is unchanged");
+  throw writeFailure(target_, what, err);
 }
 
 void AtomicFile::throwIfWriteFailed() {

@@ -13,6 +13,8 @@
 #include <ostream>
 #include <string>
 
+#include "core/common/error.hpp"
+
 namespace wl {
 
 // ".tmp-<pid>-<6 random characters>": the name part of every temporary file or folder
@@ -23,6 +25,10 @@ std::string tempSuffix();
 // longer runs: what a killed save or stage left. An empty prefix matches every name.
 // Returns how many were removed; errors are ignored (best effort).
 int removeStaleTemps(const std::filesystem::path& dir, const std::string& prefix);
+
+// The error of a failed save of `target`: "<target>: <what> failed: <the system's reason>
+// (disk full | over the file size limit); the previous file, if any, is unchanged".
+Error writeFailure(const std::filesystem::path& target, const std::string& what, int err);
 
 class AtomicFile {
  public:

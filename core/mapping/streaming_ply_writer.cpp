@@ -69,13 +69,7 @@ void StreamingPlyWriter::fail(const std::string& what) {
   f_ = nullptr;
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
-  std::string reason = std::strerror(err);
-  if (err == ENOSPC || err == EDQUOT)
-    reason += " (disk full)";
-  else if (err == EFBIG)
-    reason += " (over the file size limit)";
-  throw Error(target_.string() + ": " + what + " failed: " + reason +
-              "; the previous file, if any, is unchanged");
+  throw writeFailure(target_, what, err);
 }
 
 std::size_t StreamingPlyWriter::append(const PointCloud& cloud, const Pose& pose,

@@ -23,26 +23,17 @@
 #include "tests/common/synthetic_scene.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/reliability/fault_child.hpp"
+#include "tests/reliability/reliability_support.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kOutputs[] = {"trajectory.tum", "map.ply",       "dense.ply",
-                                "occupancy.bt",   "occupancy.ply", "mesh.ply"};
-
-std::string readBytes(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::map<std::string, std::string> outputsOf(const fs::path& out) {
   std::map<std::string, std::string> m;
-  for (const char* f : kOutputs)
-    if (fs::exists(out / f)) m[f] = readBytes(out / f);
+  for (const char* f : test::kResultOutputs)
+    if (fs::exists(out / f)) m[f] = test::readBytes(out / f);
   return m;
 }
 
@@ -108,7 +99,7 @@ class TestCacheFaults : public QObject {
     const ReconstructResult r = reconstruct(options(out), Progress::null());
     for (const auto& s : r.stages) stages_.push_back(s.name);
     clean_ = outputsOf(out);
-    QCOMPARE(clean_.size(), std::size(kOutputs));
+    QCOMPARE(clean_.size(), std::size(test::kResultOutputs));
     QCOMPARE(stages_.size(), std::size_t{6});
   }
 
@@ -192,7 +183,7 @@ class TestCacheFaults : public QObject {
     const fs::path out = test::scratchDir("cache_faults_full");
     reconstruct(options(out, 0.6), Progress::null());  // the previous result
     const auto before = outputsOf(out);
-    const std::string report_before = readBytes(out / "report.json");
+    const std::string report_before = test::readBytes(out / "report.json");
     // Half of the new occupancy.ply: registration and dense are served from the cache
     // (no write), occupancy's tree is small, the export fails.
     test::FaultOptions o;
@@ -202,7 +193,7 @@ class TestCacheFaults : public QObject {
     QVERIFY2(r.message.find("File too large") != std::string::npos, r.message.c_str());
     QVERIFY2(r.message.find(out.string()) != std::string::npos, r.message.c_str());
     QCOMPARE(tempEntries(out), 0);
-    QCOMPARE(readBytes(out / "report.json"), report_before);
+    QCOMPARE(test::readBytes(out / "report.json"), report_before);
     int lost = 0;
     for (const auto& [name, bytes] : outputsOf(out)) {
       const bool complete = bytes == before.at(name) || bytes == clean_.at(name);

@@ -12,22 +12,11 @@
 #include "tests/common/cli_runner.hpp"
 #include "tests/common/sim_mission.hpp"
 #include "tests/common/test_support.hpp"
+#include "tests/reliability/reliability_support.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-const char* const kOutputs[] = {"trajectory.tum", "map.ply",       "dense.ply",
-                                "occupancy.bt",   "occupancy.ply", "mesh.ply"};
-
-std::string readBytes(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 class TestDeterminism : public QObject {
   Q_OBJECT
@@ -60,11 +49,13 @@ class TestDeterminism : public QObject {
     QFETCH(QString, mesher);
     const fs::path one = run(mesher, 1, 0), two = run(mesher, 2, 0), again = run(mesher, 2, 1);
     QVERIFY(!one.empty() && !two.empty() && !again.empty());
-    for (const char* f : kOutputs) {
-      const std::string a = readBytes(one / f);
+    for (const char* f : wl::test::kResultOutputs) {
+      const std::string a = wl::test::readBytes(one / f);
       QVERIFY2(!a.empty(), f);
-      QVERIFY2(a == readBytes(two / f), qPrintable(QString("%1: --threads 1 and 2 differ").arg(f)));
-      QVERIFY2(a == readBytes(again / f), qPrintable(QString("%1: two runs differ").arg(f)));
+      QVERIFY2(a == wl::test::readBytes(two / f),
+               qPrintable(QString("%1: --threads 1 and 2 differ").arg(f)));
+      QVERIFY2(a == wl::test::readBytes(again / f),
+               qPrintable(QString("%1: two runs differ").arg(f)));
     }
   }
 };

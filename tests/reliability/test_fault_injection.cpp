@@ -16,6 +16,7 @@
 #include <chrono>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -36,18 +37,12 @@
 #include "tests/common/synthetic_scene.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/reliability/fault_child.hpp"
+#include "tests/reliability/reliability_support.hpp"
 
 using namespace wl;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readBytes(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The folder's entries besides the file and what its writer puts beside it (an OBJ's
 // .mtl): temporaries, partial files.
@@ -92,6 +87,12 @@ TriangleMesh meshOf(int side) {
   return m;
 }
 
+std::unique_ptr<octomap::OcTree> treeOf(std::size_t points) {
+  auto tree = std::make_unique<octomap::OcTree>(0.1);
+  for (const auto& p : cloudOf(points).points) tree->updateNode(p.x(), p.y(), p.z(), true);
+  return tree;
+}
+
 struct WriterCase {
   std::string name;  // the output it stands for
   std::string file;
@@ -114,14 +115,14 @@ class TestFaultInjection : public QObject {
   // A case's previous file in a fresh folder; returns its bytes.
   std::string prepare(const WriterCase& c, const fs::path& dir) {
     c.write(dir / c.file, false);
-    return readBytes(dir / c.file);
+    return test::readBytes(dir / c.file);
   }
 
   // The new content's bytes, written without a fault in a folder of its own.
   std::string newBytes(const WriterCase& c) {
     const fs::path dir = test::scratchDir("fault_ref_" + c.name);
     c.write(dir / c.file, true);
-    return readBytes(dir / c.file);
+    return test::readBytes(dir / c.file);
   }
 
  private slots:
@@ -171,19 +172,9 @@ class TestFaultInjection : public QObject {
         {"mesh.stl", "mesh.stl",
          [](const fs::path& f, bool big) { writeStlMesh(f, meshOf(big ? 60 : 4)); }},
         {"occupancy.bt", "occupancy.bt",
-         [](const fs::path& f, bool big) {
-           octomap::OcTree tree(0.1);
-           const PointCloud c = cloudOf(big ? 20000 : 50);
-           for (const auto& p : c.points) tree.updateNode(p.x(), p.y(), p.z(), true);
-           writeOccupancyBt(f, tree, 0.5);
-         }},
+         [](const fs::path& f, bool big) { writeOccupancyBt(f, *treeOf(big ? 20000 : 50), 0.5); }},
         {"tree.ot", "tree.ot",
-         [](const fs::path& f, bool big) {
-           octomap::OcTree tree(0.1);
-           const PointCloud c = cloudOf(big ? 20000 : 50);
-           for (const auto& p : c.points) tree.updateNode(p.x(), p.y(), p.z(), true);
-           writeOcTreeFile(f, tree);
-         }},
+         [](const fs::path& f, bool big) { writeOcTreeFile(f, *treeOf(big ? 20000 : 50)); }},
         {"trajectory.tum", "trajectory.tum",
          [](const fs::path& f, bool big) {
            Trajectory t;
@@ -223,7 +214,7 @@ class TestFaultInjection : public QObject {
       QVERIFY2(r.exited && r.threw, qPrintable(what));
       QVERIFY2(namesTheFile(r.message, c.file), qPrintable(what));
       QVERIFY2(r.message.find("File too large") != std::string::npos, qPrintable(what));
-      const bool intact = readBytes(dir / c.file) == before;
+      const bool intact = test::readBytes(dir / c.file) == before;
       lost += !intact;
       stray += static_cast<int>(strayEntries(dir, c.file).size());
       QVERIFY2(intact, qPrintable(what));
@@ -249,7 +240,7 @@ class TestFaultInjection : public QObject {
       QVERIFY2(r.exited && r.threw, qPrintable(what));
       QVERIFY2(namesTheFile(r.message, c.file), qPrintable(what));
       QVERIFY2(r.message.find("Permission denied") != std::string::npos, qPrintable(what));
-      QVERIFY2(readBytes(dir / c.file) == before, qPrintable(what));
+      QVERIFY2(test::readBytes(dir / c.file) == before, qPrintable(what));
       QVERIFY2(strayEntries(dir, c.file).empty(), qPrintable(what));
     }
     qInfo("read-only folder: %d writers refused, previous files intact", trials);
@@ -272,12 +263,12 @@ class TestFaultInjection : public QObject {
       int lost = 0, old_kept = 0, new_kept = 0, killed = 0, temps_left = 0;
       std::uniform_int_distribution<long long> delay(0, save_us + save_us / 4);
       for (int t = 0; t < kTrials; ++t) {
-        if (readBytes(dir / c.file) != before) c.write(dir / c.file, false);
+        if (test::readBytes(dir / c.file) != before) c.write(dir / c.file, false);
         test::FaultOptions o;
         o.kill_after_us = delay(rng);
         const auto r = test::runInChild([&] { c.write(dir / c.file, true); }, o);
         killed += !r.exited;
-        const std::string now = readBytes(dir / c.file);
+        const std::string now = test::readBytes(dir / c.file);
         old_kept += now == before;
         new_kept += now == fresh;
         lost += now != before && now != fresh;
