@@ -65,9 +65,11 @@ Error writeFailure(const fs::path& target, const std::string& what, int err) {
 std::string tempSuffix() { return ".tmp-" + std::to_string(::getpid()) + "-" + randomChars(); }
 
 int removeStaleTemps(const fs::path& dir, const std::string& prefix) {
-  int removed = 0;
+  constexpr int kMaxEntries = 512;  // see the header
+  int removed = 0, seen = 0;
   std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && seen++ < kMaxEntries;
+       it.increment(ec)) {
     const std::string name = it->path().filename().string();
     const long pid = tempOwner(name, prefix);
     if (pid <= 0 || pid == ::getpid() || !processEnded(pid)) continue;

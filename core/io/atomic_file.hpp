@@ -23,7 +23,10 @@ std::string tempSuffix();
 
 // Removes the entries of `dir` named "<prefix>.tmp-<pid>-..." whose process <pid> no
 // longer runs: what a killed save or stage left. An empty prefix matches every name.
-// Returns how many were removed; errors are ignored (best effort).
+// Only the folder's first 512 entries are looked at, so that saving each of the 18,000
+// scans of a long simulated mission into one folder stays linear (an output folder or a
+// project's folder holds far fewer). Returns how many were removed; errors are ignored
+// (best effort).
 int removeStaleTemps(const std::filesystem::path& dir, const std::string& prefix);
 
 // The error of a failed save of `target`: "<target>: <what> failed: <the system's reason>
