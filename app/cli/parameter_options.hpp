@@ -30,8 +30,8 @@ struct ParameterOptions {
 
 inline std::string parameterHelp(const ParamSpec& s) {
   std::ostringstream o;
-  o << s.help << " [" << paramRangeText(s) << ", default " << s.default_value.dump()
-    << "; invalidates " << s.stage;
+  o << s.label << " - " << s.help << " [" << paramRangeText(s) << ", default "
+    << s.default_value.dump() << "; invalidates " << s.stage;
   for (std::size_t i = 0; i < s.aliases.size(); ++i) o << (i ? ", " : "; alias ") << s.aliases[i];
   o << "]";
   return o.str();

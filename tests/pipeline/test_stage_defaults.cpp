@@ -7,7 +7,10 @@
 // check moves each of the stage's parameters off its default and expects the struct to
 // change, so a row the stage forgets to read is caught too.
 #include <QtTest/QtTest>
+#include <algorithm>
+#include <cctype>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 
@@ -321,6 +324,53 @@ class TestStageDefaults : public QObject {
     std::set<std::string> dkeys = detector;
     dkeys.erase("sonar_detector");
     eachKeyIsRead<sonar::DetectorParams>(dkeys, detectorParamsFrom);
+  }
+
+  void everyRowHasALabelUniqueInItsGroup() {
+    // The GUI shows the label, not the key (docs/user-guide.md): each row needs one, and
+    // two rows of one group (or of one stage: the panel's sections) must not read alike.
+    std::map<std::string, std::set<std::string>> by_group, by_stage;
+    std::set<std::string> all;
+    for (const ParamSpec& s : parameterTable()) {
+      const QString key = QString::fromStdString(s.key);
+      QVERIFY2(!s.label.empty(), qPrintable(key + ": no label"));
+      QVERIFY2(s.label != s.key, qPrintable(key + ": the label is the key"));
+      QVERIFY2(std::isupper(static_cast<unsigned char>(s.label.front())),
+               qPrintable(key + ": a label starts with a capital"));
+      QVERIFY2(by_group[s.group].insert(s.label).second,
+               qPrintable(key + ": label \"" + QString::fromStdString(s.label) +
+                          "\" twice in group " + QString::fromStdString(s.group)));
+      QVERIFY2(by_stage[s.stage].insert(s.label).second,
+               qPrintable(key + ": label twice in stage " + QString::fromStdString(s.stage)));
+      all.insert(s.label);
+    }
+    QCOMPARE(all.size(), parameterTable().size());  // and unique over the whole table
+  }
+
+  void theSeedPapersParametersAreNotAdvanced() {
+    // Listed first in the GUI (outside the Advanced parts): cell size s, dt, the OctoMap
+    // voxel, the occupancy threshold and the sonar-to-LiDAR extrinsics (Eq. 5).
+    for (const char* key : {"cell_size_m", "dt_s", "voxel_m", "occupancy_threshold",
+                            "sonar_to_lidar_translation_m", "sonar_to_lidar_rpy_deg"})
+      QVERIFY2(!parameterSpec(key).advanced, key);
+    std::size_t advanced = 0;
+    for (const ParamSpec& s : parameterTable()) advanced += s.advanced ? 1 : 0;
+    QVERIFY(advanced > parameterTable().size() / 2);  // most are expert ones
+  }
+
+  void everyStageOfTheTableHasATitle() {
+    const std::vector<std::string> stages = parameterStages();
+    for (const ParamSpec& s : parameterTable())
+      QVERIFY2(std::find(stages.begin(), stages.end(), s.stage) != stages.end(),
+               qPrintable(QString::fromStdString(s.key)));
+    QCOMPARE(stages.front(), std::string(kStageRegistration));
+    QCOMPARE(stages.back(), std::string(kStageNone));
+    std::set<std::string> titles;
+    for (const std::string& stage : stages) {
+      const std::string title = stageLabel(stage);
+      QVERIFY2(title != stage && !title.empty(), qPrintable(QString::fromStdString(stage)));
+      QVERIFY(titles.insert(title).second);
+    }
   }
 
   void docsListTheTable() {
