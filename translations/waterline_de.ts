@@ -688,7 +688,7 @@
 <context>
     <name>wl::gui::ReconstructPanel</name>
     <message>
-        <location filename="../app/gui/reconstruct_panel.cpp" line="+20"/>
+        <location filename="../app/gui/reconstruct_panel.cpp" line="+19"/>
         <source>&amp;Reconstruct</source>
         <translation>&amp;Rekonstruieren</translation>
     </message>
@@ -718,7 +718,7 @@
         <translation>Eine Mission öffnen, die Parameter setzen und Rekonstruieren drücken.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+24"/>
         <source>Reconstruction done: %1</source>
         <translation>Rekonstruktion fertig: %1</translation>
     </message>
@@ -846,6 +846,554 @@
     </message>
 </context>
 <context>
+    <name>wl::params</name>
+    <message>
+        <location filename="../widgets/parameter_texts.cpp" line="+14"/>
+        <source>Registration</source>
+        <translation>Registrierung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refinement</source>
+        <translation>Verfeinerung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar</source>
+        <translation>Sonar</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud</source>
+        <translation>Dichte Punktwolke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Occupancy fusion</source>
+        <translation>Belegungsfusion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Occupancy export</source>
+        <translation>Belegungsexport</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mesh</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>General</source>
+        <translation>Allgemein</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rejection</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Merged map</source>
+        <translation>Zusammengeführte Karte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracking</source>
+        <translation>Verfolgung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Occupancy</source>
+        <translation>Belegung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Execution</source>
+        <translation>Ausführung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Given trajectory file</source>
+        <translation>Vorgegebene Trajektoriendatei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cell size</source>
+        <translation>Zellgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scan interval Δt</source>
+        <translation>Scanabstand Δt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ICP iterations</source>
+        <translation>ICP-Iterationen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ICP metric</source>
+        <translation>ICP-Metrik</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robust kernel</source>
+        <translation>Robuster Kern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robust kernel scale</source>
+        <translation>Skala des robusten Kerns</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Convergence: translation</source>
+        <translation>Konvergenz: Verschiebung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Convergence: rotation</source>
+        <translation>Konvergenz: Drehung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum speed</source>
+        <translation>Höchstgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum acceleration</source>
+        <translation>Höchstbeschleunigung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse cell size</source>
+        <translation>Grobe Zellgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse map cell size</source>
+        <translation>Grobe Kartenzellgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse correspondence distance</source>
+        <translation>Grobe Korrespondenzdistanz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse iterations</source>
+        <translation>Grobe Iterationen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse ICP metric</source>
+        <translation>Grobe ICP-Metrik</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse position prior σ</source>
+        <translation>Grobe Positions-Vorinformation σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude search: roll and pitch</source>
+        <translation>Lagesuche: Rollen und Nicken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude search: yaw</source>
+        <translation>Lagesuche: Gieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude search: step</source>
+        <translation>Lagesuche: Schrittweite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attitude search: radius</source>
+        <translation>Lagesuche: Radius</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Point-to-point fallback</source>
+        <translation>Punkt-zu-Punkt-Rückfall</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bootstrap period</source>
+        <translation>Anlaufzeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Predict rotation</source>
+        <translation>Drehung vorhersagen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Predict heave</source>
+        <translation>Hub vorhersagen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heave span</source>
+        <translation>Hubspanne</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correspondence margin</source>
+        <translation>Korrespondenzzuschlag</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fine correspondence distance</source>
+        <translation>Feine Korrespondenzdistanz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fine along-track hypothesis</source>
+        <translation>Feine Hypothese längs der Fahrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fine position prior share</source>
+        <translation>Feiner Anteil der Positions-Vorinformation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Constant-velocity guess</source>
+        <translation>Schätzung mit konstanter Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LiDAR minimum range</source>
+        <translation>LiDAR-Mindestentfernung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LiDAR maximum range</source>
+        <translation>LiDAR-Höchstentfernung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum points per scan</source>
+        <translation>Mindestpunkte je Scan</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum residual ratio</source>
+        <translation>Höchstes Residuenverhältnis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum goodness</source>
+        <translation>Mindestgüte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum overlap share</source>
+        <translation>Mindestanteil der Überlappung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Beyond-bound overlap gain</source>
+        <translation>Überlappungsgewinn jenseits der Schranke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum jump</source>
+        <translation>Größter Sprung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum rotation</source>
+        <translation>Größte Drehung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map voxel size</source>
+        <translation>Kartenvoxelgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Points per map voxel</source>
+        <translation>Punkte je Kartenvoxel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map radius</source>
+        <translation>Kartenradius</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive tracking</source>
+        <translation>Adaptive Verfolgung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracking rotation budget</source>
+        <translation>Drehbudget der Verfolgung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Relocalise after failures</source>
+        <translation>Neu lokalisieren nach Fehlschlägen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>New segment after</source>
+        <translation>Neues Segment nach</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum tracked share</source>
+        <translation>Mindestanteil verfolgt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refine trajectory</source>
+        <translation>Trajektorie verfeinern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refinement method</source>
+        <translation>Verfeinerungsmethode</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refinement position prior σ</source>
+        <translation>Positions-Vorinformation σ der Verfeinerung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Loop closure radius</source>
+        <translation>Radius der Schleifenschlüsse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Loop closures per scan</source>
+        <translation>Schleifenschlüsse je Scan</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud maximum range</source>
+        <translation>Höchstentfernung der dichten Punktwolke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Voxel size</source>
+        <translation>Voxelgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum ray length</source>
+        <translation>Größte Strahllänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hit probability</source>
+        <translation>Trefferwahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Miss probability</source>
+        <translation>Fehlwahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grazing clearance</source>
+        <translation>Streifabstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grazing angle</source>
+        <translation>Streifwinkel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lower clamping probability</source>
+        <translation>Untere Begrenzungswahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upper clamping probability</source>
+        <translation>Obere Begrenzungswahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Occupancy threshold</source>
+        <translation>Belegungsschwelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mesher</source>
+        <translation>Vernetzer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mesher input</source>
+        <translation>Eingabe des Vernetzers</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Minimum cluster size</source>
+        <translation>Kleinste Clustergröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cluster reach</source>
+        <translation>Clusterreichweite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Normal neighbours</source>
+        <translation>Nachbarn der Normalen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ball-pivoting radii</source>
+        <translation>Ball-Pivoting-Radien</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Poisson depth</source>
+        <translation>Poisson-Tiefe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Poisson point weight</source>
+        <translation>Poisson-Punktgewicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Poisson trim distance</source>
+        <translation>Poisson-Beschnittabstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Poisson density trim</source>
+        <translation>Poisson-Dichtebeschnitt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar-to-LiDAR translation</source>
+        <translation>Sonar-zu-LiDAR-Verschiebung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar-to-LiDAR roll, pitch, yaw</source>
+        <translation>Sonar-zu-LiDAR Rollen, Nicken, Gieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Echo detector</source>
+        <translation>Echodetektor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Background clusters</source>
+        <translation>Hintergrundcluster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CFAR false-alarm rate</source>
+        <translation>CFAR-Falschalarmrate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edge false-alarm rate</source>
+        <translation>Kanten-Falschalarmrate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Support beams</source>
+        <translation>Stützstrahlen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Support range bins</source>
+        <translation>Stütz-Entfernungszellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Supporting beams required</source>
+        <translation>Nötige stützende Strahlen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar minimum range</source>
+        <translation>Sonar-Mindestentfernung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ring-down factor</source>
+        <translation>Ausschwingfaktor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed of sound</source>
+        <translation>Schallgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar clock offset</source>
+        <translation>Sonar-Uhrversatz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ping pose</source>
+        <translation>Ping-Pose</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum pose gap</source>
+        <translation>Größte Posenlücke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar depth</source>
+        <translation>Sonartiefe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Surface margin</source>
+        <translation>Oberflächenzuschlag</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar hit probability</source>
+        <translation>Sonar-Trefferwahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar miss probability</source>
+        <translation>Sonar-Fehlwahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Update interval: distance</source>
+        <translation>Aktualisierungsabstand: Weg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Update interval: turn</source>
+        <translation>Aktualisierungsabstand: Drehung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Elevation aperture</source>
+        <translation>Öffnungswinkel in der Elevation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Worker threads</source>
+        <translation>Arbeitsthreads</translation>
+    </message>
+</context>
+<context>
     <name>wl::widgets::CloudLayer</name>
     <message>
         <location filename="../widgets/cloud_layer.cpp" line="+216"/>
@@ -897,12 +1445,67 @@
 <context>
     <name>wl::widgets::ParameterPanel</name>
     <message>
-        <location filename="../widgets/parameter_panel.cpp" line="+33"/>
+        <location filename="../widgets/parameter_panel.cpp" line="+121"/>
+        <source>default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>Find a parameter (name, key or help)</source>
+        <translation>Parameter suchen (Name, Schlüssel oder Hilfe)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shows the parameters whose name, key or help text holds every word typed; Advanced parts open to show their matches</source>
+        <translation>Zeigt die Parameter, deren Name, Schlüssel oder Hilfetext jedes eingegebene Wort enthält; Erweitert-Bereiche öffnen sich für ihre Treffer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset all</source>
+        <translation>Alle zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Every changed parameter back to its default (one undo step)</source>
+        <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Back to the default, %1</source>
+        <translation>Zurück zum Standardwert, %1</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Show or hide the expert parameters of this stage</source>
+        <translation>Die Expertenparameter dieser Stufe zeigen oder verbergen</translation>
+    </message>
+    <message>
+        <location line="+139"/>
+        <source>Reset all parameters</source>
+        <translation>Alle Parameter zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location line="+0"/>
+        <source>Reset %1</source>
+        <translation>%1 zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>Advanced (%1 of %2)</source>
+        <translation>Erweitert (%1 von %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Advanced (%1)</source>
+        <translation>Erweitert (%1)</translation>
+    </message>
+    <message>
+        <location line="-121"/>
         <source>comma-separated values</source>
         <translation>durch Kommas getrennte Werte</translation>
     </message>

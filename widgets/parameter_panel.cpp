@@ -4,14 +4,17 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QFont>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -21,29 +24,35 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "widgets/parameter_texts.hpp"
 
 namespace wl::widgets {
 
-// One undoable edit of one parameter: old and new value, applied through the panel.
-// Command id = 0x5000 + table row, so QUndoStack merges only edits of the same key.
+// One undoable edit of one parameter: old and new value (nullopt: the default, never set),
+// applied through the panel. Command id = 0x5000 + table row, so QUndoStack merges only
+// edits of the same key; a reset has no id (-1) and never merges.
 class ParameterCommand : public QUndoCommand {
  public:
-  ParameterCommand(ParameterPanel* panel, int row, std::string key, nlohmann::json old_value,
-                   nlohmann::json new_value)
-      : QUndoCommand(QCoreApplication::translate("wl::widgets::ParameterPanel", "Change %1")
-                         .arg(QString::fromStdString(key))),
+  using Value = std::optional<nlohmann::json>;
+  ParameterCommand(const QString& text, ParameterPanel* panel, int row, std::string key,
+                   Value old_value, Value new_value, bool mergeable)
+      : QUndoCommand(text),
         panel_(panel),
         row_(row),
         key_(std::move(key)),
         old_(std::move(old_value)),
-        new_(std::move(new_value)) {}
+        new_(std::move(new_value)),
+        mergeable_(mergeable) {}
   void redo() override { panel_->apply(key_, new_); }
   void undo() override { panel_->apply(key_, old_); }
-  int id() const override { return 0x5000 + row_; }
+  int id() const override { return mergeable_ ? 0x5000 + row_ : -1; }
   bool mergeWith(const QUndoCommand* other) override {
     if (other->id() != id()) return false;
     new_ = static_cast<const ParameterCommand*>(other)->new_;
-    if (new_ == old_) setObsolete(true);  // dragged back to where it started
+    if (new_ && *new_ == panel_->valueOf(key_, old_)) {  // dragged back to where it started
+      panel_->apply(key_, old_);                         // and never set again, when it was not
+      setObsolete(true);
+    }
     return true;
   }
 
@@ -51,7 +60,27 @@ class ParameterCommand : public QUndoCommand {
   ParameterPanel* panel_;
   int row_;
   std::string key_;
-  nlohmann::json old_, new_;
+  Value old_, new_;
+  bool mergeable_;
+};
+
+struct ParameterPanel::Section {
+  std::string stage;
+  QGroupBox* box = nullptr;
+  QToolButton* advanced_toggle = nullptr;
+  QWidget* advanced_rows = nullptr;
+  std::vector<Row*> basic, advanced;
+  // Group headings inside the Advanced part, with the rows under each.
+  std::vector<std::pair<QLabel*, std::vector<Row*>>> headings;
+};
+
+struct ParameterPanel::Row {
+  const ParamSpec* spec = nullptr;
+  int index = 0;  // table row
+  QLabel* label = nullptr;
+  QWidget* editor = nullptr;
+  QToolButton* reset = nullptr;
+  bool matches = true;  // by the filter
 };
 
 namespace {
@@ -82,10 +111,35 @@ QString suffixFor(const ParamSpec& s) {
   return s.unit.empty() ? QString() : QStringLiteral(" ") + qs(s.unit);
 }
 
+QString labelText(const ParamSpec& s) {
+  QString text = parameterText(s.label);
+  if (!s.unit.empty()) text += QStringLiteral(" (%1)").arg(qs(s.unit));
+  return text;
+}
+
 QString toolTipFor(const ParamSpec& s) {
-  return QStringLiteral("<b>%1</b> (%2, %3)<br>%4")
-      .arg(qs(s.key), qs(s.flag()), qs(paramRangeText(s)).toHtmlEscaped(),
-           qs(s.help).toHtmlEscaped());
+  return QStringLiteral("<b>%1</b><br><code>%2</code> (%3), %4, %5 %6<br>%7")
+      .arg(parameterText(s.label).toHtmlEscaped(), qs(s.key), qs(s.flag()),
+           qs(paramRangeText(s)).toHtmlEscaped(),
+           QCoreApplication::translate("wl::widgets::ParameterPanel", "default"),
+           qs(s.default_value.dump()).toHtmlEscaped(), qs(s.help).toHtmlEscaped());
+}
+
+// Whether every word of the filter is in the row's label (translated or English), key,
+// flag or help, ignoring case.
+bool matchesFilter(const ParamSpec& s, const QStringList& words) {
+  const QString text = parameterText(s.label) + QLatin1Char('\n') + qs(s.label) +
+                       QLatin1Char('\n') + qs(s.key) + QLatin1Char('\n') + qs(s.flag()) +
+                       QLatin1Char('\n') + qs(s.help);
+  return std::all_of(words.begin(), words.end(),
+                     [&](const QString& w) { return text.contains(w, Qt::CaseInsensitive); });
+}
+
+void setBold(QLabel* label, bool bold) {
+  QFont f = label->font();
+  if (f.bold() == bold) return;
+  f.setBold(bold);
+  label->setFont(f);
 }
 
 QDoubleSpinBox* makeDoubleSpin(const ParamSpec& s, QWidget* parent) {
@@ -116,37 +170,134 @@ ParameterPanel::ParameterPanel(QUndoStack* stack, QWidget* parent)
 ParameterPanel::~ParameterPanel() = default;
 
 void ParameterPanel::build() {
+  filter_ = new QLineEdit(this);
+  filter_->setObjectName(QStringLiteral("parameterFilter"));
+  filter_->setPlaceholderText(tr("Find a parameter (name, key or help)"));
+  filter_->setClearButtonEnabled(true);
+  filter_->setToolTip(
+      tr("Shows the parameters whose name, key or help text holds every "
+         "word typed; Advanced parts open to show their matches"));
+  reset_all_ = new QPushButton(tr("Reset all"), this);
+  reset_all_->setObjectName(QStringLiteral("resetAllParameters"));
+  reset_all_->setToolTip(tr("Every changed parameter back to its default (one undo step)"));
+  connect(filter_, &QLineEdit::textChanged, this, [this] { applyFilter(); });
+  connect(reset_all_, &QPushButton::clicked, this, [this] { resetAllToDefaults(); });
+
   auto* content = new QWidget;
   auto* column = new QVBoxLayout(content);
-  std::map<std::string, QFormLayout*> forms;
-  for (const ParamSpec& s : parameterTable()) {
-    QFormLayout*& form = forms[s.group];
-    if (!form) {
-      auto* box =
-          new QGroupBox(QCoreApplication::translate("wl::params", s.group.c_str()), content);
-      box->setObjectName(qs("group_" + s.group));
-      form = new QFormLayout(box);
-      form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-      column->addWidget(box);
-    }
-    QWidget* editor = makeEditor(s);
-    editor->setObjectName(qs(s.key));
-    editor->setToolTip(toolTipFor(s));
-    editors_.insert(qs(s.key), editor);
-    auto* label = new QLabel(qs(s.key) + QLatin1Char(':'), form->parentWidget());
-    label->setToolTip(editor->toolTip());
-    label->setBuddy(editor);
-    form->addRow(label, editor);
-    syncEditor(s.key);
+  const auto& table = parameterTable();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    auto row = std::make_unique<Row>();
+    row->spec = &table[i];
+    row->index = static_cast<int>(i);
+    rows_[table[i].key] = std::move(row);
   }
+  for (const std::string& stage : parameterStages()) buildSection(stage, content);
   column->addStretch(1);
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(content);
+  auto* top = new QHBoxLayout;
+  top->addWidget(filter_, 1);
+  top->addWidget(reset_all_);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
+  outer->addLayout(top);
+  outer->addWidget(scroll, 1);
+  for (auto& [key, row] : rows_) syncRow(*row);
+  applyFilter();
+}
+
+void ParameterPanel::buildSection(const std::string& stage, QWidget* content) {
+  auto section = std::make_unique<Section>();
+  section->stage = stage;
+  for (const ParamSpec& s : parameterTable())
+    if (s.stage == stage)
+      (s.advanced ? section->advanced : section->basic).push_back(rows_[s.key].get());
+  section->box = new QGroupBox(parameterText(stageLabel(stage)), content);
+  section->box->setObjectName(qs("stage_" + stage));
+  auto* layout = new QVBoxLayout(section->box);
+  // One row: label, editor, reset button in a grid (the labels line up).
+  auto addRow = [this](QGridLayout* grid, QWidget* parent, Row* row) {
+    const ParamSpec& s = *row->spec;
+    const int r = grid->rowCount();
+    row->editor = makeEditor(s);
+    row->editor->setParent(parent);
+    row->editor->setObjectName(qs(s.key));
+    row->editor->setToolTip(toolTipFor(s));
+    editors_.insert(qs(s.key), row->editor);
+    row->label = new QLabel(labelText(s), parent);
+    row->label->setObjectName(qs("label_" + s.key));
+    row->label->setToolTip(row->editor->toolTip());
+    row->label->setBuddy(row->editor);
+    row->reset = new QToolButton(parent);
+    row->reset->setObjectName(qs("reset_" + s.key));
+    row->reset->setText(QStringLiteral("\u21ba"));  // anticlockwise open circle arrow
+    row->reset->setToolTip(tr("Back to the default, %1").arg(qs(s.default_value.dump())));
+    row->reset->setAutoRaise(true);
+    QSizePolicy keep = row->reset->sizePolicy();
+    keep.setRetainSizeWhenHidden(true);  // the editors do not jump when it shows
+    row->reset->setSizePolicy(keep);
+    const std::string key = s.key;
+    connect(row->reset, &QToolButton::clicked, this, [this, key] { resetToDefault(key); });
+    syncEditor(s.key);
+    grid->addWidget(row->label, r, 0);
+    grid->addWidget(row->editor, r, 1);
+    grid->addWidget(row->reset, r, 2);
+  };
+  auto newGrid = [](QWidget* parent) {
+    auto* grid = new QGridLayout(parent);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setColumnStretch(1, 1);
+    return grid;
+  };
+  if (!section->basic.empty()) {
+    auto* basic = new QWidget(section->box);
+    QGridLayout* grid = newGrid(basic);
+    for (Row* row : section->basic) addRow(grid, basic, row);
+    layout->addWidget(basic);
+  }
+  if (!section->advanced.empty()) {
+    section->advanced_toggle = new QToolButton(section->box);
+    section->advanced_toggle->setObjectName(qs("advanced_" + stage));
+    section->advanced_toggle->setCheckable(true);
+    section->advanced_toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    section->advanced_toggle->setArrowType(Qt::RightArrow);
+    section->advanced_toggle->setAutoRaise(true);
+    section->advanced_toggle->setToolTip(tr("Show or hide the expert parameters of this stage"));
+    section->advanced_rows = new QWidget(section->box);
+    section->advanced_rows->setObjectName(qs("advancedRows_" + stage));
+    QGridLayout* grid = newGrid(section->advanced_rows);
+    // Group headings where the stage's rows span several table groups (registration:
+    // Registration, Rejection, Merged map, Tracking).
+    std::vector<std::string> groups;
+    for (Row* row : section->advanced)
+      if (std::find(groups.begin(), groups.end(), row->spec->group) == groups.end())
+        groups.push_back(row->spec->group);
+    for (Row* row : section->advanced) {
+      if (groups.size() > 1 &&
+          (section->headings.empty() ||
+           row->spec->group != section->headings.back().second.front()->spec->group)) {
+        auto* heading = new QLabel(
+            QStringLiteral("<i>%1</i>").arg(parameterText(row->spec->group).toHtmlEscaped()),
+            section->advanced_rows);
+        grid->addWidget(heading, grid->rowCount(), 0, 1, 3);
+        section->headings.push_back({heading, {}});
+      }
+      if (!section->headings.empty()) section->headings.back().second.push_back(row);
+      addRow(grid, section->advanced_rows, row);
+    }
+    layout->addWidget(section->advanced_toggle);
+    layout->addWidget(section->advanced_rows);
+    Section* raw = section.get();
+    connect(section->advanced_toggle, &QToolButton::toggled, this, [this, raw](bool open) {
+      raw->advanced_toggle->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+      syncSection(*raw);
+    });
+  }
+  content->layout()->addWidget(section->box);
+  sections_.push_back(std::move(section));
 }
 
 QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
@@ -225,34 +376,112 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
 }
 
 bool ParameterPanel::edit(const std::string& key, const nlohmann::json& value) {
-  const auto& table = parameterTable();
-  const auto it =
-      std::find_if(table.begin(), table.end(), [&](const ParamSpec& s) { return s.key == key; });
-  if (it == table.end()) return false;
+  const ParamSpec* spec = findParameterSpec(key);
+  if (!spec) return false;
   nlohmann::json normalised;
   try {
-    normalised = validateParameter(*it, value);
+    normalised = validateParameter(*spec, value);
   } catch (const Error&) {
     syncEditor(key);  // show the value that stays
     return false;
   }
-  const nlohmann::json old = params_.value(key);
-  if (normalised == old) return true;
-  stack_->push(
-      new ParameterCommand(this, static_cast<int>(it - table.begin()), key, old, normalised));
+  if (normalised == params_.value(key)) return true;
+  push(key, normalised, /*mergeable=*/true);
   return true;
 }
 
-void ParameterPanel::apply(const std::string& key, const nlohmann::json& value) {
-  params_.set(key, value);
+bool ParameterPanel::isModified(const std::string& key) const {
+  const ParamSpec* spec = findParameterSpec(key);
+  return spec && params_.value(key) != spec->default_value;
+}
+
+void ParameterPanel::resetToDefault(const std::string& key) {
+  if (isModified(key)) push(key, std::nullopt, /*mergeable=*/false);
+}
+
+void ParameterPanel::resetAllToDefaults() {
+  std::vector<std::string> keys;
+  for (const ParamSpec& s : parameterTable())
+    if (isModified(s.key)) keys.push_back(s.key);
+  if (keys.empty()) return;
+  stack_->beginMacro(tr("Reset all parameters"));
+  for (const std::string& key : keys) push(key, std::nullopt, /*mergeable=*/false);
+  stack_->endMacro();
+}
+
+nlohmann::json ParameterPanel::valueOf(const std::string& key,
+                                       const std::optional<nlohmann::json>& stored) const {
+  return stored ? *stored : parameterSpec(key).default_value;
+}
+
+std::optional<nlohmann::json> ParameterPanel::storedValue(const std::string& key) const {
+  if (!params_.isSet(key)) return std::nullopt;
+  return params_.value(key);
+}
+
+void ParameterPanel::push(const std::string& key, std::optional<nlohmann::json> value,
+                          bool mergeable) {
+  const Row& row = *rows_.at(key);
+  const QString label = parameterText(row.spec->label);
+  const QString text = value ? tr("Change %1").arg(label) : tr("Reset %1").arg(label);
+  stack_->push(new ParameterCommand(text, this, row.index, key, storedValue(key), std::move(value),
+                                    mergeable));
+}
+
+void ParameterPanel::apply(const std::string& key, const std::optional<nlohmann::json>& value) {
+  if (value)
+    params_.set(key, *value);
+  else
+    params_.reset(key);
   syncEditor(key);
+  syncRow(*rows_.at(key));
   emit parameterChanged(qs(key));
 }
 
 void ParameterPanel::setParameters(const ParameterSet& params) {
   params_ = params;
   for (const ParamSpec& s : parameterTable()) syncEditor(s.key);
+  for (auto& [key, row] : rows_) syncRow(*row);
   emit parameterChanged(QString());
+}
+
+void ParameterPanel::syncRow(Row& row) {
+  const bool modified = isModified(row.spec->key);
+  if (row.label) {
+    setBold(row.label, modified);
+    row.label->setVisible(row.matches);
+    row.editor->setVisible(row.matches);
+    row.reset->setVisible(row.matches && modified);
+  }
+  reset_all_->setEnabled(std::any_of(rows_.begin(), rows_.end(),
+                                     [this](const auto& r) { return isModified(r.first); }));
+}
+
+void ParameterPanel::applyFilter() {
+  const QStringList words = filter_->text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+  for (auto& [key, row] : rows_) {
+    row->matches = matchesFilter(*row->spec, words);
+    syncRow(*row);
+  }
+  for (auto& section : sections_) syncSection(*section);
+}
+
+void ParameterPanel::syncSection(Section& section) {
+  const bool filtering = !filter_->text().trimmed().isEmpty();
+  auto matching = [](const std::vector<Row*>& rows) {
+    return std::count_if(rows.begin(), rows.end(), [](const Row* r) { return r->matches; });
+  };
+  const auto basic = matching(section.basic), advanced = matching(section.advanced);
+  section.box->setVisible(basic + advanced > 0);
+  if (!section.advanced_toggle) return;
+  section.advanced_toggle->setVisible(advanced > 0);
+  section.advanced_toggle->setText(
+      filtering ? tr("Advanced (%1 of %2)").arg(advanced).arg(section.advanced.size())
+                : tr("Advanced (%1)").arg(section.advanced.size()));
+  // While filtering, the matches show without opening the part by hand.
+  section.advanced_rows->setVisible(advanced > 0 &&
+                                    (section.advanced_toggle->isChecked() || filtering));
+  for (auto& [heading, rows] : section.headings) heading->setVisible(matching(rows) > 0);
 }
 
 void ParameterPanel::syncEditor(const std::string& key) {
@@ -284,6 +513,12 @@ void ParameterPanel::syncEditor(const std::string& key) {
 
 QWidget* ParameterPanel::editor(const std::string& key) const {
   return editors_.value(qs(key), nullptr);
+}
+
+QWidget* ParameterPanel::stageSection(const std::string& stage) const {
+  for (const auto& section : sections_)
+    if (section->stage == stage) return section->box;
+  return nullptr;
 }
 
 QStringList ParameterPanel::keys() const {

@@ -5,7 +5,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "core/pipeline/demo.hpp"
@@ -44,11 +43,6 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   status_->setText(tr("Open a mission, set the parameters and press Reconstruct."));
 
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setWidget(params_);
-  scroll->setFrameShape(QFrame::NoFrame);
-
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(run_button_, 1);
   buttons->addWidget(cancel_button_);
@@ -57,7 +51,7 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
   layout->addLayout(buttons);
   layout->addWidget(progress_);
   layout->addWidget(status_);
-  layout->addWidget(scroll, 1);
+  layout->addWidget(params_, 1);  // it scrolls its own rows (the filter field stays on top)
 
   connect(reconstruct_action_, &QAction::triggered, this, [this] { startReconstruction(); });
   connect(run_button_, &QPushButton::clicked, reconstruct_action_, &QAction::trigger);

@@ -102,6 +102,11 @@ void ParameterSet::set(const std::string& key, const json& value) {
   explicit_.insert(key);
 }
 
+void ParameterSet::reset(const std::string& key) {
+  values_[key] = parameterSpec(key).default_value;
+  explicit_.erase(key);
+}
+
 void ParameterSet::setFromText(const std::string& key, const std::string& text) {
   const ParamSpec& s = parameterSpec(key);
   switch (s.type) {

@@ -23,6 +23,9 @@ class ParameterSet {
   void set(const std::string& key, const nlohmann::json& value);
   void setFromText(const std::string& key, const std::string& text);
   bool isSet(const std::string& key) const { return explicit_.count(key) != 0; }
+  // Back to the table's default, as if never set (the input's default applies again:
+  // effectiveParameters' sonar extrinsics).
+  void reset(const std::string& key);
 
   const nlohmann::json& value(const std::string& key) const;
   double getDouble(const std::string& key) const;

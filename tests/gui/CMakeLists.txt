@@ -33,3 +33,4 @@ foreach(_t test_main_window test_main_window_reconstruct test_result_view test_p
   add_dependencies(${_t} waterline)
 endforeach()
 add_dependencies(test_main_window waterline_lrelease)
+add_dependencies(test_parameter_panel waterline_lrelease)

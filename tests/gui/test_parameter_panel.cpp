@@ -1,20 +1,45 @@
 // The parameter panel is generated from wl's parameter table: one editor per row with the
 // row's type, range, step, unit suffix and help tool tip; edits go through the undo stack
-// as one merged step per drag; undo and redo restore the values and the editors.
+// as one merged step per drag; undo and redo restore the values and the editors. Rows show
+// the table's labels (translatable: every one has a German entry), the seed paper's own
+// parameters first and the expert ones under each stage's Advanced part; the filter field
+// hides what does not match; a changed value is bold with a reset button, and resets (one
+// by one or all) are undoable steps.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QToolButton>
+#include <QTranslator>
 #include <QUndoStack>
+#include <set>
 
 #include "core/pipeline/parameter_table.hpp"
 #include "tests/common/test_support.hpp"
 #include "widgets/parameter_panel.hpp"
+#include "widgets/parameter_texts.hpp"
 
 using wl::ParamType;
 using wl::widgets::ParameterPanel;
+
+namespace {
+
+template <class T>
+T* find(const QWidget& root, const std::string& name) {
+  T* w = root.findChild<T*>(QString::fromStdString(name));
+  if (!w) qFatal("no widget named %s", name.c_str());
+  return w;
+}
+
+bool shown(const ParameterPanel& panel, const std::string& key) {
+  return panel.editor(key)->isVisibleTo(&panel);
+}
+
+}  // namespace
 
 class TestParameterPanel : public QObject {
   Q_OBJECT
@@ -157,6 +182,151 @@ class TestParameterPanel : public QObject {
     QCOMPARE(qobject_cast<QDoubleSpinBox*>(panel.editor("voxel_m"))->value(), 0.12);
     QCOMPARE(qobject_cast<QComboBox*>(panel.editor("icp_metric"))->currentData().toString(),
              QStringLiteral("point_to_point"));
+  }
+
+  void rowsShowTheLabelWithItsUnitAndTheKeyInTheToolTip() {
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    QCOMPARE(find<QLabel>(panel, "label_cell_size_m")->text(), QStringLiteral("Cell size (m)"));
+    QCOMPARE(find<QLabel>(panel, "label_occupancy_threshold")->text(),
+             QStringLiteral("Occupancy threshold"));
+    for (const wl::ParamSpec& s : wl::parameterTable()) {
+      auto* label = find<QLabel>(panel, "label_" + s.key);
+      QVERIFY2(label->text().startsWith(QString::fromStdString(s.label)), s.key.c_str());
+      QVERIFY2(label->text() != QString::fromStdString(s.key) + ':', s.key.c_str());
+      QVERIFY2(label->toolTip().contains(QString::fromStdString(s.key)), s.key.c_str());
+      QVERIFY2(label->toolTip().contains(QString::fromStdString(s.flag())), s.key.c_str());
+    }
+  }
+
+  void everyLabelHasATranslationEntry() {
+    // lupdate reads the table's texts from widgets/parameter_texts.cpp (core has no Qt):
+    // that list and the table hold the same texts ...
+    std::set<std::string> table, listed;
+    for (const wl::ParamSpec& s : wl::parameterTable()) {
+      table.insert(s.label);
+      table.insert(s.group);
+      table.insert(wl::stageLabel(s.stage));
+    }
+    for (const char* t : wl::widgets::parameterTexts()) QVERIFY2(listed.insert(t).second, t);
+    for (const auto& t : table)
+      QVERIFY2(listed.count(t),
+               qPrintable("not in widgets/parameter_texts.cpp: " + QString::fromStdString(t)));
+    for (const auto& t : listed)
+      QVERIFY2(table.count(t), qPrintable("no longer in the table: " + QString::fromStdString(t)));
+    // ... and the German catalogue translates each (translations_complete keeps it so).
+    QTranslator de;
+    QVERIFY(de.load(QStringLiteral(WATERLINE_BINARY_DIR "/app/gui/waterline_de.qm")));
+    for (const auto& t : table)
+      QVERIFY2(!de.translate("wl::params", t.c_str()).isEmpty(),
+               qPrintable("no German entry: " + QString::fromStdString(t)));
+    QCoreApplication::installTranslator(&de);
+    QVERIFY(wl::widgets::parameterText("Cell size") != QStringLiteral("Cell size"));
+    QCoreApplication::removeTranslator(&de);
+  }
+
+  void thePapersParametersComeFirstTheExpertOnesUnderAdvanced() {
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    auto* registration = panel.stageSection(wl::kStageRegistration);
+    QVERIFY(registration);
+    QCOMPARE(registration->objectName(), QStringLiteral("stage_registration"));
+    QVERIFY(shown(panel, "cell_size_m"));
+    QVERIFY(shown(panel, "dt_s"));
+    QVERIFY(shown(panel, "occupancy_threshold"));
+    QVERIFY(shown(panel, "sonar_to_lidar_rpy_deg"));
+    // Expert rows: hidden in a closed Advanced part, shown when it is opened.
+    QVERIFY(!shown(panel, "coarse_prior_sigma_m"));
+    auto* advanced = find<QToolButton>(panel, "advanced_registration");
+    QVERIFY(advanced->isVisibleTo(&panel));
+    QVERIFY(advanced->text().contains(QStringLiteral("Advanced")));
+    advanced->click();
+    QVERIFY(shown(panel, "coarse_prior_sigma_m"));
+    QVERIFY(!shown(panel, "prob_miss"));  // another stage's part stays closed
+    advanced->click();
+    QVERIFY(!shown(panel, "coarse_prior_sigma_m"));
+    // In each section the paper's rows sit above the Advanced button.
+    auto* cell = panel.editor("cell_size_m");
+    QVERIFY(cell->mapTo(registration, QPoint()).y() < advanced->mapTo(registration, QPoint()).y());
+  }
+
+  void theFilterFieldHidesRowsThatDoNotMatch() {
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    auto* filter = find<QLineEdit>(panel, "parameterFilter");
+    QTest::keyClicks(filter, QStringLiteral("threshold"));  // a label
+    QVERIFY(shown(panel, "occupancy_threshold"));
+    QVERIFY(!shown(panel, "cell_size_m"));
+    QVERIFY(!panel.stageSection(wl::kStageRegistration)->isVisibleTo(&panel));
+    filter->setText(QStringLiteral("prob_miss"));  // a key: an expert row shows at once
+    QVERIFY(shown(panel, "prob_miss"));
+    QVERIFY(shown(panel, "sonar_prob_miss"));  // its key holds prob_miss too
+    QVERIFY(!shown(panel, "prob_hit"));
+    filter->setText(QStringLiteral("sky-looking"));  // help text
+    QVERIFY(shown(panel, "min_points_per_scan"));
+    QVERIFY(!shown(panel, "dt_s"));
+    filter->setText(QStringLiteral("sonar range"));  // every word
+    QVERIFY(shown(panel, "sonar_min_range_m"));
+    QVERIFY(!shown(panel, "min_range_m"));
+    QVERIFY(!shown(panel, "sonar_clock_offset_s"));
+    filter->clear();
+    QVERIFY(shown(panel, "cell_size_m"));
+    QVERIFY(!shown(panel, "prob_miss"));  // its Advanced part is closed again
+    for (const wl::ParamSpec& s : wl::parameterTable())
+      QVERIFY(panel.stageSection(s.stage)->isVisibleTo(&panel));
+  }
+
+  void aChangedValueIsMarkedAndResetIsAnUndoableStep() {
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    auto* label = find<QLabel>(panel, "label_cell_size_m");
+    auto* reset = find<QToolButton>(panel, "reset_cell_size_m");
+    auto* reset_all = find<QPushButton>(panel, "resetAllParameters");
+    QVERIFY(!label->font().bold());
+    QVERIFY(!reset->isVisibleTo(&panel));
+    QVERIFY(!reset_all->isEnabled());
+    const double d = wl::parameterSpec("cell_size_m").default_value.get<double>();
+    auto* cell = qobject_cast<QDoubleSpinBox*>(panel.editor("cell_size_m"));
+    cell->setValue(0.3);
+    QVERIFY(panel.isModified("cell_size_m"));
+    QVERIFY(label->font().bold());
+    QVERIFY(reset->isVisibleTo(&panel));
+    QVERIFY(reset_all->isEnabled());
+    reset->click();
+    QCOMPARE(stack.count(), 2);  // the edit and the reset: never merged
+    QCOMPARE(panel.parameters().getDouble("cell_size_m"), d);
+    QCOMPARE(cell->value(), d);
+    QVERIFY(!panel.parameters().isSet("cell_size_m"));
+    QVERIFY(!label->font().bold());
+    QVERIFY(!reset->isVisibleTo(&panel));
+    stack.undo();  // the edit is back
+    QCOMPARE(panel.parameters().getDouble("cell_size_m"), 0.3);
+    QCOMPARE(cell->value(), 0.3);
+    QVERIFY(label->font().bold());
+    stack.redo();
+    QCOMPARE(cell->value(), d);
+  }
+
+  void resetAllIsOneStep() {
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    panel.edit("voxel_m", 0.12);
+    panel.edit("mesher", "bpa");
+    panel.edit("sonar_to_lidar_rpy_deg", nlohmann::json::array({1.0, 2.0, 3.0}));
+    QCOMPARE(stack.count(), 3);
+    find<QPushButton>(panel, "resetAllParameters")->click();
+    QCOMPARE(stack.count(), 4);
+    for (const wl::ParamSpec& s : wl::parameterTable()) QVERIFY(!panel.isModified(s.key));
+    // Reset extrinsics are unset again: the mission's own apply (effectiveParameters).
+    QVERIFY(!panel.parameters().isSet("sonar_to_lidar_rpy_deg"));
+    QVERIFY(!find<QPushButton>(panel, "resetAllParameters")->isEnabled());
+    stack.undo();
+    QCOMPARE(panel.parameters().getDouble("voxel_m"), 0.12);
+    QCOMPARE(panel.parameters().getString("mesher"), std::string("bpa"));
+    QCOMPARE(panel.parameters().getVec3("sonar_to_lidar_rpy_deg").z(), 3.0);
+    QVERIFY(find<QLabel>(panel, "label_voxel_m")->font().bold());
+    stack.undo();  // the extrinsics' edit: back to never set
+    QVERIFY(!panel.parameters().isSet("sonar_to_lidar_rpy_deg"));
   }
 };
 
