@@ -136,6 +136,29 @@ std::string stageKey(const Stage& stage, ReconstructMode mode, std::uint64_t inp
   return key;
 }
 
+// The stages of a run in order, each with its cache key and hash: what run() and plan()
+// both compute.
+struct PlannedStage {
+  Stage* stage;
+  std::string key;
+  std::uint64_t hash;
+};
+
+std::vector<PlannedStage> planStages(const std::vector<std::unique_ptr<Stage>>& stages,
+                                     ReconstructMode mode, std::uint64_t input_hash,
+                                     const ParameterSet& params) {
+  std::vector<PlannedStage> out;
+  std::map<std::string, std::uint64_t> hashes;
+  for (const auto& stage : stages) {
+    if (!stage->runsIn(mode, params)) continue;
+    std::string key = stageKey(*stage, mode, input_hash, params, hashes);
+    const std::uint64_t h = fnv1a64(key);
+    hashes[stage->name()] = h;
+    out.push_back({stage.get(), std::move(key), h});
+  }
+  return out;
+}
+
 void writeJsonAtomically(const fs::path& file, const json& j) {
   AtomicFile f(file);
   f.stream() << j.dump(1) << "\n";
@@ -320,18 +343,13 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
 
   ReconstructResult result;
   std::map<std::string, StageRecord> done;
-  std::map<std::string, std::uint64_t> hashes;
   std::set<std::string> published;
   double peak_mb = rss_before;
-  for (const auto& stage : stages_) {
-    if (!stage->runsIn(o.mode, params)) continue;
-    const std::string key = stageKey(*stage, o.mode, input_hash, params, hashes);
-    const std::uint64_t h = fnv1a64(key);
+  for (const auto& [stage, key, h] : planStages(stages_, o.mode, input_hash, params)) {
     StageRecord rec;
     rec.name = stage->name();
     rec.hash = hex64(h);
     rec.dir = cache / (rec.name + "-" + rec.hash);
-    hashes[rec.name] = h;
     progress.setStage(rec.name);
     const bool reset = resetPeakRss();
     const auto t0 = std::chrono::steady_clock::now();
@@ -360,6 +378,21 @@ ReconstructResult Pipeline::run(const ReconstructOptions& o, Progress& progress)
   writeJsonAtomically(result.report_file, report);
   result.report = std::move(report);
   return result;
+}
+
+std::vector<StagePlan> Pipeline::plan(const ReconstructOptions& o, const ScanSequence& seq) const {
+  const ParameterSet params = effectiveParameters(o.params, seq);
+  std::vector<StagePlan> out;
+  for (const auto& p : planStages(stages_, o.mode, inputFingerprint(seq), params)) {
+    StagePlan sp;
+    sp.name = p.stage->name();
+    sp.hash = hex64(p.hash);
+    std::error_code ec;
+    sp.cached = o.use_cache &&
+                fs::exists(o.out_dir / ".cache" / (sp.name + "-" + sp.hash) / "stage.json", ec);
+    out.push_back(std::move(sp));
+  }
+  return out;
 }
 
 ReconstructResult reconstruct(const ReconstructOptions& options, Progress& progress) {

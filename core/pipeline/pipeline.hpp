@@ -38,12 +38,24 @@ struct ReconstructResult {
   std::filesystem::path report_file;
 };
 
+// A stage as the next run would meet it (Pipeline::plan): its cache hash and whether the
+// output folder's cache already holds that result (then the run re-uses it).
+struct StagePlan {
+  std::string name;
+  std::string hash;     // 16 hex digits, as StageRecord::hash
+  bool cached = false;  // OUT/.cache/<name>-<hash>/stage.json holds a finished run
+};
+
 class Pipeline {
  public:
   Pipeline();  // defaultStages()
   explicit Pipeline(std::vector<std::unique_ptr<Stage>> stages);
   const std::vector<std::unique_ptr<Stage>>& stages() const { return stages_; }
   ReconstructResult run(const ReconstructOptions& options, Progress& progress) const;
+  // What run(options) would do on seq (the input options.input names, already open),
+  // without running anything: the stages of the mode in order, with the hashes run()
+  // computes. options.use_cache = false makes no stage cached.
+  std::vector<StagePlan> plan(const ReconstructOptions& options, const ScanSequence& seq) const;
 
  private:
   std::vector<std::unique_ptr<Stage>> stages_;

@@ -1,7 +1,8 @@
 // core/pipeline: the staged reconstruction on a synthetic scan folder: outputs and
 // report.json keys (docs/contract.md), trajectory accuracy, stage caching (a second run skips
 // registration; a changed occupancy threshold re-runs only what depends on it),
-// cancellation within a second without half-written outputs, and sweep.json.
+// cancellation within a second without half-written outputs, sweep.json, and the plan of
+// the next run (which stages it re-uses).
 #include <QtTest/QtTest>
 #include <atomic>
 #include <chrono>
@@ -153,6 +154,38 @@ class TestPipeline : public QObject {
     pl.run(o, Progress::null());
     QVERIFY(!fs::exists(out / "dense.ply") && fs::exists(out / "trajectory.tum"));
     QVERIFY(noTempFiles(out));
+  }
+
+  void planSaysWhatTheNextRunReuses() {
+    // Pipeline::plan computes the hashes run() uses, without running: after a run every
+    // stage is cached under the hash it ran with; a new threshold leaves the export (and what
+    // would follow it) uncached, and setting it back finds the cached result again.
+    const fs::path out = test::scratchDir("pipeline_plan");
+    const Pipeline pl;
+    ReconstructOptions o;
+    o.input = scans_;
+    o.out_dir = out;
+    cheapLaterStages(o.params);  // no mesh stage: the export is the last
+    const ScanSequence seq = ScanSequence::open(scans_);
+    for (const StagePlan& s : pl.plan(o, seq)) QVERIFY2(!s.cached, s.name.c_str());
+    const ReconstructResult a = pl.run(o, Progress::null());
+    std::vector<StagePlan> plan = pl.plan(o, seq);
+    QCOMPARE(plan.size(), a.stages.size());
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      QCOMPARE(plan[i].name, a.stages[i].name);
+      QCOMPARE(plan[i].hash, a.stages[i].hash);
+      QVERIFY2(plan[i].cached, plan[i].name.c_str());
+    }
+    o.params.set("occupancy_threshold", 0.7);
+    plan = pl.plan(o, seq);
+    for (const StagePlan& s : plan) {
+      QVERIFY2(s.cached == (s.name != "occupancy_export"), s.name.c_str());
+    }
+    o.use_cache = false;
+    for (const StagePlan& s : pl.plan(o, seq)) QVERIFY(!s.cached);
+    o.use_cache = true;
+    o.params.set("occupancy_threshold", 0.5);
+    for (const StagePlan& s : pl.plan(o, seq)) QVERIFY2(s.cached, s.name.c_str());
   }
 
   void refusesTwoStagesOfOneName() {
