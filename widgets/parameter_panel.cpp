@@ -135,6 +135,25 @@ bool matchesFilter(const ParamSpec& s, const QStringList& words) {
                      [&](const QString& w) { return text.contains(w, Qt::CaseInsensitive); });
 }
 
+// Editors give up their size hint's width (a spin box's hint fits its whole range at
+// every decimal), so the form fits the dock without a horizontal scroll bar.
+void fitNarrowDock(QWidget* editor) {
+  auto shrink = [](QWidget* w, int min_px) {
+    QSizePolicy p = w->sizePolicy();
+    p.setHorizontalPolicy(QSizePolicy::Ignored);
+    w->setSizePolicy(p);
+    w->setMinimumWidth(min_px);
+  };
+  if (qobject_cast<QCheckBox*>(editor)) return;
+  const auto boxes = editor->findChildren<QDoubleSpinBox*>();
+  if (boxes.isEmpty()) {
+    shrink(editor, 72);
+    return;
+  }
+  for (QDoubleSpinBox* b : boxes) shrink(b, 50);  // a Vec3's three boxes
+  shrink(editor, 3 * 50);
+}
+
 void setBold(QLabel* label, bool bold) {
   QFont f = label->font();
   if (f.bold() == bold) return;
@@ -227,7 +246,9 @@ void ParameterPanel::buildSection(const std::string& stage, QWidget* content) {
     row->editor->setObjectName(qs(s.key));
     row->editor->setToolTip(toolTipFor(s));
     editors_.insert(qs(s.key), row->editor);
+    fitNarrowDock(row->editor);
     row->label = new QLabel(labelText(s), parent);
+    row->label->setWordWrap(true);  // long labels take two lines in a narrow dock
     row->label->setObjectName(qs("label_" + s.key));
     row->label->setToolTip(row->editor->toolTip());
     row->label->setBuddy(row->editor);
