@@ -688,7 +688,7 @@
 <context>
     <name>wl::gui::ReconstructPanel</name>
     <message>
-        <location filename="../app/gui/reconstruct_panel.cpp" line="+19"/>
+        <location filename="../app/gui/reconstruct_panel.cpp" line="+30"/>
         <source>&amp;Reconstruct</source>
         <translation>&amp;Rekonstruieren</translation>
     </message>
@@ -703,7 +703,12 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
+        <source>Auto-update</source>
+        <translation>Automatisch aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Run the reconstruction with these parameters in the background (only the stages a changed parameter made stale run again)</source>
         <translation>Die Rekonstruktion mit diesen Parametern im Hintergrund ausführen (nur die Stufen, die ein geänderter Parameter veralten ließ, laufen erneut)</translation>
     </message>
@@ -718,7 +723,12 @@
         <translation>Eine Mission öffnen, die Parameter setzen und Rekonstruieren drücken.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+4"/>
+        <source>After an edit that leaves only the occupancy export and the mesh stale, reconstruct by itself (seconds; never ICP or the fusion)</source>
+        <translation>Nach einer Änderung, die nur den Belegungsexport und das Netz veralten lässt, selbst rekonstruieren (Sekunden; nie ICP oder die Fusion)</translation>
+    </message>
+    <message>
+        <location line="+47"/>
         <source>Reconstruction done: %1</source>
         <translation>Rekonstruktion fertig: %1</translation>
     </message>
@@ -743,7 +753,12 @@
         <translation>Rekonstruktion abgebrochen</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+35"/>
+        <source>Auto-update waits: %1 must run again; press Reconstruct.</source>
+        <translation>Automatisches Aktualisieren wartet: %1 muss neu laufen; Rekonstruieren drücken.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>Starting...</source>
         <translation>Wird gestartet ...</translation>
     </message>
@@ -843,6 +858,74 @@
         <location line="+9"/>
         <source>t = %1 s  %2</source>
         <translation>t = %1 s  %2</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::StageStatus</name>
+    <message>
+        <location filename="../app/gui/stage_status.cpp" line="+186"/>
+        <source>Not run yet</source>
+        <translation>Noch nicht gelaufen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconstruct runs this stage: this result folder has no result of it</source>
+        <translation>Rekonstruieren führt diese Stufe aus: dieser Ergebnisordner hat kein Ergebnis von ihr</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Up to date</source>
+        <translation>Aktuell</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The result in the folder was made with these parameters; Reconstruct re-uses it</source>
+        <translation>Das Ergebnis im Ordner wurde mit diesen Parametern erzeugt; Rekonstruieren verwendet es wieder</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stale</source>
+        <translation>Veraltet</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stale: %1 changed</source>
+        <translation>Veraltet: %1 geändert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reconstruct runs this stage again (a parameter of it or of a stage before it changed)</source>
+        <translation>Rekonstruieren führt diese Stufe erneut aus (ein Parameter von ihr oder einer Stufe davor hat sich geändert)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Changed, in the cache</source>
+        <translation>Geändert, im Zwischenspeicher</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Changed: %1 (in the cache)</source>
+        <translation>Geändert: %1 (im Zwischenspeicher)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The result shown was made with other parameters; the cache holds this stage&apos;s result for these, so Reconstruct only re-uses it</source>
+        <translation>Das angezeigte Ergebnis wurde mit anderen Parametern erzeugt; der Zwischenspeicher hält das Ergebnis dieser Stufe für diese, Rekonstruieren verwendet es also nur wieder</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Running...</source>
+        <translation>Läuft...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not part of this run</source>
+        <translation>Nicht Teil dieses Laufs</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The run skips this stage in this mode or with these parameters (sonar: combined mode only; mesh: not with mesher none)</source>
+        <translation>Der Lauf überspringt diese Stufe in diesem Modus oder mit diesen Parametern (Sonar: nur im kombinierten Modus; Netz: nicht mit Vernetzer none)</translation>
     </message>
 </context>
 <context>
@@ -1445,7 +1528,7 @@
 <context>
     <name>wl::widgets::ParameterPanel</name>
     <message>
-        <location filename="../widgets/parameter_panel.cpp" line="+121"/>
+        <location filename="../widgets/parameter_panel.cpp" line="+127"/>
         <source>default</source>
         <translation>Standard</translation>
     </message>
@@ -1470,12 +1553,12 @@
         <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>Back to the default, %1</source>
         <translation>Zurück zum Standardwert, %1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Show or hide the expert parameters of this stage</source>
         <translation>Die Expertenparameter dieser Stufe zeigen oder verbergen</translation>
     </message>
@@ -1485,7 +1568,7 @@
         <translation>Alle Parameter zurücksetzen</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+19"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
@@ -1505,7 +1588,7 @@
         <translation>Erweitert (%1)</translation>
     </message>
     <message>
-        <location line="-121"/>
+        <location line="-126"/>
         <source>comma-separated values</source>
         <translation>durch Kommas getrennte Werte</translation>
     </message>

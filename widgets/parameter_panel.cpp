@@ -1,6 +1,7 @@
 #include "widgets/parameter_panel.hpp"
 
 #include <QCheckBox>
+#include <QColor>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -10,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPalette>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
@@ -67,6 +69,7 @@ class ParameterCommand : public QUndoCommand {
 struct ParameterPanel::Section {
   std::string stage;
   QGroupBox* box = nullptr;
+  QLabel* status = nullptr;
   QToolButton* advanced_toggle = nullptr;
   QWidget* advanced_rows = nullptr;
   std::vector<Row*> basic, advanced;
@@ -237,6 +240,11 @@ void ParameterPanel::buildSection(const std::string& stage, QWidget* content) {
   section->box = new QGroupBox(parameterText(stageLabel(stage)), content);
   section->box->setObjectName(qs("stage_" + stage));
   auto* layout = new QVBoxLayout(section->box);
+  section->status = new QLabel(section->box);
+  section->status->setObjectName(qs("stageStatus_" + stage));
+  section->status->setWordWrap(true);
+  section->status->hide();
+  layout->addWidget(section->status);
   // One row: label, editor, reset button in a grid (the labels line up).
   auto addRow = [this](QGridLayout* grid, QWidget* parent, Row* row) {
     const ParamSpec& s = *row->spec;
@@ -540,6 +548,19 @@ QWidget* ParameterPanel::stageSection(const std::string& stage) const {
   for (const auto& section : sections_)
     if (section->stage == stage) return section->box;
   return nullptr;
+}
+
+void ParameterPanel::setStageStatus(const std::string& stage, const QString& text,
+                                    const QColor& colour, const QString& tool_tip) {
+  for (const auto& section : sections_) {
+    if (section->stage != stage) continue;
+    section->status->setText(text);
+    section->status->setToolTip(tool_tip);
+    QPalette pal = section->status->palette();
+    pal.setColor(QPalette::WindowText, colour);
+    section->status->setPalette(pal);
+    section->status->setVisible(!text.isEmpty());
+  }
 }
 
 QStringList ParameterPanel::keys() const {

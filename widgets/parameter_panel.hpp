@@ -28,6 +28,7 @@
 
 #include "core/pipeline/parameter_set.hpp"
 
+class QColor;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -65,6 +66,10 @@ class ParameterPanel : public QWidget {
   QStringList keys() const;
   // The section (QGroupBox) of a table stage; nullptr when no row names it.
   QWidget* stageSection(const std::string& stage) const;
+  // The status line under a section's title (QLabel "stageStatus_<stage>": up to date,
+  // stale and why, running), drawn in `colour`; an empty text hides it.
+  void setStageStatus(const std::string& stage, const QString& text, const QColor& colour,
+                      const QString& tool_tip = QString());
 
  signals:
   // A value changed (edit, undo, redo or setParameters); key "" after setParameters.

@@ -1,16 +1,27 @@
 #include "app/gui/reconstruct_panel.hpp"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
+#include <QStringList>
+#include <QTimer>
 #include <QVBoxLayout>
 
+#include "app/gui/stage_status.hpp"
 #include "core/pipeline/demo.hpp"
+#include "core/pipeline/parameter_table.hpp"
 #include "widgets/parameter_panel.hpp"
+#include "widgets/parameter_texts.hpp"
 
 namespace wl::gui {
+
+bool isCheapStage(const std::string& stage) {
+  return stage == kStageOccupancyExport || stage == kStageMesh;
+}
 
 ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
     : QWidget(parent),
@@ -20,7 +31,10 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
       run_button_(new QPushButton(tr("Reconstruct"), this)),
       cancel_button_(new QPushButton(tr("Cancel"), this)),
       progress_(new QProgressBar(this)),
-      status_(new QLabel(this)) {
+      status_(new QLabel(this)),
+      stages_(new StageStatus(params_, job_, this)),
+      auto_update_(new QCheckBox(tr("Auto-update"), this)),
+      auto_timer_(new QTimer(this)) {
   setObjectName(QStringLiteral("reconstructPanel"));
   job_->setObjectName(QStringLiteral("reconstructJob"));
   params_->setObjectName(QStringLiteral("parameterPanel"));
@@ -42,10 +56,20 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   status_->setText(tr("Open a mission, set the parameters and press Reconstruct."));
+  stages_->setObjectName(QStringLiteral("stageStatus"));
+  auto_update_->setObjectName(QStringLiteral("autoUpdate"));
+  auto_update_->setToolTip(
+      tr("After an edit that leaves only the occupancy export and the mesh stale, "
+         "reconstruct by itself (seconds; never ICP or the fusion)"));
+  auto_update_->setChecked(QSettings().value(QStringLiteral("reconstruct/autoUpdate")).toBool());
+  auto_timer_->setObjectName(QStringLiteral("autoUpdateTimer"));
+  auto_timer_->setSingleShot(true);
+  auto_timer_->setInterval(500);  // a spin-box drag is one run, after it stops
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(run_button_, 1);
   buttons->addWidget(cancel_button_);
+  buttons->addWidget(auto_update_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(buttons);
@@ -60,6 +84,23 @@ ReconstructPanel::ReconstructPanel(QUndoStack* stack, QWidget* parent)
   connect(job_, &ReconstructJob::runningChanged, this, [this](bool running) {
     syncEnabled();
     emit runningChanged(running);
+    if (!running && auto_pending_) {
+      auto_pending_ = false;
+      maybeAutoUpdate();
+    }
+  });
+  connect(stages_, &StageStatus::changed, this, [this](const QString& key) {
+    if (!key.isEmpty()) maybeAutoUpdate();
+  });
+  connect(auto_update_, &QCheckBox::toggled, this, [this](bool on) {
+    QSettings().setValue(QStringLiteral("reconstruct/autoUpdate"), on);
+    if (!on) auto_timer_->stop();
+  });
+  connect(auto_timer_, &QTimer::timeout, this, [this] {
+    if (job_->isRunning())
+      auto_pending_ = true;
+    else
+      startReconstruction();
   });
   connect(job_, &ReconstructJob::finished, this,
           [this](std::shared_ptr<const ReconstructionResult> r) {
@@ -89,6 +130,33 @@ void ReconstructPanel::setInput(const std::filesystem::path& input, bool demo) {
   out_dir_.clear();
   mode_ = ReconstructMode::Offline;
   syncEnabled();
+  syncTarget();
+}
+
+void ReconstructPanel::setOutputDir(const std::filesystem::path& dir) {
+  out_dir_ = dir;
+  syncTarget();
+}
+
+void ReconstructPanel::setMode(ReconstructMode mode) {
+  mode_ = mode;
+  syncTarget();
+}
+
+void ReconstructPanel::syncTarget() { stages_->setTarget(input_, outputDir(), mode_); }
+
+void ReconstructPanel::maybeAutoUpdate() {
+  if (!auto_update_->isChecked() || !stages_->outOfDate()) return;
+  QStringList expensive;
+  for (const std::string& stage : stages_->staleStages())
+    if (!isCheapStage(stage)) expensive << widgets::parameterText(stageLabel(stage));
+  if (!expensive.isEmpty()) {
+    auto_timer_->stop();
+    status_->setText(tr("Auto-update waits: %1 must run again; press Reconstruct.")
+                         .arg(expensive.join(QStringLiteral(", "))));
+    return;
+  }
+  auto_timer_->start();
 }
 
 std::filesystem::path ReconstructPanel::outputDir() const {

@@ -11,6 +11,8 @@
 #   `waterline INPUT --reconstruct --screenshot`;
 # - test_project_gui: project files: Save As, Open Recent, the title, unsaved changes,
 #   autosave and recovery, damaged and version-0 files, `waterline PROJECT.wlproj`;
+# - test_stage_status: each stage section up to date / stale (which edit) / running, only
+#   the stale stages re-run, reset and undo, Auto-update;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
 #   --screenshot-viewport` (the docs figures), in-process and through the binary.
 set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
@@ -22,6 +24,10 @@ waterline_test(test_main_window SOURCES test_main_window.cpp
 waterline_test(test_reconstruction_view SOURCES test_reconstruction_view.cpp
   LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
 waterline_test(test_main_window_reconstruct SOURCES test_main_window_reconstruct.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
+# The stage status in the parameter panel, Reconstruct re-running only stale stages, and
+# Auto-update.
+waterline_test(test_stage_status SOURCES test_stage_status.cpp
   LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
 waterline_test(test_result_view SOURCES test_result_view.cpp
   LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 120)
