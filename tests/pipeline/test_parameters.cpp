@@ -62,10 +62,8 @@ class TestParameters : public QObject {
     QCOMPARE(ParameterSet().getDouble("dt_s"), 1.0);
     QCOMPARE(ParameterSet().getDouble("voxel_m"), 0.08);
     const std::string md = parameterTableMarkdown();
-    QVERIFY(
-        md.find(
-            "| `cell_size_m` | `--cell-size-m` (alias `--cell-size`) | double | m | `0.18` |") !=
-        std::string::npos);
+    QVERIFY(md.find("| `cell_size_m` | **Cell size** | `--cell-size-m` (alias `--cell-size`) | "
+                    "double | m | `0.18` |") != std::string::npos);
   }
 
   void validationNamesParameterAndRange() {
