@@ -49,13 +49,13 @@ DEFAULT_SEED_COUNT = 20
 TRACKED_MIN_PCT = 95.0  # a mission below this tracked share counts as a robustness failure
 
 
-def seed_rule_text(n):
-    return (f"seed = {SEED_BASE} + k, k = 0..{n - 1} (N = {n}; default N = {DEFAULT_SEED_COUNT}); "
+def seed_rule_text(n, base=SEED_BASE):
+    return (f"seed = {base} + k, k = 0..{n - 1} (N = {n}; default N = {DEFAULT_SEED_COUNT}); "
             f"seeds 1-12 were used for tuning and are excluded by this rule")
 
 
-def seeds_of_rule(n):
-    return [SEED_BASE + k for k in range(n)]
+def seeds_of_rule(n, base=SEED_BASE):
+    return [base + k for k in range(n)]
 
 
 # Targets, checked per scene x sea x mode group. "limit" per scene (a scene not listed is
@@ -879,6 +879,10 @@ def main():
     ap.add_argument("--seas", default=",".join(SEAS), help="comma list (default: all: %(default)s)")
     ap.add_argument("--modes", default=",".join(MODES), help="comma list (default: both: %(default)s)")
     ap.add_argument("--seeds", type=int, default=DEFAULT_SEED_COUNT, help="N: the first N seeds of the rule")
+    ap.add_argument("--seed-base", type=int, default=SEED_BASE,
+                    help="B: seeds B + k (default %(default)s). Another B (30000, 31000, ...) is a "
+                         "hold-out family for a change judged on the default one; it must not "
+                         "reach the tuning seeds 1-12")
     ap.add_argument("--duration-scale", type=float, default=1.0,
                     help="scale the mission durations (smoke runs only: never compared with the targets)")
     ap.add_argument("--jobs", type=int, default=1, help="missions in parallel (default 1: each reconstruct "
@@ -901,8 +905,10 @@ def main():
     out_path = a.out or os.path.join(ROOT, "bench", "results",
                                      "robustness_scaled.json" if scaled else "robustness.json")
     durations = {s: round(SCENES[s] * a.duration_scale, 1) for s in SCENES}
-    seeds = seeds_of_rule(a.seeds)
-    rule = {"text": seed_rule_text(a.seeds), "seed_base": SEED_BASE, "n": a.seeds, "seeds": seeds,
+    if a.seed_base <= 12:
+        raise SystemExit("error: --seed-base must be above the tuning seeds 1-12")
+    seeds = seeds_of_rule(a.seeds, a.seed_base)
+    rule = {"text": seed_rule_text(a.seeds, a.seed_base), "seed_base": a.seed_base, "n": a.seeds, "seeds": seeds,
             "excluded": "seeds 1-12 (tuning)"}
 
     lock_file = open(os.path.join(a.work, ".lock"), "w")
@@ -1017,7 +1023,7 @@ def main():
                            "record has its own finished time and load_avg_start")
     groups = summarise(recs, selection)
     default_count = len(SCENES) * len(SEAS) * DEFAULT_SEED_COUNT * len(MODES)
-    complete_default = (not scaled and a.seeds >= DEFAULT_SEED_COUNT and set(scenes) == set(SCENES)
+    complete_default = (not scaled and a.seed_base == SEED_BASE and a.seeds >= DEFAULT_SEED_COUNT and set(scenes) == set(SCENES)
                         and set(seas) == set(SEAS) and set(modes) == set(MODES) and len(recs) == len(want_keys))
     results = {
         "benchmark": "robustness", "format": FORMAT_VERSION,
