@@ -11,6 +11,7 @@
 // a killed save left is removed by the next save.
 #include <octomap/OcTree.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <QtTest/QtTest>
 #include <chrono>
@@ -225,8 +226,22 @@ class TestFaultInjection : public QObject {
 
   void readOnlyFolderKeepsThePreviousFile() {
     int trials = 0;
+    // As root the child becomes user 65534, which must reach the folder: the build tree
+    // may sit under a folder only root may enter (a fresh clone under /root or /src), so
+    // the folders are made under the system's temporary folder then (world-searchable).
+    const bool as_root = ::geteuid() == 0;
+    const fs::path ro_base =
+        as_root ? fs::temp_directory_path() / ("wl-fault-readonly-" + std::to_string(::getpid()))
+                : fs::path();
+    if (as_root) {
+      fs::remove_all(ro_base);
+      fs::create_directories(ro_base);
+      ::chmod(ro_base.c_str(), 0755);
+    }
     for (const auto& c : cases_) {
-      const fs::path dir = test::scratchDir("fault_readonly_" + c.name);
+      const fs::path dir =
+          as_root ? ro_base / c.name : test::scratchDir("fault_readonly_" + c.name);
+      if (as_root) fs::create_directories(dir);
       const std::string before = prepare(c, dir);
       ::chmod(dir.c_str(), 0555);
       test::FaultOptions o;
@@ -243,6 +258,7 @@ class TestFaultInjection : public QObject {
       QVERIFY2(test::readBytes(dir / c.file) == before, qPrintable(what));
       QVERIFY2(strayEntries(dir, c.file).empty(), qPrintable(what));
     }
+    if (as_root) fs::remove_all(ro_base);
     qInfo("read-only folder: %d writers refused, previous files intact", trials);
   }
 
