@@ -22,4 +22,8 @@ InputError::InputError(std::filesystem::path file, std::string what_is_wrong,
       offset_(byte_offset),
       record_(record) {}
 
+bool pathMissing(const std::error_code& ec) {
+  return !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+}
+
 }  // namespace wl

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace wl {
 
@@ -44,5 +45,11 @@ class CancelledError : public Error {
  public:
   CancelledError() : Error("cancelled") {}
 };
+
+// True when a filesystem query (is_directory, exists, ...) that failed with ec failed
+// because the path is absent (or one of its components is not a folder); false when the
+// system gave another reason, e.g. "Permission denied" for a folder this process may not
+// search, which a message must then name rather than call the path missing.
+bool pathMissing(const std::error_code& ec);
 
 }  // namespace wl

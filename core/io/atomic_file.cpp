@@ -132,14 +132,9 @@ AtomicFile::AtomicFile(fs::path target, Sync sync) : target_(std::move(target)),
   if (target_.empty()) throw UsageError("AtomicFile: empty output path");
   const auto dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    // A folder this process may not reach (no search permission on it or a parent) is
-    // not a missing one: say which.
-    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
-      throw Error(target_.string() + ": cannot write: folder " + dir.string() + ": " +
-                  ec.message());
-    throw Error(target_.string() + ": cannot write: folder " + dir.string() + " does not exist");
-  }
+  if (!fs::is_directory(dir, ec))
+    throw Error(target_.string() + ": cannot write: folder " + dir.string() +
+                (pathMissing(ec) ? " does not exist" : ": " + ec.message()));
   removeStaleTemps(dir, target_.filename().string());
   int err = 0;
   for (int attempt = 0; attempt < 16; ++attempt) {

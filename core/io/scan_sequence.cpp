@@ -114,7 +114,8 @@ ScanSequence ScanSequence::open(const fs::path& input) {
     seq.sensor_ = "unknown";
     return seq;
   }
-  if (!fs::is_directory(input, ec)) throw InputError(input, "no such file or folder");
+  if (!fs::is_directory(input, ec))
+    throw InputError(input, pathMissing(ec) ? "no such file or folder" : ec.message());
   if (fs::exists(input / "mission.json", ec)) {
     seq.mission_ = readMission(seq.root_);
     for (const auto& s : seq.mission_->scans) {

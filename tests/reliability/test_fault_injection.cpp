@@ -106,6 +106,20 @@ class TestFaultInjection : public QObject {
   Q_OBJECT
   std::vector<WriterCase> cases_;
   fs::path project_input_;
+  // As root the permission-denied child becomes user 65534, which must reach every folder
+  // it reads or writes: the build tree may sit under a folder only root may enter (a fresh
+  // clone under /root or /src), so as root those folders lie here instead, under the
+  // system's temporary folder (world-searchable). Empty when not root.
+  fs::path reachable_;
+
+  // A fresh folder the dropped child can reach.
+  fs::path childDir(const std::string& name) const {
+    if (reachable_.empty()) return test::scratchDir(name);
+    const fs::path d = reachable_ / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }
 
   const WriterCase& find(const std::string& name) const {
     for (const auto& c : cases_)
@@ -128,7 +142,13 @@ class TestFaultInjection : public QObject {
 
  private slots:
   void initTestCase() {
-    project_input_ = test::scratchDir("fault_project_scans");
+    if (::geteuid() == 0) {
+      reachable_ = fs::temp_directory_path() / ("wl-fault-injection-" + std::to_string(::getpid()));
+      fs::remove_all(reachable_);
+      fs::create_directories(reachable_);
+      ::chmod(reachable_.c_str(), 0755);
+    }
+    project_input_ = childDir("fault_project_scans");
     test::writeSyntheticFolder(project_input_, 3, {}, 5.0f);
     const fs::path input = project_input_;
     cases_ = {
@@ -226,22 +246,8 @@ class TestFaultInjection : public QObject {
 
   void readOnlyFolderKeepsThePreviousFile() {
     int trials = 0;
-    // As root the child becomes user 65534, which must reach the folder: the build tree
-    // may sit under a folder only root may enter (a fresh clone under /root or /src), so
-    // the folders are made under the system's temporary folder then (world-searchable).
-    const bool as_root = ::geteuid() == 0;
-    const fs::path ro_base =
-        as_root ? fs::temp_directory_path() / ("wl-fault-readonly-" + std::to_string(::getpid()))
-                : fs::path();
-    if (as_root) {
-      fs::remove_all(ro_base);
-      fs::create_directories(ro_base);
-      ::chmod(ro_base.c_str(), 0755);
-    }
     for (const auto& c : cases_) {
-      const fs::path dir =
-          as_root ? ro_base / c.name : test::scratchDir("fault_readonly_" + c.name);
-      if (as_root) fs::create_directories(dir);
+      const fs::path dir = childDir("fault_readonly_" + c.name);
       const std::string before = prepare(c, dir);
       ::chmod(dir.c_str(), 0555);
       test::FaultOptions o;
@@ -258,7 +264,6 @@ class TestFaultInjection : public QObject {
       QVERIFY2(test::readBytes(dir / c.file) == before, qPrintable(what));
       QVERIFY2(strayEntries(dir, c.file).empty(), qPrintable(what));
     }
-    if (as_root) fs::remove_all(ro_base);
     qInfo("read-only folder: %d writers refused, previous files intact", trials);
   }
 
@@ -317,6 +322,10 @@ class TestFaultInjection : public QObject {
     QVERIFY(fs::exists(other));
     QCOMPARE(removeStaleTemps(dir, ""), 1);
     QVERIFY(!fs::exists(other));
+  }
+
+  void cleanupTestCase() {
+    if (!reachable_.empty()) fs::remove_all(reachable_);
   }
 };
 
