@@ -87,12 +87,10 @@ void writeCloud(const fs::path& out, const std::string& ext, const wl::PointClou
 
 // The result folder RESULT names: itself, or a project file's result folder.
 fs::path resultFolder(const fs::path& input, nlohmann::json& side) {
-  if (wl::lowercaseExtension(input) != wl::kProjectExtension) return input;
-  const wl::Project p = wl::readProjectFile(input);
-  if (p.result_dir.empty())
-    throw wl::InputError(input, "the project names no result folder (key \"result_dir\")");
-  side["project"] = fs::absolute(input).lexically_normal().string();
-  return p.result_dir;
+  std::optional<wl::Project> project;
+  fs::path dir = wl::resultFolderOf(input, &project);
+  if (project) side["project"] = fs::absolute(input).lexically_normal().string();
+  return dir;
 }
 
 int run(const Options& o) {

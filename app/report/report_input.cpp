@@ -41,14 +41,11 @@ std::string ReportInput::title() const {
 
 ReportInput loadReportInput(const fs::path& input) {
   ReportInput in;
-  fs::path dir = input;
-  if (lowercaseExtension(input) == kProjectExtension) {
-    const Project p = readProjectFile(input);
-    if (p.result_dir.empty())
-      throw InputError(input, "the project names no result folder (key \"result_dir\")");
+  std::optional<Project> project;
+  const fs::path dir = resultFolderOf(input, &project);
+  if (project) {
     in.project_file = fs::absolute(input).lexically_normal();
-    in.extrinsics_history = p.extrinsics_history;
-    dir = p.result_dir;
+    in.extrinsics_history = project->extrinsics_history;
   }
   if (!fs::is_directory(dir))
     throw InputError(dir, "not a directory (expected a reconstruction's result folder)");

@@ -12,6 +12,7 @@
 #include "core/geometry/pose.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_file.hpp"
+#include "core/io/read_cloud.hpp"
 #include "core/io/scan_sequence.hpp"
 #include "core/pipeline/pipeline.hpp"
 
@@ -344,6 +345,16 @@ Project parseProjectText(const fs::path& file, std::string_view text,
   throw InputError(file, "project file version " + std::to_string(version) +
                              " is not known to this build (it reads versions 0 to " +
                              std::to_string(kProjectVersion) + "); a newer Waterline wrote it");
+}
+
+fs::path resultFolderOf(const fs::path& input, std::optional<Project>* project) {
+  if (lowercaseExtension(input) != kProjectExtension) return input;
+  Project p = readProjectFile(input);
+  if (p.result_dir.empty())
+    throw InputError(input, "the project names no result folder (key \"result_dir\")");
+  fs::path dir = p.result_dir;
+  if (project) *project = std::move(p);
+  return dir;
 }
 
 Project readProjectFile(const fs::path& file) {

@@ -85,6 +85,11 @@ Project newProject(const std::filesystem::path& input, const ParameterSet& param
 
 // Reads and validates (and migrates version 0). InputError naming the file when refused.
 Project readProjectFile(const std::filesystem::path& file);
+// The result folder an input names (RESULT_DIR|PROJECT.wlproj, as `export` and `report`
+// take it): the input itself, or a project file's result folder, the project then read
+// into *project when given. InputError when the project names no result folder.
+std::filesystem::path resultFolderOf(const std::filesystem::path& input,
+                                     std::optional<Project>* project = nullptr);
 // The same on `text` as the content of `file` (paths resolve against file's folder);
 // migrated_time: the time a version-0 file's extrinsics get in their history record.
 Project parseProjectText(const std::filesystem::path& file, std::string_view text,
