@@ -13,8 +13,24 @@ namespace {
 
 using nlohmann::json;
 
+// A value as the user wrote it: JSON, except that a non-finite number (which JSON cannot
+// hold, and dump() would print as null) reads nan, inf or -inf.
+std::string shown(const json& v) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) {
+    const double d = v.get<double>();
+    return std::isnan(d) ? "nan" : (d > 0 ? "inf" : "-inf");
+  }
+  if (!v.is_array()) return v.dump();
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ',';
+    out += shown(v[i]);
+  }
+  return out + "]";
+}
+
 [[noreturn]] void bad(const ParamSpec& s, const json& v, const std::string& why) {
-  throw UsageError("parameter " + s.key + " (" + s.flag() + ") = " + v.dump() + ": " + why +
+  throw UsageError("parameter " + s.key + " (" + s.flag() + ") = " + shown(v) + ": " + why +
                    "; allowed: " + paramRangeText(s));
 }
 

@@ -1,5 +1,6 @@
 #include "core/pipeline/registration_stage.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -20,7 +21,45 @@ namespace {
 
 using nlohmann::json;
 
+// The median time between consecutive scans; 0 with fewer than two.
+double medianScanPeriod(const ScanSequence& scans) {
+  std::vector<double> d;
+  for (std::size_t i = 1; i < scans.size(); ++i)
+    d.push_back(scans.timestamp(i) - scans.timestamp(i - 1));
+  if (d.empty()) return 0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace
+
+void RegistrationStage::checkInput(const ScanSequence& scans, const ParameterSet& params) const {
+  const double dt = params.getDouble("dt_s");
+  const double period = medianScanPeriod(scans);
+  // 0.9: scan times jitter around the period (capture frames by a few milliseconds), and a
+  // dt equal to the nominal period is the common "every scan" choice.
+  if (dt > 0 && period > 0 && dt < 0.9 * period) {
+    const ParamSpec& s = parameterSpec("dt_s");
+    throw UsageError("parameter dt_s (" + s.flag() + ") = " + shortNumber(dt) +
+                     ": below the scan period of the input (" + shortNumber(period) +
+                     " s, the median time between its " + std::to_string(scans.size()) +
+                     " scans); allowed: 0 (every scan) or at least " + shortNumber(period) + " s");
+  }
+  const double voxel = params.getDouble("map_voxel_m");
+  const double radius = params.getDouble("map_radius_m");
+  if (voxel > radius) {
+    const ParamSpec& s = parameterSpec("map_voxel_m");
+    throw UsageError("parameter map_voxel_m (" + s.flag() + ") = " + shortNumber(voxel) +
+                     ": larger than the map radius map_radius_m = " + shortNumber(radius) +
+                     " m; allowed: at most map_radius_m");
+  }
+}
 
 RegistrationParams registrationParamsFrom(const ParameterSet& p) {
   RegistrationParams r;

@@ -36,6 +36,11 @@ class RegistrationStage : public Stage {
   // With trajectory_file set: the file's content fingerprint (given_trajectory.hpp).
   std::string externalInputKey(const ParameterSet& params) const override;
   std::vector<std::string> outputs() const override { return {"trajectory.tum", "map.ply"}; }
+  // Parameters impossible for this input, refused before any stage runs (UsageError naming
+  // the parameter, its value and what it must be): a scan interval dt_s above 0 but below
+  // the input's scan period (it would take every scan, as 0 says), and a map voxel larger
+  // than the map radius (the map would hold at most one voxel around the vehicle).
+  void checkInput(const ScanSequence& scans, const ParameterSet& params) const override;
   // ICP (registerSequence), or the poses of trajectory_file (registerFromTrajectory).
   nlohmann::json run(StageContext& ctx) override;
 };

@@ -7,6 +7,7 @@
 #include "core/common/error.hpp"
 #include "core/pipeline/parameter_set.hpp"
 #include "core/pipeline/parameter_table.hpp"
+#include "core/pipeline/registration_stage.hpp"
 #include "tests/common/test_support.hpp"
 
 using namespace wl;
@@ -20,6 +21,22 @@ QString usageMessage(F&& f) {
     return QString::fromStdString(e.what());
   }
   return {};
+}
+
+// Scans that are never loaded: what RegistrationStage::checkInput sees of an input is its
+// scan times.
+class TimesOnly : public ScanSource {
+ public:
+  PointCloud load(std::size_t, ReadStats&) const override { return {}; }
+  std::string fingerprint() const override { return "times-only"; }
+  nlohmann::json report() const override { return nlohmann::json::object(); }
+};
+
+ScanSequence scansEvery(double period_s, std::size_t n) {
+  std::vector<double> t;
+  for (std::size_t i = 0; i < n; ++i) t.push_back(100.0 + period_s * static_cast<double>(i));
+  return ScanSequence::fromSource("times-only.bin", t, "test", ScanSequence::TimeSource::Rate,
+                                  std::make_shared<TimesOnly>());
 }
 }  // namespace
 
@@ -88,6 +105,48 @@ class TestParameters : public QObject {
     p.setFromText("bpa_radii_m", "0.1,0.2");
     QCOMPARE(p.getList("bpa_radii_m").size(), std::size_t{2});
     QVERIFY(p.isSet("bpa_radii_m") && !p.isSet("voxel_m"));
+  }
+
+  void nonFiniteValuesAreShownAsWritten() {
+    // JSON has no NaN: the message shows what the user typed, not "null".
+    ParameterSet p;
+    QString m = usageMessage([&] { p.setFromText("cell_size_m", "nan"); });
+    QVERIFY2(m.contains("= nan: not finite") && m.contains("[0.02, 5] m"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("sonar_to_lidar_translation_m", "0,inf,0"); });
+    QVERIFY2(m.contains("= [0.0,inf,0.0]: not finite"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("occupancy_threshold", "-inf"); });
+    QVERIFY2(m.contains("= -inf: not finite"), qPrintable(m));
+    m = usageMessage([&] { p.setFromText("sonar_to_lidar_rpy_deg", "0,0,1e300"); });
+    QVERIFY2(m.contains("out of range") && m.contains("sonar_to_lidar_rpy_deg"), qPrintable(m));
+  }
+
+  void parametersImpossibleForTheInputAreRefused() {
+    const RegistrationStage stage;
+    const ScanSequence scans = scansEvery(0.1, 50);
+    ParameterSet p;
+    stage.checkInput(scans, p);  // defaults: dt 1 s
+    p.set("dt_s", 0.0);          // every scan
+    stage.checkInput(scans, p);
+    p.set("dt_s", 0.1);  // the period itself, and a little under it (jittered capture times)
+    stage.checkInput(scans, p);
+    p.set("dt_s", 0.095);
+    stage.checkInput(scans, p);
+    p.set("dt_s", 0.05);
+    QString m = usageMessage([&] { stage.checkInput(scans, p); });
+    QVERIFY2(m.contains("dt_s (--dt-s) = 0.05") && m.contains("scan period") &&
+                 m.contains("0.1 s") && m.contains("0 (every scan)"),
+             qPrintable(m));
+    // One scan has no period: any dt is possible.
+    stage.checkInput(scansEvery(0.1, 1), p);
+
+    ParameterSet v;
+    v.set("map_voxel_m", 5.0);
+    v.set("map_radius_m", 4.0);
+    m = usageMessage([&] { stage.checkInput(scans, v); });
+    QVERIFY2(m.contains("map_voxel_m (--map-voxel-m) = 5") && m.contains("map_radius_m = 4"),
+             qPrintable(m));
+    v.set("map_radius_m", 5.0);
+    stage.checkInput(scans, v);
   }
 
   void jsonRoundTripAndConfigFile() {
