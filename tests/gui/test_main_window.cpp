@@ -195,7 +195,7 @@ class TestMainWindow : public QObject {
     QTest::newRow("synthetic") << QString::fromStdString(writeScanFolder("gui_shot", 2).string())
                                << QStringList{};
     const auto real = wl::test::dataDir() / "pcl_testdata";
-    if (std::filesystem::exists(real / "car6.pcd"))
+    if (std::filesystem::exists(real / "car6.pcd") || wl::test::runningInCI())
       QTest::newRow("real pcl_testdata") << QString::fromStdString(real.string()) << QStringList{};
   }
 
