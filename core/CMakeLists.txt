@@ -21,7 +21,7 @@ function(waterline_core_module name)
 endfunction()
 
 # Module order matters only for CMake target visibility: lower layers first.
-set(_modules common geometry spatial io capture registration mapping occupancy surface sonar sim eval pipeline project)
+set(_modules common geometry spatial io capture registration mapping occupancy surface sonar sim eval pipeline project export)
 foreach(_m ${_modules})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_m}/CMakeLists.txt)
     add_subdirectory(${_m})
