@@ -219,7 +219,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+46"/>
+        <location filename="../app/gui/main_window.cpp" line="+47"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -249,7 +249,7 @@
         <translation>&amp;Ergebnisordner einer Rekonstruktion öffnen ...</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -881,6 +881,188 @@
         <location line="+7"/>
         <source>Cannot export the report</source>
         <translation>Bericht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ResultExportMenu</name>
+    <message>
+        <location filename="../app/gui/result_export_menu.cpp" line="+38"/>
+        <source>PLY mesh (*.ply)</source>
+        <translation>PLY-Netz (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OBJ mesh with materials (*.obj)</source>
+        <translation>OBJ-Netz mit Materialien (*.obj)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>STL mesh, binary (*.stl)</source>
+        <translation>STL-Netz, binär (*.stl)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>OctoMap tree (*.bt)</source>
+        <translation>OctoMap-Baum (*.bt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>TUM trajectory (*.tum)</source>
+        <translation>TUM-Trajektorie (*.tum)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV trajectory (*.csv)</source>
+        <translation>CSV-Trajektorie (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Dense cloud, PLY (*.ply)</source>
+        <translation>Dichte Punktwolke, PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud, PCD (*.pcd)</source>
+        <translation>Dichte Punktwolke, PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud, LAS 1.4 (*.las)</source>
+        <translation>Dichte Punktwolke, LAS 1.4 (*.las)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Map cloud, PLY (*.ply)</source>
+        <translation>Kartenwolke, PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map cloud, PCD (*.pcd)</source>
+        <translation>Kartenwolke, PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map cloud, LAS 1.4 (*.las)</source>
+        <translation>Kartenwolke, LAS 1.4 (*.las)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Mesh...</source>
+        <translation>&amp;Netz...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Cloud...</source>
+        <translation>&amp;Punktwolke...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Occupancy Grid...</source>
+        <translation>&amp;Belegungsgitter...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Trajectory...</source>
+        <translation>&amp;Trajektorie...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cancel Export</source>
+        <translation>Export abbrechen</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <location line="+50"/>
+        <source>No reconstruction result is shown.</source>
+        <translation>Es wird kein Rekonstruktionsergebnis angezeigt.</translation>
+    </message>
+    <message>
+        <location line="-48"/>
+        <location line="+48"/>
+        <source>An export is running.</source>
+        <translation>Ein Export läuft.</translation>
+    </message>
+    <message>
+        <location line="-43"/>
+        <source>Export the mesh as PLY, OBJ (with MTL) or STL</source>
+        <translation>Das Netz als PLY, OBJ (mit MTL) oder STL exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no mesh (mesh.ply): reconstruct with a mesher.</source>
+        <translation>Dieses Ergebnis hat kein Netz (mesh.ply): mit einem Vernetzer rekonstruieren.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export the dense or the map cloud as PLY, PCD or LAS</source>
+        <translation>Die dichte Punktwolke oder die Kartenwolke als PLY, PCD oder LAS exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no cloud (dense.ply or map.ply).</source>
+        <translation>Dieses Ergebnis hat keine Punktwolke (dense.ply oder map.ply).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the occupancy grid as an OctoMap tree (.bt)</source>
+        <translation>Das Belegungsgitter als OctoMap-Baum (.bt) exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no occupancy grid (occupancy.bt): reconstruct in offline mode.</source>
+        <translation>Dieses Ergebnis hat kein Belegungsgitter (occupancy.bt): im Offline-Modus rekonstruieren.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the trajectory as TUM or CSV</source>
+        <translation>Die Trajektorie als TUM oder CSV exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no trajectory (trajectory.tum).</source>
+        <translation>Dieses Ergebnis hat keine Trajektorie (trajectory.tum).</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Exporting: %1</source>
+        <translation>Export: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Exported %1 (%2 %3) and %4</source>
+        <translation>Exportiert: %1 (%2 %3) und %4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting %1...</source>
+        <translation>Exportiere %1...</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Export cancelled: %1 was not written</source>
+        <translation>Export abgebrochen: %1 wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot export</source>
+        <translation>Export nicht möglich</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1586,7 +1768,7 @@
         <translation>Standard</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+70"/>
         <source>Find a parameter (name, key or help)</source>
         <translation>Parameter suchen (Name, Schlüssel oder Hilfe)</translation>
     </message>
@@ -1606,7 +1788,7 @@
         <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+62"/>
         <source>Back to the default, %1</source>
         <translation>Zurück zum Standardwert, %1</translation>
     </message>

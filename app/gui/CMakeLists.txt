@@ -7,13 +7,14 @@ set(_gui_sources
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
   reconstruction_result.cpp reconstruction_result.hpp report_export.cpp report_export.hpp
+  result_export_menu.cpp result_export_menu.hpp
   result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp session_lock.cpp session_lock.hpp
   stage_status.cpp stage_status.hpp
   view_parameters.hpp)
 add_library(waterline_gui STATIC ${_gui_sources})
 target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(waterline_gui PUBLIC waterline::widgets waterline_report wl_io wl_pipeline wl_project Qt6::Widgets)
+target_link_libraries(waterline_gui PUBLIC waterline::widgets waterline_report wl_export wl_io wl_pipeline wl_project Qt6::Widgets)
 target_compile_definitions(waterline_gui PRIVATE WATERLINE_DATA_DIR="${WATERLINE_DATA_DIR}")
 waterline_target_defaults(waterline_gui)
 

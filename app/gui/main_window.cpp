@@ -25,6 +25,7 @@
 #include "app/gui/reconstruct_panel.hpp"
 #include "app/gui/reconstruction_layers.hpp"
 #include "app/gui/report_export.hpp"
+#include "app/gui/result_export_menu.hpp"
 #include "app/gui/scan_panel.hpp"
 #include "core/common/error.hpp"
 #include "core/common/progress.hpp"
@@ -97,7 +98,8 @@ void MainWindow::buildActions() {
   file->addSeparator();
   file->addAction(tr("Open Reconstruction &Result Folder..."), this,
                   &MainWindow::openResultFromDialog);
-  new ReportExport(this, file);  // File > Export Report...
+  new ResultExportMenu(this, file);  // File > Export > Mesh, Cloud, Occupancy Grid, Trajectory
+  new ReportExport(this, file);      // File > Export Report...
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

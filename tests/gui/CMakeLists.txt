@@ -12,6 +12,8 @@
 # - test_project_gui: project files: Save As, Open Recent, the title, unsaved changes,
 #   autosave and recovery, damaged and version-0 files, `waterline PROJECT.wlproj`;
 # - test_export_report: File > Export Report through its file dialog;
+# - test_gui_export: File > Export (mesh, clouds, occupancy, trajectory) against
+#   `waterline-cli export`, disabled entries, cancel, a failed export;
 # - test_stage_status: each stage section up to date / stale (which edit) / running, only
 #   the stale stages re-run, reset and undo, Auto-update;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
@@ -38,6 +40,10 @@ waterline_test(test_project_gui SOURCES test_project_gui.cpp
 # File > Export Report: the PDF report of the result shown.
 waterline_test(test_export_report SOURCES test_export_report.cpp
   LIBS ${_gui_libs} LABELS gui report GUI TIMEOUT 300)
+# File > Export: each output through the menu and dialog, compared with waterline-cli's.
+waterline_test(test_gui_export SOURCES test_gui_export.cpp
+  LIBS ${_gui_libs} LABELS gui GUI TIMEOUT 300)
+add_dependencies(test_gui_export waterline-cli)
 # The tests that run the waterline binary, and the .qm the translation test loads.
 foreach(_t test_main_window test_main_window_reconstruct test_result_view test_project_gui)
   add_dependencies(${_t} waterline)
