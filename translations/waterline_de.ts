@@ -840,7 +840,7 @@
 <context>
     <name>wl::gui::ReportExport</name>
     <message>
-        <location filename="../app/gui/report_export.cpp" line="+29"/>
+        <location filename="../app/gui/report_export.cpp" line="+48"/>
         <source>Export &amp;Report...</source>
         <translation>&amp;Bericht exportieren ...</translation>
     </message>
@@ -850,12 +850,48 @@
         <translation>Den PDF-Inspektionsbericht des angezeigten Ergebnisses schreiben</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+32"/>
         <source>No reconstruction result is shown.</source>
         <translation>Es wird kein Rekonstruktionsergebnis angezeigt.</translation>
     </message>
+    <message>
+        <location line="+0"/>
+        <source>A report is being written.</source>
+        <translation>Ein Bericht wird geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Reading the result...</source>
+        <translation>Das Ergebnis wird gelesen...</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Writing the report %1...</source>
+        <translation>Der Bericht %1 wird geschrieben...</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Rendering the model views...</source>
+        <translation>Die Modellansichten werden gerendert...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Rendering the model views (%1 of %2)...</source>
+        <translation>Die Modellansichten werden gerendert (%1 von %2)...</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+10"/>
+        <source>Writing the pages...</source>
+        <translation>Die Seiten werden geschrieben...</translation>
+    </message>
     <message numerus="yes">
-        <location line="+18"/>
+        <location line="+4"/>
         <source>Report written: %1 (%n page(s))</source>
         <translation>
             <numerusform>Bericht geschrieben: %1 (%n Seite)</numerusform>
@@ -868,17 +904,28 @@
         <translation>; ohne Modellansichten: %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="-72"/>
+        <location line="+129"/>
         <source>Export Report</source>
         <translation>Bericht exportieren</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-36"/>
+        <source>Cancelling...</source>
+        <translation>Wird abgebrochen ...</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Report cancelled: %1 was not written</source>
+        <translation>Bericht abgebrochen: %1 wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>PDF files (*.pdf)</source>
         <translation>PDF-Dateien (*.pdf)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-18"/>
         <source>Cannot export the report</source>
         <translation>Bericht kann nicht exportiert werden</translation>
     </message>

@@ -25,14 +25,12 @@ namespace {
 // picture of ~2000 px across is seen at the size a ~700 px window shows.
 constexpr double kPrintPixelRatio = 3.0;
 
-// One off-screen picture of layer from preset, on a white background.
-QImage render(widgets::Layer& layer, widgets::ViewPreset preset, bool z_down, QSize size,
-              void* display) {
+// One off-screen picture of layer from preset, on a white background, in window (one
+// window for all the views: its OpenGL context and compiled shaders are re-used, which
+// roughly halves the time of the views after the first).
+QImage render(vtkRenderWindow* window, widgets::Layer& layer, widgets::ViewPreset preset,
+              bool z_down, QSize size) {
   layer.setDevicePixelRatio(kPrintPixelRatio);
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetDisplayId(display);  // ours: VTK would abort where it fails to open one
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
   window->SetSize(size.width(), size.height());
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -58,7 +56,6 @@ QImage render(widgets::Layer& layer, widgets::ViewPreset preset, bool z_down, QS
                 std::size_t(dims[0]) * 3);
   for (const auto& p : layer.sceneProps()) renderer->RemoveViewProp(p);
   window->RemoveRenderer(renderer);
-  window->Finalize();
   return out;
 }
 
@@ -85,9 +82,24 @@ bool mapZDown(const ReportInput& in) {
   return false;
 }
 
-std::vector<ReportView> renderReportViews(const ReportInput& in, QSize size_px, void* display) {
+std::vector<ReportView> renderReportViews(const ReportInput& in, QSize size_px, void* display,
+                                          const std::function<void(int, int)>& after_each) {
   std::vector<ReportView> views;
   const bool z_down = mapZDown(in);
+  const bool occupancy = in.occupancy && !in.occupancy->probability.empty();
+  const int total = ((in.mesh && !in.mesh->faces.empty()) || !in.map.points.empty() ? 3 : 0) +
+                    (occupancy ? 1 : 0);
+  auto done = [&] {
+    if (after_each) after_each(int(views.size()), total);
+  };
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetDisplayId(display);  // ours: VTK would abort where it fails to open one
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  struct Finalize {  // also when after_each throws
+    vtkRenderWindow* w;
+    ~Finalize() { w->Finalize(); }
+  } finalize{window};
   const std::pair<widgets::ViewPreset, const char*> presets[] = {
       {widgets::ViewPreset::Iso, "iso view"},
       {widgets::ViewPreset::Top, "top view"},
@@ -102,28 +114,33 @@ std::vector<ReportView> renderReportViews(const ReportInput& in, QSize size_px, 
                                       "mesh.ply coloured by source: LiDAR (above water) blue, "
                                       "sonar (below water) red")
                                 : QStringLiteral("mesh.ply, shaded");
-    for (const auto& [preset, name] : presets)
+    for (const auto& [preset, name] : presets) {
       views.push_back({QStringLiteral("Model, %1").arg(QLatin1String(name)), caption,
-                       render(layer, preset, z_down, size_px, display), std::nullopt});
+                       render(window, layer, preset, z_down, size_px), std::nullopt});
+      done();
+    }
   } else if (!in.map.points.empty()) {
     widgets::CloudLayer layer(QStringLiteral("map"));
     layer.setCloud(in.map);
     layer.setColouring(widgets::CloudColouring::Height);
     layer.setScalarBarVisible(false);
-    for (const auto& [preset, name] : presets)
+    for (const auto& [preset, name] : presets) {
       views.push_back({QStringLiteral("Map cloud, %1").arg(QLatin1String(name)),
                        QStringLiteral("map.ply (no mesh in this result), coloured by height"),
-                       render(layer, preset, z_down, size_px, display), std::nullopt});
+                       render(window, layer, preset, z_down, size_px), std::nullopt});
+      done();
+    }
   }
-  if (in.occupancy && !in.occupancy->probability.empty()) {
+  if (occupancy) {
     widgets::OccupancyLayer layer(QStringLiteral("occupancy"));
     layer.setVoxels(in.occupancy->centres, in.occupancy->probability, in.occupancy->voxel_size_m);
     layer.setThreshold(0.0);  // every voxel of occupancy.ply (all at or above the run's threshold)
     layer.setScalarBarVisible(false);
     views.push_back({QStringLiteral("Occupancy grid, iso view"),
                      QStringLiteral("occupancy.ply: occupied voxels coloured by P(occupied)"),
-                     render(layer, widgets::ViewPreset::Iso, z_down, size_px, display),
+                     render(window, layer, widgets::ViewPreset::Iso, z_down, size_px),
                      layer.colourRange()});
+    done();
   }
   return views;
 }

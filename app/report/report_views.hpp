@@ -8,6 +8,8 @@
 #include <QImage>
 #include <QSize>
 #include <QString>
+#include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -25,7 +27,10 @@ struct ReportView {
 
 // The views of in, each size_px, rendered on display (an open Xlib Display* with GLX:
 // XDisplay::handle()).
-std::vector<ReportView> renderReportViews(const ReportInput& in, QSize size_px, void* display);
+// after_each(done, total): after every view (it may throw to stop).
+std::vector<ReportView> renderReportViews(
+    const ReportInput& in, QSize size_px, void* display,
+    const std::function<void(int done, int total)>& after_each = {});
 
 // The map frame's z axis points down (docs/architecture.md "The viewport"): from the
 // truth's first sensor pose when the mission has one, else from the sonar mounted below

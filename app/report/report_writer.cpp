@@ -10,6 +10,8 @@
 #include <QRegularExpression>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
+#include <iterator>
 
 #include "app/report/build_commit.hpp"
 #include "app/report/report_input.hpp"
@@ -56,18 +58,32 @@ QDateTime reportTime() {
   return QDateTime::currentDateTimeUtc();
 }
 
-ReportSummary writeReport(const fs::path& input, const fs::path& pdf_file,
-                          const ReportOptions& options) {
-  ReportSummary summary;
-  const ReportInput in = loadReportInput(input);  // every input error before any output
-  std::vector<ReportView> views;
+RenderedViews renderViews(const ReportInput& in, const ReportOptions& options,
+                          const StepCallback& after_each) {
+  RenderedViews out;
   if (options.views) {
     const XDisplay display;
-    summary.views_note = QString::fromStdString(display.unavailable());
-    if (display.handle()) views = renderReportViews(in, options.view_size_px, display.handle());
+    out.note = QString::fromStdString(display.unavailable());
+    if (display.handle())
+      out.views = renderReportViews(in, options.view_size_px, display.handle(), after_each);
   } else {
-    summary.views_note = QStringLiteral("views were switched off for this report");
+    out.note = QStringLiteral("views were switched off for this report");
   }
+  return out;
+}
+
+ReportSummary writeReport(const fs::path& input, const fs::path& pdf_file,
+                          const ReportOptions& options) {
+  const ReportInput in = loadReportInput(input);  // every input error before any output
+  return writeReportPdf(in, renderViews(in, options), pdf_file, options);
+}
+
+ReportSummary writeReportPdf(const ReportInput& in, const RenderedViews& rendered,
+                             const fs::path& pdf_file, const ReportOptions& options,
+                             const StepCallback& after_section) {
+  ReportSummary summary;
+  summary.views_note = rendered.note;
+  const std::vector<ReportView>& views = rendered.views;
   summary.views = int(views.size());
 
   const QDateTime when = reportTime();
@@ -78,7 +94,9 @@ ReportSummary writeReport(const fs::path& input, const fs::path& pdf_file,
   meta.views_note = summary.views_note;
 
   // Qt's PDF engine keeps its fonts in a QHash and writes them in its order; a fixed
-  // seed while this report is built makes that order, and so the bytes, repeatable.
+  // seed while this report is built makes that order, and so the bytes, repeatable. (The
+  // seed is process-wide: a QHash another thread makes meanwhile gets it too, which only
+  // makes that hash's order predictable.)
   QHashSeed::setDeterministicGlobalSeed();
   struct RandomSeedAgain {
     ~RandomSeedAgain() { QHashSeed::resetRandomGlobalSeed(); }
@@ -100,20 +118,28 @@ ReportSummary writeReport(const fs::path& input, const fs::path& pdf_file,
     PageLayout layout(
         writer, painter,
         QStringLiteral("Waterline inspection report: %1").arg(QString::fromStdString(in.title())));
+    const std::function<void()> sections[] = {[&] { writeTitlePage(layout, in, meta); },
+                                              [&] { writeViews(layout, views, summary.views_note); },
+                                              [&] { writeLengths(layout, in); },
+                                              [&] { writeAccuracy(layout, in); },
+                                              [&] { writeParameters(layout, in); },
+                                              [&] { writeExtrinsics(layout, in); },
+                                              [&] { writeRegistration(layout, in); },
+                                              [&] { writeMesh(layout, in); },
+                                              [&] { writeStageTimes(layout, in); }};
+    const int total = int(std::size(sections));
     try {
-      writeTitlePage(layout, in, meta);
-      writeViews(layout, views, summary.views_note);
-      writeLengths(layout, in);
-      writeAccuracy(layout, in);
-      writeParameters(layout, in);
-      writeExtrinsics(layout, in);
-      writeRegistration(layout, in);
-      writeMesh(layout, in);
-      writeStageTimes(layout, in);
+      for (int i = 0; i < total; ++i) {
+        sections[i]();
+        if (after_section) after_section(i + 1, total);
+      }
     } catch (const nlohmann::json::exception& e) {
       painter.end();
       throw InputError(in.result_dir / "report.json",
                        std::string("a value has an unexpected type: ") + e.what());
+    } catch (...) {
+      painter.end();  // the PDF is in memory only: nothing was written
+      throw;
     }
     layout.finish();
     summary.pages = layout.pages();

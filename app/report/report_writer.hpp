@@ -8,6 +8,11 @@
 #include <QString>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "app/report/report_input.hpp"
+#include "app/report/report_views.hpp"
 
 namespace wl::report {
 
@@ -30,6 +35,30 @@ struct ReportSummary {
 // PDF cannot be written.
 ReportSummary writeReport(const std::filesystem::path& input, const std::filesystem::path& pdf,
                           const ReportOptions& options);
+
+// writeReport's phases, for a caller that runs them on different threads (the GUI: the
+// input and the PDF on a worker, the views on the thread VTK is used on; see
+// app/gui/report_export.cpp). Input: loadReportInput (report_input.hpp), any thread.
+
+// Called after each step of a phase with the steps done and their total; it may throw
+// (CancelledError, to stop the phase).
+using StepCallback = std::function<void(int done, int total)>;
+
+struct RenderedViews {
+  std::vector<ReportView> views;
+  QString note;  // why there are none (empty when there are)
+};
+// The model views of in as options ask (none when options.views is false or without a
+// display), rendered with VTK on the calling thread; after_each: after every view.
+RenderedViews renderViews(const ReportInput& in, const ReportOptions& options,
+                          const StepCallback& after_each = {});
+
+// Lays the report out with views and writes it to pdf atomically (nothing is written
+// when it throws, also from after_section); after_section: after every section. Touches
+// no VTK and no widget, so it may run on a worker thread.
+ReportSummary writeReportPdf(const ReportInput& in, const RenderedViews& views,
+                             const std::filesystem::path& pdf, const ReportOptions& options,
+                             const StepCallback& after_section = {});
 
 // The report's date line: SOURCE_DATE_EPOCH (seconds, reproducible builds' convention)
 // when set, else now; UTC.
