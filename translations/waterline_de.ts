@@ -940,7 +940,7 @@
 <context>
     <name>wl::gui::ResultExportMenu</name>
     <message>
-        <location filename="../app/gui/result_export_menu.cpp" line="+38"/>
+        <location filename="../app/gui/result_export_menu.cpp" line="+39"/>
         <source>PLY mesh (*.ply)</source>
         <translation>PLY-Netz (*.ply)</translation>
     </message>
@@ -1025,7 +1025,22 @@
         <translation>&amp;Trajektorie...</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+2"/>
+        <source>&amp;Screenshot of the View...</source>
+        <translation>&amp;Bildschirmfoto der Ansicht...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the 3-D view as a PNG at a size you choose</source>
+        <translation>Die 3-D-Ansicht als PNG in einer wählbaren Größe speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Screenshot saved: %1</source>
+        <translation>Bildschirmfoto gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Cancel Export</source>
         <translation>Export abbrechen</translation>
     </message>
@@ -1208,6 +1223,61 @@
         <location line="+2"/>
         <source>The run skips this stage in this mode or with these parameters (sonar: combined mode only; mesh: not with mesher none)</source>
         <translation>Der Lauf überspringt diese Stufe in diesem Modus oder mit diesen Parametern (Sonar: nur im kombinierten Modus; Netz: nicht mit Vernetzer none)</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ViewScreenshotDialog</name>
+    <message>
+        <location filename="../app/gui/view_screenshot.cpp" line="+26"/>
+        <source>Screenshot of the View</source>
+        <translation>Bildschirmfoto der Ansicht</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Width:</source>
+        <translation>Breite:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height:</source>
+        <translation>Höhe:</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the view gave an empty picture</source>
+        <translation>die Ansicht lieferte ein leeres Bild</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the PNG could not be encoded</source>
+        <translation>das PNG konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Save Screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot save the screenshot</source>
+        <translation>Bildschirmfoto kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
     </message>
 </context>
 <context>

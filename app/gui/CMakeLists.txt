@@ -10,7 +10,7 @@ set(_gui_sources
   result_export_menu.cpp result_export_menu.hpp
   result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp session_lock.cpp session_lock.hpp
-  stage_status.cpp stage_status.hpp
+  stage_status.cpp stage_status.hpp view_screenshot.cpp view_screenshot.hpp
   view_parameters.hpp)
 add_library(waterline_gui STATIC ${_gui_sources})
 target_include_directories(waterline_gui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/reconstruction_layers.hpp"
 #include "app/gui/reconstruction_result.hpp"
+#include "app/gui/view_screenshot.hpp"
 #include "core/common/error.hpp"
 #include "core/common/progress.hpp"
 #include "core/common/version.hpp"
@@ -74,6 +75,14 @@ ResultExportMenu::ResultExportMenu(MainWindow* window, QMenu* menu)
   cloud_ = add(tr("&Cloud..."), "exportCloudAction", "cloud");
   occupancy_ = add(tr("&Occupancy Grid..."), "exportOccupancyAction", "occupancy");
   trajectory_ = add(tr("&Trajectory..."), "exportTrajectoryAction", "trajectory");
+  menu_->addSeparator();
+  QAction* shot = menu_->addAction(tr("&Screenshot of the View..."));
+  shot->setObjectName(QStringLiteral("exportScreenshotAction"));
+  shot->setToolTip(tr("Save the 3-D view as a PNG at a size you choose"));
+  connect(shot, &QAction::triggered, this, [this] {
+    const QString file = saveViewScreenshotFromDialog(window_, window_->viewport());
+    if (!file.isEmpty()) window_->statusBar()->showMessage(tr("Screenshot saved: %1").arg(file));
+  });
 
   bar_ = new QProgressBar(window);
   bar_->setObjectName(QStringLiteral("exportProgress"));

@@ -10,6 +10,7 @@
 #include <QThread>
 #include <QWidget>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "widgets/viewport.hpp"
@@ -73,6 +74,19 @@ QString saveViewportScreenshot(QWidget* window, widgets::Viewport* viewport, con
       frame.copy(
           content.adjusted(-margin_px, -margin_px, margin_px, margin_px).intersected(frame.rect())),
       file);
+}
+
+QImage grabViewportAt(widgets::Viewport* viewport, QSize size) {
+  const double dpr = viewport->devicePixelRatioF();
+  const QSize old = viewport->size();
+  // resize() delivers the resize event at once (the frame buffer follows it); the parent
+  // layout is not asked, so resizing back restores the window as it was.
+  viewport->resize(
+      QSize(int(std::lround(size.width() / dpr)), int(std::lround(size.height() / dpr))));
+  QImage image = viewport->grabFramebuffer();
+  viewport->resize(old);
+  viewport->update();
+  return image.convertToFormat(QImage::Format_RGB32);
 }
 
 QRect contentRect(const QImage& image_in, const QColor& bottom, const QColor& top, int tolerance) {

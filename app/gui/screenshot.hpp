@@ -4,6 +4,7 @@
 // With `--screenshot-viewport` only the 3-D view is saved, cropped to what is drawn.
 #include <QImage>
 #include <QRect>
+#include <QSize>
 #include <QString>
 
 class QWidget;
@@ -24,6 +25,12 @@ QString saveWindowScreenshot(QWidget* window, widgets::Viewport* viewport, const
 // window frame), cropped to contentRect() grown by margin_px.
 QString saveViewportScreenshot(QWidget* window, widgets::Viewport* viewport, const QString& file,
                                int margin_px = 16, int min_frames = 2, int timeout_ms = 20000);
+
+// The viewport's current picture at size (device pixels), whatever the viewport's own
+// size: the viewport is resized to size, renders one frame into its frame buffer and is
+// given its old size back before the window repaints, so the screen never shows it. The
+// same camera (the view angle spans the height: a wider picture shows more at the sides).
+QImage grabViewportAt(widgets::Viewport* viewport, QSize size);
 
 // The smallest rectangle holding every pixel of image that differs from the viewport's
 // vertical background gradient (bottom colour at the last row, top colour at the first)

@@ -4,12 +4,17 @@
 // byte for byte (the side file parsed, apart from who wrote it); the format from the
 // extension or, without one, from the dialog's filter; an entry disabled with its reason
 // when the result lacks its output; a cancelled export ends within a second and leaves no
-// file; a failed one shows its reason in a message box naming the file.
+// file; a failed one shows its reason in a message box naming the file. Screenshot of the
+// View saves the 3-D view at the size asked for, with the model in it, and leaves the
+// view its size.
+#include <vtkRenderer.h>
+
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QToolButton>
 #include <filesystem>
@@ -20,10 +25,13 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/result_export_menu.hpp"
+#include "app/gui/screenshot.hpp"
+#include "app/gui/view_screenshot.hpp"
 #include "core/io/ply.hpp"
 #include "tests/common/cli_runner.hpp"
 #include "tests/common/test_support.hpp"
 #include "tests/gui/gui_fixture.hpp"
+#include "widgets/viewport.hpp"
 
 using wl::gui::MainWindow;
 using wl::gui::ResultExportMenu;
@@ -243,6 +251,44 @@ class TestGuiExport : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!box_text.isEmpty(), 5000);
     QVERIFY2(box_text.contains(q(file)), qPrintable(box_text));
     QVERIFY(!fs::exists(file));
+  }
+
+  void screenshotOfTheViewAtAChosenSize() {
+    MainWindow w;
+    QVERIFY(wl::test::gui::showExposed(w));
+    QString error;
+    QVERIFY2(w.openResult(out_, &error), qPrintable(error));
+    wl::widgets::Viewport* view = w.viewport();
+    QTRY_VERIFY_WITH_TIMEOUT(view->frameCount() > 1, 10000);
+    const QSize before = view->size();
+    const fs::path file = wl::test::scratchDir("gui_export_shot") / "view";  // .png is added
+    wl::test::gui::whenModal<wl::gui::ViewScreenshotDialog>(
+        [file](wl::gui::ViewScreenshotDialog* d) {
+          d->findChild<QSpinBox*>(QStringLiteral("screenshotWidth"))->setValue(1600);
+          d->findChild<QSpinBox*>(QStringLiteral("screenshotHeight"))->setValue(900);
+          wl::test::gui::whenModal<QFileDialog>([file](QFileDialog* f) {
+            f->selectFile(q(file));
+            static_cast<QDialog*>(f)->accept();
+          });
+          d->accept();
+        });
+    child<QAction>(w, "exportScreenshotAction")->trigger();
+    const fs::path png = file.string() + ".png";
+    QVERIFY2(fs::exists(png), png.c_str());
+    const QImage image(q(png));
+    QCOMPARE(image.size(), QSize(1600, 900));
+    QCOMPARE(view->size(), before);
+    // The model is in the picture: it differs from the view's empty background over a
+    // good part of the width and height.
+    vtkRenderer* ren = view->renderer();
+    const double* b = ren->GetBackground();
+    const double* t = ren->GetBackground2();
+    const QRect drawn = wl::gui::contentRect(image, QColor::fromRgbF(b[0], b[1], b[2]),
+                                             QColor::fromRgbF(t[0], t[1], t[2]));
+    QVERIFY2(drawn.width() > 400 && drawn.height() > 100,
+             qPrintable(QStringLiteral("%1x%2").arg(drawn.width()).arg(drawn.height())));
+    QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("view.png")),
+             qPrintable(w.statusBar()->currentMessage()));
   }
 
  private:
