@@ -217,6 +217,7 @@ class TestGuiExport : public QObject {
     t.start();
     cancel->click();
     QVERIFY(wl::test::gui::waitForSignal(ended, 5000));
+    qInfo("cancel took %lld ms", t.elapsed());
     QVERIFY2(t.elapsed() < 1000, qPrintable(QString::number(t.elapsed())));
     QVERIFY(!ended.first().first().toBool());
     QVERIFY(!exports->isRunning());
