@@ -116,13 +116,15 @@ class TestExportReport : public QObject {
   }
 
   void cancelledReportLeavesNoFile_data() {
-    QTest::addColumn<int>("delay_ms");  // from the start to the click on Cancel
-    QTest::newRow("while reading") << 0;
-    QTest::newRow("while rendering or writing") << 700;
+    // The progress dialog's text when Cancel is clicked: empty for at once (reading).
+    QTest::addColumn<QString>("phase");
+    QTest::newRow("while reading") << QString();
+    QTest::newRow("while rendering the views") << "Rendering the model views (1 of";
+    QTest::newRow("while writing the pages") << "Writing the pages";
   }
 
   void cancelledReportLeavesNoFile() {
-    QFETCH(int, delay_ms);
+    QFETCH(QString, phase);
     MainWindow w;
     QVERIFY(wl::test::gui::showExposed(w));
     QString error;
@@ -132,16 +134,26 @@ class TestExportReport : public QObject {
     const fs::path dir = wl::test::scratchDir("export_report_cancel");
     const fs::path pdf = dir / "cancelled.pdf";
     QVERIFY2(report->start(pdf, &error), qPrintable(error));
-    if (delay_ms) QTest::qWait(delay_ms);
-    QVERIFY(report->isRunning());
     auto* dialog = child<QProgressDialog>(w, "reportProgressDialog");
-    QElapsedTimer t;
-    t.start();
     QPushButton* cancel = dialog->findChild<QPushButton*>();
     QVERIFY(cancel);
-    cancel->click();
-    QVERIFY(wl::test::gui::waitForSignal(ended, 10000));
-    qInfo("cancel took %lld ms", t.elapsed());
+    // A timer clicks Cancel once the dialog shows the phase: it runs in whatever event
+    // loop is turning then (the views' own, between two of them).
+    QElapsedTimer t;
+    QString clicked_at;
+    QTimer clicker;
+    clicker.setInterval(5);
+    connect(&clicker, &QTimer::timeout, [&] {
+      if (!dialog->labelText().startsWith(phase)) return;
+      clicked_at = dialog->labelText();
+      clicker.stop();
+      t.start();
+      cancel->click();
+    });
+    clicker.start();
+    QVERIFY(wl::test::gui::waitForSignal(ended, 60000));
+    QVERIFY2(!clicked_at.isEmpty(), "the report ended before the phase");
+    qInfo("cancelled at '%s': ended %lld ms later", qPrintable(clicked_at), t.elapsed());
     QVERIFY2(t.elapsed() < 1000, qPrintable(QString::number(t.elapsed())));
     QVERIFY(!ended.first().first().toBool());
     QVERIFY(!report->isRunning());
