@@ -8,11 +8,10 @@
 // format comes from the chosen file's extension, else from the dialog's filter. The
 // export runs on a worker thread with a progress bar and a Cancel button in the status
 // bar; a cancelled or failed export leaves no file, a failure is shown in a message box
-// (exportErrorBox) naming the file and the reason. Screenshot of the View... (view_screenshot.hpp)
-// saves the 3-D view as a PNG at a chosen size.
+// (exportErrorBox) naming the file and the reason. Screenshot of the View...
+// (view_screenshot.hpp) saves the 3-D view as a PNG at a chosen size.
 #include <QObject>
 #include <QString>
-#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <string>
