@@ -219,7 +219,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+46"/>
+        <location filename="../app/gui/main_window.cpp" line="+47"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -249,7 +249,7 @@
         <translation>&amp;Ergebnisordner einer Rekonstruktion öffnen ...</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -840,7 +840,7 @@
 <context>
     <name>wl::gui::ReportExport</name>
     <message>
-        <location filename="../app/gui/report_export.cpp" line="+29"/>
+        <location filename="../app/gui/report_export.cpp" line="+48"/>
         <source>Export &amp;Report...</source>
         <translation>&amp;Bericht exportieren ...</translation>
     </message>
@@ -850,12 +850,48 @@
         <translation>Den PDF-Inspektionsbericht des angezeigten Ergebnisses schreiben</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+32"/>
         <source>No reconstruction result is shown.</source>
         <translation>Es wird kein Rekonstruktionsergebnis angezeigt.</translation>
     </message>
+    <message>
+        <location line="+0"/>
+        <source>A report is being written.</source>
+        <translation>Ein Bericht wird geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Reading the result...</source>
+        <translation>Das Ergebnis wird gelesen...</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Writing the report %1...</source>
+        <translation>Der Bericht %1 wird geschrieben...</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Rendering the model views...</source>
+        <translation>Die Modellansichten werden gerendert...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Rendering the model views (%1 of %2)...</source>
+        <translation>Die Modellansichten werden gerendert (%1 von %2)...</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+10"/>
+        <source>Writing the pages...</source>
+        <translation>Die Seiten werden geschrieben...</translation>
+    </message>
     <message numerus="yes">
-        <location line="+18"/>
+        <location line="+4"/>
         <source>Report written: %1 (%n page(s))</source>
         <translation>
             <numerusform>Bericht geschrieben: %1 (%n Seite)</numerusform>
@@ -868,19 +904,227 @@
         <translation>; ohne Modellansichten: %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="-72"/>
+        <location line="+129"/>
         <source>Export Report</source>
         <translation>Bericht exportieren</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-36"/>
+        <source>Cancelling...</source>
+        <translation>Wird abgebrochen ...</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Report cancelled: %1 was not written</source>
+        <translation>Bericht abgebrochen: %1 wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>PDF files (*.pdf)</source>
         <translation>PDF-Dateien (*.pdf)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-18"/>
         <source>Cannot export the report</source>
         <translation>Bericht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ResultExportMenu</name>
+    <message>
+        <location filename="../app/gui/result_export_menu.cpp" line="+39"/>
+        <source>PLY mesh (*.ply)</source>
+        <translation>PLY-Netz (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OBJ mesh with materials (*.obj)</source>
+        <translation>OBJ-Netz mit Materialien (*.obj)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>STL mesh, binary (*.stl)</source>
+        <translation>STL-Netz, binär (*.stl)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>OctoMap tree (*.bt)</source>
+        <translation>OctoMap-Baum (*.bt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>TUM trajectory (*.tum)</source>
+        <translation>TUM-Trajektorie (*.tum)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV trajectory (*.csv)</source>
+        <translation>CSV-Trajektorie (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Dense cloud, PLY (*.ply)</source>
+        <translation>Dichte Punktwolke, PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud, PCD (*.pcd)</source>
+        <translation>Dichte Punktwolke, PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dense cloud, LAS 1.4 (*.las)</source>
+        <translation>Dichte Punktwolke, LAS 1.4 (*.las)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Map cloud, PLY (*.ply)</source>
+        <translation>Kartenwolke, PLY (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map cloud, PCD (*.pcd)</source>
+        <translation>Kartenwolke, PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Map cloud, LAS 1.4 (*.las)</source>
+        <translation>Kartenwolke, LAS 1.4 (*.las)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Mesh...</source>
+        <translation>&amp;Netz...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Cloud...</source>
+        <translation>&amp;Punktwolke...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Occupancy Grid...</source>
+        <translation>&amp;Belegungsgitter...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Trajectory...</source>
+        <translation>&amp;Trajektorie...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Screenshot of the View...</source>
+        <translation>&amp;Bildschirmfoto der Ansicht...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the 3-D view as a PNG at a size you choose</source>
+        <translation>Die 3-D-Ansicht als PNG in einer wählbaren Größe speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Screenshot saved: %1</source>
+        <translation>Bildschirmfoto gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cancel Export</source>
+        <translation>Export abbrechen</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <location line="+50"/>
+        <source>No reconstruction result is shown.</source>
+        <translation>Es wird kein Rekonstruktionsergebnis angezeigt.</translation>
+    </message>
+    <message>
+        <location line="-48"/>
+        <location line="+48"/>
+        <source>An export is running.</source>
+        <translation>Ein Export läuft.</translation>
+    </message>
+    <message>
+        <location line="-43"/>
+        <source>Export the mesh as PLY, OBJ (with MTL) or STL</source>
+        <translation>Das Netz als PLY, OBJ (mit MTL) oder STL exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no mesh (mesh.ply): reconstruct with a mesher.</source>
+        <translation>Dieses Ergebnis hat kein Netz (mesh.ply): mit einem Vernetzer rekonstruieren.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export the dense or the map cloud as PLY, PCD or LAS</source>
+        <translation>Die dichte Punktwolke oder die Kartenwolke als PLY, PCD oder LAS exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no cloud (dense.ply or map.ply).</source>
+        <translation>Dieses Ergebnis hat keine Punktwolke (dense.ply oder map.ply).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the occupancy grid as an OctoMap tree (.bt)</source>
+        <translation>Das Belegungsgitter als OctoMap-Baum (.bt) exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no occupancy grid (occupancy.bt): reconstruct in offline mode.</source>
+        <translation>Dieses Ergebnis hat kein Belegungsgitter (occupancy.bt): im Offline-Modus rekonstruieren.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the trajectory as TUM or CSV</source>
+        <translation>Die Trajektorie als TUM oder CSV exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This result has no trajectory (trajectory.tum).</source>
+        <translation>Dieses Ergebnis hat keine Trajektorie (trajectory.tum).</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Exporting: %1</source>
+        <translation>Export: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Exported %1 (%2 %3) and %4</source>
+        <translation>Exportiert: %1 (%2 %3) und %4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting %1...</source>
+        <translation>Exportiere %1...</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Export cancelled: %1 was not written</source>
+        <translation>Export abgebrochen: %1 wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot export</source>
+        <translation>Export nicht möglich</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -979,6 +1223,61 @@
         <location line="+2"/>
         <source>The run skips this stage in this mode or with these parameters (sonar: combined mode only; mesh: not with mesher none)</source>
         <translation>Der Lauf überspringt diese Stufe in diesem Modus oder mit diesen Parametern (Sonar: nur im kombinierten Modus; Netz: nicht mit Vernetzer none)</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::ViewScreenshotDialog</name>
+    <message>
+        <location filename="../app/gui/view_screenshot.cpp" line="+26"/>
+        <source>Screenshot of the View</source>
+        <translation>Bildschirmfoto der Ansicht</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Width:</source>
+        <translation>Breite:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Height:</source>
+        <translation>Höhe:</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the view gave an empty picture</source>
+        <translation>die Ansicht lieferte ein leeres Bild</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the PNG could not be encoded</source>
+        <translation>das PNG konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Save Screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot save the screenshot</source>
+        <translation>Bildschirmfoto kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
     </message>
 </context>
 <context>
@@ -1586,7 +1885,7 @@
         <translation>Standard</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+70"/>
         <source>Find a parameter (name, key or help)</source>
         <translation>Parameter suchen (Name, Schlüssel oder Hilfe)</translation>
     </message>
@@ -1606,7 +1905,7 @@
         <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+62"/>
         <source>Back to the default, %1</source>
         <translation>Zurück zum Standardwert, %1</translation>
     </message>
