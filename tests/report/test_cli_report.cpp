@@ -52,7 +52,7 @@ bool havePoppler() {
 #define REQUIRE_POPPLER()                                                                        \
   do {                                                                                           \
     if (!havePoppler()) {                                                                        \
-      if (wl::test::runningInCI())                                                              \
+      if (wl::test::runningInCI())                                                               \
         QFAIL("pdftotext / pdfinfo not found (poppler-utils), and CI=true");                     \
       QSKIP("pdftotext / pdfinfo not found: install poppler-utils (packaging/install-deps.sh)"); \
     }                                                                                            \
