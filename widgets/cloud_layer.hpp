@@ -51,6 +51,7 @@ class CloudLayer : public Layer {
   // The box of nearly all points (robustBounds): isolated water returns do not count.
   std::optional<Bounds3f> framingBounds() const override;
   vtkActor* actor() const { return actor_; }
+  vtkActor* pickActor() const override { return actor_; }
   vtkScalarBarActor* scalarBar() const { return scalar_bar_; }
 
  protected:

@@ -13,6 +13,7 @@
 
 #include "core/geometry/bounds.hpp"
 
+class vtkActor;
 class vtkProp;
 
 namespace wl::widgets {
@@ -41,6 +42,9 @@ class Layer : public QObject {
   // What "reset view" frames: bounds() unless a layer with scattered outliers (clouds,
   // voxels: water returns) narrows it to where nearly all of its content is.
   virtual std::optional<Bounds3f> framingBounds() const { return bounds(); }
+  // The actor whose input points are what the layer shows as points or vertices, for the
+  // Measure tool's picking (Viewport::pickShownPoint); nullptr: nothing to pick on.
+  virtual vtkActor* pickActor() const { return nullptr; }
 
  signals:
   // Something visible changed: viewports showing the layer repaint.

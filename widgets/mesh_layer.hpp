@@ -42,6 +42,7 @@ class MeshLayer : public Layer {
   // The box of nearly all vertices (robustBounds): small stray pieces do not count.
   std::optional<Bounds3f> framingBounds() const override;
   vtkActor* actor() const { return actor_; }
+  vtkActor* pickActor() const override { return actor_; }  // its vertices
 
  private:
   vtkSmartPointer<vtkPolyData> poly_;

@@ -1,22 +1,30 @@
 #include "widgets/viewport.hpp"
 
 #include <QtGui/qopengl.h>
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
+#include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointPicker.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
 #include <vtkProp.h>
 #include <vtkRenderer.h>
 
 #include <QEvent>
 #include <QOpenGLContext>
 #include <algorithm>
+#include <cmath>
 
 #include "widgets/camera_framing.hpp"
 #include "widgets/interactor_bridge.hpp"
+#include "widgets/measure_geometry.hpp"
 #include "widgets/viewport_style.hpp"
 
 namespace wl::widgets {
@@ -179,6 +187,77 @@ std::optional<QVector3D> Viewport::pickPoint(const QPoint& pos) {
     return std::nullopt;
   const double* p = vtk_->picker->GetPickPosition();
   return QVector3D(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+}
+
+namespace {
+
+Eigen::Matrix4d toEigen(vtkMatrix4x4* m) {
+  Eigen::Matrix4d e;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) e(r, c) = m->GetElement(r, c);
+  return e;
+}
+
+PickCamera pickCamera(vtkRenderer* renderer, int width_px, int height_px) {
+  vtkCamera* cam = renderer->GetActiveCamera();
+  PickCamera pc;
+  pc.width_px = width_px;
+  pc.height_px = height_px;
+  pc.clip_from_world =
+      toEigen(cam->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
+  pc.view_from_world = toEigen(cam->GetViewTransformMatrix());
+  const double h = std::max(1, height_px);
+  if (cam->GetParallelProjection()) {
+    pc.pixel_size_base = 2.0 * cam->GetParallelScale() / h;
+  } else {
+    constexpr double kPi = 3.14159265358979323846;
+    pc.pixel_size_per_depth = 2.0 * std::tan(cam->GetViewAngle() * kPi / 360.0) / h;
+  }
+  return pc;
+}
+
+}  // namespace
+
+std::optional<QVector3D> Viewport::pickShownPoint(const QPoint& pos, double radius_px) {
+  syncSize();
+  auto& v = *vtk_;
+  v.renderer->ResetCameraClippingRange();
+  std::vector<PickSource> sources;
+  for (const auto& e : v.entries) {
+    if (!e.layer->isVisible()) continue;
+    vtkActor* actor = e.layer->pickActor();
+    if (!actor || !actor->GetVisibility() || !actor->GetMapper()) continue;
+    auto* data = vtkPointSet::SafeDownCast(actor->GetMapper()->GetInputAsDataSet());
+    if (!data || !data->GetPoints() || data->GetNumberOfPoints() == 0) continue;
+    // Layers store float coordinates (PointCloud, TriangleMesh): read them in place.
+    auto* xyz = vtkFloatArray::SafeDownCast(data->GetPoints()->GetData());
+    if (!xyz) continue;
+    PickSource src;
+    src.xyz = xyz->GetPointer(0);
+    src.count = static_cast<std::size_t>(data->GetNumberOfPoints());
+    src.world_from_local = toEigen(actor->GetMatrix());
+    sources.push_back(src);
+  }
+  const int* size = v.window->GetSize();
+  const double dpr = devicePixelRatioF();
+  const auto hit =
+      pickNearestOnScreen(sources, pickCamera(v.renderer, size[0], size[1]), (pos.x() + 0.5) * dpr,
+                          (pos.y() + 0.5) * dpr, radius_px * dpr);
+  if (!hit) return std::nullopt;
+  return QVector3D(static_cast<float>(hit->world.x()), static_cast<float>(hit->world.y()),
+                   static_cast<float>(hit->world.z()));
+}
+
+std::optional<QPointF> Viewport::worldToWidget(const QVector3D& world) {
+  syncSize();
+  const int* size = vtk_->window->GetSize();
+  const PickCamera pc = pickCamera(vtk_->renderer, size[0], size[1]);
+  const Eigen::Vector4d c =
+      pc.clip_from_world * Eigen::Vector4d(world.x(), world.y(), world.z(), 1);
+  if (!(c.w() > 0.0)) return std::nullopt;
+  const double dpr = devicePixelRatioF();
+  return QPointF((c.x() / c.w() + 1.0) * 0.5 * size[0] / dpr,
+                 (1.0 - c.y() / c.w()) * 0.5 * size[1] / dpr);
 }
 
 void Viewport::pickAtDisplay(int x, int y) {

@@ -10,6 +10,7 @@
 #include <QColor>
 #include <QList>
 #include <QOpenGLWidget>
+#include <QPointF>
 #include <QVector3D>
 #include <memory>
 #include <optional>
@@ -58,6 +59,15 @@ class Viewport : public QOpenGLWidget {
 
   // The world point drawn nearest to pos (logical widget pixels); nullopt if none there.
   std::optional<QVector3D> pickPoint(const QPoint& pos);
+
+  // The Measure tool's pick: the shown point (a point of a visible cloud, a vertex of a
+  // visible mesh: layers with a pickActor()) nearest to pos (logical widget pixels) within
+  // radius_px logical pixels, by pickNearestOnScreen (widgets/measure_geometry.hpp); the
+  // exact stored point in the map frame, or nullopt when there is none within the radius.
+  std::optional<QVector3D> pickShownPoint(const QPoint& pos, double radius_px = 6.0);
+  // Where a world point lands in the widget (logical pixels, y down); nullopt when it is
+  // behind the camera. The inverse of what pickShownPoint does to its candidates.
+  std::optional<QPointF> worldToWidget(const QVector3D& world);
 
   // Number of frames painted so far (tests wait on it).
   int frameCount() const { return frames_; }

@@ -7,3 +7,6 @@ add_test(NAME test_viewport_hidpi COMMAND test_viewport
   rendersKnownCloudWherePointsMustBe resizeFollowsTheWidgetInDevicePixels pickKeyEmitsTheWorldPoint)
 set_tests_properties(test_viewport_hidpi PROPERTIES TIMEOUT 120 LABELS "widgets;gui"
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2;WATERLINE_DATA_DIR=${WATERLINE_DATA_DIR};WATERLINE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+# The Measure tool's geometry (polyline length, nearest shown point to a click), no window.
+waterline_test(test_measure_geometry SOURCES test_measure_geometry.cpp
+  LIBS waterline::widgets LABELS widgets TIMEOUT 120)
