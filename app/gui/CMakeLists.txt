@@ -2,7 +2,8 @@
 # tests (tests/gui) drive directly.
 set(_gui_sources
   change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
-  language.cpp language.hpp main_window.cpp main_window.hpp preferences_dialog.cpp preferences_dialog.hpp
+  language.cpp language.hpp main_window.cpp main_window.hpp measure_tool.cpp measure_tool.hpp
+  measurements.cpp measurements.hpp measurements_panel.cpp measurements_panel.hpp preferences_dialog.cpp preferences_dialog.hpp
   project_document.cpp project_document.hpp project_session.cpp project_session.hpp
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp

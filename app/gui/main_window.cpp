@@ -19,6 +19,9 @@
 #include <QUndoStack>
 
 #include "app/gui/layers_panel.hpp"
+#include "app/gui/measure_tool.hpp"
+#include "app/gui/measurements.hpp"
+#include "app/gui/measurements_panel.hpp"
 #include "app/gui/preferences_dialog.hpp"
 #include "app/gui/project_document.hpp"
 #include "app/gui/project_session.hpp"
@@ -30,6 +33,7 @@
 #include "core/common/progress.hpp"
 #include "core/common/version.hpp"
 #include "widgets/cloud_layer.hpp"
+#include "widgets/measurement_overlay.hpp"
 #include "widgets/viewport.hpp"
 
 namespace wl::gui {
@@ -61,6 +65,13 @@ MainWindow::MainWindow(QWidget* parent)
   recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
   layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
   session_ = new ProjectSession(this);
+  measurement_overlay_ = new widgets::MeasurementOverlay(viewport_);
+  measurement_overlay_->setObjectName(QStringLiteral("measurementOverlay"));
+  measure_tool_ = new MeasureTool(viewport_, measurement_overlay_, doc_->measurements(), this);
+  measure_tool_->setObjectName(QStringLiteral("measureTool"));
+  measurements_panel_ = new MeasurementsPanel(doc_->measurements(), measurement_overlay_, this);
+  connect(measure_tool_, &MeasureTool::statusMessage, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
 
   buildActions();
   buildDocks();
@@ -126,6 +137,11 @@ void MainWindow::buildActions() {
                                   [this] { doc_->setCurrentScan(doc_->view().current_scan - 1); });
   prev->setShortcut(QKeySequence(Qt::Key_PageUp));
 
+  QMenu* measure = menuBar()->addMenu(tr("&Measure"));
+  measure->addAction(measure_tool_->toggleAction());
+  measure->addSeparator();
+  for (QAction* a : measure_tool_->kindActions()) measure->addAction(a);
+
   QMenu* recon = menuBar()->addMenu(tr("&Reconstruction"));
   recon->addAction(recon_panel_->reconstructAction());
   QAction* cancel =
@@ -154,6 +170,10 @@ void MainWindow::buildDocks() {
   layers_dock_->setObjectName(QStringLiteral("layersDock"));
   layers_dock_->setWidget(layers_panel_);
   addDockWidget(Qt::LeftDockWidgetArea, layers_dock_);
+  measurements_dock_ = new QDockWidget(tr("Measurements"), this);
+  measurements_dock_->setObjectName(QStringLiteral("measurementsDock"));
+  measurements_dock_->setWidget(measurements_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, measurements_dock_);
   // Narrow docks by default: the view gets most of the window (restoreState may override).
   resizeDocks({layers_dock_, recon_dock_}, {260, 320}, Qt::Horizontal);
   QMenu* view = nullptr;
@@ -163,6 +183,7 @@ void MainWindow::buildDocks() {
     view->addSeparator();
     view->addAction(recon_dock_->toggleViewAction());
     view->addAction(layers_dock_->toggleViewAction());
+    view->addAction(measurements_dock_->toggleViewAction());
   }
   connect(recon_panel_, &ReconstructPanel::statusMessage, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
@@ -269,6 +290,11 @@ void MainWindow::buildToolBars() {
   connect(point_size_box_, qOverload<double>(&QDoubleSpinBox::valueChanged), doc_,
           &ProjectDocument::setPointSize);
   connect(accumulate_box_, &QCheckBox::toggled, doc_, &ProjectDocument::setAccumulate);
+
+  auto* measure = addToolBar(tr("Measure"));
+  measure->setObjectName(QStringLiteral("measureToolBar"));
+  measure->addAction(measure_tool_->toggleAction());
+  for (QAction* a : measure_tool_->kindActions()) measure->addAction(a);
 }
 
 bool MainWindow::openInput(const std::filesystem::path& input, QString* error, int first_scan) {

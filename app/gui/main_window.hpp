@@ -6,7 +6,9 @@
 // status bar with the point count and the last picked point. The Reconstruct dock
 // (parameters, Reconstruct, progress, Cancel) runs the pipeline in the background and the
 // Layers dock shows its result as layers: merged map, dense cloud, trajectory with the
-// rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5).
+// rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5). The
+// Measure menu and toolbar (MeasureTool) pick points in the view for a point's
+// coordinates, a distance or a polyline length; the Measurements dock lists them.
 #include <QMainWindow>
 #include <filesystem>
 #include <functional>
@@ -22,6 +24,7 @@ class QLabel;
 
 namespace wl::widgets {
 class CloudLayer;
+class MeasurementOverlay;
 class Viewport;
 }  // namespace wl::widgets
 
@@ -32,6 +35,8 @@ struct Project;
 namespace wl::gui {
 
 class LayersPanel;
+class MeasureTool;
+class MeasurementsPanel;
 class ProjectDocument;
 class ProjectSession;
 class ReconstructPanel;
@@ -75,6 +80,9 @@ class MainWindow : public QMainWindow {
   ReconstructionLayers* reconstructionLayers() const { return recon_layers_; }
   QDockWidget* reconstructDock() const { return recon_dock_; }
   QDockWidget* layersDock() const { return layers_dock_; }
+  QDockWidget* measurementsDock() const { return measurements_dock_; }
+  MeasureTool* measureTool() const { return measure_tool_; }
+  MeasurementsPanel* measurementsPanel() const { return measurements_panel_; }
   widgets::Viewport* viewport() const { return viewport_; }
   // Why the last reconstruction failed (empty after a success or before any run).
   const QString& lastReconstructError() const { return recon_error_; }
@@ -122,6 +130,10 @@ class MainWindow : public QMainWindow {
   LayersPanel* layers_panel_ = nullptr;
   QDockWidget* recon_dock_ = nullptr;
   QDockWidget* layers_dock_ = nullptr;
+  widgets::MeasurementOverlay* measurement_overlay_ = nullptr;
+  MeasureTool* measure_tool_ = nullptr;
+  MeasurementsPanel* measurements_panel_ = nullptr;
+  QDockWidget* measurements_dock_ = nullptr;
 };
 
 }  // namespace wl::gui

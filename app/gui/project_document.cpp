@@ -3,11 +3,14 @@
 #include <algorithm>
 
 #include "app/gui/change_value_command.hpp"
+#include "app/gui/measurements.hpp"
 #include "app/gui/project_view.hpp"
 
 namespace wl::gui {
 
-ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {
+ProjectDocument::ProjectDocument(QObject* parent)
+    : QObject(parent), measurements_(new MeasurementModel(&undo_, this)) {
+  measurements_->setObjectName(QStringLiteral("measurementModel"));
   connect(&undo_, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(forced_modified_ || !clean); });
 }
@@ -28,6 +31,7 @@ void ProjectDocument::open(const std::filesystem::path& input, int first_scan) {
   view_.current_scan =
       sequence_->empty() ? 0 : std::clamp(first_scan, 0, static_cast<int>(sequence_->size()) - 1);
   undo_.clear();
+  measurements_->setFromJson(project_.measurements);
   emit inputChanged();
   emit projectFileChanged();
   emit modifiedChanged(false);
@@ -47,6 +51,7 @@ void ProjectDocument::openProject(const Project& project, const std::filesystem:
                                                        static_cast<int>(sequence_->size()) - 1);
   forced_modified_ = false;
   undo_.clear();
+  measurements_->setFromJson(project_.measurements);
   emit inputChanged();
   emit projectFileChanged();
   emit modifiedChanged(false);

@@ -19,6 +19,8 @@
 
 namespace wl::gui {
 
+class MeasurementModel;
+
 class ProjectDocument : public QObject {
   Q_OBJECT
  public:
@@ -52,6 +54,8 @@ class ProjectDocument : public QObject {
   std::size_t scanCount() const { return sequence_ ? sequence_->size() : 0; }
 
   const ViewParameters& view() const { return view_; }
+  // The project's measurements (saved from here; project().measurements is what was read).
+  MeasurementModel* measurements() const { return measurements_; }
   QUndoStack* undoStack() { return &undo_; }
   bool isModified() const { return forced_modified_ || !undo_.isClean(); }
 
@@ -80,6 +84,7 @@ class ProjectDocument : public QObject {
   QUndoStack undo_;
   std::filesystem::path file_;
   Project project_;
+  MeasurementModel* measurements_;
   bool forced_modified_ = false;
 };
 

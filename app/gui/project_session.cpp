@@ -15,6 +15,7 @@
 #include <algorithm>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/measurements.hpp"
 #include "app/gui/project_document.hpp"
 #include "app/gui/project_view.hpp"
 #include "app/gui/reconstruct_panel.hpp"
@@ -120,6 +121,7 @@ Project ProjectSession::currentProject() const {
   p.mode = w_->reconstructPanel()->mode();
   p.result_dir = w_->reconstructPanel()->outputDir();
   p.views.front() = projectViewOf(doc->view(), cameraOf(*w_->viewport()));
+  p.measurements = doc->measurements()->toJson();
   return p;
 }
 

@@ -44,3 +44,7 @@ foreach(_t test_main_window test_main_window_reconstruct test_result_view test_p
 endforeach()
 add_dependencies(test_main_window waterline_lrelease)
 add_dependencies(test_parameter_panel waterline_lrelease)
+# The Measure tool: picking known points, distance / point / polyline, undo, the dock,
+# saved and reopened with the project.
+waterline_test(test_measure SOURCES test_measure.cpp
+  LIBS ${_gui_libs} wl_project LABELS gui project GUI TIMEOUT 300)
