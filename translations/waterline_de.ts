@@ -219,7 +219,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+46"/>
+        <location filename="../app/gui/main_window.cpp" line="+50"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -229,7 +229,7 @@
         <translation>Waterline[*]</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+24"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -275,12 +275,12 @@
     </message>
     <message>
         <location line="+7"/>
-        <location line="+41"/>
+        <location line="+50"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-49"/>
         <source>&amp;Reset View</source>
         <translation>Ansicht &amp;zurücksetzen</translation>
     </message>
@@ -296,6 +296,11 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>&amp;Measure</source>
+        <translation>&amp;Messen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;Reconstruction</source>
         <translation>&amp;Rekonstruktion</translation>
     </message>
@@ -335,7 +340,12 @@
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+4"/>
+        <source>Measurements</source>
+        <translation>Messungen</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -415,12 +425,17 @@
         <translation>Scans 1 bis zum aktuellen zusammen zeigen (roh, nicht registriert) statt nur des aktuellen Scans</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+13"/>
+        <source>Measure</source>
+        <translation>Messen</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location line="-82"/>
+        <location line="-87"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
@@ -432,7 +447,7 @@
 %2</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+113"/>
         <source>%L1 points</source>
         <translation>%L1 Punkte</translation>
     </message>
@@ -469,6 +484,211 @@
     </message>
 </context>
 <context>
+    <name>wl::gui::MeasureTool</name>
+    <message>
+        <location filename="../app/gui/measure_tool.cpp" line="+22"/>
+        <source>&amp;Measure</source>
+        <translation>&amp;Messen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Measure in the 3-D view: click points of the shown cloud or mesh (M)</source>
+        <translation>In der 3-D-Ansicht messen: Punkte der gezeigten Wolke oder des Netzes anklicken (M)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Point Coordinates</source>
+        <translation>&amp;Punktkoordinaten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>One click: the point&apos;s coordinates in the map frame</source>
+        <translation>Ein Klick: die Koordinaten des Punktes im Kartensystem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Distance</source>
+        <translation>&amp;Abstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Two clicks: the distance between them, with its x, y and z parts</source>
+        <translation>Zwei Klicks: der Abstand dazwischen, mit seinen x-, y- und z-Anteilen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Poly&amp;line Length</source>
+        <translation>&amp;Linienzuglänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clicks along a path; double-click or Enter ends it</source>
+        <translation>Klicks entlang eines Weges; Doppelklick oder Eingabe beendet ihn</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Measuring off</source>
+        <translation>Messen aus</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Measure point: click a point in the view (Esc ends)</source>
+        <translation>Punkt messen: einen Punkt in der Ansicht anklicken (Esc beendet)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measure distance: click the first point (Esc ends)</source>
+        <translation>Abstand messen: den ersten Punkt anklicken (Esc beendet)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measure distance: click the second point (Esc cancels)</source>
+        <translation>Abstand messen: den zweiten Punkt anklicken (Esc bricht ab)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measure polyline: click its points, double-click or Enter ends it (Esc cancels)</source>
+        <translation>Linienzug messen: seine Punkte anklicken, Doppelklick oder Eingabe beendet ihn (Esc bricht ab)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>No point there: click on the shown cloud or mesh</source>
+        <translation>Dort ist kein Punkt: auf die gezeigte Wolke oder das Netz klicken</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Picked (%1, %2, %3) m. %4</source>
+        <translation>Gewählt (%1, %2, %3) m. %4</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>A polyline needs at least two points</source>
+        <translation>Ein Linienzug braucht mindestens zwei Punkte</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>Measurement cancelled. %1</source>
+        <translation>Messung abgebrochen. %1</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::MeasurementModel</name>
+    <message>
+        <location filename="../app/gui/measurements.cpp" line="+18"/>
+        <source>Add measurement %1</source>
+        <translation>Messung %1 hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Delete measurement %1</source>
+        <translation>Messung %1 löschen</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Rename measurement %1</source>
+        <translation>Messung %1 umbenennen</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Point</source>
+        <translation>Punkt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance</source>
+        <translation>Abstand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Polyline</source>
+        <translation>Linienzug</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>(%1, %2, %3) m</source>
+        <translation>(%1, %2, %3) m</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 m (Δx %2, Δy %3, Δz %4 m)</source>
+        <translation>%1 m (Δx %2, Δy %3, Δz %4 m)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%1 m (%n point(s))</source>
+        <translation>
+            <numerusform>%1 m (%n Punkt)</numerusform>
+            <numerusform>%1 m (%n Punkte)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+41"/>
+        <source>Delete %n measurement(s)</source>
+        <translation>
+            <numerusform>%n Messung löschen</numerusform>
+            <numerusform>%n Messungen löschen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Double-click to rename</source>
+        <translation>Doppelklick zum Umbenennen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+</context>
+<context>
+    <name>wl::gui::MeasurementsPanel</name>
+    <message>
+        <location filename="../app/gui/measurements_panel.cpp" line="+25"/>
+        <source>&amp;Delete</source>
+        <translation>&amp;Löschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Copy</source>
+        <translation>&amp;Kopieren</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Delete the selected measurements (Delete)</source>
+        <translation>Die gewählten Messungen löschen (Entf)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Copy the selected measurements (all when none is selected) as text</source>
+        <translation>Die gewählten Messungen (alle, wenn keine gewählt ist) als Text kopieren</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
     <name>wl::gui::PreferencesDialog</name>
     <message>
         <location filename="../app/gui/preferences_dialog.cpp" line="+16"/>
@@ -489,7 +709,7 @@
 <context>
     <name>wl::gui::ProjectDocument</name>
     <message>
-        <location filename="../app/gui/project_document.cpp" line="+86"/>
+        <location filename="../app/gui/project_document.cpp" line="+91"/>
         <source>Change point size</source>
         <translation>Punktgröße ändern</translation>
     </message>
@@ -517,7 +737,7 @@
 <context>
     <name>wl::gui::ProjectSession</name>
     <message>
-        <location filename="../app/gui/project_session.cpp" line="+69"/>
+        <location filename="../app/gui/project_session.cpp" line="+70"/>
         <source>&amp;New Project from Mission or Scan Folder...</source>
         <translation>&amp;Neues Projekt aus Mission oder Scan-Ordner ...</translation>
     </message>
@@ -557,7 +777,7 @@
         <translation>%1[*] – Waterline</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>nothing to save: open a mission or scan folder first</source>
         <translation>nichts zu speichern: zuerst eine Mission oder einen Scan-Ordner öffnen</translation>
     </message>
@@ -1586,7 +1806,7 @@
         <translation>Standard</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+70"/>
         <source>Find a parameter (name, key or help)</source>
         <translation>Parameter suchen (Name, Schlüssel oder Hilfe)</translation>
     </message>
@@ -1606,7 +1826,7 @@
         <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+62"/>
         <source>Back to the default, %1</source>
         <translation>Zurück zum Standardwert, %1</translation>
     </message>

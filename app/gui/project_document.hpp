@@ -3,8 +3,9 @@
 // only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit
 // 10), the project file it was read from or saved to (none: untitled) and the parts of the
 // project file the window does not edit itself (core/project/project_file.hpp: mode,
-// extrinsic history, result folder, measurements). The pipeline parameters live in the
-// Reconstruct dock's parameter panel, on the same undo stack. The document is modified
+// extrinsic history, result folder). The measurements are its MeasurementModel, edited
+// through undo commands on the same stack; the pipeline parameters live in the
+// Reconstruct dock's parameter panel, on that stack too. The document is modified
 // while the stack is away from its clean index, or after a restore or a migration until
 // it is saved.
 #include <QObject>

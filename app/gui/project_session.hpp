@@ -8,8 +8,9 @@
 // that did not exit cleanly offered back at the next start.
 //
 // Saved: the document's input and view (with the viewport's camera), the parameter
-// panel's values, the result folder the Reconstruct dock writes to, and the parts of the
-// project the window does not edit (mode, extrinsic history, measurements). Saving is
+// panel's values, the result folder the Reconstruct dock writes to, the measurements
+// (MeasurementModel), and the parts of the project the window does not edit (mode,
+// extrinsic history). Saving is
 // atomic (core/project writes through core/io/atomic_file).
 #include <QObject>
 #include <QString>
