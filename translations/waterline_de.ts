@@ -360,7 +360,7 @@
         <translation>Ergebnisordner einer Rekonstruktion öffnen</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Display</source>
         <translation>Darstellung</translation>
     </message>
@@ -435,7 +435,7 @@
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
-        <location line="-87"/>
+        <location line="-88"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
@@ -447,7 +447,7 @@
 %2</translation>
     </message>
     <message>
-        <location line="+113"/>
+        <location line="+115"/>
         <source>%L1 points</source>
         <translation>%L1 Punkte</translation>
     </message>
@@ -663,7 +663,7 @@
 <context>
     <name>wl::gui::MeasurementsPanel</name>
     <message>
-        <location filename="../app/gui/measurements_panel.cpp" line="+25"/>
+        <location filename="../app/gui/measurements_panel.cpp" line="+51"/>
         <source>&amp;Delete</source>
         <translation>&amp;Löschen</translation>
     </message>
@@ -673,7 +673,12 @@
         <translation>&amp;Kopieren</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+1"/>
+        <source>Characteristic lengths</source>
+        <translation>Charakteristische Längen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Delete the selected measurements (Delete)</source>
         <translation>Die gewählten Messungen löschen (Entf)</translation>
     </message>
@@ -683,7 +688,57 @@
         <translation>Die gewählten Messungen (alle, wenn keine gewählt ist) als Text kopieren</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+13"/>
+        <source>Seed paper Sec. 5: L along the structure, W across it, D the height of its top over the waterline, measured above the waterline in the structure frame</source>
+        <translation>Ausgangsartikel Abschn. 5: L entlang des Bauwerks, W quer dazu, D die Höhe seiner Oberkante über der Wasserlinie, gemessen über der Wasserlinie im Bauwerkssystem</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reconstruction</source>
+        <translation>Rekonstruktion</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Truth</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>L (m)</source>
+        <translation>L (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>W (m)</source>
+        <translation>W (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>D (m)</source>
+        <translation>D (m)</translation>
+    </message>
+    <message>
+        <location line="+93"/>
+        <source>Ratio error (mean of the L/W and L/D errors): %1 % against the truth, %2 % against its observed part. From %3.</source>
+        <translation>Verhältnisfehler (Mittel der Fehler von L/W und L/D): %1 % gegenüber der Referenz, %2 % gegenüber ihrem beobachteten Teil. Aus %3.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The characteristic lengths are measured in the structure frame, against the ground truth: run waterline-cli evaluate %1 --truth MISSION_DIR (it writes metrics.json) and open the result again.</source>
+        <translation>Die charakteristischen Längen werden im Bauwerkssystem gegen die Referenz gemessen: waterline-cli evaluate %1 --truth MISSION_DIR ausführen (es schreibt metrics.json) und das Ergebnis erneut öffnen.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Model extent in the map frame (axis-aligned box of the mesh): %1 x %2 x %3 m.</source>
+        <translation>Modellausdehnung im Kartensystem (achsparalleler Quader des Netzes): %1 x %2 x %3 m.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>

@@ -238,6 +238,7 @@ void MainWindow::openResultFromDialog() {
 void MainWindow::showReconstruction(std::shared_ptr<const ReconstructionResult> r) {
   if (!r) return;
   recon_layers_->show(r);
+  measurements_panel_->showResult(*r);
   // The raw scan is in its sensor frame, not the map frame: hidden once a result shows
   // (one click in the layer list brings it back).
   cloud_->setVisible(false);
@@ -324,6 +325,7 @@ bool MainWindow::openWith(const std::filesystem::path& input,
   }
   scan_panel_->setScanCount(static_cast<int>(doc_->scanCount()));
   recon_layers_->clear();
+  measurements_panel_->clearResult();
   cloud_->setVisible(true);
   recon_panel_->setInput(doc_->inputPath());
   QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));

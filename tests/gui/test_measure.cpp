@@ -4,14 +4,19 @@
 // transform) give a distance, a point's coordinates and a polyline length equal to the
 // known ones; a click on empty space adds nothing and says so; Esc drops a measurement
 // under way; add, rename and delete are single undo steps; the dock's table, highlight and
-// copy; and the measurements come back from a saved project in a new window.
+// copy; and the measurements come back from a saved project in a new window. The dock's
+// characteristic lengths: metrics.json's L, W, D and ratios for a result evaluated against
+// its truth, and for one that was not, what to run and the mesh's extent.
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QDockWidget>
+#include <QGroupBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTableWidget>
 #include <QUndoStack>
 #include <fstream>
 #include <memory>
@@ -274,6 +279,47 @@ class TestMeasure : public QObject {
     QVERIFY(!win2.w->isWindowModified());
     QVERIFY(!win2.w->document()->undoStack()->canUndo());  // opening is not an edit
     QVERIFY(win2.w->close());
+  }
+
+  void characteristicLengthsOfTheResult() {
+    Window win;
+    MainWindow& w = *win.w;
+    QVERIFY(showExposed(w, QSize(1200, 800)));
+    QString error;
+    QVERIFY2(w.openInput(g_scans, &error), qPrintable(error));
+    auto* box = child<QGroupBox>(w, "characteristicLengths");
+    QVERIFY(!box->isVisibleTo(&w));  // no result shown
+    // Not evaluated: no metrics.json beside the mesh.
+    QVERIFY2(w.openResult(g_result, &error), qPrintable(error));
+    QVERIFY(box->isVisibleTo(&w));
+    auto* table = child<QTableWidget>(w, "characteristicLengthsTable");
+    QVERIFY(!table->isVisibleTo(&w));
+    const QString note = child<QLabel>(w, "characteristicLengthsNote")->text();
+    QVERIFY2(note.contains("waterline-cli evaluate") && note.contains("8.00 x 6.00 x 0.00 m"),
+             qPrintable(note));
+
+    // Evaluated: the lengths and ratios as `evaluate` wrote them (metrics_json.cpp's keys).
+    const fs::path dir = wl::test::scratchDir("measure_result_evaluated");
+    fs::copy_file(g_result / "mesh.ply", dir / "mesh.ply");
+    std::ofstream(dir / "metrics.json")
+        << R"({"ratio_error_pct": 2.19, "ratio_error_observed_pct": 0.5, "details": {)"
+        << R"("lengths_reconstruction": {"L_m": 48.06, "W_m": 8.35, "D_m": 3.51},)"
+        << R"("lengths_truth_measured": {"L_m": 48.06, "W_m": 8.0, "D_m": 3.51}}})";
+    QVERIFY2(w.openResult(dir, &error), qPrintable(error));
+    QVERIFY(table->isVisibleTo(&w));
+    auto cell = [&](int r, int c) { return table->item(r, c)->text(); };
+    QCOMPARE(cell(0, 0), QStringLiteral("48.06"));
+    QCOMPARE(cell(1, 0), QStringLiteral("8.35"));
+    QCOMPARE(cell(2, 1), QStringLiteral("3.51"));
+    QCOMPARE(cell(3, 0), QString::number(48.06 / 8.35, 'f', 3));  // L/W
+    QCOMPARE(cell(3, 1), QString::number(48.06 / 8.0, 'f', 3));
+    QCOMPARE(cell(4, 0), QString::number(48.06 / 3.51, 'f', 3));  // L/D
+    const QString note2 = child<QLabel>(w, "characteristicLengthsNote")->text();
+    QVERIFY2(note2.contains("2.19 %") && note2.contains("0.50 %"), qPrintable(note2));
+    // A new input clears the result and its lengths.
+    QVERIFY2(w.openInput(g_scans, &error), qPrintable(error));
+    QVERIFY(!box->isVisibleTo(&w));
+    QVERIFY(w.close());
   }
 };
 
