@@ -17,7 +17,7 @@ std::optional<PickHit> pickNearestOnScreen(const std::vector<PickSource>& source
                                            const PickCamera& camera, double x_px, double y_px,
                                            double radius_px) {
   const double r2 = radius_px * radius_px;
-  const double w = camera.width_px, h = camera.height_px;
+  const double half_w = 0.5 * camera.width_px, half_h = 0.5 * camera.height_px;
   std::vector<PickHit> candidates;
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const PickSource& src = sources[s];
@@ -30,13 +30,14 @@ std::optional<PickHit> pickNearestOnScreen(const std::vector<PickSource>& source
       if (!(cw > 0.0)) continue;  // behind the eye (or NaN)
       const double cx = clip(0, 0) * px + clip(0, 1) * py + clip(0, 2) * pz + clip(0, 3);
       const double cy = clip(1, 0) * px + clip(1, 1) * py + clip(1, 2) * pz + clip(1, 3);
+      // The offset from the click in pixels times cw (y down, as Qt counts): no division
+      // for the points beyond the radius, nearly all of them.
+      const double ex = (cx + cw) * half_w - x_px * cw;
+      const double ey = (cw - cy) * half_h - y_px * cw;
+      if (ex * ex + ey * ey > r2 * cw * cw) continue;
+      const double d2 = (ex * ex + ey * ey) / (cw * cw);
       const double cz = clip(2, 0) * px + clip(2, 1) * py + clip(2, 2) * pz + clip(2, 3);
       if (cz < -cw || cz > cw) continue;  // outside the near / far planes: not drawn
-      // Normalised device coordinates to pixels (y down, as Qt counts).
-      const double sx = (cx / cw + 1.0) * 0.5 * w;
-      const double sy = (1.0 - cy / cw) * 0.5 * h;
-      const double d2 = (sx - x_px) * (sx - x_px) + (sy - y_px) * (sy - y_px);
-      if (d2 > r2) continue;
       PickHit hit;
       hit.source = s;
       hit.index = i;

@@ -223,18 +223,29 @@ std::optional<QVector3D> Viewport::pickShownPoint(const QPoint& pos, double radi
   auto& v = *vtk_;
   v.renderer->ResetCameraClippingRange();
   std::vector<PickSource> sources;
+  std::vector<std::vector<float>> converted;  // copies of points not stored as floats
+  converted.reserve(v.entries.size());
   for (const auto& e : v.entries) {
     if (!e.layer->isVisible()) continue;
     vtkActor* actor = e.layer->pickActor();
     if (!actor || !actor->GetVisibility() || !actor->GetMapper()) continue;
     auto* data = vtkPointSet::SafeDownCast(actor->GetMapper()->GetInputAsDataSet());
     if (!data || !data->GetPoints() || data->GetNumberOfPoints() == 0) continue;
-    // Layers store float coordinates (PointCloud, TriangleMesh): read them in place.
-    auto* xyz = vtkFloatArray::SafeDownCast(data->GetPoints()->GetData());
-    if (!xyz) continue;
     PickSource src;
-    src.xyz = xyz->GetPointer(0);
     src.count = static_cast<std::size_t>(data->GetNumberOfPoints());
+    // Layers store float coordinates (PointCloud, TriangleMesh): read in place; others
+    // are copied.
+    if (auto* xyz = vtkFloatArray::SafeDownCast(data->GetPoints()->GetData())) {
+      src.xyz = xyz->GetPointer(0);
+    } else {
+      auto& copy = converted.emplace_back(3 * src.count);
+      for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
+        const double* p = data->GetPoint(i);
+        for (int k = 0; k < 3; ++k)
+          copy[3 * static_cast<std::size_t>(i) + k] = static_cast<float>(p[k]);
+      }
+      src.xyz = copy.data();
+    }
     src.world_from_local = toEigen(actor->GetMatrix());
     sources.push_back(src);
   }

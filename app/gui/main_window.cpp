@@ -70,6 +70,8 @@ MainWindow::MainWindow(QWidget* parent)
   measure_tool_ = new MeasureTool(viewport_, measurement_overlay_, doc_->measurements(), this);
   measure_tool_->setObjectName(QStringLiteral("measureTool"));
   measurements_panel_ = new MeasurementsPanel(doc_->measurements(), measurement_overlay_, this);
+  // Points picked on the old input mean nothing on a new one.
+  connect(doc_, &ProjectDocument::inputChanged, measure_tool_, &MeasureTool::cancel);
   connect(measure_tool_, &MeasureTool::statusMessage, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
 

@@ -18,6 +18,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QUndoStack>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 
@@ -88,6 +89,24 @@ QPoint screenOf(MainWindow& w, const Eigen::Vector3d& p) {
 void clickAt(MainWindow& w, const QPoint& p) {
   QTest::mouseClick(w.viewport(), Qt::LeftButton, Qt::NoModifier, p);
   QTest::qWait(10);
+}
+
+// Pixels of the overlay's colours in the viewport: its markers and lines (cyan 0x4df2ff),
+// the highlighted measurement (yellow 0xffe61a). The mesh is a warm grey, the background
+// dark blue-grey: neither comes within 40 levels of both.
+struct OverlayPixels {
+  long cyan = 0, yellow = 0;
+};
+OverlayPixels overlayPixels(const QImage& img) {
+  OverlayPixels n;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      const int r = qRed(p), g = qGreen(p), b = qBlue(p);
+      if (r < 130 && g > 200 && b > 215) ++n.cyan;
+      if (r > 215 && g > 195 && b < 90) ++n.yellow;
+    }
+  return n;
 }
 
 bool near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol) {
@@ -170,6 +189,11 @@ class TestMeasure : public QObject {
              qPrintable(w.statusBar()->currentMessage()));
     auto* overlay = child<wl::widgets::MeasurementOverlay>(w, "measurementOverlay");
     QCOMPARE(overlay->labelCount(), 1);
+    // Drawn: the two markers and the line between them (7 m across ~500 px).
+    const OverlayPixels drawn = overlayPixels(wl::test::gui::grabViewport(w));
+    qInfo("overlay pixels with one distance: cyan %ld, yellow %ld", drawn.cyan, drawn.yellow);
+    QVERIFY(drawn.cyan > 300);
+    QCOMPARE(drawn.yellow, 0L);
 
     // A click on empty space (the top-left corner, beyond the mesh) adds nothing.
     clickAt(w, QPoint(3, 3));
@@ -183,6 +207,7 @@ class TestMeasure : public QObject {
     undo->undo();
     QCOMPARE(model->count(), 0);
     QCOMPARE(overlay->labelCount(), 0);
+    QCOMPARE(overlayPixels(wl::test::gui::grabViewport(w)).cyan, 0L);  // gone from the view
     undo->redo();
     QCOMPARE(model->count(), 1);
     QVERIFY(near(model->at(0).points[1], b, kPickTolerance));
@@ -241,6 +266,9 @@ class TestMeasure : public QObject {
     // Select to highlight; delete (undoable); copy as text.
     table->selectRow(2);
     QCOMPARE(overlay->highlighted(), 2);
+    const OverlayPixels hi = overlayPixels(wl::test::gui::grabViewport(w));
+    QVERIFY2(hi.yellow > 300, qPrintable(QString::number(hi.yellow)));
+    if (const char* shot = std::getenv("WATERLINE_MEASURE_SCREENSHOT")) w.grab().save(shot);
     QTest::mouseClick(child<QPushButton>(w, "deleteMeasurement"), Qt::LeftButton);
     QCOMPARE(model->count(), 3);
     undo->undo();
@@ -287,6 +315,12 @@ class TestMeasure : public QObject {
     QVERIFY(showExposed(w, QSize(1200, 800)));
     QString error;
     QVERIFY2(w.openInput(g_scans, &error), qPrintable(error));
+    // The scan's points are picked too (a cloud layer): the fourth of them, 0.9 m along x.
+    w.viewport()->setViewPreset(wl::widgets::ViewPreset::Top);
+    const Eigen::Vector3d q(0.9f, 0.0f, 0.0f);
+    const auto on_scan = w.viewport()->pickShownPoint(screenOf(w, q));
+    QVERIFY(on_scan);
+    QVERIFY(near(Eigen::Vector3d(on_scan->x(), on_scan->y(), on_scan->z()), q, kPickTolerance));
     auto* box = child<QGroupBox>(w, "characteristicLengths");
     QVERIFY(!box->isVisibleTo(&w));  // no result shown
     // Not evaluated: no metrics.json beside the mesh.
