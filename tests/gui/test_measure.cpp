@@ -13,6 +13,7 @@
 #include <QDockWidget>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTableView>
@@ -255,8 +256,19 @@ class TestMeasure : public QObject {
     QVERIFY(near(model->at(3).points[1], p2, kPickTolerance));
 
     // Rename in the table: one undo step.
-    QVERIFY(
-        model->setData(model->index(0, MeasurementModel::NameColumn), "Pier span", Qt::EditRole));
+    // (a double-click on the name opens its editor; type, Enter)
+    const QModelIndex name0 = model->index(0, MeasurementModel::NameColumn);
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      table->visualRect(name0).center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier,
+                       table->visualRect(name0).center());
+    auto* editor = table->viewport()->findChild<QLineEdit*>();
+    QVERIFY2(editor && editor->isVisible(), "no name editor after a double-click");
+    QCOMPARE(editor->text(), QStringLiteral("Distance 1"));
+    editor->selectAll();
+    QTest::keyClicks(editor, "Pier span");
+    QTest::keyClick(editor, Qt::Key_Return);
+    QTest::qWait(20);  // the delegate commits through a queued call
     QCOMPARE(model->at(0).name, QStringLiteral("Pier span"));
     undo->undo();
     QCOMPARE(model->at(0).name, QStringLiteral("Distance 1"));
