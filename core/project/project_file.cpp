@@ -155,16 +155,27 @@ ProjectView readView(const Checker& c, const json& j, const std::string& key) {
 }
 
 // Each measurement: {"kind": "distance" | "polyline" | "point", "points_m": [[x, y, z], ...],
-// "label": "..."} (the measuring tools write them; docs/formats.md).
+// "label": "..."} (the GUI's Measure tool writes them; docs/formats.md): one point for a
+// point, two for a distance, two or more for a polyline.
 json readMeasurements(const Checker& c, const json& j, const std::string& key) {
   c.array(j, key);
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
     c.object(j[i], k);
-    c.oneOf(c.member(j[i], k + ".", "kind"), k + ".kind", {"distance", "polyline", "point"});
+    const std::string kind =
+        c.oneOf(c.member(j[i], k + ".", "kind"), k + ".kind", {"distance", "polyline", "point"});
     const json& pts = c.array(c.member(j[i], k + ".", "points_m"), k + ".points_m");
     for (std::size_t n = 0; n < pts.size(); ++n)
       c.vec3(pts[n], k + ".points_m[" + std::to_string(n) + "]");
+    // A point is one point, a distance two, a polyline two or more.
+    const std::size_t got = pts.size();
+    if ((kind == "point" && got != 1) || (kind == "distance" && got != 2) ||
+        (kind == "polyline" && got < 2))
+      c.fail(k + ".points_m", "a " + kind + " needs " +
+                                  (kind == "point"      ? std::string("1 point")
+                                   : kind == "distance" ? std::string("2 points")
+                                                        : std::string("at least 2 points")) +
+                                  ", not " + std::to_string(got));
     if (j[i].contains("label")) c.text(j[i]["label"], k + ".label");
   }
   return j;
