@@ -1,7 +1,8 @@
 // The Qt6 VTK viewport under a real X server (Xvfb + Mesa llvmpipe): a known cloud lands
 // on the pixels the camera puts it on, colours follow the colour map, the image matches a
-// baseline, input reaches VTK's interactor, two viewports share a window, and closing a
-// viewport leaks nothing. Also: no Qt5 library in the process.
+// baseline, input reaches VTK's interactor, the Measure tool's pick finds the known points, two
+// viewports share a window, and closing a viewport leaks nothing. Also: no Qt5 library in the
+// process.
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 
@@ -296,6 +297,39 @@ class TestViewport : public QObject {
     const auto p = spy.first().first().value<QVector3D>();
     QVERIFY2((p - QVector3D(-0.8f, -0.6f, 2.0f)).length() < 1e-4,
              qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
+  }
+
+  // The Measure tool's pick and its inverse: the known points at the logical pixels the
+  // top-down camera puts them on (device pixels at a ratio of 2, test_viewport_hidpi),
+  // within the pick radius only, and hidden layers not picked.
+  void pickShownPointAndWorldToWidget() {
+    Viewport v;
+    v.resize(400, 300);
+    auto* layer = new CloudLayer("known");
+    layer->setCloud(knownCloud());
+    v.addLayer(layer);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    wl::test::setTopDownCamera(v, kHalfHeight);
+    render(v);
+    // World (0.5, 0.5) at logical (275, 75), as pickKeyEmitsTheWorldPoint finds.
+    const auto at = v.worldToWidget(QVector3D(0.5f, 0.5f, 1.0f));
+    QVERIFY(at);
+    QVERIFY2(std::abs(at->x() - 275.0) <= 1.0 && std::abs(at->y() - 75.0) <= 1.0,
+             qPrintable(QString("%1 %2").arg(at->x()).arg(at->y())));
+    for (const auto& p : knownCloud().points) {
+      const QVector3D w(p.x(), p.y(), p.z());
+      const auto s = v.worldToWidget(w);
+      QVERIFY(s);
+      const auto hit = v.pickShownPoint(s->toPoint());
+      QVERIFY(hit);
+      QCOMPARE(*hit, w);  // the stored point itself
+      // 5 logical pixels off: still it (radius 6); 9 off: nothing (no other point near).
+      QCOMPARE(*v.pickShownPoint(s->toPoint() + QPoint(5, 0)), w);
+      QVERIFY(!v.pickShownPoint(s->toPoint() + QPoint(0, 9)));
+    }
+    layer->setVisible(false);
+    QVERIFY(!v.pickShownPoint(v.worldToWidget(QVector3D(0.5f, 0.5f, 1.0f))->toPoint()));
   }
 
   void resizeFollowsTheWidgetInDevicePixels() {
