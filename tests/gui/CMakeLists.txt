@@ -14,6 +14,9 @@
 # - test_export_report: File > Export Report through its file dialog;
 # - test_stage_status: each stage section up to date / stale (which edit) / running, only
 #   the stale stages re-run, reset and undo, Auto-update;
+# - test_measure: the Measure tool picking known mesh vertices and scan points (distance,
+#   point, polyline), undo, the Measurements dock, the project round trip, the
+#   characteristic lengths of a result;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
 #   --screenshot-viewport` (the docs figures), in-process and through the binary.
 set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
