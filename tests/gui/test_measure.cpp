@@ -292,6 +292,17 @@ class TestMeasure : public QObject {
     QVERIFY2(text.contains("Pier span\tDistance\t" + QString::number(known, 'f', 3)),
              qPrintable(text));
     QCOMPARE(text.count('\n'), 3);  // four rows
+    // The keys in the list: Ctrl+C copies the selected row only, Delete deletes it.
+    table->setFocus();
+    table->selectRow(1);
+    QTest::keyClick(table, Qt::Key_C, Qt::ControlModifier);
+    const QString one = QApplication::clipboard()->text();
+    QVERIFY2(one.startsWith("Point 1\t") && !one.contains('\n'), qPrintable(one));
+    QTest::keyClick(table, Qt::Key_Delete);
+    QCOMPARE(model->count(), 3);
+    undo->undo();
+    QCOMPARE(model->count(), 4);
+    QCOMPARE(model->at(1).name, QStringLiteral("Point 1"));
 
     // Save, then reopen the project in a new window: the measurements are there.
     const fs::path file = wl::test::scratchDir("measure_project") / "measured.wlproj";
