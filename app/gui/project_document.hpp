@@ -3,8 +3,9 @@
 // only through typed, mergeable commands on the document's QUndoStack (docs/architecture.md habit
 // 10), the project file it was read from or saved to (none: untitled) and the parts of the
 // project file the window does not edit itself (core/project/project_file.hpp: mode,
-// extrinsic history, result folder, measurements). The pipeline parameters live in the
-// Reconstruct dock's parameter panel, on the same undo stack. The document is modified
+// extrinsic history, result folder). The measurements are its MeasurementModel, edited
+// through undo commands on the same stack; the pipeline parameters live in the
+// Reconstruct dock's parameter panel, on that stack too. The document is modified
 // while the stack is away from its clean index, or after a restore or a migration until
 // it is saved.
 #include <QObject>
@@ -18,6 +19,8 @@
 #include "core/project/project_file.hpp"
 
 namespace wl::gui {
+
+class MeasurementModel;
 
 class ProjectDocument : public QObject {
   Q_OBJECT
@@ -52,6 +55,8 @@ class ProjectDocument : public QObject {
   std::size_t scanCount() const { return sequence_ ? sequence_->size() : 0; }
 
   const ViewParameters& view() const { return view_; }
+  // The project's measurements (saved from here; project().measurements is what was read).
+  MeasurementModel* measurements() const { return measurements_; }
   QUndoStack* undoStack() { return &undo_; }
   bool isModified() const { return forced_modified_ || !undo_.isClean(); }
 
@@ -80,6 +85,7 @@ class ProjectDocument : public QObject {
   QUndoStack undo_;
   std::filesystem::path file_;
   Project project_;
+  MeasurementModel* measurements_;
   bool forced_modified_ = false;
 };
 

@@ -16,6 +16,9 @@
 #   `waterline-cli export`, disabled entries, cancel, a failed export;
 # - test_stage_status: each stage section up to date / stale (which edit) / running, only
 #   the stale stages re-run, reset and undo, Auto-update;
+# - test_measure: the Measure tool picking known mesh vertices and scan points (distance,
+#   point, polyline), undo, the Measurements dock, the project round trip, the
+#   characteristic lengths of a result;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
 #   --screenshot-viewport` (the docs figures), in-process and through the binary.
 set(_gui_libs waterline_gui waterline::widgets waterline_resources wl_pipeline wl_occupancy
@@ -50,3 +53,7 @@ foreach(_t test_main_window test_main_window_reconstruct test_result_view test_p
 endforeach()
 add_dependencies(test_main_window waterline_lrelease)
 add_dependencies(test_parameter_panel waterline_lrelease)
+# The Measure tool: picking known points, distance / point / polyline, undo, the dock,
+# saved and reopened with the project.
+waterline_test(test_measure SOURCES test_measure.cpp
+  LIBS ${_gui_libs} wl_project LABELS gui project GUI TIMEOUT 300)
