@@ -129,6 +129,42 @@ void CloudLayer::setCloud(const PointCloud& cloud) {
   emit changed();
 }
 
+void CloudLayer::setPoints(const std::vector<Eigen::Vector3f>& pts) {
+  vtkPoints* points = poly_->GetPoints();
+  auto* height = vtkFloatArray::SafeDownCast(poly_->GetPointData()->GetArray(kHeightArray));
+  auto* data = points ? vtkFloatArray::SafeDownCast(points->GetData()) : nullptr;
+  if (!data || !height || pts.size() != point_count_) {
+    PointCloud cloud;
+    cloud.points = pts;
+    setCloud(cloud);
+    return;
+  }
+  float* xyz = data->GetPointer(0);
+  float* z = height->GetPointer(0);
+  bounds_ = Bounds3f{};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3f& p = pts[i];
+    xyz[3 * i] = p.x();
+    xyz[3 * i + 1] = p.y();
+    xyz[3 * i + 2] = p.z();
+    z[i] = p.z();
+    if (p.allFinite()) bounds_.extend(p);
+  }
+  data->Modified();
+  height->Modified();
+  points->Modified();
+  poly_->Modified();
+  if (bounds_.valid()) height_range_ = {bounds_.min.z(), bounds_.max.z()};
+  updateColouring();
+  emit changed();
+}
+
+Eigen::Vector3f CloudLayer::pointAt(std::size_t i) const {
+  double p[3];
+  poly_->GetPoints()->GetPoint(static_cast<vtkIdType>(i), p);
+  return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+}
+
 CloudColouring CloudLayer::effectiveColouring() const {
   if (colouring_ == CloudColouring::Intensity && !has_intensity_) return CloudColouring::Uniform;
   if (colouring_ == CloudColouring::Source && !has_source_) return CloudColouring::Uniform;

@@ -27,7 +27,13 @@ class CloudLayer : public Layer {
 
   // Copies the points (and intensity and source, when present) into VTK arrays.
   void setCloud(const PointCloud& cloud);
+  // Moves the points in place (the VTK arrays are rewritten, not rebuilt) when there are as
+  // many as shown, else shows them as a new cloud without intensity or source: the fast path
+  // of live re-projection. NaN points are not drawn. Bounds follow; the framing box does not.
+  void setPoints(const std::vector<Eigen::Vector3f>& points);
   std::size_t pointCount() const { return point_count_; }
+  // Point i as drawn (map frame).
+  Eigen::Vector3f pointAt(std::size_t i) const;
   bool hasIntensity() const { return has_intensity_; }
   bool hasSource() const { return has_source_; }
 
