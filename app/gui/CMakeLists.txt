@@ -1,7 +1,8 @@
 # waterline: the GUI. Everything but main.cpp is the library waterline_gui, which the GUI
 # tests (tests/gui) drive directly.
 set(_gui_sources
-  change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
+  change_value_command.hpp demo_source.cpp demo_source.hpp extrinsics_panel.cpp extrinsics_panel.hpp
+  layers_panel.cpp layers_panel.hpp
   language.cpp language.hpp main_window.cpp main_window.hpp preferences_dialog.cpp preferences_dialog.hpp
   project_document.cpp project_document.hpp project_session.cpp project_session.hpp
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp

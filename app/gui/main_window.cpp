@@ -18,6 +18,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "app/gui/extrinsics_panel.hpp"
 #include "app/gui/layers_panel.hpp"
 #include "app/gui/preferences_dialog.hpp"
 #include "app/gui/project_document.hpp"
@@ -60,6 +61,8 @@ MainWindow::MainWindow(QWidget* parent)
   scan_panel_->setObjectName(QStringLiteral("scanPanel"));
   recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
   layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
+  extrinsics_panel_ = new ExtrinsicsPanel(doc_->undoStack(), recon_panel_->parameterPanel(), doc_,
+                                          recon_layers_, this);
   session_ = new ProjectSession(this);
 
   buildActions();
@@ -154,6 +157,10 @@ void MainWindow::buildDocks() {
   layers_dock_->setObjectName(QStringLiteral("layersDock"));
   layers_dock_->setWidget(layers_panel_);
   addDockWidget(Qt::LeftDockWidgetArea, layers_dock_);
+  extrinsics_dock_ = new QDockWidget(tr("Extrinsics"), this);
+  extrinsics_dock_->setObjectName(QStringLiteral("extrinsicsDock"));
+  extrinsics_dock_->setWidget(extrinsics_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, extrinsics_dock_);
   // Narrow docks by default: the view gets most of the window (restoreState may override).
   resizeDocks({layers_dock_, recon_dock_}, {260, 320}, Qt::Horizontal);
   QMenu* view = nullptr;
@@ -163,7 +170,17 @@ void MainWindow::buildDocks() {
     view->addSeparator();
     view->addAction(recon_dock_->toggleViewAction());
     view->addAction(layers_dock_->toggleViewAction());
+    view->addAction(extrinsics_dock_->toggleViewAction());
   }
+  // Each result shown (and clear()) goes to the tuning: a combined result is tuned, any
+  // other says why not.
+  connect(recon_layers_, &ReconstructionLayers::shown, this, [this] {
+    const auto& r = recon_layers_->result();
+    if (r.get() != tuned_result_) {
+      tuned_result_ = r.get();
+      extrinsics_panel_->setResult(r);
+    }
+  });
   connect(recon_panel_, &ReconstructPanel::statusMessage, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(recon_panel_, &ReconstructPanel::resultReady, this,

@@ -6,7 +6,9 @@
 // status bar with the point count and the last picked point. The Reconstruct dock
 // (parameters, Reconstruct, progress, Cancel) runs the pipeline in the background and the
 // Layers dock shows its result as layers: merged map, dense cloud, trajectory with the
-// rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5).
+// rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5). The
+// Extrinsics dock tunes the sonar-to-LiDAR extrinsics of a combined result by hand
+// (ExtrinsicsPanel).
 #include <QMainWindow>
 #include <filesystem>
 #include <functional>
@@ -31,6 +33,7 @@ struct Project;
 
 namespace wl::gui {
 
+class ExtrinsicsPanel;
 class LayersPanel;
 class ProjectDocument;
 class ProjectSession;
@@ -75,6 +78,8 @@ class MainWindow : public QMainWindow {
   ReconstructionLayers* reconstructionLayers() const { return recon_layers_; }
   QDockWidget* reconstructDock() const { return recon_dock_; }
   QDockWidget* layersDock() const { return layers_dock_; }
+  ExtrinsicsPanel* extrinsicsPanel() const { return extrinsics_panel_; }
+  QDockWidget* extrinsicsDock() const { return extrinsics_dock_; }
   widgets::Viewport* viewport() const { return viewport_; }
   // Why the last reconstruction failed (empty after a success or before any run).
   const QString& lastReconstructError() const { return recon_error_; }
@@ -122,6 +127,9 @@ class MainWindow : public QMainWindow {
   LayersPanel* layers_panel_ = nullptr;
   QDockWidget* recon_dock_ = nullptr;
   QDockWidget* layers_dock_ = nullptr;
+  ExtrinsicsPanel* extrinsics_panel_ = nullptr;
+  QDockWidget* extrinsics_dock_ = nullptr;
+  const ReconstructionResult* tuned_result_ = nullptr;  // the result the Extrinsics dock has
 };
 
 }  // namespace wl::gui

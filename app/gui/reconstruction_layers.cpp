@@ -3,6 +3,7 @@
 #include <QColor>
 
 #include "widgets/cloud_layer.hpp"
+#include "widgets/colour_map.hpp"
 #include "widgets/mesh_layer.hpp"
 #include "widgets/occupancy_layer.hpp"
 #include "widgets/trajectory_layer.hpp"
@@ -17,12 +18,14 @@ ReconstructionLayers::ReconstructionLayers(widgets::Viewport* viewport, QObject*
       dense_(new widgets::CloudLayer(tr("Dense cloud"), viewport)),
       trajectory_(new widgets::TrajectoryLayer(tr("Trajectory"), viewport)),
       occupancy_(new widgets::OccupancyLayer(tr("Occupancy"), viewport)),
-      mesh_(new widgets::MeshLayer(tr("Mesh"), viewport)) {
+      mesh_(new widgets::MeshLayer(tr("Mesh"), viewport)),
+      tuning_(new widgets::CloudLayer(tr("Sonar (tuning)"), viewport)) {
   map_->setObjectName(QStringLiteral("mapLayer"));
   dense_->setObjectName(QStringLiteral("denseLayer"));
   trajectory_->setObjectName(QStringLiteral("trajectoryLayer"));
   occupancy_->setObjectName(QStringLiteral("occupancyLayer"));
   mesh_->setObjectName(QStringLiteral("meshLayer"));
+  tuning_->setObjectName(QStringLiteral("sonarTuningLayer"));
   // The map in one colour, bigger points (it is sparse); the dense cloud by height. Only
   // the dense cloud keeps a scalar bar (right), the occupancy grid has its own (left).
   map_->setColouring(widgets::CloudColouring::Uniform);
@@ -32,13 +35,20 @@ ReconstructionLayers::ReconstructionLayers(widgets::Viewport* viewport, QObject*
   dense_->setColouring(widgets::CloudColouring::Height);
   dense_->setPointSize(1.5);
   trajectory_->setLineWidth(3.0);
+  // The re-projected sonar in the sonar's colour of colour-by-source, drawn large enough
+  // to read against the LiDAR model while the sliders move.
+  tuning_->setColouring(widgets::CloudColouring::Uniform);
+  const auto sonar = widgets::sourceRgb(static_cast<std::uint8_t>(PointSource::Sonar));
+  tuning_->setUniformColour(QColor(sonar[0], sonar[1], sonar[2]));
+  tuning_->setPointSize(3.0);
+  tuning_->setScalarBarVisible(false);
   for (widgets::Layer* l : layers()) viewport_->addLayer(l);
 }
 
 ReconstructionLayers::~ReconstructionLayers() = default;
 
 QList<widgets::Layer*> ReconstructionLayers::layers() const {
-  return {map_, dense_, trajectory_, occupancy_, mesh_};
+  return {map_, dense_, trajectory_, occupancy_, mesh_, tuning_};
 }
 
 void ReconstructionLayers::show(std::shared_ptr<const ReconstructionResult> r) {
@@ -87,6 +97,7 @@ void ReconstructionLayers::clear() {
   trajectory_->setTrajectory(Trajectory{});
   occupancy_->setVoxels(PointCloud{}, {}, 1.0);
   mesh_->setMesh(TriangleMesh{});
+  tuning_->setCloud(PointCloud{});
   emit shown();
 }
 
@@ -121,6 +132,7 @@ QString ReconstructionLayers::detail(widgets::Layer* layer) const {
   if (layer == occupancy_)
     return tr("%L1 of %L2 voxels").arg(occupancy_->shownVoxelCount()).arg(occupancy_->voxelCount());
   if (layer == mesh_) return tr("%L1 faces").arg(mesh_->faceCount());
+  if (layer == tuning_) return tr("%L1 detections").arg(tuning_->pointCount());
   return {};
 }
 

@@ -50,6 +50,9 @@ class ReconstructionLayers : public QObject {
   widgets::TrajectoryLayer* trajectoryLayer() const { return trajectory_; }
   widgets::OccupancyLayer* occupancyLayer() const { return occupancy_; }
   widgets::MeshLayer* meshLayer() const { return mesh_; }
+  // "Sonar (tuning)": the sonar detections re-projected with the Extrinsics dock's values
+  // (ExtrinsicsPanel fills it; empty until a combined result is tuned, cleared with it).
+  widgets::CloudLayer* sonarTuningLayer() const { return tuning_; }
   // In the order the layer list shows them.
   QList<widgets::Layer*> layers() const;
   // "12,345 points", "40 poses, 2 rejected", ... (empty when the layer is empty).
@@ -65,6 +68,7 @@ class ReconstructionLayers : public QObject {
   widgets::TrajectoryLayer* trajectory_;
   widgets::OccupancyLayer* occupancy_;
   widgets::MeshLayer* mesh_;
+  widgets::CloudLayer* tuning_;
   std::shared_ptr<const ReconstructionResult> result_;
   bool defaults_applied_ = false;  // first result since clear(): default visibility set
   bool by_source_ = false;

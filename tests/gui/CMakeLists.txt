@@ -12,6 +12,8 @@
 # - test_project_gui: project files: Save As, Open Recent, the title, unsaved changes,
 #   autosave and recovery, damaged and version-0 files, `waterline PROJECT.wlproj`;
 # - test_export_report: File > Export Report through its file dialog;
+# - test_extrinsics_panel: the Extrinsics dock on a combined result: sliders re-project the
+#   sonar layer (checked against the core Reprojector), undo, A/B, Apply and its history;
 # - test_stage_status: each stage section up to date / stale (which edit) / running, only
 #   the stale stages re-run, reset and undo, Auto-update;
 # - test_result_view: `waterline RESULT_DIR --layers/--occupancy-threshold/--view/
@@ -35,6 +37,9 @@ waterline_test(test_result_view SOURCES test_result_view.cpp
 # Project files in the window: save, reopen, the modified state, autosave and recovery.
 waterline_test(test_project_gui SOURCES test_project_gui.cpp
   LIBS ${_gui_libs} wl_project LABELS gui project GUI TIMEOUT 300)
+# The Extrinsics dock: live re-projection of a combined result's sonar, undo, A/B, Apply.
+waterline_test(test_extrinsics_panel SOURCES test_extrinsics_panel.cpp
+  LIBS ${_gui_libs} LABELS gui sonar GUI TIMEOUT 300)
 # File > Export Report: the PDF report of the result shown.
 waterline_test(test_export_report SOURCES test_export_report.cpp
   LIBS ${_gui_libs} LABELS gui report GUI TIMEOUT 300)

@@ -1,0 +1,241 @@
+// The Extrinsics dock driven through the real window under Xvfb, on a combined
+// reconstruction of the 12 s sonar jetty (tests/common/sim_mission.hpp): without a result
+// it says why it is disabled; on the combined result it starts from the mission's
+// extrinsics (the parameters leave them unset) and its layer holds exactly what the core
+// Reprojector gives for them; a drag of the x slider (pressed, moved, released: one undo
+// step) moves every placed detection by 0.1 m along the LiDAR's x axis of its ping and
+// changes the score, which equals the core's consistency score; undo puts the points and
+// the values back; B stored, then edited, gives two scores; Apply writes the parameters,
+// records a "hand" history entry and makes the sonar stage stale, and undo of Apply takes
+// both back.
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QUndoStack>
+#include <QtTest>
+#include <cmath>
+
+#include "app/gui/extrinsics_panel.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/project_document.hpp"
+#include "app/gui/reconstruct_panel.hpp"
+#include "app/gui/reconstruction_layers.hpp"
+#include "app/gui/stage_status.hpp"
+#include "core/io/mission.hpp"
+#include "core/pipeline/calibration_run.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "core/sonar/consistency.hpp"
+#include "core/sonar/reprojection.hpp"
+#include "tests/common/sim_mission.hpp"
+#include "tests/gui/gui_fixture.hpp"
+#include "widgets/cloud_layer.hpp"
+#include "widgets/parameter_panel.hpp"
+
+namespace fs = std::filesystem;
+using wl::gui::ExtrinsicsPanel;
+using wl::gui::MainWindow;
+using wl::test::gui::child;
+using wl::test::gui::showExposed;
+
+namespace {
+
+// The layer's points against the expected ones: the largest distance over finite points,
+// and whether the NaNs (pings without a pose) are the same.
+double maxDistance(const wl::widgets::CloudLayer& layer, const std::vector<Eigen::Vector3f>& want,
+                   bool* same_nans) {
+  *same_nans = layer.pointCount() == want.size();
+  double worst = 0;
+  for (std::size_t i = 0; i < want.size() && *same_nans; ++i) {
+    const Eigen::Vector3f p = layer.pointAt(i);
+    if (p.allFinite() != want[i].allFinite()) *same_nans = false;
+    if (p.allFinite()) worst = std::max(worst, static_cast<double>((p - want[i]).norm()));
+  }
+  return worst;
+}
+
+wl::sonar::Extrinsics missionExtrinsics(const fs::path& mission) {
+  const wl::Mission m = wl::readMission(mission);
+  wl::sonar::Extrinsics e;
+  e.translation_m = m.sonar_to_lidar.translation();
+  e.rpy_deg = wl::rpyDegFromRotation(m.sonar_to_lidar.linear());
+  return e;
+}
+
+}  // namespace
+
+class TestExtrinsicsPanel : public QObject {
+  Q_OBJECT
+ public:
+  static void initMain() { wl::test::gui::prepareApplication(); }
+
+ private slots:
+  void initTestCase() {
+    wl::test::gui::isolateSettings();
+    mission_ = wl::test::sonarJettyMission("gui_tune_mission");
+    wl::ReconstructOptions o;
+    o.input = mission_;
+    o.out_dir = wl::test::scratchDir("gui_tune_result");
+    o.mode = wl::ReconstructMode::Combined;
+    o.params.set("trajectory_file", (mission_ / "truth/trajectory.tum").string());
+    o.params.set("dt_s", 0.1);
+    o.params.set("mesher", "none");
+    wl::reconstruct(o, wl::Progress::null());
+    result_ = o.out_dir;
+    params_ = o.params;
+  }
+
+  void disabledWithoutACombinedResultAndSaysWhy() {
+    MainWindow w;
+    QVERIFY(showExposed(w));
+    auto* panel = child<ExtrinsicsPanel>(w, "extrinsicsPanel");
+    QVERIFY(!panel->isTuning());
+    QVERIFY(!panel->reason().isEmpty());
+    QCOMPARE(child<QLabel>(w, "extrinsicsStatus")->text(), panel->reason());
+    QVERIFY(!child<QSlider>(w, "extrinsicSlider_x")->isEnabled());
+    QVERIFY(!child<QPushButton>(w, "applyExtrinsics")->isEnabled());
+  }
+
+  void tuneUndoCompareAndApply() {
+    MainWindow w;
+    QVERIFY(showExposed(w, QSize(1200, 900)));
+    QVERIFY(w.openInput(mission_));
+    auto* recon = child<wl::gui::ReconstructPanel>(w, "reconstructPanel");
+    recon->setMode(wl::ReconstructMode::Combined);
+    recon->setOutputDir(result_);
+    auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
+    params->setParameters(params_);
+    QString error;
+    QVERIFY2(w.openResult(result_, &error), qPrintable(error));
+    auto* panel = child<ExtrinsicsPanel>(w, "extrinsicsPanel");
+    QVERIFY2(panel->isTuning(), qPrintable(panel->reason()));
+    QVERIFY(child<QSlider>(w, "extrinsicSlider_x")->isEnabled());
+    auto* layer =
+        child<wl::gui::ReconstructionLayers>(w, "reconstructionLayers")->sonarTuningLayer();
+    QVERIFY(layer->isVisible());
+
+    // The start: the mission's extrinsics (the parameters leave them unset), not zeros.
+    const wl::sonar::Extrinsics e0 = missionExtrinsics(mission_);
+    QVERIFY(e0.translation_m.norm() > 0.01);
+    QVERIFY((panel->extrinsics().translation_m - e0.translation_m).norm() < 1e-9);
+    QVERIFY((panel->extrinsics().rpy_deg - e0.rpy_deg).norm() < 1e-9);
+    QCOMPARE(child<QDoubleSpinBox>(w, "extrinsicSpin_x")->value(),
+             std::round(e0.translation_m.x() * 1000) / 1000);
+
+    // The layer is what the core's Reprojector gives, and the score the core's score.
+    const wl::CalibrationInputs in = wl::loadCalibrationInputs(result_);
+    const wl::sonar::Reprojector rp(in.detections, in.trajectory, in.rule, in.max_gap_s);
+    wl::sonar::Reprojector::Frames f0;
+    const std::vector<Eigen::Vector3f> p0 = rp.project(e0.pose(), e0.clock_offset_s, &f0);
+    bool same_nans = false;
+    QVERIFY(maxDistance(*layer, p0, &same_nans) < 1e-5);
+    QVERIFY(same_nans);
+    const wl::sonar::LidarSurfaceIndex index(in.lidar_map, in.upMap(in.run_extrinsics));
+    const wl::sonar::ConsistencyScore core0 =
+        index.score(p0, f0.origin, f0.across, in.aperture_deg);
+    const auto s0 = panel->score(0);
+    QVERIFY(s0);
+    QVERIFY2(core0.matched > 100, qPrintable(QString::number(core0.matched)));
+    QCOMPARE(s0->matched, core0.matched);
+    QCOMPARE(s0->points, core0.points);
+    QVERIFY(std::abs(s0->rms_m - core0.rms_m) < 1e-5);
+    QVERIFY(s0->median_m > 0 && s0->median_m <= s0->rms_m * 3);
+    const QString score_text0 = child<QLabel>(w, "extrinsicsScore")->text();
+
+    // A drag of the x slider by 100 ticks (0.1 m): pressed, moved in steps, released.
+    QUndoStack* stack = w.document()->undoStack();
+    const int steps_before = stack->count();
+    auto* slider = child<QSlider>(w, "extrinsicSlider_x");
+    QSignalSpy reprojected(panel, &ExtrinsicsPanel::reprojected);
+    slider->setSliderDown(true);
+    for (int t = 5; t <= 100; t += 5) {
+      slider->setValue(t);
+      QTest::qWait(1);
+    }
+    slider->setSliderDown(false);
+    QVERIFY(wl::test::gui::waitForSignal(reprojected, 5000));
+    panel->flush();
+    QCOMPARE(stack->count(), steps_before + 1);  // one undo step for the whole drag
+    QVERIFY(std::abs(panel->extrinsics().translation_m.x() - (e0.translation_m.x() + 0.1)) < 1e-9);
+    wl::sonar::Extrinsics e1 = e0;
+    e1.translation_m.x() += 0.1;
+    const std::vector<Eigen::Vector3f> p1 = rp.project(e1.pose(), e1.clock_offset_s);
+    QVERIFY(maxDistance(*layer, p1, &same_nans) < 1e-5);
+    QVERIFY(same_nans);
+    // Each placed detection moved 0.1 m: the LiDAR's x axis turned into the map frame.
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < p0.size(); ++i) {
+      if (!p0[i].allFinite()) continue;
+      QVERIFY(std::abs((layer->pointAt(i) - p0[i]).norm() - 0.1) < 1e-4);
+      ++moved;
+    }
+    QVERIFY(moved > 1000);
+    const auto s1 = panel->score(0);
+    QVERIFY(s1 && s1->rms_m != s0->rms_m);
+    QVERIFY(child<QLabel>(w, "extrinsicsScore")->text() != score_text0);
+    QCOMPARE(child<QDoubleSpinBox>(w, "extrinsicSpin_x")->value(),
+             std::round((e0.translation_m.x() + 0.1) * 1000) / 1000);
+
+    // Undo: the values, the slider and the points are back.
+    stack->undo();
+    panel->flush();
+    QVERIFY((panel->extrinsics().translation_m - e0.translation_m).norm() < 1e-12);
+    QCOMPARE(slider->value(), 0);
+    QVERIFY(maxDistance(*layer, p0, &same_nans) < 1e-5);
+    QCOMPARE(panel->score(0)->rms_m, s0->rms_m);
+    stack->redo();
+    panel->flush();
+    QVERIFY(maxDistance(*layer, p1, &same_nans) < 1e-5);
+
+    // A/B: store the dragged set as B, show B, turn its yaw by 2 degrees: each has its score.
+    QVERIFY(!child<QPushButton>(w, "toggleExtrinsicsAB")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(w, "storeExtrinsicsB"), Qt::LeftButton);
+    QVERIFY(child<QPushButton>(w, "toggleExtrinsicsAB")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(w, "toggleExtrinsicsAB"), Qt::LeftButton);
+    QCOMPARE(panel->state().shown, 1);
+    auto* yaw = child<QDoubleSpinBox>(w, "extrinsicSpin_yaw");
+    yaw->setValue(e0.rpy_deg.z() + 2.0);
+    panel->flush();
+    QVERIFY(std::abs(panel->state().sets[1].rpy_deg.z() - (e0.rpy_deg.z() + 2.0)) < 0.006);
+    QVERIFY(std::abs(panel->state().sets[0].rpy_deg.z() - e0.rpy_deg.z()) < 1e-12);
+    QVERIFY(panel->score(0) && panel->score(1));
+    QVERIFY(panel->score(0)->rms_m != panel->score(1)->rms_m);
+    QVERIFY(child<QLabel>(w, "extrinsicsAB")->text().contains(QStringLiteral("<b>B")));
+    QTest::mouseClick(child<QPushButton>(w, "toggleExtrinsicsAB"), Qt::LeftButton);
+    panel->flush();
+    QCOMPARE(panel->state().shown, 0);
+    QVERIFY(maxDistance(*layer, p1, &same_nans) < 1e-5);  // A is the dragged set again
+
+    // Apply A: the parameters, the history ("hand"), the sonar stage stale; undo takes them back.
+    auto* status = recon->stageStatus();
+    QVERIFY(status->state("sonar") != wl::gui::StageState::Stale);
+    const std::size_t history = w.document()->project().extrinsics_history.size();
+    const int before_apply = stack->count();
+    QTest::mouseClick(child<QPushButton>(w, "applyExtrinsics"), Qt::LeftButton);
+    QCOMPARE(stack->count(), before_apply + 1);
+    const wl::ParameterSet& p = params->parameters();
+    QVERIFY((p.getVec3("sonar_to_lidar_translation_m") - e1.translation_m).norm() < 1e-9);
+    QVERIFY((p.getVec3("sonar_to_lidar_rpy_deg") - e1.rpy_deg).norm() < 1e-9);
+    QCOMPARE(p.getDouble("sonar_clock_offset_s"), e1.clock_offset_s);
+    const auto& h = w.document()->project().extrinsics_history;
+    QCOMPARE(h.size(), history + 1);
+    QCOMPARE(h.back().how, std::string("hand"));
+    QVERIFY((h.back().translation_m - e1.translation_m).norm() < 1e-9);
+    QCOMPARE(status->state("sonar"), wl::gui::StageState::Stale);
+    const auto because = status->staleBecause("sonar");
+    QVERIFY(std::find(because.begin(), because.end(), "sonar_to_lidar_translation_m") !=
+            because.end());
+    stack->undo();
+    QCOMPARE(w.document()->project().extrinsics_history.size(), history);
+    QVERIFY(!params->parameters().isSet("sonar_to_lidar_translation_m"));
+    QVERIFY(status->state("sonar") != wl::gui::StageState::Stale);
+  }
+
+ private:
+  fs::path mission_, result_;
+  wl::ParameterSet params_;
+};
+
+QTEST_MAIN(TestExtrinsicsPanel)
+#include "test_extrinsics_panel.moc"
