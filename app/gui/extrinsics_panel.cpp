@@ -127,7 +127,7 @@ ExtrinsicsPanel::ExtrinsicsPanel(QUndoStack* stack, widgets::ParameterPanel* par
   setObjectName(QStringLiteral("extrinsicsPanel"));
   timer_->setSingleShot(true);
   timer_->setInterval(0);  // the next pass of the event loop: every event before it coalesced
-  connect(timer_, &QTimer::timeout, this, &ExtrinsicsPanel::update);
+  connect(timer_, &QTimer::timeout, this, &ExtrinsicsPanel::reproject);
   build();
   setResult(nullptr);
 }
@@ -276,7 +276,7 @@ void ExtrinsicsPanel::setResult(const std::shared_ptr<const ReconstructionResult
                        .arg(tuning_->lidarFaces()));
   setEnabledTuning(true);
   syncWidgets();
-  update();
+  reproject();
   layers_->sonarTuningLayer()->setVisible(true);
 }
 
@@ -359,11 +359,11 @@ void ExtrinsicsPanel::scheduleUpdate() {
 void ExtrinsicsPanel::flush() {
   if (timer_->isActive()) {
     timer_->stop();
-    update();
+    reproject();
   }
 }
 
-void ExtrinsicsPanel::update() {
+void ExtrinsicsPanel::reproject() {
   if (!tuning_) return;
   const int shown = state_.shown;
   const sonar::Extrinsics& e = state_.sets[static_cast<std::size_t>(shown)];

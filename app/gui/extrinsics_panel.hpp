@@ -94,7 +94,7 @@ class ExtrinsicsPanel : public QWidget {
   void build();
   void syncWidgets();
   void scheduleUpdate();
-  void update();
+  void reproject();
   void showScores();
   void setEnabledTuning(bool on);
   sonar::Extrinsics currentParameters() const;
