@@ -174,6 +174,248 @@
     </message>
 </context>
 <context>
+    <name>wl::gui::ExtrinsicsPanel</name>
+    <message>
+        <location filename="../app/gui/extrinsics_panel.cpp" line="+147"/>
+        <location line="+176"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="-176"/>
+        <location line="+176"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="-176"/>
+        <location line="+176"/>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <location line="-176"/>
+        <source>Roll</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Yaw</source>
+        <translation>Gieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Clock offset</source>
+        <translation>Uhrversatz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sonar position in the LiDAR frame: x (m)</source>
+        <translation>Sonarposition im LiDAR-Rahmen: x (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar position in the LiDAR frame: y (m)</source>
+        <translation>Sonarposition im LiDAR-Rahmen: y (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar position in the LiDAR frame: z (m)</source>
+        <translation>Sonarposition im LiDAR-Rahmen: z (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar roll relative to the LiDAR frame (degrees)</source>
+        <translation>Rollwinkel des Sonars zum LiDAR-Rahmen (Grad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar pitch relative to the LiDAR frame (degrees)</source>
+        <translation>Nickwinkel des Sonars zum LiDAR-Rahmen (Grad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sonar yaw relative to the LiDAR frame (degrees)</source>
+        <translation>Gierwinkel des Sonars zum LiDAR-Rahmen (Grad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Added to every ping time before its pose is looked up (s)</source>
+        <translation>Wird zu jeder Ping-Zeit addiert, bevor deren Pose nachgeschlagen wird (s)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The slider spans %1 either side of the value it started from</source>
+        <translation>Der Regler reicht %1 zu beiden Seiten des Ausgangswerts</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>How far the sonar&apos;s detections lie from the LiDAR&apos;s vertical faces continued below the water (docs/sonar.md &quot;Consistency score&quot;): the RMS of the residuals, each capped, over the detections that have a face near. Lower is better.</source>
+        <translation>Wie weit die Sonar-Detektionen von den senkrechten Flächen des LiDAR liegen, unter Wasser fortgesetzt (docs/sonar.md &quot;Consistency score&quot;): der RMS der begrenzten Residuen über die Detektionen mit einer Fläche in der Nähe. Kleiner ist besser.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Write the values shown into the reconstruction parameters and the project&apos;s extrinsics history; Reconstruct then rebuilds the sonar part with them</source>
+        <translation>Die gezeigten Werte in die Rekonstruktionsparameter und die Extrinsik-Historie des Projekts schreiben; Rekonstruieren baut dann den Sonar-Teil damit neu</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Store as B</source>
+        <translation>Als B merken</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keep the values shown as set B, to compare with set A</source>
+        <translation>Die gezeigten Werte als Satz B behalten, zum Vergleich mit Satz A</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+132"/>
+        <source>Show B</source>
+        <translation>B zeigen</translation>
+    </message>
+    <message>
+        <location line="-113"/>
+        <source>Store a set as B first</source>
+        <translation>Zuerst einen Satz als B merken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch between set A and set B</source>
+        <translation>Zwischen Satz A und Satz B wechseln</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Open or reconstruct a result in combined mode (LiDAR and sonar) to tune the sonar extrinsics against it.</source>
+        <translation>Ein Ergebnis im kombinierten Modus (LiDAR und Sonar) öffnen oder rekonstruieren, um die Sonar-Extrinsik daran abzustimmen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This result has no sonar stage: reconstruct the mission in combined mode to tune the sonar extrinsics.</source>
+        <translation>Dieses Ergebnis hat keine Sonar-Stufe: die Mission im kombinierten Modus rekonstruieren, um die Sonar-Extrinsik abzustimmen.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot tune the sonar extrinsics of this result: %1</source>
+        <translation>Die Sonar-Extrinsik dieses Ergebnisses kann nicht abgestimmt werden: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%L1 sonar detections re-projected against %L2 LiDAR faces. Drag a slider: the &quot;Sonar (tuning)&quot; layer and the score follow.</source>
+        <translation>%L1 Sonar-Detektionen gegen %L2 LiDAR-Flächen neu projiziert. Einen Regler ziehen: die Ebene &quot;Sonar (Abstimmung)&quot; und die Bewertung folgen.</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>roll</source>
+        <translation>Rollen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>yaw</source>
+        <translation>Gieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>clock offset</source>
+        <translation>Uhrversatz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tune sonar %1</source>
+        <translation>Sonar abstimmen: %1</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Show A</source>
+        <translation>A zeigen</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Score: %1 m (RMS of the capped residuals)
+Median residual: %2 m
+%L3 of %L4 detections near a LiDAR face (%5 %), %6 % of those within %7 m</source>
+        <translation>Bewertung: %1 m (RMS der begrenzten Residuen)
+Median der Residuen: %2 m
+%L3 von %L4 Detektionen nahe einer LiDAR-Fläche (%5 %), davon %6 % innerhalb %7 m</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: not stored</source>
+        <translation>%1: nicht gemerkt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2 m</source>
+        <translation>%1: %2 m</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Store sonar extrinsics as B</source>
+        <translation>Sonar-Extrinsik als B merken</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Show sonar extrinsics B</source>
+        <translation>Sonar-Extrinsik B zeigen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show sonar extrinsics A</source>
+        <translation>Sonar-Extrinsik A zeigen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Apply sonar extrinsics</source>
+        <translation>Sonar-Extrinsik übernehmen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Record sonar extrinsics</source>
+        <translation>Sonar-Extrinsik aufzeichnen</translation>
+    </message>
+</context>
+<context>
     <name>wl::gui::LayersPanel</name>
     <message>
         <location filename="../app/gui/layers_panel.cpp" line="+28"/>
@@ -219,7 +461,7 @@
 <context>
     <name>wl::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+46"/>
+        <location filename="../app/gui/main_window.cpp" line="+47"/>
         <source>Scan</source>
         <translation>Scan</translation>
     </message>
@@ -229,7 +471,7 @@
         <translation>Waterline[*]</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
     </message>
@@ -275,12 +517,12 @@
     </message>
     <message>
         <location line="+7"/>
-        <location line="+41"/>
+        <location line="+45"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-44"/>
         <source>&amp;Reset View</source>
         <translation>Ansicht &amp;zurücksetzen</translation>
     </message>
@@ -335,7 +577,12 @@
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+4"/>
+        <source>Extrinsics</source>
+        <translation>Extrinsik</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -781,7 +1028,7 @@
 <context>
     <name>wl::gui::ReconstructionLayers</name>
     <message>
-        <location filename="../app/gui/reconstruction_layers.cpp" line="+16"/>
+        <location filename="../app/gui/reconstruction_layers.cpp" line="+17"/>
         <source>Merged map</source>
         <translation>Zusammengeführte Karte</translation>
     </message>
@@ -806,7 +1053,12 @@
         <translation>Netz</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+1"/>
+        <source>Sonar (tuning)</source>
+        <translation>Sonar (Abstimmung)</translation>
+    </message>
+    <message>
+        <location line="+96"/>
         <location line="+4"/>
         <source>%L1 points</source>
         <translation>%L1 Punkte</translation>
@@ -835,6 +1087,11 @@
         <location line="+1"/>
         <source>%L1 faces</source>
         <translation>%L1 Dreiecke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 detections</source>
+        <translation>%L1 Detektionen</translation>
     </message>
 </context>
 <context>
@@ -1532,7 +1789,7 @@
 <context>
     <name>wl::widgets::CloudLayer</name>
     <message>
-        <location filename="../widgets/cloud_layer.cpp" line="+216"/>
+        <location filename="../widgets/cloud_layer.cpp" line="+252"/>
         <source>height [m]</source>
         <translation>Höhe [m]</translation>
     </message>
@@ -1586,7 +1843,7 @@
         <translation>Standard</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+70"/>
         <source>Find a parameter (name, key or help)</source>
         <translation>Parameter suchen (Name, Schlüssel oder Hilfe)</translation>
     </message>
@@ -1606,7 +1863,7 @@
         <translation>Jeden geänderten Parameter auf seinen Standardwert zurücksetzen (ein Rückgängig-Schritt)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+62"/>
         <source>Back to the default, %1</source>
         <translation>Zurück zum Standardwert, %1</translation>
     </message>

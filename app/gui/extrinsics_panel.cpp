@@ -149,12 +149,12 @@ void ExtrinsicsPanel::build() {
   const std::array<QString, kValues> units{tr(" m"), tr(" m"), tr(" m"), tr(" °"),
                                            tr(" °"), tr(" °"), tr(" s")};
   const std::array<QString, kValues> tips{
-      tr("Sonar position in the LiDAR frame, forward (m)"),
-      tr("Sonar position in the LiDAR frame, left (m)"),
-      tr("Sonar position in the LiDAR frame, up (m)"),
-      tr("Sonar roll relative to the LiDAR (degrees)"),
-      tr("Sonar pitch relative to the LiDAR (degrees)"),
-      tr("Sonar yaw relative to the LiDAR (degrees)"),
+      tr("Sonar position in the LiDAR frame: x (m)"),
+      tr("Sonar position in the LiDAR frame: y (m)"),
+      tr("Sonar position in the LiDAR frame: z (m)"),
+      tr("Sonar roll relative to the LiDAR frame (degrees)"),
+      tr("Sonar pitch relative to the LiDAR frame (degrees)"),
+      tr("Sonar yaw relative to the LiDAR frame (degrees)"),
       tr("Added to every ping time before its pose is looked up (s)")};
   for (int i = 0; i < kValues; ++i) {
     const ValueSpec& s = kSpecs[static_cast<std::size_t>(i)];

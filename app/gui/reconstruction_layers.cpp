@@ -25,7 +25,7 @@ ReconstructionLayers::ReconstructionLayers(widgets::Viewport* viewport, QObject*
   trajectory_->setObjectName(QStringLiteral("trajectoryLayer"));
   occupancy_->setObjectName(QStringLiteral("occupancyLayer"));
   mesh_->setObjectName(QStringLiteral("meshLayer"));
-  tuning_->setObjectName(QStringLiteral("sonarTuningLayer"));
+  tuning_->setObjectName(QStringLiteral("tuningLayer"));
   // The map in one colour, bigger points (it is sparse); the dense cloud by height. Only
   // the dense cloud keeps a scalar bar (right), the occupancy grid has its own (left).
   map_->setColouring(widgets::CloudColouring::Uniform);

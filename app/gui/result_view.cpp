@@ -24,8 +24,7 @@ QString sourceFileOf(const QString& key) {
   if (key == QLatin1String("trajectory")) return QStringLiteral("trajectory.tum");
   if (key == QLatin1String("occupancy")) return QStringLiteral("occupancy.ply");
   if (key == QLatin1String("mesh")) return QStringLiteral("mesh.ply");
-  if (key == QLatin1String("sonarTuning"))
-    return QStringLiteral("the sonar stage's detections.bin");
+  if (key == QLatin1String("tuning")) return QStringLiteral("the sonar stage's detections.bin");
   return QStringLiteral("a scan");
 }
 

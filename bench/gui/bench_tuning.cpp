@@ -152,12 +152,12 @@ int main(int argc, char** argv) {
   json first = timeMoves(w, moves, 5);
   first["layers"] = "as opened (mesh, trajectory, sonar tuning)";
   scenes.push_back(first);
-  w.layersPanel()->showOnly({QStringLiteral("map"), QStringLiteral("sonarTuning")}, nullptr);
+  w.layersPanel()->showOnly({QStringLiteral("map"), QStringLiteral("tuning")}, nullptr);
   settle(1000);
   json second = timeMoves(w, moves, 5);
   second["layers"] = "map, sonar tuning";
   scenes.push_back(second);
-  w.layersPanel()->showOnly({QStringLiteral("sonarTuning")}, nullptr);
+  w.layersPanel()->showOnly({QStringLiteral("tuning")}, nullptr);
   settle(1000);
   json third = timeMoves(w, moves, 5);
   third["layers"] = "sonar tuning";
