@@ -7,7 +7,7 @@ set(_gui_sources
   project_document.cpp project_document.hpp project_session.cpp project_session.hpp
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
-  reconstruction_result.cpp reconstruction_result.hpp report_export.cpp report_export.hpp
+  reconstruction_result.cpp reconstruction_result.hpp refine_job.cpp refine_job.hpp report_export.cpp report_export.hpp
   result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp session_lock.cpp session_lock.hpp
   stage_status.cpp stage_status.hpp

@@ -4,6 +4,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -18,6 +19,7 @@
 #include "app/gui/project_document.hpp"
 #include "app/gui/reconstruction_layers.hpp"
 #include "app/gui/reconstruction_result.hpp"
+#include "app/gui/refine_job.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "core/project/project_file.hpp"
 #include "widgets/cloud_layer.hpp"
@@ -123,6 +125,7 @@ ExtrinsicsPanel::ExtrinsicsPanel(QUndoStack* stack, widgets::ParameterPanel* par
       parameters_(parameters),
       doc_(doc),
       layers_(layers),
+      refine_job_(new RefineJob(this)),
       timer_(new QTimer(this)) {
   setObjectName(QStringLiteral("extrinsicsPanel"));
   timer_->setSingleShot(true);
@@ -222,7 +225,55 @@ void ExtrinsicsPanel::build() {
   buttons->addWidget(store_b_);
   buttons->addWidget(toggle_);
   layout->addLayout(buttons);
+
+  auto* refine_row = new QHBoxLayout;
+  refine_ = new QPushButton(tr("Refine automatically"), this);
+  refine_->setObjectName(QStringLiteral("refineExtrinsics"));
+  refine_->setToolTip(
+      tr("Fit the extrinsics and the clock offset to the LiDAR model in the "
+         "background, starting from the values shown (waterline-cli calibrate)"));
+  cancel_refine_ = new QPushButton(tr("Cancel"), this);
+  cancel_refine_->setObjectName(QStringLiteral("cancelRefine"));
+  cancel_refine_->setToolTip(tr("Stop the running refinement"));
+  apply_refined_ = new QPushButton(tr("Apply refined"), this);
+  apply_refined_->setObjectName(QStringLiteral("applyRefined"));
+  apply_refined_->setToolTip(
+      tr("Show the refined values and apply them, recorded as refined in "
+         "the project's extrinsics history"));
+  refine_row->addWidget(refine_);
+  refine_row->addWidget(cancel_refine_);
+  refine_row->addWidget(apply_refined_);
+  layout->addLayout(refine_row);
+  refine_progress_ = new QProgressBar(this);
+  refine_progress_->setObjectName(QStringLiteral("refineProgress"));
+  refine_progress_->setRange(0, 1000);
+  refine_progress_->setVisible(false);
+  layout->addWidget(refine_progress_);
+  refine_result_ = new QLabel(this);
+  refine_result_->setObjectName(QStringLiteral("refineResult"));
+  refine_result_->setWordWrap(true);
+  refine_result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(refine_result_);
   layout->addStretch(1);
+  connect(refine_, &QPushButton::clicked, this, &ExtrinsicsPanel::refine);
+  connect(cancel_refine_, &QPushButton::clicked, refine_job_, &RefineJob::cancel);
+  connect(apply_refined_, &QPushButton::clicked, this, &ExtrinsicsPanel::applyRefined);
+  connect(refine_job_, &RefineJob::progressChanged, this, [this](double f, const QString& message) {
+    refine_progress_->setValue(static_cast<int>(std::lround(f * 1000)));
+    refine_progress_->setFormat(message.isEmpty() ? QStringLiteral("%p%")
+                                                  : message + QStringLiteral(" %p%"));
+  });
+  connect(refine_job_, &RefineJob::runningChanged, this, [this](bool running) {
+    refine_progress_->setVisible(running);
+    if (running) refine_progress_->setValue(0);
+    setEnabledTuning(tuning_ != nullptr);
+  });
+  connect(refine_job_, &RefineJob::finished, this, &ExtrinsicsPanel::showRefined);
+  connect(refine_job_, &RefineJob::failed, this, [this](const QString& m) {
+    refine_result_->setText(tr("Refinement failed: %1").arg(m));
+  });
+  connect(refine_job_, &RefineJob::cancelled, this,
+          [this] { refine_result_->setText(tr("Refinement cancelled.")); });
   connect(apply_, &QPushButton::clicked, this, &ExtrinsicsPanel::apply);
   connect(store_b_, &QPushButton::clicked, this, &ExtrinsicsPanel::storeAsB);
   connect(toggle_, &QPushButton::clicked, this, &ExtrinsicsPanel::toggleAB);
@@ -235,11 +286,21 @@ void ExtrinsicsPanel::setEnabledTuning(bool on) {
   apply_->setEnabled(on);
   store_b_->setEnabled(on);
   toggle_->setEnabled(on && state_.has_b);
+  const bool running = refine_job_->isRunning();
+  refine_->setEnabled(on && !running);
+  cancel_refine_->setEnabled(running);
+  apply_refined_->setEnabled(on && !running && refined_.has_value());
   toggle_->setToolTip(on && !state_.has_b ? tr("Store a set as B first")
                                           : tr("Switch between set A and set B"));
 }
 
 void ExtrinsicsPanel::setResult(const std::shared_ptr<const ReconstructionResult>& r) {
+  if (refine_job_->isRunning()) {  // its fit belongs to the old result
+    refine_job_->cancel();
+    refine_job_->wait(-1);
+  }
+  refined_.reset();
+  refine_result_->clear();
   tuning_.reset();
   scores_ = {};
   scored_ = {};
@@ -427,11 +488,24 @@ void ExtrinsicsPanel::toggleAB() {
 }
 
 void ExtrinsicsPanel::apply() {
-  if (!tuning_) return;
-  const sonar::Extrinsics e = extrinsics();
+  if (tuning_) applyValues(extrinsics(), "hand", tr("Apply sonar extrinsics"));
+}
+
+void ExtrinsicsPanel::applyRefined() {
+  if (tuning_ && refined_)
+    applyValues(refined_->value, "refined", tr("Apply refined sonar extrinsics"));
+}
+
+void ExtrinsicsPanel::applyValues(const sonar::Extrinsics& e, const std::string& how,
+                                  const QString& text) {
   const Eigen::Vector3d& t = e.translation_m;
   const Eigen::Vector3d& r = e.rpy_deg;
-  stack_->beginMacro(tr("Apply sonar extrinsics"));
+  stack_->beginMacro(text);
+  if (!sameExtrinsics(e, extrinsics())) {
+    TuningState after = state_;
+    after.sets[after.shown] = e;
+    stack_->push(new TuningCommand(text, this, state_, after, -1, 0));
+  }
   parameters_->edit("sonar_to_lidar_translation_m", json::array({t.x(), t.y(), t.z()}));
   parameters_->edit("sonar_to_lidar_rpy_deg", json::array({r.x(), r.y(), r.z()}));
   parameters_->edit("sonar_clock_offset_s", e.clock_offset_s);
@@ -439,11 +513,54 @@ void ExtrinsicsPanel::apply() {
   record.translation_m = t;
   record.rpy_deg = r;
   record.time = utcNowIso8601();
-  record.how = "hand";
+  record.how = how;
   auto* cmd = new QUndoCommand(tr("Record sonar extrinsics"));
   new RecordExtrinsicsCommand(doc_, record, cmd);
   stack_->push(cmd);
   stack_->endMacro();
+}
+
+bool ExtrinsicsPanel::refine() {
+  if (!tuning_ || refine_job_->isRunning()) return false;
+  refine_result_->setText(tr("Refining..."));
+  return refine_job_->start(tuning_->inputs().result_dir, extrinsics());
+}
+
+void ExtrinsicsPanel::showRefined(const sonar::CalibrationResult& r) {
+  refined_ = r;
+  const sonar::CalibVector v = r.value.vector();
+  const std::array<QString, kValues> names{tr("x"),     tr("y"),   tr("z"),           tr("roll"),
+                                           tr("pitch"), tr("yaw"), tr("clock offset")};
+  const std::array<QString, kValues> units{tr(" m"), tr(" m"), tr(" m"), tr(" °"),
+                                           tr(" °"), tr(" °"), tr(" s")};
+  QStringList lines;
+  lines << (r.converged ? tr("Refined in %1 iterations (%2 s): LiDAR residual RMS %3 m -> %4 m.")
+                        : tr("Did not converge in %1 iterations (%2 s): LiDAR residual RMS "
+                             "%3 m -> %4 m."))
+               .arg(r.iterations)
+               .arg(r.wall_s, 0, 'f', 1)
+               .arg(r.lidar_rms_start_m, 0, 'f', 4)
+               .arg(r.lidar_rms_m, 0, 'f', 4);
+  for (int k = 0; k < kValues; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const int decimals = kSpecs[i].decimals + 1;
+    if (r.observable[i] && std::isfinite(r.sigma(k)))
+      lines << tr("%1: %2 ± %3%4")
+                   .arg(names[i])
+                   .arg(v(k), 0, 'f', decimals)
+                   .arg(r.sigma(k), 0, 'f', decimals)
+                   .arg(units[i]);
+    else
+      lines << tr("%1: %2%3, not constrained (kept)")
+                   .arg(names[i])
+                   .arg(v(k), 0, 'f', decimals)
+                   .arg(units[i]);
+  }
+  for (const sonar::WeakDirection& w : r.weak)
+    lines << tr("Not constrained: %1. %2")
+                 .arg(QString::fromStdString(w.description), QString::fromStdString(w.manoeuvre));
+  refine_result_->setText(lines.join(QLatin1Char('\n')));
+  setEnabledTuning(tuning_ != nullptr);
 }
 
 }  // namespace wl::gui

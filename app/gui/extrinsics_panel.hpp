@@ -16,6 +16,11 @@
 // sonar_clock_offset_s) and records it in the project's extrinsics history as "hand",
 // one undo step; the sonar stage then shows stale.
 //
+// "Refine automatically" runs the calibration (RefineJob: `waterline-cli calibrate`'s fit)
+// in the background from the set shown, with progress and Cancel, and shows each value
+// with its sigma and the directions the data could not constrain; "Apply refined" moves
+// the set shown to the fit and applies it, recorded as "refined".
+//
 // The dock is enabled for a result with a sonar stage whose cache holds the detections
 // and the trajectory; otherwise its status line says why.
 #include <QWidget>
@@ -29,6 +34,7 @@
 
 class QDoubleSpinBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QSlider;
 class QTimer;
@@ -41,6 +47,7 @@ class ParameterPanel;
 namespace wl::gui {
 
 class ProjectDocument;
+class RefineJob;
 class ReconstructionLayers;
 struct ReconstructionResult;
 
@@ -78,8 +85,13 @@ class ExtrinsicsPanel : public QWidget {
   // that cannot wait for the event loop).
   void flush();
 
-  // Apply, Store as B, Show A/B: the buttons' actions.
+  // Apply, Store as B, Show A/B, Refine, Apply refined: the buttons' actions.
   void apply();
+  bool refine();  // false when no result is tuned or a refinement runs
+  void applyRefined();
+  RefineJob* refineJob() const { return refine_job_; }
+  // The last refinement's fit (nullopt: none since the result was opened).
+  const std::optional<sonar::CalibrationResult>& refined() const { return refined_; }
   void storeAsB();
   void toggleAB();
 
@@ -101,6 +113,10 @@ class ExtrinsicsPanel : public QWidget {
   double valueOf(const sonar::Extrinsics& e, int index) const;
   void setValueOf(sonar::Extrinsics& e, int index, double v) const;
   void recentre(int index);
+  // Apply and Apply refined: the parameters and a history record `how`, one undo step
+  // (with the move of the set shown to e when it differs).
+  void applyValues(const sonar::Extrinsics& e, const std::string& how, const QString& text);
+  void showRefined(const sonar::CalibrationResult& r);
 
   QUndoStack* stack_;
   widgets::ParameterPanel* parameters_;
@@ -122,6 +138,13 @@ class ExtrinsicsPanel : public QWidget {
   QPushButton* apply_ = nullptr;
   QPushButton* store_b_ = nullptr;
   QPushButton* toggle_ = nullptr;
+  QPushButton* refine_ = nullptr;
+  QPushButton* cancel_refine_ = nullptr;
+  QPushButton* apply_refined_ = nullptr;
+  QProgressBar* refine_progress_ = nullptr;
+  QLabel* refine_result_ = nullptr;
+  RefineJob* refine_job_ = nullptr;
+  std::optional<sonar::CalibrationResult> refined_;
   QWidget* controls_ = nullptr;
   QTimer* timer_ = nullptr;
 };

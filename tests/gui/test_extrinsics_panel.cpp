@@ -9,7 +9,9 @@
 // records a "hand" history entry and makes the sonar stage stale, and undo of Apply takes
 // both back.
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -22,6 +24,7 @@
 #include "app/gui/project_document.hpp"
 #include "app/gui/reconstruct_panel.hpp"
 #include "app/gui/reconstruction_layers.hpp"
+#include "app/gui/refine_job.hpp"
 #include "app/gui/stage_status.hpp"
 #include "core/io/mission.hpp"
 #include "core/pipeline/calibration_run.hpp"
@@ -99,15 +102,9 @@ class TestExtrinsicsPanel : public QObject {
 
   void tuneUndoCompareAndApply() {
     MainWindow w;
-    QVERIFY(showExposed(w, QSize(1200, 900)));
-    QVERIFY(w.openInput(mission_));
+    QVERIFY(openCombined(w));
     auto* recon = child<wl::gui::ReconstructPanel>(w, "reconstructPanel");
-    recon->setMode(wl::ReconstructMode::Combined);
-    recon->setOutputDir(result_);
     auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
-    params->setParameters(params_);
-    QString error;
-    QVERIFY2(w.openResult(result_, &error), qPrintable(error));
     auto* panel = child<ExtrinsicsPanel>(w, "extrinsicsPanel");
     QVERIFY2(panel->isTuning(), qPrintable(panel->reason()));
     QVERIFY(child<QSlider>(w, "extrinsicSlider_x")->isEnabled());
@@ -232,7 +229,83 @@ class TestExtrinsicsPanel : public QObject {
     QVERIFY(status->state("sonar") != wl::gui::StageState::Stale);
   }
 
+  // Refine automatically: in the background (progress shown, Cancel enabled), Cancel stops
+  // it; a full run gives a value and a sigma or "not constrained" per parameter, and Apply
+  // refined moves the sliders there and records a "refined" history entry.
+  void refineCancelAndApplyRefined() {
+    MainWindow w;
+    QVERIFY(openCombined(w));
+    auto* panel = child<ExtrinsicsPanel>(w, "extrinsicsPanel");
+    QVERIFY2(panel->isTuning(), qPrintable(panel->reason()));
+    auto* job = panel->refineJob();
+    QVERIFY(!child<QPushButton>(w, "applyRefined")->isEnabled());  // nothing refined yet
+
+    QSignalSpy cancelled(job, &wl::gui::RefineJob::cancelled);
+    QTest::mouseClick(child<QPushButton>(w, "refineExtrinsics"), Qt::LeftButton);
+    QVERIFY(job->isRunning());
+    QVERIFY(child<QProgressBar>(w, "refineProgress")->isVisible());
+    QVERIFY(child<QPushButton>(w, "cancelRefine")->isEnabled());
+    QVERIFY(!child<QPushButton>(w, "refineExtrinsics")->isEnabled());
+    QTest::qWait(300);
+    QElapsedTimer t;
+    t.start();
+    QTest::mouseClick(child<QPushButton>(w, "cancelRefine"), Qt::LeftButton);
+    QVERIFY(wl::test::gui::waitForSignal(cancelled, 20000));
+    qInfo("refinement cancelled after %lld ms", static_cast<long long>(t.elapsed()));
+    QVERIFY(!job->isRunning());
+    QVERIFY(!panel->refined());
+
+    // Start 5 cm off in y: the fit moves y back towards the mission's value.
+    const wl::sonar::Extrinsics e0 = panel->extrinsics();
+    panel->setValue(1, e0.translation_m.y() + 0.05);
+    QSignalSpy finished(job, &wl::gui::RefineJob::finished);
+    QVERIFY(panel->refine());
+    QVERIFY(wl::test::gui::waitForSignal(finished, 240000));
+    QVERIFY(panel->refined());
+    const wl::sonar::CalibrationResult& r = *panel->refined();
+    const QString text = child<QLabel>(w, "refineResult")->text();
+    for (int k = 0; k < wl::sonar::kCalibrationDofs; ++k)
+      if (!r.observable[static_cast<std::size_t>(k)])
+        QVERIFY2(r.value.vector()(k) == r.start.vector()(k), wl::sonar::kCalibrationNames[k]);
+    QVERIFY2(text.contains(QStringLiteral("±")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("not constrained")), qPrintable(text));
+    QVERIFY(child<QPushButton>(w, "applyRefined")->isEnabled());
+
+    QUndoStack* stack = w.document()->undoStack();
+    const std::size_t history = w.document()->project().extrinsics_history.size();
+    const int steps = stack->count();
+    QTest::mouseClick(child<QPushButton>(w, "applyRefined"), Qt::LeftButton);
+    panel->flush();
+    QCOMPARE(stack->count(), steps + 1);
+    QVERIFY((panel->extrinsics().translation_m - r.value.translation_m).norm() < 1e-12);
+    const auto& h = w.document()->project().extrinsics_history;
+    QCOMPARE(h.size(), history + 1);
+    QCOMPARE(h.back().how, std::string("refined"));
+    QVERIFY((h.back().translation_m - r.value.translation_m).norm() < 1e-9);
+    const auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
+    QVERIFY((params->parameters().getVec3("sonar_to_lidar_translation_m") - r.value.translation_m)
+                .norm() < 1e-9);
+    stack->undo();
+    panel->flush();
+    QCOMPARE(w.document()->project().extrinsics_history.size(), history);
+    QVERIFY(std::abs(panel->extrinsics().translation_m.y() - (e0.translation_m.y() + 0.05)) <
+            1e-12);
+  }
+
  private:
+  // w shown with the mission open, Reconstruct aimed at the combined result (same mode,
+  // folder and parameters) and the result opened.
+  [[nodiscard]] bool openCombined(MainWindow& w) {
+    if (!showExposed(w, QSize(1200, 900)) || !w.openInput(mission_)) return false;
+    auto* recon = child<wl::gui::ReconstructPanel>(w, "reconstructPanel");
+    recon->setMode(wl::ReconstructMode::Combined);
+    recon->setOutputDir(result_);
+    child<wl::widgets::ParameterPanel>(w, "parameterPanel")->setParameters(params_);
+    QString error;
+    if (!w.openResult(result_, &error)) qWarning("%s", qPrintable(error));
+    return error.isEmpty();
+  }
+
   fs::path mission_, result_;
   wl::ParameterSet params_;
 };
