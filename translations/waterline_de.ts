@@ -176,25 +176,28 @@
 <context>
     <name>wl::gui::ExtrinsicsPanel</name>
     <message>
-        <location filename="../app/gui/extrinsics_panel.cpp" line="+147"/>
-        <location line="+176"/>
+        <location filename="../app/gui/extrinsics_panel.cpp" line="+150"/>
+        <location line="+234"/>
+        <location line="+148"/>
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location line="-176"/>
-        <location line="+176"/>
+        <location line="-382"/>
+        <location line="+234"/>
+        <location line="+148"/>
         <source>y</source>
         <translation>y</translation>
     </message>
     <message>
-        <location line="-176"/>
-        <location line="+176"/>
+        <location line="-382"/>
+        <location line="+234"/>
+        <location line="+148"/>
         <source>z</source>
         <translation>z</translation>
     </message>
     <message>
-        <location line="-176"/>
+        <location line="-382"/>
         <source>Roll</source>
         <translation>Rollen</translation>
     </message>
@@ -215,22 +218,26 @@
     </message>
     <message>
         <location line="+1"/>
+        <location line="+382"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-382"/>
+        <location line="+1"/>
+        <location line="+381"/>
         <location line="+1"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-382"/>
+        <location line="+382"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-380"/>
         <source>Sonar position in the LiDAR frame: x (m)</source>
         <translation>Sonarposition im LiDAR-Rahmen: x (m)</translation>
     </message>
@@ -296,12 +303,52 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+132"/>
+        <location line="+190"/>
         <source>Show B</source>
         <translation>B zeigen</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-182"/>
+        <source>Refine automatically</source>
+        <translation>Automatisch verfeinern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fit the extrinsics and the clock offset to the LiDAR model in the background, starting from the values shown (waterline-cli calibrate)</source>
+        <translation>Extrinsik und Uhrversatz im Hintergrund an das LiDAR-Modell anpassen, ausgehend von den gezeigten Werten (waterline-cli calibrate)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the running refinement</source>
+        <translation>Die laufende Verfeinerung anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apply refined</source>
+        <translation>Verfeinerte übernehmen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the refined values and apply them, recorded as refined in the project&apos;s extrinsics history</source>
+        <translation>Die verfeinerten Werte zeigen und übernehmen, in der Extrinsik-Historie des Projekts als verfeinert vermerkt</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Refinement failed: %1</source>
+        <translation>Verfeinerung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Refinement cancelled.</source>
+        <translation>Verfeinerung abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Store a set as B first</source>
         <translation>Zuerst einen Satz als B merken</translation>
     </message>
@@ -311,7 +358,7 @@
         <translation>Zwischen Satz A und Satz B wechseln</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+16"/>
         <source>Open or reconstruct a result in combined mode (LiDAR and sonar) to tune the sonar extrinsics against it.</source>
         <translation>Ein Ergebnis im kombinierten Modus (LiDAR und Sonar) öffnen oder rekonstruieren, um die Sonar-Extrinsik daran abzustimmen.</translation>
     </message>
@@ -332,26 +379,30 @@
     </message>
     <message>
         <location line="+50"/>
+        <location line="+148"/>
         <source>roll</source>
         <translation>Rollen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-147"/>
+        <location line="+148"/>
         <source>pitch</source>
         <translation>Nicken</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-148"/>
+        <location line="+148"/>
         <source>yaw</source>
         <translation>Gieren</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-148"/>
+        <location line="+148"/>
         <source>clock offset</source>
         <translation>Uhrversatz</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-147"/>
         <source>Tune sonar %1</source>
         <translation>Sonar abstimmen: %1</translation>
     </message>
@@ -405,14 +456,49 @@ Median der Residuen: %2 m
         <translation>Sonar-Extrinsik A zeigen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
         <source>Apply sonar extrinsics</source>
         <translation>Sonar-Extrinsik übernehmen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <source>Apply refined sonar extrinsics</source>
+        <translation>Verfeinerte Sonar-Extrinsik übernehmen</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Record sonar extrinsics</source>
         <translation>Sonar-Extrinsik aufzeichnen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Refining...</source>
+        <translation>Wird verfeinert ...</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Refined in %1 iterations (%2 s): LiDAR residual RMS %3 m -&gt; %4 m.</source>
+        <translation>In %1 Iterationen verfeinert (%2 s): RMS der LiDAR-Residuen %3 m -&gt; %4 m.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Did not converge in %1 iterations (%2 s): LiDAR residual RMS %3 m -&gt; %4 m.</source>
+        <translation>In %1 Iterationen nicht konvergiert (%2 s): RMS der LiDAR-Residuen %3 m -&gt; %4 m.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2 ± %3%4</source>
+        <translation>%1: %2 ± %3%4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2%3, not constrained (kept)</source>
+        <translation>%1: %2%3, nicht bestimmt (beibehalten)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not constrained: %1. %2</source>
+        <translation>Nicht bestimmt: %1. %2</translation>
     </message>
 </context>
 <context>
