@@ -76,8 +76,8 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>Show only these layers of the Layers dock (comma list of scan, map, dense, trajectory, occupancy, mesh).</source>
-        <translation>Nur diese Ebenen des Ebenen-Docks zeigen (durch Komma getrennt: scan, map, dense, trajectory, occupancy, mesh).</translation>
+        <source>Show only these layers of the Layers dock (comma list of scan, map, dense, trajectory, occupancy, mesh, tuning).</source>
+        <translation>Nur diese Ebenen des Ebenen-Docks zeigen (durch Komma getrennt: scan, map, dense, trajectory, occupancy, mesh, tuning).</translation>
     </message>
     <message>
         <location line="+6"/>

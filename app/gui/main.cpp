@@ -74,7 +74,7 @@ struct Options {
       QStringLiteral("layers"),
       QCoreApplication::translate("main",
                                   "Show only these layers of the Layers dock (comma list of scan, "
-                                  "map, dense, trajectory, occupancy, mesh)."),
+                                  "map, dense, trajectory, occupancy, mesh, tuning)."),
       QStringLiteral("NAMES")};
   QCommandLineOption threshold{
       QStringLiteral("occupancy-threshold"),

@@ -169,7 +169,7 @@ class TestResultView : public QObject {
     QVERIFY2(w.openResult(out_, &error), qPrintable(error));
     auto* panel = child<LayersPanel>(w, "layersPanel");
     QCOMPARE(panel->layerKeys(),
-             (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh"}));
+             (QStringList{"scan", "map", "dense", "trajectory", "occupancy", "mesh", "tuning"}));
     ResultViewOptions o;
     o.view = ViewPreset::Iso;
     o.layers = QStringList{"occupancy"};
