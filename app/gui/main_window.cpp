@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
@@ -159,7 +160,14 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, layers_dock_);
   extrinsics_dock_ = new QDockWidget(tr("Extrinsics"), this);
   extrinsics_dock_->setObjectName(QStringLiteral("extrinsicsDock"));
-  extrinsics_dock_->setWidget(extrinsics_panel_);
+  // In a scroll area: the dock shares the left side with the Layers dock and must not
+  // raise the window's minimum height (small windows and screenshots keep their size).
+  auto* scroll = new QScrollArea(extrinsics_dock_);
+  scroll->setObjectName(QStringLiteral("extrinsicsScroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(extrinsics_panel_);
+  extrinsics_dock_->setWidget(scroll);
   addDockWidget(Qt::LeftDockWidgetArea, extrinsics_dock_);
   // Narrow docks by default: the view gets most of the window (restoreState may override).
   resizeDocks({layers_dock_, recon_dock_}, {260, 320}, Qt::Horizontal);
