@@ -1,13 +1,14 @@
 # waterline: the GUI. Everything but main.cpp is the library waterline_gui, which the GUI
 # tests (tests/gui) drive directly.
 set(_gui_sources
-  change_value_command.hpp demo_source.cpp demo_source.hpp layers_panel.cpp layers_panel.hpp
+  change_value_command.hpp demo_source.cpp demo_source.hpp extrinsics_panel.cpp extrinsics_panel.hpp
+  layers_panel.cpp layers_panel.hpp
   language.cpp language.hpp main_window.cpp main_window.hpp measure_tool.cpp measure_tool.hpp
   measurements.cpp measurements.hpp measurements_panel.cpp measurements_panel.hpp preferences_dialog.cpp preferences_dialog.hpp
   project_document.cpp project_document.hpp project_session.cpp project_session.hpp
   project_view.cpp project_view.hpp reconstruct_job.cpp reconstruct_job.hpp
   reconstruct_panel.cpp reconstruct_panel.hpp reconstruction_layers.cpp reconstruction_layers.hpp
-  reconstruction_result.cpp reconstruction_result.hpp report_export.cpp report_export.hpp
+  reconstruction_result.cpp reconstruction_result.hpp refine_job.cpp refine_job.hpp report_export.cpp report_export.hpp
   result_export_menu.cpp result_export_menu.hpp
   result_view.cpp result_view.hpp scan_cloud_cache.cpp scan_cloud_cache.hpp
   scan_panel.cpp scan_panel.hpp screenshot.cpp screenshot.hpp session_lock.cpp session_lock.hpp

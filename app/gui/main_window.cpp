@@ -12,12 +12,14 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "app/gui/extrinsics_panel.hpp"
 #include "app/gui/layers_panel.hpp"
 #include "app/gui/measure_tool.hpp"
 #include "app/gui/measurements.hpp"
@@ -65,6 +67,8 @@ MainWindow::MainWindow(QWidget* parent)
   scan_panel_->setObjectName(QStringLiteral("scanPanel"));
   recon_panel_ = new ReconstructPanel(doc_->undoStack(), this);
   layers_panel_ = new LayersPanel(cloud_, recon_layers_, this);
+  extrinsics_panel_ = new ExtrinsicsPanel(doc_->undoStack(), recon_panel_->parameterPanel(), doc_,
+                                          recon_layers_, this);
   session_ = new ProjectSession(this);
   measurement_overlay_ = new widgets::MeasurementOverlay(viewport_);
   measurement_overlay_->setObjectName(QStringLiteral("measurementOverlay"));
@@ -178,6 +182,17 @@ void MainWindow::buildDocks() {
   measurements_dock_->setObjectName(QStringLiteral("measurementsDock"));
   measurements_dock_->setWidget(measurements_panel_);
   addDockWidget(Qt::LeftDockWidgetArea, measurements_dock_);
+  extrinsics_dock_ = new QDockWidget(tr("Extrinsics"), this);
+  extrinsics_dock_->setObjectName(QStringLiteral("extrinsicsDock"));
+  // In a scroll area: the dock shares the left side with the Layers dock and must not
+  // raise the window's minimum height (small windows and screenshots keep their size).
+  auto* scroll = new QScrollArea(extrinsics_dock_);
+  scroll->setObjectName(QStringLiteral("extrinsicsScroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(extrinsics_panel_);
+  extrinsics_dock_->setWidget(scroll);
+  addDockWidget(Qt::LeftDockWidgetArea, extrinsics_dock_);
   // Narrow docks by default: the view gets most of the window (restoreState may override).
   resizeDocks({layers_dock_, recon_dock_}, {260, 320}, Qt::Horizontal);
   QMenu* view = nullptr;
@@ -188,7 +203,17 @@ void MainWindow::buildDocks() {
     view->addAction(recon_dock_->toggleViewAction());
     view->addAction(layers_dock_->toggleViewAction());
     view->addAction(measurements_dock_->toggleViewAction());
+    view->addAction(extrinsics_dock_->toggleViewAction());
   }
+  // Each result shown (and clear()) goes to the tuning: a combined result is tuned, any
+  // other says why not.
+  connect(recon_layers_, &ReconstructionLayers::shown, this, [this] {
+    const auto& r = recon_layers_->result();
+    if (r.get() != tuned_result_) {
+      tuned_result_ = r.get();
+      extrinsics_panel_->setResult(r);
+    }
+  });
   connect(recon_panel_, &ReconstructPanel::statusMessage, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
   connect(recon_panel_, &ReconstructPanel::resultReady, this,

@@ -9,6 +9,8 @@
 // rejected scans, occupancy voxels with a live threshold, mesh (issues 4 and 5). The
 // Measure menu and toolbar (MeasureTool) pick points in the view for a point's
 // coordinates, a distance or a polyline length; the Measurements dock lists them.
+// The Extrinsics dock tunes the sonar-to-LiDAR extrinsics of a combined result by hand
+// (ExtrinsicsPanel).
 #include <QMainWindow>
 #include <filesystem>
 #include <functional>
@@ -34,6 +36,7 @@ struct Project;
 
 namespace wl::gui {
 
+class ExtrinsicsPanel;
 class LayersPanel;
 class MeasureTool;
 class MeasurementsPanel;
@@ -83,6 +86,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* measurementsDock() const { return measurements_dock_; }
   MeasureTool* measureTool() const { return measure_tool_; }
   MeasurementsPanel* measurementsPanel() const { return measurements_panel_; }
+  ExtrinsicsPanel* extrinsicsPanel() const { return extrinsics_panel_; }
+  QDockWidget* extrinsicsDock() const { return extrinsics_dock_; }
   widgets::Viewport* viewport() const { return viewport_; }
   // Why the last reconstruction failed (empty after a success or before any run).
   const QString& lastReconstructError() const { return recon_error_; }
@@ -134,6 +139,9 @@ class MainWindow : public QMainWindow {
   MeasureTool* measure_tool_ = nullptr;
   MeasurementsPanel* measurements_panel_ = nullptr;
   QDockWidget* measurements_dock_ = nullptr;
+  ExtrinsicsPanel* extrinsics_panel_ = nullptr;
+  QDockWidget* extrinsics_dock_ = nullptr;
+  const ReconstructionResult* tuned_result_ = nullptr;  // the result the Extrinsics dock has
 };
 
 }  // namespace wl::gui
