@@ -371,7 +371,7 @@ QWidget* ParameterPanel::makeEditor(const ParamSpec& s) {
         row->addWidget(box);
         connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
                 [this, key, i](double v) {
-                  nlohmann::json value = params_.value(key);
+                  nlohmann::json value = shownValue(key);  // the other two as shown
                   value[static_cast<std::size_t>(i)] = v;
                   edit(key, value);
                 });
@@ -414,14 +414,32 @@ bool ParameterPanel::edit(const std::string& key, const nlohmann::json& value) {
     syncEditor(key);  // show the value that stays
     return false;
   }
-  if (normalised == params_.value(key)) return true;
+  if (normalised == shownValue(key)) return true;
   push(key, normalised, /*mergeable=*/true);
   return true;
 }
 
+void ParameterPanel::setInputDefaults(const ParameterSet& input_defaults) {
+  input_defaults_.clear();
+  for (const ParamSpec& s : parameterTable())
+    if (input_defaults.value(s.key) != s.default_value)
+      input_defaults_[s.key] = input_defaults.value(s.key);
+  for (const ParamSpec& s : parameterTable()) syncEditor(s.key);
+  for (auto& [key, row] : rows_) syncRow(*row);
+  emit parameterChanged(QString());
+}
+
+const nlohmann::json& ParameterPanel::defaultOf(const std::string& key) const {
+  if (auto it = input_defaults_.find(key); it != input_defaults_.end()) return it->second;
+  return parameterSpec(key).default_value;
+}
+
+const nlohmann::json& ParameterPanel::shownValue(const std::string& key) const {
+  return params_.isSet(key) ? params_.value(key) : defaultOf(key);
+}
+
 bool ParameterPanel::isModified(const std::string& key) const {
-  const ParamSpec* spec = findParameterSpec(key);
-  return spec && params_.value(key) != spec->default_value;
+  return findParameterSpec(key) && shownValue(key) != defaultOf(key);
 }
 
 void ParameterPanel::resetToDefault(const std::string& key) {
@@ -440,7 +458,7 @@ void ParameterPanel::resetAllToDefaults() {
 
 nlohmann::json ParameterPanel::valueOf(const std::string& key,
                                        const std::optional<nlohmann::json>& stored) const {
-  return stored ? *stored : parameterSpec(key).default_value;
+  return stored ? *stored : defaultOf(key);
 }
 
 std::optional<nlohmann::json> ParameterPanel::storedValue(const std::string& key) const {
@@ -481,6 +499,7 @@ void ParameterPanel::syncRow(Row& row) {
     row.label->setVisible(row.matches);
     row.editor->setVisible(row.matches);
     row.reset->setVisible(row.matches && modified);
+    row.reset->setToolTip(tr("Back to the default, %1").arg(qs(defaultOf(row.spec->key).dump())));
   }
   reset_all_->setEnabled(std::any_of(rows_.begin(), rows_.end(),
                                      [this](const auto& r) { return isModified(r.first); }));
@@ -516,7 +535,7 @@ void ParameterPanel::syncSection(Section& section) {
 void ParameterPanel::syncEditor(const std::string& key) {
   QWidget* w = editor(key);
   if (!w) return;
-  const nlohmann::json& v = params_.value(key);
+  const nlohmann::json& v = shownValue(key);
   if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) {
     const QSignalBlocker block(d);
     d->setValue(v.get<double>());

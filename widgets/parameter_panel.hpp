@@ -51,7 +51,16 @@ class ParameterPanel : public QWidget {
   // An undoable, validated edit of one key (what the editors call). Returns false and
   // leaves everything unchanged when the value is invalid (the editor is reset).
   bool edit(const std::string& key, const nlohmann::json& value);
-  // Whether the key's value differs from the table's default.
+  // The values this input gives the keys the user leaves unset (effectiveParameters of an
+  // empty set: a mission's sonar extrinsics), so that the editors show what a run will use
+  // and "modified" and "reset" mean against it; keys it leaves at the table's default
+  // keep that. Without an undo step; editors follow.
+  void setInputDefaults(const ParameterSet& input_defaults);
+  // The value a key has when unset: the input's, else the table's default.
+  const nlohmann::json& defaultOf(const std::string& key) const;
+  // The value shown and run: the one set, else defaultOf(key).
+  const nlohmann::json& shownValue(const std::string& key) const;
+  // Whether the key's shown value differs from defaultOf(key).
   bool isModified(const std::string& key) const;
   // Back to the default, as if never set (an undoable step; nothing when not modified).
   void resetToDefault(const std::string& key);
@@ -96,6 +105,7 @@ class ParameterPanel : public QWidget {
 
   QUndoStack* stack_;
   ParameterSet params_;
+  std::map<std::string, nlohmann::json> input_defaults_;  // only keys off the table default
   QHash<QString, QWidget*> editors_;
   QLineEdit* filter_ = nullptr;
   QPushButton* reset_all_ = nullptr;

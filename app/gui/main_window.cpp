@@ -35,8 +35,10 @@
 #include "core/common/error.hpp"
 #include "core/common/progress.hpp"
 #include "core/common/version.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "widgets/cloud_layer.hpp"
 #include "widgets/measurement_overlay.hpp"
+#include "widgets/parameter_panel.hpp"
 #include "widgets/viewport.hpp"
 
 namespace wl::gui {
@@ -357,6 +359,9 @@ bool MainWindow::openWith(const std::filesystem::path& input,
   measurements_panel_->clearResult();
   cloud_->setVisible(true);
   recon_panel_->setInput(doc_->inputPath());
+  // Keys left unset show what a run on this input uses (the mission's sonar extrinsics).
+  recon_panel_->parameterPanel()->setInputDefaults(
+      effectiveParameters(ParameterSet{}, doc_->sequence()));
   QSettings().setValue(QStringLiteral("paths/lastInput"), toQString(input));
   showCurrentScan();
   return load_error_.isEmpty();

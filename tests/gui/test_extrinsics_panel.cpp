@@ -119,6 +119,18 @@ class TestExtrinsicsPanel : public QObject {
     QVERIFY((panel->extrinsics().rpy_deg - e0.rpy_deg).norm() < 1e-9);
     QCOMPARE(child<QDoubleSpinBox>(w, "extrinsicSpin_x")->value(),
              std::round(e0.translation_m.x() * 1000) / 1000);
+    // The parameter panel shows them too for the keys left unset, as unchanged.
+    QVERIFY(!params->parameters().isSet("sonar_to_lidar_translation_m"));
+    QVERIFY(!params->isModified("sonar_to_lidar_translation_m"));
+    QVERIFY(!params->isModified("sonar_to_lidar_rpy_deg"));
+    for (const auto& [key, want] : {std::pair{"sonar_to_lidar_translation_m", e0.translation_m},
+                                    std::pair{"sonar_to_lidar_rpy_deg", e0.rpy_deg}}) {
+      const auto boxes = params->editor(key)->findChildren<QDoubleSpinBox*>();
+      QCOMPARE(boxes.size(), 3);
+      for (int k = 0; k < 3; ++k)
+        QVERIFY2(std::abs(boxes[k]->value() - want[k]) <= std::pow(10.0, -boxes[k]->decimals()),
+                 key);
+    }
 
     // The layer is what the core's Reprojector gives, and the score the core's score.
     const wl::CalibrationInputs in = wl::loadCalibrationInputs(result_);
@@ -211,10 +223,14 @@ class TestExtrinsicsPanel : public QObject {
     const int before_apply = stack->count();
     QTest::mouseClick(child<QPushButton>(w, "applyExtrinsics"), Qt::LeftButton);
     QCOMPARE(stack->count(), before_apply + 1);
-    const wl::ParameterSet& p = params->parameters();
-    QVERIFY((p.getVec3("sonar_to_lidar_translation_m") - e1.translation_m).norm() < 1e-9);
-    QVERIFY((p.getVec3("sonar_to_lidar_rpy_deg") - e1.rpy_deg).norm() < 1e-9);
-    QCOMPARE(p.getDouble("sonar_clock_offset_s"), e1.clock_offset_s);
+    // What a run uses: the values set, or the mission's where Apply left one as it was.
+    const auto shown3 = [&](const char* key) {
+      const nlohmann::json& v = params->shownValue(key);
+      return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+    };
+    QVERIFY((shown3("sonar_to_lidar_translation_m") - e1.translation_m).norm() < 1e-9);
+    QVERIFY((shown3("sonar_to_lidar_rpy_deg") - e1.rpy_deg).norm() < 1e-9);
+    QCOMPARE(params->shownValue("sonar_clock_offset_s").get<double>(), e1.clock_offset_s);
     const auto& h = w.document()->project().extrinsics_history;
     QCOMPARE(h.size(), history + 1);
     QCOMPARE(h.back().how, std::string("hand"));
@@ -283,7 +299,9 @@ class TestExtrinsicsPanel : public QObject {
     QCOMPARE(h.back().how, std::string("refined"));
     QVERIFY((h.back().translation_m - r.value.translation_m).norm() < 1e-9);
     const auto* params = child<wl::widgets::ParameterPanel>(w, "parameterPanel");
-    QVERIFY((params->parameters().getVec3("sonar_to_lidar_translation_m") - r.value.translation_m)
+    const nlohmann::json& tv = params->shownValue("sonar_to_lidar_translation_m");
+    QVERIFY((Eigen::Vector3d(tv[0].get<double>(), tv[1].get<double>(), tv[2].get<double>()) -
+             r.value.translation_m)
                 .norm() < 1e-9);
     stack->undo();
     panel->flush();

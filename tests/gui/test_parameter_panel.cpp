@@ -328,6 +328,56 @@ class TestParameterPanel : public QObject {
     stack.undo();  // the extrinsics' edit: back to never set
     QVERIFY(!panel.parameters().isSet("sonar_to_lidar_rpy_deg"));
   }
+
+  void unsetKeysShowTheInputsValueAndResetReturnsToIt() {
+    // A mission with sonar gives the extrinsics their values when the user sets none
+    // (effectiveParameters): the editors show those, not the table's [0, 0, 0], and
+    // "modified" and "reset" are against them.
+    QUndoStack stack;
+    ParameterPanel panel(&stack);
+    wl::ParameterSet mission;
+    mission.set("sonar_to_lidar_translation_m", nlohmann::json::array({0.3, 0.25, 1.45}));
+    mission.set("sonar_to_lidar_rpy_deg", nlohmann::json::array({180.0, -20.0, 90.0}));
+    QSignalSpy changed(&panel, &ParameterPanel::parameterChanged);
+    panel.setInputDefaults(mission);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(stack.count(), 0);
+    const auto boxes = [&](const char* key) {
+      return panel.editor(key)->findChildren<QDoubleSpinBox*>();
+    };
+    QCOMPARE(boxes("sonar_to_lidar_translation_m").at(2)->value(), 1.45);
+    QCOMPARE(boxes("sonar_to_lidar_rpy_deg").at(1)->value(), -20.0);
+    QVERIFY(!panel.isModified("sonar_to_lidar_translation_m"));
+    QVERIFY(!find<QLabel>(panel, "label_sonar_to_lidar_translation_m")->font().bold());
+    QVERIFY(!find<QPushButton>(panel, "resetAllParameters")->isEnabled());
+    QVERIFY(!panel.parameters().isSet("sonar_to_lidar_translation_m"));  // still the input's
+    QCOMPARE(panel.shownValue("sonar_to_lidar_translation_m"),
+             mission.value("sonar_to_lidar_translation_m"));
+    // Keys the input leaves at the table's default keep it.
+    QCOMPARE(panel.defaultOf("cell_size_m"), wl::parameterSpec("cell_size_m").default_value);
+    // Setting the input's own value is no change.
+    QVERIFY(panel.edit("sonar_to_lidar_translation_m", nlohmann::json::array({0.3, 0.25, 1.45})));
+    QCOMPARE(stack.count(), 0);
+    // An edit of one component, then reset: back to the input's value, unset again.
+    boxes("sonar_to_lidar_translation_m").at(0)->setValue(0.5);
+    QCOMPARE(stack.count(), 1);
+    QVERIFY(panel.isModified("sonar_to_lidar_translation_m"));
+    QCOMPARE(panel.parameters().getVec3("sonar_to_lidar_translation_m").x(), 0.5);
+    QCOMPARE(panel.parameters().getVec3("sonar_to_lidar_translation_m").z(), 1.45);
+    auto* reset = find<QToolButton>(panel, "reset_sonar_to_lidar_translation_m");
+    QVERIFY(reset->toolTip().contains("1.45"));
+    reset->click();
+    QVERIFY(!panel.parameters().isSet("sonar_to_lidar_translation_m"));
+    QCOMPARE(boxes("sonar_to_lidar_translation_m").at(0)->value(), 0.3);
+    QVERIFY(!panel.isModified("sonar_to_lidar_translation_m"));
+    stack.undo();
+    QCOMPARE(boxes("sonar_to_lidar_translation_m").at(0)->value(), 0.5);
+    // Another input without sonar: the table's defaults again.
+    panel.setInputDefaults(wl::ParameterSet{});
+    QCOMPARE(panel.defaultOf("sonar_to_lidar_rpy_deg"),
+             wl::parameterSpec("sonar_to_lidar_rpy_deg").default_value);
+    QCOMPARE(boxes("sonar_to_lidar_rpy_deg").at(1)->value(), 0.0);
+  }
 };
 
 QTEST_MAIN(TestParameterPanel)
