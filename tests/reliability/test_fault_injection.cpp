@@ -118,7 +118,21 @@ class TestFaultInjection : public QObject {
     const fs::path d = reachable_ / name;
     fs::remove_all(d);
     fs::create_directories(d);
+    openToAll(d);
     return d;
+  }
+
+  // Folders searchable and files readable by every user, whatever the umask (a fresh
+  // root's may be 077): the dropped child reads what root wrote there.
+  static void openToAll(const fs::path& root) {
+    using fs::perms;
+    const perms dir = perms::owner_all | perms::group_read | perms::group_exec |
+                      perms::others_read | perms::others_exec;
+    const perms file =
+        perms::owner_read | perms::owner_write | perms::group_read | perms::others_read;
+    fs::permissions(root, dir);
+    for (const auto& e : fs::recursive_directory_iterator(root))
+      fs::permissions(e.path(), e.is_directory() ? dir : file);
   }
 
   const WriterCase& find(const std::string& name) const {
@@ -150,6 +164,7 @@ class TestFaultInjection : public QObject {
     }
     project_input_ = childDir("fault_project_scans");
     test::writeSyntheticFolder(project_input_, 3, {}, 5.0f);
+    if (!reachable_.empty()) openToAll(project_input_);
     const fs::path input = project_input_;
     cases_ = {
         {"report.json", "report.json",
