@@ -3,8 +3,11 @@
 // (RLIMIT_FSIZE with SIGXFSZ ignored, so write() fails with EFBIG as on a full disk),
 // without root's right to write into a read-only folder, or killed with SIGKILL after a
 // delay. The child reports the wl::Error it threw (or nothing) through a pipe.
+#include <linux/capability.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -15,6 +18,22 @@
 #include <string>
 
 namespace wl::test {
+
+// Root becomes user 65534 but keeps CAP_DAC_READ_SEARCH: it still reaches and reads every
+// folder (a build tree, or even "/", may be searchable by root alone, as in a fresh
+// chroot whose root folder is 0700), while writes are checked against the folder's mode
+// like any user's. True when the user changed; the capability is kept where the system
+// allows it.
+inline bool dropRootKeepingReadSearch() {
+  ::prctl(PR_SET_KEEPCAPS, 1L, 0L, 0L, 0L);
+  if (::setgid(65534) != 0 || ::setuid(65534) != 0) return false;
+  __user_cap_header_struct header{};
+  header.version = _LINUX_CAPABILITY_VERSION_3;
+  __user_cap_data_struct data[2]{};
+  data[0].effective = data[0].permitted = 1u << CAP_DAC_READ_SEARCH;
+  ::syscall(SYS_capset, &header, data);
+  return true;
+}
 
 struct ChildOutcome {
   bool exited = false;   // ran to the end (not killed)
@@ -50,7 +69,7 @@ inline ChildOutcome runInChild(const std::function<void()>& work, const FaultOpt
       lim.rlim_cur = static_cast<rlim_t>(o.file_size_limit);
       ::setrlimit(RLIMIT_FSIZE, &lim);
     }
-    if (o.drop_root && ::geteuid() == 0) dropped = ::setgid(65534) == 0 && ::setuid(65534) == 0;
+    if (o.drop_root && ::geteuid() == 0) dropped = dropRootKeepingReadSearch();
     try {
       work();
     } catch (const std::exception& e) {
