@@ -1,5 +1,5 @@
 #pragma once
-// The project's measurements (issue 14, "Measure and inspect"): points picked in the
+// The project's measurements (docs/user-guide.md "Measuring"): points picked in the
 // view, in the map frame, as a point's coordinates, a distance between two points or a
 // polyline's length, each with a name. MeasurementModel is the list the Measurements dock
 // shows (columns Name, Kind, Value; the name editable in place) and the project file's
